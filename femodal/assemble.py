@@ -1,0 +1,142 @@
+"""Assembly of the harmonic operators of a meshed section with scikit-fem."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal, Mapping
+
+import numpy as np
+import scipy.sparse as sp
+from skfem import Basis, ElementTriP2, ElementVector, MeshTri1
+
+from .errors import InputError
+from .forms import harmonic_stiffness_forms, mass_form
+from .materials import Material, lame_parameters
+from .mesh import SectionMesh
+
+__all__ = ["HarmonicOperators", "assemble_operators", "harmonic_weight", "Boundary"]
+
+Boundary = Literal["clamped", "free"]
+COMPONENTS = ("r", "theta", "z")
+
+
+def harmonic_weight(n: int) -> float:
+    """Integral over theta of cos^2(n theta): 2 pi for n = 0, pi for n >= 1.
+
+    This is the one place where the 2D-to-3D normalisation lives: matrices scaled by
+    it give 3D energies, so U^T M U = 1 means a 3D modal mass of 1 kg for each member
+    of an n >= 1 pair (physics.md section 2).
+    """
+    if n < 0:
+        raise InputError(f"harmonic n = {n} must be >= 0.")
+    return 2 * np.pi if n == 0 else np.pi
+
+
+@dataclass(frozen=True, kw_only=True)
+class HarmonicOperators:
+    """Per-radian operators K(n) = K0 + n K1 + n^2 K2 and M of a section.
+
+    Attributes
+    ----------
+    basis
+        scikit-fem basis of the 3-component quadratic field (U_r, U_theta, U_z).
+    K0, K1, K2, M
+        Sparse matrices, shape (n_dofs, n_dofs); N/m (per radian) and kg.
+    component_dofs
+        Degree-of-freedom indices of U_r, U_theta, U_z, each shape (n_nodes,), ordered as
+        the mesh nodes (``mesh.doflocs``).
+    fixed_dofs
+        Degrees of freedom held at zero by the boundary condition.
+    boundary
+        ``"clamped"`` (hub bore fixed) or ``"free"``.
+    """
+
+    basis: Basis
+    K0: sp.csr_matrix
+    K1: sp.csr_matrix
+    K2: sp.csr_matrix
+    M: sp.csr_matrix
+    component_dofs: tuple[np.ndarray, np.ndarray, np.ndarray]
+    fixed_dofs: np.ndarray
+    boundary: str
+
+    @property
+    def probe_basis(self) -> Basis:
+        """A scalar P2 basis on the straight-sided twin mesh, for point evaluation.
+
+        femodal meshes have straight edges (midside nodes at edge midpoints), so the
+        twin's degrees of freedom are the mesh nodes, in the order of ``component_dofs``;
+        scikit-fem finds points only in first-order meshes.
+        """
+        mesh = self.basis.mesh
+        twin = Basis(MeshTri1(mesh.p, mesh.t), ElementTriP2())
+        if not np.allclose(twin.doflocs, mesh.doflocs, atol=1e-12):
+            raise InputError("the mesh has curved (non-straight) quadratic edges; point evaluation needs straight edges.")
+        return twin
+
+    def stiffness(self, n: int) -> sp.csr_matrix:
+        """3D stiffness of harmonic n (weighted by :func:`harmonic_weight`), N/m."""
+        return (harmonic_weight(n) * (self.K0 + n * self.K1 + (n * n) * self.K2)).tocsr()
+
+    def mass(self, n: int) -> sp.csr_matrix:
+        """3D mass of harmonic n (weighted by :func:`harmonic_weight`), kg."""
+        return (harmonic_weight(n) * self.M).tocsr()
+
+    @property
+    def free_dofs(self) -> np.ndarray:
+        """Degrees of freedom not fixed by the boundary condition."""
+        return np.setdiff1d(np.arange(self.basis.N), self.fixed_dofs)
+
+
+def assemble_operators(
+    section_mesh: SectionMesh,
+    materials: Mapping[str, Material],
+    boundary: Boundary = "clamped",
+    clamped_part: str = "hub_bore",
+) -> HarmonicOperators:
+    """Assemble K0, K1, K2 and M region by region.
+
+    Parameters
+    ----------
+    section_mesh
+        The meshed section (metres).
+    materials
+        Material key -> material (Pa, kg/m^3).
+    boundary
+        ``"clamped"``: all displacements fixed on ``clamped_part``; ``"free"``: none fixed.
+    clamped_part
+        Boundary part that is clamped.
+    """
+    mesh = section_mesh.mesh
+    if float(mesh.p[0].min()) <= 1e-9:
+        raise InputError("section touches the axis r = 0; axis conditions are not implemented: leave a bore.")
+    element = ElementVector(ElementTriP2(), 3)
+    full = Basis(mesh, element, intorder=4)
+    N = full.N
+    K0 = sp.csr_matrix((N, N))
+    K1, K2, M = K0.copy(), K0.copy(), K0.copy()
+    for region, elements in section_mesh.regions.items():
+        material = materials[section_mesh.region_materials[region]]
+        lam, mu = lame_parameters(material)
+        basis = Basis(mesh, element, intorder=4, elements=elements)
+        k0, k1, k2 = harmonic_stiffness_forms(lam, mu)
+        K0 = K0 + k0.assemble(basis)
+        K1 = K1 + k1.assemble(basis)
+        K2 = K2 + k2.assemble(basis)
+        M = M + mass_form(material.rho).assemble(basis)
+    dofs = tuple(np.asarray(d) for d in full.split_indices())
+    if boundary == "clamped":
+        if clamped_part not in section_mesh.boundaries:
+            raise InputError(
+                f"boundary = 'clamped' needs the boundary part '{clamped_part}'; the mesh has "
+                f"{sorted(section_mesh.boundaries)}. Name the hub bore or use boundary = 'free'."
+            )
+        fixed = np.unique(full.get_dofs(section_mesh.boundaries[clamped_part]).flatten())
+    elif boundary == "free":
+        fixed = np.array([], dtype=np.int64)
+    else:
+        raise InputError(f"boundary = '{boundary}' is not known; use 'clamped' or 'free'.")
+    return HarmonicOperators(
+        basis=full, K0=K0.tocsr(), K1=K1.tocsr(), K2=K2.tocsr(), M=M.tocsr(),
+        component_dofs=dofs, fixed_dofs=fixed, boundary=boundary,
+    )

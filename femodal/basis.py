@@ -1,0 +1,229 @@
+"""The wheel modal basis: a value object, its HDF5 file and JSON summary.
+
+HDF5 schema (``schema_version`` 1; every array's unit in its ``unit`` attribute)::
+
+    /                      attrs: schema_version, boundary, f_max_hz, n_max, rotation_method,
+                                  nominal_radius_m, normalisation
+    /modes/f_hz            (n_modes,)            Hz
+    /modes/n               (n_modes,)            nodal diameters
+    /modes/m               (n_modes,)            nodal circles (-1: not an axial mode)
+    /modes/family          (n_modes,) str        axial | radial | circumferential | rigid
+    /modes/label           (n_modes,) str        "(2,0)", "(3,r)", "(0,c)", ...
+    /modes/multiplicity    (n_modes,)            1 for n = 0, 2 for n >= 1
+    /modes/modal_mass_kg   (n_modes,)            3D modal mass of each member (1: mass-normalised)
+    /modes/damping_ratio   (n_modes,)            viscous modal damping ratio zeta
+    /modes/energy_share    (n_modes, 3)          kinetic energy share (radial, circumferential, axial)
+    /modes/contact_share   (n_modes, 3)          contact-point share (axial, radial, circumferential)
+    /modes/shapes          (n_modes, n_nodes, 3) S-family amplitudes (U_r, U_theta, U_z), kg^-1/2
+    /mesh/nodes            (n_nodes, 2)          (r, z) in m
+    /mesh/triangles        (n_elements, 6)       node indices (scikit-fem P2 order: 3 vertices, 3 edges)
+    /contact/point         (2,)                  (r, z) in m
+    /contact/node          ()                    node index of the contact point
+    /contact/psi           (n_modes, 6)          (u_r, u_theta, u_z, beta_r, beta_theta, beta_z) amplitudes,
+                                                 kg^-1/2 and kg^-1/2 m^-1
+    /contact/residual_flexibility (6, 6)         m/N in the same order (absent for free bodies)
+
+Normalisation: shapes satisfy U^T M_n U = 1 with M_n integrated over theta with weight
+2 pi (n = 0) or pi (n >= 1), i.e. each 3D mode has a modal mass of 1 kg
+(physics.md section 2).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+import numpy as np
+
+from .errors import FileFormatError, InputError
+
+__all__ = ["ModalBasis", "save_basis", "load_basis", "write_modes_json", "SCHEMA_VERSION"]
+
+SCHEMA_VERSION = 1
+NORMALISATION = "3D modal mass 1 kg per member (weights 2pi for n=0, pi for n>=1)"
+
+_MODE_FIELDS = ("f_hz", "n", "m", "family", "label", "multiplicity", "modal_mass_kg", "damping_ratio",
+                "energy_share", "contact_share", "shapes")
+_UNITS = {"f_hz": "Hz", "modal_mass_kg": "kg", "shapes": "kg^-1/2", "nodes": "m", "point": "m",
+          "psi": "kg^-1/2 (translations), kg^-1/2 m^-1 (rotations)", "residual_flexibility": "m/N"}
+
+
+@dataclass(frozen=True, kw_only=True)
+class ModalBasis:
+    """Modes of an axisymmetric wheel, one entry per cross-section eigenpair.
+
+    Attributes
+    ----------
+    f_hz
+        Natural frequencies, shape (n_modes,), Hz, sorted ascending.
+    n, m, multiplicity
+        Nodal diameters, nodal circles (-1 where not axial) and multiplicity, shape (n_modes,).
+    family, label
+        Family and label of each mode (tuples of str).
+    modal_mass_kg
+        3D modal mass of each member, shape (n_modes,), kg.
+    damping_ratio
+        Viscous modal damping ratio of each mode, shape (n_modes,).
+    energy_share
+        Kinetic energy share (radial, circumferential, axial), shape (n_modes, 3).
+    contact_share
+        Contact-point share of squared displacement (axial, radial, circumferential), shape (n_modes, 3).
+    shapes
+        S-family amplitudes (U_r, U_theta, U_z) at the nodes, shape (n_modes, n_nodes, 3), kg^-1/2.
+    nodes
+        Node coordinates (r, z), shape (n_nodes, 2), m.
+    triangles
+        Quadratic triangles, shape (n_elements, 6), node indices.
+    contact_point
+        Nominal contact point (r, z), shape (2,), m.
+    contact_node
+        Index of the contact point's node.
+    contact_psi
+        Six-DOF amplitude vector at the contact point in cylindrical order
+        (u_r, u_theta, u_z, beta_r, beta_theta, beta_z), shape (n_modes, 6).
+    residual_flexibility
+        Static flexibility of the harmonics 0..n_max not captured by the modes, in the
+        same order, shape (6, 6), m/N; None for free bodies.
+    boundary, f_max_hz, n_max, rotation_method
+        How the basis was computed.
+    """
+
+    f_hz: np.ndarray
+    n: np.ndarray
+    m: np.ndarray
+    family: tuple[str, ...]
+    label: tuple[str, ...]
+    multiplicity: np.ndarray
+    modal_mass_kg: np.ndarray
+    damping_ratio: np.ndarray
+    energy_share: np.ndarray
+    contact_share: np.ndarray
+    shapes: np.ndarray
+    nodes: np.ndarray
+    triangles: np.ndarray
+    contact_point: np.ndarray
+    contact_node: int
+    contact_psi: np.ndarray
+    residual_flexibility: np.ndarray | None
+    boundary: str
+    f_max_hz: float
+    n_max: int
+    rotation_method: str = "fit"
+
+    def __post_init__(self):
+        k = len(self.f_hz)
+        for name in ("n", "m", "multiplicity", "modal_mass_kg", "damping_ratio", "family", "label"):
+            if len(getattr(self, name)) != k:
+                raise InputError(f"ModalBasis.{name} has {len(getattr(self, name))} entries for {k} modes.")
+        if self.shapes.shape != (k, len(self.nodes), 3):
+            raise InputError(f"ModalBasis.shapes has shape {self.shapes.shape}, expected {(k, len(self.nodes), 3)}.")
+        if self.contact_psi.shape != (k, 6):
+            raise InputError(f"ModalBasis.contact_psi has shape {self.contact_psi.shape}, expected {(k, 6)}.")
+
+    @property
+    def n_modes(self) -> int:
+        """Number of cross-section eigenpairs (a pair counts once)."""
+        return len(self.f_hz)
+
+    @property
+    def nominal_radius_m(self) -> float:
+        """Radius of the contact point, m."""
+        return float(self.contact_point[0])
+
+    def index(self, label: str) -> int:
+        """Position of the mode called ``label``."""
+        try:
+            return self.label.index(label)
+        except ValueError:
+            raise InputError(f"no mode labelled '{label}'; labels: {list(self.label)}.") from None
+
+    def to_dict(self) -> dict:
+        """All fields as a dict of plain values and arrays."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    def mode_table(self) -> list[dict]:
+        """One dict per mode: the summary written to ``modes.json``."""
+        rows = []
+        for i in range(self.n_modes):
+            rows.append({
+                "index": i, "label": self.label[i], "n": int(self.n[i]), "m": int(self.m[i]),
+                "family": self.family[i], "f_hz": float(self.f_hz[i]), "multiplicity": int(self.multiplicity[i]),
+                "modal_mass_kg": float(self.modal_mass_kg[i]), "damping_ratio": float(self.damping_ratio[i]),
+                "contact_share": {"axial": float(self.contact_share[i, 0]), "radial": float(self.contact_share[i, 1]),
+                                  "circumferential": float(self.contact_share[i, 2])},
+            })
+        return rows
+
+
+def _atomic(path: Path, write) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def save_basis(basis: ModalBasis, path: str | Path) -> None:
+    """Write ``basis`` to an HDF5 file (schema in this module's docstring), atomically."""
+    import h5py
+
+    def write(tmp):
+        with h5py.File(tmp, "w") as h:
+            h.attrs.update({"schema_version": SCHEMA_VERSION, "boundary": basis.boundary, "f_max_hz": basis.f_max_hz,
+                            "n_max": basis.n_max, "rotation_method": basis.rotation_method,
+                            "nominal_radius_m": basis.nominal_radius_m, "normalisation": NORMALISATION})
+            g = h.create_group("modes")
+            for name in _MODE_FIELDS:
+                value = getattr(basis, name)
+                data = np.asarray(value, dtype=h5py.string_dtype()) if name in ("family", "label") else np.asarray(value)
+                ds = g.create_dataset(name, data=data)
+                if name in _UNITS:
+                    ds.attrs["unit"] = _UNITS[name]
+            h.create_dataset("mesh/nodes", data=basis.nodes).attrs["unit"] = "m"
+            h.create_dataset("mesh/triangles", data=basis.triangles)
+            h.create_dataset("contact/point", data=basis.contact_point).attrs["unit"] = "m"
+            h.create_dataset("contact/node", data=basis.contact_node)
+            h.create_dataset("contact/psi", data=basis.contact_psi).attrs["unit"] = _UNITS["psi"]
+            if basis.residual_flexibility is not None:
+                h.create_dataset("contact/residual_flexibility", data=basis.residual_flexibility).attrs["unit"] = "m/N"
+
+    _atomic(Path(path), write)
+
+
+def load_basis(path: str | Path) -> ModalBasis:
+    """Read a basis written by :func:`save_basis`."""
+    import h5py
+
+    try:
+        h = h5py.File(path, "r")
+    except OSError as exc:
+        raise FileFormatError(f"basis file '{path}': cannot be opened as HDF5 ({exc}).") from exc
+    with h:
+        version = int(h.attrs.get("schema_version", -1))
+        if version != SCHEMA_VERSION:
+            raise FileFormatError(f"basis file '{path}': schema_version {version}, this femodal reads {SCHEMA_VERSION}.")
+        modes = {}
+        for name in _MODE_FIELDS:
+            data = h["modes"][name][()]
+            modes[name] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in data) if name in ("family", "label") else data
+        residual = h["contact/residual_flexibility"][()] if "contact/residual_flexibility" in h else None
+        return ModalBasis(
+            **modes, nodes=h["mesh/nodes"][()], triangles=h["mesh/triangles"][()],
+            contact_point=h["contact/point"][()], contact_node=int(h["contact/node"][()]),
+            contact_psi=h["contact/psi"][()], residual_flexibility=residual,
+            boundary=str(h.attrs["boundary"]), f_max_hz=float(h.attrs["f_max_hz"]), n_max=int(h.attrs["n_max"]),
+            rotation_method=str(h.attrs["rotation_method"]),
+        )
+
+
+def write_modes_json(basis: ModalBasis, path: str | Path) -> None:
+    """Write the mode table (a list of objects) as JSON, atomically."""
+    text = json.dumps(basis.mode_table(), indent=1)
+    _atomic(Path(path), lambda tmp: Path(tmp).write_text(text))

@@ -1,0 +1,120 @@
+"""Eigen solution of each harmonic: all modes below a frequency limit.
+
+Shift-invert Lanczos (ARPACK through scipy) about a shift just below zero, so that
+rigid-body modes of free bodies are found too; the number of requested modes grows
+until the highest one found lies above the limit, so no mode below it is missed.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse.linalg as sla
+
+from .assemble import HarmonicOperators
+from .errors import ConvergenceError, InputError
+
+__all__ = ["HarmonicModes", "solve_harmonic", "RIGID_BODY_HZ"]
+
+logger = logging.getLogger(__name__)
+RIGID_BODY_HZ = 1.0
+"""Modes of a free body below this frequency (Hz) count as rigid-body modes."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class HarmonicModes:
+    """The modes of one harmonic (and, for n = 0, one of its two families).
+
+    Attributes
+    ----------
+    n
+        Harmonic (number of nodal diameters).
+    subfamily
+        ``"all"`` for n >= 1; ``"axial-radial"`` or ``"torsional"`` for n = 0.
+    f_hz
+        Natural frequencies in Hz, shape (n_modes,), ascending; rigid-body modes are 0.
+    vectors
+        Mass-normalised S-family amplitudes over all degrees of freedom, shape
+        (n_dofs, n_modes), kg^-1/2 (3D modal mass 1 kg per member).
+    """
+
+    n: int
+    subfamily: str
+    f_hz: np.ndarray
+    vectors: np.ndarray
+
+
+def _subproblems(ops: HarmonicOperators, n: int) -> list[tuple[str, np.ndarray]]:
+    free = ops.free_dofs
+    if n > 0:
+        return [("all", free)]
+    ur, ut, uz = ops.component_dofs
+    in_plane = np.union1d(ur, uz)
+    return [("axial-radial", np.intersect1d(free, in_plane)), ("torsional", np.intersect1d(free, ut))]
+
+
+def _sign_fix(vectors: np.ndarray) -> np.ndarray:
+    """Make the largest-magnitude entry of each vector positive (reproducible signs)."""
+    idx = np.argmax(np.abs(vectors), axis=0)
+    signs = np.sign(vectors[idx, np.arange(vectors.shape[1])])
+    signs[signs == 0] = 1.0
+    return vectors * signs
+
+
+def _eigs_below(K, M, omega_max: float, shift: float, k0: int):
+    ndof = K.shape[0]
+    k = min(k0, ndof - 2)
+    lu = sla.splu((K - shift * M).tocsc())
+    op = sla.LinearOperator(K.shape, matvec=lu.solve, dtype=float)
+    while True:
+        try:
+            vals, vecs = sla.eigsh(K, k=k, M=M, sigma=shift, which="LM", OPinv=op, tol=1e-10, v0=np.ones(ndof))
+        except sla.ArpackNoConvergence as exc:
+            raise ConvergenceError(f"ARPACK did not converge for {k} modes; lower f_max_hz or coarsen the mesh.") from exc
+        order = np.argsort(vals)
+        vals, vecs = vals[order], vecs[:, order]
+        if vals[-1] > omega_max**2 or k >= ndof - 2:
+            keep = vals <= omega_max**2
+            return vals[keep], vecs[:, keep]
+        k = min(2 * k, ndof - 2)
+
+
+def solve_harmonic(ops: HarmonicOperators, n: int, f_max_hz: float, k_start: int = 24) -> list[HarmonicModes]:
+    """All modes of harmonic ``n`` below ``f_max_hz``.
+
+    Parameters
+    ----------
+    ops
+        Assembled operators with their boundary condition.
+    n
+        Harmonic, n >= 0.
+    f_max_hz
+        Frequency limit in Hz.
+    k_start
+        Number of modes asked for first.
+
+    Returns
+    -------
+    list of HarmonicModes
+        One entry for n >= 1, two (axial-radial, torsional) for n = 0.
+    """
+    if not (f_max_hz > 0):
+        raise InputError(f"f_max_hz = {f_max_hz!r} must be positive.")
+    K, M = ops.stiffness(n), ops.mass(n)
+    omega_max = 2 * np.pi * f_max_hz
+    shift = -((2 * np.pi * RIGID_BODY_HZ) ** 2) * 100 if ops.boundary == "free" else 0.0
+    out = []
+    for name, dofs in _subproblems(ops, n):
+        Ks, Ms = K[dofs][:, dofs], M[dofs][:, dofs]
+        vals, vecs = _eigs_below(Ks, Ms, omega_max, shift, k_start)
+        norms = np.sqrt(np.einsum("ij,ij->j", vecs, Ms @ vecs))
+        vecs = _sign_fix(vecs / norms)
+        full = np.zeros((ops.basis.N, vecs.shape[1]))
+        full[dofs] = vecs
+        f_hz = np.sqrt(np.clip(vals, 0.0, None)) / (2 * np.pi)
+        f_hz[f_hz < RIGID_BODY_HZ] = 0.0
+        out.append(HarmonicModes(n=n, subfamily=name, f_hz=f_hz, vectors=full))
+        logger.debug("n=%d %s: %d modes below %g Hz", n, name, len(f_hz), f_max_hz)
+    return out

@@ -1,0 +1,66 @@
+"""Weak forms of axisymmetric Fourier-harmonic elasticity (physics.md section 2).
+
+The unknowns are the S-family amplitudes (U_r, U_theta, U_z) of harmonic n on the
+(r, z) section; ``w.x[0]`` is r. The strain amplitude is B u = B0 u + n B1 u, so the
+stiffness per radian is K(n) = K0 + n K1 + n^2 K2 with the three forms below (the
+theta integral, weight w_n, is applied in :mod:`femodal.assemble`).
+Strain order: (e_rr, e_tt, e_zz, g_rz, g_rt, g_tz), engineering shears.
+"""
+
+from __future__ import annotations
+
+from skfem import BilinearForm
+
+__all__ = ["strain_b0", "strain_b1", "harmonic_stiffness_forms", "mass_form"]
+
+
+def strain_b0(u, r):
+    """The n-independent part B0 u of the strain amplitude."""
+    (ur_r, ur_z), (ut_r, ut_z), (uz_r, uz_z) = u.grad
+    ur, ut, uz = u.value
+    return (ur_r, ur / r, uz_z, ur_z + uz_r, ut_r - ut / r, ut_z)
+
+
+def strain_b1(u, r):
+    """The part B1 u of the strain amplitude that multiplies n (zeros as 0.0)."""
+    ur, ut, uz = u.value
+    return (0.0, ut / r, 0.0, 0.0, -ur / r, -uz / r)
+
+
+def _energy(a, b, lam, mu):
+    """Strain energy product a^T D b of the isotropic D (physics.md section 2)."""
+    normal = 2 * mu * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
+    shear = mu * (a[3] * b[3] + a[4] * b[4] + a[5] * b[5])
+    return lam * (a[0] + a[1] + a[2]) * (b[0] + b[1] + b[2]) + normal + shear
+
+
+def harmonic_stiffness_forms(lam: float, mu: float) -> tuple[BilinearForm, BilinearForm, BilinearForm]:
+    """Forms of K0, K1 and K2 (per radian) for Lamé parameters ``lam``, ``mu`` in Pa."""
+
+    @BilinearForm
+    def k0(u, v, w):
+        r = w.x[0]
+        return _energy(strain_b0(u, r), strain_b0(v, r), lam, mu) * r
+
+    @BilinearForm
+    def k1(u, v, w):
+        r = w.x[0]
+        cross = _energy(strain_b0(u, r), strain_b1(v, r), lam, mu) + _energy(strain_b1(u, r), strain_b0(v, r), lam, mu)
+        return cross * r
+
+    @BilinearForm
+    def k2(u, v, w):
+        r = w.x[0]
+        return _energy(strain_b1(u, r), strain_b1(v, r), lam, mu) * r
+
+    return k0, k1, k2
+
+
+def mass_form(rho: float) -> BilinearForm:
+    """Form of the mass matrix (per radian) for density ``rho`` in kg/m^3."""
+
+    @BilinearForm
+    def mass(u, v, w):
+        return rho * (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) * w.x[0]
+
+    return mass

@@ -1,0 +1,133 @@
+"""Wheel tread profiles: SIMPACK ``.prw`` files and placing a profile on a wheel.
+
+A profile is a curve (y, z) in the profile's own frame: y lateral, z the height of
+the tread above the profile's reference point (SIMPACK writes z positive towards
+the rail for wheels, so the flange tip has the largest z). Lengths are converted to
+metres with the file's ``units.len.f`` factor (length in file units per metre).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .errors import FileFormatError, InputError
+
+__all__ = ["Profile", "read_prw", "read_profile", "tread_on_wheel"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class Profile:
+    """A measured or design wheel profile.
+
+    Attributes
+    ----------
+    y_m, z_m
+        Profile points in metres, shape (n_points,), in the file's own order.
+    name
+        File name or label.
+    comment
+        The file's comment line, if any.
+    """
+
+    y_m: np.ndarray
+    z_m: np.ndarray
+    name: str = ""
+    comment: str = ""
+
+
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+
+
+def _header_value(text: str, key: str) -> str | None:
+    match = re.search(rf"^\s*{re.escape(key)}\s*=\s*([^!\n]*)", text, flags=re.MULTILINE)
+    return match.group(1).strip() if match else None
+
+
+def read_prw(path: str | Path) -> Profile:
+    """Read a SIMPACK wheel profile (``.prw``).
+
+    Parameters
+    ----------
+    path
+        File path. Points are taken from the ``point.begin`` ... ``point.end`` block;
+        ``!`` starts a comment. Lengths are divided by ``units.len.f`` (default 1, metres).
+
+    Returns
+    -------
+    Profile
+        Points in metres, in file order.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(errors="replace")
+    except OSError as exc:
+        raise InputError(f"profile file '{path}': cannot be read ({exc.strerror}).") from exc
+    block = re.search(r"point\.begin(.*?)point\.end", text, flags=re.DOTALL)
+    if block is None:
+        raise FileFormatError(f"profile file '{path}': no 'point.begin' ... 'point.end' block; is it a SIMPACK .prw file?")
+    rows = []
+    for line in block.group(1).splitlines():
+        line = line.split("!", 1)[0].strip()
+        if not line:
+            continue
+        values = re.findall(_NUMBER, line)
+        if len(values) < 2:
+            raise FileFormatError(f"profile file '{path}': point line '{line}' has fewer than two numbers.")
+        rows.append((float(values[0]), float(values[1])))
+    if len(rows) < 3:
+        raise FileFormatError(f"profile file '{path}': only {len(rows)} points; a profile needs at least 3.")
+    factor_text = _header_value(text, "units.len.f")
+    factor = float(re.findall(_NUMBER, factor_text)[0]) if factor_text else 1.0
+    if factor <= 0:
+        raise FileFormatError(f"profile file '{path}': units.len.f = {factor_text} must be positive.")
+    points = np.asarray(rows) / factor
+    comment = (_header_value(text, "comment") or "").strip("'\" ")
+    return Profile(y_m=points[:, 0], z_m=points[:, 1], name=path.name, comment=comment)
+
+
+def read_profile(path: str | Path) -> Profile:
+    """Read a wheel profile, choosing the reader from the file ending (``.prw``)."""
+    suffix = Path(path).suffix.lower()
+    readers = {".prw": read_prw}
+    if suffix not in readers:
+        raise InputError(f"profile file '{path}': unknown ending '{suffix}'; supported: {sorted(readers)}.")
+    return readers[suffix](path)
+
+
+def tread_on_wheel(profile: Profile, nominal_radius_m: float, reference_y_m: float = 0.0) -> np.ndarray:
+    """Place a profile on a wheel of nominal rolling radius ``nominal_radius_m`` (m).
+
+    The profile point at ``y = reference_y_m`` (profile frame, metres; the tape
+    circle, y = 0 for S1002) is put at radius ``nominal_radius_m`` and at axial
+    position z = 0. The axial coordinate z of the wheel points to the field side
+    (physics.md section 1), so the flange lies at z < 0, whatever the file's own
+    y direction: the flange is found as the highest point of the profile.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (n_points, 2), columns (r, z) in metres, ordered from the flange-side
+        end to the field-side end.
+    """
+    y, z = profile.y_m, profile.z_m
+    if not (y.min() <= reference_y_m <= y.max()):
+        raise InputError(
+            f"profile '{profile.name}': reference_y_m = {reference_y_m} m lies outside the profile's "
+            f"lateral range {y.min():.4f} .. {y.max():.4f} m; set the wheel's profile_reference_y_m to "
+            f"the tape-circle position in the profile's own frame."
+        )
+    dy = np.diff(y)
+    if not (np.all(dy > 0) or np.all(dy < 0)):
+        raise InputError(f"profile '{profile.name}': y must be strictly monotonic (no undercut or repeated points).")
+    order = np.argsort(y)
+    z_ref = float(np.interp(reference_y_m, y[order], z[order]))
+    flange_y = y[np.argmax(z)]
+    direction = -1.0 if flange_y > reference_y_m else 1.0
+    axial = direction * (y - reference_y_m)
+    radius = nominal_radius_m + (z - z_ref)
+    points = np.column_stack([radius, axial])
+    return points[np.argsort(axial)]

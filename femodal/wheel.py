@@ -1,0 +1,209 @@
+"""Parametric railway wheel cross-sections (SI units, metres).
+
+The section lies in the (r, z) half-plane with z along the axle, positive towards
+the field side, and z = 0 at the profile's reference point (the tape circle), which
+sits at the nominal rolling radius. The rim is a block under the tread profile, the
+web a band of constant thickness along a (possibly curved) mid-line from the hub to
+the rim, the hub a block around the bore; the concave corners between them are
+rounded with ``fillet_radius_m``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, Polygon, box
+
+from .errors import InputError
+from .geometry import BoundaryPart, Region, Section, validate_outline, validate_section
+from .materials import STEEL, Material
+from .profiles import read_profile, tread_on_wheel
+
+__all__ = ["WheelDesign", "EXAMPLE_WHEEL", "build_wheel_section", "profile_path", "SHIPPED_PROFILES"]
+
+_PROFILE_DIR = Path(__file__).resolve().parent.parent / "meshes" / "profiles"
+SHIPPED_PROFILES = {"S1002": "MBench_S1002_v3.prw", "worn_high_mileage": "worn_high_mileage.prw"}
+TREAD_SIMPLIFY_M = 2e-5
+FLANGE_HEIGHT_SHARE = 0.1
+
+
+@dataclass(frozen=True, kw_only=True)
+class WheelDesign:
+    """Design parameters of a solid wheel; every length in metres.
+
+    Attributes
+    ----------
+    nominal_radius_m
+        Rolling radius at the profile's reference point.
+    profile
+        A shipped profile name (``"S1002"``, ``"worn_high_mileage"``) or a path to a ``.prw`` file.
+    profile_reference_y_m
+        Lateral position of the rolling-circle point in the profile file's own frame.
+    rim_width_m
+        Axial width of the rim, measured from the back of the flange.
+    rim_depth_m
+        Radial distance from the nominal radius down to the inner surface of the rim.
+    web_thickness_m
+        Thickness of the web, normal to its mid-line.
+    web_offset_m
+        Axial position of the web mid-line at the hub, relative to the rim centre plane
+        (positive towards the field side); the web meets the rim at its centre plane.
+    web_curvature_m
+        Sagitta of the web mid-line between hub and rim (positive bulges to the field side).
+    hub_bore_radius_m, hub_outer_radius_m
+        Bore radius and outer radius of the hub.
+    hub_length_m
+        Axial length of the hub.
+    hub_offset_m
+        Axial position of the hub centre plane relative to the rim centre plane.
+    fillet_radius_m
+        Radius of the fillets between rim, web and hub.
+    material
+        The wheel material.
+    """
+
+    nominal_radius_m: float = 0.46
+    profile: str = "S1002"
+    profile_reference_y_m: float = 0.0
+    rim_width_m: float = 0.135
+    rim_depth_m: float = 0.065
+    web_thickness_m: float = 0.025
+    web_offset_m: float = -0.02
+    web_curvature_m: float = 0.01
+    hub_bore_radius_m: float = 0.095
+    hub_outer_radius_m: float = 0.14
+    hub_length_m: float = 0.175
+    hub_offset_m: float = -0.03
+    fillet_radius_m: float = 0.02
+    material: Material = STEEL
+
+
+EXAMPLE_WHEEL = WheelDesign()
+"""The built-in example: a 920 mm solid steel wheel with the S1002 tread."""
+
+
+def profile_path(profile: str) -> Path:
+    """Path of a shipped profile name, or the given path."""
+    if profile in SHIPPED_PROFILES:
+        return _PROFILE_DIR / SHIPPED_PROFILES[profile]
+    path = Path(profile)
+    if not path.exists():
+        raise InputError(
+            f"wheel.profile = '{profile}': no such file and not a shipped profile; "
+            f"shipped: {sorted(SHIPPED_PROFILES)}."
+        )
+    return path
+
+
+def _check_design(d: WheelDesign) -> None:
+    lengths = {k: v for k, v in vars(d).items() if k.endswith("_m") and k not in {"profile_reference_y_m", "web_offset_m", "web_curvature_m", "hub_offset_m"}}
+    for key, value in lengths.items():
+        if not (value > 0):
+            raise InputError(f"wheel.{key} = {value!r} must be a positive length in metres.")
+        if value > 5:
+            raise InputError(f"wheel.{key} = {value!r} looks like millimetres; femodal uses metres.")
+    if not d.hub_bore_radius_m < d.hub_outer_radius_m < d.nominal_radius_m - d.rim_depth_m:
+        raise InputError(
+            "wheel: need hub_bore_radius_m < hub_outer_radius_m < nominal_radius_m - rim_depth_m, got "
+            f"{d.hub_bore_radius_m} < {d.hub_outer_radius_m} < {d.nominal_radius_m - d.rim_depth_m:.4g}."
+        )
+    if d.web_thickness_m >= min(d.rim_width_m, d.hub_length_m):
+        raise InputError(
+            f"wheel.web_thickness_m = {d.web_thickness_m} must be smaller than the rim width and hub length."
+        )
+
+
+def _insert_point(chain: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """Insert ``point`` into the (r, z) chain ordered by increasing z."""
+    i = int(np.searchsorted(chain[:, 1], point[1]))
+    if i < len(chain) and np.allclose(chain[i], point, atol=1e-12):
+        return chain
+    return np.insert(chain, i, point, axis=0)
+
+
+def _tread_chain(d: WheelDesign) -> tuple[np.ndarray, np.ndarray]:
+    """Tread curve (r, z) across the rim width, and the contact point."""
+    profile = read_profile(profile_path(d.profile))
+    curve = tread_on_wheel(profile, d.nominal_radius_m, d.profile_reference_y_m)
+    z0 = curve[0, 1]
+    z1 = z0 + d.rim_width_m
+    inside = curve[curve[:, 1] <= z1]
+    if z1 > inside[-1, 1] + 1e-9:
+        inside = np.vstack([inside, [inside[-1, 0], z1]])
+    else:
+        r_end = np.interp(z1, curve[:, 1], curve[:, 0])
+        inside = np.vstack([inside[inside[:, 1] < z1 - 1e-9], [r_end, z1]])
+    simplified = np.asarray(LineString(inside).simplify(TREAD_SIMPLIFY_M).coords)
+    contact = np.array([d.nominal_radius_m, 0.0])
+    if not (simplified[0, 1] < 0.0 < simplified[-1, 1]):
+        raise InputError("wheel: the rim does not cover the profile reference point; widen rim_width_m.")
+    return _insert_point(simplified, contact), contact
+
+
+def _web_band(d: WheelDesign, z_rim_centre: float) -> Polygon:
+    r_rim = d.nominal_radius_m - d.rim_depth_m
+    s = np.linspace(0.0, 1.0, 41)
+    r = (d.hub_outer_radius_m - d.web_thickness_m) + s * (r_rim + d.web_thickness_m - d.hub_outer_radius_m + d.web_thickness_m)
+    z = z_rim_centre + d.web_offset_m * (1 - s) + 4 * d.web_curvature_m * s * (1 - s)
+    return LineString(np.column_stack([r, z])).buffer(d.web_thickness_m / 2, cap_style="flat", quad_segs=16)
+
+
+def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
+    """Build the validated cross-section of a parametric wheel.
+
+    Parameters
+    ----------
+    design
+        The wheel's design parameters (metres).
+
+    Returns
+    -------
+    Section
+        One region ``"wheel"`` and the boundary parts ``hub_bore``, ``tread`` and ``flange``
+        (the rest is ``faces``), with the contact point at (nominal radius, 0).
+    """
+    d = design
+    _check_design(d)
+    tread, contact = _tread_chain(d)
+    z_fb, z_fs = tread[0, 1], tread[-1, 1]
+    z_rc = 0.5 * (z_fb + z_fs)
+    r_rim = d.nominal_radius_m - d.rim_depth_m
+    r_top = float(tread[:, 0].min()) - 1e-3
+    if r_top <= r_rim:
+        raise InputError(f"wheel.rim_depth_m = {d.rim_depth_m} is shallower than the tread profile; increase it.")
+    rim = box(r_rim, z_fb, r_top, z_fs)
+    z_h = z_rc + d.hub_offset_m
+    hub = box(d.hub_bore_radius_m, z_h - d.hub_length_m / 2, d.hub_outer_radius_m, z_h + d.hub_length_m / 2)
+    web = _web_band(d, z_rc)
+    body = shapely.union_all([rim, web, hub])
+    radius = d.fillet_radius_m
+    body = body.buffer(radius, quad_segs=12).buffer(-radius, quad_segs=12)
+    # The closing may grow the hub block axially where the web meets it; cut back to the hub length.
+    body = body.intersection(box(d.hub_bore_radius_m, min(z_fb, z_h - d.hub_length_m / 2), r_top + 1.0,
+                                 max(z_fs, z_h + d.hub_length_m / 2)))
+    cap = Polygon(np.vstack([tread, [[r_top, z_fs], [r_top, z_fb]]]))
+    body = shapely.union_all([body, cap]).simplify(1e-7)
+    if body.geom_type != "Polygon" or len(body.interiors):
+        raise InputError("wheel: rim, web and hub do not join into one section; check the offsets.")
+    outline = validate_outline(np.asarray(body.exterior.coords), where="wheel outline")
+    height = tread[:, 0] - d.nominal_radius_m
+    flange_side = tread[:, 1] < 0
+    tip = int(np.argmax(np.where(flange_side, height, -np.inf)))
+    threshold = FLANGE_HEIGHT_SHARE * height[tip]
+    root = tip + int(np.argmax(height[tip:] < threshold))
+    z_lo, z_hi = z_h - d.hub_length_m / 2, z_h + d.hub_length_m / 2
+    parts = (
+        BoundaryPart(name="flange", points=tread[: root + 1]),
+        BoundaryPart(name="tread", points=tread[root:]),
+        BoundaryPart(name="hub_bore", points=np.array([[d.hub_bore_radius_m, z_lo], [d.hub_bore_radius_m, z_hi]])),
+    )
+    section = Section(
+        regions=(Region(name="wheel", outline=outline, material=d.material.name),),
+        materials={d.material.name: d.material},
+        parts=parts,
+        contact_point=(float(contact[0]), float(contact[1])),
+    )
+    return validate_section(section)
