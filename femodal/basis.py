@@ -31,14 +31,13 @@ Normalisation: shapes satisfy U^T M_n U = 1 with M_n integrated over theta with 
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
 
 from .errors import FileFormatError, InputError
+from .files import atomic_write
 
 __all__ = ["ModalBasis", "save_basis", "load_basis", "write_modes_json", "SCHEMA_VERSION"]
 
@@ -158,18 +157,6 @@ class ModalBasis:
         return rows
 
 
-def _atomic(path: Path, write) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-
-
 def save_basis(basis: ModalBasis, path: str | Path) -> None:
     """Write ``basis`` to an HDF5 file (schema in this module's docstring), atomically."""
     import h5py
@@ -194,7 +181,7 @@ def save_basis(basis: ModalBasis, path: str | Path) -> None:
             if basis.residual_flexibility is not None:
                 h.create_dataset("contact/residual_flexibility", data=basis.residual_flexibility).attrs["unit"] = "m/N"
 
-    _atomic(Path(path), write)
+    atomic_write(Path(path), write)
 
 
 def load_basis(path: str | Path) -> ModalBasis:
@@ -226,4 +213,4 @@ def load_basis(path: str | Path) -> ModalBasis:
 def write_modes_json(basis: ModalBasis, path: str | Path) -> None:
     """Write the mode table (a list of objects) as JSON, atomically."""
     text = json.dumps(basis.mode_table(), indent=1)
-    _atomic(Path(path), lambda tmp: Path(tmp).write_text(text))
+    atomic_write(Path(path), lambda tmp: Path(tmp).write_text(text))

@@ -1,9 +1,10 @@
 """Automatic classification of wheel modes: n, family, nodal circles m and label.
 
-Family: a mode is *axial* when most of its kinetic energy is axial (out of plane).
-Otherwise it is *radial* or *circumferential* by the larger in-plane component at the
-contact point (the field's convention, physics.md section 1); n = 0 torsional modes are
-circumferential. Nodal circles m are the sign changes of the axial displacement along
+Family, ``rule="energy"`` (solid wheels): a mode is *axial* when most of its kinetic
+energy is axial (out of plane); otherwise *radial* or *circumferential* by the larger
+in-plane component at the contact point. ``rule="contact"`` (resilient wheels, physics.md
+section 1, after Castellini et al.): the largest contact-point component decides. n = 0
+torsional modes are circumferential under both rules. Nodal circles m are the sign changes of the axial displacement along
 the section's radial mid-line (from the bore up to the tread), ignoring amplitudes
 below ``ZERO_SHARE`` of the largest.
 """
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 from collections import Counter
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 from shapely.geometry import LineString
@@ -19,8 +21,9 @@ from shapely.geometry import LineString
 from .assemble import HarmonicOperators
 from .geometry import Section, outline_polygon
 
-__all__ = ["ModeClass", "classify_mode", "radial_midline", "count_nodal_circles", "unique_labels"]
+__all__ = ["ModeClass", "classify_mode", "radial_midline", "count_nodal_circles", "unique_labels", "FamilyRule", "family_rule_for"]
 
+FamilyRule = Literal["energy", "contact"]
 ZERO_SHARE = 0.05
 AXIAL_ENERGY_SHARE = 0.5
 
@@ -92,6 +95,7 @@ def classify_mode(
     contact_node: int,
     midline_probe,
     torsional: bool = False,
+    rule: FamilyRule = "energy",
 ) -> ModeClass:
     """Classify one mode from its amplitude vector (shape (n_dofs,)).
 
@@ -108,6 +112,8 @@ def classify_mode(
         return ModeClass(family="rigid", m=-1, label="rigid", energy_share=tuple(energy_share), contact_share=tuple(contact_share))
     if torsional:
         family = "circumferential"
+    elif rule == "contact":
+        family = ("axial", "radial", "circumferential")[int(np.argmax(squared))]
     elif energy_share[2] >= AXIAL_ENERGY_SHARE:
         family = "axial"
     elif n == 0 or abs(at_contact[1]) >= abs(at_contact[2]):
@@ -127,3 +133,14 @@ def unique_labels(labels: list[str]) -> list[str]:
         seen[label] += 1
         out.append(label if seen[label] == 1 else f"{label}#{seen[label]}")
     return out
+
+
+def family_rule_for(section: Section, rule: str = "auto") -> FamilyRule:
+    """Resolve ``"auto"``: the contact rule for multi-material (resilient) sections, else energy."""
+    if rule == "auto":
+        return "contact" if len(set(section.materials)) > 1 else "energy"
+    if rule not in ("energy", "contact"):
+        from .errors import InputError
+
+        raise InputError(f"family_rule = '{rule}' is not known; use 'auto', 'energy' or 'contact'.")
+    return rule  # type: ignore[return-value]

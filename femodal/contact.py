@@ -34,14 +34,16 @@ TYPE_I = np.array([False, True, True, True, False, False])
 """Contact indices 1..6 (positions 0..5) of type I: u2, u3, beta4."""
 TYPE_II = ~TYPE_I
 DEFAULT_FIT_RADIUS_M = 0.02
+MIN_FIT_NODES = 12
 
 
 def _fit_rows(nodes: np.ndarray, node: int, radius_m: float) -> tuple[np.ndarray, np.ndarray]:
     """Least-squares rows giving beta_theta from (U_r, U_z) and (beta_r, beta_z) from U_theta."""
     offsets = nodes - nodes[node]
-    near = np.nonzero(np.hypot(offsets[:, 0], offsets[:, 1]) <= radius_m)[0]
-    if len(near) < 4:
-        raise InputError(f"rotation fit: only {len(near)} nodes within {radius_m} m of the contact point; enlarge the fit radius.")
+    distance = np.hypot(offsets[:, 0], offsets[:, 1])
+    near = np.nonzero(distance <= radius_m)[0]
+    if len(near) < MIN_FIT_NODES:  # coarse mesh or large body: use the closest patch instead
+        near = np.argsort(distance)[:MIN_FIT_NODES]
     dr, dz = offsets[near, 0], offsets[near, 1]
     k = len(near)
     # u_r = t_r + b_theta dz ; u_z = t_z - b_theta dr  -> unknowns (t_r, t_z, b_theta)
@@ -85,7 +87,8 @@ def observation_operator(
     """Operator O, shape (6, n_dofs), with psi = O @ vector at mesh node ``node``.
 
     Translations are the nodal amplitudes; rotations come from a rigid-section
-    least-squares fit over the nodes within ``fit_radius_m`` (metres) of the node
+    least-squares fit over the nodes within ``fit_radius_m`` (metres) of the node, at
+    least the ``MIN_FIT_NODES`` nearest
     (``"fit"``) or from the curl of the field at the node (``"curl"``).
     """
     nodes = ops.basis.mesh.doflocs.T

@@ -17,13 +17,13 @@ __all__ = ["strain_b0", "strain_b1", "harmonic_stiffness_forms", "mass_form"]
 def strain_b0(u, r):
     """The n-independent part B0 u of the strain amplitude."""
     (ur_r, ur_z), (ut_r, ut_z), (uz_r, uz_z) = u.grad
-    ur, ut, uz = u.value
+    ur, ut, uz = u
     return (ur_r, ur / r, uz_z, ur_z + uz_r, ut_r - ut / r, ut_z)
 
 
 def strain_b1(u, r):
     """The part B1 u of the strain amplitude that multiplies n (zeros as 0.0)."""
-    ur, ut, uz = u.value
+    ur, ut, uz = u
     return (0.0, ut / r, 0.0, 0.0, -ur / r, -uz / r)
 
 

@@ -31,6 +31,7 @@ __all__ = [
     "section_area",
     "section_mass",
     "outline_polygon",
+    "rectangle_section",
 ]
 
 DEFAULT_PART = "faces"
@@ -264,3 +265,25 @@ def segment_part_names(section: Section, a: np.ndarray, b: np.ndarray, tol: floa
         names[hit] = part.name
         best[hit] = d[hit]
     return names
+
+
+def rectangle_section(
+    r_inner_m: float, r_outer_m: float, z_min_m: float, z_max_m: float, material: Material
+) -> Section:
+    """A rectangular section (annular plate, disc, thick cylinder); lengths in metres.
+
+    The inner edge r = ``r_inner_m`` is the part ``hub_bore`` (clamped by default), the
+    outer edge is ``tread`` and the contact point is its middle.
+    """
+    outline = np.array([[r_inner_m, z_min_m], [r_outer_m, z_min_m], [r_outer_m, z_max_m], [r_inner_m, z_max_m]])
+    outline = validate_outline(np.vstack([outline, outline[:1]]), where="rectangle")
+    parts = (
+        BoundaryPart(name="hub_bore", points=np.array([[r_inner_m, z_min_m], [r_inner_m, z_max_m]])),
+        BoundaryPart(name="tread", points=np.array([[r_outer_m, z_min_m], [r_outer_m, z_max_m]])),
+    )
+    section = Section(
+        regions=(Region(name="section", outline=outline, material=material.name),),
+        materials={material.name: material}, parts=parts,
+        contact_point=(float(r_outer_m), 0.5 * (z_min_m + z_max_m)), refine_parts=(),
+    )
+    return validate_section(section)

@@ -10,7 +10,7 @@ from scipy.spatial import cKDTree
 
 from .assemble import Boundary, HarmonicOperators, assemble_operators
 from .basis import ModalBasis
-from .classify import classify_mode, radial_midline, unique_labels
+from .classify import classify_mode, family_rule_for, radial_midline, unique_labels
 from .contact import DEFAULT_FIT_RADIUS_M, TYPE_I, RotationMethod, cylindrical_to_contact, observation_operator
 from .eigen import solve_harmonic
 from .errors import InputError
@@ -76,6 +76,7 @@ def solve_modal_basis(
     rotation_method: RotationMethod = "fit",
     fit_radius_m: float = DEFAULT_FIT_RADIUS_M,
     damping: Mapping[str, float] | None = None,
+    family_rule: str = "auto",
     progress: Callable[[int], None] | None = None,
 ) -> ModalBasis:
     """Every mode of harmonics 0..n_max below ``f_max_hz``, classified and mass-normalised.
@@ -92,6 +93,8 @@ def solve_modal_basis(
         ``"clamped"`` (hub bore fixed) or ``"free"``.
     rotation_method, fit_radius_m
         How rotations at the contact point are found (see :func:`observation_operator`); metres.
+    family_rule
+        ``"energy"``, ``"contact"`` or ``"auto"`` (see :mod:`femodal.classify`).
     damping
         Damping ratio overrides by mode label (e.g. ``{"(2,0)": 5e-4}``) or by family name.
     progress
@@ -102,6 +105,7 @@ def solve_modal_basis(
     ops = assemble_operators(section_mesh, section.materials, boundary=boundary)
     node = _contact_node(section, section_mesh)
     probe = _midline_probe(ops, section)
+    rule = family_rule_for(section, family_rule)
     comps = ops.component_dofs
     rows, residual = [], np.zeros((6, 6))
     for n in range(n_max + 1):
@@ -110,7 +114,7 @@ def solve_modal_basis(
         for block in solve_harmonic(ops, n, f_max_hz):
             for j in range(len(block.f_hz)):
                 vec = block.vectors[:, j]
-                cls = classify_mode(ops, vec, n, float(block.f_hz[j]), node, probe, torsional=block.subfamily == "torsional")
+                cls = classify_mode(ops, vec, n, float(block.f_hz[j]), node, probe, torsional=block.subfamily == "torsional", rule=rule)
                 psi = O @ vec
                 rows.append((float(block.f_hz[j]), n, cls, psi, np.stack([vec[c] for c in comps], axis=1)))
                 if block.f_hz[j] > 0:

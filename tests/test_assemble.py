@@ -1,0 +1,64 @@
+"""Invariants of the harmonic operators (physics.md section 2)."""
+
+import numpy as np
+import pytest
+
+import femodal as fm
+from femodal.assemble import assemble_operators, harmonic_weight
+from femodal.geometry import section_mass
+
+
+@pytest.fixture(scope="module")
+def ops(example_section, example_mesh):
+    return assemble_operators(example_mesh, example_section.materials, boundary="free")
+
+
+def test_weights():
+    assert harmonic_weight(0) == pytest.approx(2 * np.pi)
+    assert harmonic_weight(3) == pytest.approx(np.pi)
+
+
+@pytest.mark.parametrize("name", ["K0", "K1", "K2", "M"])
+def test_operators_are_symmetric(ops, name):
+    A = getattr(ops, name)
+    assert abs(A - A.T).max() <= 1e-12 * abs(A).max()
+
+
+def test_body_mass_from_the_n0_mass_matrix(ops, example_section):
+    # the section is a polygon, integrated exactly by the quadrature: agreement to rounding
+    uz = np.zeros(ops.basis.N)
+    uz[ops.component_dofs[2]] = 1.0
+    assert uz @ ops.mass(0) @ uz == pytest.approx(section_mass(example_section), rel=1e-10)
+
+
+def _field(ops, ur, ut, uz):
+    r, z = ops.basis.mesh.doflocs
+    u = np.zeros(ops.basis.N)
+    for dofs, f in zip(ops.component_dofs, (ur, ut, uz)):
+        u[dofs] = f(r, z)
+    return u
+
+
+RIGID = {
+    "axial translation (n=0)": (0, lambda r, z: 0 * r, lambda r, z: 0 * r, lambda r, z: 1 + 0 * r),
+    "rotation about the axis (n=0)": (0, lambda r, z: 0 * r, lambda r, z: r, lambda r, z: 0 * r),
+    "lateral translation (n=1)": (1, lambda r, z: 1 + 0 * r, lambda r, z: -1 + 0 * r, lambda r, z: 0 * r),
+    "rocking (n=1)": (1, lambda r, z: z, lambda r, z: -z, lambda r, z: -r),
+}
+
+
+@pytest.mark.parametrize("case", sorted(RIGID))
+def test_rigid_body_fields_have_no_strain_energy(ops, case):
+    n, *f = RIGID[case]
+    u = _field(ops, *f)
+    K = ops.stiffness(n)
+    energy = u @ K @ u
+    # compare with the energy of a deforming field of the same size
+    w = _field(ops, lambda r, z: r * z, lambda r, z: z**2, lambda r, z: r**2)
+    assert abs(energy) < 1e-10 * abs(w @ K @ w)
+
+
+def test_a_rigid_field_of_n1_is_not_rigid_for_n2(ops):
+    _, *f = RIGID["lateral translation (n=1)"]
+    u = _field(ops, *f)
+    assert u @ ops.stiffness(2) @ u > 1e3
