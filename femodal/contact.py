@@ -67,7 +67,7 @@ def _curl_rows(ops: HarmonicOperators, point: np.ndarray, n: int) -> np.ndarray:
     r = point[0]
     for j in range(local.element_dofs.shape[0]):
         phi = local.basis[j][0]
-        value, (d_r, d_z) = phi.value[0, 0], phi.grad[:, 0, 0]
+        value, (d_r, d_z) = np.asarray(phi)[0, 0], phi.grad[:, 0, 0]
         rows[0, ut[j]] += -0.5 * d_z          # beta_r = -(U_t,z + n U_z / r) / 2
         rows[0, uz[j]] += -0.5 * n * value / r
         rows[1, ur[j]] += 0.5 * d_z           # beta_t = (U_r,z - U_z,r) / 2

@@ -1,0 +1,70 @@
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from femodal.cli import main
+
+COARSE = """
+[wheel]
+nominal_radius_m = 0.46
+[mesh]
+size_m = 0.02
+tread_size_m = 0.008
+[solve]
+f_max_hz = 3000.0
+n_max = 4
+"""
+
+
+def test_help_for_every_command(capsys):
+    for argv in (["--help"], ["wheel", "--help"]):
+        with pytest.raises(SystemExit) as exc:
+            main(argv)
+        assert exc.value.code == 0
+    assert "modes" in capsys.readouterr().out
+
+
+def test_wheel_job_writes_all_outputs(tmp_path, capsys):
+    config = tmp_path / "w.toml"
+    config.write_text(COARSE)
+    out = tmp_path / "out"
+    assert main(["wheel", str(config), "--out", str(out)]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["basis.h5", "modes.json", "outline.csv", "section.msh"]
+    rows = json.loads((out / "modes.json").read_text())
+    assert any(r["label"] == "(2,0)" for r in rows)
+    assert "(3,0)" in capsys.readouterr().out
+
+
+BAD = {
+    "unknown key": ("[wheel]\nnominal_radius_m = 0.46\nrim_widht_m = 0.1\n", "rim_widht_m"),
+    "poisson": ("[wheel]\n[wheel.material]\nE = 2.1e11\nnu = 0.5\nrho = 7850\n", "Poisson"),
+    "millimetres": ("[wheel]\nnominal_radius_m = 460\n", "millimetres"),
+    "open outline": ("[section]\ncontact_point = [0.3, 0.0]\noutline = " + str([[0.1 + 0.02 * i, 0.0] for i in range(11)] + [[0.3, 0.02 * i] for i in range(1, 11)]) + "\n", "open"),
+    "self-intersecting": ("[section]\ncontact_point = [0.2, 0.0]\noutline = [[0.1, 0.0], [0.2, 0.1], [0.2, 0.0], [0.1, 0.1], [0.1, 0.0]]\n", "self-intersecting"),
+    "mm outline": ("[section]\ncontact_point = [300, 0]\noutline = [[100, 0], [300, 0], [300, 50], [100, 50], [100, 0]]\n", "millimetres"),
+    "missing material keys": ("[section]\ncontact_point = [0.3, 0.0]\nmaterial = 'x'\noutline = [[0.1, 0.0], [0.3, 0.0], [0.3, 0.05], [0.1, 0.05]]\n[materials.x]\nE = 2e11\n", "missing"),
+    "unknown table": ("[wheel]\n[solver]\nf_max_hz = 1\n", "solver"),
+    "bad boundary": ("[wheel]\n[solve]\nboundary = 'pinned'\n", "pinned"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_input_exits_2_with_a_message_and_no_output(tmp_path, capsys, case):
+    text, words = BAD[case]
+    config = tmp_path / "bad.toml"
+    config.write_text(text)
+    out = tmp_path / "out"
+    assert main(["wheel", str(config), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert words in err and "Traceback" not in err
+    assert not out.exists() or not any(out.iterdir())
+    assert [p.name for p in tmp_path.iterdir()] == ["bad.toml"]  # no temporary leftovers
+
+
+def test_console_script_exit_code(tmp_path):
+    result = subprocess.run([sys.executable, "-m", "femodal.cli", "wheel", str(tmp_path / "missing.toml")],
+                            capture_output=True, text=True)
+    assert result.returncode == 2 and "cannot be read" in result.stderr
