@@ -180,7 +180,8 @@ def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
     web = _web_band(d, z_rc)
     body = shapely.union_all([rim, web, hub])
     radius = d.fillet_radius_m
-    body = body.buffer(radius, quad_segs=12).buffer(-radius, quad_segs=12)
+    # closing: a mitred dilation keeps convex corners exact, the round erosion fillets the concave ones
+    body = body.buffer(radius, join_style="mitre", mitre_limit=100.0).buffer(-radius, join_style="round", quad_segs=12)
     # The closing may grow the hub block axially where the web meets it; cut back to the hub length.
     body = body.intersection(box(d.hub_bore_radius_m, min(z_fb, z_h - d.hub_length_m / 2), r_top + 1.0,
                                  max(z_fs, z_h + d.hub_length_m / 2)))

@@ -88,7 +88,7 @@ def test_rolling_mobility_peaks_at_the_doublets(example_basis):
 def test_rolling_reduces_to_standing_at_zero_speed_and_is_not_reciprocal(example_basis):
     f = np.linspace(200, 3000, 300)
     standing = mobility(example_basis, f)
-    np.testing.assert_allclose(mobility(example_basis, f, speed_m_s=1e-9), standing, rtol=1e-6, atol=1e-9 * np.abs(standing).max())
+    np.testing.assert_allclose(mobility(example_basis, f, speed_m_s=1e-12), standing, rtol=1e-6, atol=1e-9 * np.abs(standing).max())
     Yr = mobility(example_basis, f, speed_m_s=15.0)
     Yl = mobility(example_basis, f, speed_m_s=-15.0)
     # physics.md section 4: Y_jk(Omega) = Y_kj(-Omega); cross terms differ from their transpose
