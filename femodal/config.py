@@ -36,7 +36,7 @@ from .materials import STEEL, Material
 from .mesh import MeshSpec
 from .wheel import WheelDesign, build_wheel_section
 
-__all__ = ["SolveOptions", "WheelJob", "load_job", "parse_job", "EXAMPLE_CONFIG"]
+__all__ = ["SolveOptions", "WheelJob", "load_job", "parse_job", "read_toml", "EXAMPLE_CONFIG"]
 
 EXAMPLE_CONFIG = Path(__file__).resolve().parent.parent / "examples" / "wheel_920_s1002.toml"
 
@@ -167,13 +167,17 @@ def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
     return WheelJob(section=section, mesh=mesh, solve=solve, damping=damping, design=design)
 
 
-def load_job(path: str | Path) -> WheelJob:
-    """Read and parse a wheel job TOML file."""
+def read_toml(path: str | Path) -> dict:
+    """Parse a TOML config file, turning read and syntax errors into :class:`InputError`."""
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        return tomllib.loads(path.read_text())
     except OSError as exc:
         raise InputError(f"config file '{path}': cannot be read ({exc.strerror}).") from exc
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"config file '{path}': not valid TOML ({exc}).") from exc
-    return parse_job(data, base=path.parent)
+
+
+def load_job(path: str | Path) -> WheelJob:
+    """Read and parse a wheel job TOML file."""
+    return parse_job(read_toml(path), base=Path(path).parent)

@@ -11,7 +11,10 @@ from __future__ import annotations
 
 from skfem import BilinearForm
 
-__all__ = ["strain_b0", "strain_b1", "harmonic_stiffness_forms", "mass_form"]
+__all__ = [
+    "strain_b0", "strain_b1", "harmonic_stiffness_forms", "mass_form", "waveguide_strain_b0", "waveguide_strain_b1",
+    "waveguide_stiffness_forms", "plane_mass_form",
+]
 
 
 def strain_b0(u, r):
@@ -62,5 +65,53 @@ def mass_form(rho: float) -> BilinearForm:
     @BilinearForm
     def mass(u, v, w):
         return rho * (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) * w.x[0]
+
+    return mass
+
+
+def waveguide_strain_b0(u):
+    """The kappa-independent part of the waveguide strain (e_xx, e_yy, e_zz, g_yz, g_xy, g_xz).
+
+    Unknowns (U~_x, U_y, U_z) with U~_x = i U_x (physics.md section 13, real symmetric form),
+    on the (y, z) section; waves exp(i(w t - kappa x)).
+    """
+    (ux_y, ux_z), (uy_y, uy_z), (uz_y, uz_z) = u.grad
+    return (0.0, uy_y, uz_z, uy_z + uz_y, ux_y, ux_z)
+
+
+def waveguide_strain_b1(u):
+    """The part of the waveguide strain that multiplies kappa."""
+    ux, uy, uz = u
+    return (-ux, 0.0, 0.0, 0.0, uy, uz)
+
+
+def waveguide_stiffness_forms(lam: float, mu: float) -> tuple[BilinearForm, BilinearForm, BilinearForm]:
+    """Forms of K0, K1 and K2 per unit length of a prismatic waveguide; Lamé parameters in Pa.
+
+    A loss factor eta scales the assembled matrices by (1 + i eta) (:mod:`femodal.waveguide`).
+    """
+
+    @BilinearForm
+    def k0(u, v, w):
+        return _energy(waveguide_strain_b0(u), waveguide_strain_b0(v), lam, mu)
+
+    @BilinearForm
+    def k1(u, v, w):
+        return _energy(waveguide_strain_b0(u), waveguide_strain_b1(v), lam, mu) + _energy(
+            waveguide_strain_b1(u), waveguide_strain_b0(v), lam, mu)
+
+    @BilinearForm
+    def k2(u, v, w):
+        return _energy(waveguide_strain_b1(u), waveguide_strain_b1(v), lam, mu)
+
+    return k0, k1, k2
+
+
+def plane_mass_form(rho: float) -> BilinearForm:
+    """Mass per unit length of a prismatic section, density in kg/m^3."""
+
+    @BilinearForm
+    def mass(u, v, w):
+        return rho * (u[0] * v[0] + u[1] * v[1] + u[2] * v[2])
 
     return mass

@@ -32,6 +32,7 @@ __all__ = [
     "section_mass",
     "outline_polygon",
     "rectangle_section",
+    "simplify_outline",
 ]
 
 DEFAULT_PART = "faces"
@@ -82,6 +83,8 @@ class Section:
         Nominal contact point (r, z) in metres, on the outer boundary.
     refine_parts
         Names of the parts along which the mesh is refined (the tread and flange).
+    axisymmetric
+        True for (r, z) sections of solids of revolution, False for prismatic (y, z) sections.
     """
 
     regions: tuple[Region, ...]
@@ -89,6 +92,7 @@ class Section:
     parts: tuple[BoundaryPart, ...] = ()
     contact_point: tuple[float, float] | None = None
     refine_parts: tuple[str, ...] = field(default=("tread", "flange"))
+    axisymmetric: bool = True
 
     def part(self, name: str) -> BoundaryPart:
         """The boundary part called ``name``."""
@@ -104,7 +108,7 @@ def outline_polygon(outline: np.ndarray) -> Polygon:
     return Polygon(np.asarray(outline, dtype=float))
 
 
-def validate_outline(points, where: str = "outline") -> np.ndarray:
+def validate_outline(points, where: str = "outline", half_plane: bool = True) -> np.ndarray:
     """Check and normalise a closed outline of (r, z) points in metres.
 
     The outline may repeat its first point at the end; a small gap between the last
@@ -117,6 +121,9 @@ def validate_outline(points, where: str = "outline") -> np.ndarray:
         Array-like of shape (n_points, 2), columns (r, z) in metres.
     where
         Name of the field, used in error messages.
+    half_plane
+        True for sections of solids of revolution (r >= 0 required); False for prismatic
+        sections in the (y, z) plane (rails).
 
     Returns
     -------
@@ -137,7 +144,7 @@ def validate_outline(points, where: str = "outline") -> np.ndarray:
             f"{where}: coordinates up to {size:g} look like millimetres; femodal uses metres "
             f"(divide by 1000)."
         )
-    if np.any(pts[:, 0] < 0):
+    if half_plane and np.any(pts[:, 0] < 0):
         i = int(np.argmin(pts[:, 0]))
         raise InputError(
             f"{where}: point {i} has r = {pts[i, 0]:g} m < 0; the section lies in the half-plane r >= 0 "
@@ -185,7 +192,7 @@ def validate_section(section: Section) -> Section:
     polys = []
     for region in section.regions:
         closed = np.vstack([region.outline, region.outline[:1]])  # stored outlines are closed implicitly
-        validate_outline(closed, where=f"region '{region.name}'")
+        validate_outline(closed, where=f"region '{region.name}'", half_plane=section.axisymmetric)
         if region.material not in section.materials:
             raise InputError(
                 f"region '{region.name}': material '{region.material}' is not defined; "
@@ -193,7 +200,7 @@ def validate_section(section: Section) -> Section:
             )
         polys.append(outline_polygon(region.outline))
     for key, material in section.materials.items():
-        validate_material(material, where=f"material '{key}'")
+        validate_material(material, where=f"material '{key}'", massless_allowed=not section.axisymmetric)
     for i in range(len(polys)):
         for j in range(i + 1, len(polys)):
             overlap = polys[i].intersection(polys[j]).area
@@ -215,8 +222,11 @@ def validate_section(section: Section) -> Section:
     return section
 
 
-def read_outline_csv(path: str | Path) -> np.ndarray:
-    """Read an outline from a CSV file with two columns r, z in metres (a header line is allowed)."""
+def read_outline_csv(path: str | Path, half_plane: bool = True) -> np.ndarray:
+    """Read an outline from a CSV file with two coordinate columns in metres (a header line is allowed).
+
+    Columns are (r, z) for ``half_plane`` sections, (y, z) otherwise.
+    """
     path = Path(path)
     try:
         text = path.read_text()
@@ -233,7 +243,7 @@ def read_outline_csv(path: str | Path) -> np.ndarray:
             if rows:
                 raise InputError(f"outline file '{path}', line {number}: '{line}' is not two numbers r, z.") from None
             continue  # header
-    return validate_outline(rows, where=f"outline file '{path}'")
+    return validate_outline(rows, where=f"outline file '{path}'", half_plane=half_plane)
 
 
 def section_area(section: Section) -> float:
@@ -287,3 +297,20 @@ def rectangle_section(
         contact_point=(float(r_outer_m), 0.5 * (z_min_m + z_max_m)), refine_parts=(),
     )
     return validate_section(section)
+
+
+def simplify_outline(outline: np.ndarray, tolerance_m: float, keep: np.ndarray | None = None) -> np.ndarray:
+    """Drop outline points that lie within ``tolerance_m`` (m) of the simplified outline.
+
+    ``keep`` (shape (k, 2)) are points of the original outline that must remain vertices
+    (e.g. where a pad meets the foot); each is put back into the simplified edge nearest to it.
+    """
+    simplified = np.asarray(Polygon(outline).simplify(tolerance_m).exterior.coords)[:-1]
+    for point in np.atleast_2d(keep) if keep is not None else []:
+        if np.min(np.linalg.norm(simplified - point, axis=1)) < 1e-12:
+            continue
+        a, b = simplified, np.roll(simplified, -1, axis=0)
+        d = shapely.distance(shapely.linestrings(np.stack([a, b], axis=1)), Point(point))
+        i = int(np.argmin(d))
+        simplified = np.insert(simplified, i + 1, point, axis=0)
+    return simplified

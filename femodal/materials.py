@@ -38,8 +38,11 @@ RUBBER = Material(name="rubber", E=36e6, nu=0.475, rho=1200.0)
 """Equivalent rubber ring of a resilient tram wheel (Castellini et al., physics.md section 18)."""
 
 
-def validate_material(material: Material, where: str = "material") -> Material:
-    """Check a material's values and units; return it unchanged or raise :class:`InputError`."""
+def validate_material(material: Material, where: str = "material", massless_allowed: bool = False) -> Material:
+    """Check a material's values and units; return it unchanged or raise :class:`InputError`.
+
+    ``massless_allowed`` admits rho = 0 (a massless resilient pad of a rail model).
+    """
     m = material
     if not (m.E > 0):
         raise InputError(f"{where} '{m.name}': E = {m.E!r} Pa must be positive.")
@@ -54,6 +57,8 @@ def validate_material(material: Material, where: str = "material") -> Material:
             f"(nu >= 0.5 is incompressible, which this displacement formulation cannot represent; "
             f"use e.g. 0.49 for rubber)."
         )
+    if massless_allowed and m.rho == 0.0:
+        return m
     if not (100.0 <= m.rho <= 30000.0):
         raise InputError(
             f"{where} '{m.name}': density rho = {m.rho!r} is outside 100..30000 kg/m^3; "

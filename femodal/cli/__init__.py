@@ -2,6 +2,7 @@
 
 Commands:
   wheel   modal basis of an axisymmetric wheel (mesh, solve, classify, write files)
+  rail    waveguide model of a rail on pads (dispersion, cut-ons, mobilities)
 """
 
 from __future__ import annotations
@@ -12,11 +13,12 @@ import sys
 
 from .. import __version__
 from ..errors import FemodalError
-from . import wheel
 
 __all__ = ["main"]
 
-COMMANDS = {"wheel": wheel}
+from . import rail, wheel
+
+COMMANDS = {"wheel": wheel, "rail": rail}
 
 
 def build_parser() -> argparse.ArgumentParser:

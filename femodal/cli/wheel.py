@@ -19,7 +19,7 @@ from rich.progress import Progress
 from rich.table import Table
 
 from ..config import EXAMPLE_CONFIG, load_job
-from ..errors import InputError
+from .common import config_path
 from ..pipeline import run_wheel
 
 __all__ = ["add_parser", "run"]
@@ -47,9 +47,7 @@ def mode_table(basis, title: str) -> Table:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.example == (args.config is not None):
-        raise InputError("give either a CONFIG file or --example (not both).")
-    path = EXAMPLE_CONFIG if args.example else args.config
+    path = config_path(args, EXAMPLE_CONFIG)
     job = load_job(path)
     console = Console(stderr=True)
     with Progress(console=console, transient=True, disable=args.quiet) as progress:

@@ -1,0 +1,261 @@
+"""Rail cross-sections on resilient pads, and section properties from the mesh (SI units).
+
+The section lies in the (y, z) plane: y lateral, z vertical (up), the rail axis x along
+the track. A pad is an elastic layer under the flat of the foot, fixed at its base; the
+user gives its stiffness per unit length of rail (or per pad with the sleeper spacing),
+thickness and loss factor, and femodal derives the modulus (:func:`calibrate_pad`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import scipy.sparse.linalg as sla
+from skfem import Basis, BilinearForm, ElementTriP2, LinearForm, MeshTri1, condense, solve
+
+from .errors import InputError
+from .geometry import BoundaryPart, Region, Section, read_outline_csv, simplify_outline, validate_outline, validate_section
+from .materials import Material
+from .mesh import MeshSpec, SectionMesh, mesh_section
+
+__all__ = [
+    "RAIL_STEEL", "PadSpec", "RailSpec", "SectionProperties", "SHIPPED_RAILS", "rail_outline", "build_rail_section",
+    "section_properties", "pad_stiffness_per_length", "calibrate_pad",
+]
+
+_RAIL_DIR = Path(__file__).resolve().parent.parent / "meshes" / "rails"
+SHIPPED_RAILS = {"60E1": "60E1.csv"}
+OUTLINE_SIMPLIFY_M = 2e-4  # 0.2 mm: section properties within 0.2 % of the full outline
+RAIL_STEEL = Material(name="rail_steel", E=2.1e11, nu=0.3, rho=7850.0)
+"""Rail steel (EN 13674-1 density 7850 kg/m^3, giving 60.21 kg/m for 60E1)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class PadSpec:
+    """A resilient pad as an elastic layer under the foot.
+
+    Attributes
+    ----------
+    stiffness_n_per_m2
+        Vertical stiffness per unit length of rail, N/m per m. Alternatively give
+        ``stiffness_per_pad_n_per_m`` and ``spacing_m``.
+    thickness_m
+        Layer thickness, m.
+    loss_factor
+        Hysteretic loss factor eta of the pad modulus E (1 + i eta).
+    nu
+        Poisson's ratio of the pad material.
+    rho
+        Density in kg/m^3 (0: massless).
+    """
+
+    stiffness_n_per_m2: float | None = None
+    stiffness_per_pad_n_per_m: float | None = None
+    spacing_m: float | None = None
+    thickness_m: float = 0.01
+    loss_factor: float = 0.25
+    nu: float = 0.45
+    rho: float = 0.0
+
+    @property
+    def stiffness_per_length(self) -> float:
+        """Vertical stiffness per unit length, N/m^2."""
+        return pad_stiffness_per_length(self)
+
+
+def pad_stiffness_per_length(pad: PadSpec) -> float:
+    """Support stiffness per unit length (N/m^2) from either form of :class:`PadSpec`."""
+    if pad.stiffness_n_per_m2 is not None:
+        if pad.stiffness_per_pad_n_per_m is not None:
+            raise InputError("pad: give stiffness_n_per_m2 or stiffness_per_pad_n_per_m with spacing_m, not both.")
+        value = pad.stiffness_n_per_m2
+    elif pad.stiffness_per_pad_n_per_m is not None and pad.spacing_m:
+        value = pad.stiffness_per_pad_n_per_m / pad.spacing_m
+    else:
+        raise InputError("pad: give stiffness_n_per_m2 (N/m per m of rail) or stiffness_per_pad_n_per_m and spacing_m.")
+    if not value > 0:
+        raise InputError(f"pad stiffness {value!r} N/m^2 must be positive.")
+    return float(value)
+
+
+@dataclass(frozen=True, kw_only=True)
+class RailSpec:
+    """A rail on an optional pad.
+
+    Attributes
+    ----------
+    outline
+        A shipped name (``"60E1"``) or a CSV path of the closed (y, z) outline in metres.
+    material
+        Rail material; ``loss_factor`` is its hysteretic loss factor.
+    pad
+        The resilient pad, or None for a free rail.
+    response_y_m
+        Lateral positions (m, positive y) on the crown where mobilities are computed
+        (head centre and 18.5 mm off centre by default).
+    """
+
+    outline: str = "60E1"
+    material: Material = RAIL_STEEL
+    loss_factor: float = 0.02
+    pad: PadSpec | None = None
+    response_y_m: tuple[float, ...] = (0.0, 0.0185)
+
+
+@dataclass(frozen=True, kw_only=True)
+class SectionProperties:
+    """Beam properties of a meshed rail section (SI units).
+
+    Attributes
+    ----------
+    area_m2
+        Cross-section area.
+    centroid_m
+        (y, z) of the centroid.
+    I_yy_m4
+        Second moment about the horizontal centroidal axis (vertical bending).
+    I_zz_m4
+        Second moment about the vertical centroidal axis (lateral bending).
+    polar_m4
+        I_yy + I_zz.
+    torsion_constant_m4
+        Saint-Venant torsion constant J (Prandtl stress function).
+    mass_per_length_kg_m
+        rho * area.
+    """
+
+    area_m2: float
+    centroid_m: tuple[float, float]
+    I_yy_m4: float
+    I_zz_m4: float
+    polar_m4: float
+    torsion_constant_m4: float
+    mass_per_length_kg_m: float
+
+
+def _crown_points(outline: np.ndarray, y_positions) -> np.ndarray:
+    """Points of the top of the head at the lateral positions ``y_positions`` (m)."""
+    z_top = outline[:, 1].max()
+    crown = outline[outline[:, 1] > z_top - 0.01]
+    crown = crown[np.argsort(crown[:, 0])]
+    out = []
+    for y in y_positions:
+        if not crown[0, 0] < y < crown[-1, 0]:
+            raise InputError(f"response point y = {y} m is not on the crown ({crown[0, 0]:.4f} .. {crown[-1, 0]:.4f} m).")
+        out.append([y, float(np.interp(y, crown[:, 0], crown[:, 1]))])
+    return np.array(out).reshape(-1, 2)
+
+
+def rail_outline(name: str, crown_y_m=(0.0,)) -> np.ndarray:
+    """The (y, z) outline of a shipped rail (``"60E1"``) or of a CSV file, metres, with vertices
+    on the crown at the lateral positions ``crown_y_m`` (m) so that the mesh has nodes there."""
+    path = _RAIL_DIR / SHIPPED_RAILS[name] if name in SHIPPED_RAILS else Path(name)
+    if not path.exists():
+        raise InputError(f"rail outline '{name}': no such file and not a shipped rail; shipped: {sorted(SHIPPED_RAILS)}.")
+    outline = read_outline_csv(path, half_plane=False)
+    # measured outlines have sub-millimetre point spacing; fewer points give a mesh sized by MeshSpec
+    # alone. The ends of the foot's flat underside stay vertices (the pad is attached there).
+    y0, y1, z_foot = _foot_flat(outline)
+    keep = np.vstack([[[y0, z_foot], [y1, z_foot]], _crown_points(outline, crown_y_m)])
+    simplified = simplify_outline(outline, OUTLINE_SIMPLIFY_M, keep=keep)
+    return validate_outline(np.vstack([simplified, simplified[:1]]), where=f"rail outline '{name}'", half_plane=False)
+
+
+def _foot_flat(outline: np.ndarray) -> tuple[float, float, float]:
+    """(y_min, y_max, z) of the flat underside of the foot."""
+    z_foot = outline[:, 1].min()
+    flat = outline[np.abs(outline[:, 1] - z_foot) < 1e-6]
+    return float(flat[:, 0].min()), float(flat[:, 0].max()), float(z_foot)
+
+
+def build_rail_section(spec: RailSpec, pad_material: Material | None = None) -> Section:
+    """Section of the rail (region ``rail``) and, with a pad, the layer under its foot (region ``pad``).
+
+    Boundary parts: ``pad_base`` (fixed), ``foot`` (underside of a free rail), ``head`` (top).
+    The contact point is the top of the head at the first response position.
+    """
+    outline = rail_outline(spec.outline, spec.response_y_m)
+    y0, y1, z_foot = _foot_flat(outline)
+    z_top = outline[:, 1].max()
+    materials = {spec.material.name: spec.material}
+    regions = [Region(name="rail", outline=outline, material=spec.material.name)]
+    crown = outline[outline[:, 1] > z_top - 0.01]
+    parts = [BoundaryPart(name="head", points=crown[np.argsort(crown[:, 0])]),
+             BoundaryPart(name="foot", points=np.array([[y0, z_foot], [y1, z_foot]]))]
+    if spec.pad is not None:
+        t = spec.pad.thickness_m
+        if not (0 < t < 0.1):
+            raise InputError(f"pad.thickness_m = {t!r} must be a thickness in metres (e.g. 0.01).")
+        material = pad_material or Material(name="pad", E=1e7, nu=spec.pad.nu, rho=spec.pad.rho)
+        materials[material.name] = material
+        box = np.array([[y0, z_foot - t], [y1, z_foot - t], [y1, z_foot], [y0, z_foot]])
+        regions.append(Region(name="pad", outline=box, material=material.name))
+        parts.append(BoundaryPart(name="pad_base", points=np.array([[y0, z_foot - t], [y1, z_foot - t]])))
+    y_top, z_crown = _crown_points(outline, spec.response_y_m[:1])[0]
+    section = Section(regions=tuple(regions), materials=materials, parts=tuple(parts), contact_point=(float(y_top), float(z_crown)),
+                      refine_parts=(), axisymmetric=False)
+    return validate_section(section)
+
+
+def section_properties(section_mesh: SectionMesh, material: Material, region: str = "rail") -> SectionProperties:
+    """Area, centroid, second moments and torsion constant of one region of a meshed section."""
+    mesh = section_mesh.mesh
+    elements = section_mesh.regions[region]
+    basis = Basis(mesh, ElementTriP2(), elements=elements, intorder=4)
+
+    def integral(f) -> float:
+        return float(LinearForm(lambda v, w: f(w.x[0], w.x[1]) * v).assemble(basis).sum())
+
+    area = integral(lambda y, z: 1.0 + 0 * y)
+    yc, zc = integral(lambda y, z: y) / area, integral(lambda y, z: z) / area
+    I_yy = integral(lambda y, z: (z - zc) ** 2)
+    I_zz = integral(lambda y, z: (y - yc) ** 2)
+    J = _torsion_constant(section_mesh, elements)
+    return SectionProperties(area_m2=area, centroid_m=(yc, zc), I_yy_m4=I_yy, I_zz_m4=I_zz, polar_m4=I_yy + I_zz,
+                             torsion_constant_m4=J, mass_per_length_kg_m=material.rho * area)
+
+
+def _torsion_constant(section_mesh: SectionMesh, elements: np.ndarray) -> float:
+    """J = 2 * integral of phi, with laplace(phi) = -2 inside and phi = 0 on the region's boundary."""
+    mesh = section_mesh.mesh
+    sub = MeshTri1(mesh.p, np.ascontiguousarray(mesh.t[:, elements])).remove_unused_nodes()
+    basis = Basis(sub, ElementTriP2(), intorder=4)
+    A = BilinearForm(lambda u, v, w: u.grad[0] * v.grad[0] + u.grad[1] * v.grad[1]).assemble(basis)
+    b = LinearForm(lambda v, w: 2.0 * v).assemble(basis)
+    phi = solve(*condense(A, b, D=basis.get_dofs()))
+    return float(b @ phi)  # b @ phi = 2 * integral of phi
+
+
+def calibrate_pad(section_mesh: SectionMesh, pad: PadSpec, trial: Material) -> Material:
+    """The pad material whose layer has the vertical stiffness per length of ``pad`` (N/m^2).
+
+    A unit vertical displacement of the layer's top (base fixed, plane strain along the
+    rail as for kappa = 0) gives the reaction per unit length for the trial modulus; the
+    modulus is linear in it (physics.md section 13: calibrate E_p so that k' = k_pad / d).
+    """
+    from skfem import ElementVector
+
+    from .forms import waveguide_stiffness_forms
+    from .materials import lame_parameters
+
+    mesh = section_mesh.mesh
+    elements = section_mesh.regions["pad"]
+    sub = MeshTri1(mesh.p, np.ascontiguousarray(mesh.t[:, elements])).remove_unused_nodes()
+    basis = Basis(sub, ElementVector(ElementTriP2(), 3), intorder=4)
+    K = waveguide_stiffness_forms(*lame_parameters(trial))[0].assemble(basis)
+    z = basis.doflocs[1]
+    uz = np.asarray(basis.split_indices()[2])
+    top, bottom = z.max(), z.min()
+    on_top = np.nonzero(np.isclose(z, top, atol=1e-9))[0]
+    on_base = np.nonzero(np.isclose(z, bottom, atol=1e-9))[0]
+    u = np.zeros(basis.N)
+    u[np.intersect1d(on_top, uz)] = 1.0
+    prescribed = np.union1d(on_top, on_base)
+    free = np.setdiff1d(np.arange(basis.N), prescribed)
+    u[free] = sla.spsolve(K[free][:, free].tocsc(), -K[free][:, prescribed] @ u[prescribed])
+    reaction = float((K @ u)[np.intersect1d(on_top, uz)].sum())
+    target = pad.stiffness_per_length
+    return dataclasses.replace(trial, E=trial.E * target / reaction)

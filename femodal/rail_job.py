@@ -1,0 +1,237 @@
+"""The rail job: config (TOML, SI units) -> waveguide model -> dispersion, cut-ons, mobilities -> files.
+
+Config schema (unknown keys are errors)::
+
+    [rail]      outline ("60E1" or a CSV path of (y, z) in m), loss_factor,
+                response_y_m (lateral positions on the crown, m), [rail.material] E, nu, rho
+    [pad]       stiffness_n_per_m2 | (stiffness_per_pad_n_per_m, spacing_m), thickness_m,
+                loss_factor, nu, rho (omit the table for a free rail)
+    [mesh]      size_m
+    [solve]     f_min_hz, f_max_hz, n_frequencies, n_waves, max_decay_db_per_m, contact_angle_deg
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from .config import _build, _material, _strict, read_toml
+from .errors import InputError
+from .files import atomic_write
+from .mesh import MeshSpec, SectionMesh, mesh_section
+from .rail import PadSpec, RailSpec, RAIL_STEEL, build_rail_section, calibrate_pad, section_properties, SectionProperties
+from .rail_waves import contact_rotation, label_shapes, physical_receptance
+from .waveguide import (
+    Branch, WaveguideOperators, all_waves, assemble_waveguide, decay_rate_db_per_m, free_waves, reduce_waveguide,
+    section_cut_ons, track_branches,
+)
+
+__all__ = ["RailSolve", "RailJob", "RailModel", "RailResult", "parse_rail_job", "load_rail_job", "build_rail_model",
+           "solve_rail", "write_rail_results", "EXAMPLE_RAIL_CONFIG"]
+
+EXAMPLE_RAIL_CONFIG = Path(__file__).resolve().parent.parent / "examples" / "rail_60e1_pads.toml"
+
+
+@dataclass(frozen=True, kw_only=True)
+class RailSolve:
+    """Frequency range (Hz), number of frequencies and waves, tracking threshold (dB/m), contact angle (deg)."""
+
+    f_min_hz: float = 10.0
+    f_max_hz: float = 6000.0
+    n_frequencies: int = 400
+    n_waves: int = 12
+    max_decay_db_per_m: float = 30.0
+    contact_angle_deg: float = 0.0
+
+
+@dataclass(frozen=True, kw_only=True)
+class RailJob:
+    spec: RailSpec = RailSpec()
+    mesh: MeshSpec = MeshSpec(size_m=0.02, tread_size_m=0.02)
+    solve: RailSolve = RailSolve()
+
+
+@dataclass(frozen=True, kw_only=True)
+class RailModel:
+    """A meshed rail with its (calibrated) materials and waveguide operators."""
+
+    spec: RailSpec
+    section_mesh: SectionMesh
+    operators: WaveguideOperators
+    properties: SectionProperties
+    pad_modulus_pa: float | None
+    points_m: np.ndarray
+    point_nodes: np.ndarray
+    rail_nodes: np.ndarray
+    outline: np.ndarray
+
+
+@dataclass(frozen=True, kw_only=True)
+class RailResult:
+    """Dispersion, tracked branches, cut-ons and point mobilities of a rail.
+
+    Attributes
+    ----------
+    f_hz
+        Frequencies, shape (n_f,), Hz.
+    kappa
+        Positive-going wavenumbers per frequency, shape (n_f, n_waves), rad/m (NaN where fewer).
+    branches
+        Waves tracked across frequency with their labels.
+    cut_on_hz, cut_on_labels
+        Cut-on frequencies (kappa = 0 section modes) and their wave types.
+    points_m
+        Response points (y, z), shape (n_points, 2), m.
+    mobility
+        Point mobility in rail axes (x along the rail, y lateral, z up), shape (n_points, n_f, 3, 3),
+        m/(s N); cross terms included.
+    mobility_contact
+        The same rotated by the contact angle about x (passive rotation of the (y, z) block).
+    """
+
+    f_hz: np.ndarray
+    kappa: np.ndarray
+    branches: list[Branch]
+    cut_on_hz: np.ndarray
+    cut_on_labels: list[str]
+    points_m: np.ndarray
+    mobility: np.ndarray
+    mobility_contact: np.ndarray
+    model: RailModel = field(repr=False)
+
+
+def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
+    """A :class:`RailJob` from a parsed TOML mapping."""
+    _strict(data, ["rail", "pad", "mesh", "solve"], "top level")
+    table = dict(data.get("rail", {}))
+    material = _material(table.pop("material"), "rail_steel", "rail.material") if "material" in table else RAIL_STEEL
+    if "outline" in table and not str(table["outline"]).replace("E", "").isalnum():
+        table["outline"] = str((base / table["outline"]).resolve())
+    if "response_y_m" in table:
+        table["response_y_m"] = tuple(float(v) for v in table["response_y_m"])
+    pad = _build(PadSpec, data["pad"], "pad") if "pad" in data else None
+    spec = dataclasses.replace(_build(RailSpec, table, "rail", skip=("material", "pad")), material=material, pad=pad)
+    mesh_table = dict(data.get("mesh", {}))
+    _strict(mesh_table, ["size_m"], "mesh")
+    size = float(mesh_table.get("size_m", 0.02))
+    return RailJob(spec=spec, mesh=MeshSpec(size_m=size, tread_size_m=size), solve=_build(RailSolve, data.get("solve", {}), "solve"))
+
+
+def load_rail_job(path: str | Path) -> RailJob:
+    """Read and parse a rail job TOML file."""
+    return parse_rail_job(read_toml(path), base=Path(path).parent)
+
+
+def build_rail_model(spec: RailSpec, mesh: MeshSpec = MeshSpec(size_m=0.02, tread_size_m=0.02)) -> RailModel:
+    """Mesh the rail (and pad), calibrate the pad modulus and assemble the waveguide operators."""
+    section = build_rail_section(spec)
+    section_mesh = mesh_section(section, mesh)
+    materials = dict(section.materials)
+    losses = {spec.material.name: spec.loss_factor}
+    pad_modulus = None
+    if spec.pad is not None:
+        materials["pad"] = calibrate_pad(section_mesh, spec.pad, materials["pad"])
+        losses["pad"] = spec.pad.loss_factor
+        pad_modulus = materials["pad"].E
+    ops = assemble_waveguide(section_mesh, materials, losses, fixed_part="pad_base" if spec.pad else None)
+    outline = section.regions[0].outline
+    crown = outline[outline[:, 1] > outline[:, 1].max() - 0.01]
+    points = np.array([[y, np.interp(y, *crown[np.argsort(crown[:, 0])].T)] for y in spec.response_y_m])
+    distance, nodes = cKDTree(section_mesh.nodes).query(points)
+    if np.any(distance > 1e-9):
+        raise InputError("response points are not mesh nodes; check rail.response_y_m.")
+    elem_nodes = ops.basis.element_dofs[0::3][:, section_mesh.regions["rail"]] // 3
+    return RailModel(spec=spec, section_mesh=section_mesh, operators=ops,
+                     properties=section_properties(section_mesh, spec.material), pad_modulus_pa=pad_modulus,
+                     points_m=points, point_nodes=nodes, rail_nodes=np.unique(elem_nodes), outline=outline)
+
+
+def solve_rail(job: RailJob, progress: Callable[[int], None] | None = None) -> RailResult:
+    """Dispersion over the frequency range, tracked branches, cut-ons and point mobilities."""
+    s = job.solve
+    if not (0 < s.f_min_hz < s.f_max_hz) or s.n_frequencies < 2:
+        raise InputError(f"[solve]: need 0 < f_min_hz < f_max_hz and n_frequencies >= 2, got {s.f_min_hz}, {s.f_max_hz}, {s.n_frequencies}.")
+    model = build_rail_model(job.spec, job.mesh)
+    ops = model.operators
+    f = np.linspace(s.f_min_hz, s.f_max_hz, s.n_frequencies)
+    wavesets = []
+    kappa = np.full((len(f), s.n_waves), np.nan + 0j)
+    mobility = np.zeros((len(model.point_nodes), len(f), 3, 3), dtype=complex)
+    # point mobilities need the near field of all evanescent waves: use every wave of a reduced model
+    loads = [ops.dof(int(node), c) for node in model.point_nodes for c in range(3)]
+    reduced = reduce_waveguide(ops, loads)
+    for i, fr in enumerate(f):
+        ws = free_waves(ops, fr, s.n_waves)
+        wavesets.append(ws)
+        kappa[i, : len(ws.kappa)] = ws.kappa
+        everything = all_waves(reduced, fr)
+        for p, node in enumerate(model.point_nodes):
+            mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, int(node))
+        if progress is not None:
+            progress(i)
+    labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)
+    branches = track_branches(ops, wavesets, labels_of, s.max_decay_db_per_m)
+    cut_on, shapes = section_cut_ons(ops, s.f_max_hz)
+    cut_labels = labels_of(shapes.astype(complex))
+    R = contact_rotation(s.contact_angle_deg)
+    rotated = np.einsum("ij,pfjk,lk->pfil", R, mobility, R)
+    return RailResult(f_hz=f, kappa=kappa, branches=branches, cut_on_hz=cut_on, cut_on_labels=cut_labels,
+                      points_m=model.points_m, mobility=mobility, mobility_contact=rotated, model=model)
+
+
+def write_rail_results(result: RailResult, out_dir: str | Path) -> tuple[Path, ...]:
+    """Write ``rail.h5``, ``dispersion.csv``, ``cut_ons.csv`` and ``mobility.csv`` (each atomically)."""
+    import h5py
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+
+    def h5(tmp):
+        with h5py.File(tmp, "w") as h:
+            h.attrs.update({"schema_version": 1, "axes": "x along the rail, y lateral, z up; waves exp(i(w t - kappa x))"})
+            h["f_hz"] = result.f_hz
+            h["kappa_rad_per_m"] = result.kappa
+            h["decay_db_per_m"] = decay_rate_db_per_m(result.kappa)
+            h["cut_on_hz"] = result.cut_on_hz
+            h["cut_on_labels"] = np.asarray(result.cut_on_labels, dtype=h5py.string_dtype())
+            h["points_m"] = result.points_m
+            h["mobility_m_per_s_n"] = result.mobility
+            h["mobility_contact_m_per_s_n"] = result.mobility_contact
+            for i, b in enumerate(result.branches):
+                g = h.create_group(f"branches/{i:03d}")
+                g.attrs["label"] = b.label
+                g["f_hz"], g["kappa_rad_per_m"] = b.f_hz, b.kappa
+            props = dataclasses.asdict(result.model.properties)
+            h.create_group("section").attrs.update({k: np.asarray(v) for k, v in props.items()})
+            if result.model.pad_modulus_pa is not None:
+                h["section"].attrs["pad_modulus_pa"] = result.model.pad_modulus_pa
+
+    def dispersion(tmp):
+        rows = ["branch,label,f_hz,kappa_re_rad_per_m,kappa_im_rad_per_m,decay_db_per_m"]
+        for i, b in enumerate(result.branches):
+            rows += [f"{i},{b.label},{fr:.6g},{k.real:.6g},{k.imag:.6g},{d:.6g}" for fr, k, d in zip(b.f_hz, b.kappa, b.decay_db_per_m)]
+        Path(tmp).write_text("\n".join(rows) + "\n")
+
+    def cut_ons(tmp):
+        rows = ["f_hz,label"] + [f"{f:.6g},{l}" for f, l in zip(result.cut_on_hz, result.cut_on_labels)]
+        Path(tmp).write_text("\n".join(rows) + "\n")
+
+    def mobility(tmp):
+        names = ["x", "y", "z"]
+        header = ["point", "y_m", "z_m", "f_hz"] + [f"Y_{a}{b}_{part}" for a in names for b in names for part in ("re", "im")]
+        rows = [",".join(header)]
+        for p, (y, z) in enumerate(result.points_m):
+            for i, fr in enumerate(result.f_hz):
+                Y = result.mobility[p, i]
+                rows.append(",".join([str(p), f"{y:.6g}", f"{z:.6g}", f"{fr:.6g}"] + [f"{v:.6e}" for c in Y.ravel() for v in (c.real, c.imag)]))
+        Path(tmp).write_text("\n".join(rows) + "\n")
+
+    files = {"rail.h5": h5, "dispersion.csv": dispersion, "cut_ons.csv": cut_ons, "mobility.csv": mobility}
+    for name, writer in files.items():
+        atomic_write(out / name, writer)
+    return tuple(out / n for n in files)

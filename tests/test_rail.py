@@ -1,0 +1,159 @@
+"""Rail sections and the waveguide (SAFE) model: section properties, cut-ons, wavenumbers, response."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import scipy.linalg as la
+import scipy.sparse.linalg as sla
+from scipy.integrate import quad_vec
+
+from femodal.cli import main
+from femodal.errors import InputError
+from femodal.mesh import MeshSpec
+from femodal.rail import PadSpec, RailSpec, RAIL_STEEL, pad_stiffness_per_length
+from femodal.rail_job import build_rail_model
+from femodal.rail_waves import label_shapes, physical_receptance
+from femodal.track import Beam, timoshenko_wavenumbers
+from femodal.waveguide import free_waves, point_receptance, section_cut_ons
+
+PAD = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
+COARSE = MeshSpec(size_m=0.03, tread_size_m=0.03)
+
+
+@pytest.fixture(scope="module")
+def on_pads():
+    return build_rail_model(RailSpec(pad=PAD), MeshSpec(size_m=0.02, tread_size_m=0.02))
+
+
+@pytest.fixture(scope="module")
+def free_rail():
+    return build_rail_model(RailSpec(pad=None, loss_factor=1e-4), MeshSpec(size_m=0.02, tread_size_m=0.02))
+
+
+def test_60e1_section_properties_match_en_13674(on_pads):
+    """EN 13674-1 values within 1 % (the outline is simplified by 0.2 mm for meshing)."""
+    p = on_pads.properties
+    assert p.area_m2 == pytest.approx(76.70e-4, rel=0.01)
+    assert p.I_yy_m4 == pytest.approx(3038.3e-8, rel=0.01)
+    assert p.I_zz_m4 == pytest.approx(512.3e-8, rel=0.01)
+    assert p.mass_per_length_kg_m == pytest.approx(60.21, rel=0.01)
+    assert 1.5e-6 < p.torsion_constant_m4 < 3e-6
+
+
+def test_pad_stiffness_input_forms():
+    assert pad_stiffness_per_length(PAD) == pytest.approx(100e6 / 0.6)
+    with pytest.raises(InputError, match="stiffness"):
+        pad_stiffness_per_length(PadSpec())
+
+
+def test_vertical_cut_on_is_rail_mass_on_pad_stiffness(on_pads):
+    f, shapes = section_cut_ons(on_pads.operators, 6000.0)
+    labels = label_shapes(on_pads.operators, shapes.astype(complex), on_pads.rail_nodes, on_pads.outline)
+    vertical = f[labels.index("vertical bending")]
+    expected = np.sqrt(100e6 / 0.6 / on_pads.properties.mass_per_length_kg_m) / (2 * np.pi)
+    assert vertical == pytest.approx(expected, rel=0.03)
+
+
+def test_web_bending_and_foot_flapping_cut_ons(on_pads):
+    """physics.md section 13 (Ding 2018): web bending near 1.36 and 3.91 kHz, foot flapping near 5.4 kHz."""
+    f, shapes = section_cut_ons(on_pads.operators, 6000.0)
+    labels = label_shapes(on_pads.operators, shapes.astype(complex), on_pads.rail_nodes, on_pads.outline)
+    web = [fi for fi, l in zip(f, labels) if l == "web bending"]
+    foot = [fi for fi, l in zip(f, labels) if l == "foot flapping"]
+    assert 1300 < web[0] < 1500 and 3700 < web[1] < 4200
+    assert 4800 < foot[0] < 5600
+
+
+def test_cut_ons_converge_under_mesh_refinement():
+    runs = []
+    for size in (0.03, 0.015, 0.0075):
+        model = build_rail_model(RailSpec(pad=PAD), MeshSpec(size_m=size, tread_size_m=size))
+        runs.append(section_cut_ons(model.operators, 4500.0)[0][:6])
+    change = [np.abs(runs[i + 1] / runs[i] - 1).max() for i in range(2)]
+    assert change[1] < change[0] and change[1] < 0.01
+
+
+@pytest.mark.parametrize(("f_hz", "waves"), [(100.0, ("vertical bending", "lateral bending")),
+                                             (300.0, ("vertical bending",)), (500.0, ("vertical bending",))])
+def test_free_rail_bending_wavenumbers_match_timoshenko(free_rail, f_hz, waves):
+    """SAFE and a Timoshenko beam with the meshed properties agree within 2 %.
+
+    Lateral bending only at 100 Hz: the shear centre lies below the centroid, so lateral bending
+    couples with torsion and a bare lateral beam is 3 % off by 300 Hz (open point of the rail issue).
+    """
+    p = free_rail.properties
+    ws = free_waves(free_rail.operators, f_hz, 12)
+    labels = label_shapes(free_rail.operators, ws.shapes, free_rail.rail_nodes, free_rail.outline)
+    for label, I in (("vertical bending", p.I_yy_m4), ("lateral bending", p.I_zz_m4)):
+        if label not in waves:
+            continue
+        beam = Beam(E=RAIL_STEEL.E, nu=RAIL_STEEL.nu, rho=RAIL_STEEL.rho, area_m2=p.area_m2, I_m4=I,
+                    shear_coefficient=0.4 if label == "vertical bending" else 0.6, loss_factor=0.0)
+        k_beam = timoshenko_wavenumbers(beam, None, f_hz)[0][0].real
+        found = [k.real for k, l in zip(ws.kappa, labels) if l == label and abs(k.imag) < 0.05 * abs(k.real)]
+        assert min(found, key=lambda k: abs(k - k_beam)) == pytest.approx(k_beam, rel=0.02), label
+
+
+def test_free_rail_longitudinal_wave_speed(free_rail):
+    f_hz = 200.0
+    ws = free_waves(free_rail.operators, f_hz, 12)
+    labels = label_shapes(free_rail.operators, ws.shapes, free_rail.rail_nodes, free_rail.outline)
+    k = [k.real for k, l in zip(ws.kappa, labels) if l == "longitudinal"][0]
+    c_rod = np.sqrt(RAIL_STEEL.E / RAIL_STEEL.rho)
+    assert 2 * np.pi * f_hz / k == pytest.approx(c_rod, rel=0.01)
+
+
+def test_transfer_receptance_is_reciprocal(on_pads):
+    ops = on_pads.operators
+    ws = free_waves(ops, 1200.0, 24)
+    node = int(on_pads.point_nodes[1])
+    ahead, behind = physical_receptance(ops, ws, node, 0.5), physical_receptance(ops, ws, node, -0.5)
+    np.testing.assert_allclose(ahead, behind.T, atol=1e-12 * np.abs(ahead).max())
+    point = physical_receptance(ops, ws, node, 0.0)
+    np.testing.assert_allclose(point, point.T, atol=1e-12 * np.abs(point).max())
+
+
+def test_residue_sum_of_all_waves_equals_the_fourier_integral():
+    """The wave superposition (physics.md section 13) against the 2.5D Fourier integral, within 5 %."""
+    model = build_rail_model(RailSpec(pad=PAD), COARSE)
+    ops = model.operators
+    n = ops.n_dofs
+    dofs = [ops.dof(int(model.point_nodes[1]), c) for c in (1, 2)]
+    f_hz = 1500.0
+    w = 2 * np.pi * f_hz
+    A0, K1, K2 = (ops.K0 - w**2 * ops.M).toarray(), ops.K1.toarray(), ops.K2.toarray()
+    Z, I = np.zeros((n, n)), np.eye(n)
+    kappa, V = la.eig(np.block([[Z, I], [-A0, -K1]]), np.block([[I, Z], [Z, K2]]))
+    plus = kappa.imag < 0
+    k, U = kappa[plus], V[:n, plus]
+    U = U / np.sqrt(np.einsum("ij,ij->j", U, K1 @ U + 2 * k * (K2 @ U)))
+    residues = -1j * U[dofs] @ U[dofs].T
+    E = np.zeros((n, 2))
+    E[dofs, [0, 1]] = 1.0
+    g = lambda q: sla.spsolve((ops.K0 - w**2 * ops.M + q * ops.K1 + q * q * ops.K2).tocsc(), E)[dofs].ravel()
+    poles = sorted({abs(q.real) for q in k if abs(q.imag) < 0.3 * abs(q.real)})
+    edge = 1.5 * max(poles) + 5
+    total = (quad_vec(g, -edge, edge, points=sorted(poles + [-p for p in poles]), epsrel=1e-6, limit=4000)[0]
+             + quad_vec(g, edge, np.inf, epsrel=1e-6)[0] + quad_vec(g, -np.inf, -edge, epsrel=1e-6)[0])
+    fourier = (total / (2 * np.pi)).reshape(2, 2)
+    np.testing.assert_allclose(residues, fourier, rtol=0.05)
+
+
+def test_rail_cli_help_and_bad_input(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["rail", "--help"])
+    assert exc.value.code == 0
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[pad]\nstiffness_n_per_m2 = 1.6e8\nthicknes_m = 0.01\n")
+    assert main(["rail", str(bad), "--out", str(tmp_path / "out")]) == 2
+    assert "thicknes_m" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
+
+
+def test_rail_job_writes_its_files(tmp_path):
+    cfg = tmp_path / "r.toml"
+    cfg.write_text("[pad]\nstiffness_per_pad_n_per_m = 1e8\nspacing_m = 0.6\n[mesh]\nsize_m = 0.03\n"
+                   "[solve]\nf_min_hz = 100.0\nf_max_hz = 2000.0\nn_frequencies = 12\n")
+    assert main(["rail", str(cfg), "--out", str(tmp_path / "out"), "--quiet"]) == 0
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["cut_ons.csv", "dispersion.csv", "mobility.csv", "rail.h5"]
