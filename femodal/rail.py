@@ -23,7 +23,7 @@ from .mesh import MeshSpec, SectionMesh, mesh_section
 
 __all__ = [
     "RAIL_STEEL", "PadSpec", "RailSpec", "SectionProperties", "SHIPPED_RAILS", "rail_outline", "build_rail_section",
-    "section_properties", "pad_stiffness_per_length", "calibrate_pad",
+    "section_properties", "pad_stiffness_per_length", "calibrate_pad", "patch_loads",
 ]
 
 _RAIL_DIR = Path(__file__).resolve().parent.parent / "meshes" / "rails"
@@ -96,6 +96,11 @@ class RailSpec:
     response_y_m
         Lateral positions (m, positive y) on the crown where mobilities are computed
         (head centre and 18.5 mm off centre by default).
+    load_half_width_m
+        Half-width (m) of the crown patch over which each force is spread. A concentrated force
+        adds the local (Boussinesq-like, about 1 / (pi G a)) compliance of the head, which the Hertz
+        contact spring already holds: with a = 5 mm it lifts the vertical point mobility 9 dB above
+        a beam at 1.5 kHz; the default 15 mm gives the rail's own (beam-like) mobility.
     """
 
     outline: str = "60E1"
@@ -103,6 +108,7 @@ class RailSpec:
     loss_factor: float = 0.02
     pad: PadSpec | None = None
     response_y_m: tuple[float, ...] = (0.0, 0.0185)
+    load_half_width_m: float = 0.015
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -196,7 +202,7 @@ def build_rail_section(spec: RailSpec, pad_material: Material | None = None) -> 
         parts.append(BoundaryPart(name="pad_base", points=np.array([[y0, z_foot - t], [y1, z_foot - t]])))
     y_top, z_crown = _crown_points(outline, spec.response_y_m[:1])[0]
     section = Section(regions=tuple(regions), materials=materials, parts=tuple(parts), contact_point=(float(y_top), float(z_crown)),
-                      refine_parts=(), axisymmetric=False)
+                      refine_parts=("head",), axisymmetric=False)
     return validate_section(section)
 
 
@@ -259,3 +265,21 @@ def calibrate_pad(section_mesh: SectionMesh, pad: PadSpec, trial: Material) -> M
     reaction = float((K @ u)[np.intersect1d(on_top, uz)].sum())
     target = pad.stiffness_per_length
     return dataclasses.replace(trial, E=trial.E * target / reaction)
+
+
+def patch_loads(ops, section_mesh: SectionMesh, y_m: float, half_width_m: float) -> "np.ndarray":
+    """Load matrix (n_free_dofs, 3): unit forces in x, y, z spread uniformly over the crown patch
+    |y - y_m| <= half_width_m (metres) of the boundary part ``head`` (consistent nodal loads)."""
+    from skfem import FacetBasis
+
+    facets = section_mesh.boundaries["head"]
+    basis = FacetBasis(section_mesh.mesh, ops.basis.elem, facets=facets, intorder=12)
+    columns = []
+    for component in range(3):
+        form = LinearForm(lambda v, w, c=component: (np.abs(w.x[0] - y_m) <= half_width_m) * v[c])
+        columns.append(form.assemble(basis))
+    L = np.column_stack(columns)
+    width = np.array([col.sum() for col in L.T])  # the patch length on the facets (quadrature of the indicator)
+    if np.any(width <= 0):
+        raise InputError(f"load patch at y = {y_m} m with half-width {half_width_m} m covers no crown facet.")
+    return (L / width)[ops.free]

@@ -3,10 +3,11 @@
 Config schema (unknown keys are errors)::
 
     [rail]      outline ("60E1" or a CSV path of (y, z) in m), loss_factor,
-                response_y_m (lateral positions on the crown, m), [rail.material] E, nu, rho
+                response_y_m (lateral positions on the crown, m), load_half_width_m (force patch, m),
+                [rail.material] E, nu, rho
     [pad]       stiffness_n_per_m2 | (stiffness_per_pad_n_per_m, spacing_m), thickness_m,
                 loss_factor, nu, rho (omit the table for a free rail)
-    [mesh]      size_m
+    [mesh]      size_m, tread_size_m (on the crown), tread_band_m
     [solve]     f_min_hz, f_max_hz, n_frequencies, n_waves, max_decay_db_per_m, contact_angle_deg
 """
 
@@ -24,7 +25,7 @@ from .config import _build, _material, _strict, read_toml
 from .errors import InputError
 from .files import atomic_write
 from .mesh import MeshSpec, SectionMesh, mesh_section
-from .rail import PadSpec, RailSpec, RAIL_STEEL, build_rail_section, calibrate_pad, section_properties, SectionProperties
+from .rail import PadSpec, RailSpec, RAIL_STEEL, SectionProperties, build_rail_section, calibrate_pad, patch_loads, section_properties
 from .rail_waves import contact_rotation, label_shapes, physical_receptance
 from .waveguide import (
     Branch, WaveguideOperators, all_waves, assemble_waveguide, decay_rate_db_per_m, free_waves, reduce_waveguide,
@@ -52,7 +53,7 @@ class RailSolve:
 @dataclass(frozen=True, kw_only=True)
 class RailJob:
     spec: RailSpec = RailSpec()
-    mesh: MeshSpec = MeshSpec(size_m=0.02, tread_size_m=0.02)
+    mesh: MeshSpec = MeshSpec(size_m=0.02, tread_size_m=0.005, tread_band_m=0.02)
     solve: RailSolve = RailSolve()
 
 
@@ -117,9 +118,8 @@ def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
     pad = _build(PadSpec, data["pad"], "pad") if "pad" in data else None
     spec = dataclasses.replace(_build(RailSpec, table, "rail", skip=("material", "pad")), material=material, pad=pad)
     mesh_table = dict(data.get("mesh", {}))
-    _strict(mesh_table, ["size_m"], "mesh")
-    size = float(mesh_table.get("size_m", 0.02))
-    return RailJob(spec=spec, mesh=MeshSpec(size_m=size, tread_size_m=size), solve=_build(RailSolve, data.get("solve", {}), "solve"))
+    mesh = _build(MeshSpec, {"size_m": 0.02, "tread_size_m": 0.005, "tread_band_m": 0.02, **data.get("mesh", {})}, "mesh")
+    return RailJob(spec=spec, mesh=mesh, solve=_build(RailSolve, data.get("solve", {}), "solve"))
 
 
 def load_rail_job(path: str | Path) -> RailJob:
@@ -163,15 +163,15 @@ def solve_rail(job: RailJob, progress: Callable[[int], None] | None = None) -> R
     kappa = np.full((len(f), s.n_waves), np.nan + 0j)
     mobility = np.zeros((len(model.point_nodes), len(f), 3, 3), dtype=complex)
     # point mobilities need the near field of all evanescent waves: use every wave of a reduced model
-    loads = [ops.dof(int(node), c) for node in model.point_nodes for c in range(3)]
-    reduced = reduce_waveguide(ops, loads)
+    patches = [patch_loads(ops, model.section_mesh, y, job.spec.load_half_width_m) for y, _ in model.points_m]
+    reduced = reduce_waveguide(ops, np.hstack(patches))
     for i, fr in enumerate(f):
         ws = free_waves(ops, fr, s.n_waves)
         wavesets.append(ws)
         kappa[i, : len(ws.kappa)] = ws.kappa
         everything = all_waves(reduced, fr)
-        for p, node in enumerate(model.point_nodes):
-            mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, int(node))
+        for p in range(len(patches)):
+            mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, patches[p])
         if progress is not None:
             progress(i)
     labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)

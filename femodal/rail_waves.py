@@ -105,15 +105,14 @@ def label_shapes(ops: WaveguideOperators, shapes: np.ndarray, rail_nodes: np.nda
     return labels
 
 
-def physical_receptance(ops: WaveguideOperators, waves: WaveSet, node: int, x_m: float = 0.0) -> np.ndarray:
-    """Receptance (3, 3), m/N, between the (x, y, z) displacement at ``node`` (rail axes: x along the
-    rail, y lateral, z up) at distance ``x_m`` and a point force at ``node`` at x = 0.
+def physical_receptance(ops: WaveguideOperators, waves: WaveSet, loads: np.ndarray, x_m: float = 0.0) -> np.ndarray:
+    """Receptance (3, 3), m/N, in rail axes (x along the rail, y lateral, z up) between the three
+    load patterns ``loads`` (n_dofs, 3: x, y, z) at distance ``x_m`` (m).
 
     Undoes U~_x = i U_x and F~_x = i F_x (physics.md section 13).
     """
-    dofs = [ops.dof(node, c) for c in range(3)]
-    tilde = point_receptance(ops, waves, dofs, x_m)
-    s = np.array([-1j, 1.0, 1.0])  # U = s * U~ ; F~ = conj(s) * F, so alpha = s alpha~ conj(s)
+    tilde = point_receptance(ops, waves, loads, x_m)
+    s = np.array([-1j, 1.0, 1.0])  # U = s U~ ; F~ = conj(s) F, so alpha = s alpha~ conj(s)
     return s[:, None] * tilde * np.conj(s)[None, :]
 
 

@@ -28,7 +28,7 @@ from .mesh import SectionMesh
 
 __all__ = [
     "WaveguideOperators", "WaveSet", "Branch", "assemble_waveguide", "free_waves", "section_cut_ons",
-    "track_branches", "point_receptance", "decay_rate_db_per_m", "ReducedWaveguide", "reduce_waveguide", "all_waves",
+    "track_branches", "point_receptance", "unit_loads", "decay_rate_db_per_m", "ReducedWaveguide", "reduce_waveguide", "all_waves",
 ]
 
 
@@ -171,20 +171,32 @@ def decay_rate_db_per_m(kappa) -> np.ndarray:
     return 20 * np.log10(np.e) * np.abs(np.imag(kappa))
 
 
-def point_receptance(ops: WaveguideOperators, waves: WaveSet, dofs: Sequence[int], x_m: float = 0.0) -> np.ndarray:
-    """Receptance matrix between free DOFs (indices into the free-DOF vector) by wave superposition.
+def unit_loads(ops: WaveguideOperators, dofs: Sequence[int]) -> np.ndarray:
+    """Load matrix (n_dofs, len(dofs)) of unit forces at free-DOF indices ``dofs``."""
+    L = np.zeros((ops.n_dofs, len(dofs)))
+    L[np.asarray(dofs), np.arange(len(dofs))] = 1.0
+    return L
 
-    alpha_jk = U~_j(x) / F~_k = -i sum_waves U_j U_k exp(-i kappa |x|) for x > 0 (shapes
-    residue-normalised, physics.md section 13). The negative-going waves are the mirror images
-    (kappa -> -kappa, U~_x -> -U~_x), so alpha(-x) = P alpha(x) P with P flipping axial entries;
-    at x = 0 the mean of both sides is returned (axial-transverse cross terms jump there).
-    x in metres; shape (len(dofs), len(dofs)), m/N. Physical U_x, F_x: :func:`femodal.rail_waves.physical_receptance`.
+
+def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float = 0.0) -> np.ndarray:
+    """Receptance matrix between load patterns by wave superposition, m/N.
+
+    ``loads`` is a load matrix (n_dofs, k) (columns: unit load patterns, e.g. a traction over a
+    contact patch; the response is the same pattern's weighted displacement, so reciprocity holds)
+    or a sequence of free-DOF indices (unit nodal forces). alpha = -i (L^T U) diag(exp(-i kappa |x|))
+    (U^T L) for x > 0 (shapes residue-normalised, physics.md section 13). The negative-going waves are
+    mirror images (kappa -> -kappa, U~_x -> -U~_x), so alpha(-x) = P alpha(x) P with P flipping axial
+    patterns; at x = 0 the mean of both sides is returned (axial-transverse cross terms jump there).
     """
-    dofs = np.asarray(dofs)
-    U = waves.shapes[dofs]
+    L = np.asarray(loads)
+    if L.ndim == 1:
+        L = unit_loads(ops, L)
+    projected = L.T @ waves.shapes
     phase = np.exp(-1j * waves.kappa * abs(x_m))
-    alpha = -1j * (U * phase) @ U.T
-    axial = np.isin(ops.free[dofs], ops.component_dofs[0])
+    alpha = -1j * (projected * phase) @ projected.T
+    axial_rows = np.zeros(ops.n_dofs, dtype=bool)
+    axial_rows[np.isin(ops.free, ops.component_dofs[0])] = True
+    axial = np.array([np.all(axial_rows[np.nonzero(col)[0]]) for col in L.T])
     p = np.where(axial, -1.0, 1.0)
     mirrored = p[:, None] * alpha * p[None, :]
     if x_m > 0:
@@ -324,16 +336,26 @@ class ReducedWaveguide:
     M: np.ndarray
 
 
-def reduce_waveguide(ops: WaveguideOperators, load_dofs: Sequence[int], n_modes: int = 60,
-                     kappas=(0.0, 2.0, 6.0, 20.0, 60.0, 200.0, 600.0, 2000.0, 1e4)) -> ReducedWaveguide:
+STATIC_KAPPAS = (0.0,) + tuple(np.geomspace(1.0, 1e5, 12))
+"""Wavenumbers (rad/m) of the static point-load responses in the reduced basis: up to 1e5 rad/m,
+so that the near field of a nodal load (decaying over an element) is represented."""
+
+
+def reduce_waveguide(ops: WaveguideOperators, loads, n_modes: int = 40,
+                     kappas: Sequence[float] = STATIC_KAPPAS) -> ReducedWaveguide:
     """Basis of ``n_modes`` section modes (kappa = 0) and the static responses to unit loads at
-    ``load_dofs`` for the wavenumbers ``kappas`` (rad/m); the reduced operators on it."""
+    ``loads`` (a load matrix (n_dofs, k) or free-DOF indices) for the wavenumbers ``kappas``
+    (rad/m); the reduced operators on it.
+
+    The point receptance at the load DOFs from all waves of the reduced model agrees with the
+    2.5D Fourier integral of the full model to about 1 % (tests/test_rail.py).
+    """
     K0r, K1r, K2r = ops.K0.real, ops.K1.real, ops.K2.real
     diag = ops.M.diagonal()
     M_reg = (ops.M + sp.diags(np.where(diag == 0, 1e-6 * diag.max(), 0.0))).tocsc()
     _, modes = sla.eigsh(K0r.tocsc(), k=min(n_modes, ops.n_dofs - 2), M=M_reg, sigma=-1.0, which="LM")
-    E = np.zeros((ops.n_dofs, len(load_dofs)))
-    E[np.asarray(load_dofs), np.arange(len(load_dofs))] = 1.0
+    E = np.asarray(loads, dtype=float)
+    E = unit_loads(ops, E.astype(int)) if E.ndim == 1 else E
     shift = (2 * np.pi) ** 2 * M_reg  # keeps K(0) regular for free rails
     statics = [sla.spsolve((K0r + k * K1r + k * k * K2r + shift).tocsc(), E) for k in kappas]
     V, _ = np.linalg.qr(np.hstack([modes] + [np.atleast_2d(s.T).T for s in statics]))
@@ -342,15 +364,17 @@ def reduce_waveguide(ops: WaveguideOperators, load_dofs: Sequence[int], n_modes:
 
 
 def all_waves(red: ReducedWaveguide, f_hz: float) -> WaveSet:
-    """Every positive-going wave of the reduced model at ``f_hz`` (Hz), shapes on the full free DOFs."""
+    """Every positive-going wave of the reduced model at ``f_hz`` (Hz), shapes on the full free DOFs.
+
+    The pencil is turned into a standard eigenproblem: with B = diag(I, K2) the matrix B^-1 A is
+    [[0, I], [-K2^-1 (K0 - w^2 M), -K2^-1 K1]] (K2 is positive definite).
+    """
     import scipy.linalg as la
 
     m = red.K0.shape[0]
-    A0 = red.K0 - (2 * np.pi * f_hz) ** 2 * red.M
-    Z, I = np.zeros((m, m)), np.eye(m)
-    A = np.block([[Z, I], [-A0, -red.K1]])
-    B = np.block([[I, Z], [Z, red.K2]])
-    kappa, vecs = la.eig(A, B)
+    G0, GM, G1 = la.solve(red.K2, red.K0), la.solve(red.K2, red.M), la.solve(red.K2, red.K1)
+    C = np.block([[np.zeros((m, m)), np.eye(m)], [-(G0 - (2 * np.pi * f_hz) ** 2 * GM), -G1]])
+    kappa, vecs = la.eig(C, check_finite=False)
     plus = kappa.imag < 0
     kappa, U = kappa[plus], vecs[:m, plus]
     norm = np.einsum("ij,ij->j", U, red.K1 @ U + 2 * kappa * (red.K2 @ U))

@@ -15,7 +15,7 @@ from femodal.rail import PadSpec, RailSpec, RAIL_STEEL, pad_stiffness_per_length
 from femodal.rail_job import build_rail_model
 from femodal.rail_waves import label_shapes, physical_receptance
 from femodal.track import Beam, timoshenko_wavenumbers
-from femodal.waveguide import free_waves, point_receptance, section_cut_ons
+from femodal.waveguide import all_waves, free_waves, point_receptance, reduce_waveguide, section_cut_ons, unit_loads
 
 PAD = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
 COARSE = MeshSpec(size_m=0.03, tread_size_m=0.03)
@@ -108,14 +108,16 @@ def test_transfer_receptance_is_reciprocal(on_pads):
     ops = on_pads.operators
     ws = free_waves(ops, 1200.0, 24)
     node = int(on_pads.point_nodes[1])
-    ahead, behind = physical_receptance(ops, ws, node, 0.5), physical_receptance(ops, ws, node, -0.5)
+    loads = unit_loads(ops, [ops.dof(node, c) for c in range(3)])
+    ahead, behind = physical_receptance(ops, ws, loads, 0.5), physical_receptance(ops, ws, loads, -0.5)
     np.testing.assert_allclose(ahead, behind.T, atol=1e-12 * np.abs(ahead).max())
-    point = physical_receptance(ops, ws, node, 0.0)
+    point = physical_receptance(ops, ws, loads, 0.0)
     np.testing.assert_allclose(point, point.T, atol=1e-12 * np.abs(point).max())
 
 
 def test_residue_sum_of_all_waves_equals_the_fourier_integral():
-    """The wave superposition (physics.md section 13) against the 2.5D Fourier integral, within 5 %."""
+    """The wave superposition (physics.md section 13) against the 2.5D Fourier integral, within 5 %:
+    all waves of the full model (dense) and all waves of the reduced model that the rail job uses."""
     model = build_rail_model(RailSpec(pad=PAD), COARSE)
     ops = model.operators
     n = ops.n_dofs
@@ -138,6 +140,11 @@ def test_residue_sum_of_all_waves_equals_the_fourier_integral():
              + quad_vec(g, edge, np.inf, epsrel=1e-6)[0] + quad_vec(g, -np.inf, -edge, epsrel=1e-6)[0])
     fourier = (total / (2 * np.pi)).reshape(2, 2)
     np.testing.assert_allclose(residues, fourier, rtol=0.05)
+    loads = [ops.dof(int(node), c) for node in model.point_nodes for c in range(3)]
+    reduced = point_receptance(ops, all_waves(reduce_waveguide(ops, loads), f_hz), dofs)
+    np.testing.assert_allclose(reduced, fourier, rtol=0.05)
+    truncated = point_receptance(ops, free_waves(ops, f_hz, 12), dofs)
+    assert np.abs(truncated - fourier).max() > 0.2 * np.abs(fourier).max()  # why the near field is needed
 
 
 def test_rail_cli_help_and_bad_input(tmp_path, capsys):
@@ -157,3 +164,26 @@ def test_rail_job_writes_its_files(tmp_path):
                    "[solve]\nf_min_hz = 100.0\nf_max_hz = 2000.0\nn_frequencies = 12\n")
     assert main(["rail", str(cfg), "--out", str(tmp_path / "out"), "--quiet"]) == 0
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["cut_ons.csv", "dispersion.csv", "mobility.csv", "rail.h5"]
+
+
+def test_safe_and_timoshenko_agree_between_300_hz_and_1500_hz():
+    """Vertical point mobility at the head centre within 2 dB of the Timoshenko beam on the same
+    pad (one layer) and on the two-layer track of physics.md section 12 (sleepers decouple above ~300 Hz)."""
+    from femodal.rail import patch_loads
+    from femodal.track import DING_VERTICAL_SUPPORT, Support, point_mobility, timoshenko_receptance
+    from femodal.waveguide import all_waves, reduce_waveguide
+
+    spec = RailSpec(pad=PAD)
+    model = build_rail_model(spec, MeshSpec(size_m=0.02, tread_size_m=0.005, tread_band_m=0.02))
+    ops = model.operators
+    loads = patch_loads(ops, model.section_mesh, 0.0, spec.load_half_width_m)
+    reduced = reduce_waveguide(ops, loads)
+    p = model.properties
+    beam = Beam(E=RAIL_STEEL.E, nu=RAIL_STEEL.nu, rho=RAIL_STEEL.rho, area_m2=p.area_m2, I_m4=p.I_yy_m4,
+                shear_coefficient=0.4, loss_factor=spec.loss_factor)
+    one_layer = Support(pad_n_per_m2=PAD.stiffness_per_length, pad_loss_factor=PAD.loss_factor)
+    for f in (300.0, 500.0, 800.0, 1200.0, 1500.0):
+        safe = 2j * np.pi * f * physical_receptance(ops, all_waves(reduced, f), loads)[2, 2]
+        for support in (one_layer, DING_VERTICAL_SUPPORT):
+            beam_y = point_mobility(timoshenko_receptance(beam, support, f)[0], f)[0]
+            assert abs(20 * np.log10(abs(safe) / abs(beam_y))) < 2.0, f
