@@ -19,6 +19,7 @@ import numpy as np
 from shapely.geometry import LineString
 
 from .assemble import HarmonicOperators
+from .errors import InputError
 from .geometry import Section, outline_polygon
 
 __all__ = ["ModeClass", "classify_mode", "radial_midline", "count_nodal_circles", "unique_labels", "FamilyRule", "family_rule_for"]
@@ -140,7 +141,5 @@ def family_rule_for(section: Section, rule: str = "auto") -> FamilyRule:
     if rule == "auto":
         return "contact" if len(set(section.materials)) > 1 else "energy"
     if rule not in ("energy", "contact"):
-        from .errors import InputError
-
         raise InputError(f"family_rule = '{rule}' is not known; use 'auto', 'energy' or 'contact'.")
     return rule  # type: ignore[return-value]

@@ -145,7 +145,7 @@ def solve_modal_basis(
         contact_share=np.array([r[2].contact_share for r in rows]).reshape(-1, 3),
         shapes=np.array([r[4] for r in rows]).reshape(len(rows), -1, 3),
         nodes=section_mesh.nodes.copy(),
-        triangles=section_mesh.mesh.t.T.copy() if section_mesh.mesh.t.shape[0] == 6 else _p2_triangles(ops),
+        triangles=_p2_triangles(ops),
         contact_point=np.asarray(section.contact_point, dtype=float),
         contact_node=node,
         contact_psi=np.array([r[3] for r in rows]).reshape(-1, 6),
