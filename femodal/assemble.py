@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Literal, Mapping
 
 import numpy as np
@@ -60,7 +61,7 @@ class HarmonicOperators:
     fixed_dofs: np.ndarray
     boundary: str
 
-    @property
+    @cached_property
     def probe_basis(self) -> Basis:
         """A scalar P2 basis on the straight-sided twin mesh, for point evaluation.
 

@@ -34,7 +34,7 @@ from .errors import InputError
 from .geometry import BoundaryPart, Region, Section, read_outline_csv, validate_outline, validate_section
 from .materials import STEEL, Material
 from .mesh import MeshSpec
-from .wheel import WheelDesign, build_wheel_section
+from .wheel import SHIPPED_PROFILES, WheelDesign, build_wheel_section
 
 __all__ = ["SolveOptions", "WheelJob", "load_job", "parse_job", "read_toml", "EXAMPLE_CONFIG"]
 
@@ -151,7 +151,7 @@ def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
     if "wheel" in data:
         table = dict(data["wheel"])
         material = _material(table.pop("material"), "wheel", "wheel.material") if "material" in table else STEEL
-        if "profile" in table and not str(table["profile"]).isidentifier():
+        if "profile" in table and table["profile"] not in SHIPPED_PROFILES:
             table["profile"] = str((base / table["profile"]).resolve())
         design = dataclasses.replace(_build(WheelDesign, table, "wheel", skip=("material",)), material=material)
         section = build_wheel_section(design)

@@ -23,7 +23,7 @@ from .mesh import MeshSpec, SectionMesh, mesh_section
 
 __all__ = [
     "RAIL_STEEL", "PadSpec", "RailSpec", "SectionProperties", "SHIPPED_RAILS", "rail_outline", "build_rail_section",
-    "section_properties", "pad_stiffness_per_length", "calibrate_pad", "patch_loads",
+    "section_properties", "pad_stiffness_per_length", "calibrate_pad", "patch_loads", "crown_points",
 ]
 
 _RAIL_DIR = Path(__file__).resolve().parent.parent / "meshes" / "rails"
@@ -142,7 +142,7 @@ class SectionProperties:
     mass_per_length_kg_m: float
 
 
-def _crown_points(outline: np.ndarray, y_positions) -> np.ndarray:
+def crown_points(outline: np.ndarray, y_positions) -> np.ndarray:
     """Points of the top of the head at the lateral positions ``y_positions`` (m)."""
     z_top = outline[:, 1].max()
     crown = outline[outline[:, 1] > z_top - 0.01]
@@ -165,7 +165,7 @@ def rail_outline(name: str, crown_y_m=(0.0,)) -> np.ndarray:
     # measured outlines have sub-millimetre point spacing; fewer points give a mesh sized by MeshSpec
     # alone. The ends of the foot's flat underside stay vertices (the pad is attached there).
     y0, y1, z_foot = _foot_flat(outline)
-    keep = np.vstack([[[y0, z_foot], [y1, z_foot]], _crown_points(outline, crown_y_m)])
+    keep = np.vstack([[[y0, z_foot], [y1, z_foot]], crown_points(outline, crown_y_m)])
     simplified = simplify_outline(outline, OUTLINE_SIMPLIFY_M, keep=keep)
     return validate_outline(np.vstack([simplified, simplified[:1]]), where=f"rail outline '{name}'", half_plane=False)
 
@@ -200,7 +200,7 @@ def build_rail_section(spec: RailSpec, pad_material: Material | None = None) -> 
         box = np.array([[y0, z_foot - t], [y1, z_foot - t], [y1, z_foot], [y0, z_foot]])
         regions.append(Region(name="pad", outline=box, material=material.name))
         parts.append(BoundaryPart(name="pad_base", points=np.array([[y0, z_foot - t], [y1, z_foot - t]])))
-    y_top, z_crown = _crown_points(outline, spec.response_y_m[:1])[0]
+    y_top, z_crown = crown_points(outline, spec.response_y_m[:1])[0]
     section = Section(regions=tuple(regions), materials=materials, parts=tuple(parts), contact_point=(float(y_top), float(z_crown)),
                       refine_parts=("head",), axisymmetric=False)
     return validate_section(section)

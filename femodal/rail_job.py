@@ -25,7 +25,10 @@ from .config import _build, _material, _strict, read_toml
 from .errors import InputError
 from .files import atomic_write
 from .mesh import MeshSpec, SectionMesh, mesh_section
-from .rail import PadSpec, RailSpec, RAIL_STEEL, SectionProperties, build_rail_section, calibrate_pad, patch_loads, section_properties
+from .rail import (
+    PadSpec, RailSpec, RAIL_STEEL, SHIPPED_RAILS, SectionProperties, build_rail_section, calibrate_pad, crown_points,
+    patch_loads, section_properties,
+)
 from .rail_waves import contact_rotation, label_shapes, physical_receptance
 from .waveguide import (
     Branch, WaveguideOperators, all_waves, assemble_waveguide, decay_rate_db_per_m, free_waves, reduce_waveguide,
@@ -111,7 +114,7 @@ def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
     _strict(data, ["rail", "pad", "mesh", "solve"], "top level")
     table = dict(data.get("rail", {}))
     material = _material(table.pop("material"), "rail_steel", "rail.material") if "material" in table else RAIL_STEEL
-    if "outline" in table and not str(table["outline"]).replace("E", "").isalnum():
+    if "outline" in table and table["outline"] not in SHIPPED_RAILS:
         table["outline"] = str((base / table["outline"]).resolve())
     if "response_y_m" in table:
         table["response_y_m"] = tuple(float(v) for v in table["response_y_m"])
@@ -140,8 +143,7 @@ def build_rail_model(spec: RailSpec, mesh: MeshSpec = MeshSpec(size_m=0.02, trea
         pad_modulus = materials["pad"].E
     ops = assemble_waveguide(section_mesh, materials, losses, fixed_part="pad_base" if spec.pad else None)
     outline = section.regions[0].outline
-    crown = outline[outline[:, 1] > outline[:, 1].max() - 0.01]
-    points = np.array([[y, np.interp(y, *crown[np.argsort(crown[:, 0])].T)] for y in spec.response_y_m])
+    points = crown_points(outline, spec.response_y_m)
     distance, nodes = cKDTree(section_mesh.nodes).query(points)
     if np.any(distance > 1e-9):
         raise InputError("response points are not mesh nodes; check rail.response_y_m.")

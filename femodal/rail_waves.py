@@ -21,8 +21,7 @@ RIGID_SHARE = 0.7
 
 def _nodal(ops: WaveguideOperators, shapes: np.ndarray) -> np.ndarray:
     """Shapes on the free DOFs -> array (n_nodes, 3, n_shapes) of (U_x, U_y, U_z), fixed DOFs zero."""
-    full = np.zeros((ops.basis.N, shapes.shape[1]), dtype=complex)
-    full[ops.free] = shapes
+    full = ops.to_full(shapes.astype(complex))
     out = np.stack([full[d] for d in ops.component_dofs], axis=1)
     out[:, 0] *= -1j  # U_x = -i U~_x
     return out
@@ -30,9 +29,7 @@ def _nodal(ops: WaveguideOperators, shapes: np.ndarray) -> np.ndarray:
 
 def _lumped_mass(ops: WaveguideOperators) -> np.ndarray:
     """Diagonal (HRZ) lumped mass per mesh node, shape (n_nodes,); P2 row sums vanish at vertices."""
-    full = np.zeros(ops.basis.N)
-    full[ops.free] = ops.M.diagonal()
-    return full[ops.component_dofs[1]]
+    return ops.to_full(ops.M.diagonal())[ops.component_dofs[1]]
 
 
 def _parity(ops: WaveguideOperators, shapes: np.ndarray, rail_nodes: np.ndarray, outline: np.ndarray) -> np.ndarray:
@@ -48,9 +45,7 @@ def _parity(ops: WaveguideOperators, shapes: np.ndarray, rail_nodes: np.ndarray,
     keep = contains_xy(inner, yz[:, 0], yz[:, 1]) & contains_xy(inner, -yz[:, 0], yz[:, 1]) & (np.abs(yz[:, 0]) > 1e-3)
     pts, mirrored = yz[keep], yz[keep] * np.array([-1.0, 1.0])
     P, Pm = twin.probes(pts.T), twin.probes(mirrored.T)
-    full = np.zeros((ops.basis.N, shapes.shape[1]), dtype=complex)
-    full[ops.free] = shapes
-    uz = full[ops.component_dofs[2]]
+    uz = ops.to_full(shapes.astype(complex))[ops.component_dofs[2]]
     a, b = P @ uz, Pm @ uz
     return np.real(np.sum(a * b.conj(), axis=0)) / np.maximum(np.sum(np.abs(a) ** 2, axis=0), 1e-300)
 

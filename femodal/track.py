@@ -97,13 +97,18 @@ def timoshenko_wavenumbers(beam: Beam, support: Support | None, f_hz) -> tuple[n
     return np.where(swap, k2, k1), np.where(swap, k1, k2)
 
 
-def timoshenko_receptance(beam: Beam, support: Support | None, f_hz) -> tuple[np.ndarray, np.ndarray]:
-    """Point force receptance (m/N) and moment receptance (rad/(N m)) at the load, shape (n_f,) each."""
+def _waves(beam: Beam, support: Support | None, f_hz):
+    """kGA, EI, the two wavenumbers and d_j = rho I w^2 - kGA - EI k_j^2 (physics.md section 12)."""
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
-    E, kGA, rA, rI = _parts(beam)
+    E, kGA, _, rI = _parts(beam)
     EI = E * beam.I_m4
     k1, k2 = timoshenko_wavenumbers(beam, support, f_hz)
-    d1, d2 = rI * omega**2 - kGA - EI * k1**2, rI * omega**2 - kGA - EI * k2**2
+    return kGA, EI, k1, k2, rI * omega**2 - kGA - EI * k1**2, rI * omega**2 - kGA - EI * k2**2
+
+
+def timoshenko_receptance(beam: Beam, support: Support | None, f_hz) -> tuple[np.ndarray, np.ndarray]:
+    """Point force receptance (m/N) and moment receptance (rad/(N m)) at the load, shape (n_f,) each."""
+    kGA, EI, k1, k2, d1, d2 = _waves(beam, support, f_hz)
     force = 1j / (2 * kGA * EI * (k1**2 - k2**2)) * (d1 / k1 - d2 / k2)
     b1, b2 = 1j * k1 * kGA / d1, 1j * k2 * kGA / d2
     moment = -1j * (b1 - b2) / (2 * EI * (k1 * b1 - k2 * b2))
@@ -112,11 +117,7 @@ def timoshenko_receptance(beam: Beam, support: Support | None, f_hz) -> tuple[np
 
 def timoshenko_transfer_receptance(beam: Beam, support: Support | None, f_hz, x_m: float) -> np.ndarray:
     """Deflection at distance x_m (m) per point force at 0, m/N (physics.md section 12)."""
-    omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
-    E, kGA, rA, rI = _parts(beam)
-    EI = E * beam.I_m4
-    k1, k2 = timoshenko_wavenumbers(beam, support, f_hz)
-    d1, d2 = rI * omega**2 - kGA - EI * k1**2, rI * omega**2 - kGA - EI * k2**2
+    kGA, EI, k1, k2, d1, d2 = _waves(beam, support, f_hz)
     A1 = -1j * d1 / (2 * kGA * k1 * (d1 - d2))
     A2 = 1j * d2 / (2 * kGA * k2 * (d1 - d2))
     x = abs(x_m)

@@ -13,6 +13,7 @@ the whole iteration. The positive-going set has Im kappa < 0.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -61,6 +62,17 @@ class WaveguideOperators:
     @property
     def n_dofs(self) -> int:
         return len(self.free)
+
+    @cached_property
+    def axial_mask(self) -> np.ndarray:
+        """True for the free DOFs that are axial (U~_x) components, shape (n_dofs,)."""
+        return np.isin(self.free, self.component_dofs[0])
+
+    def to_full(self, shapes: np.ndarray) -> np.ndarray:
+        """Free-DOF vectors (n_dofs, k) -> full-basis vectors (N, k), fixed DOFs zero."""
+        full = np.zeros((self.basis.N,) + shapes.shape[1:], dtype=shapes.dtype)
+        full[self.free] = shapes
+        return full
 
     def dof(self, node: int, component: int) -> int:
         """Position in the free-DOF vector of ``component`` (0 x, 1 y, 2 z) at mesh ``node``."""
@@ -194,9 +206,7 @@ def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float 
     projected = L.T @ waves.shapes
     phase = np.exp(-1j * waves.kappa * abs(x_m))
     alpha = -1j * (projected * phase) @ projected.T
-    axial_rows = np.zeros(ops.n_dofs, dtype=bool)
-    axial_rows[np.isin(ops.free, ops.component_dofs[0])] = True
-    axial = np.array([np.all(axial_rows[np.nonzero(col)[0]]) for col in L.T])
+    axial = np.array([np.all(ops.axial_mask[np.nonzero(col)[0]]) for col in L.T])
     p = np.where(axial, -1.0, 1.0)
     mirrored = p[:, None] * alpha * p[None, :]
     if x_m > 0:
@@ -335,6 +345,13 @@ class ReducedWaveguide:
     K2: np.ndarray
     M: np.ndarray
 
+    @cached_property
+    def companion_blocks(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """K2^-1 K0, K2^-1 M and K2^-1 K1, the frequency-independent parts of the companion matrix."""
+        import scipy.linalg as la
+
+        return la.solve(self.K2, self.K0), la.solve(self.K2, self.M), la.solve(self.K2, self.K1)
+
 
 STATIC_KAPPAS = (0.0,) + tuple(np.geomspace(1.0, 1e5, 12))
 """Wavenumbers (rad/m) of the static point-load responses in the reduced basis: up to 1e5 rad/m,
@@ -372,7 +389,7 @@ def all_waves(red: ReducedWaveguide, f_hz: float) -> WaveSet:
     import scipy.linalg as la
 
     m = red.K0.shape[0]
-    G0, GM, G1 = la.solve(red.K2, red.K0), la.solve(red.K2, red.M), la.solve(red.K2, red.K1)
+    G0, GM, G1 = red.companion_blocks
     C = np.block([[np.zeros((m, m)), np.eye(m)], [-(G0 - (2 * np.pi * f_hz) ** 2 * GM), -G1]])
     kappa, vecs = la.eig(C, check_finite=False)
     plus = kappa.imag < 0
