@@ -14,11 +14,11 @@ import time
 
 import numpy as np
 
-from femodal.rail_job import EXAMPLE_RAIL_CONFIG, load_rail_job, solve_rail
+from femodal.rail_job import example_rail_job, solve_rail
 
 
 def main() -> None:
-    job = load_rail_job(EXAMPLE_RAIL_CONFIG)
+    job = example_rail_job()
     t0 = time.perf_counter()
     result = solve_rail(job)
     seconds = time.perf_counter() - t0

@@ -34,11 +34,12 @@ from .errors import InputError
 from .geometry import BoundaryPart, Region, Section, read_outline_csv, validate_outline, validate_section
 from .materials import STEEL, Material
 from .mesh import MeshSpec
-from .wheel import SHIPPED_PROFILES, WheelDesign, build_wheel_section
+from .wheel import EXAMPLE_WHEEL, SHIPPED_PROFILES, WheelDesign, build_wheel_section
 
-__all__ = ["SolveOptions", "WheelJob", "load_job", "parse_job", "read_toml", "EXAMPLE_CONFIG"]
+__all__ = ["SolveOptions", "WheelJob", "load_job", "parse_job", "read_toml", "example_job", "EXAMPLE_CONFIG"]
 
 EXAMPLE_CONFIG = Path(__file__).resolve().parent.parent / "examples" / "wheel_920_s1002.toml"
+"""The example's TOML twin in a source checkout (not installed; :func:`example_job` is the built-in job)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -165,6 +166,11 @@ def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
             raise InputError(f"[damping] '{key}' = {value!r} must be a viscous damping ratio between 0 and 1.")
         damping[key] = float(value)
     return WheelJob(section=section, mesh=mesh, solve=solve, damping=damping, design=design)
+
+
+def example_job() -> WheelJob:
+    """The built-in example: the 920 mm S1002 wheel with default mesh and solve options."""
+    return WheelJob(section=build_wheel_section(EXAMPLE_WHEEL), design=EXAMPLE_WHEEL)
 
 
 def read_toml(path: str | Path) -> dict:

@@ -36,9 +36,10 @@ from .waveguide import (
 )
 
 __all__ = ["RailSolve", "RailJob", "RailModel", "RailResult", "parse_rail_job", "load_rail_job", "build_rail_model",
-           "solve_rail", "write_rail_results", "EXAMPLE_RAIL_CONFIG"]
+           "solve_rail", "write_rail_results", "example_rail_job", "EXAMPLE_RAIL_CONFIG"]
 
 EXAMPLE_RAIL_CONFIG = Path(__file__).resolve().parent.parent / "examples" / "rail_60e1_pads.toml"
+"""The example's TOML twin in a source checkout (not installed; :func:`example_rail_job` is the built-in job)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -123,6 +124,12 @@ def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
     mesh_table = dict(data.get("mesh", {}))
     mesh = _build(MeshSpec, {"size_m": 0.02, "tread_size_m": 0.005, "tread_band_m": 0.02, **data.get("mesh", {})}, "mesh")
     return RailJob(spec=spec, mesh=mesh, solve=_build(RailSolve, data.get("solve", {}), "solve"))
+
+
+def example_rail_job() -> RailJob:
+    """The built-in example: 60E1 on 100 MN/m pads every 0.6 m, contact angle 3.5 degrees."""
+    pad = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
+    return RailJob(spec=RailSpec(pad=pad), solve=RailSolve(contact_angle_deg=3.5))
 
 
 def load_rail_job(path: str | Path) -> RailJob:

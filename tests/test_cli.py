@@ -68,3 +68,13 @@ def test_console_script_exit_code(tmp_path):
     result = subprocess.run([sys.executable, "-m", "femodal.cli", "wheel", str(tmp_path / "missing.toml")],
                             capture_output=True, text=True)
     assert result.returncode == 2 and "cannot be read" in result.stderr
+
+
+def test_examples_on_disk_are_the_built_in_jobs():
+    """`--example` needs no file (examples/ is not installed); the TOML twins must stay identical."""
+    from femodal.config import EXAMPLE_CONFIG, example_job, load_job
+    from femodal.rail_job import EXAMPLE_RAIL_CONFIG, example_rail_job, load_rail_job
+
+    wheel, built_in = load_job(EXAMPLE_CONFIG), example_job()
+    assert (wheel.design, wheel.mesh, wheel.solve, dict(wheel.damping)) == (built_in.design, built_in.mesh, built_in.solve, {})
+    assert load_rail_job(EXAMPLE_RAIL_CONFIG) == example_rail_job()

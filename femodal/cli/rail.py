@@ -21,8 +21,8 @@ from rich.console import Console
 from rich.progress import Progress
 from rich.table import Table
 
-from .common import config_path
-from ..rail_job import EXAMPLE_RAIL_CONFIG, load_rail_job, solve_rail, write_rail_results
+from .common import job_from_args
+from ..rail_job import example_rail_job, load_rail_job, solve_rail, write_rail_results
 
 __all__ = ["add_parser", "run"]
 
@@ -37,8 +37,7 @@ def add_parser(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    path = config_path(args, EXAMPLE_RAIL_CONFIG)
-    job = load_rail_job(path)
+    job, name = job_from_args(args, example_rail_job, load_rail_job)
     console = Console(stderr=True)
     with Progress(console=console, transient=True, disable=args.quiet) as progress:
         task = progress.add_task("solving frequencies", total=job.solve.n_frequencies)
@@ -46,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     files = write_rail_results(result, args.out)
     if not args.quiet:
-        table = Table(title=f"{path.name}: cut-on frequencies (kappa = 0)")
+        table = Table(title=f"{name}: cut-on frequencies (kappa = 0)")
         table.add_column("f [Hz]", justify="right")
         table.add_column("wave")
         for f, label in zip(result.cut_on_hz, result.cut_on_labels):

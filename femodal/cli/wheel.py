@@ -18,8 +18,8 @@ from rich.console import Console
 from rich.progress import Progress
 from rich.table import Table
 
-from ..config import EXAMPLE_CONFIG, load_job
-from .common import config_path
+from ..config import example_job, load_job
+from .common import job_from_args
 from ..pipeline import run_wheel
 
 __all__ = ["add_parser", "run"]
@@ -47,13 +47,12 @@ def mode_table(basis, title: str) -> Table:
 
 
 def run(args: argparse.Namespace) -> int:
-    path = config_path(args, EXAMPLE_CONFIG)
-    job = load_job(path)
+    job, name = job_from_args(args, example_job, load_job)
     console = Console(stderr=True)
     with Progress(console=console, transient=True, disable=args.quiet) as progress:
         task = progress.add_task("solving harmonics", total=job.solve.n_max + 1)
         result = run_wheel(job, args.out, progress=lambda n: progress.update(task, advance=1))
     if not args.quiet:
-        Console().print(mode_table(result.basis, f"{path.name}: {result.basis.n_modes} modes below {job.solve.f_max_hz:g} Hz"))
+        Console().print(mode_table(result.basis, f"{name}: {result.basis.n_modes} modes below {job.solve.f_max_hz:g} Hz"))
     console.print(f"wrote {', '.join(str(f) for f in result.files)}")
     return 0
