@@ -33,12 +33,16 @@ __all__ = [
     "doublet_frequencies",
     "direct_mobility",
     "DIRECTIONS",
+    "contact_frame",
+    "direction_indices",
 ]
 
 DIRECTIONS = (1, 2, 3, 6)
 
 
-def _frame(side: Side, offset_m, contact_angle_deg: float) -> np.ndarray:
+def contact_frame(side: Side, offset_m, contact_angle_deg: float) -> np.ndarray:
+    """6 x 6 map from cylindrical (u_r, u_theta, u_z, beta_r, beta_theta, beta_z) to contact indices
+    1..6 at a point offset by ``offset_m`` (metres) and rotated by ``contact_angle_deg``."""
     return contact_transform(offset_m, contact_angle_deg) @ cylindrical_to_contact(side)
 
 
@@ -48,7 +52,7 @@ def contact_shapes(basis: ModalBasis, side: Side = "right", offset_m=(0.0, 0.0, 
     ``offset_m`` = (l1, l2, l3) in metres in the nominal contact frame, ``contact_angle_deg``
     in degrees (physics.md section 5).
     """
-    return basis.contact_psi @ _frame(side, offset_m, contact_angle_deg).T
+    return basis.contact_psi @ contact_frame(side, offset_m, contact_angle_deg).T
 
 
 def wave_shapes(basis: ModalBasis, side: Side = "right", offset_m=(0.0, 0.0, 0.0), contact_angle_deg: float = 0.0) -> np.ndarray:
@@ -56,7 +60,7 @@ def wave_shapes(basis: ModalBasis, side: Side = "right", offset_m=(0.0, 0.0, 0.0
     C = cylindrical_to_contact(side)
     psi = basis.contact_psi @ C.T
     a = psi * TYPE_I + 1j * psi * TYPE_II
-    return (a @ C) @ _frame(side, offset_m, contact_angle_deg).T
+    return (a @ C) @ contact_frame(side, offset_m, contact_angle_deg).T
 
 
 def rotation_rate(speed_m_s: float, radius_m: float, side: Side = "right") -> float:
@@ -73,7 +77,8 @@ def doublet_frequencies(f_hz, n, speed_m_s: float, radius_m: float) -> tuple[np.
     return f - split, f + split
 
 
-def _indices(directions: Sequence[int]) -> np.ndarray:
+def direction_indices(directions: Sequence[int]) -> np.ndarray:
+    """Zero-based positions of contact directions 1..6 (checked)."""
     bad = [d for d in directions if d not in (1, 2, 3, 4, 5, 6)]
     if bad:
         raise InputError(f"directions {bad} are not contact indices; use 1..6 (1, 2, 3 translations, 6 spin).")
@@ -119,7 +124,7 @@ def mobility(
         Complex, shape (n_freq, len(directions), len(directions)); m/(s N), rad/(s N m)
         for spin, 1/(s N) for the mixed terms.
     """
-    idx = _indices(directions)
+    idx = direction_indices(directions)
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
     zeta = basis.damping_ratio if damping_ratio is None else np.asarray(damping_ratio, dtype=float)
     wn = 2 * np.pi * basis.f_hz
@@ -145,7 +150,7 @@ def mobility(
         A0 = A[~pair].real + A[~pair].imag  # n = 0 modes carry one type only
         Y += np.einsum("fk,kj,kl->fjl", inverse_d(0.0)[:, ~pair] / mass[~pair], A0, A0)
     if residual and basis.residual_flexibility is not None:
-        T = _frame(side, offset_m, contact_angle_deg)
+        T = contact_frame(side, offset_m, contact_angle_deg)
         Y += (T @ basis.residual_flexibility @ T.T)[np.ix_(idx, idx)][None]
     return 1j * w[:, :, None] * Y
 
@@ -166,7 +171,7 @@ def direct_mobility(
     ``observation(n)`` (the (6, n_dofs) operator of :func:`observation_operator`), same-type
     pairs only (type I loads excite the S family, type II the A family). Shape as :func:`mobility`.
     """
-    idx = _indices(directions)
+    idx = direction_indices(directions)
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
     C = cylindrical_to_contact(side)
     free = ops.free_dofs

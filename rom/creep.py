@@ -16,7 +16,8 @@ import numpy as np
 
 from femodal.errors import InputError
 
-__all__ = ["kalker_coefficients", "CreepContact", "vermeulen_johnson", "huang_falling", "huang_creep", "polach_friction"]
+__all__ = ["kalker_coefficients", "CreepContact", "vermeulen_johnson", "huang_falling", "huang_creep", "polach_friction",
+           "vj_huang_law"]
 
 _TABLE = Path(__file__).resolve().parent / "data" / "kalker_coefficients.csv"
 
@@ -125,3 +126,22 @@ def polach_friction(gamma1, gamma2, speed_m_s: float, mu0: float, A: float, B_s_
     mu = mu0 * ((1 - A) * e + A)
     scale = -mu0 * (1 - A) * B_s_per_m * speed_m_s * e / np.where(total > 0, total, 1.0)
     return mu, np.stack([scale * g1, scale * g2])
+
+
+def vj_huang_law(contact: CreepContact, lambda_f: float = 0.0, kappa: float = 0.005):
+    """A creep law ``law(gamma (3,), N) -> (mu1, mu2, mu6)``: Vermeulen-Johnson in (gamma1, gamma2)
+    times Huang's falling factor of the total creepage, patch scaled by Hertz (a b ~ N^(2/3));
+    no spin (mu6 = 0). For the time-domain solver and :func:`rom.contacts.linearise_law`."""
+    base = contact.G * contact.a_m * contact.b_m / (contact.mu0 * contact.normal_load_n ** (2.0 / 3.0))
+
+    def law(gamma, normal_load_n):
+        if normal_load_n <= 0:
+            return np.zeros(3)
+        k = base / normal_load_n ** (1.0 / 3.0)  # G a b / (mu0 N) with a b ~ N^(2/3)
+        G1, G2 = k * contact.C11 * gamma[0], k * contact.C22 * gamma[1]
+        Gam = np.hypot(G1, G2)
+        ratio = 1.0 - Gam / 3.0 + Gam**2 / 27.0 if Gam < 3.0 else 1.0 / Gam
+        tau, _ = huang_falling(np.hypot(gamma[0], gamma[1]), lambda_f, kappa)
+        return np.array([-contact.mu0 * tau * ratio * G1, -contact.mu0 * tau * ratio * G2, 0.0])
+
+    return law

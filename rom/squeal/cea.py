@@ -1,0 +1,148 @@
+"""Complex eigenvalue analysis of wheel + rail + contacts (physics.md section 16), SI units.
+
+With wheel and rail modal models seen at every contact (outputs ``contact.d``), the relative
+displacement at contact c is ``du_c = P_c q``, ``P_c = [Phi_w,c, -Phi_r,c]``; the linearised
+contact force on the rail is ``F_c = Kc_c du_c + Cc_c du_c'`` (rom.contacts.tangential_matrices);
+the wheel receives -F_c. Summing over the contacts:
+
+    q'' + (C + sum P_c^T Cc_c P_c) q' + (K + sum P_c^T Kc_c P_c) q = 0.
+
+With a rigid rail and two wheel modes this is the two-mode model of section 14.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Sequence
+
+import numpy as np
+from scipy.linalg import block_diag
+
+from ..contacts import ContactPoint, output_names, tangential_matrices
+from ..statespace import ModalModel
+from .sources import DIRECTIONS, shapes_at
+
+__all__ = ["Instability", "CEAResult", "body_shapes", "coupled_matrices", "coupled_state_matrix", "complex_eigenvalues",
+           "max_growth_rates"]
+
+
+@dataclass(frozen=True)
+class Instability:
+    """One unstable root: frequency (Hz), growth rate sigma (1/s), equivalent damping ratio
+    -sigma/|s|, wheel-mode participation {label: share}, the rail's share, and the mechanism:
+
+    - ``"falling friction"``: the root is stable once the friction slopes are set to zero;
+    - ``"mode coupling"``: otherwise, when a second wheel mode carries >= 20 % of the wheel share;
+    - ``"wheel-rail coupling"``: otherwise (one wheel mode, constant friction, coupled through the rail).
+    """
+
+    f_hz: float
+    growth_rate: float
+    damping_ratio: float
+    wheel_participation: dict
+    rail_share: float
+    mechanism: str = ""
+
+
+@dataclass(frozen=True)
+class CEAResult:
+    """Eigenvalues (1/s) of the coupled system and its unstable roots."""
+
+    eigenvalues: np.ndarray
+    unstable: list[Instability]
+    contacts: tuple[ContactPoint, ...] = field(default=())
+
+    def to_dict(self) -> dict:
+        return {"unstable": [{"f_hz": u.f_hz, "growth_rate_per_s": u.growth_rate, "damping_ratio": u.damping_ratio,
+                              "mechanism": u.mechanism, "wheel_participation": u.wheel_participation,
+                              "rail_share": u.rail_share} for u in self.unstable],
+                "contacts": [c.name for c in self.contacts]}
+
+
+def body_shapes(model: ModalModel | None, contact: ContactPoint, n: int) -> np.ndarray:
+    """Shapes (4, n) of a body at a contact in directions (1, 2, 3, 6); zeros for a rigid (None) body."""
+    if model is None:
+        return np.zeros((4, n))
+    return shapes_at(model, output_names(contact.name, DIRECTIONS))
+
+
+def coupled_matrices(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]):
+    """(K, C) of the coupled second-order system in q = [q_wheel; q_rail]."""
+    nw, nr = wheel.n_modes, (rail.n_modes if rail is not None else 0)
+    K = block_diag(wheel.stiffness, rail.stiffness) if rail is not None else wheel.stiffness.copy()
+    C = block_diag(wheel.damping, rail.damping) if rail is not None else wheel.damping.copy()
+    for contact in contacts:
+        P = np.hstack([body_shapes(wheel, contact, nw), -body_shapes(rail, contact, nr)])
+        Kc, Cc = tangential_matrices(contact)
+        K = K + P.T @ Kc @ P
+        C = C + P.T @ Cc @ P
+    return K, C
+
+
+def coupled_state_matrix(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]) -> np.ndarray:
+    """State matrix A for x = [q'; q]."""
+    K, C = coupled_matrices(wheel, rail, contacts)
+    n = K.shape[0]
+    return np.block([[-C, -K], [np.eye(n), np.zeros((n, n))]])
+
+
+def _unstable(s: np.ndarray, tolerance: float, f_max_hz: float | None) -> np.ndarray:
+    keep = (s.real > tolerance * np.abs(s)) & (s.imag > 0)
+    if f_max_hz is not None:
+        keep &= s.imag <= 2 * np.pi * f_max_hz
+    return np.flatnonzero(keep)
+
+
+def _coupling_kind(share: dict) -> str:
+    shares = sorted(share.values(), reverse=True)
+    total = sum(shares) or 1.0
+    return "mode coupling" if len(shares) > 1 and shares[1] / total >= 0.2 else "wheel-rail coupling"
+
+
+def complex_eigenvalues(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint],
+                        tolerance: float = 1e-9, f_max_hz: float | None = None) -> CEAResult:
+    """Eigenvalues of the coupled system; roots with sigma > ``tolerance`` |s| and a positive
+    frequency up to ``f_max_hz`` (e.g. the ROM's band, leaving out pseudo-modes) are reported
+    with their modal participation (displacement part of the right eigenvector, physics.md
+    section 16) and mechanism (re-solved without friction slopes, as section 16 advises)."""
+    A = coupled_state_matrix(wheel, rail, contacts)
+    s, V = np.linalg.eig(A)
+    n = A.shape[0] // 2
+    nw = wheel.n_modes
+    constant = None
+    if any(np.any(np.asarray(c.dmu_dgamma) != 0) for c in contacts):
+        flat = [replace(c, dmu_dgamma=np.zeros((3, 3))) for c in contacts]
+        s0 = np.linalg.eigvals(coupled_state_matrix(wheel, rail, flat))
+        constant = s0[_unstable(s0, tolerance, f_max_hz)]
+    unstable = []
+    for k in _unstable(s, tolerance, f_max_hz):
+        q = np.abs(V[n:, k]) ** 2
+        q = q / q.sum()
+        share: dict[str, float] = {}
+        for i, label in enumerate(wheel.mode_labels):
+            key = label.split("/")[0]
+            share[key] = share.get(key, 0.0) + float(q[i])
+        share = {k_: v for k_, v in sorted(share.items(), key=lambda kv: -kv[1]) if v >= 0.01}
+        if constant is not None and not np.any(np.abs(constant.imag / s[k].imag - 1) < 0.01):
+            mechanism = "falling friction"
+        else:
+            mechanism = _coupling_kind(share)
+        unstable.append(Instability(f_hz=float(s[k].imag / (2 * np.pi)), growth_rate=float(s[k].real),
+                                    damping_ratio=float(-s[k].real / abs(s[k])), wheel_participation=share,
+                                    rail_share=float(q[nw:].sum()), mechanism=mechanism))
+    unstable.sort(key=lambda u: -u.growth_rate)
+    return CEAResult(eigenvalues=s, unstable=unstable, contacts=tuple(contacts))
+
+
+def max_growth_rates(wheel: ModalModel, rail: ModalModel | None, contact_sets: Sequence[Sequence[ContactPoint]],
+                     f_max_hz: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Largest growth rate (1/s) and its frequency (Hz) for each set of contacts (a parameter
+    sweep), from eigenvalues only; shape (n_sets,) each."""
+    growth = np.empty(len(contact_sets))
+    freq = np.empty(len(contact_sets))
+    for i, contacts in enumerate(contact_sets):
+        s = np.linalg.eigvals(coupled_state_matrix(wheel, rail, contacts))
+        s = s[(s.imag > 0) & ((s.imag <= 2 * np.pi * f_max_hz) if f_max_hz is not None else True)]
+        k = int(np.argmax(s.real))
+        growth[i], freq[i] = s[k].real, s[k].imag / (2 * np.pi)
+    return growth, freq

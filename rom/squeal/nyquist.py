@@ -1,0 +1,213 @@
+"""Frequency-domain (Nyquist) squeal model for one or several contact points (physics.md section 9).
+
+Generalisation to C contacts (documented here, physics.md writes one): stack each contact's
+tangential forces F_t = (F1, F2, F6) and normal forces F_n = F3 over the contacts. With the
+total mobility Y = Y^w + Y^r + Y^c between all contact DOFs (wheel and rail cross mobilities
+between the points included; Y^c = i w / k_H on each normal DOF), no normal sliding at any
+contact gives F_n = -Y_nn^-1 Y_nt F_t, so
+
+    V_t = G F_t,   G = Y_tt - Y_tn Y_nn^-1 Y_nt,
+    F_t = H1 V_t + R F_n  =>  F_t = Q F_t,   Q = H1 G + H2,   H2 = -R Y_nn^-1 Y_nt,
+
+with H1 = blockdiag(N0_c / V0 d mu_c / d gamma) and R = blockdiag(r_c) (3C x C). For C = 1 this
+is exactly section 9 (c^T = Y_3j / Y_33). The system is unstable when det(I - Q(i w)) encircles
+the origin (generalised Nyquist; the open loop is stable); in practice each eigenlocus q_k that
+crosses the real axis with Re q_k > 1 marks an unstable frequency with loop gain Re q_k.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from femodal.errors import InputError
+
+from ..contacts import ContactPoint
+from ..statespace import ModalModel
+from .sources import contact_outputs, mobility_at
+
+__all__ = ["frequency_grid", "encirclements", "open_loop", "eigenloci", "Crossing", "crossings", "NyquistResult",
+           "nyquist", "responsible_modes", "modal_frequencies_hz"]
+
+
+def frequency_grid(f_min_hz: float, f_max_hz: float, poles_hz=(), damping_ratios=(), n_base: int = 2000,
+                   n_pole: int = 41) -> np.ndarray:
+    """Log-spaced grid refined around lightly damped poles: n_pole points within about
+    +-75 half-bandwidths of each pole (physics.md section 3 asks for <= 1/10 of the bandwidth)."""
+    if not 0 < f_min_hz < f_max_hz:
+        raise InputError(f"frequency range {f_min_hz}..{f_max_hz} Hz must be positive and increasing.")
+    parts = [np.geomspace(f_min_hz, f_max_hz, n_base)]
+    u = np.sinh(np.linspace(-5.0, 5.0, n_pole))
+    for f, z in zip(np.atleast_1d(poles_hz), np.broadcast_to(np.atleast_1d(damping_ratios), np.shape(np.atleast_1d(poles_hz)))):
+        parts.append(f * (1.0 + max(float(z), 1e-6) * u))
+    f = np.unique(np.concatenate(parts))
+    return f[(f >= f_min_hz) & (f <= f_max_hz)]
+
+
+def encirclements(det_values: np.ndarray) -> int:
+    """Clockwise encirclements of 0 by det(I - Q(i w)) for w from -inf to inf, from samples over
+    w > 0 (conjugate symmetry doubles the half-line phase change): the number of unstable roots."""
+    phase = np.unwrap(np.angle(np.asarray(det_values)))
+    return int(np.round(-(phase[-1] - phase[0]) / np.pi))
+
+
+def _contact_indices(n_contacts: int) -> tuple[np.ndarray, np.ndarray]:
+    base = 4 * np.arange(n_contacts)[:, None]
+    return (base + np.array([0, 1, 3])).ravel(), (base + 2).ravel()
+
+
+def open_loop(Y: np.ndarray, contacts: Sequence[ContactPoint], f_hz) -> np.ndarray:
+    """Q(i w) = H1 G + H2 from the wheel-plus-rail mobility ``Y`` (n_f, 4C, 4C) between the contact
+    DOFs in solver order (contact-major, directions 1, 2, 3, 6); the contact springs are added
+    here. Returns shape (n_f, 3C, 3C)."""
+    C = len(contacts)
+    t, n = _contact_indices(C)
+    w = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
+    Y = np.array(Y, dtype=complex)
+    for c, contact in enumerate(contacts):
+        Y[:, 4 * c + 2, 4 * c + 2] += 1j * w / contact.k_hertz_n_per_m
+    Ytt, Ytn, Ynt, Ynn = Y[:, t][:, :, t], Y[:, t][:, :, n], Y[:, n][:, :, t], Y[:, n][:, :, n]
+    X = np.linalg.solve(Ynn, Ynt)  # Y_nn^-1 Y_nt, (n_f, C, 3C)
+    G = Ytt - Ytn @ X
+    H1 = np.zeros((3 * C, 3 * C))
+    R = np.zeros((3 * C, C))
+    for c, contact in enumerate(contacts):
+        H1[3 * c:3 * c + 3, 3 * c:3 * c + 3] = contact.normal_load_n / contact.speed_m_s * np.asarray(contact.dmu_dgamma)
+        R[3 * c:3 * c + 3, c] = contact.r
+    return H1[None] @ G - R[None] @ X
+
+
+def eigenloci(Q: np.ndarray) -> np.ndarray:
+    """Eigenvalues of Q over frequency, each column one locus followed by eigenvector continuity
+    (branches are not sorted by value, so they do not jump where they pass each other)."""
+    vals, vecs = np.linalg.eig(Q)
+    out = np.empty_like(vals)
+    out[0] = vals[0]
+    prev = vecs[0] / np.linalg.norm(vecs[0], axis=0)
+    for i in range(1, len(Q)):
+        v = vecs[i] / np.linalg.norm(vecs[i], axis=0)
+        _, cols = linear_sum_assignment(-np.abs(prev.conj().T @ v))
+        out[i] = vals[i][cols]
+        prev = v[:, cols]
+    return out
+
+
+@dataclass(frozen=True)
+class Crossing:
+    """A real-axis crossing of an eigenlocus: frequency (Hz), loop gain Re q, locus index, and
+    whether Im q goes from negative to positive (``upward``)."""
+
+    f_hz: float
+    loop_gain: float
+    locus: int
+    upward: bool
+
+    @property
+    def unstable(self) -> bool:
+        """Loop gain above one at zero phase (positive feedback)."""
+        return self.loop_gain > 1.0
+
+
+def crossings(loci: np.ndarray, f_hz: np.ndarray) -> list[Crossing]:
+    """All sign changes of Im q_k, linearly interpolated in frequency."""
+    out = []
+    for k in range(loci.shape[1]):
+        q = loci[:, k]
+        im = q.imag
+        idx = np.flatnonzero((im[:-1] == 0) | (np.sign(im[:-1]) * np.sign(im[1:]) < 0))
+        for i in idx:
+            s = im[i] / (im[i] - im[i + 1]) if im[i] != im[i + 1] else 0.0
+            out.append(Crossing(f_hz=float(f_hz[i] + s * (f_hz[i + 1] - f_hz[i])),
+                                loop_gain=float(q[i].real + s * (q[i + 1].real - q[i].real)), locus=k,
+                                upward=bool(im[i + 1] > im[i])))
+    return sorted(out, key=lambda c: c.f_hz)
+
+
+@dataclass(frozen=True)
+class NyquistResult:
+    """Result of :func:`nyquist`: the frequency grid (Hz), eigenloci (n_f, 3C), every crossing,
+    the unstable-root count from det(I - Q) over the band, and the responsible wheel modes per
+    unstable crossing (label lists, filled by :func:`responsible_modes`)."""
+
+    f_hz: np.ndarray
+    loci: np.ndarray
+    crossings: list[Crossing]
+    n_unstable_roots: int
+    contacts: tuple[ContactPoint, ...]
+    responsible: dict = field(default_factory=dict)
+
+    @property
+    def unstable(self) -> list[Crossing]:
+        """Crossings with loop gain above one."""
+        return [c for c in self.crossings if c.unstable]
+
+    def to_dict(self) -> dict:
+        return {"unstable": [{"f_hz": c.f_hz, "loop_gain": c.loop_gain, "locus": c.locus,
+                              "responsible_modes": self.responsible.get(round(c.f_hz, 6), [])} for c in self.unstable],
+                "n_unstable_roots": self.n_unstable_roots, "n_crossings": len(self.crossings),
+                "band_hz": [float(self.f_hz[0]), float(self.f_hz[-1])],
+                "contacts": [c.name for c in self.contacts]}
+
+
+def modal_frequencies_hz(model: ModalModel) -> tuple[np.ndarray, np.ndarray]:
+    """Approximate natural frequency (Hz) and damping ratio of each coordinate from the diagonals."""
+    k = np.clip(np.diag(model.stiffness), 0.0, None)
+    wn = np.sqrt(k)
+    return wn / (2 * np.pi), np.diag(model.damping) / (2 * np.maximum(wn, 1e-12))
+
+
+def _loop(wheel, rail, contacts, f):
+    names = contact_outputs(contacts)
+    Y = mobility_at(wheel, f, names)
+    if rail is not None:
+        Y = Y + mobility_at(rail, f, names)
+    return open_loop(Y, contacts, f)
+
+
+def nyquist(wheel, rail, contacts: Sequence[ContactPoint], f_min_hz: float, f_max_hz: float, *, n_base: int = 2000) -> NyquistResult:
+    """Eigenloci, crossings and unstable-root count of the squeal loop between ``f_min_hz`` and
+    ``f_max_hz``; ``wheel`` and ``rail`` are mobility sources (``rail=None``: rigid rail).
+
+    The grid is refined round the wheel's poles (rolling doublets included) when the wheel is
+    a ModalModel.
+    """
+    contacts = tuple(contacts)
+    poles, zetas = (), ()
+    if isinstance(wheel, ModalModel):
+        s = np.linalg.eigvals(np.block([[-wheel.damping, -wheel.stiffness], [np.eye(wheel.n_modes), np.zeros((wheel.n_modes,) * 2)]]))
+        s = s[s.imag > 0]
+        poles, zetas = np.abs(s.imag) / (2 * np.pi), np.maximum(-s.real / np.abs(s), 1e-6)
+    f = frequency_grid(f_min_hz, f_max_hz, poles, zetas, n_base=n_base)
+    Q = _loop(wheel, rail, contacts, f)
+    loci = eigenloci(Q)
+    det = np.linalg.det(np.eye(Q.shape[1])[None] - Q)
+    return NyquistResult(f_hz=f, loci=loci, crossings=crossings(loci, f), n_unstable_roots=encirclements(det),
+                         contacts=contacts)
+
+
+def responsible_modes(result: NyquistResult, wheel: ModalModel, rail, window: float = 0.3,
+                      tolerance: float = 0.03) -> NyquistResult:
+    """For each unstable crossing, the wheel modes whose removal removes it (the test of the
+    literature): candidates are modes within +-``window`` (relative) of the crossing frequency;
+    a mode is responsible when no unstable crossing stays within +-``tolerance`` of it."""
+    contacts = result.contacts
+    fw, _ = modal_frequencies_hz(wheel)
+    groups: dict[str, list[int]] = {}
+    for i, label in enumerate(wheel.mode_labels):
+        groups.setdefault(label.split("/")[0], []).append(i)
+    found = {}
+    for c in result.unstable:
+        names = []
+        for label, cols in groups.items():
+            if not np.any(np.abs(fw[cols] / c.f_hz - 1.0) < window):
+                continue
+            reduced = wheel.without(cols)
+            local = nyquist(reduced, rail, contacts, c.f_hz * (1 - 2 * tolerance), c.f_hz * (1 + 2 * tolerance), n_base=400)
+            if not any(abs(x.f_hz / c.f_hz - 1) < tolerance for x in local.unstable):
+                names.append(label)
+        found[round(c.f_hz, 6)] = names
+    return NyquistResult(f_hz=result.f_hz, loci=result.loci, crossings=result.crossings,
+                         n_unstable_roots=result.n_unstable_roots, contacts=contacts, responsible=found)

@@ -1,0 +1,157 @@
+"""Nonlinear time-domain integration of wheel + rail + contacts (physics.md section 10), SI units.
+
+State x = [q'; q] of the wheel and rail modal models. At each contact: compression
+d3 = u3_wheel - u3_rail, normal load N = N0 (1 + d3 / delta0)^(3/2) (Hertz, delta0 = 3 N0 / 2 k_H)
+or N0 + k_H d3, zero on loss of contact; creepages gamma = gamma0 + (v_rail - v_wheel) / V0 in
+directions 1, 2, 6; forces on the rail f_i = mu_i(gamma, N) N - mu_i(gamma0, N0) N0, f3 = N - N0
+(tangential contact rigid, so no algebraic loop). A stiff integrator (LSODA by default) copes
+with over-damped extra rail modes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from femodal.errors import InputError
+
+from ..contacts import ContactPoint, output_names
+from ..statespace import ModalModel
+from .cea import body_shapes
+from .sources import DIRECTIONS
+
+__all__ = ["NonlinearContact", "TimeHistory", "LimitCycle", "simulate", "limit_cycle"]
+
+
+@dataclass(frozen=True)
+class NonlinearContact:
+    """A contact point for the time domain: its geometry, k_H, N0 and V0 (``contact``), a creep law
+    ``law(gamma (3,), N) -> mu (3,)``, the steady creepages ``gamma0`` (gamma1, gamma2, gamma6) and
+    whether the normal spring is Hertzian (else linear)."""
+
+    contact: ContactPoint
+    law: Callable[[np.ndarray, float], np.ndarray]
+    gamma0: tuple[float, float, float]
+    hertz: bool = True
+
+
+@dataclass(frozen=True)
+class TimeHistory:
+    """Samples at times ``t`` (s): relative velocity wheel minus rail at each contact (n_t, 4C) in
+    directions (1, 2, 3, 6), relative displacement (n_t, 4C), normal loads (n_t, C) in N, and the
+    wheel's contact velocities (n_t, 4C)."""
+
+    t: np.ndarray
+    relative_velocity: np.ndarray
+    relative_displacement: np.ndarray
+    normal_load: np.ndarray
+    wheel_velocity: np.ndarray
+    wheel_displacement: np.ndarray
+
+
+@dataclass(frozen=True)
+class LimitCycle:
+    """Dominant frequency (Hz), wheel contact velocity amplitudes (m/s) lateral and normal, phase of
+    the normal relative to the lateral displacement (degrees), the envelope growth ratio (last
+    window RMS over the first), and the fraction of time in loss of contact."""
+
+    f_hz: float
+    lateral_amplitude: float
+    normal_amplitude: float
+    phase_deg: float
+    growth_ratio: float
+    contact_loss_fraction: float
+
+
+def _force(nc: NonlinearContact, du: np.ndarray, dv: np.ndarray, mu0N0: np.ndarray) -> np.ndarray:
+    c = nc.contact
+    N0 = c.normal_load_n
+    if nc.hertz:
+        delta0 = 1.5 * N0 / c.k_hertz_n_per_m
+        N = N0 * max(1.0 + du[2] / delta0, 0.0) ** 1.5
+    else:
+        N = max(N0 + c.k_hertz_n_per_m * du[2], 0.0)
+    F = np.empty(4)
+    if N <= 0.0:
+        F[[0, 1, 3]] = -mu0N0
+    else:
+        gamma = np.asarray(nc.gamma0) - dv[[0, 1, 3]] / c.speed_m_s
+        F[[0, 1, 3]] = np.asarray(nc.law(gamma, N)) * N - mu0N0
+    F[2] = N - N0
+    return F
+
+
+def simulate(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[NonlinearContact], t_end_s: float,
+             *, initial_velocity: float = 1e-4, sample_rate_hz: float = 20e3, method: str = "LSODA",
+             rtol: float = 1e-7, atol: float = 1e-13) -> TimeHistory:
+    """Integrate from rest with an initial modal velocity ``initial_velocity`` (same on every wheel
+    coordinate, m/s per kg^1/2) and sample at ``sample_rate_hz``."""
+    if not t_end_s > 0:
+        raise InputError(f"t_end_s = {t_end_s} must be positive (s).")
+    nw = wheel.n_modes
+    nr = rail.n_modes if rail is not None else 0
+    n = nw + nr
+    from scipy.linalg import block_diag
+
+    K = block_diag(wheel.stiffness, rail.stiffness) if rail is not None else wheel.stiffness
+    C = block_diag(wheel.damping, rail.damping) if rail is not None else wheel.damping
+    P = [np.hstack([body_shapes(wheel, nc.contact, nw), -body_shapes(rail, nc.contact, nr)]) for nc in contacts]
+    Pw = [body_shapes(wheel, nc.contact, nw) for nc in contacts]
+    mu0N0 = [np.asarray(nc.law(np.asarray(nc.gamma0, dtype=float), nc.contact.normal_load_n)) * nc.contact.normal_load_n
+             for nc in contacts]
+
+    def rhs(_t, x):
+        v, q = x[:n], x[n:]
+        acc = -C @ v - K @ q
+        for Pc, nc, m0 in zip(P, contacts, mu0N0):
+            acc -= Pc.T @ _force(nc, Pc @ q, Pc @ v, m0)
+        return np.concatenate([acc, v])
+
+    x0 = np.zeros(2 * n)
+    x0[:nw] = initial_velocity
+    t_eval = np.arange(0.0, t_end_s, 1.0 / sample_rate_hz)
+    sol = solve_ivp(rhs, (0.0, t_end_s), x0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
+                    max_step=1.0 / sample_rate_hz)
+    if not sol.success:
+        raise InputError(f"time integration failed: {sol.message}")
+    v, q = sol.y[:n].T, sol.y[n:].T
+    rel_v = np.hstack([v @ Pc.T for Pc in P])
+    rel_u = np.hstack([q @ Pc.T for Pc in P])
+    normal = np.column_stack([[(_force(nc, u, np.zeros(4), m0)[2] + nc.contact.normal_load_n) for u in q @ Pc.T]
+                              for Pc, nc, m0 in zip(P, contacts, mu0N0)])
+    return TimeHistory(t=sol.t, relative_velocity=rel_v, relative_displacement=rel_u, normal_load=normal,
+                       wheel_velocity=np.hstack([v[:, :nw] @ W.T for W in Pw]),
+                       wheel_displacement=np.hstack([q[:, :nw] @ W.T for W in Pw]))
+
+
+def limit_cycle(history: TimeHistory, window_s: float | None = None, contact: int = 0) -> LimitCycle:
+    """Dominant frequency, amplitudes and lateral/normal phase over the last ``window_s`` seconds
+    (default: the last half) at ``contact``; growth ratio against the first window."""
+    t = history.t
+    dt = t[1] - t[0]
+    n = int(round((window_s if window_s is not None else 0.5 * (t[-1] - t[0])) / dt))
+    if n < 16 or n > len(t):
+        raise InputError("limit_cycle needs a window of at least 16 samples inside the history.")
+    lat = history.wheel_velocity[-n:, 4 * contact + 1]
+    nor = history.wheel_velocity[-n:, 4 * contact + 2]
+    w = np.hanning(n)
+    spec_l, spec_n = np.fft.rfft(lat * w), np.fft.rfft(nor * w)
+    power = np.abs(spec_l) ** 2 + np.abs(spec_n) ** 2
+    k = int(np.argmax(power[1:]) + 1)
+    if 0 < k < len(power) - 1:
+        a, b, c = np.log(power[k - 1:k + 2] + 1e-300)
+        shift = 0.5 * (a - c) / (a - 2 * b + c) if (a - 2 * b + c) != 0 else 0.0
+    else:
+        shift = 0.0
+    f = (k + shift) / (n * dt)
+    both = abs(spec_l[k]) > 0 and abs(spec_n[k]) > 1e-9 * abs(spec_l[k])
+    phase = np.degrees(np.angle(spec_n[k] / spec_l[k])) if both else float("nan")
+    first = history.relative_velocity[:n, 4 * contact:4 * contact + 4]
+    last = history.relative_velocity[-n:, 4 * contact:4 * contact + 4]
+    growth = float(np.sqrt(np.mean(last**2)) / max(np.sqrt(np.mean(first**2)), 1e-300))
+    return LimitCycle(f_hz=float(f), lateral_amplitude=float(np.sqrt(2) * lat.std()), normal_amplitude=float(np.sqrt(2) * nor.std()),
+                      phase_deg=float(phase), growth_ratio=growth,
+                      contact_loss_fraction=float(np.mean(history.normal_load[:, contact] <= 0)))

@@ -1,0 +1,183 @@
+"""Wheel mode-coupling model on a rigid rail (physics.md section 14; Ding 2018 Ch. 6).
+
+N mass-normalised wheel modes (usually two) touch a rigid rail through a Hertz spring with
+friction mu (signed, physics.md section 0) and friction slope mu' = d mu / d gamma:
+
+    q'' + (C_q - C_qF) q' + (K_q - K_qF) q = 0,
+    (C_qF)_ij = N0/V0 mu' phi_ti phi_tj,     (K_qF)_ij = -k_H phi_nj (mu phi_ti + phi_ni),
+
+with contact-plane shapes from the 6-DOF shape: phi_3' = phi_3 + phi_4 l_2 (lateral offset l_2,
+metres), then phi_t = phi_2 cos a + phi_3' sin a, phi_n = -phi_2 sin a + phi_3' cos a. Every
+parameter broadcasts, so stability maps are single vectorised calls.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from femodal.basis import ModalBasis
+from femodal.contact import Side
+from femodal.errors import InputError
+from femodal.mobility import contact_shapes
+
+__all__ = ["WheelMode", "TwoModeModel", "CriticalFriction", "modes_from_basis", "hurwitz_quartic"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class WheelMode:
+    """One wheel mode at the nominal contact point.
+
+    ``lateral``, ``vertical`` (m) and ``roll`` (rad) are the mode-shape components (directions 2,
+    3 and 4 of physics.md section 1) for the modal mass ``modal_mass`` (kg); ``damping`` is the
+    viscous damping ratio.
+    """
+
+    f_hz: float
+    modal_mass: float = 1.0
+    lateral: float
+    vertical: float
+    roll: float = 0.0
+    damping: float
+    label: str = ""
+
+    def __post_init__(self):
+        if not self.f_hz > 0:
+            raise InputError(f"mode {self.label!r}: f_hz = {self.f_hz} must be positive (Hz).")
+        if not self.modal_mass > 0:
+            raise InputError(f"mode {self.label!r}: modal_mass = {self.modal_mass} must be positive (kg).")
+        if self.damping < 0:
+            raise InputError(f"mode {self.label!r}: damping = {self.damping} must be a non-negative ratio.")
+
+
+def modes_from_basis(basis: ModalBasis, labels: Sequence[str], side: Side = "right") -> tuple[WheelMode, ...]:
+    """Wheel modes picked by label from a femodal basis (S-family member at the nominal point)."""
+    psi = contact_shapes(basis, side)
+    out = []
+    for label in labels:
+        i = basis.index(label)
+        out.append(WheelMode(f_hz=float(basis.f_hz[i]), modal_mass=float(basis.modal_mass_kg[i]), lateral=float(psi[i, 1]),
+                             vertical=float(psi[i, 2]), roll=float(psi[i, 3]), damping=float(basis.damping_ratio[i]),
+                             label=label))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class CriticalFriction:
+    """Lowest |mu| at which the system is unstable and the frequency (Hz) of the unstable root."""
+
+    mu: float
+    f_hz: float
+
+
+def hurwitz_quartic(a3, a2, a1, a0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Hurwitz determinants (H1, H2, H3, H4) of s^4 + a3 s^3 + a2 s^2 + a1 s + a0; stable iff all > 0."""
+    H2 = a3 * a2 - a1
+    H3 = a1 * H2 - a3**2 * a0
+    return np.asarray(a3), np.asarray(H2), np.asarray(H3), np.asarray(a0)
+
+
+@dataclass(frozen=True)
+class TwoModeModel:
+    """Wheel modes on a rigid rail with a Hertz spring ``k_hertz`` (N/m).
+
+    ``normal_load_n`` (N) and ``speed_m_s`` (m/s) are needed only for a non-zero friction slope.
+    """
+
+    modes: Sequence[WheelMode]
+    k_hertz: float
+    normal_load_n: float | None = None
+    speed_m_s: float | None = None
+
+    def __post_init__(self):
+        if not self.k_hertz > 0:
+            raise InputError(f"k_hertz = {self.k_hertz} must be positive (N/m).")
+        if len(self.modes) < 1:
+            raise InputError("TwoModeModel needs at least one mode.")
+
+    def contact_plane_shapes(self, contact_angle_deg, lateral_offset_m=0.0) -> tuple[np.ndarray, np.ndarray]:
+        """(phi_t, phi_n), mass-normalised, shape (..., n_modes)."""
+        a = np.deg2rad(np.asarray(contact_angle_deg, dtype=float))[..., None]
+        l2 = np.asarray(lateral_offset_m, dtype=float)[..., None]
+        scale = 1.0 / np.sqrt([m.modal_mass for m in self.modes])
+        p2 = np.array([m.lateral for m in self.modes]) * scale
+        p3 = (np.array([m.vertical for m in self.modes]) + np.array([m.roll for m in self.modes]) * l2) * scale
+        return p2 * np.cos(a) + p3 * np.sin(a), -p2 * np.sin(a) + p3 * np.cos(a)
+
+    def matrices(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
+        """Coupled (K, C), shape (..., n_modes, n_modes), broadcast over all parameters."""
+        pt, pn = self.contact_plane_shapes(contact_angle_deg, lateral_offset_m)
+        mu = np.asarray(mu, dtype=float)[..., None]
+        wn = 2 * np.pi * np.array([m.f_hz for m in self.modes])
+        zeta = np.array([m.damping for m in self.modes]) if damping_ratio is None else np.asarray(damping_ratio, dtype=float)[..., None]
+        K = np.eye(len(wn)) * wn**2 + self.k_hertz * (mu * pt + pn)[..., :, None] * pn[..., None, :]
+        slope = np.asarray(friction_slope, dtype=float)
+        C = np.eye(len(wn)) * (2 * zeta * wn)[..., None, :]
+        if np.any(slope != 0):
+            if self.normal_load_n is None or self.speed_m_s is None:
+                raise InputError("a friction slope needs normal_load_n (N) and speed_m_s (m/s) on the TwoModeModel.")
+            C = C - (self.normal_load_n / self.speed_m_s) * slope[..., None, None] * pt[..., :, None] * pt[..., None, :]
+        shape = np.broadcast_shapes(K.shape, C.shape)
+        return np.broadcast_to(K, shape), np.broadcast_to(C, shape)
+
+    def eigenvalues(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None) -> np.ndarray:
+        """Eigenvalues s (1/s) of the coupled system, shape (..., 2 n_modes)."""
+        K, C = self.matrices(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
+        n = K.shape[-1]
+        A = np.zeros(K.shape[:-2] + (2 * n, 2 * n))
+        A[..., :n, :n] = -C
+        A[..., :n, n:] = -K
+        A[..., n:, :n] = np.eye(n)
+        return np.linalg.eigvals(A)
+
+    def routh_hurwitz(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
+        """Hurwitz determinants (H1, H2, H3, H4) of the two-mode characteristic quartic
+        (physics.md section 14, general damping matrix); stable iff all are positive."""
+        if len(self.modes) != 2:
+            raise InputError(f"routh_hurwitz is for two modes; this model has {len(self.modes)} (use eigenvalues).")
+        K, C = self.matrices(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
+        k11, k12, k21, k22 = K[..., 0, 0], K[..., 0, 1], K[..., 1, 0], K[..., 1, 1]
+        c11, c12, c21, c22 = C[..., 0, 0], C[..., 0, 1], C[..., 1, 0], C[..., 1, 1]
+        a3 = c11 + c22
+        a2 = k11 + k22 + c11 * c22 - c12 * c21
+        a1 = c11 * k22 + c22 * k11 - c12 * k21 - c21 * k12
+        a0 = k11 * k22 - k12 * k21
+        return hurwitz_quartic(a3, a2, a1, a0)
+
+    def is_unstable(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None) -> np.ndarray:
+        """Boolean stability map (True: unstable); Routh-Hurwitz for two modes, eigenvalues otherwise."""
+        if len(self.modes) == 2:
+            H = self.routh_hurwitz(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
+            return ~((H[0] > 0) & (H[1] > 0) & (H[2] > 0) & (H[3] > 0))
+        s = self.eigenvalues(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
+        return np.any(s.real > 1e-9 * np.abs(s), axis=-1)
+
+    def growth_rate(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
+        """(largest real part of s in 1/s, frequency of that root in Hz), each of the broadcast shape."""
+        s = self.eigenvalues(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
+        k = np.argmax(s.real + 0 * s.imag, axis=-1)
+        top = np.take_along_axis(s, k[..., None], axis=-1)[..., 0]
+        return top.real, np.abs(top.imag) / (2 * np.pi)
+
+    def critical_friction(self, contact_angle_deg: float, lateral_offset_m: float = 0.0, friction_slope: float = 0.0,
+                          mu_max: float = 1.0, mu_sign: float = 1.0, n_grid: int = 2001) -> CriticalFriction | None:
+        """Lowest |mu| <= ``mu_max`` (sign ``mu_sign``) at which the system is unstable, or None."""
+        grid = np.linspace(0.0, mu_max, n_grid) * np.sign(mu_sign)
+        unstable = self.is_unstable(grid, contact_angle_deg, lateral_offset_m, friction_slope)
+        if not np.any(unstable):
+            return None
+        k = int(np.argmax(unstable))
+        if k == 0:
+            lo = hi = grid[0]
+        else:
+            lo, hi = grid[k - 1], grid[k]
+            for _ in range(50):
+                mid = 0.5 * (lo + hi)
+                if self.is_unstable(mid, contact_angle_deg, lateral_offset_m, friction_slope):
+                    hi = mid
+                else:
+                    lo = mid
+        _, f = self.growth_rate(hi, contact_angle_deg, lateral_offset_m, friction_slope)
+        return CriticalFriction(mu=float(abs(hi)), f_hz=float(f))

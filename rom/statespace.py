@@ -1,0 +1,184 @@
+"""Second-order modal models and their state-space form (physics.md section 10), SI units.
+
+A :class:`ModalModel` is ``q'' + C q' + K q = Phi^T f``, ``u = Phi q`` in mass-normalised
+modal coordinates: a wheel (standing or rolling), a fitted rail, or any other body seen at
+named contact outputs. :func:`state_space` turns it into python-control's convention
+``x' = A x + B u``, ``y = C x + D u`` with ``x = [q'; q]`` and velocity outputs, the form
+the squeal solvers and users' own tools consume.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from femodal.errors import InputError
+
+__all__ = ["ModalModel", "StateSpace", "modal_model", "state_space", "combine", "passivity_margin", "to_control"]
+
+
+@dataclass(frozen=True, kw_only=True)
+class ModalModel:
+    """``q'' + damping q' + stiffness q = shapes^T f`` with contact outputs ``u = shapes q``.
+
+    Attributes
+    ----------
+    stiffness, damping
+        Modal stiffness and damping matrices, shape (n, n), 1/s^2 and 1/s (diagonal for a standing
+        body; a rolling wheel adds gyroscopic and circulatory skew terms).
+    shapes
+        Output shapes, shape (n_outputs, n), kg^-1/2 (translations) or kg^-1/2 m^-1 (rotations).
+    outputs
+        Output names, e.g. ``("1", "2", "3", "6")`` or ``("tread.2", "tread.3", ...)``.
+    mode_labels
+        One label per modal coordinate (participation reports name modes with these).
+    """
+
+    stiffness: np.ndarray
+    damping: np.ndarray
+    shapes: np.ndarray
+    outputs: tuple[str, ...]
+    mode_labels: tuple[str, ...]
+
+    def __post_init__(self):
+        n = self.stiffness.shape[0]
+        if self.stiffness.shape != (n, n) or self.damping.shape != (n, n):
+            raise InputError(f"ModalModel stiffness {self.stiffness.shape} and damping {self.damping.shape} must be square and equal.")
+        if self.shapes.shape != (len(self.outputs), n):
+            raise InputError(f"ModalModel.shapes has shape {self.shapes.shape}, expected ({len(self.outputs)}, {n}).")
+        if len(self.mode_labels) != n:
+            raise InputError(f"ModalModel.mode_labels has {len(self.mode_labels)} entries for {n} coordinates.")
+
+    @property
+    def n_modes(self) -> int:
+        """Number of modal coordinates."""
+        return self.stiffness.shape[0]
+
+    def output_index(self, names: Sequence[str]) -> np.ndarray:
+        """Rows of ``shapes`` for the output ``names``."""
+        missing = [n for n in names if n not in self.outputs]
+        if missing:
+            raise InputError(f"outputs {missing} are not in this model; it has {list(self.outputs)}.")
+        return np.array([self.outputs.index(n) for n in names], dtype=int)
+
+    def mobility(self, f_hz, outputs: Sequence[str] | None = None) -> np.ndarray:
+        """Mobility v_j / F_k between ``outputs`` (all by default), shape (n_f, n_out, n_out), s/kg."""
+        rows = self.output_index(outputs) if outputs is not None else np.arange(len(self.outputs))
+        Phi = self.shapes[rows]
+        omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
+        if np.allclose(self.stiffness, np.diag(np.diag(self.stiffness))) and np.allclose(self.damping, np.diag(np.diag(self.damping))):
+            d = 1.0 / (np.diag(self.stiffness)[None] - omega[:, None] ** 2 + 1j * omega[:, None] * np.diag(self.damping)[None])
+            return 1j * omega[:, None, None] * np.einsum("jk,fk,lk->fjl", Phi, d, Phi)
+        D = self.stiffness[None] - omega[:, None, None] ** 2 * np.eye(self.n_modes) + 1j * omega[:, None, None] * self.damping[None]
+        X = np.linalg.solve(D, np.broadcast_to(Phi.T, (len(omega),) + Phi.T.shape))
+        return 1j * omega[:, None, None] * (Phi[None] @ X)
+
+    def without(self, drop: Sequence[int]) -> "ModalModel":
+        """The model with the modal coordinates ``drop`` removed (responsible-mode tests)."""
+        keep = np.setdiff1d(np.arange(self.n_modes), np.asarray(drop, dtype=int))
+        return ModalModel(stiffness=self.stiffness[np.ix_(keep, keep)], damping=self.damping[np.ix_(keep, keep)],
+                          shapes=self.shapes[:, keep], outputs=self.outputs,
+                          mode_labels=tuple(self.mode_labels[i] for i in keep))
+
+
+def modal_model(f_hz, damping_ratio, shapes, outputs: Sequence[str], mode_labels: Sequence[str] | None = None,
+                modal_mass_kg=None) -> ModalModel:
+    """A standing modal model from frequencies (Hz), viscous damping ratios and output shapes.
+
+    ``shapes`` has shape (n_outputs, n_modes); with ``modal_mass_kg`` given, columns are divided
+    by sqrt(m_n) so that the model is mass-normalised (physics.md section 10).
+    """
+    wn = 2 * np.pi * np.asarray(f_hz, dtype=float)
+    zeta = np.broadcast_to(np.asarray(damping_ratio, dtype=float), wn.shape)
+    Phi = np.atleast_2d(np.asarray(shapes, dtype=float))
+    if modal_mass_kg is not None:
+        mass = np.asarray(modal_mass_kg, dtype=float)
+        if np.any(mass <= 0):
+            raise InputError("modal_mass_kg must be positive (kg).")
+        Phi = Phi / np.sqrt(mass)[None]
+    if np.any(zeta < 0):
+        raise InputError("damping_ratio must be non-negative.")
+    labels = tuple(mode_labels) if mode_labels is not None else tuple(f"{f:.1f} Hz" for f in wn / (2 * np.pi))
+    return ModalModel(stiffness=np.diag(wn**2), damping=np.diag(2 * zeta * wn), shapes=Phi, outputs=tuple(outputs),
+                      mode_labels=labels)
+
+
+def combine(models: Sequence[ModalModel]) -> ModalModel:
+    """Block-diagonal union of models with disjoint outputs (e.g. the four rail directions)."""
+    from scipy.linalg import block_diag
+
+    outputs = tuple(o for m in models for o in m.outputs)
+    if len(set(outputs)) != len(outputs):
+        raise InputError(f"combine needs disjoint outputs; got {list(outputs)}.")
+    shapes = block_diag(*[m.shapes for m in models])
+    return ModalModel(stiffness=block_diag(*[m.stiffness for m in models]), damping=block_diag(*[m.damping for m in models]),
+                      shapes=shapes, outputs=outputs, mode_labels=tuple(l for m in models for l in m.mode_labels))
+
+
+@dataclass(frozen=True, kw_only=True)
+class StateSpace:
+    """``x' = A x + B u``, ``y = C x + D u`` (python-control's convention), with named signals.
+
+    For a :class:`ModalModel`, ``x = [q'; q]``, inputs are forces (N, N m) on the body at the
+    outputs' points and outputs are velocities (m/s, rad/s).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    states: tuple[str, ...] = field(default=())
+
+    def frequency_response(self, f_hz) -> np.ndarray:
+        """C (i w I - A)^-1 B + D, shape (n_f, n_outputs, n_inputs)."""
+        s = 2j * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
+        n = self.A.shape[0]
+        X = np.linalg.solve(s[:, None, None] * np.eye(n) - self.A[None], np.broadcast_to(self.B, (len(s),) + self.B.shape))
+        return self.C[None] @ X + self.D[None]
+
+    def poles(self) -> np.ndarray:
+        """Eigenvalues of A, 1/s."""
+        return np.linalg.eigvals(self.A)
+
+    def is_stable(self) -> bool:
+        """True when every pole has a negative real part."""
+        return bool(np.all(self.poles().real < 0))
+
+
+def state_space(model: ModalModel) -> StateSpace:
+    """The first-order form of a modal model: ``A = [[-C, -K], [I, 0]]``, ``B = [Phi^T; 0]``, ``C = [Phi, 0]``."""
+    n = model.n_modes
+    A = np.block([[-model.damping, -model.stiffness], [np.eye(n), np.zeros((n, n))]])
+    B = np.vstack([model.shapes.T, np.zeros((n, len(model.outputs)))])
+    C = np.hstack([model.shapes, np.zeros((len(model.outputs), n))])
+    states = tuple(f"dq[{l}]" for l in model.mode_labels) + tuple(f"q[{l}]" for l in model.mode_labels)
+    return StateSpace(A=A, B=B, C=C, D=np.zeros((len(model.outputs), len(model.outputs))),
+                      inputs=tuple(f"F{o}" for o in model.outputs), outputs=tuple(f"v{o}" for o in model.outputs),
+                      states=states)
+
+
+def passivity_margin(mobility: np.ndarray) -> float:
+    """Smallest eigenvalue of the Hermitian part (Y + Y^H)/2 over all frequencies.
+
+    A passive body has a non-negative margin: it cannot give energy to what it touches. Input
+    shape (n_f, n, n) or (n_f,) for one direction.
+    """
+    Y = np.asarray(mobility, dtype=complex)
+    if Y.ndim == 1:
+        return float(Y.real.min())
+    H = 0.5 * (Y + np.conj(np.swapaxes(Y, -1, -2)))
+    return float(np.linalg.eigvalsh(H).min())
+
+
+def to_control(ss: StateSpace):
+    """A ``control.StateSpace`` with the same matrices and signal names (python-control must be installed)."""
+    try:
+        import control
+    except ImportError as exc:
+        raise InputError("to_control needs python-control: pip install control") from exc
+    return control.ss(ss.A, ss.B, ss.C, ss.D, inputs=list(ss.inputs), outputs=list(ss.outputs),
+                      states=list(ss.states) or None)

@@ -1,0 +1,195 @@
+"""Wheel reduced-order model from a femodal modal basis (physics.md sections 3, 4, 10).
+
+Modes are kept by band and by participation at the contact points; each n >= 1 pair gives
+two coordinates, the standing waves seen from the contact point with shapes psi_I and psi_II.
+For a rolling wheel (contact point travelling round the wheel at Omega) the pair's coordinates
+``w = p_I - i p_II`` obey ``(d/dt - i n Omega)^2 w + 2 zeta w_n (d/dt - i n Omega) w + w_n^2 w = Q``,
+i.e. a real 2-DOF system with gyroscopic ``2 n Omega J`` and circulatory ``2 zeta w_n n Omega J``
+terms (J = [[0, 1], [-1, 0]]); its mobility is exactly eq. (4.1) and its poles the doublets
+f -+ n Omega / 2 pi. Truncated modes and the basis's residual flexibility become pseudo-modes
+above the band whose static flexibility equals the residual, so the ROM stays a proper
+state-space model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from femodal.basis import ModalBasis
+from femodal.contact import Side
+from femodal.errors import InputError
+from femodal.mobility import contact_frame, direction_indices, rotation_rate, wave_shapes
+
+from .contacts import output_names
+from .statespace import ModalModel
+
+__all__ = ["ContactGeometry", "WheelROM", "wheel_rom", "NOMINAL"]
+
+_J = np.array([[0.0, 1.0], [-1.0, 0.0]])
+
+
+@dataclass(frozen=True, kw_only=True)
+class ContactGeometry:
+    """Where a wheel is observed: output prefix, offset (l1, l2, l3) in metres from the nominal
+    contact point (nominal contact frame) and contact angle in degrees (physics.md section 5)."""
+
+    name: str = "tread"
+    offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    contact_angle_deg: float = 0.0
+
+
+NOMINAL = (ContactGeometry(),)
+
+
+@dataclass(frozen=True, kw_only=True)
+class WheelROM:
+    """A wheel ROM: the modal model plus where it came from.
+
+    Attributes
+    ----------
+    model
+        The :class:`~rom.statespace.ModalModel` (outputs ``name.d`` per contact and direction).
+    basis_modes
+        Index into the basis of each kept mode (a pair counts once).
+    residual_flexibility
+        Static flexibility carried by the pseudo-modes, shape (n_outputs, n_outputs), m/N.
+    n_pseudo
+        Number of pseudo-modes (the last coordinates of ``model``).
+    speed_m_s, side
+        Rolling speed (m/s) and wheel side the model was built for.
+    """
+
+    model: ModalModel
+    basis_modes: tuple[int, ...]
+    residual_flexibility: np.ndarray
+    n_pseudo: int
+    speed_m_s: float
+    side: str
+
+
+def _pair_blocks(wn: float, zeta: float, nOmega: float) -> tuple[np.ndarray, np.ndarray]:
+    K = (wn**2 - nOmega**2) * np.eye(2) + 2 * zeta * wn * nOmega * _J
+    C = 2 * zeta * wn * np.eye(2) + 2 * nOmega * _J
+    return K, C
+
+
+def _member_shapes(basis: ModalBasis, contacts: Sequence[ContactGeometry], side: Side, idx: np.ndarray) -> np.ndarray:
+    """Shapes of the type-I and type-II members, shape (n_modes, 2, n_outputs), mass-normalised."""
+    a = np.concatenate([wave_shapes(basis, side, c.offset_m, c.contact_angle_deg)[:, idx] for c in contacts], axis=1)
+    a = a / np.sqrt(basis.modal_mass_kg)[:, None]
+    single = basis.n == 0
+    members = np.stack([a.real, a.imag], axis=1)
+    members[single, 0] = a[single].real + a[single].imag  # n = 0 modes carry one type only
+    members[single, 1] = 0.0
+    return members
+
+
+def _participation(members: np.ndarray, basis: ModalBasis, translational: np.ndarray) -> np.ndarray:
+    """Peak point-mobility magnitude of each mode over the translational outputs, s/kg."""
+    wn = 2 * np.pi * np.maximum(basis.f_hz, 1e-9)
+    zeta = np.maximum(basis.damping_ratio, 1e-6)
+    peak = (members[:, :, translational] ** 2).sum(axis=1).max(axis=1)
+    return peak / (2 * zeta * wn)
+
+
+def wheel_rom(
+    basis: ModalBasis,
+    *,
+    f_min_hz: float = 0.0,
+    f_max_hz: float | None = None,
+    contacts: Sequence[ContactGeometry] = NOMINAL,
+    directions: Sequence[int] = (1, 2, 3, 6),
+    side: Side = "right",
+    speed_m_s: float = 0.0,
+    min_participation: float = 0.0,
+    residual: bool = True,
+    residual_hz: float | None = None,
+    pseudo_damping_ratio: float = 0.05,
+) -> WheelROM:
+    """Build a wheel ROM from a modal basis.
+
+    Parameters
+    ----------
+    basis
+        The wheel's modal basis.
+    f_min_hz, f_max_hz
+        Band of kept modes, Hz (``f_max_hz`` defaults to the basis's limit). Rigid modes below
+        ``f_min_hz`` are dropped (their inertance is not represented).
+    contacts
+        Contact points (offsets in metres, angles in degrees); outputs are named ``name.d``.
+    directions
+        Contact directions of each contact's outputs (1, 2, 3 translations, 6 spin).
+    side, speed_m_s
+        Wheel side and rolling speed (m/s); a rolling wheel's pairs split into doublets.
+    min_participation
+        Keep a mode only if its peak point mobility at the contact outputs is at least this
+        fraction of the largest in the band; the others go into the residual.
+    residual
+        Represent truncated modes and the basis's residual flexibility by pseudo-modes.
+    residual_hz
+        Frequency of the pseudo-modes, Hz; default 4 times ``f_max_hz`` (their dynamic
+        amplification at ``f_max_hz`` is then 1/(1 - 1/16), 6 %).
+    pseudo_damping_ratio
+        Damping ratio of the pseudo-modes.
+    """
+    idx = direction_indices(directions)
+    f_max = float(basis.f_max_hz if f_max_hz is None else f_max_hz)
+    if f_max <= f_min_hz:
+        raise InputError(f"f_max_hz = {f_max} must exceed f_min_hz = {f_min_hz} (Hz).")
+    if len({c.name for c in contacts}) != len(contacts):
+        raise InputError("contact names must be distinct; they prefix the ROM's outputs.")
+    members = _member_shapes(basis, contacts, side, idx)
+    outputs = tuple(o for c in contacts for o in output_names(c.name, directions))
+    translational = np.array([i for i, o in enumerate(outputs) if o.rsplit(".", 1)[1] in ("1", "2", "3")])
+    rigid = np.array(basis.family) == "rigid"
+    band = (basis.f_hz >= f_min_hz) & (basis.f_hz <= f_max) & ~rigid
+    part = _participation(members, basis, translational) if len(translational) else np.ones(basis.n_modes)
+    keep = band & (part >= min_participation * (part[band].max() if np.any(band) else 0.0))
+    truncated = ~keep & (basis.f_hz > f_min_hz) & ~rigid
+
+    Omega = rotation_rate(speed_m_s, basis.nominal_radius_m, side)
+    Ks, Cs, cols, labels = [], [], [], []
+    for i in np.flatnonzero(keep):
+        wn, zeta = 2 * np.pi * basis.f_hz[i], basis.damping_ratio[i]
+        if basis.n[i] == 0:
+            Ks.append(np.array([[wn**2]]))
+            Cs.append(np.array([[2 * zeta * wn]]))
+            cols.append(members[i, :1].T)
+            labels.append(basis.label[i])
+        else:
+            K, C = _pair_blocks(wn, zeta, basis.n[i] * Omega)
+            Ks.append(K)
+            Cs.append(C)
+            cols.append(members[i].T)
+            labels += [f"{basis.label[i]}/I", f"{basis.label[i]}/II"]
+
+    R = np.zeros((len(outputs), len(outputs)))
+    n_pseudo = 0
+    if residual:
+        for i in np.flatnonzero(truncated):
+            w2 = (2 * np.pi * basis.f_hz[i]) ** 2
+            R += members[i].T @ members[i] / w2
+        if basis.residual_flexibility is not None:
+            T = np.vstack([contact_frame(side, c.offset_m, c.contact_angle_deg)[idx] for c in contacts])
+            R += T @ basis.residual_flexibility @ T.T
+        R = 0.5 * (R + R.T)
+        lam, V = np.linalg.eigh(R)
+        significant = lam > 1e-9 * max(lam.max(), 0.0) if lam.size else np.zeros(0, bool)
+        wr = 2 * np.pi * (residual_hz if residual_hz is not None else 4.0 * f_max)
+        for k in np.flatnonzero(significant):
+            Ks.append(np.array([[wr**2]]))
+            Cs.append(np.array([[2 * pseudo_damping_ratio * wr]]))
+            cols.append((V[:, k] * np.sqrt(lam[k]) * wr)[:, None])
+            labels.append(f"residual {n_pseudo + 1}")
+            n_pseudo += 1
+    if not Ks:
+        raise InputError(f"no wheel modes between {f_min_hz} and {f_max} Hz and no residual: widen the band.")
+    from scipy.linalg import block_diag
+
+    model = ModalModel(stiffness=block_diag(*Ks), damping=block_diag(*Cs), shapes=np.hstack(cols), outputs=outputs,
+                       mode_labels=tuple(labels))
+    return WheelROM(model=model, basis_modes=tuple(int(i) for i in np.flatnonzero(keep)), residual_flexibility=R,
+                    n_pseudo=n_pseudo, speed_m_s=float(speed_m_s), side=side)
