@@ -20,6 +20,7 @@ __all__ = [
     "Beam", "Support", "foundation_stiffness", "timoshenko_wavenumbers", "timoshenko_receptance",
     "timoshenko_transfer_receptance", "rod_receptance", "pinned_pinned_hz", "decay_rate_db_per_m",
     "multiple_wheel_mobility", "DING_VERTICAL_BEAM", "DING_VERTICAL_SUPPORT", "point_mobility",
+    "DING_LATERAL_BEAM", "DING_LATERAL_SUPPORT", "track_point_mobilities",
 ]
 
 
@@ -57,6 +58,14 @@ DING_VERTICAL_BEAM = Beam()
 DING_VERTICAL_SUPPORT = Support(pad_n_per_m2=100e6 / 0.6, pad_loss_factor=0.25, sleeper_mass_kg_per_m=162.0 / 0.6,
                                 ballast_n_per_m2=80e6 / 0.6, ballast_loss_factor=1.0)
 """Pad 100 MN/m, half sleeper 162 kg, ballast 80 MN/m per support at 0.6 m spacing."""
+
+DING_LATERAL_BEAM = Beam(I_m4=5.123e-6, shear_coefficient=0.7)
+"""UIC60 lateral bending (I_zz of EN 13674-1). The vertical shear coefficient 0.4 is not valid
+laterally (physics.md section 12): 0.7 is the head-plus-foot share of the area, which carries
+the lateral shear."""
+DING_LATERAL_SUPPORT = Support(pad_n_per_m2=13e6 / 0.6, pad_loss_factor=0.25, sleeper_mass_kg_per_m=162.0 / 0.6,
+                               ballast_n_per_m2=60e6 / 0.6, ballast_loss_factor=1.0)
+"""Pad lateral (also longitudinal) 13 MN/m, ballast 60 MN/m per support at 0.6 m (physics.md section 11)."""
 
 
 def foundation_stiffness(support: Support, omega) -> np.ndarray:
@@ -171,3 +180,17 @@ def multiple_wheel_mobility(Y_point, Y_transfer: Sequence, Y_between, Y_wheel_pl
         A = Yoo[:, :, i] + np.diag(D[:, i])
         out[i] -= y[:, i] @ np.linalg.solve(A, y[:, i])
     return out
+
+
+def track_point_mobilities(f_hz, vertical: tuple[Beam, Support] = (DING_VERTICAL_BEAM, DING_VERTICAL_SUPPORT),
+                           lateral: tuple[Beam, Support] = (DING_LATERAL_BEAM, DING_LATERAL_SUPPORT)) -> dict[str, np.ndarray]:
+    """The four point mobilities the squeal models need, keyed by direction ``"1", "2", "3", "6"``:
+    longitudinal (rod on the lateral/longitudinal support), lateral (Timoshenko force mobility),
+    vertical (Timoshenko), spin (moment mobility of lateral bending: rotation about the vertical
+    axis, rad/(s N m)). Units s/kg except spin."""
+    beam_v, sup_v = vertical
+    beam_l, sup_l = lateral
+    force_l, moment_l = timoshenko_receptance(beam_l, sup_l, f_hz)
+    rod = rod_receptance(beam_v.E * beam_v.area_m2, beam_v.rho * beam_v.area_m2, sup_l, f_hz, beam_v.loss_factor)
+    return {"1": point_mobility(rod, f_hz), "2": point_mobility(force_l, f_hz),
+            "3": point_mobility(timoshenko_receptance(beam_v, sup_v, f_hz)[0], f_hz), "6": point_mobility(moment_l, f_hz)}
