@@ -1,0 +1,71 @@
+"""Revolving the axisymmetric section and its mode shapes into 3D, SI units (metres).
+
+The S member of an n-harmonic mode is u_r = U_r cos n theta, u_theta = U_theta sin n theta,
+u_z = U_z cos n theta; the A member is the S member turned by pi / (2 n) (sin for the type-I
+components, -cos for u_theta). An n = 0 mode is the same at every angle (torsional modes carry
+only U_theta). Cartesian axes: x = r cos theta, y = r sin theta, z = axle.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .basis import ModalBasis
+from .errors import InputError
+
+__all__ = ["revolved_points", "mode_displacement", "boundary_nodes", "revolved_wedges", "member_list"]
+
+
+def revolved_points(nodes: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    """Points (len(theta) * len(nodes), 3) in metres: every section node (r, z) at every angle."""
+    r, z = nodes[:, 0][None], nodes[:, 1][None]
+    t = np.asarray(theta, dtype=float)[:, None]
+    return np.stack([r * np.cos(t), r * np.sin(t), np.broadcast_to(z, (len(t), len(nodes)))], axis=-1).reshape(-1, 3)
+
+
+def mode_displacement(basis: ModalBasis, mode: int, theta: np.ndarray, member: str = "S",
+                      nodes: np.ndarray | None = None) -> np.ndarray:
+    """Cartesian displacement (len(theta) * n_nodes, 3) of one member (``"S"`` or ``"A"``) of
+    mode ``mode`` at the section ``nodes`` (indices, default all) revolved to angles ``theta``."""
+    if member not in ("S", "A"):
+        raise InputError(f"member '{member}' must be 'S' or 'A'.")
+    n = int(basis.n[mode])
+    if member == "A" and n == 0:
+        raise InputError(f"mode {basis.label[mode]} has n = 0 and no A member.")
+    U = basis.shapes[mode] if nodes is None else basis.shapes[mode][nodes]
+    t = np.asarray(theta, dtype=float)[:, None]
+    if n == 0:  # one family at n = 0: axial-radial (U_theta = 0) or torsional (only U_theta)
+        c = s = np.ones_like(t)
+    else:
+        c, s = (np.cos(n * t), np.sin(n * t)) if member == "S" else (np.sin(n * t), -np.cos(n * t))
+    ur, ut, uz = U[None, :, 0] * c, U[None, :, 1] * s, U[None, :, 2] * c
+    ux = ur * np.cos(t) - ut * np.sin(t)
+    uy = ur * np.sin(t) + ut * np.cos(t)
+    return np.stack([ux, uy, uz], axis=-1).reshape(-1, 3)
+
+
+def member_list(basis: ModalBasis) -> list[tuple[int, str]]:
+    """(mode index, member) of every 3D mode: one for n = 0, two for n >= 1."""
+    return [(i, m) for i in range(basis.n_modes) for m in (("S",) if basis.n[i] == 0 else ("S", "A"))]
+
+
+def boundary_nodes(triangles: np.ndarray, max_points: int | None = None) -> np.ndarray:
+    """Vertex nodes on the section's outline (edges used by one triangle), at most ``max_points``
+    picked evenly in node order."""
+    corners = triangles[:, :3]
+    edges = np.sort(np.concatenate([corners[:, [0, 1]], corners[:, [1, 2]], corners[:, [2, 0]]]), axis=1)
+    uniq, count = np.unique(edges, axis=0, return_counts=True)
+    nodes = np.unique(uniq[count == 1])
+    if max_points is not None and len(nodes) > max_points:
+        nodes = nodes[np.linspace(0, len(nodes) - 1, max_points).round().astype(int)]
+    return nodes
+
+
+def revolved_wedges(triangles: np.ndarray, n_nodes: int, n_theta: int) -> np.ndarray:
+    """Wedge cells (6 nodes) joining the linear corner triangles of consecutive angles of a closed
+    ring of ``n_theta`` copies of the section's ``n_nodes`` nodes (VTK wedge order)."""
+    corners = triangles[:, :3]
+    k = np.arange(n_theta)[:, None, None]
+    lower = corners[None] + k * n_nodes
+    upper = corners[None] + ((k + 1) % n_theta) * n_nodes
+    return np.concatenate([lower, upper], axis=-1).reshape(-1, 6)

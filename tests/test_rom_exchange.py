@@ -1,0 +1,97 @@
+"""Exports and imports: state-space files, universal files, VTU, measured-mode pairing."""
+
+import numpy as np
+import pytest
+
+from femodal.errors import FileFormatError, InputError
+from femodal.mobility import mobility
+from rom.exchange import (MeasuredModes, calibrate_basis, fe_member_shapes, load_state_space, pair_modes,
+                          read_modes_csv, read_uff_modes, save_state_space, uff_points, write_uff, write_vtu)
+from rom.statespace import state_space
+from rom.wheel_rom import wheel_rom
+
+
+@pytest.mark.parametrize("ext", ["npz", "mat"])
+def test_state_space_round_trip_is_exact(example_basis, tmp_path, ext):
+    ss = state_space(wheel_rom(example_basis, f_max_hz=2000.0).model)
+    path = tmp_path / f"wheel.{ext}"
+    save_state_space(ss, path)
+    back = load_state_space(path)
+    for k in "ABCD":
+        np.testing.assert_array_equal(getattr(back, k), getattr(ss, k))
+    assert back.inputs == ss.inputs and back.outputs == ss.outputs and back.states == ss.states
+
+
+def test_state_space_rejects_unknown_suffix(example_basis, tmp_path):
+    with pytest.raises(InputError, match=".npz, .mat"):
+        save_state_space(state_space(wheel_rom(example_basis, f_max_hz=1000.0).model), tmp_path / "x.txt")
+    assert not list(tmp_path.iterdir())
+
+
+def test_uff_round_trip(example_basis, tmp_path):
+    import pyuff
+
+    b = example_basis
+    f = np.geomspace(100, 4000, 30)
+    path = tmp_path / "wheel.uff"
+    write_uff(b, path, frf=(f, mobility(b, f, directions=(2, 3)), ("2", "3")))
+    m = read_uff_modes(path)
+    n_members = int(np.sum(b.multiplicity))
+    assert len(m.f_hz) == n_members
+    np.testing.assert_allclose(np.unique(np.round(m.f_hz, 2)), np.unique(np.round(b.f_hz, 2)), rtol=1e-5)
+    nodes, theta, pts = uff_points(b)
+    _, shapes = fe_member_shapes(b, nodes, theta)
+    np.testing.assert_allclose(m.shapes, shapes, atol=1e-5 * np.abs(shapes).max())  # the file's 6 digits
+    types = [s["type"] for s in pyuff.UFF(str(path)).read_sets()]
+    assert types.count(2411) == 1 and types.count(58) == 4
+    frf = [s for s in pyuff.UFF(str(path)).read_sets() if s["type"] == 58][1]
+    np.testing.assert_allclose(frf["data"], mobility(b, f, directions=(2, 3))[:, 0, 1], rtol=1e-4)
+
+
+def test_vtu_has_one_field_per_member(example_basis, tmp_path):
+    import meshio
+
+    path = tmp_path / "wheel.vtu"
+    write_vtu(example_basis, path, n_theta=12)
+    mesh = meshio.read(path)
+    assert len(mesh.point_data) == int(np.sum(example_basis.multiplicity))
+    assert mesh.cells[0].type == "wedge" and len(mesh.points) == 12 * len(example_basis.nodes)
+
+
+def test_pairing_recovers_a_perturbed_shuffled_copy(example_basis):
+    b = example_basis
+    rng = np.random.default_rng(7)
+    nodes, theta, pts = uff_points(b)
+    members, shapes = fe_member_shapes(b, nodes, theta)
+    measured = []
+    for i in range(b.n_modes):
+        group = shapes[[k for k, (j, _) in enumerate(members) if j == i]]
+        s = np.tensordot(rng.normal(size=len(group)), group, axes=1)  # any member combination
+        measured.append(s + 0.05 * np.abs(s).max() * rng.normal(size=s.shape))
+    perm = rng.permutation(b.n_modes)
+    f = b.f_hz * (1 + rng.uniform(-0.03, 0.03, b.n_modes))
+    ema = MeasuredModes(f_hz=f[perm], damping_ratio=np.full(b.n_modes, 0.01), shapes=np.stack(measured)[perm],
+                        node_nums=np.arange(1, len(pts) + 1))
+    pairs = pair_modes(b, ema)
+    assert len(pairs) == b.n_modes
+    assert all(perm[p.measured] == p.fe_mode for p in pairs)
+
+
+def test_calibrated_basis_uses_measured_frequency_and_damping(example_basis, tmp_path):
+    path = tmp_path / "ema.csv"
+    path.write_text('label,f_hz,damping_percent\n"(2,0)",380.0,0.8\n"(3,0)",990.0,0.72\n')
+    ema = read_modes_csv(path)
+    pairs = pair_modes(example_basis, ema)
+    assert [example_basis.label[p.fe_mode] for p in pairs] == ["(2,0)", "(3,0)"]
+    cal = calibrate_basis(example_basis, ema, pairs)
+    i = cal.index("(3,0)")
+    assert cal.f_hz[i] == 990.0 and cal.damping_ratio[i] == pytest.approx(0.0072)
+    assert np.all(np.diff(cal.f_hz) >= 0)
+    np.testing.assert_array_equal(cal.shapes[i], example_basis.shapes[example_basis.index("(3,0)")])
+
+
+def test_csv_without_damping_is_refused(tmp_path):
+    path = tmp_path / "bad.csv"
+    path.write_text("f_hz\n100\n")
+    with pytest.raises(FileFormatError, match="damping_ratio"):
+        read_modes_csv(path)
