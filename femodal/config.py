@@ -69,15 +69,17 @@ def _fields(cls) -> dict[str, dataclasses.Field]:
     return {f.name: f for f in dataclasses.fields(cls)}
 
 
-def _strict(table: Mapping[str, Any], allowed, where: str) -> None:
+def check_keys(table: Mapping[str, Any], allowed, where: str) -> None:
+    """Refuse keys of ``table`` not in ``allowed``, naming the table ``where`` and the allowed keys."""
     unknown = sorted(set(table) - set(allowed))
     if unknown:
         raise InputError(f"[{where}]: unknown key(s) {unknown}; allowed keys: {sorted(allowed)}.")
 
 
-def _build(cls, table: Mapping[str, Any], where: str, skip=()):
+def build_from_table(cls, table: Mapping[str, Any], where: str, skip=()):
+    """A dataclass ``cls`` from a TOML table: unknown keys refused, numbers checked against defaults."""
     allowed = [k for k in _fields(cls) if k not in skip]
-    _strict(table, allowed, where)
+    check_keys(table, allowed, where)
     values = {}
     for key, value in table.items():
         default = _fields(cls)[key].default
@@ -90,7 +92,7 @@ def _build(cls, table: Mapping[str, Any], where: str, skip=()):
 
 
 def _material(table: Mapping[str, Any], name: str, where: str) -> Material:
-    _strict(table, ["name", "E", "nu", "rho"], where)
+    check_keys(table, ["name", "E", "nu", "rho"], where)
     missing = [k for k in ("E", "nu", "rho") if k not in table]
     if missing:
         raise InputError(f"[{where}]: missing key(s) {missing} (E in Pa, nu, rho in kg/m^3).")
@@ -106,12 +108,12 @@ def _outline(table: Mapping[str, Any], base: Path, where: str) -> np.ndarray:
 
 
 def _section(table: Mapping[str, Any], materials: dict[str, Material], base: Path) -> Section:
-    _strict(table, ["outline", "outline_csv", "material", "regions", "parts", "contact_point", "refine_parts"], "section")
+    check_keys(table, ["outline", "outline_csv", "material", "regions", "parts", "contact_point", "refine_parts"], "section")
     if "regions" in table:
         regions = []
         for i, reg in enumerate(table["regions"]):
             where = f"section.regions[{i}]"
-            _strict(reg, ["name", "material", "outline", "outline_csv"], where)
+            check_keys(reg, ["name", "material", "outline", "outline_csv"], where)
             if "name" not in reg or "material" not in reg:
                 raise InputError(f"[{where}]: needs 'name' and 'material'.")
             regions.append(Region(name=str(reg["name"]), outline=_outline(reg, base, where), material=str(reg["material"])))
@@ -120,7 +122,7 @@ def _section(table: Mapping[str, Any], materials: dict[str, Material], base: Pat
         regions = [Region(name="section", outline=_outline(table, base, "section"), material=material)]
     parts = []
     for i, part in enumerate(table.get("parts", [])):
-        _strict(part, ["name", "points"], f"section.parts[{i}]")
+        check_keys(part, ["name", "points"], f"section.parts[{i}]")
         parts.append(BoundaryPart(name=str(part["name"]), points=np.asarray(part["points"], dtype=float)))
     outline_all = np.vstack([r.outline for r in regions])
     if not any(p.name == "hub_bore" for p in parts):
@@ -142,7 +144,7 @@ def _section(table: Mapping[str, Any], materials: dict[str, Material], base: Pat
 
 def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
     """Build a :class:`WheelJob` from a parsed TOML mapping; paths are relative to ``base``."""
-    _strict(data, ["wheel", "section", "materials", "mesh", "solve", "damping"], "top level")
+    check_keys(data, ["wheel", "section", "materials", "mesh", "solve", "damping"], "top level")
     if ("wheel" in data) == ("section" in data):
         raise InputError("config: give exactly one of [wheel] (parametric wheel) or [section] (outline).")
     materials = {STEEL.name: STEEL}
@@ -154,12 +156,12 @@ def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
         material = _material(table.pop("material"), "wheel", "wheel.material") if "material" in table else STEEL
         if "profile" in table and table["profile"] not in SHIPPED_PROFILES:
             table["profile"] = str((base / table["profile"]).resolve())
-        design = dataclasses.replace(_build(WheelDesign, table, "wheel", skip=("material",)), material=material)
+        design = dataclasses.replace(build_from_table(WheelDesign, table, "wheel", skip=("material",)), material=material)
         section = build_wheel_section(design)
     else:
         section = _section(data["section"], materials, base)
-    mesh = _build(MeshSpec, data.get("mesh", {}), "mesh")
-    solve = _build(SolveOptions, data.get("solve", {}), "solve")
+    mesh = build_from_table(MeshSpec, data.get("mesh", {}), "mesh")
+    solve = build_from_table(SolveOptions, data.get("solve", {}), "solve")
     damping = {}
     for key, value in data.get("damping", {}).items():
         if not isinstance(value, (int, float)) or not (0 <= value < 1):

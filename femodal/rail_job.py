@@ -21,7 +21,7 @@ from typing import Callable
 import numpy as np
 from scipy.spatial import cKDTree
 
-from .config import _build, _material, _strict, read_toml
+from .config import _material, build_from_table, check_keys, read_toml
 from .errors import InputError
 from .files import atomic_write
 from .mesh import MeshSpec, SectionMesh, mesh_section
@@ -112,18 +112,18 @@ class RailResult:
 
 def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
     """A :class:`RailJob` from a parsed TOML mapping."""
-    _strict(data, ["rail", "pad", "mesh", "solve"], "top level")
+    check_keys(data, ["rail", "pad", "mesh", "solve"], "top level")
     table = dict(data.get("rail", {}))
     material = _material(table.pop("material"), "rail_steel", "rail.material") if "material" in table else RAIL_STEEL
     if "outline" in table and table["outline"] not in SHIPPED_RAILS:
         table["outline"] = str((base / table["outline"]).resolve())
     if "response_y_m" in table:
         table["response_y_m"] = tuple(float(v) for v in table["response_y_m"])
-    pad = _build(PadSpec, data["pad"], "pad") if "pad" in data else None
-    spec = dataclasses.replace(_build(RailSpec, table, "rail", skip=("material", "pad")), material=material, pad=pad)
+    pad = build_from_table(PadSpec, data["pad"], "pad") if "pad" in data else None
+    spec = dataclasses.replace(build_from_table(RailSpec, table, "rail", skip=("material", "pad")), material=material, pad=pad)
     mesh_table = dict(data.get("mesh", {}))
-    mesh = _build(MeshSpec, {"size_m": 0.02, "tread_size_m": 0.005, "tread_band_m": 0.02, **data.get("mesh", {})}, "mesh")
-    return RailJob(spec=spec, mesh=mesh, solve=_build(RailSolve, data.get("solve", {}), "solve"))
+    mesh = build_from_table(MeshSpec, {"size_m": 0.02, "tread_size_m": 0.005, "tread_band_m": 0.02, **data.get("mesh", {})}, "mesh")
+    return RailJob(spec=spec, mesh=mesh, solve=build_from_table(RailSolve, data.get("solve", {}), "solve"))
 
 
 def example_rail_job() -> RailJob:

@@ -15,7 +15,7 @@ import numpy as np
 
 from femodal.errors import InputError
 
-from .creep import CreepContact
+from .creep import CreepContact, huang_falling
 
 __all__ = ["fastsim", "fastsim_law", "FastsimForces"]
 
@@ -69,15 +69,18 @@ def fastsim(gamma1: float, gamma2: float, gamma6: float, contact: CreepContact, 
     return FastsimForces(F1=F1, F2=F2, M6=M6)
 
 
-def fastsim_law(contact: CreepContact, nx: int = 30, ny: int = 20):
+def fastsim_law(contact: CreepContact, nx: int = 30, ny: int = 20, lambda_f: float = 0.0, kappa: float = 0.005):
     """A creep law ``law(gamma (3,), N) -> mu (mu1, mu2, mu6)`` from FASTSIM, with the patch scaled
-    by Hertz (a, b ~ N^(1/3)) for loads other than ``contact.normal_load_n``; mu6 = M6 / N (m)."""
+    by Hertz (a, b ~ N^(1/3)) for loads other than ``contact.normal_load_n``; mu6 = M6 / N (m).
+    With ``lambda_f`` > 0 the creep curve is multiplied by Huang's falling factor of the total
+    creepage (physics.md section 7)."""
     from dataclasses import replace
 
     def law(gamma, normal_load_n):
         s = (normal_load_n / contact.normal_load_n) ** (1.0 / 3.0)
         c = replace(contact, a_m=contact.a_m * s, b_m=contact.b_m * s, normal_load_n=normal_load_n)
         F = fastsim(float(gamma[0]), float(gamma[1]), float(gamma[2]), c, nx, ny)
-        return np.array([F.F1, F.F2, F.M6]) / normal_load_n
+        tau, _ = huang_falling(np.hypot(gamma[0], gamma[1]), lambda_f, kappa)
+        return tau * np.array([F.F1, F.F2, F.M6]) / normal_load_n
 
     return law

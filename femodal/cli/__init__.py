@@ -3,6 +3,9 @@
 Commands:
   wheel   modal basis of an axisymmetric wheel (mesh, solve, classify, write files)
   rail    waveguide model of a rail on pads (dispersion, cut-ons, mobilities)
+  rom     wheel and rail reduced-order models (state space, fit reports)
+  export  a wheel basis as UFF, VTU, MATLAB or NumPy files
+  squeal  squeal stability: unstable frequencies, mechanisms and responsible modes
 """
 
 from __future__ import annotations
@@ -16,9 +19,9 @@ from ..errors import FemodalError
 
 __all__ = ["main"]
 
-from . import rail, wheel
+from . import export, rail, rom, squeal, wheel
 
-COMMANDS = {"wheel": wheel, "rail": rail}
+COMMANDS = {"wheel": wheel, "rail": rail, "rom": rom, "export": export, "squeal": squeal}
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,70 @@
+"""Squeal stability of a wheel on a rail: complex eigenvalues and the Nyquist loop.
+
+Builds a wheel ROM from a modal basis (femodal wheel writes basis.h5), a rail ROM, and the
+linearised contact points of the job, then prints every unstable frequency with its growth
+rate, mechanism and the wheel modes responsible (the Nyquist crossings whose removal test
+names them). Writes DIR/squeal.json. The job schema (TOML, SI units) is in the README; the
+built-in example is Ding's (2018) reference case on the example wheel.
+
+Examples:
+  femodal squeal --example --basis out/example/basis.h5 --out out/squeal
+  femodal squeal my_case.toml --out out/my_case
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+from rom.squeal.job import SquealJob, load_squeal_job, run_squeal, write_squeal_result
+
+from ..basis import load_basis
+from .common import job_from_args
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser("squeal", help="squeal stability: CEA and Nyquist, unstable frequencies and modes",
+                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("config", nargs="?", type=Path, help="squeal job (TOML, SI units); see the README for the schema")
+    p.add_argument("--example", action="store_true", help="run Ding's reference case (physics.md section 9)")
+    p.add_argument("--basis", type=Path, help="wheel basis.h5 (overrides [wheel] basis)")
+    p.add_argument("--out", type=Path, default=Path("out/squeal"), help="output folder [default: %(default)s]")
+    p.add_argument("--quiet", action="store_true", help="print no table")
+
+
+def _table(result) -> Table:
+    table = Table(title="unstable frequencies")
+    for col in ("f [Hz]", "growth [1/s]", "mechanism", "wheel modes (CEA)", "Nyquist f [Hz]", "loop gain", "responsible"):
+        table.add_column(col)
+    crossings = result.nyquist.unstable
+    for u in sorted(result.cea.unstable, key=lambda u: u.f_hz):
+        near = min(crossings, key=lambda c: abs(c.f_hz - u.f_hz), default=None)
+        match = near is not None and abs(near.f_hz / u.f_hz - 1) < 0.02
+        modes = ", ".join(f"{k} {100 * v:.0f}%" for k, v in list(u.wheel_participation.items())[:3])
+        table.add_row(f"{u.f_hz:.1f}", f"{u.growth_rate:.3g}", u.mechanism, modes,
+                      f"{near.f_hz:.1f}" if match else "-", f"{near.loop_gain:.2f}" if match else "-",
+                      ", ".join(result.nyquist.responsible.get(round(near.f_hz, 6), [])) if match else "-")
+    return table
+
+
+def run(args: argparse.Namespace) -> int:
+    job, name = job_from_args(args, SquealJob, load_squeal_job)
+    basis = load_basis(args.basis) if args.basis is not None else None
+    console = Console(stderr=True)
+    with console.status(f"{name}: CEA and Nyquist"):
+        result = run_squeal(job, basis)
+    args.out.mkdir(parents=True, exist_ok=True)
+    path = args.out / "squeal.json"
+    write_squeal_result(result, path)
+    if not args.quiet:
+        if result.cea.unstable:
+            Console().print(_table(result))
+        else:
+            Console().print(f"{name}: stable (no unstable root between {job.wheel.f_min_hz} and {job.wheel.f_max_hz} Hz)")
+    console.print(f"wrote {path}")
+    return 0

@@ -1,0 +1,63 @@
+"""The rom, export and squeal commands on the example basis."""
+
+import json
+
+import numpy as np
+import pytest
+
+from femodal.basis import save_basis
+from femodal.cli import main
+from rom.exchange import load_state_space
+
+
+@pytest.fixture(scope="module")
+def basis_file(example_basis, tmp_path_factory):
+    path = tmp_path_factory.mktemp("basis") / "basis.h5"
+    save_basis(example_basis, path)
+    return path
+
+
+def test_rom_wheel_and_rail(basis_file, tmp_path):
+    assert main(["rom", "wheel", str(basis_file), "--f-max", "5000", "--speed", "10", "--out", str(tmp_path)]) == 0
+    report = json.loads((tmp_path / "wheel_rom.json").read_text())
+    assert report["n_pseudo_modes"] > 0 and any(m["label"] == "(3,0)" for m in report["modes"])
+    ss = load_state_space(tmp_path / "wheel_rom.mat")
+    assert ss.outputs[:2] == ("vtread.1", "vtread.2") and ss.is_stable()
+    assert main(["rom", "rail", "--out", str(tmp_path)]) == 0
+    fits = json.loads((tmp_path / "rail_rom.json").read_text())["fits"]
+    assert {f["direction"] for f in fits} == {"1", "2", "3", "6"} and all(f["passive"] for f in fits)
+    assert load_state_space(tmp_path / "rail_rom.npz").A.shape[0] > 0
+
+
+@pytest.mark.parametrize("fmt", ["uff", "vtu", "npz"])
+def test_export_formats(basis_file, tmp_path, fmt):
+    out = tmp_path / f"wheel.{fmt}"
+    assert main(["export", str(basis_file), "--to", fmt, "--out", str(out)]) == 0
+    assert out.stat().st_size > 0
+
+
+def test_export_refuses_mismatched_suffix(basis_file, tmp_path, capsys):
+    assert main(["export", str(basis_file), "--to", "uff", "--out", str(tmp_path / "x.vtu")]) == 2
+    assert ".uff" in capsys.readouterr().err and not list(tmp_path.iterdir())
+
+
+def test_squeal_example_finds_the_falling_friction_doublets(basis_file, tmp_path, capsys):
+    assert main(["squeal", "--example", "--basis", str(basis_file), "--out", str(tmp_path)]) == 0
+    result = json.loads((tmp_path / "squeal.json").read_text())
+    cea = result["cea"]["unstable"]
+    assert cea and all(u["mechanism"] == "falling friction" for u in cea)
+    assert any(list(u["wheel_participation"])[0] == "(2,0)" for u in cea)
+    nyq = [u["f_hz"] for u in result["nyquist"]["unstable"]]
+    for u in cea:
+        assert min(abs(f / u["f_hz"] - 1) for f in nyq) < 0.01
+    assert "unstable frequencies" in capsys.readouterr().out
+
+
+def test_squeal_bad_job(tmp_path, capsys):
+    cfg = tmp_path / "bad.toml"
+    cfg.write_text("[friction]\nlaw = 'coulomb'\n")
+    assert main(["squeal", str(cfg), "--out", str(tmp_path / "o")]) == 2
+    assert "constant" in capsys.readouterr().err and not (tmp_path / "o").exists()
+    cfg.write_text("[[contacts]]\nsemi_axes_m = [6.1, 4.1]\n[wheel]\nbasis = 'nowhere.h5'\n")
+    assert main(["squeal", str(cfg), "--out", str(tmp_path / "o")]) == 2
+    assert "semi_axes_m" in capsys.readouterr().err
