@@ -111,13 +111,16 @@ class Crossing:
         return self.loop_gain > 1.0
 
 
-def crossings(loci: np.ndarray, f_hz: np.ndarray) -> list[Crossing]:
-    """All sign changes of Im q_k, linearly interpolated in frequency."""
+def crossings(loci: np.ndarray, f_hz: np.ndarray, floor: float = 1e-9) -> list[Crossing]:
+    """All sign changes of Im q_k, linearly interpolated in frequency; loci smaller than ``floor``
+    on both samples (the null eigenvalues of a rank-deficient loop, e.g. constant friction) are
+    rounding noise and skipped."""
     out = []
     for k in range(loci.shape[1]):
         q = loci[:, k]
         im = q.imag
-        idx = np.flatnonzero((im[:-1] == 0) | (np.sign(im[:-1]) * np.sign(im[1:]) < 0))
+        big = np.maximum(np.abs(q[:-1]), np.abs(q[1:])) > floor
+        idx = np.flatnonzero(big & ((im[:-1] == 0) | (np.sign(im[:-1]) * np.sign(im[1:]) < 0)))
         for i in idx:
             s = im[i] / (im[i] - im[i + 1]) if im[i] != im[i + 1] else 0.0
             out.append(Crossing(f_hz=float(f_hz[i] + s * (f_hz[i + 1] - f_hz[i])),
