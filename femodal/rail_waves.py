@@ -14,12 +14,12 @@ import numpy as np
 
 from .waveguide import WaveguideOperators, WaveSet, point_receptance
 
-__all__ = ["label_shapes", "RIGID_SHARE", "physical_receptance", "contact_rotation"]
+__all__ = ["label_shapes", "RIGID_SHARE", "physical_receptance", "contact_rotation", "nodal_shapes"]
 
 RIGID_SHARE = 0.7
 
 
-def _nodal(ops: WaveguideOperators, shapes: np.ndarray) -> np.ndarray:
+def nodal_shapes(ops: WaveguideOperators, shapes: np.ndarray) -> np.ndarray:
     """Shapes on the free DOFs -> array (n_nodes, 3, n_shapes) of (U_x, U_y, U_z), fixed DOFs zero."""
     full = ops.to_full(shapes.astype(complex))
     out = np.stack([full[d] for d in ops.component_dofs], axis=1)
@@ -73,7 +73,7 @@ def label_shapes(ops: WaveguideOperators, shapes: np.ndarray, rail_nodes: np.nda
     z = yz[:, 1]
     foot = z < z.min() + 0.2 * np.ptp(z)
     parity = _parity(ops, shapes, rail_nodes, outline)
-    U = _nodal(ops, shapes)[rail_nodes]
+    U = nodal_shapes(ops, shapes)[rail_nodes]
     labels = []
     for j in range(shapes.shape[1]):
         vec = np.concatenate([U[:, 0, j], U[:, 1, j], U[:, 2, j]])

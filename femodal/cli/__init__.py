@@ -6,6 +6,8 @@ Commands:
   rom     wheel and rail reduced-order models (state space, fit reports)
   export  a wheel basis as UFF, VTU, MATLAB or NumPy files
   squeal  squeal stability: unstable frequencies, mechanisms and responsible modes
+  view    rerun recording, renders and plots of a wheel basis
+  report  an HTML report of a run folder
 """
 
 from __future__ import annotations
@@ -19,9 +21,10 @@ from ..errors import FemodalError
 
 __all__ = ["main"]
 
-from . import export, rail, rom, squeal, wheel
+from . import export, rail, report, rom, squeal, view, wheel
 
-COMMANDS = {"wheel": wheel, "rail": rail, "rom": rom, "export": export, "squeal": squeal}
+COMMANDS = {"wheel": wheel, "rail": rail, "rom": rom, "export": export, "squeal": squeal, "view": view,
+            "report": report}
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -34,6 +34,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--example", action="store_true", help="run the built-in 60E1-on-pads example")
     p.add_argument("--out", type=Path, default=Path("out/rail"), help="output folder [default: %(default)s]")
     p.add_argument("--quiet", action="store_true", help="print no cut-on table")
+    p.add_argument("--view", type=float, default=None, metavar="F_HZ",
+                   help="also write DIR/rail.rrd with the propagating waves at F_HZ animated on a rail segment")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -52,4 +54,8 @@ def run(args: argparse.Namespace) -> int:
             table.add_row(f"{f:.1f}", label)
         Console().print(table)
     console.print(f"wrote {', '.join(str(f) for f in files)}")
+    if args.view is not None:
+        from viz.views import view_rail
+
+        console.print(f"wrote {view_rail(result, args.out, args.view)}")
     return 0

@@ -32,6 +32,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--example", action="store_true", help="run the built-in 920 mm S1002 example wheel")
     p.add_argument("--out", type=Path, default=Path("out/wheel"), help="output folder [default: %(default)s]")
     p.add_argument("--quiet", action="store_true", help="print no mode table")
+    p.add_argument("--view", action="store_true", help="also write DIR/wheel.rrd (every mode animated) and figures")
+    p.add_argument("--spawn", action="store_true", help="with --view: open the rerun viewer")
 
 
 def mode_table(basis, title: str) -> Table:
@@ -55,4 +57,12 @@ def run(args: argparse.Namespace) -> int:
     if not args.quiet:
         Console().print(mode_table(result.basis, f"{name}: {result.basis.n_modes} modes below {job.solve.f_max_hz:g} Hz"))
     console.print(f"wrote {', '.join(str(f) for f in result.files)}")
+    if args.view:
+        from viz.views import spawn_viewer, view_wheel
+
+        with console.status("recording modes"):
+            rrd = view_wheel(result.basis, args.out)
+        console.print(f"wrote {rrd}")
+        if args.spawn:
+            spawn_viewer(rrd)
     return 0

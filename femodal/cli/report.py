@@ -1,0 +1,34 @@
+"""One self-contained HTML page with a run's tables and figures.
+
+Gathers what a run folder holds: the mode table and mobility of basis.h5/modes.json, renders
+of the (2,0), (3,0), (4,0) modes, rail dispersion and cut-ons of rail.h5, ROM reports,
+squeal results, and links to the .rrd recordings. Writes DIR/report.html and DIR/figures/.
+
+Example:
+  femodal report out/example
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from rich.console import Console
+
+__all__ = ["add_parser", "run"]
+
+
+def add_parser(subparsers) -> None:
+    p = subparsers.add_parser("report", help="an HTML report of a run folder", description=__doc__,
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("dir", type=Path, help="folder with the results of femodal commands")
+    p.add_argument("--title", default=None, help="page title")
+
+
+def run(args: argparse.Namespace) -> int:
+    from viz.report import write_report
+
+    with Console(stderr=True).status("writing the report"):
+        path = write_report(args.dir, args.title)
+    Console(stderr=True).print(f"wrote {path}")
+    return 0

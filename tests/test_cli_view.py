@@ -1,0 +1,32 @@
+"""femodal view, femodal report and the --view flag, headless."""
+
+from femodal.basis import save_basis
+from femodal.cli import main
+from viz.rerun_log import rrd_entities
+
+from test_cli import COARSE
+
+
+def test_view_writes_recording_and_figures(example_basis, tmp_path):
+    save_basis(example_basis, tmp_path / "basis.h5")
+    out = tmp_path / "view"
+    assert main(["view", str(tmp_path / "basis.h5"), "--out", str(out), "--frames", "3", "--rolling", "(2,0)"]) == 0
+    rows = rrd_entities(out / "wheel.rrd")
+    assert sum(k.startswith("/wheel/modes/") for k in rows) == example_basis.n_modes
+    assert (out / "figures" / "wheel_mobility.png").exists() and (out / "figures" / "wheel_mobility.svg").exists()
+
+
+def test_wheel_view_flag_and_report(tmp_path):
+    config = tmp_path / "w.toml"
+    config.write_text(COARSE)
+    out = tmp_path / "out"
+    assert main(["wheel", str(config), "--out", str(out), "--view", "--quiet"]) == 0
+    assert (out / "wheel.rrd").stat().st_size > 0
+    assert main(["report", str(out)]) == 0
+    page = (out / "report.html").read_text()
+    assert "wheel.rrd" in page and "<img" in page
+
+
+def test_report_of_nothing_fails_cleanly(tmp_path, capsys):
+    assert main(["report", str(tmp_path)]) == 2
+    assert "no femodal results" in capsys.readouterr().err

@@ -1,0 +1,135 @@
+"""Engineering plots (matplotlib, no display): mobilities, rail dispersion and decay, ROM fits,
+Nyquist eigenloci, stability maps, time histories. Each function returns a Figure;
+:func:`save_figure` writes PNG and SVG atomically. Frequencies in Hz, SI units on every axis.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from femodal.files import atomic_write
+
+__all__ = ["save_figure", "mobility_figure", "dispersion_figure", "rom_fit_figure", "nyquist_figure",
+           "stability_map_figure", "time_history_figure"]
+
+
+def _figure(rows: int = 1, cols: int = 1, size=(7.0, 4.5), **kw):
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(rows, cols, figsize=size, constrained_layout=True, **kw)
+    return fig, ax
+
+
+def save_figure(fig, stem: str | Path, formats: Sequence[str] = ("png", "svg"), dpi: int = 150) -> list[Path]:
+    """Write ``stem.png`` and ``stem.svg`` (atomically) and close the figure."""
+    import matplotlib.pyplot as plt
+
+    paths = []
+    for fmt in formats:
+        path = Path(f"{stem}.{fmt}")
+        atomic_write(path, lambda tmp, fmt=fmt: fig.savefig(tmp, format=fmt, dpi=dpi))
+        paths.append(path)
+    plt.close(fig)
+    return paths
+
+
+def mobility_figure(f_hz, curves: Mapping[str, np.ndarray], title: str = "", unit: str = "m/(s N)"):
+    """Magnitude (log) and phase (degrees) of mobilities against frequency (log)."""
+    fig, (top, bottom) = _figure(2, 1, size=(7.0, 5.5), sharex=True)
+    for name, Y in curves.items():
+        top.loglog(f_hz, np.abs(Y), label=name, lw=1)
+        bottom.semilogx(f_hz, np.degrees(np.angle(Y)), lw=1)
+    top.set_ylabel(f"|Y| [{unit}]")
+    bottom.set_ylabel("phase [deg]")
+    bottom.set_xlabel("frequency [Hz]")
+    bottom.set_ylim(-180, 180)
+    top.legend(fontsize=8, ncol=2)
+    top.set_title(title)
+    for ax in (top, bottom):
+        ax.grid(True, which="both", alpha=0.3)
+    return fig
+
+
+def dispersion_figure(branches, title: str = "rail dispersion"):
+    """Re kappa (rad/m) and decay rate (dB/m) of tracked rail branches against frequency."""
+    fig, (left, right) = _figure(1, 2, size=(10.0, 4.5))
+    for b in branches:
+        left.plot(b.f_hz, np.abs(b.kappa.real), lw=1, label=b.label)
+        right.semilogy(b.f_hz, np.maximum(b.decay_db_per_m, 1e-3), lw=1, label=b.label)
+    left.set_xlabel("frequency [Hz]")
+    left.set_ylabel("wavenumber Re κ [rad/m]")
+    right.set_xlabel("frequency [Hz]")
+    right.set_ylabel("decay rate [dB/m]")
+    left.legend(fontsize=7)
+    left.set_title(title)
+    for ax in (left, right):
+        ax.grid(True, alpha=0.3)
+    return fig
+
+
+def rom_fit_figure(f_hz, target: np.ndarray, fitted: np.ndarray, direction: str, rms_db: float):
+    """Target mobility against the fitted equivalent modal model of one direction."""
+    fig = mobility_figure(f_hz, {"target": target, f"fit ({rms_db:.2f} dB rms)": fitted},
+                          title=f"rail ROM, direction {direction}",
+                          unit="rad/(s N m)" if direction == "6" else "m/(s N)")
+    return fig
+
+
+def nyquist_figure(result, title: str = "Nyquist eigenloci"):
+    """Eigenloci of the open loop Q(i w) with the +1 point and the unstable crossings marked."""
+    fig, ax = _figure(size=(6.0, 6.0))
+    for k in range(result.loci.shape[1]):
+        q = result.loci[:, k]
+        if np.abs(q).max() > 1e-9:
+            ax.plot(q.real, q.imag, lw=0.8, label=f"locus {k}")
+    ax.plot([1.0], [0.0], "r+", ms=14, mew=2, label="+1")
+    for c in result.unstable:
+        ax.plot([c.loop_gain], [0.0], "ko", ms=5)
+        ax.annotate(f"{c.f_hz:.0f} Hz", (c.loop_gain, 0.0), textcoords="offset points", xytext=(4, 6), fontsize=8)
+    ax.set_xlabel("Re q")
+    ax.set_ylabel("Im q")
+    ax.set_xscale("symlog", linthresh=1.0)
+    ax.set_yscale("symlog", linthresh=1.0)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(title)
+    return fig
+
+
+def stability_map_figure(x, y, values, xlabel: str, ylabel: str, title: str = "", cbar: str = "unstable"):
+    """A map over two parameters (e.g. mu x lateral offset): boolean (unstable) or growth rates."""
+    fig, ax = _figure(size=(6.5, 4.8))
+    v = np.asarray(values, dtype=float)
+    mesh = ax.pcolormesh(x, y, v.T if v.shape == (len(x), len(y)) else v, shading="auto", cmap="RdYlBu_r")
+    fig.colorbar(mesh, ax=ax, label=cbar)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    return fig
+
+
+def time_history_figure(history, contact: int = 0, title: str = "time history"):
+    """Wheel contact velocities against time and their spectrum (limit cycles)."""
+    fig, (top, bottom) = _figure(2, 1, size=(7.0, 5.5))
+    t = history.t
+    for j, name in ((1, "lateral"), (2, "normal")):
+        v = history.wheel_velocity[:, 4 * contact + j]
+        top.plot(t, v, lw=0.6, label=name)
+        n = len(v)
+        spec = np.abs(np.fft.rfft(v * np.hanning(n))) * 2 / n
+        bottom.semilogy(np.fft.rfftfreq(n, t[1] - t[0]), np.maximum(spec, 1e-30), lw=0.8, label=name)
+    top.set_xlabel("time [s]")
+    top.set_ylabel("velocity [m/s]")
+    bottom.set_xlabel("frequency [Hz]")
+    bottom.set_ylabel("amplitude [m/s]")
+    top.legend(fontsize=8)
+    top.set_title(title)
+    for ax in (top, bottom):
+        ax.grid(True, alpha=0.3)
+    return fig

@@ -1,0 +1,125 @@
+"""A run report: one self-contained HTML page from the files a femodal run left in a folder.
+
+Reads what is there: ``modes.json`` and ``basis.h5`` (mode table, mobility figure, mode
+renders), ``rail.h5`` and ``cut_ons.csv`` (dispersion, cut-ons), ``wheel_rom.json`` and
+``rail_rom.json`` (ROM reports), ``squeal.json`` (unstable frequencies) and ``*.rrd`` (links).
+Figures are written to ``DIR/figures`` (PNG and SVG) and embedded in the page as PNG.
+"""
+
+from __future__ import annotations
+
+import base64
+import csv
+import html
+import json
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+from femodal.errors import InputError
+from femodal.files import atomic_write
+
+__all__ = ["write_report", "report_figures"]
+
+
+def _table(headers: Sequence[str], rows: Sequence[Sequence]) -> str:
+    head = "".join(f"<th>{html.escape(str(h))}</th>" for h in headers)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>" for r in rows)
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def _img(path: Path) -> str:
+    data = base64.b64encode(path.read_bytes()).decode()
+    return f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(path.stem)}"><figcaption>{html.escape(path.stem)}</figcaption></figure>'
+
+
+def _rail_branches(path: Path):
+    import h5py
+
+    from femodal.waveguide import Branch
+
+    with h5py.File(path, "r") as h:
+        return [Branch(label=str(g.attrs["label"]), f_hz=g["f_hz"][()], kappa=g["kappa_rad_per_m"][()])
+                for g in (h["branches"][k] for k in sorted(h["branches"]))]
+
+
+def report_figures(run_dir: Path, renders: Sequence[str] = ("(2,0)", "(3,0)", "(4,0)")) -> list[Path]:
+    """Make the figures of a run folder into ``run_dir/figures``; returns the PNG paths."""
+    from .plots import dispersion_figure, mobility_figure, save_figure
+
+    figs = run_dir / "figures"
+    out = []
+    if (run_dir / "basis.h5").exists():
+        from femodal.basis import load_basis
+        from femodal.mobility import mobility
+
+        basis = load_basis(run_dir / "basis.h5")
+        f = np.geomspace(50.0, basis.f_max_hz, 3000)
+        Y = mobility(basis, f, directions=(2, 3))
+        fig = mobility_figure(f, {"Y22 lateral": Y[:, 0, 0], "Y33 normal": Y[:, 1, 1], "Y23 cross": Y[:, 0, 1]},
+                              title="wheel contact-point mobility (standing)")
+        out.append(save_figure(fig, figs / "wheel_mobility")[0])
+        try:
+            from .render import render_mode
+
+            for label in renders:
+                if label in basis.label:
+                    out.append(render_mode(basis, label, figs / f"mode {label}.png", window_size=(640, 480)))
+        except ImportError:  # pyvista is optional for the report
+            pass
+    if (run_dir / "rail.h5").exists():
+        out.append(save_figure(dispersion_figure(_rail_branches(run_dir / "rail.h5")), figs / "rail_dispersion")[0])
+    return out
+
+
+def _sections(run_dir: Path) -> list[str]:
+    parts = []
+    if (run_dir / "modes.json").exists():
+        rows = json.loads((run_dir / "modes.json").read_text())
+        parts.append("<h2>Wheel modes</h2>" + _table(["label", "f [Hz]", "n", "family", "damping"],
+                                                     [[r["label"], f"{r['f_hz']:.1f}", r["n"], r["family"], r["damping_ratio"]] for r in rows]))
+    if (run_dir / "cut_ons.csv").exists():
+        rows = list(csv.DictReader((run_dir / "cut_ons.csv").open()))
+        parts.append("<h2>Rail cut-on frequencies</h2>" + _table(["f [Hz]", "wave"], [[r["f_hz"], r["label"]] for r in rows]))
+    if (run_dir / "wheel_rom.json").exists():
+        r = json.loads((run_dir / "wheel_rom.json").read_text())
+        parts.append(f"<h2>Wheel ROM</h2><p>{len(r['modes'])} modes, {r['n_states']} states, {r['n_pseudo_modes']} residual "
+                     f"pseudo-modes; max error against the modal sum {100 * r['max_relative_error_vs_modal_sum']:.2f} %</p>")
+    if (run_dir / "rail_rom.json").exists():
+        fits = json.loads((run_dir / "rail_rom.json").read_text())["fits"]
+        parts.append("<h2>Rail ROM</h2>" + _table(["direction", "f_n [Hz]", "rms [dB]", "max [dB]", "passive", "notes"],
+                                                  [[f["direction"], ", ".join(f"{x:.0f}" for x in f["f_hz"]), f"{f['rms_error_db']:.2f}",
+                                                    f"{f['max_error_db']:.2f}", f["passive"], "; ".join(f["notes"])] for f in fits]))
+    if (run_dir / "squeal.json").exists():
+        s = json.loads((run_dir / "squeal.json").read_text())
+        rows = [[f"{u['f_hz']:.1f}", f"{u['growth_rate_per_s']:.3g}", u["mechanism"],
+                 ", ".join(f"{k} {100 * v:.0f}%" for k, v in list(u["wheel_participation"].items())[:3])] for u in s["cea"]["unstable"]]
+        nyq = [[f"{u['f_hz']:.1f}", f"{u['loop_gain']:.2f}", ", ".join(u["responsible_modes"])] for u in s["nyquist"]["unstable"]]
+        parts.append("<h2>Squeal: complex eigenvalues</h2>" + (_table(["f [Hz]", "growth [1/s]", "mechanism", "wheel modes"], rows) if rows else "<p>stable</p>"))
+        parts.append("<h2>Squeal: Nyquist crossings</h2>" + (_table(["f [Hz]", "loop gain", "responsible modes"], nyq) if nyq else "<p>no crossing above 1</p>"))
+    rrds = sorted(run_dir.glob("*.rrd"))
+    if rrds:
+        parts.append("<h2>Recordings</h2><ul>" + "".join(f'<li><a href="{html.escape(p.name)}">{html.escape(p.name)}</a> '
+                                                         f"(open with <code>rerun {html.escape(p.name)}</code>)</li>" for p in rrds) + "</ul>")
+    return parts
+
+
+def write_report(run_dir: str | Path, title: str | None = None) -> Path:
+    """Write ``run_dir/report.html`` (self-contained) from the run's files; returns its path."""
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise InputError(f"'{run_dir}' is not a folder of femodal results.")
+    pictures = report_figures(run_dir)
+    parts = _sections(run_dir)
+    if not parts and not pictures:
+        raise InputError(f"'{run_dir}' holds no femodal results (modes.json, rail.h5, squeal.json, ...).")
+    style = ("body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}table{border-collapse:collapse;"
+             "margin:1em 0}td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}img{max-width:100%}"
+             "figure{display:inline-block;margin:0.5em;max-width:48%}")
+    page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title or run_dir.name)}</title>"
+            f"<style>{style}</style></head><body><h1>{html.escape(title or f'femodal report: {run_dir.name}')}</h1>"
+            + "".join(parts) + ("<h2>Figures</h2>" + "".join(_img(p) for p in pictures) if pictures else "") + "</body></html>")
+    out = run_dir / "report.html"
+    atomic_write(out, lambda tmp: Path(tmp).write_text(page))
+    return out

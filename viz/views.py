@@ -1,0 +1,39 @@
+"""What ``femodal view`` and the ``--view`` flags write: recordings and figures of a run."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Sequence
+
+from femodal.basis import ModalBasis
+
+from .rerun_log import log_rail_waves, log_travelling_waves, log_wheel_modes, write_rrd
+
+__all__ = ["view_wheel", "view_rail", "spawn_viewer"]
+
+
+def view_wheel(basis: ModalBasis, out_dir: str | Path, rolling: Sequence[str] = (), n_frames: int = 12) -> Path:
+    """Write ``out_dir/wheel.rrd``: every mode animated, plus travelling waves for ``rolling`` labels."""
+    path = Path(out_dir) / "wheel.rrd"
+
+    def log(rec):
+        log_wheel_modes(basis, rec, n_frames=n_frames)
+        if rolling:
+            log_travelling_waves(basis, rec, rolling)
+
+    write_rrd(path, log)
+    return path
+
+
+def view_rail(result, out_dir: str | Path, f_hz: float = 1000.0) -> Path:
+    """Write ``out_dir/rail.rrd``: the propagating waves of a rail result at ``f_hz`` (Hz)."""
+    path = Path(out_dir) / "rail.rrd"
+    write_rrd(path, lambda rec: log_rail_waves(result, rec, f_hz))
+    return path
+
+
+def spawn_viewer(path: str | Path) -> None:
+    """Open a recording in the rerun viewer, when the user has one (never in tests)."""
+    import subprocess
+
+    subprocess.Popen(["rerun", str(path)])
