@@ -17,7 +17,7 @@ import numpy as np
 from femodal.errors import InputError
 
 __all__ = ["kalker_coefficients", "CreepContact", "vermeulen_johnson", "huang_falling", "huang_creep", "polach_friction",
-           "vj_huang_law"]
+           "vj_huang_law", "polach_law"]
 
 _TABLE = Path(__file__).resolve().parent / "data" / "kalker_coefficients.csv"
 
@@ -143,5 +143,32 @@ def vj_huang_law(contact: CreepContact, lambda_f: float = 0.0, kappa: float = 0.
         ratio = 1.0 - Gam / 3.0 + Gam**2 / 27.0 if Gam < 3.0 else 1.0 / Gam
         tau, _ = huang_falling(np.hypot(gamma[0], gamma[1]), lambda_f, kappa)
         return np.array([-contact.mu0 * tau * ratio * G1, -contact.mu0 * tau * ratio * G2, 0.0])
+
+    return law
+
+
+def polach_law(contact: CreepContact, speed_m_s: float, *, A: float = 0.4, B_s_per_m: float = 0.6, k_A: float = 1.0,
+               k_S: float = 0.4):
+    """Polach's creep force (physics.md section 7, no spin) with his falling friction limit
+    mu(w) = mu0 ((1 - A) exp(-B w) + A), w = V0 |gamma|, as ``law(gamma (3,), N) -> mu (3,)``:
+
+        F = 2 N mu / pi [k_A eps / (1 + (k_A eps)^2) + atan(k_S eps)],
+        eps = 2/3 C pi a^2 b gamma / (N mu),   C = 3/8 G / a sqrt((C11 g1 / g)^2 + (C22 g2 / g)^2),
+
+    directed against the creepage; the patch scales with Hertz (a, b ~ N^(1/3)). With
+    k_A = k_S = 1 the initial slope is G a b C_jj; at large creepage |F| -> mu N. Derivatives
+    by :func:`rom.contacts.linearise_law`."""
+    def law(gamma, normal_load_n):
+        g1, g2 = float(gamma[0]), float(gamma[1])
+        g = np.hypot(g1, g2)
+        if normal_load_n <= 0 or g == 0:
+            return np.zeros(3)
+        s = (normal_load_n / contact.normal_load_n) ** (1.0 / 3.0)
+        a, b = contact.a_m * s, contact.b_m * s
+        mu, _ = polach_friction(g1, g2, speed_m_s, contact.mu0, A, B_s_per_m)
+        C = 3.0 / 8.0 * contact.G / a * np.hypot(contact.C11 * g1 / g, contact.C22 * g2 / g)
+        eps = 2.0 / 3.0 * C * np.pi * a * a * b * g / (normal_load_n * float(mu))
+        F = 2 * normal_load_n * float(mu) / np.pi * (k_A * eps / (1 + (k_A * eps) ** 2) + np.arctan(k_S * eps))
+        return np.array([-F * g1 / g, -F * g2 / g, 0.0]) / normal_load_n
 
     return law

@@ -61,3 +61,39 @@ def test_squeal_bad_job(tmp_path, capsys):
     cfg.write_text("[[contacts]]\nsemi_axes_m = [6.1, 4.1]\n[wheel]\nbasis = 'nowhere.h5'\n")
     assert main(["squeal", str(cfg), "--out", str(tmp_path / "o")]) == 2
     assert "semi_axes_m" in capsys.readouterr().err
+
+
+def test_squeal_two_mode_option_and_figures(basis_file, tmp_path, capsys):
+    assert main(["squeal", "--example", "--basis", str(basis_file), "--out", str(tmp_path), "--two-mode", "(6,0)", "(3,2)"]) == 0
+    out = capsys.readouterr().out
+    assert "two-mode (6,0) + (3,2), mu negative: unstable from |mu| = 0.3" in out
+    assert (tmp_path / "figures" / "nyquist.png").exists() and (tmp_path / "figures" / "two_mode_map.svg").exists()
+
+
+def test_rom_rail_from_a_rail_result(tmp_path):
+    """femodal rom rail RAIL.h5 fits the SAFE point mobilities (x, y, z -> directions 1, 2, 3)."""
+    import h5py
+
+    from femodal.track import track_point_mobilities
+
+    f = np.geomspace(20.0, 6000.0, 300)
+    T = track_point_mobilities(f)
+    Y = np.zeros((1, len(f), 3, 3), dtype=complex)
+    for k, d in enumerate("123"):
+        Y[0, :, k, k] = T[d]
+    with h5py.File(tmp_path / "rail.h5", "w") as h:
+        h["f_hz"] = f
+        h["mobility_m_per_s_n"] = Y
+    assert main(["rom", "rail", str(tmp_path / "rail.h5"), "--out", str(tmp_path / "rom")]) == 0
+    fits = json.loads((tmp_path / "rom" / "rail_rom.json").read_text())["fits"]
+    assert [f["direction"] for f in fits] == ["1", "2", "3"] and all(f["rms_error_db"] < 1.0 for f in fits)
+
+
+def test_rom_wheel_calibrated_by_measured_modes(basis_file, tmp_path):
+    ema = tmp_path / "ema.csv"
+    ema.write_text('label,f_hz,damping_ratio\n"(2,0)",380.0,0.008\n"(3,0)",990.0,0.0072\n')
+    assert main(["rom", "wheel", str(basis_file), "--f-max", "3000", "--ema", str(ema), "--out", str(tmp_path)]) == 0
+    report = json.loads((tmp_path / "wheel_rom.json").read_text())
+    assert len(report["calibration"]) == 2
+    row = next(m for m in report["modes"] if m["label"] == "(3,0)")
+    assert row["f_hz"] == 990.0 and row["damping_ratio"] == 0.0072

@@ -54,3 +54,20 @@ def test_load_sensitivity_of_laws_matches_vj_analytic():
     fl = fastsim_law(D1, nx=60, ny=30)
     mu_f, jac_f, _ = linearise_law(fl, [0.0, 0.002, 0.0], D1.normal_load_n)
     assert jac_f[1, 1] == pytest.approx(jac[1, 1], rel=0.1)
+
+
+def test_polach_creep_force_limits_and_derivatives():
+    from rom.creep import polach_friction, polach_law
+
+    law = polach_law(D1, 10.0, A=0.4, B_s_per_m=0.6, k_A=1.0, k_S=1.0)
+    g = 1e-7
+    mu = law(np.array([0.0, g, 0.0]), D1.normal_load_n)
+    assert mu[1] * D1.normal_load_n == pytest.approx(-D1.G * D1.a_m * D1.b_m * D1.C22 * g, rel=1e-4)
+    big = law(np.array([0.0, 0.5, 0.0]), D1.normal_load_n)  # full slip: |F| -> mu(w) N
+    assert -big[1] == pytest.approx(float(polach_friction(0.0, 0.5, 10.0, D1.mu0, 0.4, 0.6)[0]), rel=0.02)
+    dry = polach_law(D1, 10.0)  # k_A = 1, k_S = 0.4: falling branch at large creepage
+    mu0, jac, dN = linearise_law(dry, [0.0, -0.05, 0.0], D1.normal_load_n)
+    h = 1e-6
+    fd = (dry(np.array([0.0, -0.05 + h, 0.0]), D1.normal_load_n)[1] - dry(np.array([0.0, -0.05 - h, 0.0]), D1.normal_load_n)[1]) / (2 * h)
+    assert jac[1, 1] == pytest.approx(fd, rel=1e-4) and jac[1, 1] > 0  # falling: mu' > 0 in this frame
+    assert mu0[1] > 0 and np.isfinite(dN[1])

@@ -148,3 +148,24 @@ def test_loss_of_contact_zeroes_the_forces():
     mu0N0 = vj_huang_law(D1)(np.array([0.0, -0.01, 0.0]), 42e3) * 42e3
     F = _force(nc, np.array([0.0, 0.0, -1e-3, 0.0]), np.zeros(4), mu0N0[[0, 1, 2]])
     assert F[2] == pytest.approx(-42e3) and F[1] + mu0N0[1] == pytest.approx(0.0)
+
+
+def test_nyquist_with_analytical_rail_matches_its_fitted_rom(wheel):
+    """The frequency-domain model takes the hysteretic analytical track directly; its fitted
+    equivalent modal track (within 1 dB) gives the same unstable frequencies within 1 %."""
+    from femodal.track import track_point_mobilities
+    from rom.rail_rom import fit_rail_mobility
+    from rom.squeal import AnalyticRail
+    from rom.statespace import combine
+
+    c = _contact(-0.3)
+    directions = ("1", "2", "3", "6")
+    analytic = AnalyticRail({int(d): (lambda f, d=d: track_point_mobilities(f)[d]) for d in directions}, [c])
+    f = np.geomspace(50.0, 6000.0, 400)
+    fits = {d: fit_rail_mobility(f, Y, direction=d) for d, Y in track_point_mobilities(f).items()}
+    rom = rail_at_contacts(combine([fits[d].model() for d in directions]), [c])
+    a = nyquist(wheel, analytic, [c], 300.0, 6000.0)
+    r = nyquist(wheel, rom, [c], 300.0, 6000.0)
+    assert a.unstable and len(a.unstable) == len(r.unstable)
+    for x, y in zip(a.unstable, r.unstable):
+        assert y.f_hz == pytest.approx(x.f_hz, rel=0.01)

@@ -3,7 +3,8 @@
 Reads what is there: ``modes.json`` and ``basis.h5`` (mode table, mobility figure, mode
 renders), ``rail.h5`` and ``cut_ons.csv`` (dispersion, cut-ons), ``wheel_rom.json`` and
 ``rail_rom.json`` (ROM reports), ``squeal.json`` (unstable frequencies) and ``*.rrd`` (links).
-Figures are written to ``DIR/figures`` (PNG and SVG) and embedded in the page as PNG.
+Figures are written to ``DIR/figures`` (PNG and SVG); every PNG there (those of other commands
+too, e.g. the Nyquist loci and two-mode map of ``femodal squeal``) is embedded in the page.
 """
 
 from __future__ import annotations
@@ -111,6 +112,7 @@ def write_report(run_dir: str | Path, title: str | None = None) -> Path:
     if not run_dir.is_dir():
         raise InputError(f"'{run_dir}' is not a folder of femodal results.")
     pictures = report_figures(run_dir)
+    pictures += sorted(p for p in (run_dir / "figures").glob("*.png") if p not in pictures)  # e.g. squeal's Nyquist
     parts = _sections(run_dir)
     if not parts and not pictures:
         raise InputError(f"'{run_dir}' holds no femodal results (modes.json, rail.h5, squeal.json, ...).")

@@ -19,6 +19,7 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
+from rom.exchange import calibrate_basis, pair_modes, read_modes_csv, read_uff_modes
 from rom.jobs import fit_rail_targets, rail_model_of, rail_targets, wheel_rom_for, wheel_rom_report, write_rom
 
 from ..basis import load_basis
@@ -39,6 +40,9 @@ def add_parser(subparsers) -> None:
     w.add_argument("--contact-angle", type=float, default=0.0, help="contact angle, degrees [default: %(default)s]")
     w.add_argument("--min-participation", type=float, default=0.0,
                    help="keep modes whose peak contact mobility is at least this fraction of the largest")
+    w.add_argument("--ema", type=Path, default=None,
+                   help="measured modes (UFF 55 at the exported nodes, or CSV f_hz,damping_ratio[,label]): paired "
+                        "modes use the measured frequency and damping with FE shapes")
     w.add_argument("--out", type=Path, default=Path("out/rom"), help="output folder [default: %(default)s]")
     r = sub.add_parser("rail", help="equivalent modal track fitted to a rail mobility",
                        description="Equivalent modal track (physics.md section 11) fitted per direction.")
@@ -52,9 +56,15 @@ def run(args: argparse.Namespace) -> int:
     console = Console()
     if args.rom_kind == "wheel":
         basis = load_basis(args.basis)
+        pairs = []
+        if args.ema is not None:
+            measured = read_modes_csv(args.ema) if args.ema.suffix.lower() == ".csv" else read_uff_modes(args.ema)
+            pairs = pair_modes(basis, measured)
+            basis = calibrate_basis(basis, measured, pairs)
         f_max = args.f_max if args.f_max is not None else basis.f_max_hz
         rom = wheel_rom_for(basis, args.f_min, f_max, args.side, args.speed, args.contact_angle, args.min_participation)
         report = wheel_rom_report(basis, rom, args.f_min, f_max, args.side, args.contact_angle)
+        report["calibration"] = [{"fe_mode": p.fe_mode, "measured": p.measured, "mac": p.mac, "df": p.df} for p in pairs]
         paths = write_rom(rom.model, report, args.out, "wheel_rom")
         console.print(f"wheel ROM: {len(rom.basis_modes)} modes ({report['n_states']} states, {rom.n_pseudo} residual "
                       f"pseudo-modes); max error against the modal sum {100 * report['max_relative_error_vs_modal_sum']:.2f} %")

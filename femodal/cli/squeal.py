@@ -19,7 +19,7 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from rom.squeal.job import SquealJob, load_squeal_job, run_squeal, write_squeal_result
+from rom.squeal.job import SquealJob, load_squeal_job, run_squeal, two_mode_study, write_squeal_result
 
 from ..basis import load_basis
 from .common import job_from_args
@@ -35,6 +35,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--basis", type=Path, help="wheel basis.h5 (overrides [wheel] basis)")
     p.add_argument("--out", type=Path, default=Path("out/squeal"), help="output folder [default: %(default)s]")
     p.add_argument("--quiet", action="store_true", help="print no table")
+    p.add_argument("--two-mode", nargs=2, metavar="LABEL", help="also run the two-mode model of two wheel modes "
+                   "(e.g. '(6,0)' '(3,2)') at the first contact: critical friction and a mu x offset map")
 
 
 def _table(result) -> Table:
@@ -61,10 +63,26 @@ def run(args: argparse.Namespace) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     path = args.out / "squeal.json"
     write_squeal_result(result, path)
+    from viz.plots import nyquist_figure, save_figure, stability_map_figure
+
+    files = [path] + save_figure(nyquist_figure(result.nyquist), args.out / "figures" / "nyquist")
+    if args.two_mode:
+        study = two_mode_study(result_basis(job, basis), args.two_mode, job)
+        fig = stability_map_figure(study["mu"], 1e3 * study["offset_m"], study["unstable"], "friction coefficient mu",
+                                   "lateral offset [mm]", title=f"two-mode model {' + '.join(args.two_mode)}")
+        files += save_figure(fig, args.out / "figures" / "two_mode_map")
+        for sign, crit in study["critical"].items():
+            text = "stable up to |mu| = 1" if crit is None else f"unstable from |mu| = {crit['mu']:.3f} at {crit['f_hz']:.1f} Hz"
+            Console().print(f"two-mode {' + '.join(args.two_mode)}, mu {sign}: {text}")
     if not args.quiet:
         if result.cea.unstable:
             Console().print(_table(result))
         else:
             Console().print(f"{name}: stable (no unstable root between {job.wheel.f_min_hz} and {job.wheel.f_max_hz} Hz)")
-    console.print(f"wrote {path}")
+    console.print(f"wrote {', '.join(str(f) for f in files)}")
     return 0
+
+
+def result_basis(job: SquealJob, basis):
+    """The basis given on the command line, else the job's."""
+    return basis if basis is not None else load_basis(job.wheel.basis)

@@ -9,8 +9,9 @@ lambda_f = 0.1, kappa = 0.005, soft-pad track)::
                f_min_hz, f_max_hz, min_participation
     [rail]     model = "ding" (published equivalent track), "fit" (fitted to the analytical
                track models) or "rigid"
-    [friction] law = "constant" | "vj_huang" | "fastsim", mu0, lambda_f, kappa,
-               shear_modulus_pa, poisson
+    [friction] law = "constant" | "vj_huang" | "fastsim" | "polach", mu0, lambda_f, kappa
+               (Huang, for vj_huang and fastsim), polach_A, polach_B_s_per_m, polach_kA,
+               polach_kS (Polach), shear_modulus_pa, poisson
     [[contacts]] name, offset_m = [l1, l2, l3], contact_angle_deg, normal_load_n,
                semi_axes_m = [a, b], k_hertz_n_per_m, creepage = [gamma1, gamma2, gamma6 (1/m)]
 """
@@ -30,7 +31,7 @@ from femodal.errors import InputError
 from femodal.files import atomic_write
 
 from ..contacts import ContactPoint, linearise_law
-from ..creep import CreepContact, kalker_coefficients, vj_huang_law
+from ..creep import CreepContact, kalker_coefficients, polach_law, vj_huang_law
 from ..fastsim import fastsim_law
 from ..rail_rom import fit_rail_mobility, track_rom
 from ..statespace import combine
@@ -39,8 +40,10 @@ from .cea import CEAResult, complex_eigenvalues
 from .nyquist import NyquistResult, nyquist, responsible_modes
 from .sources import rail_at_contacts
 
-__all__ = ["WheelInput", "RailInput", "FrictionInput", "ContactInput", "SquealJob", "SquealResult", "parse_squeal_job",
-           "load_squeal_job", "linear_contact", "run_squeal", "write_squeal_result"]
+LAWS = ("constant", "vj_huang", "fastsim", "polach")
+
+__all__ = ["LAWS", "WheelInput", "RailInput", "FrictionInput", "ContactInput", "SquealJob", "SquealResult", "parse_squeal_job",
+           "load_squeal_job", "linear_contact", "run_squeal", "write_squeal_result", "two_mode_study"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -66,6 +69,10 @@ class FrictionInput:
     kappa: float = 0.005
     shear_modulus_pa: float = 8.1e10
     poisson: float = 0.28
+    polach_A: float = 0.4
+    polach_B_s_per_m: float = 0.6
+    polach_kA: float = 1.0
+    polach_kS: float = 0.4
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -127,8 +134,8 @@ def parse_squeal_job(data: Mapping[str, Any], base: Path = Path(".")) -> SquealJ
     if rail.model not in ("ding", "fit", "rigid"):
         raise InputError(f"[rail] model = {rail.model!r} must be 'ding', 'fit' or 'rigid'.")
     friction = build_from_table(FrictionInput, data.get("friction", {}), "friction")
-    if friction.law not in ("constant", "vj_huang", "fastsim"):
-        raise InputError(f"[friction] law = {friction.law!r} must be 'constant', 'vj_huang' or 'fastsim'.")
+    if friction.law not in LAWS:
+        raise InputError(f"[friction] law = {friction.law!r} must be one of {', '.join(LAWS)}.")
     contacts = []
     for i, table in enumerate(data.get("contacts", [{}])):
         where = f"contacts[{i}]"
@@ -165,8 +172,13 @@ def linear_contact(c: ContactInput, friction: FrictionInput, speed_m_s: float) -
     C11, C22, C23 = kalker_coefficients(a / b, friction.poisson)
     creep = CreepContact(a_m=a, b_m=b, G=friction.shear_modulus_pa, normal_load_n=c.normal_load_n, mu0=friction.mu0,
                          C11=C11, C22=C22, C23=C23)
-    law = (vj_huang_law(creep, friction.lambda_f, friction.kappa) if friction.law == "vj_huang"
-           else fastsim_law(creep, lambda_f=friction.lambda_f, kappa=friction.kappa))
+    if friction.law == "vj_huang":
+        law = vj_huang_law(creep, friction.lambda_f, friction.kappa)
+    elif friction.law == "fastsim":
+        law = fastsim_law(creep, lambda_f=friction.lambda_f, kappa=friction.kappa)
+    else:
+        law = polach_law(creep, speed_m_s, A=friction.polach_A, B_s_per_m=friction.polach_B_s_per_m,
+                         k_A=friction.polach_kA, k_S=friction.polach_kS)
     mu, jac, dN = linearise_law(law, c.creepage, c.normal_load_n)
     return ContactPoint(mu=mu, dmu_dgamma=jac, dmu_dN=dN, **geometry)
 
@@ -206,3 +218,19 @@ def write_squeal_result(result: SquealResult, path: str | Path) -> None:
     """Write the result as JSON, atomically."""
     text = json.dumps(result.to_dict(), indent=1, default=float)
     atomic_write(Path(path), lambda tmp: Path(tmp).write_text(text))
+
+
+def two_mode_study(basis: ModalBasis, labels, job: SquealJob, n_mu: int = 401, n_offset: int = 201) -> dict:
+    """The two-mode model of two labelled modes at the job's first contact: critical friction
+    for both signs of mu and the stability map over mu x lateral offset (+-10 mm)."""
+    from .twomode import TwoModeModel, modes_from_basis
+
+    c = job.contacts[0]
+    model = TwoModeModel(modes_from_basis(basis, labels, job.wheel.side), c.k_hertz_n_per_m)
+    mu = np.linspace(-1.0, 1.0, n_mu)
+    offset = np.linspace(-0.01, 0.01, n_offset)
+    unstable = model.is_unstable(mu[:, None], c.contact_angle_deg, offset[None])
+    crit = {sign: model.critical_friction(c.contact_angle_deg, c.offset_m[1], mu_sign=s)
+            for sign, s in (("positive", 1.0), ("negative", -1.0))}
+    return {"labels": list(labels), "contact_angle_deg": c.contact_angle_deg, "mu": mu, "offset_m": offset,
+            "unstable": unstable, "critical": {k: (None if v is None else {"mu": v.mu, "f_hz": v.f_hz}) for k, v in crit.items()}}
