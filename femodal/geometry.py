@@ -8,7 +8,7 @@ named part belong to ``"faces"``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Mapping
 
@@ -21,6 +21,7 @@ from .errors import InputError
 from .materials import Material, validate_material
 
 __all__ = [
+    "scale_section",
     "Region",
     "BoundaryPart",
     "Section",
@@ -314,3 +315,14 @@ def simplify_outline(outline: np.ndarray, tolerance_m: float, keep: np.ndarray |
         i = int(np.argmin(d))
         simplified = np.insert(simplified, i + 1, point, axis=0)
     return simplified
+
+
+def scale_section(section: Section, factor: float) -> Section:
+    """The section with every coordinate multiplied by ``factor`` (geometric similarity: the
+    natural frequencies of a scaled solid scale by 1 / factor)."""
+    if not factor > 0:
+        raise InputError(f"scale factor {factor} must be positive.")
+    regions = tuple(replace(r, outline=np.asarray(r.outline) * factor) for r in section.regions)
+    parts = tuple(replace(p, points=np.asarray(p.points) * factor) for p in section.parts)
+    contact = None if section.contact_point is None else tuple(factor * v for v in section.contact_point)
+    return replace(section, regions=regions, parts=parts, contact_point=contact)

@@ -16,7 +16,7 @@ import numpy as np
 
 from .errors import FileFormatError, InputError
 
-__all__ = ["Profile", "read_prw", "read_profile", "tread_on_wheel"]
+__all__ = ["Profile", "read_prw", "read_ban", "read_profile", "tread_on_wheel"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -89,10 +89,36 @@ def read_prw(path: str | Path) -> Profile:
     return Profile(y_m=points[:, 0], z_m=points[:, 1], name=path.name, comment=comment)
 
 
+def read_ban(path: str | Path) -> Profile:
+    """Read a MiniProf text profile (``.ban``): ``key=value`` header lines, then points
+    ``X,Y[,A]`` in millimetres (``ColumnDef`` names the columns). The height is signed so that
+    the largest excursion from the median height (the flange of a wheel) is positive, the
+    convention of :func:`tread_on_wheel`."""
+    path = Path(path)
+    try:
+        lines = path.read_text(errors="replace").splitlines()
+    except OSError as exc:
+        raise InputError(f"profile file '{path}': cannot be read ({exc.strerror}).") from exc
+    rows = []
+    for line in lines:
+        if "=" in line or not line.strip():
+            continue
+        values = re.findall(_NUMBER, line)
+        if len(values) >= 2:
+            rows.append((float(values[0]), float(values[1])))
+    if len(rows) < 3:
+        raise FileFormatError(f"profile file '{path}': only {len(rows)} points; is it a MiniProf .ban file?")
+    points = np.asarray(rows) / 1000.0
+    z = points[:, 1]
+    dev = z - np.median(z)
+    sign = 1.0 if dev.max() >= -dev.min() else -1.0
+    return Profile(y_m=points[:, 0], z_m=sign * z, name=path.name)
+
+
 def read_profile(path: str | Path) -> Profile:
-    """Read a wheel profile, choosing the reader from the file ending (``.prw``)."""
+    """Read a wheel profile, choosing the reader from the file ending (``.prw``, ``.ban``)."""
     suffix = Path(path).suffix.lower()
-    readers = {".prw": read_prw}
+    readers = {".prw": read_prw, ".ban": read_ban}
     if suffix not in readers:
         raise InputError(f"profile file '{path}': unknown ending '{suffix}'; supported: {sorted(readers)}.")
     return readers[suffix](path)

@@ -10,7 +10,7 @@ rounded with ``fillet_radius_m``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +22,7 @@ from .geometry import BoundaryPart, Region, Section, validate_outline, validate_
 from .materials import STEEL, Material
 from .profiles import read_profile, tread_on_wheel
 
-__all__ = ["WheelDesign", "EXAMPLE_WHEEL", "build_wheel_section", "profile_path", "SHIPPED_PROFILES"]
+__all__ = ["hollow_worn", "reprofiled", "WheelDesign", "EXAMPLE_WHEEL", "build_wheel_section", "profile_path", "SHIPPED_PROFILES"]
 
 _PROFILE_DIR = Path(__file__).resolve().parent.parent / "meshes" / "profiles"
 SHIPPED_PROFILES = {"S1002": "MBench_S1002_v3.prw", "worn_high_mileage": "worn_high_mileage.prw"}
@@ -61,6 +61,9 @@ class WheelDesign:
         Axial position of the hub centre plane relative to the rim centre plane.
     fillet_radius_m
         Radius of the fillets between rim, web and hub.
+    hollow_depth_m, hollow_half_width_m
+        Parametric hollow wear: the tread sinks by ``hollow_depth_m`` at the tape circle, fading
+        as cos^2 to zero at +- ``hollow_half_width_m`` (0: a new profile).
     material
         The wheel material.
     """
@@ -78,6 +81,8 @@ class WheelDesign:
     hub_length_m: float = 0.175
     hub_offset_m: float = -0.03
     fillet_radius_m: float = 0.02
+    hollow_depth_m: float = 0.0
+    hollow_half_width_m: float = 0.035
     material: Material = STEEL
 
 
@@ -99,7 +104,10 @@ def profile_path(profile: str) -> Path:
 
 
 def _check_design(d: WheelDesign) -> None:
-    lengths = {k: v for k, v in vars(d).items() if k.endswith("_m") and k not in {"profile_reference_y_m", "web_offset_m", "web_curvature_m", "hub_offset_m"}}
+    signed = {"profile_reference_y_m", "web_offset_m", "web_curvature_m", "hub_offset_m", "hollow_depth_m"}
+    lengths = {k: v for k, v in vars(d).items() if k.endswith("_m") and k not in signed}
+    if not 0.0 <= d.hollow_depth_m < 0.5 * d.rim_depth_m:
+        raise InputError(f"wheel.hollow_depth_m = {d.hollow_depth_m!r} must be >= 0 and well inside the rim (metres).")
     for key, value in lengths.items():
         if not (value > 0):
             raise InputError(f"wheel.{key} = {value!r} must be a positive length in metres.")
@@ -116,6 +124,26 @@ def _check_design(d: WheelDesign) -> None:
         )
 
 
+def hollow_worn(curve: np.ndarray, depth_m: float, half_width_m: float) -> np.ndarray:
+    """Tread curve (r, z) with hollow wear: r minus depth cos^2(pi z / (2 w)) for |z| < w, metres."""
+    z = curve[:, 1]
+    fine_z = np.union1d(z, np.linspace(-half_width_m, half_width_m, 41))
+    fine_z = fine_z[(fine_z >= z.min()) & (fine_z <= z.max())]
+    r = np.interp(fine_z, z, curve[:, 0])
+    bell = np.where(np.abs(fine_z) < half_width_m, np.cos(0.5 * np.pi * fine_z / half_width_m) ** 2, 0.0)
+    return np.column_stack([r - depth_m * bell, fine_z])
+
+
+def reprofiled(design: WheelDesign, radius_loss_m: float) -> WheelDesign:
+    """The wheel after re-profiling (turning) that removes ``radius_loss_m`` (m) of radius: the
+    same profile at a smaller rolling radius, the rim thinner by as much, the body unchanged."""
+    if not 0.0 <= radius_loss_m < design.rim_depth_m - 0.01:
+        raise InputError(f"radius_loss_m = {radius_loss_m} must be >= 0 and leave at least 10 mm of rim "
+                         f"(rim_depth_m = {design.rim_depth_m}).")
+    return replace(design, nominal_radius_m=design.nominal_radius_m - radius_loss_m,
+                   rim_depth_m=design.rim_depth_m - radius_loss_m)
+
+
 def _insert_point(chain: np.ndarray, point: np.ndarray) -> np.ndarray:
     """Insert ``point`` into the (r, z) chain ordered by increasing z."""
     i = int(np.searchsorted(chain[:, 1], point[1]))
@@ -128,6 +156,8 @@ def _tread_chain(d: WheelDesign) -> tuple[np.ndarray, np.ndarray]:
     """Tread curve (r, z) across the rim width, and the contact point."""
     profile = read_profile(profile_path(d.profile))
     curve = tread_on_wheel(profile, d.nominal_radius_m, d.profile_reference_y_m)
+    if d.hollow_depth_m > 0:
+        curve = hollow_worn(curve, d.hollow_depth_m, d.hollow_half_width_m)
     z0 = curve[0, 1]
     z1 = z0 + d.rim_width_m
     inside = curve[curve[:, 1] <= z1]
@@ -137,7 +167,7 @@ def _tread_chain(d: WheelDesign) -> tuple[np.ndarray, np.ndarray]:
         r_end = np.interp(z1, curve[:, 1], curve[:, 0])
         inside = np.vstack([inside[inside[:, 1] < z1 - 1e-9], [r_end, z1]])
     simplified = np.asarray(LineString(inside).simplify(TREAD_SIMPLIFY_M).coords)
-    contact = np.array([d.nominal_radius_m, 0.0])
+    contact = np.array([d.nominal_radius_m - d.hollow_depth_m, 0.0])
     if not (simplified[0, 1] < 0.0 < simplified[-1, 1]):
         raise InputError("wheel: the rim does not cover the profile reference point; widen rim_width_m.")
     return _insert_point(simplified, contact), contact

@@ -71,9 +71,13 @@ class ModalModel:
         if np.allclose(self.stiffness, np.diag(np.diag(self.stiffness))) and np.allclose(self.damping, np.diag(np.diag(self.damping))):
             d = 1.0 / (np.diag(self.stiffness)[None] - omega[:, None] ** 2 + 1j * omega[:, None] * np.diag(self.damping)[None])
             return 1j * omega[:, None, None] * np.einsum("jk,fk,lk->fjl", Phi, d, Phi)
-        D = self.stiffness[None] - omega[:, None, None] ** 2 * np.eye(self.n_modes) + 1j * omega[:, None, None] * self.damping[None]
-        X = np.linalg.solve(D, np.broadcast_to(Phi.T, (len(omega),) + Phi.T.shape))
-        return 1j * omega[:, None, None] * (Phi[None] @ X)
+        # general (e.g. gyroscopic) model: pole-residue form from one eigen-decomposition of A
+        n = self.n_modes
+        A = np.block([[-self.damping, -self.stiffness], [np.eye(n), np.zeros((n, n))]])
+        lam, V = np.linalg.eig(A)
+        left = np.hstack([Phi, np.zeros_like(Phi)]) @ V  # C V, velocity outputs
+        right = np.linalg.solve(V, np.vstack([Phi.T, np.zeros_like(Phi.T)]))  # V^-1 B
+        return np.einsum("jk,fk,kl->fjl", left, 1.0 / (1j * omega[:, None] - lam[None]), right)
 
     def without(self, drop: Sequence[int]) -> "ModalModel":
         """The model with the modal coordinates ``drop`` removed (responsible-mode tests)."""

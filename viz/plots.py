@@ -26,6 +26,17 @@ def _figure(rows: int = 1, cols: int = 1, size=(7.0, 4.5), **kw):
     return fig, ax
 
 
+def _finish(axes, labels, title: str, legend_size: int = 8):
+    """Axis labels ((x, y) per axis), legend on the first axis, title, light grid."""
+    for ax, (x, y) in zip(axes, labels):
+        if x:
+            ax.set_xlabel(x)
+        ax.set_ylabel(y)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=legend_size)
+    axes[0].set_title(title)
+
+
 def save_figure(fig, stem: str | Path, formats: Sequence[str] = ("png", "svg"), dpi: int = 150) -> list[Path]:
     """Write ``stem.png`` and ``stem.svg`` (atomically) and close the figure."""
     import matplotlib.pyplot as plt
@@ -45,14 +56,8 @@ def mobility_figure(f_hz, curves: Mapping[str, np.ndarray], title: str = "", uni
     for name, Y in curves.items():
         top.loglog(f_hz, np.abs(Y), label=name, lw=1)
         bottom.semilogx(f_hz, np.degrees(np.angle(Y)), lw=1)
-    top.set_ylabel(f"|Y| [{unit}]")
-    bottom.set_ylabel("phase [deg]")
-    bottom.set_xlabel("frequency [Hz]")
     bottom.set_ylim(-180, 180)
-    top.legend(fontsize=8, ncol=2)
-    top.set_title(title)
-    for ax in (top, bottom):
-        ax.grid(True, which="both", alpha=0.3)
+    _finish([top, bottom], [("", f"|Y| [{unit}]"), ("frequency [Hz]", "phase [deg]")], title)
     return fig
 
 
@@ -62,14 +67,8 @@ def dispersion_figure(branches, title: str = "rail dispersion"):
     for b in branches:
         left.plot(b.f_hz, np.abs(b.kappa.real), lw=1, label=b.label)
         right.semilogy(b.f_hz, np.maximum(b.decay_db_per_m, 1e-3), lw=1, label=b.label)
-    left.set_xlabel("frequency [Hz]")
-    left.set_ylabel("wavenumber Re κ [rad/m]")
-    right.set_xlabel("frequency [Hz]")
-    right.set_ylabel("decay rate [dB/m]")
-    left.legend(fontsize=7)
-    left.set_title(title)
-    for ax in (left, right):
-        ax.grid(True, alpha=0.3)
+    _finish([left, right], [("frequency [Hz]", "wavenumber Re κ [rad/m]"), ("frequency [Hz]", "decay rate [dB/m]")],
+            title, legend_size=7)
     return fig
 
 
@@ -92,13 +91,9 @@ def nyquist_figure(result, title: str = "Nyquist eigenloci"):
     for c in result.unstable:
         ax.plot([c.loop_gain], [0.0], "ko", ms=5)
         ax.annotate(f"{c.f_hz:.0f} Hz", (c.loop_gain, 0.0), textcoords="offset points", xytext=(4, 6), fontsize=8)
-    ax.set_xlabel("Re q")
-    ax.set_ylabel("Im q")
     ax.set_xscale("symlog", linthresh=1.0)
     ax.set_yscale("symlog", linthresh=1.0)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title(title)
+    _finish([ax], [("Re q", "Im q")], title)
     return fig
 
 
@@ -124,12 +119,5 @@ def time_history_figure(history, contact: int = 0, title: str = "time history"):
         n = len(v)
         spec = np.abs(np.fft.rfft(v * np.hanning(n))) * 2 / n
         bottom.semilogy(np.fft.rfftfreq(n, t[1] - t[0]), np.maximum(spec, 1e-30), lw=0.8, label=name)
-    top.set_xlabel("time [s]")
-    top.set_ylabel("velocity [m/s]")
-    bottom.set_xlabel("frequency [Hz]")
-    bottom.set_ylabel("amplitude [m/s]")
-    top.legend(fontsize=8)
-    top.set_title(title)
-    for ax in (top, bottom):
-        ax.grid(True, alpha=0.3)
+    _finish([top, bottom], [("time [s]", "velocity [m/s]"), ("frequency [Hz]", "amplitude [m/s]")], title)
     return fig
