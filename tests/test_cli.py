@@ -21,7 +21,7 @@ n_max = 4
 
 def test_help_for_every_command(capsys):
     for argv in (["--help"], ["wheel", "--help"], ["rail", "--help"], ["rom", "--help"], ["rom", "wheel", "--help"],
-                 ["view", "--help"], ["report", "--help"],
+                 ["view", "--help"], ["report", "--help"], ["study", "--help"],
                  ["rom", "rail", "--help"], ["export", "--help"], ["squeal", "--help"]):
         with pytest.raises(SystemExit) as exc:
             main(argv)

@@ -30,3 +30,34 @@ def test_wheel_view_flag_and_report(tmp_path):
 def test_report_of_nothing_fails_cleanly(tmp_path, capsys):
     assert main(["report", str(tmp_path)]) == 2
     assert "no femodal results" in capsys.readouterr().err
+
+
+def test_study_command_writes_tables_figures_and_report(tmp_path, capsys):
+    config = tmp_path / "study.toml"
+    config.write_text("""
+[study]
+kind = "wear"
+name = "cli wear"
+n_variants = 2
+[base.wheel]
+nominal_radius_m = 0.46
+[base.mesh]
+size_m = 0.02
+tread_size_m = 0.008
+[base.solve]
+f_max_hz = 3000.0
+n_max = 4
+[squeal.wheel]
+f_min_hz = 400.0
+f_max_hz = 2800.0
+[wear]
+radius_loss_m = [0.02]
+""")
+    out = tmp_path / "out"
+    assert main(["study", str(config), "--out", str(out), "--serial"]) == 0
+    for name in ("modes.csv", "occurrence.csv", "ranking.csv", "study.json", "report.html"):
+        assert (out / name).exists(), name
+    assert (out / "figures" / "frequencies_by_state.png").exists()
+    assert "cli wear: ranking" in capsys.readouterr().out
+    assert main(["study", str(config), "--out", str(out), "--serial"]) == 0  # resumes: nothing to do
+    assert "0 task(s) run" in capsys.readouterr().err

@@ -2,7 +2,8 @@
 
 Reads what is there: ``modes.json`` and ``basis.h5`` (mode table, mobility figure, mode
 renders), ``rail.h5`` and ``cut_ons.csv`` (dispersion, cut-ons), ``wheel_rom.json`` and
-``rail_rom.json`` (ROM reports), ``squeal.json`` (unstable frequencies) and ``*.rrd`` (links).
+``rail_rom.json`` (ROM reports), ``squeal.json`` (unstable frequencies), ``study.json`` and
+``occurrence.csv`` (studies) and ``*.rrd`` (links).
 Figures are written to ``DIR/figures`` (PNG and SVG); every PNG there (those of other commands
 too, e.g. the Nyquist loci and two-mode map of ``femodal squeal``) is embedded in the page.
 """
@@ -99,6 +100,22 @@ def _sections(run_dir: Path) -> list[str]:
         nyq = [[f"{u['f_hz']:.1f}", f"{u['loop_gain']:.2f}", ", ".join(u["responsible_modes"])] for u in s["nyquist"]["unstable"]]
         parts.append("<h2>Squeal: complex eigenvalues</h2>" + (_table(["f [Hz]", "growth [1/s]", "mechanism", "wheel modes"], rows) if rows else "<p>stable</p>"))
         parts.append("<h2>Squeal: Nyquist crossings</h2>" + (_table(["f [Hz]", "loop gain", "responsible modes"], nyq) if nyq else "<p>no crossing above 1</p>"))
+    if (run_dir / "study.json").exists():
+        st = json.loads((run_dir / "study.json").read_text())
+        parts.append(f"<h2>Study {html.escape(st['name'])} ({html.escape(st['kind'])}, seed {st['seed']})</h2>"
+                     + _table(["rank", "wheel", "score", "squealing bands / variant", "coupling-prone pairs"],
+                              [[r["rank"], r["name"], f"{r['score']:.3f}", f"{r['squealing_bands_per_variant']:.3f}",
+                                r["coupling_prone_pairs"]] for r in st["ranking"]])
+                     + f"<p>score: {html.escape(st['score'])}</p>")
+    if (run_dir / "occurrence.csv").exists():
+        rows = list(csv.DictReader((run_dir / "occurrence.csv").open()))
+        if rows:
+            bands = sorted({float(r["band_hz"]) for r in rows})
+            names = list(dict.fromkeys(r["name"] for r in rows))
+            value = {(r["name"], float(r["band_hz"])): float(r["occurrence_percent"]) for r in rows}
+            parts.append("<h2>Squeal occurrence [%] per one-third-octave band</h2>"
+                         + _table(["wheel"] + [f"{b:.0f} Hz" for b in bands],
+                                  [[n] + [f"{value[(n, b)]:.0f}" for b in bands] for n in names]))
     rrds = sorted(run_dir.glob("*.rrd"))
     if rrds:
         parts.append("<h2>Recordings</h2><ul>" + "".join(f'<li><a href="{html.escape(p.name)}">{html.escape(p.name)}</a> '

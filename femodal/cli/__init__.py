@@ -8,6 +8,7 @@ Commands:
   squeal  squeal stability: unstable frequencies, mechanisms and responsible modes
   view    rerun recording, renders and plots of a wheel basis
   report  an HTML report of a run folder
+  study   design screening, wear and squeal-occurrence studies (dask)
 """
 
 from __future__ import annotations
@@ -21,10 +22,10 @@ from ..errors import FemodalError
 
 __all__ = ["main"]
 
-from . import export, rail, report, rom, squeal, view, wheel
+from . import export, rail, report, rom, squeal, study, view, wheel
 
 COMMANDS = {"wheel": wheel, "rail": rail, "rom": rom, "export": export, "squeal": squeal, "view": view,
-            "report": report}
+            "report": report, "study": study}
 
 
 def build_parser() -> argparse.ArgumentParser:

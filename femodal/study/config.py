@@ -1,0 +1,190 @@
+"""Study definitions: a base wheel, the wheel states to compare and the squeal scenario (TOML).
+
+Schema (SI units; see the README and ``examples/study_*.toml``)::
+
+    [study]      kind = "screening" | "wear" | "occurrence", name, seed, n_variants,
+                 variants_per_task, rank_by_occurrence (bool)
+    [base]       a wheel job: the tables of ``femodal wheel`` ([base.wheel], [base.mesh],
+                 [base.solve], [base.damping]); a parametric [base.wheel] for sweeps and wear
+    [squeal]     a squeal job without [squeal.wheel] basis (side, speed, band, rail, friction,
+                 [[squeal.contacts]]), the nominal scenario of the occurrence variants
+    [[sweep]]    parameter = "web_thickness_m" (any [wheel] key) or "scale" (the whole section);
+                 values = [...] or range = [lo, hi] with n (grid) or samples (random, seeded)
+    [wear]       radius_loss_m = [...] (re-profiling), hollow_depth_m = [...], profiles = [paths, or
+                 tables {path, reference_y_m}; by default the tape circle is put at the base
+                 profile's distance from the flange tip]
+    [variation]  overrides of the physics.md section 17 variation table (rom.squeal.occurrence.Variation)
+
+Several [[sweep]] tables make a grid (their product) or, with ``samples``, joint random draws.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from rom.squeal.job import SquealJob, parse_squeal_job
+from rom.squeal.occurrence import Variation
+
+from ..config import build_from_table, check_keys, parse_job, read_toml
+from ..errors import InputError
+
+__all__ = ["WheelState", "Study", "parse_study", "load_study", "KINDS"]
+
+KINDS = ("screening", "wear", "occurrence")
+
+
+@dataclass(frozen=True)
+class WheelState:
+    """One wheel to analyse: a name, the parameters that define it and its wheel-job tables."""
+
+    name: str
+    params: Mapping[str, Any]
+    job_table: Mapping[str, Any]
+    scale: float = 1.0
+
+    def job(self):
+        """The parsed :class:`~femodal.config.WheelJob` (section built from the tables)."""
+        return parse_job(self.job_table)
+
+
+@dataclass(frozen=True)
+class Study:
+    """A parsed study: kind, name, the wheel states (first = reference), the squeal scenario,
+    occurrence settings and the variation ranges."""
+
+    kind: str
+    name: str
+    states: tuple[WheelState, ...]
+    squeal: SquealJob
+    n_variants: int = 0
+    variants_per_task: int = 25
+    seed: int = 1
+    variation: Variation = field(default_factory=Variation)
+    rank_by_occurrence: bool = True
+
+
+def _values(sweep: Mapping[str, Any], rng: np.random.Generator, where: str) -> list:
+    check_keys(sweep, ["parameter", "values", "range", "n", "samples"], where)
+    if "parameter" not in sweep:
+        raise InputError(f"[{where}]: missing 'parameter' (a [wheel] key such as 'web_thickness_m', or 'scale').")
+    if "values" in sweep:
+        return list(sweep["values"])
+    if "range" not in sweep or len(sweep["range"]) != 2:
+        raise InputError(f"[{where}]: give 'values' = [...] or 'range' = [lo, hi] with 'n' or 'samples'.")
+    lo, hi = (float(v) for v in sweep["range"])
+    if "samples" in sweep:
+        return list(rng.uniform(lo, hi, int(sweep["samples"])))
+    return list(np.linspace(lo, hi, int(sweep.get("n", 5))))
+
+
+def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str) -> WheelState:
+    table = copy.deepcopy(dict(base))
+    scale = 1.0
+    for key, value in params.items():
+        if key == "scale":
+            scale = float(value)
+            continue
+        if "wheel" not in table:
+            raise InputError(f"sweep/wear parameter '{key}' needs a parametric [base.wheel] table.")
+        if key == "radius_loss_m":
+            loss = float(value)
+            wheel = table["wheel"]
+            from ..wheel import WheelDesign
+
+            d = WheelDesign()
+            wheel["nominal_radius_m"] = float(wheel.get("nominal_radius_m", d.nominal_radius_m)) - loss
+            wheel["rim_depth_m"] = float(wheel.get("rim_depth_m", d.rim_depth_m)) - loss
+            if wheel["rim_depth_m"] < 0.01:
+                raise InputError(f"[wear] radius_loss_m = {loss} leaves less than 10 mm of rim.")
+        else:
+            table["wheel"][key] = value
+    return WheelState(name=name, params=dict(params), job_table=table, scale=scale)
+
+
+def _matching_reference(base: Mapping[str, Any], path: str) -> float:
+    """Tape-circle position of a measured profile: the same distance from the flange tip (the
+    profile's highest point) as in the base wheel's profile."""
+    from ..profiles import read_profile
+    from ..wheel import WheelDesign, profile_path
+
+    wheel = base.get("wheel", {})
+    ref_profile = read_profile(profile_path(wheel.get("profile", WheelDesign().profile)))
+    ref_y = float(wheel.get("profile_reference_y_m", 0.0))
+    tip = ref_profile.y_m[np.argmax(ref_profile.z_m)] - ref_y
+    worn = read_profile(path)
+    worn_tip = worn.y_m[np.argmax(worn.z_m)]
+    inward = np.sign(np.median(worn.y_m) - worn_tip)  # from the flange towards the field side
+    return float(worn_tip + inward * abs(tip))
+
+
+def _states(data: Mapping[str, Any], base: Mapping[str, Any], kind: str, rng: np.random.Generator, root: Path) -> list[WheelState]:
+    states = [_state(base, {}, "reference")]
+    if kind == "screening":
+        sweeps = data.get("sweep", [])
+        if not sweeps:
+            raise InputError("[[sweep]]: a screening study needs at least one sweep.")
+        values = [_values(s, rng, f"sweep[{i}]") for i, s in enumerate(sweeps)]
+        names = [s["parameter"] for s in sweeps]
+        combos = zip(*values) if any("samples" in s for s in sweeps) else itertools.product(*values)
+        for k, combo in enumerate(combos):
+            params = dict(zip(names, combo))
+            label = ", ".join(f"{n}={v:.4g}" if isinstance(v, float) else f"{n}={v}" for n, v in params.items())
+            states.append(_state(base, params, f"design {k + 1}: {label}"))
+    elif kind == "wear":
+        wear = data.get("wear", {})
+        check_keys(wear, ["radius_loss_m", "hollow_depth_m", "profiles"], "wear")
+        if not wear:
+            raise InputError("[wear]: give radius_loss_m, hollow_depth_m or profiles.")
+        for loss in wear.get("radius_loss_m", []):
+            states.append(_state(base, {"radius_loss_m": float(loss)}, f"re-profiled -{1e3 * float(loss):.0f} mm"))
+        for depth in wear.get("hollow_depth_m", []):
+            states.append(_state(base, {"hollow_depth_m": float(depth)}, f"hollow {1e3 * float(depth):.1f} mm"))
+        for entry in wear.get("profiles", []):
+            spec = entry if isinstance(entry, dict) else {"path": entry}
+            check_keys(spec, ["path", "reference_y_m"], "wear.profiles")
+            path = str((root / spec["path"]).resolve())
+            ref = spec.get("reference_y_m", _matching_reference(base, path))
+            states.append(_state(base, {"profile": path, "profile_reference_y_m": float(ref)}, f"profile {Path(path).name}"))
+    return states
+
+
+def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
+    """A :class:`Study` from a parsed TOML mapping (paths relative to ``root``)."""
+    check_keys(data, ["study", "base", "squeal", "sweep", "wear", "variation"], "top level")
+    head = dict(data.get("study", {}))
+    check_keys(head, ["kind", "name", "seed", "n_variants", "variants_per_task", "rank_by_occurrence"], "study")
+    kind = head.get("kind", "occurrence")
+    if kind not in KINDS:
+        raise InputError(f"[study] kind = {kind!r} must be one of {', '.join(KINDS)}.")
+    if "base" not in data:
+        raise InputError("[base]: missing; give the base wheel job ([base.wheel] or [base.section], [base.mesh], ...).")
+    base = copy.deepcopy(dict(data["base"]))
+    if "wheel" in base and "profile" in base["wheel"]:
+        from ..wheel import SHIPPED_PROFILES
+
+        if base["wheel"]["profile"] not in SHIPPED_PROFILES:
+            base["wheel"]["profile"] = str((root / base["wheel"]["profile"]).resolve())
+    parse_job(base)  # validate the base wheel now: a bad key fails before any work
+    squeal = parse_squeal_job(data.get("squeal", {}), base=root)
+    seed = int(head.get("seed", 1))
+    n_variants = int(head.get("n_variants", 200 if kind == "occurrence" else 0))
+    if n_variants < 0:
+        raise InputError(f"[study] n_variants = {n_variants} must be >= 0.")
+    variation = build_from_table(Variation, {k: (tuple(v) if isinstance(v, list) else v) for k, v in data.get("variation", {}).items()},
+                                 "variation")
+    rng = np.random.default_rng(seed + 7919)  # design samples: a stream apart from the variants'
+    states = _states(data, base, kind, rng, root)
+    return Study(kind=kind, name=str(head.get("name", kind)), states=tuple(states), squeal=squeal, n_variants=n_variants,
+                 variants_per_task=int(head.get("variants_per_task", 25)), seed=seed, variation=variation,
+                 rank_by_occurrence=bool(head.get("rank_by_occurrence", True)))
+
+
+def load_study(path: str | Path) -> Study:
+    """Read and parse a study TOML file."""
+    return parse_study(read_toml(path), root=Path(path).parent)

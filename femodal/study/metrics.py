@@ -1,0 +1,104 @@
+"""Per-wheel metrics of a study: mode tracking across states (label and MAC, not sorting),
+coupling-prone mode pairs with their two-mode critical friction, and the propensity score."""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from ..basis import ModalBasis
+from ..mobility import contact_shapes
+
+__all__ = ["sample_points", "sampled_shapes", "track_modes", "coupling_pairs", "propensity_score"]
+
+
+def sample_points(basis: ModalBasis, below_radius_m: float, max_points: int = 300) -> np.ndarray:
+    """Vertex nodes (r, z) of ``basis`` below a radius (inside every worn state), at most ``max_points``."""
+    vertices = np.unique(basis.triangles[:, :3])
+    pts = basis.nodes[vertices]
+    pts = pts[pts[:, 0] < below_radius_m]
+    if len(pts) > max_points:
+        pts = pts[np.linspace(0, len(pts) - 1, max_points).round().astype(int)]
+    return pts
+
+
+def sampled_shapes(basis: ModalBasis, points: np.ndarray) -> np.ndarray:
+    """Mode shapes interpolated (linearly on the corner triangles) at ``points``, shape
+    (n_modes, n_points * 3); NaN-free points only (points outside the section are dropped)."""
+    from matplotlib.tri import LinearTriInterpolator, Triangulation
+
+    tri = Triangulation(basis.nodes[:, 0], basis.nodes[:, 1], basis.triangles[:, :3])
+    out = []
+    for i in range(basis.n_modes):
+        comps = [np.ma.filled(LinearTriInterpolator(tri, basis.shapes[i, :, c])(points[:, 0], points[:, 1]), np.nan)
+                 for c in range(3)]
+        out.append(np.concatenate(comps))
+    return np.array(out)
+
+
+def _mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ok = np.isfinite(a).all(axis=0) & np.isfinite(b).all(axis=0)
+    a, b = a[:, ok], b[:, ok]
+    num = (a @ b.T) ** 2
+    return num / np.outer((a * a).sum(axis=1), (b * b).sum(axis=1))
+
+
+def track_modes(bases: Sequence[ModalBasis], points: np.ndarray, min_mac: float = 0.5) -> list[np.ndarray]:
+    """Track id of every mode of every state: modes of the reference (state 0) keep their index;
+    each later state is matched to the previous one within each nodal-diameter number n by the
+    assignment that maximises MAC at common ``points`` (-1: no partner with MAC >= ``min_mac``)."""
+    ids = [np.arange(bases[0].n_modes)]
+    prev_shapes = sampled_shapes(bases[0], points)
+    for b_prev, b in zip(bases[:-1], bases[1:]):
+        shapes = sampled_shapes(b, points)
+        M = _mac(prev_shapes, shapes)
+        track = np.full(b.n_modes, -1)
+        for n in np.unique(b.n):
+            rows, cols = np.flatnonzero(b_prev.n == n), np.flatnonzero(b.n == n)
+            if len(rows) == 0 or len(cols) == 0:
+                continue
+            sub = M[np.ix_(rows, cols)]
+            r, c = linear_sum_assignment(-sub)
+            for i, j in zip(r, c):
+                if sub[i, j] >= min_mac:
+                    track[cols[j]] = ids[-1][rows[i]]
+        ids.append(track)
+        prev_shapes = shapes
+    return ids
+
+
+def coupling_pairs(basis: ModalBasis, k_hertz: float, contact_angle_deg: float, side: str = "right",
+                   f_tolerance: float = 0.02, f_min_hz: float = 300.0) -> list[dict]:
+    """Pairs of modes within ``f_tolerance`` (relative) of each other whose contact shapes move
+    the contact point in different directions (mode-coupling candidates), with the two-mode
+    critical friction (either sign of mu, |mu| <= 1) at the contact angle."""
+    from rom.squeal.twomode import TwoModeModel, modes_from_basis
+
+    psi = contact_shapes(basis, side)[:, 1:3]
+    norm = np.linalg.norm(psi, axis=1)
+    keep = np.flatnonzero((basis.f_hz >= f_min_hz) & (norm > 1e-6))
+    out = []
+    for a_, i in enumerate(keep):
+        for j in keep[a_ + 1:]:
+            if abs(basis.f_hz[j] / basis.f_hz[i] - 1) > f_tolerance:
+                continue
+            sine = abs(psi[i, 0] * psi[j, 1] - psi[i, 1] * psi[j, 0]) / (norm[i] * norm[j])
+            if sine < 0.1:  # parallel contact shapes cannot couple through the contact
+                continue
+            model = TwoModeModel(modes_from_basis(basis, [basis.label[i], basis.label[j]], side), k_hertz)
+            crit = [c for c in (model.critical_friction(contact_angle_deg, mu_sign=s) for s in (1.0, -1.0)) if c is not None]
+            best = min(crit, key=lambda c: c.mu) if crit else None
+            out.append({"modes": [basis.label[i], basis.label[j]], "f_hz": [float(basis.f_hz[i]), float(basis.f_hz[j])],
+                        "shape_angle_sine": float(sine), "critical_mu": None if best is None else best.mu,
+                        "flutter_hz": None if best is None else best.f_hz})
+    return out
+
+
+def propensity_score(occurrence_percent: Sequence[float], pairs: Sequence[dict], mu_limit: float = 0.6) -> float:
+    """Squeal propensity of a wheel: the expected number of squealing one-third-octave bands per
+    variant (sum of P_b / 100 over the bands) plus 0.1 for every coupling-prone pair that
+    flutters below |mu| = ``mu_limit`` on a rigid rail. Higher is worse."""
+    prone = sum(1 for p in pairs if p["critical_mu"] is not None and p["critical_mu"] <= mu_limit)
+    return float(np.sum(occurrence_percent) / 100.0 + 0.1 * prone)

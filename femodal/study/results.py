@@ -1,0 +1,145 @@
+"""Tables, plots and the summary of a finished study (from its store)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from rom.squeal.occurrence import band_counts, third_octave_bands
+
+from ..errors import InputError
+from ..files import atomic_write
+from .config import Study
+from .metrics import propensity_score, sample_points, track_modes
+from .runner import plan
+from .store import Store
+
+__all__ = ["StudyResults", "collect", "write_results"]
+
+
+@dataclass(frozen=True)
+class StudyResults:
+    """Per state: names, tracked frequency table rows, occurrence (percent per band), coupling
+    pairs and the propensity score; the band centres; the ranking (state indices, best first)."""
+
+    names: list[str]
+    mode_rows: list[dict]
+    bands_hz: np.ndarray
+    occurrence: np.ndarray
+    n_variants: np.ndarray
+    pairs: list[list[dict]]
+    scores: np.ndarray
+    ranking: list[int]
+
+
+def collect(study: Study, out_dir: str | Path) -> StudyResults:
+    """Gather the stored task results; refuses while tasks are missing."""
+    store = Store(out_dir)
+    tasks = plan(study)
+    missing = [t.id(study) for t in tasks if not store.done(t.id(study))]
+    if missing:
+        raise InputError(f"study '{study.name}': {len(missing)} task(s) not finished (e.g. {missing[0]}); run it again.")
+    modes = {t.state: store.read(t.id(study)) for t in tasks if t.kind == "modes"}
+    bands = third_octave_bands(max(study.squeal.wheel.f_min_hz, 400.0), min(study.squeal.wheel.f_max_hz, 5700.0))
+    unstable: dict[int, list] = {k: [] for k in range(len(study.states))}
+    for t in sorted((t for t in tasks if t.kind == "variants"), key=lambda t: (t.state, t.start)):
+        unstable[t.state] += store.read(t.id(study))["unstable_hz"]
+    n_var = np.array([len(unstable[k]) for k in range(len(study.states))])
+    occ = np.array([100.0 * band_counts(unstable[k], bands) / max(n_var[k], 1) for k in range(len(study.states))])
+
+    bases = [store.cached_basis(modes[k]["basis_key"]) for k in range(len(study.states))]
+    radius = min(float(b.nodes[:, 0].max()) for b in bases)
+    worn_depth = max([0.0] + [float(s.params.get("radius_loss_m", 0.0)) + float(s.params.get("hollow_depth_m", 0.0)) for s in study.states])
+    scale = min(s.scale for s in study.states)
+    points = sample_points(bases[0], below_radius_m=min(radius, bases[0].nodes[:, 0].max() * scale) - worn_depth - 0.03 * scale)
+    same_geometry = all(s.scale == study.states[0].scale for s in study.states)
+    tracks = track_modes(bases, points) if same_geometry else [np.arange(b.n_modes) for b in bases]
+    ref = {i: bases[0].f_hz[i] for i in range(bases[0].n_modes)}
+    rows = []
+    for k, (b, ids) in enumerate(zip(bases, tracks)):
+        for i in range(b.n_modes):
+            tid = int(ids[i]) if i < len(ids) else -1
+            f_ref = ref.get(tid)
+            rows.append({"state": k, "name": study.states[k].name, "label": b.label[i], "n": int(b.n[i]), "family": b.family[i],
+                         "f_hz": float(b.f_hz[i]), "track": tid, "reference_label": bases[0].label[tid] if tid >= 0 else "",
+                         "shift_percent": float(100 * (b.f_hz[i] / f_ref - 1)) if f_ref else None})
+    pairs = [modes[k]["coupling_pairs"] for k in range(len(study.states))]
+    scores = np.array([propensity_score(occ[k] if study.rank_by_occurrence else [], pairs[k]) for k in range(len(study.states))])
+    ranking = [int(i) for i in np.argsort(scores, kind="stable")]
+    return StudyResults(names=[s.name for s in study.states], mode_rows=rows, bands_hz=bands[:, 1], occurrence=occ,
+                        n_variants=n_var, pairs=pairs, scores=scores, ranking=ranking)
+
+
+def _csv(rows: list[dict]) -> str:
+    buf = io.StringIO()
+    if rows:
+        w = csv.DictWriter(buf, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    return buf.getvalue()
+
+
+def write_results(study: Study, results: StudyResults, out_dir: str | Path) -> list[Path]:
+    """Write ``modes.csv``, ``occurrence.csv``, ``ranking.csv``, ``study.json`` and the figures."""
+    out = Path(out_dir)
+    occ_rows = [{"state": k, "name": n, "band_hz": float(b), "occurrence_percent": float(results.occurrence[k, j]),
+                 "n_variants": int(results.n_variants[k])}
+                for k, n in enumerate(results.names) for j, b in enumerate(results.bands_hz)]
+    rank_rows = [{"rank": r + 1, "state": k, "name": results.names[k], "score": float(results.scores[k]),
+                  "squealing_bands_per_variant": float(results.occurrence[k].sum() / 100),
+                  "coupling_prone_pairs": len(results.pairs[k])} for r, k in enumerate(results.ranking)]
+    files = {"modes.csv": _csv(results.mode_rows), "occurrence.csv": _csv(occ_rows), "ranking.csv": _csv(rank_rows),
+             "study.json": json.dumps({"name": study.name, "kind": study.kind, "seed": study.seed, "states": results.names,
+                                       "ranking": rank_rows, "bands_hz": list(map(float, results.bands_hz)),
+                                       "score": "sum of P_b / 100 over the bands + 0.1 per coupling-prone pair with "
+                                                "two-mode critical |mu| <= 0.6"}, indent=1)}
+    paths = []
+    for name, text in files.items():
+        atomic_write(out / name, lambda tmp, text=text: Path(tmp).write_text(text))
+        paths.append(out / name)
+    paths += _figures(study, results, out / "figures")
+    return paths
+
+
+def _figures(study: Study, results: StudyResults, figs: Path) -> list[Path]:
+    from viz.plots import _figure, save_figure
+
+    paths = []
+    fig, ax = _figure(size=(8.0, 5.0))
+    tracks: dict[int, list] = {}
+    for r in results.mode_rows:
+        if r["track"] >= 0 and 300 <= r["f_hz"] <= 6000:
+            tracks.setdefault(r["track"], []).append((r["state"], r["f_hz"], r["reference_label"]))
+    for pts in tracks.values():
+        pts.sort()
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, lw=0.8)
+        ax.annotate(pts[0][2], (pts[0][0], pts[0][1]), fontsize=6, xytext=(-18, 0), textcoords="offset points")
+    ax.set_xticks(range(len(results.names)), results.names, rotation=30, ha="right", fontsize=7)
+    ax.set_ylabel("natural frequency [Hz]")
+    ax.set_title(f"{study.name}: modes tracked across states (MAC)")
+    ax.grid(True, alpha=0.3)
+    paths += save_figure(fig, figs / "frequencies_by_state")[:1]
+    if results.n_variants.sum() > 0:
+        fig, ax = _figure(size=(8.0, 4.5))
+        width = 0.8 / len(results.names)
+        x = np.arange(len(results.bands_hz))
+        for k, name in enumerate(results.names):
+            ax.bar(x + k * width, results.occurrence[k], width, label=name)
+        ax.set_xticks(x + 0.4 - width / 2, [f"{b:.0f}" for b in results.bands_hz], fontsize=8)
+        ax.set_xlabel("one-third-octave band centre [Hz]")
+        ax.set_ylabel("squeal occurrence [%]")
+        ax.legend(fontsize=7)
+        ax.set_title(f"{study.name}: occurrence over {int(results.n_variants.max())} variants")
+        paths += save_figure(fig, figs / "occurrence")[:1]
+    fig, ax = _figure(size=(7.0, 0.4 * len(results.names) + 1.5))
+    order = results.ranking[::-1]
+    ax.barh([results.names[k] for k in order], [results.scores[k] for k in order])
+    ax.set_xlabel("propensity score (higher squeals more)")
+    ax.set_title(f"{study.name}: ranking")
+    paths += save_figure(fig, figs / "ranking")[:1]
+    return paths

@@ -1,0 +1,86 @@
+"""The results store of a study: one JSON file per finished task, a manifest, failures, and
+the cache of modal bases keyed by a hash of geometry + mesh + material + solve options.
+
+Layout::
+
+    DIR/manifest.json          study name, kind and every task id with its description
+    DIR/tasks/<id>.json        a finished task's result (written atomically: present = done)
+    DIR/tasks/<id>.failed.json the error of a failed task (retried on the next run)
+    DIR/cache/<hash>.h5        modal bases, shared by every task that needs the same wheel
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+
+from ..basis import ModalBasis, load_basis, save_basis
+from ..files import atomic_write
+
+__all__ = ["Store", "basis_key"]
+
+
+def basis_key(job, scale: float = 1.0) -> str:
+    """SHA-256 of everything that decides a modal basis: outlines, materials, parts, contact
+    point, mesh and solve options, damping and the scale factor."""
+    h = hashlib.sha256()
+    s = job.section
+    for region in s.regions:
+        h.update(region.name.encode() + region.material.encode())
+        h.update(np.ascontiguousarray(np.round(np.asarray(region.outline, dtype=float), 12)).tobytes())
+    for part in s.parts:
+        h.update(part.name.encode())
+        h.update(np.ascontiguousarray(np.round(np.asarray(part.points, dtype=float), 12)).tobytes())
+    h.update(json.dumps({k: asdict(m) for k, m in sorted(s.materials.items())}, sort_keys=True).encode())
+    h.update(json.dumps([s.contact_point, list(s.refine_parts), asdict(job.mesh), asdict(job.solve),
+                         dict(sorted(job.damping.items())), scale], sort_keys=True, default=float).encode())
+    return h.hexdigest()[:24]
+
+
+class Store:
+    """A study's folder of results (see the module docstring)."""
+
+    def __init__(self, root: str | Path):
+        self.root = Path(root)
+        (self.root / "tasks").mkdir(parents=True, exist_ok=True)
+        (self.root / "cache").mkdir(parents=True, exist_ok=True)
+
+    def task_path(self, task_id: str) -> Path:
+        return self.root / "tasks" / f"{task_id}.json"
+
+    def done(self, task_id: str) -> bool:
+        return self.task_path(task_id).exists()
+
+    def write(self, task_id: str, result: dict) -> None:
+        text = json.dumps(result, indent=1, default=float)
+        atomic_write(self.task_path(task_id), lambda tmp: Path(tmp).write_text(text))
+        failed = self.root / "tasks" / f"{task_id}.failed.json"
+        if failed.exists():
+            failed.unlink()
+
+    def fail(self, task_id: str, error: str) -> None:
+        text = json.dumps({"task": task_id, "error": error})
+        atomic_write(self.root / "tasks" / f"{task_id}.failed.json", lambda tmp: Path(tmp).write_text(text))
+
+    def read(self, task_id: str) -> dict:
+        return json.loads(self.task_path(task_id).read_text())
+
+    def failures(self) -> list[dict]:
+        return [json.loads(p.read_text()) for p in sorted((self.root / "tasks").glob("*.failed.json"))]
+
+    def write_manifest(self, manifest: dict) -> None:
+        text = json.dumps(manifest, indent=1, default=float)
+        atomic_write(self.root / "manifest.json", lambda tmp: Path(tmp).write_text(text))
+
+    def cached_basis(self, key: str) -> ModalBasis | None:
+        path = self.root / "cache" / f"{key}.h5"
+        return load_basis(path) if path.exists() else None
+
+    def cache_basis(self, key: str, basis: ModalBasis) -> Path:
+        path = self.root / "cache" / f"{key}.h5"
+        save_basis(basis, path)
+        return path

@@ -1,0 +1,141 @@
+"""Studies: serial = dask, resumable store, scaling law, smooth wear, measured profiles, occurrence."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from femodal.errors import InputError
+from femodal.study import Store, collect, parse_study, plan, run_study
+from rom.squeal.job import ContactInput, FrictionInput
+from rom.squeal.occurrence import draw_variants, occurrence, third_octave_bands
+
+COARSE = {"wheel": {"nominal_radius_m": 0.46}, "mesh": {"size_m": 0.02, "tread_size_m": 0.008},
+          "solve": {"f_max_hz": 3000.0, "n_max": 4}}
+BAND = {"wheel": {"f_min_hz": 400.0, "f_max_hz": 2800.0}}
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _study(kind="wear", **extra):
+    data = {"study": {"kind": kind, "name": "t", "n_variants": 6, "variants_per_task": 3}, "base": COARSE, "squeal": BAND}
+    data.update(extra)
+    return parse_study(data)
+
+
+WEAR = {"wear": {"hollow_depth_m": [0.001, 0.002]}}
+
+
+def test_serial_and_two_workers_give_identical_tables(tmp_path):
+    study = _study(**WEAR)
+    run_study(study, tmp_path / "serial", serial=True)
+    stats = run_study(study, tmp_path / "dask", workers=2)
+    assert stats.executed == len(plan(study)) and stats.failed == 0
+    a, b = collect(study, tmp_path / "serial"), collect(study, tmp_path / "dask")
+    np.testing.assert_array_equal(a.occurrence, b.occurrence)
+    assert a.mode_rows == b.mode_rows and list(a.scores) == list(b.scores)
+
+
+def test_interrupted_study_resumes_only_the_missing_tasks(tmp_path):
+    study = _study(**WEAR)
+    total = len(plan(study))
+    first = run_study(study, tmp_path / "run", serial=True, max_tasks=4)
+    assert first.executed == 4 and first.pending == total - 4
+    with pytest.raises(InputError, match="not finished"):
+        collect(study, tmp_path / "run")
+    second = run_study(study, tmp_path / "run", serial=True)
+    assert second.executed == total - 4 and second.skipped == 4
+    run_study(study, tmp_path / "whole", serial=True)
+    a, b = collect(study, tmp_path / "run"), collect(study, tmp_path / "whole")
+    np.testing.assert_array_equal(a.occurrence, b.occurrence)
+    assert a.mode_rows == b.mode_rows
+    assert len(list((tmp_path / "run" / "cache").glob("*.h5"))) == 3  # one basis per wheel state, reused
+
+
+def test_scaling_the_section_scales_every_frequency(tmp_path):
+    study = _study("screening", sweep=[{"parameter": "scale", "values": [1.25]}])
+    study = parse_study({"study": {"kind": "screening", "n_variants": 0}, "base": COARSE, "squeal": BAND,
+                         "sweep": [{"parameter": "scale", "values": [1.25]}]})
+    run_study(study, tmp_path, serial=True)
+    rows = collect(study, tmp_path).mode_rows
+    f0 = np.array([r["f_hz"] for r in rows if r["state"] == 0])
+    f1 = np.array([r["f_hz"] for r in rows if r["state"] == 1])
+    assert len(f0) == len(f1)
+    np.testing.assert_allclose(f1 * 1.25, f0, rtol=1e-3)  # mesher rounding only
+    assert [r["label"] for r in rows if r["state"] == 0] == [r["label"] for r in rows if r["state"] == 1]
+
+
+def test_frequencies_vary_smoothly_with_hollow_wear_and_are_tracked_by_mac(tmp_path):
+    study = parse_study({"study": {"kind": "wear", "n_variants": 0}, "base": COARSE, "squeal": BAND,
+                         "wear": {"hollow_depth_m": [0.001, 0.002, 0.003, 0.004]}})
+    run_study(study, tmp_path, serial=True)
+    rows = collect(study, tmp_path).mode_rows
+    depth = np.arange(5) * 1e-3
+    labels = {r["label"] for r in rows if r["state"] == 0}
+    for label in labels:  # every reference mode is followed through every wear state
+        assert sum(r["reference_label"] == label for r in rows) == 5, label
+    checked = 0
+    for label in labels:
+        shift = np.array([r["shift_percent"] for r in rows if r["reference_label"] == label])
+        if abs(shift[-1]) < 0.3:
+            continue  # below the re-meshing noise (about 0.05 %) there is no trend to test
+        checked += 1
+        assert np.all(np.sign(np.diff(shift)) == np.sign(shift[-1])), label  # monotone
+        residual = shift - np.polyval(np.polyfit(depth, shift, 2), depth)
+        # smooth: a quadratic fits within the re-meshing noise of this coarse test mesh (8 mm
+        # tread elements against 1 mm wear steps: about 0.05 %) or 10 % of the trend
+        assert np.max(np.abs(residual)) < max(0.1 * abs(shift[-1]), 0.08), label
+    assert checked >= 5
+
+
+def test_measured_worn_profile_loads_and_meshes(tmp_path):
+    study = parse_study({"study": {"kind": "wear", "n_variants": 0}, "base": COARSE, "squeal": BAND,
+                         "wear": {"profiles": [str(ROOT / "meshes" / "profiles" / "worn_high_mileage.prw")]}})
+    stats = run_study(study, tmp_path, serial=True)
+    assert stats.failed == 0
+    names = collect(study, tmp_path).names
+    assert names[1] == "profile worn_high_mileage.prw"
+
+
+def test_failed_task_is_recorded_and_does_not_stop_the_study(tmp_path):
+    study = parse_study({"study": {"kind": "screening", "n_variants": 0}, "base": COARSE, "squeal": BAND,
+                         "sweep": [{"parameter": "web_thickness_m", "values": [0.02, 0.5]}]})
+    stats = run_study(study, tmp_path, serial=True)
+    assert stats.failed == 1 and stats.executed == 2
+    failures = Store(tmp_path).failures()
+    assert "web_thickness_m" in failures[0]["error"]
+
+
+def test_occurrence_is_reproducible_and_converges():
+    bands = third_octave_bands()
+    a = draw_variants(10.0, [ContactInput()], FrictionInput(), 50, seed=3)
+    b = draw_variants(10.0, [ContactInput()], FrictionInput(), 50, seed=3)
+    assert [v.to_dict() for v in a] == [v.to_dict() for v in b]
+    # convergence of a band estimate: |P_n - P_4n| within 3 binomial standard errors
+    rng = np.random.default_rng(0)
+    truth = 0.3
+    freqs = [[1000.0] if rng.random() < truth else [] for _ in range(4000)]
+    p = [occurrence(freqs[:n], bands)[3] for n in (100, 400, 1600, 4000)]
+    for n, pn in zip((100, 400, 1600, 4000), p):
+        assert abs(pn / 100 - truth) < 3 * np.sqrt(truth * (1 - truth) / n)
+
+
+def test_bad_study_files():
+    with pytest.raises(InputError, match="kind"):
+        parse_study({"study": {"kind": "everything"}, "base": COARSE})
+    with pytest.raises(InputError, match=r"\[base\]"):
+        parse_study({"study": {"kind": "wear"}})
+    with pytest.raises(InputError, match="sweep"):
+        parse_study({"study": {"kind": "screening"}, "base": COARSE})
+    with pytest.raises(InputError, match="unknown key"):
+        parse_study({"study": {"kind": "wear"}, "base": COARSE, "wear": {"depth": [1]}})
+
+
+def test_occurrence_study_counts_variants_per_band(tmp_path):
+    study = parse_study({"study": {"kind": "occurrence", "n_variants": 8, "variants_per_task": 4, "seed": 5},
+                         "base": COARSE, "squeal": BAND})
+    run_study(study, tmp_path, serial=True)
+    res = collect(study, tmp_path)
+    assert res.n_variants[0] == 8 and res.occurrence.shape == (1, len(res.bands_hz))
+    assert np.all((res.occurrence >= 0) & (res.occurrence <= 100))
+    assert np.all(np.abs(res.occurrence * 8 / 100 - np.round(res.occurrence * 8 / 100)) < 1e-9)  # whole variants
