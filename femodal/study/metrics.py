@@ -45,14 +45,15 @@ def _mac(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return num / np.outer((a * a).sum(axis=1), (b * b).sum(axis=1))
 
 
-def track_modes(bases: Sequence[ModalBasis], points: np.ndarray, min_mac: float = 0.5) -> list[np.ndarray]:
+def track_modes(bases: Sequence[ModalBasis], points: Sequence[np.ndarray], min_mac: float = 0.5) -> list[np.ndarray]:
     """Track id of every mode of every state: modes of the reference (state 0) keep their index;
     each later state is matched to the previous one within each nodal-diameter number n by the
-    assignment that maximises MAC at common ``points`` (-1: no partner with MAC >= ``min_mac``)."""
+    assignment that maximises MAC at corresponding points (``points[k]`` for state k: the same
+    material points, scaled with a scaled section) (-1: no partner with MAC >= ``min_mac``)."""
     ids = [np.arange(bases[0].n_modes)]
-    prev_shapes = sampled_shapes(bases[0], points)
-    for b_prev, b in zip(bases[:-1], bases[1:]):
-        shapes = sampled_shapes(b, points)
+    prev_shapes = sampled_shapes(bases[0], points[0])
+    for k, (b_prev, b) in enumerate(zip(bases[:-1], bases[1:]), start=1):
+        shapes = sampled_shapes(b, points[k])
         M = _mac(prev_shapes, shapes)
         track = np.full(b.n_modes, -1)
         for n in np.unique(b.n):

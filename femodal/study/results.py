@@ -53,12 +53,12 @@ def collect(study: Study, out_dir: str | Path) -> StudyResults:
     occ = np.array([100.0 * band_counts(unstable[k], bands) / max(n_var[k], 1) for k in range(len(study.states))])
 
     bases = [store.cached_basis(modes[k]["basis_key"]) for k in range(len(study.states))]
-    radius = min(float(b.nodes[:, 0].max()) for b in bases)
-    worn_depth = max([0.0] + [float(s.params.get("radius_loss_m", 0.0)) + float(s.params.get("hollow_depth_m", 0.0)) for s in study.states])
-    scale = min(s.scale for s in study.states)
-    points = sample_points(bases[0], below_radius_m=min(radius, bases[0].nodes[:, 0].max() * scale) - worn_depth - 0.03 * scale)
-    same_geometry = all(s.scale == study.states[0].scale for s in study.states)
-    tracks = track_modes(bases, points) if same_geometry else [np.arange(b.n_modes) for b in bases]
+    # common material points: inside every state (below the deepest wear), scaled with each state
+    unscaled = min(float(b.nodes[:, 0].max()) / s.scale for b, s in zip(bases, study.states))
+    worn = max([0.0] + [float(s.params.get("radius_loss_m", 0.0)) + float(s.params.get("hollow_depth_m", 0.0)) for s in study.states])
+    s0 = study.states[0].scale
+    points0 = sample_points(bases[0], below_radius_m=s0 * (unscaled - worn - 0.03))
+    tracks = track_modes(bases, [points0 * (s.scale / s0) for s in study.states])
     ref = {i: bases[0].f_hz[i] for i in range(bases[0].n_modes)}
     rows = []
     for k, (b, ids) in enumerate(zip(bases, tracks)):
