@@ -106,18 +106,53 @@ def test_failed_task_is_recorded_and_does_not_stop_the_study(tmp_path):
     assert "web_thickness_m" in failures[0]["error"]
 
 
-def test_occurrence_is_reproducible_and_converges():
-    bands = third_octave_bands()
-    a = draw_variants(10.0, [ContactInput()], FrictionInput(), 50, seed=3)
-    b = draw_variants(10.0, [ContactInput()], FrictionInput(), 50, seed=3)
-    assert [v.to_dict() for v in a] == [v.to_dict() for v in b]
-    # convergence of a band estimate: |P_n - P_4n| within 3 binomial standard errors
-    rng = np.random.default_rng(0)
-    truth = 0.3
-    freqs = [[1000.0] if rng.random() < truth else [] for _ in range(4000)]
-    p = [occurrence(freqs[:n], bands)[3] for n in (100, 400, 1600, 4000)]
-    for n, pn in zip((100, 400, 1600, 4000), p):
-        assert abs(pn / 100 - truth) < 3 * np.sqrt(truth * (1 - truth) / n)
+@pytest.fixture(scope="module")
+def coarse_basis(tmp_path_factory):
+    study = parse_study({"study": {"kind": "occurrence", "n_variants": 0}, "base": COARSE, "squeal": BAND})
+    from femodal.study import state_basis
+
+    return state_basis(study.states[0], Store(tmp_path_factory.mktemp("cache")))[0]
+
+
+def test_occurrence_is_reproducible_and_converges(coarse_basis):
+    """Same seed, same variants and percentages; P_b from the first n of 160 variants stays within
+    three binomial standard errors of the 160-variant value, which shrink as 1/sqrt(n)."""
+    from rom.rail_rom import track_rom
+    from rom.squeal.occurrence import variant_unstable_hz
+
+    bands = third_octave_bands(400.0, 2800.0)
+    a = draw_variants(10.0, [ContactInput()], FrictionInput(), 160, seed=3)
+    b = draw_variants(10.0, [ContactInput()], FrictionInput(), 40, seed=3)
+    assert [v.to_dict() for v in a[:40]] == [v.to_dict() for v in b]  # prefixes agree: n can grow
+    rail = track_rom()
+    unstable = [variant_unstable_hz(coarse_basis, v, rail, f_min_hz=400.0, f_max_hz=2800.0) for v in a]
+    again = [variant_unstable_hz(coarse_basis, v, rail, f_min_hz=400.0, f_max_hz=2800.0) for v in a[:20]]
+    assert again == unstable[:20]
+    full = occurrence(unstable, bands) / 100
+    assert 0 < full.max() < 1  # the scenario squeals in some variants only
+    for n in (20, 40, 80):
+        part = occurrence(unstable[:n], bands) / 100
+        sigma = np.sqrt(np.maximum(full * (1 - full), 1 / n) / n)
+        assert np.all(np.abs(part - full) <= 3 * sigma + 1e-12), n
+
+
+def test_contact_parameter_sweep_reuses_the_wheel_basis(tmp_path):
+    study = parse_study({"study": {"kind": "screening", "n_variants": 0}, "base": COARSE, "squeal": BAND,
+                         "sweep": [{"parameter": "squeal.contacts.0.contact_angle_deg", "values": [-5.0, 5.0]}]})
+    assert [s.squeal.contacts[0].contact_angle_deg for s in study.states] == [-1.5, -5.0, 5.0]
+    run_study(study, tmp_path, serial=True)
+    assert len(list((tmp_path / "cache").glob("*.h5"))) == 1  # three scenarios, one modal basis
+    pairs = collect(study, tmp_path).pairs
+    assert len(pairs) == 3
+
+
+def test_study_on_an_existing_scheduler(tmp_path):
+    from distributed import LocalCluster
+
+    study = _study(**WEAR)
+    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as cluster:
+        stats = run_study(study, tmp_path, scheduler=cluster.scheduler_address)
+    assert stats.executed == len(plan(study)) and stats.failed == 0
 
 
 def test_bad_study_files():

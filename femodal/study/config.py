@@ -8,8 +8,11 @@ Schema (SI units; see the README and ``examples/study_*.toml``)::
                  [base.solve], [base.damping]); a parametric [base.wheel] for sweeps and wear
     [squeal]     a squeal job without [squeal.wheel] basis (side, speed, band, rail, friction,
                  [[squeal.contacts]]), the nominal scenario of the occurrence variants
-    [[sweep]]    parameter = "web_thickness_m" (any [wheel] key) or "scale" (the whole section);
-                 values = [...] or range = [lo, hi] with n (grid) or samples (random, seeded)
+    [[sweep]]    parameter = "web_thickness_m" (any [wheel] key), "scale" (the whole section) or a
+                 contact/friction parameter of the scenario, "squeal.friction.mu0",
+                 "squeal.wheel.speed_m_s", "squeal.contacts.0.contact_angle_deg" (the wheel and
+                 its cached basis are shared); values = [...] or range = [lo, hi] with n (grid)
+                 or samples (random, seeded)
     [wear]       radius_loss_m = [...] (re-profiling), hollow_depth_m = [...], profiles = [paths, or
                  tables {path, reference_y_m}; by default the tape circle is put at the base
                  profile's distance from the flange tip]
@@ -41,11 +44,13 @@ KINDS = ("screening", "wear", "occurrence")
 
 @dataclass(frozen=True)
 class WheelState:
-    """One wheel to analyse: a name, the parameters that define it and its wheel-job tables."""
+    """One wheel state to analyse: a name, the parameters that define it, its wheel-job tables,
+    its squeal scenario (the study's, or swept ``squeal.*`` parameters) and a scale factor."""
 
     name: str
     params: Mapping[str, Any]
     job_table: Mapping[str, Any]
+    squeal: SquealJob = field(default_factory=SquealJob)
     scale: float = 1.0
 
     def job(self):
@@ -83,12 +88,33 @@ def _values(sweep: Mapping[str, Any], rng: np.random.Generator, where: str) -> l
     return list(np.linspace(lo, hi, int(sweep.get("n", 5))))
 
 
-def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str) -> WheelState:
+def _set_dotted(table: dict, path: list[str], value) -> None:
+    """table[a][b][0][c] = value for path "a.b.0.c" (list indices as numbers)."""
+    node = table
+    for i, part in enumerate(path[:-1]):
+        key = int(part) if part.isdigit() else part
+        if isinstance(node, list):
+            node = node[key]
+        else:
+            node = node.setdefault(key, [{}] if path[i + 1].isdigit() else {})
+    last = path[-1]
+    if isinstance(node, list):
+        node[int(last)] = value
+    else:
+        node[last] = value
+
+
+def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str, squeal_table: Mapping[str, Any],
+           root: Path) -> WheelState:
     table = copy.deepcopy(dict(base))
+    squeal = copy.deepcopy(dict(squeal_table))
     scale = 1.0
     for key, value in params.items():
         if key == "scale":
             scale = float(value)
+            continue
+        if key.startswith("squeal."):  # a contact/friction parameter: same wheel, same cached basis
+            _set_dotted(squeal, key.split(".")[1:], value)
             continue
         if "wheel" not in table:
             raise InputError(f"sweep/wear parameter '{key}' needs a parametric [base.wheel] table.")
@@ -104,7 +130,7 @@ def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str) -> Whe
                 raise InputError(f"[wear] radius_loss_m = {loss} leaves less than 10 mm of rim.")
         else:
             table["wheel"][key] = value
-    return WheelState(name=name, params=dict(params), job_table=table, scale=scale)
+    return WheelState(name=name, params=dict(params), job_table=table, squeal=parse_squeal_job(squeal, base=root), scale=scale)
 
 
 def _matching_reference(base: Mapping[str, Any], path: str) -> float:
@@ -124,7 +150,8 @@ def _matching_reference(base: Mapping[str, Any], path: str) -> float:
 
 
 def _states(data: Mapping[str, Any], base: Mapping[str, Any], kind: str, rng: np.random.Generator, root: Path) -> list[WheelState]:
-    states = [_state(base, {}, "reference")]
+    sq = data.get("squeal", {})
+    states = [_state(base, {}, "reference", sq, root)]
     if kind == "screening":
         sweeps = data.get("sweep", [])
         if not sweeps:
@@ -135,22 +162,22 @@ def _states(data: Mapping[str, Any], base: Mapping[str, Any], kind: str, rng: np
         for k, combo in enumerate(combos):
             params = dict(zip(names, combo))
             label = ", ".join(f"{n}={v:.4g}" if isinstance(v, float) else f"{n}={v}" for n, v in params.items())
-            states.append(_state(base, params, f"design {k + 1}: {label}"))
+            states.append(_state(base, params, f"design {k + 1}: {label}", sq, root))
     elif kind == "wear":
         wear = data.get("wear", {})
         check_keys(wear, ["radius_loss_m", "hollow_depth_m", "profiles"], "wear")
         if not wear:
             raise InputError("[wear]: give radius_loss_m, hollow_depth_m or profiles.")
         for loss in wear.get("radius_loss_m", []):
-            states.append(_state(base, {"radius_loss_m": float(loss)}, f"re-profiled -{1e3 * float(loss):.0f} mm"))
+            states.append(_state(base, {"radius_loss_m": float(loss)}, f"re-profiled -{1e3 * float(loss):.0f} mm", sq, root))
         for depth in wear.get("hollow_depth_m", []):
-            states.append(_state(base, {"hollow_depth_m": float(depth)}, f"hollow {1e3 * float(depth):.1f} mm"))
+            states.append(_state(base, {"hollow_depth_m": float(depth)}, f"hollow {1e3 * float(depth):.1f} mm", sq, root))
         for entry in wear.get("profiles", []):
             spec = entry if isinstance(entry, dict) else {"path": entry}
             check_keys(spec, ["path", "reference_y_m"], "wear.profiles")
             path = str((root / spec["path"]).resolve())
             ref = spec.get("reference_y_m", _matching_reference(base, path))
-            states.append(_state(base, {"profile": path, "profile_reference_y_m": float(ref)}, f"profile {Path(path).name}"))
+            states.append(_state(base, {"profile": path, "profile_reference_y_m": float(ref)}, f"profile {Path(path).name}", sq, root))
     return states
 
 

@@ -46,6 +46,7 @@ def collect(study: Study, out_dir: str | Path) -> StudyResults:
         raise InputError(f"study '{study.name}': {len(missing)} task(s) not finished (e.g. {missing[0]}); run it again.")
     modes = {t.state: store.read(t.id(study)) for t in tasks if t.kind == "modes"}
     bands = third_octave_bands(max(study.squeal.wheel.f_min_hz, 400.0), min(study.squeal.wheel.f_max_hz, 5700.0))
+    contact = {(k, m["index"]): m for k, r in modes.items() for m in r["modes"]}
     unstable: dict[int, list] = {k: [] for k in range(len(study.states))}
     for t in sorted((t for t in tasks if t.kind == "variants"), key=lambda t: (t.state, t.start)):
         unstable[t.state] += store.read(t.id(study))["unstable_hz"]
@@ -67,7 +68,8 @@ def collect(study: Study, out_dir: str | Path) -> StudyResults:
             f_ref = ref.get(tid)
             rows.append({"state": k, "name": study.states[k].name, "label": b.label[i], "n": int(b.n[i]), "family": b.family[i],
                          "f_hz": float(b.f_hz[i]), "track": tid, "reference_label": bases[0].label[tid] if tid >= 0 else "",
-                         "shift_percent": float(100 * (b.f_hz[i] / f_ref - 1)) if f_ref else None})
+                         "shift_percent": float(100 * (b.f_hz[i] / f_ref - 1)) if f_ref else None,
+                         "contact_lateral": contact[(k, i)]["lateral"], "contact_vertical": contact[(k, i)]["vertical"]})
     pairs = [modes[k]["coupling_pairs"] for k in range(len(study.states))]
     scores = np.array([propensity_score(occ[k] if study.rank_by_occurrence else [], pairs[k]) for k in range(len(study.states))])
     ranking = [int(i) for i in np.argsort(scores, kind="stable")]

@@ -22,7 +22,7 @@ from typing import Callable
 
 import numpy as np
 
-from rom.squeal.job import linear_contact
+from rom.squeal.job import linear_contact, rail_model_for
 from rom.squeal.occurrence import draw_variants, third_octave_bands, variant_unstable_hz
 
 from ..basis import ModalBasis
@@ -47,7 +47,7 @@ class Task:
 
     def id(self, study: Study) -> str:
         state = study.states[self.state]
-        text = json.dumps([state.job_table, state.scale, dataclasses.asdict(study.squeal), study.seed,
+        text = json.dumps([state.job_table, state.scale, dataclasses.asdict(state.squeal), study.seed,
                            dataclasses.asdict(study.variation), study.n_variants], sort_keys=True, default=str)
         digest = hashlib.sha256(text.encode()).hexdigest()[:10]
         return f"{self.kind}-{self.state:03d}-{self.start:05d}-{digest}"
@@ -86,7 +86,7 @@ def state_basis(state: WheelState, store: Store) -> tuple[ModalBasis, str]:
 
 def _modes_result(study: Study, k: int, store: Store) -> dict:
     basis, key = state_basis(study.states[k], store)
-    sq = study.squeal
+    sq = study.states[k].squeal
     c = linear_contact(sq.contacts[0], sq.friction, sq.wheel.speed_m_s)
     from ..mobility import contact_shapes
 
@@ -100,9 +100,10 @@ def _modes_result(study: Study, k: int, store: Store) -> dict:
 
 def _variants_result(study: Study, task: Task, store: Store) -> dict:
     basis, _ = state_basis(study.states[task.state], store)
-    sq = study.squeal
+    sq = study.states[task.state].squeal
+    rail, _ = rail_model_for(sq)
     variants = draw_variants(sq.wheel.speed_m_s, sq.contacts, sq.friction, study.n_variants, study.seed, study.variation)
-    unstable = [variant_unstable_hz(basis, v, side=sq.wheel.side, f_min_hz=sq.wheel.f_min_hz, f_max_hz=sq.wheel.f_max_hz)
+    unstable = [variant_unstable_hz(basis, v, rail, side=sq.wheel.side, f_min_hz=sq.wheel.f_min_hz, f_max_hz=sq.wheel.f_max_hz)
                 for v in variants[task.start:task.stop]]
     return {"state": task.state, "start": task.start, "stop": task.stop, "unstable_hz": unstable}
 

@@ -43,7 +43,7 @@ from .sources import rail_at_contacts
 LAWS = ("constant", "vj_huang", "fastsim", "polach")
 
 __all__ = ["LAWS", "WheelInput", "RailInput", "FrictionInput", "ContactInput", "SquealJob", "SquealResult", "parse_squeal_job",
-           "load_squeal_job", "linear_contact", "run_squeal", "write_squeal_result", "two_mode_study"]
+           "load_squeal_job", "linear_contact", "run_squeal", "write_squeal_result", "two_mode_study", "rail_model_for"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -183,7 +183,8 @@ def linear_contact(c: ContactInput, friction: FrictionInput, speed_m_s: float) -
     return ContactPoint(mu=mu, dmu_dgamma=jac, dmu_dN=dN, **geometry)
 
 
-def _rail(job: SquealJob):
+def rail_model_for(job: SquealJob):
+    """The job's one-point rail model (None for a rigid rail) and notes on its fit."""
     if job.rail.model == "rigid":
         return None, ()
     if job.rail.model == "ding":
@@ -207,7 +208,7 @@ def run_squeal(job: SquealJob, basis: ModalBasis | None = None) -> SquealResult:
     contacts = tuple(linear_contact(c, job.friction, w.speed_m_s) for c in job.contacts)
     wheel = wheel_rom(basis, f_min_hz=w.f_min_hz, f_max_hz=w.f_max_hz, contacts=contacts, side=w.side,
                       speed_m_s=w.speed_m_s, min_participation=w.min_participation).model
-    rail_model, notes = _rail(job)
+    rail_model, notes = rail_model_for(job)
     rail = rail_at_contacts(rail_model, contacts) if rail_model is not None else None
     cea = complex_eigenvalues(wheel, rail, contacts, f_max_hz=w.f_max_hz)
     nyq = responsible_modes(nyquist(wheel, rail, contacts, w.f_min_hz, w.f_max_hz), wheel, rail)

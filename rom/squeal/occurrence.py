@@ -21,7 +21,6 @@ import numpy as np
 
 from femodal.basis import ModalBasis
 
-from ..rail_rom import track_rom
 from ..wheel_rom import wheel_rom
 from .job import ContactInput, FrictionInput, linear_contact
 from .nyquist import nyquist
@@ -94,13 +93,14 @@ def draw_variants(speed_m_s: float, contacts: Sequence[ContactInput], friction: 
     return out
 
 
-def variant_unstable_hz(basis: ModalBasis, variant: Variant, *, side: str = "right", f_min_hz: float = 400.0,
-                        f_max_hz: float = 5700.0, rail=None, n_base: int = 800) -> list[float]:
-    """Unstable frequencies (Hz) of one variant: Nyquist crossings with loop gain above one."""
+def variant_unstable_hz(basis: ModalBasis, variant: Variant, rail, *, side: str = "right", f_min_hz: float = 400.0,
+                        f_max_hz: float = 5700.0, n_base: int = 800) -> list[float]:
+    """Unstable frequencies (Hz) of one variant: Nyquist crossings with loop gain above one.
+    ``rail`` is a one-point rail model (e.g. :func:`rom.rail_rom.track_rom`), None for a rigid rail."""
     contacts = tuple(linear_contact(c, variant.friction, variant.speed_m_s) for c in variant.contacts)
     wheel = wheel_rom(basis, f_min_hz=0.5 * f_min_hz, f_max_hz=min(1.3 * f_max_hz, basis.f_max_hz), contacts=contacts,
                       side=side, speed_m_s=variant.speed_m_s).model
-    rail_model = rail_at_contacts(rail if rail is not None else track_rom(), contacts)
+    rail_model = rail_at_contacts(rail, contacts) if rail is not None else None
     result = nyquist(wheel, rail_model, contacts, f_min_hz, f_max_hz, n_base=n_base)
     return sorted(c.f_hz for c in result.unstable)
 
