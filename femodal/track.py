@@ -20,7 +20,7 @@ __all__ = [
     "Beam", "Support", "foundation_stiffness", "timoshenko_wavenumbers", "timoshenko_receptance",
     "timoshenko_transfer_receptance", "rod_receptance", "pinned_pinned_hz", "decay_rate_db_per_m",
     "multiple_wheel_mobility", "DING_VERTICAL_BEAM", "DING_VERTICAL_SUPPORT", "point_mobility",
-    "DING_LATERAL_BEAM", "DING_LATERAL_SUPPORT", "track_point_mobilities",
+    "DING_LATERAL_BEAM", "DING_LATERAL_SUPPORT", "track_point_mobilities", "lateral_torsional_wavenumbers",
 ]
 
 
@@ -194,3 +194,40 @@ def track_point_mobilities(f_hz, vertical: tuple[Beam, Support] = (DING_VERTICAL
     rod = rod_receptance(beam_v.E * beam_v.area_m2, beam_v.rho * beam_v.area_m2, sup_l, f_hz, beam_v.loss_factor)
     return {"1": point_mobility(rod, f_hz), "2": point_mobility(force_l, f_hz),
             "3": point_mobility(timoshenko_receptance(beam_v, sup_v, f_hz)[0], f_hz), "6": point_mobility(moment_l, f_hz)}
+
+
+def lateral_torsional_wavenumbers(*, E: float, nu: float, rho: float, area_m2: float, I_lateral_m4: float,
+                                  torsion_constant_m4: float, warping_constant_m6: float, polar_centroid_m4: float,
+                                  shear_centre_offset_m: float, f_hz, shear_coefficient: float = 0.6) -> np.ndarray:
+    """Free propagating wavenumbers (rad/m) of coupled lateral bending and torsion, shape (n_f, 2).
+
+    A Timoshenko beam in lateral bending (deflection v of the shear centre, section rotation psi)
+    and Vlasov torsion (twist theta about the shear centre, warping constant Gamma) of a section
+    whose shear centre lies ``shear_centre_offset_m`` from the centroid (vertical, signed): the
+    centroid moves by v + e theta, which couples the two through the inertia,
+
+        K = [[kGA k^2, -kGA k, 0], [-kGA k, EI k^2 + kGA, 0], [0, 0, E Gamma k^4 + GJ k^2]],
+        M = [[rho A, 0, rho A e], [0, rho I, 0], [rho A e, 0, rho (I_C + A e^2)]],
+
+    det(K - w^2 M) = 0 (psi in quadrature with v). Rails are mono-symmetric: a bare lateral beam
+    misses this coupling. Returns the two real positive roots per frequency, ascending
+    (torsion-like first at low frequency); NaN where fewer propagate.
+    """
+    from numpy.polynomial import Polynomial as P
+
+    G = E / (2 * (1 + nu))
+    kGA, EI, GJ, EG = shear_coefficient * G * area_m2, E * I_lateral_m4, G * torsion_constant_m4, E * warping_constant_m6
+    e = shear_centre_offset_m
+    Is = polar_centroid_m4 + area_m2 * e**2
+    k = P([0.0, 1.0])
+    out = []
+    for f in np.atleast_1d(np.asarray(f_hz, dtype=float)):
+        w2 = (2 * np.pi * f) ** 2
+        a11, a12, a13 = kGA * k**2 - w2 * rho * area_m2, -kGA * k, P([-w2 * rho * area_m2 * e])
+        a22 = EI * k**2 + kGA - w2 * rho * I_lateral_m4
+        a33 = EG * k**4 + GJ * k**2 - w2 * rho * Is
+        det = a11 * (a22 * a33) - a12 * (a12 * a33) + a13 * (-a22 * a13)
+        roots = det.roots()
+        real = np.sort(roots[(np.abs(roots.imag) < 1e-8 * np.abs(roots)) & (roots.real > 0)].real)
+        out.append(np.pad(real[:2], (0, max(0, 2 - len(real))), constant_values=np.nan))
+    return np.array(out)

@@ -10,11 +10,12 @@ from scipy.integrate import quad_vec
 
 from femodal.cli import main
 from femodal.errors import InputError
-from femodal.mesh import MeshSpec
-from femodal.rail import PadSpec, RailSpec, RAIL_STEEL, pad_stiffness_per_length
+from femodal.geometry import Region, Section, validate_section
+from femodal.mesh import MeshSpec, mesh_section
+from femodal.rail import PadSpec, RailSpec, RAIL_STEEL, pad_stiffness_per_length, warping_properties
 from femodal.rail_job import build_rail_model
 from femodal.rail_waves import label_shapes, physical_receptance
-from femodal.track import Beam, timoshenko_wavenumbers
+from femodal.track import Beam, lateral_torsional_wavenumbers, timoshenko_wavenumbers
 from femodal.waveguide import all_waves, free_waves, point_receptance, reduce_waveguide, section_cut_ons, unit_loads
 
 PAD = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
@@ -74,25 +75,76 @@ def test_cut_ons_converge_under_mesh_refinement():
     assert change[1] < change[0] and change[1] < 0.01
 
 
-@pytest.mark.parametrize(("f_hz", "waves"), [(100.0, ("vertical bending", "lateral bending")),
-                                             (300.0, ("vertical bending",)), (500.0, ("vertical bending",))])
-def test_free_rail_bending_wavenumbers_match_timoshenko(free_rail, f_hz, waves):
-    """SAFE and a Timoshenko beam with the meshed properties agree within 2 %.
+def _safe_kappa(model, f_hz, label):
+    ws = free_waves(model.operators, f_hz, 12)
+    labels = label_shapes(model.operators, ws.shapes, model.rail_nodes, model.outline)
+    return [k.real for k, l in zip(ws.kappa, labels) if l == label and abs(k.imag) < 0.05 * abs(k.real)]
 
-    Lateral bending only at 100 Hz: the shear centre lies below the centroid, so lateral bending
-    couples with torsion and a bare lateral beam is 3 % off by 300 Hz (open point of the rail issue).
-    """
+
+@pytest.mark.parametrize("f_hz", [100.0, 300.0, 500.0])
+def test_free_rail_vertical_bending_matches_timoshenko(free_rail, f_hz):
+    """SAFE and a Timoshenko beam with the meshed properties agree within 2 %."""
     p = free_rail.properties
-    ws = free_waves(free_rail.operators, f_hz, 12)
-    labels = label_shapes(free_rail.operators, ws.shapes, free_rail.rail_nodes, free_rail.outline)
-    for label, I in (("vertical bending", p.I_yy_m4), ("lateral bending", p.I_zz_m4)):
-        if label not in waves:
-            continue
-        beam = Beam(E=RAIL_STEEL.E, nu=RAIL_STEEL.nu, rho=RAIL_STEEL.rho, area_m2=p.area_m2, I_m4=I,
-                    shear_coefficient=0.4 if label == "vertical bending" else 0.6, loss_factor=0.0)
-        k_beam = timoshenko_wavenumbers(beam, None, f_hz)[0][0].real
-        found = [k.real for k, l in zip(ws.kappa, labels) if l == label and abs(k.imag) < 0.05 * abs(k.real)]
-        assert min(found, key=lambda k: abs(k - k_beam)) == pytest.approx(k_beam, rel=0.02), label
+    beam = Beam(E=RAIL_STEEL.E, nu=RAIL_STEEL.nu, rho=RAIL_STEEL.rho, area_m2=p.area_m2, I_m4=p.I_yy_m4,
+                shear_coefficient=0.4, loss_factor=0.0)
+    k_beam = timoshenko_wavenumbers(beam, None, f_hz)[0][0].real
+    assert min(_safe_kappa(free_rail, f_hz, "vertical bending"), key=lambda k: abs(k - k_beam)) == pytest.approx(k_beam, rel=0.02)
+
+
+def _coupled(model, f_hz):
+    p = model.properties
+    return lateral_torsional_wavenumbers(
+        E=RAIL_STEEL.E, nu=RAIL_STEEL.nu, rho=RAIL_STEEL.rho, area_m2=p.area_m2, I_lateral_m4=p.I_zz_m4,
+        torsion_constant_m4=p.torsion_constant_m4, warping_constant_m6=p.warping_constant_m6, polar_centroid_m4=p.polar_m4,
+        shear_centre_offset_m=p.shear_centre_m[1] - p.centroid_m[1], f_hz=f_hz)[0]
+
+
+@pytest.mark.parametrize("f_hz", [100.0, 300.0, 500.0])
+def test_free_rail_lateral_bending_matches_the_coupled_beam(free_rail, f_hz):
+    """Lateral bending of the mono-symmetric rail couples with torsion through the shear-centre
+    offset: SAFE agrees with a Timoshenko-Vlasov coupled beam (meshed A, I_zz, J, Gamma, shear
+    centre) within 2 % below 500 Hz (a bare lateral beam is 3 % off by 300 Hz)."""
+    k_beam = _coupled(free_rail, f_hz)[1]
+    assert min(_safe_kappa(free_rail, f_hz, "lateral bending"), key=lambda k: abs(k - k_beam)) == pytest.approx(k_beam, rel=0.02)
+
+
+@pytest.mark.parametrize("f_hz", [50.0, 100.0, 200.0])
+def test_free_rail_torsional_wave_speed(free_rail, f_hz):
+    """The torsion wave's speed w / kappa equals the coupled beam's within 2 % up to 200 Hz; above,
+    the web's distortion (which a beam lacks) softens the section: 1.9 % at 300 Hz, 3.4 % at 500 Hz."""
+    k_beam = _coupled(free_rail, f_hz)[0]
+    k_safe = min(_safe_kappa(free_rail, f_hz, "torsion"), key=lambda k: abs(k - k_beam))
+    assert 2 * np.pi * f_hz / k_safe == pytest.approx(2 * np.pi * f_hz / k_beam, rel=0.02)
+
+
+def test_shear_centre_and_warping_constant_of_an_i_section():
+    """Thin-walled I-section (flanges 60 x 6 and 120 x 6 mm, web 4 mm, 100 mm high): the shear
+    centre lies h I1 / (I1 + I2) above the lower flange's mid-line and Gamma = h^2 I1 I2 / (I1 + I2);
+    the solid-section values agree within 1 % (the thin-walled formulas neglect the web's share)."""
+    mm = 1e-3
+    P = np.array([[-60, 0], [60, 0], [60, 6], [2, 6], [2, 94], [30, 94], [30, 100], [-30, 100], [-30, 94], [-2, 94],
+                  [-2, 6], [-60, 6]]) * mm
+    section = validate_section(Section(regions=(Region(name="rail", outline=P, material=RAIL_STEEL.name),),
+                                       materials={RAIL_STEEL.name: RAIL_STEEL}, contact_point=(0.0, 0.1), refine_parts=(),
+                                       axisymmetric=False))
+    mesh = mesh_section(section, MeshSpec(size_m=0.003, tread_size_m=0.003, tread_band_m=0.001))
+    centre, gamma, J = warping_properties(mesh)
+    I1, I2, h = 6 * 60**3 / 12, 6 * 120**3 / 12, 94.0
+    assert centre[0] == pytest.approx(0.0, abs=1e-6)
+    assert centre[1] / mm == pytest.approx(3 + h * I1 / (I1 + I2), rel=0.01)
+    assert gamma / mm**6 == pytest.approx(h**2 * I1 * I2 / (I1 + I2), rel=0.01)
+    thin_J = (60 * 6**3 + 120 * 6**3 + 88 * 4**3) / 3 * mm**4  # sum b t^3 / 3, an upper estimate
+    assert 0.7 * thin_J < J < thin_J
+
+
+def test_60e1_shear_centre_and_torsion_constant_cross_check(on_pads):
+    """The warping-function J equals the Prandtl stress-function J within 1 %; the shear centre lies
+    on the symmetry axis, 35 mm below the centroid (towards the foot, the stiffer flange)."""
+    p = on_pads.properties
+    _, _, J = warping_properties(on_pads.section_mesh)
+    assert J == pytest.approx(p.torsion_constant_m4, rel=0.01)
+    assert p.shear_centre_m[0] == pytest.approx(p.centroid_m[0], abs=1e-3)
+    assert -0.045 < p.shear_centre_m[1] - p.centroid_m[1] < -0.025
 
 
 def test_free_rail_longitudinal_wave_speed(free_rail):
