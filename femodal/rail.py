@@ -24,6 +24,7 @@ from .mesh import MeshSpec, SectionMesh, mesh_section
 __all__ = [
     "RAIL_STEEL", "PadSpec", "RailSpec", "SectionProperties", "SHIPPED_RAILS", "rail_outline", "build_rail_section",
     "section_properties", "pad_stiffness_per_length", "calibrate_pad", "patch_loads", "crown_points", "warping_properties",
+    "lateral_pad_stiffness_per_length",
 ]
 
 _RAIL_DIR = Path(__file__).resolve().parent.parent / "meshes" / "rails"
@@ -47,9 +48,13 @@ class PadSpec:
     loss_factor
         Hysteretic loss factor eta of the pad modulus E (1 + i eta).
     nu
-        Poisson's ratio of the pad material.
+        Poisson's ratio of the pad material (ignored when a lateral stiffness is given).
     rho
         Density in kg/m^3 (0: massless).
+    lateral_stiffness_n_per_m2, lateral_stiffness_per_pad_n_per_m
+        Optional lateral (shear) stiffness per length, or per pad with ``spacing_m``: the layer's
+        Poisson's ratio is then chosen so that the FE layer has both stiffnesses (an isotropic
+        layer needs lateral < about half the vertical).
     """
 
     stiffness_n_per_m2: float | None = None
@@ -59,6 +64,8 @@ class PadSpec:
     loss_factor: float = 0.25
     nu: float = 0.45
     rho: float = 0.0
+    lateral_stiffness_n_per_m2: float | None = None
+    lateral_stiffness_per_pad_n_per_m: float | None = None
 
     @property
     def stiffness_per_length(self) -> float:
@@ -280,13 +287,45 @@ def _torsion_constant(section_mesh: SectionMesh, elements: np.ndarray) -> float:
     return float(b @ phi)  # b @ phi = 2 * integral of phi
 
 
-def calibrate_pad(section_mesh: SectionMesh, pad: PadSpec, trial: Material) -> Material:
-    """The pad material whose layer has the vertical stiffness per length of ``pad`` (N/m^2).
+def lateral_pad_stiffness_per_length(pad: PadSpec) -> float | None:
+    """The optional lateral stiffness per length (N/m^2) of :class:`PadSpec`, or None."""
+    if pad.lateral_stiffness_n_per_m2 is not None:
+        return float(pad.lateral_stiffness_n_per_m2)
+    if pad.lateral_stiffness_per_pad_n_per_m is not None:
+        if not pad.spacing_m:
+            raise InputError("pad.lateral_stiffness_per_pad_n_per_m needs pad.spacing_m (m).")
+        return pad.lateral_stiffness_per_pad_n_per_m / pad.spacing_m
+    return None
 
-    A unit vertical displacement of the layer's top (base fixed, plane strain along the
-    rail as for kappa = 0) gives the reaction per unit length for the trial modulus; the
-    modulus is linear in it (physics.md section 13: calibrate E_p so that k' = k_pad / d).
+
+def calibrate_pad(section_mesh: SectionMesh, pad: PadSpec, trial: Material) -> Material:
+    """The pad material whose layer has the vertical (and, if given, lateral) stiffness per length
+    of ``pad`` (N/m^2).
+
+    A unit displacement of the layer's top (base fixed, plane strain along the rail as for
+    kappa = 0) gives the reaction per unit length; the modulus is linear in it (physics.md
+    section 13: calibrate E_p so that k' = k_pad / d). The lateral-to-vertical ratio depends on
+    Poisson's ratio only, which is then found first (root of the FE ratio in nu).
     """
+    from scipy.optimize import brentq
+
+    lateral = lateral_pad_stiffness_per_length(pad)
+    vertical = pad.stiffness_per_length
+    if lateral is not None:
+        target = lateral / vertical
+        ratio = lambda nu: _layer_reaction(section_mesh, dataclasses.replace(trial, nu=nu), 1) / _layer_reaction(
+            section_mesh, dataclasses.replace(trial, nu=nu), 2)
+        lo, hi = 0.0, 0.499
+        if not ratio(hi) < target < ratio(lo):
+            raise InputError(f"pad: lateral/vertical stiffness {target:.3f} is outside what an isotropic layer of this "
+                             f"shape gives ({ratio(hi):.3f} .. {ratio(lo):.3f}); lower the lateral stiffness.")
+        trial = dataclasses.replace(trial, nu=brentq(lambda nu: ratio(nu) - target, lo, hi, xtol=1e-12))
+    return dataclasses.replace(trial, E=trial.E * vertical / _layer_reaction(section_mesh, trial, 2))
+
+
+def _layer_reaction(section_mesh: SectionMesh, material: Material, component: int) -> float:
+    """Reaction per unit length (N/m^2) of the pad layer to a unit top displacement in
+    ``component`` (1: lateral y, 2: vertical z), base fixed."""
     from skfem import ElementVector
 
     from .forms import waveguide_stiffness_forms
@@ -296,9 +335,9 @@ def calibrate_pad(section_mesh: SectionMesh, pad: PadSpec, trial: Material) -> M
     elements = section_mesh.regions["pad"]
     sub = MeshTri1(mesh.p, np.ascontiguousarray(mesh.t[:, elements])).remove_unused_nodes()
     basis = Basis(sub, ElementVector(ElementTriP2(), 3), intorder=4)
-    K = waveguide_stiffness_forms(*lame_parameters(trial))[0].assemble(basis)
+    K = waveguide_stiffness_forms(*lame_parameters(material))[0].assemble(basis)
     z = basis.doflocs[1]
-    uz = np.asarray(basis.split_indices()[2])
+    uz = np.asarray(basis.split_indices()[component])
     top, bottom = z.max(), z.min()
     on_top = np.nonzero(np.isclose(z, top, atol=1e-9))[0]
     on_base = np.nonzero(np.isclose(z, bottom, atol=1e-9))[0]
@@ -307,9 +346,7 @@ def calibrate_pad(section_mesh: SectionMesh, pad: PadSpec, trial: Material) -> M
     prescribed = np.union1d(on_top, on_base)
     free = np.setdiff1d(np.arange(basis.N), prescribed)
     u[free] = sla.spsolve(K[free][:, free].tocsc(), -K[free][:, prescribed] @ u[prescribed])
-    reaction = float((K @ u)[np.intersect1d(on_top, uz)].sum())
-    target = pad.stiffness_per_length
-    return dataclasses.replace(trial, E=trial.E * target / reaction)
+    return float((K @ u)[np.intersect1d(on_top, uz)].sum())
 
 
 def patch_loads(ops, section_mesh: SectionMesh, y_m: float, half_width_m: float) -> "np.ndarray":

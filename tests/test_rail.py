@@ -239,3 +239,25 @@ def test_safe_and_timoshenko_agree_between_300_hz_and_1500_hz():
         for support in (one_layer, DING_VERTICAL_SUPPORT):
             beam_y = point_mobility(timoshenko_receptance(beam, support, f)[0], f)[0]
             assert abs(20 * np.log10(abs(safe) / abs(beam_y))) < 2.0, f
+
+
+def test_lateral_pad_stiffness_option():
+    """With a lateral stiffness the layer's Poisson's ratio is set so that the FE layer has both the
+    vertical and the lateral stiffness; the lateral cut-on rises from 65 Hz towards the published
+    ~70 Hz with the 13 MN/m per pad of physics.md section 11."""
+    from femodal.rail import _layer_reaction, build_rail_section, calibrate_pad
+    from femodal.materials import Material
+
+    pad = dataclasses.replace(PAD, lateral_stiffness_per_pad_n_per_m=13e6)
+    section_mesh = mesh_section(build_rail_section(RailSpec(pad=pad)), MeshSpec(size_m=0.02, tread_size_m=0.02))
+    material = calibrate_pad(section_mesh, pad, Material(name="pad", E=1e7, nu=0.45, rho=0.0))
+    assert _layer_reaction(section_mesh, material, 2) == pytest.approx(100e6 / 0.6, rel=1e-9)
+    assert _layer_reaction(section_mesh, material, 1) == pytest.approx(13e6 / 0.6, rel=1e-8)
+    assert 0.4 < material.nu < 0.45
+    plain = section_cut_ons(build_rail_model(RailSpec(pad=PAD), MeshSpec(size_m=0.02, tread_size_m=0.02)).operators, 500.0)[0]
+    stiff = section_cut_ons(build_rail_model(RailSpec(pad=pad), MeshSpec(size_m=0.02, tread_size_m=0.02)).operators, 500.0)[0]
+    assert plain[0] == pytest.approx(65.0, abs=1.5) and stiff[0] == pytest.approx(70.0, abs=2.0)
+    assert stiff[3] == pytest.approx(plain[3], rel=0.01)  # the vertical cut-on keeps its calibration
+    with pytest.raises(InputError, match="lateral/vertical"):
+        calibrate_pad(section_mesh, dataclasses.replace(PAD, lateral_stiffness_per_pad_n_per_m=90e6),
+                      Material(name="pad", E=1e7, nu=0.45, rho=0.0))
