@@ -22,6 +22,7 @@ from scipy.spatial import cKDTree
 from skfem import MeshTri2
 
 from .errors import FileFormatError, InputError, MeshError
+from .files import default_permissions
 from .geometry import DEFAULT_PART, Section, segment_part_names
 
 __all__ = ["MeshSpec", "SectionMesh", "mesh_section", "read_msh"]
@@ -190,6 +191,7 @@ def mesh_section(section: Section, spec: MeshSpec = MeshSpec(), path: str | Path
             gmsh.write(tmp)
             result = read_msh(tmp, {r.name: r.material for r in section.regions})
             if path is not None:
+                default_permissions(tmp)
                 os.replace(tmp, path)
         finally:
             if os.path.exists(tmp):
