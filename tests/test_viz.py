@@ -46,14 +46,18 @@ def test_surface_displacement_at_theta_zero_is_the_basis_shape(example_basis):
 
 def test_rrd_holds_one_entity_per_mode_with_its_frames(example_basis, tmp_path):
     path = tmp_path / "wheel.rrd"
-    write_rrd(path, lambda rec: (log_wheel_modes(example_basis, rec, n_frames=4, n_theta=12, max_loop_points=30),
-                                 log_travelling_waves(example_basis, rec, ["(3,0)"], n_frames=6, n_theta=12, max_loop_points=30)))
+    def log(rec):
+        _, start = log_wheel_modes(example_basis, rec, n_frames=4, n_theta=12, max_loop_points=30)
+        assert start == 4 * example_basis.n_modes  # the modes follow one another on the timeline
+        log_travelling_waves(example_basis, rec, ["(3,0)"], n_frames=6, n_theta=12, max_loop_points=30, start=start)
+
+    write_rrd(path, log)
     rows = rrd_entities(path)
     modes = {k: v for k, v in rows.items() if k.startswith("/wheel/modes/")}
     assert len(modes) == example_basis.n_modes and set(modes.values()) == {4}
     expected = "/" + mode_entity("(4,0)", example_basis.f_hz[example_basis.index("(4,0)")])
     assert expected in modes
-    assert sum(1 for k in rows if k.startswith("/wheel/rolling/")) == 2
+    assert [v for k, v in rows.items() if k.startswith("/wheel/rolling/")] == [6, 6]
     rerun = shutil.which("rerun")
     if rerun:
         done = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True, timeout=120)

@@ -1,10 +1,13 @@
 """Animated mode shapes recorded to a rerun ``.rrd`` file (rerun-sdk 0.41), lengths in metres.
 
-Entity paths: ``wheel/modes/<label> <f> Hz`` (one per mode, S member, animated over one period
-on the ``phase`` timeline), ``wheel/rolling/<label> forward|backward`` (travelling waves of
-a rolling wheel's doublets), ``wheel/section`` (undeformed outline in the theta = 0 plane),
-``wheel/contact`` (contact point), ``wheel/mode_table`` (markdown), and
-``rail/waves/<label> <f> Hz`` for rail waveguide waves.
+Entity paths: ``wheel/modes/<label> <f> Hz`` (one per mode, S member, animated over one period),
+``wheel/rolling/<label> forward|backward`` (travelling waves of a rolling wheel's doublets),
+``wheel/section`` (undeformed outline in the theta = 0 plane), ``wheel/contact`` (contact point),
+``wheel/mode_table`` (markdown), and ``rail/waves/<label> <f> Hz`` for rail waveguide waves.
+
+The animations follow one another on the ``frame`` timeline (mode 0 on frames 0 .. n-1, mode 1
+on n .. 2n-1, ...), each entity cleared when its turn ends, so scrubbing the timeline walks
+through every mode, one at a time, in the same view.
 """
 
 from __future__ import annotations
@@ -46,17 +49,35 @@ def colours(magnitude: np.ndarray) -> np.ndarray:
     return (colormaps["viridis"](m / top) * 255).astype(np.uint8)
 
 
+def _animate(rec, path: str, start: int, positions: np.ndarray, faces: np.ndarray | None, colors: Sequence[np.ndarray]) -> int:
+    """Log ``positions`` (n_frames, n, 3) on frames start.. of the ``frame`` timeline (the full mesh
+    on the first frame, then positions and colours), clear the entity after; returns the next frame."""
+    import rerun as rr
+
+    for k, pos in enumerate(positions):
+        rec.set_time("frame", sequence=start + k)
+        c = colors[k] if len(colors) > 1 else colors[0]
+        if faces is not None and k == 0:
+            rec.log(path, rr.Mesh3D(vertex_positions=pos, triangle_indices=faces, vertex_colors=c))
+        else:
+            rec.log(path, rr.Mesh3D.from_fields(vertex_positions=pos, vertex_colors=c))
+    rec.set_time("frame", sequence=start + len(positions))
+    rec.log(path, rr.Clear(recursive=False))
+    rec.reset_time()
+    return start + len(positions)
+
+
 def _scale(U: np.ndarray, size_m: float, fraction: float) -> float:
     peak = np.abs(U).max()
     return fraction * size_m / peak if peak > 0 else 0.0
 
 
 def log_wheel_modes(basis: ModalBasis, rec, *, modes: Sequence[int] | None = None, n_frames: int = 12,
-                    n_theta: int = 40, max_loop_points: int = 80, amplitude: float = 0.04) -> list[str]:
+                    n_theta: int = 40, max_loop_points: int = 80, amplitude: float = 0.04, start: int = 0) -> tuple[list[str], int]:
     """Log the section, the contact point, the mode table and each mode's animated surface.
 
-    ``amplitude`` is the largest displacement drawn, as a fraction of the wheel radius.
-    Returns the mode entity paths.
+    ``amplitude`` is the largest displacement drawn, as a fraction of the wheel radius; the
+    animations start at frame ``start``. Returns the mode entity paths and the next free frame.
     """
     import rerun as rr
 
@@ -75,19 +96,16 @@ def log_wheel_modes(basis: ModalBasis, rec, *, modes: Sequence[int] | None = Non
     for i in (range(basis.n_modes) if modes is None else modes):
         U = surface_displacement(basis, i, loops, n_theta)
         path = mode_entity(basis.label[i], basis.f_hz[i])
-        rec.log(path, rr.Mesh3D(vertex_positions=X, triangle_indices=faces, vertex_colors=colours(np.linalg.norm(U, axis=1))),
-                static=True)
-        for k, pos in enumerate(mode_frames(X, U, n_frames, _scale(U, radius, amplitude))):
-            rec.set_time("phase", sequence=k)
-            rec.log(path, rr.Mesh3D.from_fields(vertex_positions=pos))
-        rec.reset_time()
+        start = _animate(rec, path, start, mode_frames(X, U, n_frames, _scale(U, radius, amplitude)), faces,
+                         [colours(np.linalg.norm(U, axis=1))])
         paths.append(path)
-    return paths
+    return paths, start
 
 
 def log_travelling_waves(basis: ModalBasis, rec, labels: Sequence[str], *, n_frames: int = 24, n_theta: int = 40,
-                         max_loop_points: int = 80, amplitude: float = 0.04) -> list[str]:
-    """The rolling wheel's doublets as travelling waves S cos(phi) +- A sin(phi) (physics.md section 4)."""
+                         max_loop_points: int = 80, amplitude: float = 0.04, start: int = 0) -> tuple[list[str], int]:
+    """The rolling wheel's doublets as travelling waves S cos(phi) +- A sin(phi) (physics.md section 4),
+    from frame ``start``; returns the entity paths and the next free frame."""
     import rerun as rr
 
     surface, loops = revolved_surface(basis, n_theta, max_loop_points)
@@ -105,15 +123,11 @@ def log_travelling_waves(basis: ModalBasis, rec, labels: Sequence[str], *, n_fra
         scale = _scale(S, radius, amplitude)
         for name, sign in (("forward", 1.0), ("backward", -1.0)):
             path = f"wheel/rolling/{rr.escape_entity_path_part(f'{label} {name}')}"
-            rec.log(path, rr.Mesh3D(vertex_positions=X, triangle_indices=faces), static=True)
-            for k, p in enumerate(phi):
-                U = np.cos(p) * S + sign * np.sin(p) * A
-                rec.set_time("phase", sequence=k)
-                rec.log(path, rr.Mesh3D.from_fields(vertex_positions=X + scale * U,
-                                                    vertex_colors=colours(np.linalg.norm(U, axis=1))))
-            rec.reset_time()
+            U = [np.cos(p) * S + sign * np.sin(p) * A for p in phi]
+            start = _animate(rec, path, start, np.array([X + scale * u for u in U]), faces,
+                             [colours(np.linalg.norm(u, axis=1)) for u in U])
             paths.append(path)
-    return paths
+    return paths, start
 
 
 def log_rail_waves(result, rec, f_hz: float, *, n_wavelengths: float = 3.0, n_frames: int = 12, n_x: int = 60,
@@ -137,7 +151,7 @@ def log_rail_waves(result, rec, f_hz: float, *, n_wavelengths: float = 3.0, n_fr
     ring = np.array([int(np.argmin(np.hypot(*(yz - p).T))) for p in model.outline])
     U = nodal_shapes(ops, shapes)[ring]  # (n_ring, 3, n_waves)
     height = float(np.ptp(model.outline[:, 1]))
-    paths = []
+    paths, start = [], 0
     for j, (k, label) in enumerate(zip(kappa, labels)):
         length = n_wavelengths * 2 * np.pi / abs(k.real)
         x = np.linspace(0.0, length, n_x)
@@ -148,8 +162,11 @@ def log_rail_waves(result, rec, f_hz: float, *, n_wavelengths: float = 3.0, n_fr
             u = np.real(U[None, :, :, j] * wave[:, None, None]) * scale  # (n_x, n_ring, 3)
             strips = [np.column_stack([np.full(len(ring), xi) + u[i, :, 0], yz[ring, 0] + u[i, :, 1], yz[ring, 1] + u[i, :, 2]])
                       for i, xi in enumerate(x[::6])]
-            rec.set_time("phase", sequence=frame)
+            rec.set_time("frame", sequence=start + frame)
             rec.log(path, rr.LineStrips3D([np.vstack([s, s[:1]]) for s in strips]))
+        start += n_frames
+        rec.set_time("frame", sequence=start)
+        rec.log(path, rr.Clear(recursive=False))
         rec.reset_time()
         paths.append(path)
     return paths
@@ -170,11 +187,17 @@ def write_rrd(path: str | Path, log: Callable, application_id: str = "femodal") 
 
 
 def rrd_entities(path: str | Path) -> dict[str, int]:
-    """Temporal rows per entity path of an ``.rrd`` file (read back with rerun's own reader)."""
+    """Animation frames per entity path of an ``.rrd`` file: temporal rows that carry vertex
+    positions or line strips (read back with rerun's own reader)."""
     from rerun.chunk import RrdReader
 
     rows: dict[str, int] = {}
     for chunk in RrdReader(str(path)).stream():
-        if not chunk.is_static:
-            rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + chunk.num_rows
+        if chunk.is_static:
+            continue
+        batch = chunk.to_record_batch()
+        cols = [c for c in batch.schema.names if c.endswith("vertex_positions") or c.endswith("strips")]
+        n = sum(batch.num_rows - batch.column(c).null_count for c in cols)
+        if n:
+            rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + n
     return rows

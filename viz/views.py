@@ -17,9 +17,9 @@ def view_wheel(basis: ModalBasis, out_dir: str | Path, rolling: Sequence[str] = 
     path = Path(out_dir) / "wheel.rrd"
 
     def log(rec):
-        log_wheel_modes(basis, rec, n_frames=n_frames)
+        _, next_frame = log_wheel_modes(basis, rec, n_frames=n_frames)
         if rolling:
-            log_travelling_waves(basis, rec, rolling)
+            log_travelling_waves(basis, rec, rolling, start=next_frame)
 
     write_rrd(path, log)
     return path
