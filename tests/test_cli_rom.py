@@ -63,11 +63,16 @@ def test_squeal_bad_job(tmp_path, capsys):
     assert "semi_axes_m" in capsys.readouterr().err
 
 
-def test_squeal_two_mode_option_and_figures(basis_file, tmp_path, capsys):
-    assert main(["squeal", "--example", "--basis", str(basis_file), "--out", str(tmp_path), "--two-mode", "(6,0)", "(3,2)"]) == 0
+def test_squeal_two_mode_and_time_domain_options(basis_file, tmp_path, capsys):
+    assert main(["squeal", "--example", "--basis", str(basis_file), "--out", str(tmp_path), "--two-mode", "(6,0)", "(3,2)",
+                 "--time-domain", "0.01"]) == 0
     out = capsys.readouterr().out
-    assert "two-mode (6,0) + (3,2), mu negative: unstable from |mu| = 0.3" in out
-    assert (tmp_path / "figures" / "nyquist.png").exists() and (tmp_path / "figures" / "two_mode_map.svg").exists()
+    assert "two-mode (6,0) + (3,2), mu negative: unstable from |mu| = 0.3" in out and "time domain:" in out
+    for name in ("nyquist.png", "two_mode_map.svg", "time_history.png"):
+        assert (tmp_path / "figures" / name).exists(), name
+    result = json.loads((tmp_path / "squeal.json").read_text())
+    assert result["two_mode"]["critical"]["negative"]["mu"] == pytest.approx(0.344, abs=0.001)
+    assert result["time_domain"]["t_end_s"] == 0.01 and result["time_domain"]["contact_loss_fraction"] == 0.0
 
 
 def test_rom_rail_from_a_rail_result(tmp_path):

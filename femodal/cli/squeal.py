@@ -14,12 +14,13 @@ Examples:
 from __future__ import annotations
 
 import argparse
+from dataclasses import asdict
 from pathlib import Path
 
 from rich.console import Console
 from rich.table import Table
 
-from rom.squeal.job import SquealJob, load_squeal_job, run_squeal, two_mode_study, write_squeal_result
+from rom.squeal.job import SquealJob, load_squeal_job, run_squeal, time_domain, two_mode_study, write_squeal_result
 
 from ..basis import load_basis
 from .common import job_from_args
@@ -35,6 +36,9 @@ def add_parser(subparsers) -> None:
     p.add_argument("--basis", type=Path, help="wheel basis.h5 (overrides [wheel] basis)")
     p.add_argument("--out", type=Path, default=Path("out/squeal"), help="output folder [default: %(default)s]")
     p.add_argument("--quiet", action="store_true", help="print no table")
+    p.add_argument("--time-domain", type=float, default=None, metavar="SECONDS",
+                   help="also integrate the nonlinear model for SECONDS (s): limit-cycle frequency, amplitudes and "
+                        "lateral/normal phase, and a time-history figure")
     p.add_argument("--two-mode", nargs=2, metavar="LABEL", help="also run the two-mode model of two wheel modes "
                    "(e.g. '(6,0)' '(3,2)') at the first contact: critical friction and a mu x offset map")
 
@@ -55,34 +59,39 @@ def _table(result) -> Table:
 
 
 def run(args: argparse.Namespace) -> int:
+    from viz.plots import nyquist_figure, save_figure, stability_map_figure, time_history_figure
+
     job, name = job_from_args(args, SquealJob, load_squeal_job)
-    basis = load_basis(args.basis) if args.basis is not None else None
     console = Console(stderr=True)
+    basis = load_basis(args.basis if args.basis is not None else job.wheel.basis) if (args.basis or job.wheel.basis) else None
     with console.status(f"{name}: CEA and Nyquist"):
         result = run_squeal(job, basis)
-    args.out.mkdir(parents=True, exist_ok=True)
-    path = args.out / "squeal.json"
-    write_squeal_result(result, path)
-    from viz.plots import nyquist_figure, save_figure, stability_map_figure
-
-    files = [path] + save_figure(nyquist_figure(result.nyquist), args.out / "figures" / "nyquist")
+    figures = args.out / "figures"
+    extra, lines, files = {}, [], save_figure(nyquist_figure(result.nyquist), figures / "nyquist")
+    if args.time_domain:
+        with console.status(f"time domain, {args.time_domain} s"):
+            history, cycle = time_domain(job, basis, args.time_domain)
+        files += save_figure(time_history_figure(history, title="wheel contact velocity"), figures / "time_history")
+        extra["time_domain"] = {"t_end_s": args.time_domain, **asdict(cycle)}
+        lines.append(f"time domain: {cycle.f_hz:.1f} Hz, lateral {cycle.lateral_amplitude:.3g} m/s, normal "
+                     f"{cycle.normal_amplitude:.3g} m/s, phase {cycle.phase_deg:.0f} deg, growth x{cycle.growth_ratio:.3g}")
     if args.two_mode:
-        study = two_mode_study(result_basis(job, basis), args.two_mode, job)
+        study = two_mode_study(basis, args.two_mode, job)
         fig = stability_map_figure(study["mu"], 1e3 * study["offset_m"], study["unstable"], "friction coefficient mu",
                                    "lateral offset [mm]", title=f"two-mode model {' + '.join(args.two_mode)}")
-        files += save_figure(fig, args.out / "figures" / "two_mode_map")
+        files += save_figure(fig, figures / "two_mode_map")
+        extra["two_mode"] = {"labels": study["labels"], "critical": study["critical"]}
         for sign, crit in study["critical"].items():
             text = "stable up to |mu| = 1" if crit is None else f"unstable from |mu| = {crit['mu']:.3f} at {crit['f_hz']:.1f} Hz"
-            Console().print(f"two-mode {' + '.join(args.two_mode)}, mu {sign}: {text}")
+            lines.append(f"two-mode {' + '.join(args.two_mode)}, mu {sign}: {text}")
+    path = args.out / "squeal.json"
+    write_squeal_result(result, path, extra)
     if not args.quiet:
         if result.cea.unstable:
             Console().print(_table(result))
         else:
             Console().print(f"{name}: stable (no unstable root between {job.wheel.f_min_hz} and {job.wheel.f_max_hz} Hz)")
-    console.print(f"wrote {', '.join(str(f) for f in files)}")
+    for line in lines:
+        Console().print(line)
+    console.print(f"wrote {', '.join(str(f) for f in [path, *files])}")
     return 0
-
-
-def result_basis(job: SquealJob, basis):
-    """The basis given on the command line, else the job's."""
-    return basis if basis is not None else load_basis(job.wheel.basis)

@@ -43,7 +43,8 @@ from .sources import rail_at_contacts
 LAWS = ("constant", "vj_huang", "fastsim", "polach")
 
 __all__ = ["LAWS", "WheelInput", "RailInput", "FrictionInput", "ContactInput", "SquealJob", "SquealResult", "parse_squeal_job",
-           "load_squeal_job", "linear_contact", "run_squeal", "write_squeal_result", "two_mode_study", "rail_model_for"]
+           "load_squeal_job", "linear_contact", "run_squeal", "write_squeal_result", "two_mode_study", "rail_model_for",
+           "creep_law", "constant_law", "time_domain"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -161,26 +162,55 @@ def _check_contact(c: ContactInput) -> ContactInput:
     return c
 
 
-def linear_contact(c: ContactInput, friction: FrictionInput, speed_m_s: float) -> ContactPoint:
-    """Linearise the chosen creep law about the contact's steady creepage and load."""
+def creep_law(c: ContactInput, friction: FrictionInput, speed_m_s: float):
+    """The nonlinear creep law ``law(gamma (3,), N) -> mu (3,)`` of a contact, or None for
+    constant friction."""
     a, b = _check_contact(c).semi_axes_m
-    geometry = dict(name=c.name, offset_m=c.offset_m, contact_angle_deg=c.contact_angle_deg,
-                    k_hertz_n_per_m=c.k_hertz_n_per_m, normal_load_n=c.normal_load_n, speed_m_s=speed_m_s)
     if friction.law == "constant":
-        mu = np.array([0.0, -np.sign(c.creepage[1]) * friction.mu0, 0.0])
-        return ContactPoint(mu=mu, **geometry)
+        return None
     C11, C22, C23 = kalker_coefficients(a / b, friction.poisson)
     creep = CreepContact(a_m=a, b_m=b, G=friction.shear_modulus_pa, normal_load_n=c.normal_load_n, mu0=friction.mu0,
                          C11=C11, C22=C22, C23=C23)
     if friction.law == "vj_huang":
-        law = vj_huang_law(creep, friction.lambda_f, friction.kappa)
-    elif friction.law == "fastsim":
-        law = fastsim_law(creep, lambda_f=friction.lambda_f, kappa=friction.kappa)
-    else:
-        law = polach_law(creep, speed_m_s, A=friction.polach_A, B_s_per_m=friction.polach_B_s_per_m,
-                         k_A=friction.polach_kA, k_S=friction.polach_kS)
+        return vj_huang_law(creep, friction.lambda_f, friction.kappa)
+    if friction.law == "fastsim":
+        return fastsim_law(creep, lambda_f=friction.lambda_f, kappa=friction.kappa)
+    return polach_law(creep, speed_m_s, A=friction.polach_A, B_s_per_m=friction.polach_B_s_per_m,
+                      k_A=friction.polach_kA, k_S=friction.polach_kS)
+
+
+def constant_law(c: ContactInput, friction: FrictionInput):
+    """Saturated constant friction as a law: mu_2 = -sign(gamma2) mu0 whatever the creepage."""
+    mu = np.array([0.0, -np.sign(c.creepage[1]) * friction.mu0, 0.0])
+    return lambda gamma, normal_load_n: mu
+
+
+def linear_contact(c: ContactInput, friction: FrictionInput, speed_m_s: float) -> ContactPoint:
+    """Linearise the chosen creep law about the contact's steady creepage and load."""
+    geometry = dict(name=c.name, offset_m=c.offset_m, contact_angle_deg=c.contact_angle_deg,
+                    k_hertz_n_per_m=c.k_hertz_n_per_m, normal_load_n=c.normal_load_n, speed_m_s=speed_m_s)
+    law = creep_law(c, friction, speed_m_s)
+    if law is None:
+        return ContactPoint(mu=constant_law(c, friction)(None, c.normal_load_n), **geometry)
     mu, jac, dN = linearise_law(law, c.creepage, c.normal_load_n)
     return ContactPoint(mu=mu, dmu_dgamma=jac, dmu_dN=dN, **geometry)
+
+
+def time_domain(job: SquealJob, basis: ModalBasis, t_end_s: float, initial_velocity: float = 1e-4):
+    """Nonlinear time integration of the job (wheel ROM, rail ROM, every contact with its law):
+    returns (TimeHistory, LimitCycle at the first contact over the last third)."""
+    from .timedomain import NonlinearContact, limit_cycle, simulate
+
+    w = job.wheel
+    contacts = tuple(linear_contact(c, job.friction, w.speed_m_s) for c in job.contacts)
+    wheel = wheel_rom(basis, f_min_hz=w.f_min_hz, f_max_hz=w.f_max_hz, contacts=contacts, side=w.side,
+                      speed_m_s=w.speed_m_s, min_participation=w.min_participation).model
+    rail_model, _ = rail_model_for(job)
+    rail = rail_at_contacts(rail_model, contacts) if rail_model is not None else None
+    nonlinear = [NonlinearContact(cp, creep_law(c, job.friction, w.speed_m_s) or constant_law(c, job.friction), c.creepage)
+                 for cp, c in zip(contacts, job.contacts)]
+    history = simulate(wheel, rail, nonlinear, t_end_s, initial_velocity=initial_velocity)
+    return history, limit_cycle(history, t_end_s / 3)
 
 
 def rail_model_for(job: SquealJob):
@@ -215,9 +245,9 @@ def run_squeal(job: SquealJob, basis: ModalBasis | None = None) -> SquealResult:
     return SquealResult(job=job, contacts=contacts, cea=cea, nyquist=nyq, rail_fit_notes=notes)
 
 
-def write_squeal_result(result: SquealResult, path: str | Path) -> None:
-    """Write the result as JSON, atomically."""
-    text = json.dumps(result.to_dict(), indent=1, default=float)
+def write_squeal_result(result: SquealResult, path: str | Path, extra: Mapping[str, Any] | None = None) -> None:
+    """Write the result (and ``extra`` entries, e.g. time-domain results) as JSON, atomically."""
+    text = json.dumps({**result.to_dict(), **(extra or {})}, indent=1, default=float)
     atomic_write(Path(path), lambda tmp: Path(tmp).write_text(text))
 
 

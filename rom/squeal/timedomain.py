@@ -113,8 +113,13 @@ def simulate(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[Nonl
     x0 = np.zeros(2 * n)
     x0[:nw] = initial_velocity
     t_eval = np.arange(0.0, t_end_s, 1.0 / sample_rate_hz)
+    # the linearised system's state matrix is the Jacobian about the steady state: the stiff
+    # solvers then need no finite-difference Jacobians (one per step of hundreds of RHS calls)
+    from .cea import coupled_state_matrix
+
+    jac = coupled_state_matrix(wheel, rail, [nc.contact for nc in contacts])
     sol = solve_ivp(rhs, (0.0, t_end_s), x0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
-                    max_step=1.0 / sample_rate_hz)
+                    max_step=1.0 / sample_rate_hz, jac=lambda _t, _x: jac)
     if not sol.success:
         raise InputError(f"time integration failed: {sol.message}")
     v, q = sol.y[:n].T, sol.y[n:].T
