@@ -26,7 +26,8 @@ def revolved_points(nodes: np.ndarray, theta: np.ndarray) -> np.ndarray:
 def mode_displacement(basis: ModalBasis, mode: int, theta: np.ndarray, member: str = "S",
                       nodes: np.ndarray | None = None) -> np.ndarray:
     """Cartesian displacement (len(theta) * n_nodes, 3) of one member (``"S"`` or ``"A"``) of
-    mode ``mode`` at the section ``nodes`` (indices, default all) revolved to angles ``theta``."""
+    mode ``mode`` at the section ``nodes`` (indices, default all) revolved to angles ``theta`` (rad);
+    kg^-1/2 (mass-normalised), positions in metres."""
     if member not in ("S", "A"):
         raise InputError(f"member '{member}' must be 'S' or 'A'.")
     n = int(basis.n[mode])

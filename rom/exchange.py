@@ -79,7 +79,8 @@ def uff_points(basis: ModalBasis, n_theta: int = 16, max_section_points: int = 4
 
 
 def fe_member_shapes(basis: ModalBasis, nodes: np.ndarray, theta: np.ndarray) -> tuple[list[tuple[int, str]], np.ndarray]:
-    """Every 3D mode member's displacement at the grid, shape (n_members, n_points, 3), kg^-1/2."""
+    """Every 3D mode member's displacement at the grid (section node indices ``nodes``, angles
+    ``theta`` in rad), shape (n_members, n_points, 3), kg^-1/2."""
     members = member_list(basis)
     return members, np.stack([mode_displacement(basis, i, theta, m, nodes) for i, m in members])
 

@@ -85,9 +85,11 @@ class RailFit:
     notes: tuple[str, ...] = field(default=())
 
     def model(self) -> ModalModel:
+        """The fitted direction as a :class:`ModalModel`."""
         return self.modes.model(self.direction)
 
     def report(self) -> dict:
+        """The fit as plain values (JSON)."""
         return {"direction": self.direction, "f_hz": list(self.modes.f_hz), "phi": list(self.modes.phi),
                 "zeta": list(self.modes.zeta), "n_extra": self.modes.n_extra, "band_hz": list(self.band_hz),
                 "rms_error_db": self.rms_error_db, "max_error_db": self.max_error_db,

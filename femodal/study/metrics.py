@@ -25,7 +25,7 @@ def sample_points(basis: ModalBasis, below_radius_m: float, max_points: int = 30
 
 
 def sampled_shapes(basis: ModalBasis, points: np.ndarray) -> np.ndarray:
-    """Mode shapes interpolated (linearly on the corner triangles) at ``points``, shape
+    """Mode shapes interpolated (linearly on the corner triangles) at ``points`` ((r, z) in m), shape
     (n_modes, n_points * 3); NaN-free points only (points outside the section are dropped)."""
     from matplotlib.tri import LinearTriInterpolator, Triangulation
 

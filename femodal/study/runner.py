@@ -46,6 +46,7 @@ class Task:
     stop: int = 0
 
     def id(self, study: Study) -> str:
+        """A stable id: kind, state, start and a digest of everything the result depends on."""
         state = study.states[self.state]
         text = json.dumps([state.job_table, state.scale, dataclasses.asdict(state.squeal), study.seed,
                            dataclasses.asdict(study.variation), study.n_variants], sort_keys=True, default=str)

@@ -50,12 +50,15 @@ class Store:
         (self.root / "cache").mkdir(parents=True, exist_ok=True)
 
     def task_path(self, task_id: str) -> Path:
+        """Path of a task's result file."""
         return self.root / "tasks" / f"{task_id}.json"
 
     def done(self, task_id: str) -> bool:
+        """True when the task's result is stored."""
         return self.task_path(task_id).exists()
 
     def write(self, task_id: str, result: dict) -> None:
+        """Store a task's result atomically (and drop an old failure record)."""
         text = json.dumps(result, indent=1, default=float)
         atomic_write(self.task_path(task_id), lambda tmp: Path(tmp).write_text(text))
         failed = self.root / "tasks" / f"{task_id}.failed.json"
@@ -63,24 +66,30 @@ class Store:
             failed.unlink()
 
     def fail(self, task_id: str, error: str) -> None:
+        """Record a task's error."""
         text = json.dumps({"task": task_id, "error": error})
         atomic_write(self.root / "tasks" / f"{task_id}.failed.json", lambda tmp: Path(tmp).write_text(text))
 
     def read(self, task_id: str) -> dict:
+        """A stored task result."""
         return json.loads(self.task_path(task_id).read_text())
 
     def failures(self) -> list[dict]:
+        """Every recorded failure."""
         return [json.loads(p.read_text()) for p in sorted((self.root / "tasks").glob("*.failed.json"))]
 
     def write_manifest(self, manifest: dict) -> None:
+        """Write the manifest atomically."""
         text = json.dumps(manifest, indent=1, default=float)
         atomic_write(self.root / "manifest.json", lambda tmp: Path(tmp).write_text(text))
 
     def cached_basis(self, key: str) -> ModalBasis | None:
+        """The cached basis of ``key``, or None."""
         path = self.root / "cache" / f"{key}.h5"
         return load_basis(path) if path.exists() else None
 
     def cache_basis(self, key: str, basis: ModalBasis) -> Path:
+        """Cache a basis under ``key``; returns its path."""
         path = self.root / "cache" / f"{key}.h5"
         save_basis(basis, path)
         return path

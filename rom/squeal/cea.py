@@ -53,6 +53,7 @@ class CEAResult:
     contacts: tuple[ContactPoint, ...] = field(default=())
 
     def to_dict(self) -> dict:
+        """Plain values for JSON."""
         return {"unstable": [{"f_hz": u.f_hz, "growth_rate_per_s": u.growth_rate, "damping_ratio": u.damping_ratio,
                               "mechanism": u.mechanism, "wheel_participation": u.wheel_participation,
                               "rail_share": u.rail_share} for u in self.unstable],

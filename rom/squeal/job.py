@@ -106,6 +106,7 @@ class SquealResult:
     rail_fit_notes: tuple[str, ...] = field(default=())
 
     def to_dict(self) -> dict:
+        """Plain values for JSON."""
         return {"job": asdict(self.job),
                 "contacts": [{"name": c.name, "mu": list(map(float, c.mu)), "dmu_dgamma": np.asarray(c.dmu_dgamma).tolist(),
                               "dmu_dN": list(map(float, c.dmu_dN))} for c in self.contacts],

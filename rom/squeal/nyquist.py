@@ -148,6 +148,7 @@ class NyquistResult:
         return [c for c in self.crossings if c.unstable]
 
     def to_dict(self) -> dict:
+        """Plain values for JSON."""
         return {"unstable": [{"f_hz": c.f_hz, "loop_gain": c.loop_gain, "locus": c.locus,
                               "responsible_modes": self.responsible.get(round(c.f_hz, 6), [])} for c in self.unstable],
                 "n_unstable_roots": self.n_unstable_roots, "n_crossings": len(self.crossings),

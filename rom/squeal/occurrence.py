@@ -52,6 +52,7 @@ class Variant:
     friction: FrictionInput
 
     def to_dict(self) -> dict:
+        """Plain values for JSON."""
         return {"speed_m_s": self.speed_m_s, "contacts": [asdict(c) for c in self.contacts], "friction": asdict(self.friction)}
 
 

@@ -68,9 +68,11 @@ class AnalyticRail:
 
     @property
     def outputs(self) -> tuple[str, ...]:
+        """Output names ``contact.d`` of every contact."""
         return contact_outputs(self.contacts)
 
     def mobility(self, f_hz, outputs: Sequence[str] | None = None) -> np.ndarray:
+        """Mobility between ``outputs`` (all by default) at ``f_hz`` (Hz), shape (n_f, n, n)."""
         f = np.atleast_1d(np.asarray(f_hz, dtype=float))
         D = np.zeros((len(f), 4, 4), dtype=complex)
         for k, d in enumerate(DIRECTIONS):

@@ -98,7 +98,8 @@ class TwoModeModel:
             raise InputError("TwoModeModel needs at least one mode.")
 
     def contact_plane_shapes(self, contact_angle_deg, lateral_offset_m=0.0) -> tuple[np.ndarray, np.ndarray]:
-        """(phi_t, phi_n), mass-normalised, shape (..., n_modes)."""
+        """(phi_t, phi_n), mass-normalised, shape (..., n_modes); contact angle in degrees, lateral
+        offset in metres (both broadcast)."""
         a = np.deg2rad(np.asarray(contact_angle_deg, dtype=float))[..., None]
         l2 = np.asarray(lateral_offset_m, dtype=float)[..., None]
         scale = 1.0 / np.sqrt([m.modal_mass for m in self.modes])
@@ -107,7 +108,8 @@ class TwoModeModel:
         return p2 * np.cos(a) + p3 * np.sin(a), -p2 * np.sin(a) + p3 * np.cos(a)
 
     def matrices(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
-        """Coupled (K, C), shape (..., n_modes, n_modes), broadcast over all parameters."""
+        """Coupled (K, C), shape (..., n_modes, n_modes), broadcast over all parameters: mu (signed),
+        contact angle (degrees), lateral offset (m), friction slope, damping ratio."""
         pt, pn = self.contact_plane_shapes(contact_angle_deg, lateral_offset_m)
         mu = np.asarray(mu, dtype=float)[..., None]
         wn = 2 * np.pi * np.array([m.f_hz for m in self.modes])
@@ -123,7 +125,7 @@ class TwoModeModel:
         return np.broadcast_to(K, shape), np.broadcast_to(C, shape)
 
     def eigenvalues(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None) -> np.ndarray:
-        """Eigenvalues s (1/s) of the coupled system, shape (..., 2 n_modes)."""
+        """Eigenvalues s (1/s) of the coupled system, shape (..., 2 n_modes) (parameters as :meth:`matrices`)."""
         K, C = self.matrices(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
         n = K.shape[-1]
         A = np.zeros(K.shape[:-2] + (2 * n, 2 * n))
@@ -163,7 +165,8 @@ class TwoModeModel:
 
     def critical_friction(self, contact_angle_deg: float, lateral_offset_m: float = 0.0, friction_slope: float = 0.0,
                           mu_max: float = 1.0, mu_sign: float = 1.0, n_grid: int = 2001) -> CriticalFriction | None:
-        """Lowest |mu| <= ``mu_max`` (sign ``mu_sign``) at which the system is unstable, or None."""
+        """Lowest |mu| <= ``mu_max`` (sign ``mu_sign``) at which the system is unstable, or None
+        (contact angle in degrees, lateral offset in metres)."""
         grid = np.linspace(0.0, mu_max, n_grid) * np.sign(mu_sign)
         unstable = self.is_unstable(grid, contact_angle_deg, lateral_offset_m, friction_slope)
         if not np.any(unstable):
