@@ -80,3 +80,6 @@ def test_examples_on_disk_are_the_built_in_jobs():
     wheel, built_in = load_job(EXAMPLE_CONFIG), example_job()
     assert (wheel.design, wheel.mesh, wheel.solve, dict(wheel.damping)) == (built_in.design, built_in.mesh, built_in.solve, {})
     assert load_rail_job(EXAMPLE_RAIL_CONFIG) == example_rail_job()
+    from rom.squeal.job import SquealJob, load_squeal_job
+
+    assert load_squeal_job(EXAMPLE_RAIL_CONFIG.parent / "squeal_reference.toml") == SquealJob()

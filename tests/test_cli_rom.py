@@ -102,3 +102,19 @@ def test_rom_wheel_calibrated_by_measured_modes(basis_file, tmp_path):
     assert len(report["calibration"]) == 2
     row = next(m for m in report["modes"] if m["label"] == "(3,0)")
     assert row["f_hz"] == 990.0 and row["damping_ratio"] == 0.0072
+
+
+def test_squeal_with_tread_and_flange_contacts(basis_file, tmp_path):
+    """The shipped two-contact example: both contacts enter the loop; squeal of high-n axial modes."""
+    from pathlib import Path
+
+    config = Path(__file__).resolve().parents[1] / "examples" / "squeal_two_contacts.toml"
+    assert main(["squeal", str(config), "--basis", str(basis_file), "--out", str(tmp_path), "--quiet"]) == 0
+    result = json.loads((tmp_path / "squeal.json").read_text())
+    assert [c["name"] for c in result["contacts"]] == ["tread", "flange"]
+    assert result["cea"]["contacts"] == ["tread", "flange"]
+    unstable = result["cea"]["unstable"]
+    assert any(list(u["wheel_participation"])[0] == "(7,0)" for u in unstable)
+    nyq = [u["f_hz"] for u in result["nyquist"]["unstable"]]
+    for u in unstable:
+        assert min(abs(f / u["f_hz"] - 1) for f in nyq) < 0.01
