@@ -31,7 +31,7 @@ from .rail import (
 )
 from .rail_waves import contact_rotation, label_shapes, physical_receptance
 from .waveguide import (
-    Branch, WaveguideOperators, all_waves, assemble_waveguide, decay_rate_db_per_m, free_waves, reduce_waveguide,
+    Branch, WaveguideOperators, all_waves, assemble_waveguide, axial_patterns, decay_rate_db_per_m, free_waves, reduce_waveguide,
     section_cut_ons, track_branches,
 )
 
@@ -174,13 +174,15 @@ def solve_rail(job: RailJob, progress: Callable[[int], None] | None = None) -> R
     # point mobilities need the near field of all evanescent waves: use every wave of a reduced model
     patches = [patch_loads(ops, model.section_mesh, y, job.spec.load_half_width_m) for y, _ in model.points_m]
     reduced = reduce_waveguide(ops, np.hstack(patches))
+    projected = [reduced.V.T @ L for L in patches]  # loads in the reduced coordinates: no shape expansion per frequency
+    axial = [axial_patterns(ops, L) for L in patches]
     for i, fr in enumerate(f):
         ws = free_waves(ops, fr, s.n_waves)
         wavesets.append(ws)
         kappa[i, : len(ws.kappa)] = ws.kappa
-        everything = all_waves(reduced, fr)
+        everything = all_waves(reduced, fr, expand=False)
         for p in range(len(patches)):
-            mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, patches[p])
+            mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, projected[p], axial=axial[p])
         if progress is not None:
             progress(i)
     labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)

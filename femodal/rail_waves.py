@@ -100,13 +100,15 @@ def label_shapes(ops: WaveguideOperators, shapes: np.ndarray, rail_nodes: np.nda
     return labels
 
 
-def physical_receptance(ops: WaveguideOperators, waves: WaveSet, loads: np.ndarray, x_m: float = 0.0) -> np.ndarray:
+def physical_receptance(ops: WaveguideOperators, waves: WaveSet, loads: np.ndarray, x_m: float = 0.0,
+                        axial=None) -> np.ndarray:
     """Receptance (3, 3), m/N, in rail axes (x along the rail, y lateral, z up) between the three
     load patterns ``loads`` (n_dofs, 3: x, y, z) at distance ``x_m`` (m).
 
-    Undoes U~_x = i U_x and F~_x = i F_x (physics.md section 13).
+    Undoes U~_x = i U_x and F~_x = i F_x (physics.md section 13). ``axial`` as in
+    :func:`~femodal.waveguide.point_receptance` (for reduced waves and projected loads).
     """
-    tilde = point_receptance(ops, waves, loads, x_m)
+    tilde = point_receptance(ops, waves, loads, x_m, axial)
     s = np.array([-1j, 1.0, 1.0])  # U = s U~ ; F~ = conj(s) F, so alpha = s alpha~ conj(s)
     return s[:, None] * tilde * np.conj(s)[None, :]
 

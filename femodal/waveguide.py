@@ -29,7 +29,7 @@ from .mesh import SectionMesh
 
 __all__ = [
     "WaveguideOperators", "WaveSet", "Branch", "assemble_waveguide", "free_waves", "section_cut_ons",
-    "track_branches", "point_receptance", "unit_loads", "decay_rate_db_per_m", "ReducedWaveguide", "reduce_waveguide", "all_waves",
+    "track_branches", "point_receptance", "unit_loads", "decay_rate_db_per_m", "ReducedWaveguide", "reduce_waveguide", "all_waves", "axial_patterns",
 ]
 
 
@@ -190,7 +190,7 @@ def unit_loads(ops: WaveguideOperators, dofs: Sequence[int]) -> np.ndarray:
     return L
 
 
-def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float = 0.0) -> np.ndarray:
+def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float = 0.0, axial=None) -> np.ndarray:
     """Receptance matrix between load patterns by wave superposition, m/N.
 
     ``loads`` is a load matrix (n_dofs, k) (columns: unit load patterns, e.g. a traction over a
@@ -199,6 +199,8 @@ def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float 
     (U^T L) for x > 0 (shapes residue-normalised, physics.md section 13). The negative-going waves are
     mirror images (kappa -> -kappa, U~_x -> -U~_x), so alpha(-x) = P alpha(x) P with P flipping axial
     patterns; at x = 0 the mean of both sides is returned (axial-transverse cross terms jump there).
+    ``axial`` (one bool per load column) says which patterns are axial; it is found from the loads'
+    DOFs when not given (give it for loads projected on a reduced basis with reduced wave shapes).
     """
     L = np.asarray(loads)
     if L.ndim == 1:
@@ -206,7 +208,8 @@ def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float 
     projected = L.T @ waves.shapes
     phase = np.exp(-1j * waves.kappa * abs(x_m))
     alpha = -1j * (projected * phase) @ projected.T
-    axial = np.array([np.all(ops.axial_mask[np.nonzero(col)[0]]) for col in L.T])
+    if axial is None:
+        axial = axial_patterns(ops, L)
     p = np.where(axial, -1.0, 1.0)
     mirrored = p[:, None] * alpha * p[None, :]
     if x_m > 0:
@@ -380,8 +383,14 @@ def reduce_waveguide(ops: WaveguideOperators, loads, n_modes: int = 40,
     return ReducedWaveguide(V=V, K0=red(ops.K0), K1=red(ops.K1), K2=red(ops.K2), M=red(ops.M))
 
 
-def all_waves(red: ReducedWaveguide, f_hz: float) -> WaveSet:
-    """Every positive-going wave of the reduced model at ``f_hz`` (Hz), shapes on the full free DOFs.
+def axial_patterns(ops: WaveguideOperators, loads: np.ndarray) -> np.ndarray:
+    """True for each load column that acts on axial DOFs only."""
+    return np.array([np.all(ops.axial_mask[np.nonzero(col)[0]]) for col in np.asarray(loads).T])
+
+
+def all_waves(red: ReducedWaveguide, f_hz: float, expand: bool = True) -> WaveSet:
+    """Every positive-going wave of the reduced model at ``f_hz`` (Hz), shapes on the full free DOFs
+    (``expand=False``: in the reduced coordinates, for loads projected with ``red.V.T``).
 
     The pencil is turned into a standard eigenproblem: with B = diag(I, K2) the matrix B^-1 A is
     [[0, I], [-K2^-1 (K0 - w^2 M), -K2^-1 K1]] (K2 is positive definite).
@@ -397,4 +406,4 @@ def all_waves(red: ReducedWaveguide, f_hz: float) -> WaveSet:
     norm = np.einsum("ij,ij->j", U, red.K1 @ U + 2 * kappa * (red.K2 @ U))
     U = U / np.sqrt(norm)
     order = np.argsort(np.abs(kappa.imag) + 1e-9 * np.abs(kappa))
-    return WaveSet(f_hz=float(f_hz), kappa=kappa[order], shapes=red.V @ U[:, order])
+    return WaveSet(f_hz=float(f_hz), kappa=kappa[order], shapes=red.V @ U[:, order] if expand else U[:, order])

@@ -261,3 +261,17 @@ def test_lateral_pad_stiffness_option():
     with pytest.raises(InputError, match="lateral/vertical"):
         calibrate_pad(section_mesh, dataclasses.replace(PAD, lateral_stiffness_per_pad_n_per_m=90e6),
                       Material(name="pad", E=1e7, nu=0.45, rho=0.0))
+
+
+def test_projected_loads_give_the_same_receptance(on_pads):
+    """solve_rail projects the loads on the reduced basis instead of expanding every wave shape."""
+    from femodal.rail import patch_loads
+    from femodal.waveguide import axial_patterns
+
+    ops = on_pads.operators
+    L = patch_loads(ops, on_pads.section_mesh, 0.0, 0.015)
+    red = reduce_waveguide(ops, L)
+    for f in (300.0, 2500.0):
+        full = physical_receptance(ops, all_waves(red, f), L)
+        fast = physical_receptance(ops, all_waves(red, f, expand=False), red.V.T @ L, axial=axial_patterns(ops, L))
+        np.testing.assert_allclose(fast, full, rtol=1e-9, atol=1e-12 * np.abs(full).max())
