@@ -19,7 +19,7 @@ from skfem import Basis, BilinearForm, ElementTriP2, LinearForm, MeshTri1, conde
 from .errors import InputError
 from .geometry import BoundaryPart, Region, Section, read_outline_csv, simplify_outline, validate_outline, validate_section
 from .materials import Material
-from .mesh import MeshSpec, SectionMesh, mesh_section
+from .mesh import SectionMesh
 
 __all__ = [
     "RAIL_STEEL", "PadSpec", "RailSpec", "SectionProperties", "SHIPPED_RAILS", "rail_outline", "build_rail_section",

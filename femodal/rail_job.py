@@ -121,7 +121,6 @@ def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
         table["response_y_m"] = tuple(float(v) for v in table["response_y_m"])
     pad = build_from_table(PadSpec, data["pad"], "pad") if "pad" in data else None
     spec = dataclasses.replace(build_from_table(RailSpec, table, "rail", skip=("material", "pad")), material=material, pad=pad)
-    mesh_table = dict(data.get("mesh", {}))
     mesh = build_from_table(MeshSpec, {"size_m": 0.02, "tread_size_m": 0.005, "tread_band_m": 0.02, **data.get("mesh", {})}, "mesh")
     return RailJob(spec=spec, mesh=mesh, solve=build_from_table(RailSolve, data.get("solve", {}), "solve"))
 

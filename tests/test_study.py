@@ -1,6 +1,5 @@
 """Studies: serial = dask, resumable store, scaling law, smooth wear, measured profiles, occurrence."""
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -53,7 +52,6 @@ def test_interrupted_study_resumes_only_the_missing_tasks(tmp_path):
 
 
 def test_scaling_the_section_scales_every_frequency(tmp_path):
-    study = _study("screening", sweep=[{"parameter": "scale", "values": [1.25]}])
     study = parse_study({"study": {"kind": "screening", "n_variants": 0}, "base": COARSE, "squeal": BAND,
                          "sweep": [{"parameter": "scale", "values": [1.25]}]})
     run_study(study, tmp_path, serial=True)

@@ -12,7 +12,7 @@ import numpy as np
 
 from femodal.files import atomic_write
 
-__all__ = ["save_figure", "mobility_figure", "dispersion_figure", "rom_fit_figure", "nyquist_figure",
+__all__ = ["save_figure", "mobility_figure", "wheel_mobility_figure", "dispersion_figure", "rom_fit_figure", "nyquist_figure",
            "stability_map_figure", "time_history_figure"]
 
 
@@ -59,6 +59,16 @@ def mobility_figure(f_hz, curves: Mapping[str, np.ndarray], title: str = "", uni
     bottom.set_ylim(-180, 180)
     _finish([top, bottom], [("", f"|Y| [{unit}]"), ("frequency [Hz]", "phase [deg]")], title)
     return fig
+
+
+def wheel_mobility_figure(basis, f_min_hz: float = 50.0, n: int = 3000):
+    """Standing-wheel contact-point mobility of a basis: lateral and normal point, and their cross term."""
+    from femodal.mobility import mobility
+
+    f = np.geomspace(f_min_hz, basis.f_max_hz, n)
+    Y = mobility(basis, f, directions=(2, 3))
+    return mobility_figure(f, {"Y22 lateral": Y[:, 0, 0], "Y33 normal": Y[:, 1, 1], "Y23 cross": Y[:, 0, 1]},
+                           title="wheel contact-point mobility (standing)")
 
 
 def dispersion_figure(branches, title: str = "rail dispersion"):

@@ -17,7 +17,6 @@ import json
 from pathlib import Path
 from typing import Sequence
 
-import numpy as np
 
 from femodal.errors import InputError
 from femodal.files import atomic_write
@@ -48,20 +47,15 @@ def _rail_branches(path: Path):
 
 def report_figures(run_dir: Path, renders: Sequence[str] = ("(2,0)", "(3,0)", "(4,0)")) -> list[Path]:
     """Make the figures of a run folder into ``run_dir/figures``; returns the PNG paths."""
-    from .plots import dispersion_figure, mobility_figure, save_figure
+    from .plots import dispersion_figure, save_figure, wheel_mobility_figure
 
     figs = run_dir / "figures"
     out = []
     if (run_dir / "basis.h5").exists():
         from femodal.basis import load_basis
-        from femodal.mobility import mobility
 
         basis = load_basis(run_dir / "basis.h5")
-        f = np.geomspace(50.0, basis.f_max_hz, 3000)
-        Y = mobility(basis, f, directions=(2, 3))
-        fig = mobility_figure(f, {"Y22 lateral": Y[:, 0, 0], "Y33 normal": Y[:, 1, 1], "Y23 cross": Y[:, 0, 1]},
-                              title="wheel contact-point mobility (standing)")
-        out.append(save_figure(fig, figs / "wheel_mobility")[0])
+        out.append(save_figure(wheel_mobility_figure(basis), figs / "wheel_mobility")[0])
         try:
             from .render import render_mode
 

@@ -14,7 +14,6 @@ Examples:
 from __future__ import annotations
 
 import argparse
-import tempfile
 from pathlib import Path
 
 from rich.console import Console

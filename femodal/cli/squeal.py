@@ -63,7 +63,8 @@ def run(args: argparse.Namespace) -> int:
 
     job, name = job_from_args(args, SquealJob, load_squeal_job)
     console = Console(stderr=True)
-    basis = load_basis(args.basis if args.basis is not None else job.wheel.basis) if (args.basis or job.wheel.basis) else None
+    basis_path = args.basis or job.wheel.basis
+    basis = load_basis(basis_path) if basis_path else None
     with console.status(f"{name}: CEA and Nyquist"):
         result = run_squeal(job, basis)
     figures = args.out / "figures"

@@ -15,11 +15,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import numpy as np
 from rich.console import Console
 
 from ..basis import load_basis
-from ..mobility import mobility
 
 __all__ = ["add_parser", "run"]
 
@@ -36,17 +34,14 @@ def add_parser(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from viz.plots import mobility_figure, save_figure
+    from viz.plots import save_figure, wheel_mobility_figure
     from viz.views import spawn_viewer, view_wheel
 
     basis = load_basis(args.basis)
     console = Console(stderr=True)
     with console.status("recording modes"):
         rrd = view_wheel(basis, args.out, args.rolling, args.frames)
-    f = np.geomspace(50.0, basis.f_max_hz, 3000)
-    Y = mobility(basis, f, directions=(2, 3))
-    files = [rrd] + save_figure(mobility_figure(f, {"Y22": Y[:, 0, 0], "Y33": Y[:, 1, 1], "Y23": Y[:, 0, 1]},
-                                                title="wheel contact-point mobility"), args.out / "figures" / "wheel_mobility")
+    files = [rrd] + save_figure(wheel_mobility_figure(basis), args.out / "figures" / "wheel_mobility")
     if args.render:
         from viz.render import render_mode
 

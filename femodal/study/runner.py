@@ -20,14 +20,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-import numpy as np
-
-from rom.squeal.job import linear_contact, rail_model_for
-from rom.squeal.occurrence import draw_variants, third_octave_bands, variant_unstable_hz
+from rom.squeal.job import rail_model_for
+from rom.squeal.occurrence import draw_variants, variant_unstable_hz
 
 from ..basis import ModalBasis
 from ..geometry import scale_section
 from ..mesh import mesh_section
+from ..mobility import contact_shapes
 from ..solve import solve_modal_basis
 from .config import Study, WheelState
 from .metrics import coupling_pairs
@@ -88,8 +87,7 @@ def state_basis(state: WheelState, store: Store) -> tuple[ModalBasis, str]:
 def _modes_result(study: Study, k: int, store: Store) -> dict:
     basis, key = state_basis(study.states[k], store)
     sq = study.states[k].squeal
-    c = linear_contact(sq.contacts[0], sq.friction, sq.wheel.speed_m_s)
-    from ..mobility import contact_shapes
+    c = sq.contacts[0]
 
     psi = contact_shapes(basis, sq.wheel.side)
     modes = [{"index": i, "label": basis.label[i], "n": int(basis.n[i]), "family": basis.family[i], "f_hz": float(basis.f_hz[i]),

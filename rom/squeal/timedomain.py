@@ -18,10 +18,9 @@ from scipy.integrate import solve_ivp
 
 from femodal.errors import InputError
 
-from ..contacts import ContactPoint, output_names
+from ..contacts import ContactPoint
 from ..statespace import ModalModel
 from .cea import body_shapes
-from .sources import DIRECTIONS
 
 __all__ = ["NonlinearContact", "TimeHistory", "LimitCycle", "simulate", "limit_cycle"]
 
@@ -99,7 +98,7 @@ def simulate(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[Nonl
     K = block_diag(wheel.stiffness, rail.stiffness) if rail is not None else wheel.stiffness
     C = block_diag(wheel.damping, rail.damping) if rail is not None else wheel.damping
     P = [np.hstack([body_shapes(wheel, nc.contact, nw), -body_shapes(rail, nc.contact, nr)]) for nc in contacts]
-    Pw = [body_shapes(wheel, nc.contact, nw) for nc in contacts]
+    Pw = [Pc[:, :nw] for Pc in P]
     mu0N0 = [np.asarray(nc.law(np.asarray(nc.gamma0, dtype=float), nc.contact.normal_load_n)) * nc.contact.normal_load_n
              for nc in contacts]
 
