@@ -1,35 +1,83 @@
 """Benchmark: the 60E1-on-pads rail example (issue target: under 15 s).
 
-400 frequencies from 10 Hz to 6 kHz: dispersion, tracked branches and point and cross
-mobility at two points. Prints time, peak memory (this process, Python included) and the
-vertical cut-on against sqrt(s/m')/2 pi. The issue names no baseline code, only the target.
+400 frequencies from 10 Hz to 6 kHz: dispersion, tracked branches and point and cross mobility at
+two points (``solve_rail``: one reduced model, one small dense eigen solution per frequency).
 
-    python3 benchmarks/rail_safe.py
+Baseline, in the same run: the full model's shift-invert Arnoldi at every frequency (what the job
+did before, for the dispersion alone), timed on every 10th frequency and scaled to 400. Accuracy:
+the job's least-decaying waves against that full-model solution, and the largest backward error
+of the job's tracked waves in the full model. ``--dense`` also compares the point and cross
+mobilities with all waves of the full model (one dense eigen solution, about 75 s) at 5.5 kHz.
+
+    python3 benchmarks/rail_safe.py [--dense]
 """
 
 from __future__ import annotations
 
+import argparse
 import resource
 import time
 
 import numpy as np
 
+from femodal.rail import patch_loads
 from femodal.rail_job import example_rail_job, solve_rail
+from femodal.rail_waves import physical_receptance
+from femodal.waveguide import WaveSet, free_waves, waves_from_pencil
+
+
+def dense_mobility_error(result, f_hz: float) -> float:
+    """Largest mobility difference (relative to the largest entry) against all full-model waves."""
+    import scipy.linalg as la
+
+    model, job = result.model, example_rail_job()
+    ops = model.operators
+    i = int(np.argmin(abs(result.f_hz - f_hz)))
+    A, B = ops.pencil(2 * np.pi * result.f_hz[i])
+    lam, W = la.eig(-la.solve(B.toarray(), A.toarray()))
+    kappa, shapes = waves_from_pencil(lam, W, ops.axial_mask, ops.K1, ops.K2)
+    waves = WaveSet(f_hz=result.f_hz[i], kappa=kappa, shapes=shapes)
+    worst = 0.0
+    for p, (y, _) in enumerate(model.points_m):
+        L = patch_loads(ops, model.section_mesh, y, job.spec.load_half_width_m)
+        exact = 2j * np.pi * result.f_hz[i] * physical_receptance(ops, waves, L)
+        worst = max(worst, np.abs(result.mobility[p, i] - exact).max() / np.abs(exact).max())
+    return worst
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dense", action="store_true", help="also check the mobilities against all full-model waves")
+    args = parser.parse_args()
     job = example_rail_job()
     t0 = time.perf_counter()
     result = solve_rail(job)
     seconds = time.perf_counter() - t0
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    ops = result.model.operators
+
+    subset = np.arange(0, len(result.f_hz), 10)
+    t0 = time.perf_counter()
+    full = [free_waves(ops, result.f_hz[i], job.solve.n_waves) for i in subset]
+    baseline = (time.perf_counter() - t0) * len(result.f_hz) / len(subset)
+    kappa_error = max(np.nanmin(np.abs(result.kappa[i] - q)) / abs(q)
+                      for i, ws in zip(subset, full) for q in ws.kappa[:8])
     m = result.model.properties.mass_per_length_kg_m
     s = job.spec.pad.stiffness_per_length
     vertical = result.cut_on_hz[result.cut_on_labels.index("vertical bending")]
     target = np.sqrt(s / m) / (2 * np.pi)
-    print(f"{'case':40s} {'time [s]':>9s} {'peak [MB]':>10s} {'DOFs':>6s}  accuracy")
-    print(f"{'60E1 on pads, 400 frequencies':40s} {seconds:9.2f} {peak:10.0f} {result.model.operators.n_dofs:6d}  "
-          f"vertical cut-on {vertical:.1f} Hz vs sqrt(s/m')/2pi {target:.1f} Hz ({100 * (vertical / target - 1):+.2f} %)")
+
+    print(f"{'case':44s} {'time [s]':>9s} {'peak [MB]':>10s} {'DOFs':>6s}  accuracy")
+    print(f"{'solve_rail, 400 frequencies':44s} {seconds:9.2f} {peak:10.0f} {ops.n_dofs:6d}  "
+          f"kappa within {kappa_error:.1e} of the full model (8 least-decaying waves, 40 frequencies); "
+          f"largest backward error {result.max_wave_residual:.1e}; "
+          f"reduced basis {result.basis_size} columns, {len(result.enriched_hz)} enrichments")
+    print(f"{'baseline: full-model Arnoldi, dispersion only':44s} {baseline:9.2f} {'':>10s} {ops.n_dofs:6d}  "
+          f"(40 of 400 frequencies timed, scaled)")
+    print(f"\nspeed-up over the baseline: {baseline / seconds:.1f}x; issue target 15 s")
+    print(f"vertical cut-on {vertical:.1f} Hz vs sqrt(s/m')/2pi {target:.1f} Hz ({100 * (vertical / target - 1):+.2f} %)")
+    if args.dense:
+        print(f"mobility at 5.5 kHz vs all full-model waves: {100 * dense_mobility_error(result, 5500.0):.3f} % of the largest entry")
     print("\ncut-ons:", ", ".join(f"{f:.0f} Hz {l}" for f, l in zip(result.cut_on_hz, result.cut_on_labels)))
     print("branches:", ", ".join(f"{b.label} from {b.f_hz[0]:.0f} Hz" for b in result.branches))
 

@@ -31,12 +31,13 @@ from .rail import (
 )
 from .rail_waves import contact_rotation, label_shapes, physical_receptance
 from .waveguide import (
-    Branch, WaveguideOperators, all_waves, assemble_waveguide, axial_patterns, decay_rate_db_per_m, free_waves, reduce_waveguide,
-    section_cut_ons, track_branches,
+    Branch, WaveSet, WaveguideOperators, all_waves, assemble_waveguide, axial_patterns, decay_rate_db_per_m, enrich_waveguide,
+    nearest_waves, reduce_waveguide, section_cut_ons, track_branches, wave_residuals,
 )
 
 __all__ = ["RailSolve", "RailJob", "RailModel", "RailResult", "parse_rail_job", "load_rail_job", "build_rail_model",
-           "solve_rail", "write_rail_results", "example_rail_job", "EXAMPLE_RAIL_CONFIG"]
+           "solve_rail", "write_rail_results", "example_rail_job", "EXAMPLE_RAIL_CONFIG", "sample_frequencies",
+           "WAVE_RESIDUAL_TOLERANCE"]
 
 EXAMPLE_RAIL_CONFIG = Path(__file__).resolve().parent.parent / "examples" / "rail_60e1_pads.toml"
 """The example's TOML twin in a source checkout (not installed; :func:`example_rail_job` is the built-in job)."""
@@ -97,6 +98,13 @@ class RailResult:
         m/(s N); cross terms included.
     mobility_contact
         The same rotated by the contact angle about x (passive rotation of the (y, z) block).
+    basis_size
+        Columns of the reduced basis the frequencies were solved on.
+    enriched_hz
+        Frequencies (Hz) whose full-model waves were added to the basis because a reduced wave
+        failed the check against the full model (usually none).
+    max_wave_residual
+        Largest backward error in the full model of a tracked wave (after any enrichment).
     """
 
     f_hz: np.ndarray
@@ -108,6 +116,9 @@ class RailResult:
     mobility: np.ndarray
     mobility_contact: np.ndarray
     model: RailModel = field(repr=False)
+    basis_size: int = 0
+    enriched_hz: tuple[float, ...] = ()
+    max_wave_residual: float = 0.0
 
 
 def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
@@ -159,8 +170,33 @@ def build_rail_model(spec: RailSpec, mesh: MeshSpec = MeshSpec(size_m=0.02, trea
                      points_m=points, point_nodes=nodes, rail_nodes=np.unique(elem_nodes), outline=outline)
 
 
+WAVE_RESIDUAL_TOLERANCE = 1e-2
+"""Largest backward error (:func:`~femodal.waveguide.wave_residuals`) of a reduced-model wave in the
+full model before the full model's waves at that frequency join the reduced basis. Eigenvalue
+errors are of its square (complex-symmetric Rayleigh quotient): 1e-2 keeps kappa to about 1e-4."""
+
+SAMPLE_SPACING_HZ = 1500.0
+"""At least one full-model wave sample per this much of the frequency range (four for 10 Hz-6 kHz)."""
+
+
+def sample_frequencies(solve: RailSolve) -> np.ndarray:
+    """Frequencies (Hz) whose full-model waves build the reduced basis: the centres of equal bands."""
+    n = max(2, int(np.ceil((solve.f_max_hz - solve.f_min_hz) / SAMPLE_SPACING_HZ)))
+    edges = np.linspace(solve.f_min_hz, solve.f_max_hz, n + 1)
+    return 0.5 * (edges[:-1] + edges[1:])
+
+
 def solve_rail(job: RailJob, progress: Callable[[int], None] | None = None) -> RailResult:
-    """Dispersion over the frequency range, tracked branches, cut-ons and point mobilities."""
+    """Dispersion over the frequency range, tracked branches, cut-ons and point mobilities.
+
+    Every frequency is solved on one reduced model (:func:`~femodal.waveguide.reduce_waveguide`):
+    its waves give the dispersion and, all of them with their near field, the point mobilities.
+    The full model's waves at :func:`sample_frequencies` span the basis; each frequency's tracked
+    waves are checked against the full model (:data:`WAVE_RESIDUAL_TOLERANCE`), and where a check
+    fails the full model's waves there join the basis and the frequency is solved again.
+    """
+    from threadpoolctl import threadpool_limits
+
     s = job.solve
     if not (0 < s.f_min_hz < s.f_max_hz) or s.n_frequencies < 2:
         raise InputError(f"[solve]: need 0 < f_min_hz < f_max_hz and n_frequencies >= 2, got {s.f_min_hz}, {s.f_max_hz}, {s.n_frequencies}.")
@@ -170,20 +206,33 @@ def solve_rail(job: RailJob, progress: Callable[[int], None] | None = None) -> R
     wavesets = []
     kappa = np.full((len(f), s.n_waves), np.nan + 0j)
     mobility = np.zeros((len(model.point_nodes), len(f), 3, 3), dtype=complex)
-    # point mobilities need the near field of all evanescent waves: use every wave of a reduced model
     patches = [patch_loads(ops, model.section_mesh, y, job.spec.load_half_width_m) for y, _ in model.points_m]
-    reduced = reduce_waveguide(ops, np.hstack(patches))
-    projected = [reduced.V.T @ L for L in patches]  # loads in the reduced coordinates: no shape expansion per frequency
     axial = [axial_patterns(ops, L) for L in patches]
-    for i, fr in enumerate(f):
-        ws = free_waves(ops, fr, s.n_waves)
-        wavesets.append(ws)
-        kappa[i, : len(ws.kappa)] = ws.kappa
+    reduced = reduce_waveguide(ops, np.hstack(patches), sample_frequencies(s), s.n_waves + 4)
+    enriched, max_residual = [], 0.0
+
+    def solve_at(fr):
         everything = all_waves(reduced, fr, expand=False)
-        for p in range(len(patches)):
-            mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, projected[p], axial=axial[p])
-        if progress is not None:
-            progress(i)
+        near = nearest_waves(everything, s.n_waves)
+        near = WaveSet(f_hz=near.f_hz, kappa=near.kappa, shapes=reduced.V @ near.shapes)
+        tracked = decay_rate_db_per_m(near.kappa) <= s.max_decay_db_per_m
+        worst = float(np.max(wave_residuals(ops, near)[tracked], initial=0.0))
+        return everything, near, worst
+
+    with threadpool_limits(1):  # small dense eigen solutions run fastest on one BLAS thread
+        for i, fr in enumerate(f):
+            everything, near, worst = solve_at(fr)
+            if worst > WAVE_RESIDUAL_TOLERANCE:
+                reduced = enrich_waveguide(ops, reduced, fr, s.n_waves + 4)
+                enriched.append(float(fr))
+                everything, near, worst = solve_at(fr)
+            max_residual = max(max_residual, worst)
+            wavesets.append(near)
+            kappa[i, : len(near.kappa)] = near.kappa
+            for p, L in enumerate(patches):  # loads in the reduced coordinates: no shape expansion
+                mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, reduced.V.T @ L, axial=axial[p])
+            if progress is not None:
+                progress(i)
     labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)
     branches = track_branches(ops, wavesets, labels_of, s.max_decay_db_per_m)
     cut_on, shapes = section_cut_ons(ops, s.f_max_hz)
@@ -191,7 +240,8 @@ def solve_rail(job: RailJob, progress: Callable[[int], None] | None = None) -> R
     R = contact_rotation(s.contact_angle_deg)
     rotated = np.einsum("ij,pfjk,lk->pfil", R, mobility, R)
     return RailResult(f_hz=f, kappa=kappa, branches=branches, cut_on_hz=cut_on, cut_on_labels=cut_labels,
-                      points_m=model.points_m, mobility=mobility, mobility_contact=rotated, model=model)
+                      points_m=model.points_m, mobility=mobility, mobility_contact=rotated, model=model,
+                      basis_size=reduced.V.shape[1], enriched_hz=tuple(enriched), max_wave_residual=max_residual)
 
 
 def write_rail_results(result: RailResult, out_dir: str | Path) -> tuple[Path, ...]:

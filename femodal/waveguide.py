@@ -4,10 +4,15 @@ Waves exp(i(w t - kappa x)) along the rail axis x; section unknowns (U~_x, U_y, 
 U~_x = i U_x, so that K(kappa) = K0 + kappa K1 + kappa^2 K2 is complex symmetric (complex only
 through the loss factors) and left and right eigenvectors coincide.
 
-For each frequency the waves of smallest |kappa| come from a shift-invert Arnoldi
-iteration on the linearised problem: with A0 = K0 - w^2 M and z = (U, kappa U) the operator
-z -> (-A0^-1 (K1 z1 + K2 z2), z1) has eigenvalues 1 / kappa, so one sparse LU of A0 serves
-the whole iteration. The positive-going set has Im kappa < 0.
+K0, K2 and M do not couple the axial unknowns (a) with the in-plane ones (p); K1 couples only
+them. With w = (kappa U~_a, U_p) the quadratic problem is therefore linear in lambda = kappa^2
+and of the model's own size (not twice it):
+
+    (A + lambda B) w = 0,   A = K0 - w^2 M + K1_pa,   B = K2 + K1_ap,
+
+one eigenvalue per pair of waves +-kappa. The waves of smallest |kappa| come from a shift-invert
+Arnoldi iteration on A^-1 B (one sparse LU of A per frequency); every wave of a Ritz-reduced
+model comes from one small dense eigen solution. The positive-going wave has Im kappa < 0.
 """
 
 from __future__ import annotations
@@ -29,7 +34,8 @@ from .mesh import SectionMesh
 
 __all__ = [
     "WaveguideOperators", "WaveSet", "Branch", "assemble_waveguide", "free_waves", "section_cut_ons",
-    "track_branches", "point_receptance", "unit_loads", "decay_rate_db_per_m", "ReducedWaveguide", "reduce_waveguide", "all_waves", "axial_patterns",
+    "track_branches", "point_receptance", "unit_loads", "decay_rate_db_per_m", "ReducedWaveguide", "reduce_waveguide", "all_waves",
+    "axial_patterns", "nearest_waves", "wave_residuals", "waves_from_pencil", "enrich_waveguide", "NEAR_FIELD_KAPPAS", "POINT_FORCE_KAPPAS",
 ]
 
 
@@ -67,6 +73,18 @@ class WaveguideOperators:
     def axial_mask(self) -> np.ndarray:
         """True for the free DOFs that are axial (U~_x) components, shape (n_dofs,)."""
         return np.isin(self.free, self.component_dofs[0])
+
+    @cached_property
+    def K1_split(self) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        """K1's (in-plane rows, axial columns) and (axial rows, in-plane columns) parts."""
+        a = sp.diags(self.axial_mask.astype(float))
+        p = sp.diags((~self.axial_mask).astype(float))
+        return (p @ self.K1 @ a).tocsr(), (a @ self.K1 @ p).tocsr()
+
+    def pencil(self, omega: float) -> tuple[sp.csc_matrix, sp.csc_matrix]:
+        """A and B of the lambda = kappa^2 problem (A + lambda B) w = 0 at ``omega`` (rad/s)."""
+        lower, upper = self.K1_split
+        return (self.K0 - omega**2 * self.M + lower).tocsc(), (self.K2 + upper).tocsc()
 
     def to_full(self, shapes: np.ndarray) -> np.ndarray:
         """Free-DOF vectors (n_dofs, k) -> full-basis vectors (N, k), fixed DOFs zero."""
@@ -150,32 +168,50 @@ class WaveSet:
     shapes: np.ndarray
 
 
+def waves_from_pencil(lam: np.ndarray, W: np.ndarray, axial: np.ndarray, K1, K2) -> tuple[np.ndarray, np.ndarray]:
+    """Positive-going waves from eigenpairs (lambda, w) of the lambda = kappa^2 problem.
+
+    kappa = +-sqrt(lambda) with Im kappa <= 0; U~_a = w_a / kappa, U_p = w_p; shapes scaled so that
+    U^T (K1 + 2 kappa K2) U = 1 (the residue normalisation). ``axial`` marks the rows of ``W`` that
+    are axial. Returns kappa (k,) and shapes (n, k).
+    """
+    kappa = np.sqrt(lam.astype(complex))
+    kappa = np.where(kappa.imag > 0, -kappa, kappa)
+    U = np.array(W, dtype=complex)
+    U[axial] /= kappa
+    norm = np.einsum("ij,ij->j", U, K1 @ U + 2 * kappa * (K2 @ U))
+    return kappa, U / np.sqrt(norm)
+
+
+def nearest_waves(waves: "WaveSet", n_waves: int) -> "WaveSet":
+    """The ``n_waves`` least-decaying waves of a set (smallest |Im kappa|), in that order."""
+    order = np.argsort(np.abs(waves.kappa.imag) + 1e-9 * np.abs(waves.kappa))[:n_waves]
+    return WaveSet(f_hz=waves.f_hz, kappa=waves.kappa[order], shapes=waves.shapes[:, order])
+
+
 def free_waves(ops: WaveguideOperators, f_hz: float, n_waves: int = 24) -> WaveSet:
-    """The ``n_waves`` positive-going waves of smallest |kappa| at ``f_hz`` (Hz)."""
-    omega = 2 * np.pi * f_hz
-    A0 = (ops.K0 - omega**2 * ops.M).tocsc()
-    lu = sla.splu(A0)
+    """The ``n_waves`` least-decaying of the ``n_waves + 4`` positive-going waves of smallest |kappa|
+    at ``f_hz`` (Hz), from the full model."""
+    A, B = ops.pencil(2 * np.pi * f_hz)
+    lu = sla.splu(A)
     n = ops.n_dofs
-    K1, K2 = ops.K1, ops.K2
-
-    def matvec(z):
-        z1, z2 = z[:n], z[n:]
-        return np.concatenate([-lu.solve(K1 @ z1 + K2 @ z2), z1])
-
-    op = sla.LinearOperator((2 * n, 2 * n), matvec=matvec, dtype=complex)
-    k = min(2 * n_waves + 2, 2 * n - 2)
-    try:
-        nu, vecs = sla.eigs(op, k=k, which="LM", v0=np.ones(2 * n, dtype=complex), tol=1e-8)
+    op = sla.LinearOperator((n, n), matvec=lambda v: lu.solve(B @ v), dtype=complex)
+    try:  # eigenvalues of A^-1 B are -1 / lambda
+        nu, W = sla.eigs(op, k=min(n_waves + 4, n - 2), which="LM", v0=np.ones(n, dtype=complex), tol=1e-10)
     except sla.ArpackNoConvergence as exc:
         raise ConvergenceError(f"free waves at {f_hz} Hz did not converge; try fewer waves.") from exc
-    kappa = 1.0 / nu
-    shapes = vecs[:n]
-    plus = kappa.imag < 0
-    kappa, shapes = kappa[plus], shapes[:, plus]
-    norm = np.einsum("ij,ij->j", shapes, K1 @ shapes + 2 * kappa * (K2 @ shapes))
-    shapes = shapes / np.sqrt(norm)
-    order = np.argsort(np.abs(kappa.imag) + 1e-9 * np.abs(kappa))
-    return WaveSet(f_hz=float(f_hz), kappa=kappa[order][:n_waves], shapes=shapes[:, order][:, :n_waves])
+    kappa, shapes = waves_from_pencil(-1.0 / nu, W, ops.axial_mask, ops.K1, ops.K2)
+    return nearest_waves(WaveSet(f_hz=float(f_hz), kappa=kappa, shapes=shapes), n_waves)
+
+
+def wave_residuals(ops: WaveguideOperators, waves: "WaveSet") -> np.ndarray:
+    """Backward error of each wave in the full model, |K(kappa) U| / (|A0 U| + |kappa K1 U| + |kappa^2 K2 U|)
+    with A0 = K0 - w^2 M (2-norms), shape (n_waves,). Shapes on the free DOFs."""
+    U, k = waves.shapes, waves.kappa
+    A0U = ops.K0 @ U - (2 * np.pi * waves.f_hz) ** 2 * (ops.M @ U)
+    K1U, K2U = k * (ops.K1 @ U), k**2 * (ops.K2 @ U)
+    scale = np.linalg.norm(A0U, axis=0) + np.linalg.norm(K1U, axis=0) + np.linalg.norm(K2U, axis=0)
+    return np.linalg.norm(A0U + K1U + K2U, axis=0) / scale
 
 
 def decay_rate_db_per_m(kappa) -> np.ndarray:
@@ -330,46 +366,118 @@ def track_branches(
 
 @dataclass(frozen=True, kw_only=True)
 class ReducedWaveguide:
-    """A Ritz-reduced waveguide: operators V^T K V on a basis V of section modes and static
-    point-load responses, so that every wave of the reduced model (near field included) is
-    found by one small dense eigen solution per frequency.
+    """A Ritz-reduced waveguide: operators V^T K V on a basis V of section modes, wave shapes and
+    static load responses, whose every wave (near field included) comes from one small dense
+    eigen solution per frequency.
+
+    The first ``n_axial`` columns of V act on the axial unknowns only, the others on the in-plane
+    ones, so that the reduced model keeps the lambda = kappa^2 form (module docstring).
 
     Attributes
     ----------
     V
-        Basis, shape (n_dofs, m), real.
+        Basis, shape (n_dofs, m), real, orthonormal columns.
+    n_axial
+        Number of axial columns of V.
     K0, K1, K2, M
         Reduced dense matrices, shape (m, m).
     """
 
     V: np.ndarray
+    n_axial: int
     K0: np.ndarray
     K1: np.ndarray
     K2: np.ndarray
     M: np.ndarray
 
+    @property
+    def axial_rows(self) -> np.ndarray:
+        """True for the reduced coordinates that are axial, shape (m,)."""
+        return np.arange(self.V.shape[1]) < self.n_axial
+
     @cached_property
-    def companion_blocks(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """K2^-1 K0, K2^-1 M and K2^-1 K1, the frequency-independent parts of the companion matrix."""
+    def pencil_blocks(self) -> tuple[np.ndarray, np.ndarray]:
+        """G0 = B^-1 (K0 + K1_pa) and GM = B^-1 M: the eigenvalues of w^2 GM - G0 are lambda = kappa^2."""
         import scipy.linalg as la
 
-        return la.solve(self.K2, self.K0), la.solve(self.K2, self.M), la.solve(self.K2, self.K1)
+        a = self.axial_rows
+        B = self.K2 + np.where(a[:, None] & ~a[None, :], self.K1, 0.0)
+        lower = np.where(~a[:, None] & a[None, :], self.K1, 0.0)
+        lu = la.lu_factor(B)
+        return la.lu_solve(lu, self.K0 + lower), la.lu_solve(lu, self.M)
 
 
-STATIC_KAPPAS = (0.0,) + tuple(np.geomspace(1.0, 1e5, 12))
-"""Wavenumbers (rad/m) of the static point-load responses in the reduced basis: up to 1e5 rad/m,
-so that the near field of a nodal load (decaying over an element) is represented."""
+NEAR_FIELD_KAPPAS = (0.0, 30.0, 100.0, 300.0, 1e3, 1e4, 1e5)
+"""Wavenumbers (rad/m) of the static load responses in the reduced basis, for loads spread over a
+contact patch (the rail job's): up to 1e5 rad/m, so that the near field (decaying over an element
+or two) is represented. Point receptances within 0.1 % of the full model (tests/test_rail.py)."""
+
+POINT_FORCE_KAPPAS = (0.0,) + tuple(np.geomspace(1.0, 1e5, 12))
+"""The denser set a nodal point force needs (its near field is sharper): 0.5 % up to 5 kHz."""
 
 
-def reduce_waveguide(ops: WaveguideOperators, loads, n_modes: int = 40,
-                     kappas: Sequence[float] = STATIC_KAPPAS) -> ReducedWaveguide:
-    """Basis of ``n_modes`` section modes (kappa = 0) and the static responses to unit loads at
-    ``loads`` (a load matrix (n_dofs, k) or free-DOF indices) for the wavenumbers ``kappas``
-    (rad/m); the reduced operators on it.
+def _orthonormal(Y: np.ndarray, rtol: float) -> np.ndarray:
+    """Orthonormal basis of the columns of Y (each scaled to unit norm first), singular values
+    below ``rtol`` times the largest dropped."""
+    norms = np.linalg.norm(Y, axis=0)
+    Y = Y[:, norms > 0] / norms[norms > 0]
+    if Y.shape[1] == 0:
+        return Y
+    Q, sigma, _ = np.linalg.svd(Y, full_matrices=False)
+    return Q[:, sigma > rtol * sigma[0]]
 
-    The point receptance at the load DOFs from all waves of the reduced model agrees with the
-    2.5D Fourier integral of the full model to about 1 % (tests/test_rail.py).
+
+def _extend(V: np.ndarray, Y: np.ndarray, rtol: float, rows: np.ndarray) -> np.ndarray:
+    """V with what the columns of Y add to its span, both supported on ``rows`` only (columns of
+    which less than ``rtol`` of their norm is new are dropped; projected out twice, so the result
+    stays orthonormal)."""
+    Y = np.where(rows[:, None], Y, 0.0)
+    norms = np.linalg.norm(Y, axis=0)
+    for _ in range(2):
+        Y = Y - V @ (V.T @ Y)
+    keep = np.linalg.norm(Y, axis=0) > rtol * np.maximum(norms, 1e-300)
+    Q = _orthonormal(Y[:, keep], rtol)
+    Q[~rows] = 0.0  # the SVD leaves round-off where Y is zero
+    for _ in range(2):
+        Q = Q - V @ (V.T @ Q)
+    return np.hstack([V, np.linalg.qr(Q)[0]]) if Q.shape[1] else V
+
+
+def _split_basis(ops: WaveguideOperators, leading: np.ndarray, rest: np.ndarray, rtol: float,
+                 leading_rtol: float) -> tuple[np.ndarray, np.ndarray]:
+    """Axial and in-plane bases: ``leading`` columns compressed to ``leading_rtol``, then what
+    ``rest`` adds to them, compressed to ``rtol``."""
+    blocks = []
+    for rows in (ops.axial_mask, ~ops.axial_mask):
+        first = _orthonormal(np.where(rows[:, None], leading, 0.0), leading_rtol)
+        first[~rows] = 0.0
+        blocks.append(_extend(first, rest, rtol, rows))
+    return blocks[0], blocks[1]
+
+
+def _reduced(ops: WaveguideOperators, Va: np.ndarray, Vp: np.ndarray) -> ReducedWaveguide:
+    V = np.hstack([Va, Vp])
+    red = lambda A: V.T @ (A @ V)
+    return ReducedWaveguide(V=V, n_axial=Va.shape[1], K0=red(ops.K0), K1=red(ops.K1), K2=red(ops.K2), M=red(ops.M))
+
+
+def _wave_columns(waves: Sequence[WaveSet]) -> np.ndarray:
+    return np.hstack([np.hstack([ws.shapes.real, ws.shapes.imag]) for ws in waves])
+
+
+def reduce_waveguide(ops: WaveguideOperators, loads, sample_hz: Sequence[float], n_waves: int = 16,
+                     n_modes: int = 10, kappas: Sequence[float] = NEAR_FIELD_KAPPAS, rtol: float = 1e-6,
+                     wave_rtol: float = 1e-4) -> ReducedWaveguide:
+    """Reduced model on the shapes (real and imaginary parts) of the ``n_waves`` full-model waves
+    (:func:`free_waves`) at each of the frequencies ``sample_hz`` (Hz), ``n_modes`` section modes
+    (kappa = 0) and the static responses to the loads ``loads`` (a load matrix (n_dofs, k) or
+    free-DOF indices) at the wavenumbers ``kappas`` (rad/m).
+
+    A sample every 1.5 kHz or so keeps the reduced dispersion within about 1e-6 of the full model's
+    between them; the static responses carry the near field of the loads, so that the point
+    receptance from all reduced waves agrees with the full model (tests/test_rail.py states how well).
     """
+    waves = [free_waves(ops, f, n_waves) for f in sample_hz]
     K0r, K1r, K2r = ops.K0.real, ops.K1.real, ops.K2.real
     diag = ops.M.diagonal()
     M_reg = (ops.M + sp.diags(np.where(diag == 0, 1e-6 * diag.max(), 0.0))).tocsc()
@@ -377,10 +485,18 @@ def reduce_waveguide(ops: WaveguideOperators, loads, n_modes: int = 40,
     E = np.asarray(loads, dtype=float)
     E = unit_loads(ops, E.astype(int)) if E.ndim == 1 else E
     shift = (2 * np.pi) ** 2 * M_reg  # keeps K(0) regular for free rails
-    statics = [sla.spsolve((K0r + k * K1r + k * k * K2r + shift).tocsc(), E) for k in kappas]
-    V, _ = np.linalg.qr(np.hstack([modes] + [np.atleast_2d(s.T).T for s in statics]))
-    red = lambda A: V.T @ (A @ V)
-    return ReducedWaveguide(V=V, K0=red(ops.K0), K1=red(ops.K1), K2=red(ops.K2), M=red(ops.M))
+    statics = [sla.spsolve((K0r + k * K1r + k * k * K2r + shift).tocsc(), E).reshape(ops.n_dofs, -1) for k in kappas]
+    leading = _wave_columns(waves) if waves else np.zeros((ops.n_dofs, 0))
+    Va, Vp = _split_basis(ops, leading, np.hstack([modes] + statics), rtol, wave_rtol)
+    return _reduced(ops, Va, Vp)
+
+
+def enrich_waveguide(ops: WaveguideOperators, red: ReducedWaveguide, f_hz: float, n_waves: int = 16,
+                     rtol: float = 1e-6) -> ReducedWaveguide:
+    """``red`` with the shapes of the ``n_waves`` full-model waves at ``f_hz`` (Hz) added (what they
+    add to its basis, to ``rtol``)."""
+    a, shapes = red.n_axial, _wave_columns([free_waves(ops, f_hz, n_waves)])
+    return _reduced(ops, _extend(red.V[:, :a], shapes, rtol, ops.axial_mask), _extend(red.V[:, a:], shapes, rtol, ~ops.axial_mask))
 
 
 def axial_patterns(ops: WaveguideOperators, loads: np.ndarray) -> np.ndarray:
@@ -390,20 +506,11 @@ def axial_patterns(ops: WaveguideOperators, loads: np.ndarray) -> np.ndarray:
 
 def all_waves(red: ReducedWaveguide, f_hz: float, expand: bool = True) -> WaveSet:
     """Every positive-going wave of the reduced model at ``f_hz`` (Hz), shapes on the full free DOFs
-    (``expand=False``: in the reduced coordinates, for loads projected with ``red.V.T``).
-
-    The pencil is turned into a standard eigenproblem: with B = diag(I, K2) the matrix B^-1 A is
-    [[0, I], [-K2^-1 (K0 - w^2 M), -K2^-1 K1]] (K2 is positive definite).
-    """
+    (``expand=False``: in the reduced coordinates, for loads projected with ``red.V.T``)."""
     import scipy.linalg as la
 
-    m = red.K0.shape[0]
-    G0, GM, G1 = red.companion_blocks
-    C = np.block([[np.zeros((m, m)), np.eye(m)], [-(G0 - (2 * np.pi * f_hz) ** 2 * GM), -G1]])
-    kappa, vecs = la.eig(C, check_finite=False)
-    plus = kappa.imag < 0
-    kappa, U = kappa[plus], vecs[:m, plus]
-    norm = np.einsum("ij,ij->j", U, red.K1 @ U + 2 * kappa * (red.K2 @ U))
-    U = U / np.sqrt(norm)
+    G0, GM = red.pencil_blocks
+    lam, W = la.eig((2 * np.pi * f_hz) ** 2 * GM - G0, check_finite=False)
+    kappa, U = waves_from_pencil(lam, W, red.axial_rows, red.K1, red.K2)
     order = np.argsort(np.abs(kappa.imag) + 1e-9 * np.abs(kappa))
     return WaveSet(f_hz=float(f_hz), kappa=kappa[order], shapes=red.V @ U[:, order] if expand else U[:, order])

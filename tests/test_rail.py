@@ -16,7 +16,10 @@ from femodal.rail import PadSpec, RailSpec, RAIL_STEEL, pad_stiffness_per_length
 from femodal.rail_job import build_rail_model
 from femodal.rail_waves import label_shapes, physical_receptance
 from femodal.track import Beam, lateral_torsional_wavenumbers, timoshenko_wavenumbers
-from femodal.waveguide import all_waves, free_waves, point_receptance, reduce_waveguide, section_cut_ons, unit_loads
+from femodal.waveguide import (
+    POINT_FORCE_KAPPAS, WaveSet, all_waves, decay_rate_db_per_m, enrich_waveguide, free_waves, nearest_waves, point_receptance, reduce_waveguide, section_cut_ons,
+    unit_loads, wave_residuals, waves_from_pencil,
+)
 
 PAD = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
 COARSE = MeshSpec(size_m=0.03, tread_size_m=0.03)
@@ -167,22 +170,32 @@ def test_transfer_receptance_is_reciprocal(on_pads):
     np.testing.assert_allclose(point, point.T, atol=1e-12 * np.abs(point).max())
 
 
+@pytest.fixture(scope="module")
+def coarse():
+    return build_rail_model(RailSpec(pad=PAD), MeshSpec(size_m=0.03, tread_size_m=0.01, tread_band_m=0.02))
+
+
+def _dense_waves(ops, f_hz):
+    """Every positive-going wave of the full model: dense eigen solution of the lambda = kappa^2 pencil."""
+    A, B = ops.pencil(2 * np.pi * f_hz)
+    lam, W = la.eig(-la.solve(B.toarray(), A.toarray()))
+    kappa, U = waves_from_pencil(lam, W, ops.axial_mask, ops.K1, ops.K2)
+    return WaveSet(f_hz=f_hz, kappa=kappa, shapes=U)
+
+
 def test_residue_sum_of_all_waves_equals_the_fourier_integral():
-    """The wave superposition (physics.md section 13) against the 2.5D Fourier integral, within 5 %:
-    all waves of the full model (dense) and all waves of the reduced model that the rail job uses."""
+    """The wave superposition (physics.md section 13) against the 2.5D Fourier integral: all waves of
+    the full model (dense) within 5 % (0.5 % found), and all waves of a reduced model with the
+    denser near-field set a nodal force needs within 1 %."""
     model = build_rail_model(RailSpec(pad=PAD), COARSE)
     ops = model.operators
     n = ops.n_dofs
     dofs = [ops.dof(int(model.point_nodes[1]), c) for c in (1, 2)]
     f_hz = 1500.0
     w = 2 * np.pi * f_hz
-    A0, K1, K2 = (ops.K0 - w**2 * ops.M).toarray(), ops.K1.toarray(), ops.K2.toarray()
-    Z, I = np.zeros((n, n)), np.eye(n)
-    kappa, V = la.eig(np.block([[Z, I], [-A0, -K1]]), np.block([[I, Z], [Z, K2]]))
-    plus = kappa.imag < 0
-    k, U = kappa[plus], V[:n, plus]
-    U = U / np.sqrt(np.einsum("ij,ij->j", U, K1 @ U + 2 * k * (K2 @ U)))
-    residues = -1j * U[dofs] @ U[dofs].T
+    waves = _dense_waves(ops, f_hz)
+    k = waves.kappa
+    residues = -1j * waves.shapes[dofs] @ waves.shapes[dofs].T
     E = np.zeros((n, 2))
     E[dofs, [0, 1]] = 1.0
     g = lambda q: sla.spsolve((ops.K0 - w**2 * ops.M + q * ops.K1 + q * q * ops.K2).tocsc(), E)[dofs].ravel()
@@ -193,10 +206,96 @@ def test_residue_sum_of_all_waves_equals_the_fourier_integral():
     fourier = (total / (2 * np.pi)).reshape(2, 2)
     np.testing.assert_allclose(residues, fourier, rtol=0.05)
     loads = [ops.dof(int(node), c) for node in model.point_nodes for c in range(3)]
-    reduced = point_receptance(ops, all_waves(reduce_waveguide(ops, loads), f_hz), dofs)
-    np.testing.assert_allclose(reduced, fourier, rtol=0.05)
+    reduced = point_receptance(ops, all_waves(reduce_waveguide(ops, loads, (1000.0, 2000.0), kappas=POINT_FORCE_KAPPAS), f_hz), dofs)
+    np.testing.assert_allclose(reduced, fourier, rtol=0.01)
     truncated = point_receptance(ops, free_waves(ops, f_hz, 12), dofs)
     assert np.abs(truncated - fourier).max() > 0.2 * np.abs(fourier).max()  # why the near field is needed
+
+
+def test_kappa_squared_pencil_has_the_companion_waves():
+    """K0, K2, M do not couple axial and in-plane unknowns, K1 only couples them: the quadratic
+    problem is linear in kappa^2 at the model's own size. Its waves equal the 2n companion
+    linearisation's, and so does the residue sum of all of them."""
+    model = build_rail_model(RailSpec(pad=PAD), COARSE)
+    ops = model.operators
+    a = ops.axial_mask
+    for A in (ops.K0, ops.K2, ops.M):
+        assert abs(A.tocsr()[a][:, ~a]).max() == 0
+    assert abs(ops.K1.tocsr()[a][:, a]).max() == 0 and abs(ops.K1.tocsr()[~a][:, ~a]).max() == 0
+    n, f_hz = ops.n_dofs, 2000.0
+    w = 2 * np.pi * f_hz
+    A0, K1, K2 = (ops.K0 - w**2 * ops.M).toarray(), ops.K1.toarray(), ops.K2.toarray()
+    Z, I = np.zeros((n, n)), np.eye(n)
+    kappa, V = la.eig(np.block([[Z, I], [-la.solve(K2, A0), -la.solve(K2, K1)]]))
+    plus = kappa.imag < 0
+    k, U = kappa[plus], V[:n, plus]
+    U = U / np.sqrt(np.einsum("ij,ij->j", U, K1 @ U + 2 * k * (K2 @ U)))
+    pencil = _dense_waves(ops, f_hz)
+    assert len(pencil.kappa) == len(k) == n
+    for q in k[np.abs(k) < 200]:
+        assert np.min(np.abs(pencil.kappa - q)) < 1e-7 * abs(q)
+    dofs = [ops.dof(int(model.point_nodes[1]), c) for c in range(3)]
+    companion = WaveSet(f_hz=f_hz, kappa=k, shapes=U)
+    for x in (0.0, 0.3):
+        np.testing.assert_allclose(point_receptance(ops, pencil, dofs, x), point_receptance(ops, companion, dofs, x), rtol=1e-6)
+    sparse = free_waves(ops, f_hz, 12)
+    assert all(np.min(np.abs(pencil.kappa - q)) < 1e-8 * abs(q) for q in sparse.kappa)
+
+
+@pytest.mark.parametrize("f_hz", [40.0, 300.0, 3000.0, 5500.0])
+def test_reduced_model_on_wave_samples_matches_the_full_model(coarse, f_hz):
+    """The rail job's reduced model (waves of four full-model samples, section modes, near-field
+    statics of the crown patches): its eight least-decaying waves equal the full model's within 1e-5
+    (the samples are elsewhere in frequency) and pass the residual check (below 3e-3, the job asks 1e-2); the point
+    and cross receptances from all its waves are within 1 % of all waves of the full model."""
+    from femodal.rail import patch_loads
+
+    ops = coarse.operators
+    patches = [patch_loads(ops, coarse.section_mesh, y, 0.015) for y, _ in coarse.points_m]
+    red = reduce_waveguide(ops, np.hstack(patches), (759.0, 2256.0, 3754.0, 5251.0))
+    near = nearest_waves(all_waves(red, f_hz), 12)
+    full = free_waves(ops, f_hz, 12)
+    for q in full.kappa[:8]:
+        assert np.min(np.abs(near.kappa - q)) < 1e-5 * abs(q)
+    tracked = decay_rate_db_per_m(near.kappa) <= 30.0
+    assert wave_residuals(ops, near)[tracked].max() < 3e-3  # the job checks 1e-2
+    dense = _dense_waves(ops, f_hz)
+    for L in patches:
+        exact = physical_receptance(ops, dense, L)
+        np.testing.assert_allclose(physical_receptance(ops, all_waves(red, f_hz), L), exact, atol=0.01 * np.abs(exact).max())
+
+
+def test_a_reduced_model_without_wave_samples_fails_the_check_until_enriched(coarse):
+    """Section modes and statics alone miss the high-frequency wave shapes; the residual check sees
+    it, and adding the full model's waves at that frequency repairs it."""
+    from femodal.rail import patch_loads
+
+    ops = coarse.operators
+    L = patch_loads(ops, coarse.section_mesh, 0.0, 0.015)
+    red = reduce_waveguide(ops, L, (), n_modes=6)
+    f_hz = 5500.0
+    before = wave_residuals(ops, nearest_waves(all_waves(red, f_hz), 12))
+    assert before.max() > 1e-2
+    richer = enrich_waveguide(ops, red, f_hz)
+    assert richer.V.shape[1] > red.V.shape[1]
+    np.testing.assert_allclose(richer.V.T @ richer.V, np.eye(richer.V.shape[1]), atol=1e-10)
+    assert wave_residuals(ops, nearest_waves(all_waves(richer, f_hz), 12)).max() < 1e-4
+
+
+def test_rail_job_enriches_where_the_check_fails(monkeypatch):
+    """With a tolerance no reduced wave can meet, every frequency adds its full-model waves, and
+    the job's dispersion is the full model's."""
+    import femodal.rail_job as rail_job
+
+    monkeypatch.setattr(rail_job, "WAVE_RESIDUAL_TOLERANCE", 1e-12)
+    job = rail_job.RailJob(spec=RailSpec(pad=PAD), mesh=COARSE,
+                           solve=rail_job.RailSolve(f_min_hz=200.0, f_max_hz=3000.0, n_frequencies=4))
+    result = rail_job.solve_rail(job)
+    assert len(result.enriched_hz) == 4
+    for i, f_hz in enumerate(result.f_hz):
+        full = free_waves(result.model.operators, f_hz, 12)
+        near = full.kappa[np.abs(full.kappa.imag) < 0.5 * np.abs(full.kappa.real)]
+        assert all(np.nanmin(np.abs(result.kappa[i] - q)) < 1e-7 * abs(q) for q in near)
 
 
 def test_rail_cli_help_and_bad_input(tmp_path, capsys):
@@ -229,7 +328,7 @@ def test_safe_and_timoshenko_agree_between_300_hz_and_1500_hz():
     model = build_rail_model(spec, MeshSpec(size_m=0.02, tread_size_m=0.005, tread_band_m=0.02))
     ops = model.operators
     loads = patch_loads(ops, model.section_mesh, 0.0, spec.load_half_width_m)
-    reduced = reduce_waveguide(ops, loads)
+    reduced = reduce_waveguide(ops, loads, (500.0, 1200.0))
     p = model.properties
     beam = Beam(E=RAIL_STEEL.E, nu=RAIL_STEEL.nu, rho=RAIL_STEEL.rho, area_m2=p.area_m2, I_m4=p.I_yy_m4,
                 shear_coefficient=0.4, loss_factor=spec.loss_factor)
@@ -270,7 +369,7 @@ def test_projected_loads_give_the_same_receptance(on_pads):
 
     ops = on_pads.operators
     L = patch_loads(ops, on_pads.section_mesh, 0.0, 0.015)
-    red = reduce_waveguide(ops, L)
+    red = reduce_waveguide(ops, L, (1000.0, 2000.0))
     for f in (300.0, 2500.0):
         full = physical_receptance(ops, all_waves(red, f), L)
         fast = physical_receptance(ops, all_waves(red, f, expand=False), red.V.T @ L, axial=axial_patterns(ops, L))
