@@ -2,7 +2,8 @@
 
 A shape is split into a rigid cross-section motion (mass-weighted least-squares fit of
 translations and rotations) and the rest, and sorted by its symmetry in y (vertical family:
-U_z even; lateral family: U_z odd). Axial shapes are longitudinal; rigid vertical-family
+U_z even; lateral family: U_z odd). A rigid shape mostly rotating about the lateral axis is the
+vertical shear-rotation wave (Timoshenko's second spectrum); other axial shapes are longitudinal; rigid vertical-family
 shapes are vertical bending, rigid lateral-family shapes lateral bending or torsion;
 deforming vertical-family shapes are foot flapping when the foot's vertical motion holds
 most of the kinetic energy, deforming lateral-family shapes are web bending.
@@ -83,7 +84,10 @@ def label_shapes(ops: WaveguideOperators, shapes: np.ndarray, rail_nodes: np.nda
         total = energy.sum()
         rigid = float(np.sum(W * np.abs(fit) ** 2) / total)
         shares = energy.reshape(3, n).sum(axis=1) / total
-        if shares[0] >= 0.8:
+        pitch = abs(p[4]) ** 2 * np.sum(w * dz**2) / total  # share of the rotation about y (u_x = th_y dz)
+        if pitch >= 0.5:
+            labels.append("vertical shear-rotation")  # Timoshenko's second spectrum, cut-on sqrt(k G A / rho I)
+        elif shares[0] >= 0.8:
             labels.append("longitudinal" if rigid >= RIGID_SHARE else "longitudinal (higher order)")
         elif parity[j] >= 0:  # vertical family
             if rigid >= RIGID_SHARE:

@@ -69,6 +69,19 @@ def test_web_bending_and_foot_flapping_cut_ons(on_pads):
     assert 4800 < foot[0] < 5600
 
 
+def test_shear_rotation_cut_on_is_timoshenkos_second_spectrum(on_pads):
+    """The section mode rotating about the lateral axis (kappa = 0) is the cut-on of the Timoshenko
+    beam's second spectrum, sqrt(k G A / (rho I)) / 2 pi: within 3 % for the shear coefficient 0.4
+    the beam checks use (5063 Hz against 5136 Hz; the SAFE value means k = 0.389)."""
+    f, shapes = section_cut_ons(on_pads.operators, 6000.0)
+    labels = label_shapes(on_pads.operators, shapes.astype(complex), on_pads.rail_nodes, on_pads.outline)
+    p = on_pads.properties
+    G = RAIL_STEEL.E / (2 * (1 + RAIL_STEEL.nu))
+    second = np.sqrt(0.4 * G * p.area_m2 / (RAIL_STEEL.rho * p.I_yy_m4)) / (2 * np.pi)
+    assert labels.count("vertical shear-rotation") == 1
+    assert f[labels.index("vertical shear-rotation")] == pytest.approx(second, rel=0.03)
+
+
 def test_cut_ons_converge_under_mesh_refinement():
     runs = []
     for size in (0.03, 0.015, 0.0075):
