@@ -3,8 +3,9 @@
 400 frequencies from 10 Hz to 6 kHz: dispersion, tracked branches and point and cross mobility at
 two points (``solve_rail``: one reduced model, one small dense eigen solution per frequency).
 
-Baseline, in the same run: the full model's shift-invert Arnoldi at every frequency (what the job
-did before, for the dispersion alone), timed on every 10th frequency and scaled to 400. Accuracy:
+Baseline, in the same run: the full model's shift-invert Arnoldi at every frequency, for the
+dispersion alone (the full model gives the mobilities, near field included, only from a dense
+eigen solution: about 75 s a frequency), timed on every 10th frequency and scaled to 400. Accuracy:
 the job's least-decaying waves against that full-model solution, and the largest backward error
 of the job's tracked waves in the full model. ``--dense`` also compares the point and cross
 mobilities with all waves of the full model (one dense eigen solution, about 75 s) at 5.5 kHz.

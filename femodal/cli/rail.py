@@ -3,8 +3,7 @@
 Meshes the rail cross-section (and the pad layer under its foot), finds the positive-going
 waves at every frequency, tracks them across frequency by eigenvector similarity, labels them
 (vertical/lateral bending, torsion, longitudinal, web bending, foot flapping, vertical
-shear-rotation), and computes
-point and cross mobilities at the response points. Writes DIR/rail.h5, DIR/dispersion.csv,
+shear-rotation), and computes point and cross mobilities at the response points. Writes DIR/rail.h5, DIR/dispersion.csv,
 DIR/cut_ons.csv and DIR/mobility.csv, and prints the cut-on frequencies.
 
 Examples:
