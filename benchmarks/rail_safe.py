@@ -36,7 +36,7 @@ def dense_mobility_error(result, f_hz: float) -> float:
     i = int(np.argmin(abs(result.f_hz - f_hz)))
     A, B = ops.pencil(2 * np.pi * result.f_hz[i])
     lam, W = la.eig(-la.solve(B.toarray(), A.toarray()))
-    kappa, shapes = waves_from_pencil(lam, W, ops.axial_mask, ops.K1, ops.K2)
+    kappa, shapes = waves_from_pencil(lam, W, ops.axial_mask, ops.K1, ops.K2, ops.M)
     waves = WaveSet(f_hz=result.f_hz[i], kappa=kappa, shapes=shapes)
     worst = 0.0
     for p, (y, _) in enumerate(model.points_m):

@@ -168,18 +168,25 @@ class WaveSet:
     shapes: np.ndarray
 
 
-def waves_from_pencil(lam: np.ndarray, W: np.ndarray, axial: np.ndarray, K1, K2) -> tuple[np.ndarray, np.ndarray]:
+def waves_from_pencil(lam: np.ndarray, W: np.ndarray, axial: np.ndarray, K1, K2, M) -> tuple[np.ndarray, np.ndarray]:
     """Positive-going waves from eigenpairs (lambda, w) of the lambda = kappa^2 problem.
 
-    kappa = +-sqrt(lambda) with Im kappa <= 0; U~_a = w_a / kappa, U_p = w_p; shapes scaled so that
-    U^T (K1 + 2 kappa K2) U = 1 (the residue normalisation). ``axial`` marks the rows of ``W`` that
-    are axial. Returns kappa (k,) and shapes (n, k).
+    kappa = +-sqrt(lambda) with Im kappa < 0; for an undamped propagating wave (real kappa) the sign
+    that gives a positive group velocity U^T (2 kappa K2 + K1) U / (2 w U^T M U) (physics.md section
+    13). U~_a = w_a / kappa, U_p = w_p; shapes scaled so that U^T (K1 + 2 kappa K2) U = 1 (the residue
+    normalisation). ``axial`` marks the rows of ``W`` that are axial. Returns kappa (k,) and shapes (n, k).
     """
     kappa = np.sqrt(lam.astype(complex))
     kappa = np.where(kappa.imag > 0, -kappa, kappa)
     U = np.array(W, dtype=complex)
     U[axial] /= kappa
     norm = np.einsum("ij,ij->j", U, K1 @ U + 2 * kappa * (K2 @ U))
+    real = np.abs(kappa.imag) <= 1e-9 * np.abs(kappa)
+    if np.any(real):  # the group velocity's sign: that of norm / U^T M U (U is real up to a phase)
+        backward = real & (np.real(norm / np.einsum("ij,ij->j", U, M @ U)) < 0)
+        kappa = np.where(backward, -kappa, kappa)
+        U[np.ix_(axial, backward)] *= -1.0
+        norm = np.where(backward, -norm, norm)
     return kappa, U / np.sqrt(norm)
 
 
@@ -200,7 +207,7 @@ def free_waves(ops: WaveguideOperators, f_hz: float, n_waves: int = 24) -> WaveS
         nu, W = sla.eigs(op, k=min(n_waves + 4, n - 2), which="LM", v0=np.ones(n, dtype=complex), tol=1e-10)
     except sla.ArpackNoConvergence as exc:
         raise ConvergenceError(f"free waves at {f_hz} Hz did not converge; try fewer waves.") from exc
-    kappa, shapes = waves_from_pencil(-1.0 / nu, W, ops.axial_mask, ops.K1, ops.K2)
+    kappa, shapes = waves_from_pencil(-1.0 / nu, W, ops.axial_mask, ops.K1, ops.K2, ops.M)
     return nearest_waves(WaveSet(f_hz=float(f_hz), kappa=kappa, shapes=shapes), n_waves)
 
 
@@ -515,6 +522,6 @@ def all_waves(red: ReducedWaveguide, f_hz: float, expand: bool = True) -> WaveSe
 
     G0, GM = red.pencil_blocks
     lam, W = la.eig((2 * np.pi * f_hz) ** 2 * GM - G0, check_finite=False)
-    kappa, U = waves_from_pencil(lam, W, red.axial_rows, red.K1, red.K2)
+    kappa, U = waves_from_pencil(lam, W, red.axial_rows, red.K1, red.K2, red.M)
     order = np.argsort(np.abs(kappa.imag) + 1e-9 * np.abs(kappa))
     return WaveSet(f_hz=float(f_hz), kappa=kappa[order], shapes=red.V @ U[:, order] if expand else U[:, order])

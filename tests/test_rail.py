@@ -172,6 +172,22 @@ def test_free_rail_longitudinal_wave_speed(free_rail):
     assert 2 * np.pi * f_hz / k == pytest.approx(c_rod, rel=0.01)
 
 
+def test_undamped_rail_picks_positive_group_velocity_waves():
+    """Without losses kappa is real and Im kappa < 0 cannot choose the positive-going wave: the sign
+    of the group velocity does. The undamped transfer receptance is the lightly damped one's limit."""
+    loads = None
+    results = []
+    for eta in (0.0, 1e-6):
+        model = build_rail_model(RailSpec(pad=None, loss_factor=eta), COARSE)
+        ops = model.operators
+        loads = [ops.dof(int(model.point_nodes[0]), c) for c in range(3)]
+        waves = free_waves(ops, 1200.0, 12)
+        if eta == 0.0:
+            assert np.sum(np.abs(waves.kappa.imag) < 1e-9 * np.abs(waves.kappa)) >= 4  # real roots present
+        results.append(point_receptance(ops, waves, loads, 0.5))
+    np.testing.assert_allclose(results[0], results[1], atol=1e-3 * np.abs(results[1]).max())
+
+
 def test_transfer_receptance_is_reciprocal(on_pads):
     ops = on_pads.operators
     ws = free_waves(ops, 1200.0, 24)
@@ -192,7 +208,7 @@ def _dense_waves(ops, f_hz):
     """Every positive-going wave of the full model: dense eigen solution of the lambda = kappa^2 pencil."""
     A, B = ops.pencil(2 * np.pi * f_hz)
     lam, W = la.eig(-la.solve(B.toarray(), A.toarray()))
-    kappa, U = waves_from_pencil(lam, W, ops.axial_mask, ops.K1, ops.K2)
+    kappa, U = waves_from_pencil(lam, W, ops.axial_mask, ops.K1, ops.K2, ops.M)
     return WaveSet(f_hz=f_hz, kappa=kappa, shapes=U)
 
 
