@@ -45,6 +45,39 @@ def test_60e1_section_properties_match_en_13674(on_pads):
     assert 1.5e-6 < p.torsion_constant_m4 < 3e-6
 
 
+GROOVED = [(-0.09, 0.0), (0.09, 0.0), (0.09, 0.012), (0.006, 0.012), (0.006, 0.12), (0.055, 0.12), (0.055, 0.178),
+           (0.04, 0.178), (0.04, 0.15), (0.0, 0.15), (0.0, 0.18), (-0.03, 0.18), (-0.03, 0.12), (-0.006, 0.12),
+           (-0.006, 0.012), (-0.09, 0.012)]
+"""A grooved (tram) rail outline, (y, z) in m: running head, groove and lip; not symmetric."""
+
+
+def test_any_closed_outline_from_csv(tmp_path):
+    """A rail outline read from CSV (here an asymmetric grooved rail): the meshed area and second
+    moments equal the polygon's exact values (within 0.5 %: straight edges, so only quadrature),
+    and the waveguide job runs on it: its vertical cut-on is sqrt(s/m')/2 pi within 3 %."""
+    from femodal.rail_job import RailJob, RailSolve, solve_rail
+
+    path = tmp_path / "grooved.csv"
+    path.write_text("y_m,z_m\n" + "\n".join(f"{y},{z}" for y, z in GROOVED) + "\n")
+    y, z = np.array(GROOVED).T
+    y1, z1 = np.roll(y, -1), np.roll(z, -1)
+    cross = y * z1 - y1 * z
+    area = cross.sum() / 2
+    zc, yc = ((z + z1) * cross).sum() / (6 * area), ((y + y1) * cross).sum() / (6 * area)
+    I_yy = (cross * (z**2 + z * z1 + z1**2)).sum() / 12 - area * zc**2  # bending in the vertical plane
+    I_zz = (cross * (y**2 + y * y1 + y1**2)).sum() / 12 - area * yc**2
+    spec = RailSpec(outline=str(path), pad=PAD, response_y_m=(-0.015,))
+    job = RailJob(spec=spec, mesh=MeshSpec(size_m=0.01, tread_size_m=0.005, tread_band_m=0.02),
+                  solve=RailSolve(f_min_hz=100.0, f_max_hz=1500.0, n_frequencies=8))
+    result = solve_rail(job)
+    p = result.model.properties
+    assert p.area_m2 == pytest.approx(area, rel=5e-3)
+    assert p.I_yy_m4 == pytest.approx(I_yy, rel=5e-3) and p.I_zz_m4 == pytest.approx(I_zz, rel=5e-3)
+    vertical = result.cut_on_hz[result.cut_on_labels.index("vertical bending")]
+    assert vertical == pytest.approx(np.sqrt(PAD.stiffness_per_length / p.mass_per_length_kg_m) / (2 * np.pi), rel=0.03)
+    assert np.all(np.isfinite(result.mobility)) and result.enriched_hz == ()
+
+
 def test_pad_stiffness_input_forms():
     assert pad_stiffness_per_length(PAD) == pytest.approx(100e6 / 0.6)
     with pytest.raises(InputError, match="stiffness"):
