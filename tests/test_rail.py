@@ -371,6 +371,50 @@ def test_rail_cli_help_and_bad_input(tmp_path, capsys):
     assert not (tmp_path / "out").exists()
 
 
+@pytest.fixture(scope="module")
+def example_result():
+    from femodal.rail_job import example_rail_job, solve_rail
+
+    return solve_rail(example_rail_job())
+
+
+def _peaks_hz(result, point, i, j, contact=False):
+    from scipy.signal import find_peaks
+
+    Y = (result.mobility_contact if contact else result.mobility)[point, :, i, j]
+    found, _ = find_peaks(20 * np.log10(np.abs(Y)), prominence=1.0)
+    return result.f_hz[found]
+
+
+@pytest.mark.parametrize("where, component, published_hz, rel", [
+    ("B", "lateral", 70.0, 0.05), ("B", "lateral", 220.0, 0.10), ("B", "lateral", 1360.0, 0.05), ("B", "lateral", 3910.0, 0.05),
+    ("A", "vertical", 270.0, 0.05), ("A", "vertical", 5400.0, 0.10),
+])
+def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result, where, component, published_hz, rel):
+    """physics.md section 13 (Ding 2018, ch. 7, UIC60 on 100 MN/m pads): vertical at the head centre A
+    peaks at about 270 Hz and 5.4 kHz (foot flapping); lateral at B (18.5 mm off centre, contact
+    angle 3.5 degrees) at about 70, 220, 1360 and 3910 Hz. Found: 265, 5159; 70, 205, 1361, 3958 Hz.
+    5 % for the rail's own waves, 10 % for the pad rocking peak and foot flapping, which depend on
+    the pad layer (the published pad modulus is marked ambiguous there)."""
+    point, axis = {"A": 0, "B": 1}[where], {"lateral": 1, "vertical": 2}[component]
+    peaks = _peaks_hz(example_result, point, axis, axis, contact=where == "B")
+    assert np.min(np.abs(peaks / published_hz - 1)) < rel, peaks
+
+
+def test_off_centre_point_sees_the_lateral_waves(example_result):
+    """At the head centre the vertical-lateral cross mobility vanishes by symmetry (up to the mesh's
+    asymmetry: 2 % of the vertical point mobility) and the vertical mobility shows no web bending;
+    18.5 mm off centre both appear (physics.md section 13: 'the off-centre vertical mobility also
+    shows lateral cut-ons')."""
+    Y = example_result.mobility
+    assert np.abs(Y[0, :, 1, 2]).max() < 0.05 * np.abs(Y[0, :, 2, 2]).max()
+    assert np.abs(Y[1, :, 1, 2]).max() > 0.3 * np.abs(Y[1, :, 2, 2]).max()
+    web = [1358.0, 3954.0]
+    at_a, at_b = _peaks_hz(example_result, 0, 2, 2), _peaks_hz(example_result, 1, 2, 2)
+    for f in web:
+        assert np.min(np.abs(at_b / f - 1)) < 0.02 and np.min(np.abs(at_a / f - 1)) > 0.05
+
+
 def test_rail_job_writes_its_files(tmp_path):
     cfg = tmp_path / "r.toml"
     cfg.write_text("[pad]\nstiffness_per_pad_n_per_m = 1e8\nspacing_m = 0.6\n[mesh]\nsize_m = 0.03\n"
