@@ -3,7 +3,6 @@
 import numpy as np
 import pytest
 
-import femodal as fm
 from femodal.assemble import assemble_operators, harmonic_weight
 from femodal.geometry import section_mass
 

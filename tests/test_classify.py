@@ -1,5 +1,4 @@
 import numpy as np
-import pytest
 
 from femodal.classify import count_nodal_circles, unique_labels
 

@@ -3,7 +3,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import femodal as fm
 from femodal.assemble import assemble_operators
 from femodal.contact import observation_operator
 from femodal.mobility import direct_mobility, doublet_frequencies, mobility, rotation_rate

@@ -1,6 +1,5 @@
 """Hertz contact (rom/contact.py) against physics.md section 6 and the closed form for spheres."""
 
-import math
 
 import pytest
 from hypothesis import given, settings
