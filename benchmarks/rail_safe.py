@@ -3,9 +3,11 @@
 400 frequencies from 10 Hz to 6 kHz: dispersion, tracked branches and point and cross mobility at
 two points (``solve_rail``: one reduced model, one small dense eigen solution per frequency).
 
-Baseline, in the same run: the full model's shift-invert Arnoldi at every frequency, for the
+Baselines, in the same run, timed on every 10th frequency and scaled to 400: the full model's
+shift-invert Arnoldi at every frequency on the kappa^2 form (n unknowns), and on physics.md
+section 13's companion linearisation (2n unknowns, what femodal did before), both for the
 dispersion alone (the full model gives the mobilities, near field included, only from a dense
-eigen solution: about 75 s a frequency), timed on every 10th frequency and scaled to 400. Accuracy:
+eigen solution: about 75 s a frequency). Accuracy:
 the job's least-decaying waves against that full-model solution, and the largest backward error
 of the job's tracked waves in the full model. ``--dense`` also compares the point and cross
 mobilities with all waves of the full model (one dense eigen solution, about 75 s) at 5.5 kHz.
@@ -25,6 +27,21 @@ from femodal.rail import patch_loads
 from femodal.rail_job import example_rail_job, solve_rail
 from femodal.rail_waves import physical_receptance
 from femodal.waveguide import WaveSet, free_waves, waves_from_pencil
+
+
+def companion_waves(ops, f_hz: float, n_waves: int) -> np.ndarray:
+    """The 2n companion linearisation z = (U, kappa U) with shift-invert Arnoldi: wavenumbers of the
+    ``n_waves`` least-decaying of its smallest-|kappa| positive-going waves."""
+    import scipy.sparse.linalg as sla
+
+    lu = sla.splu((ops.K0 - (2 * np.pi * f_hz) ** 2 * ops.M).tocsc())
+    n = ops.n_dofs
+    matvec = lambda z: np.concatenate([-lu.solve(ops.K1 @ z[:n] + ops.K2 @ z[n:]), z[:n]])
+    op = sla.LinearOperator((2 * n, 2 * n), matvec=matvec, dtype=complex)
+    nu = sla.eigs(op, k=2 * n_waves + 8, which="LM", v0=np.ones(2 * n, dtype=complex), tol=1e-10, return_eigenvectors=False)
+    kappa = 1.0 / nu
+    kappa = kappa[kappa.imag < 0]
+    return kappa[np.argsort(np.abs(kappa.imag) + 1e-9 * np.abs(kappa))][:n_waves]
 
 
 def dense_mobility_error(result, f_hz: float) -> float:
@@ -61,6 +78,10 @@ def main() -> None:
     t0 = time.perf_counter()
     full = [free_waves(ops, result.f_hz[i], job.solve.n_waves) for i in subset]
     baseline = (time.perf_counter() - t0) * len(result.f_hz) / len(subset)
+    t0 = time.perf_counter()
+    companion = [companion_waves(ops, result.f_hz[i], job.solve.n_waves) for i in subset]
+    companion_s = (time.perf_counter() - t0) * len(result.f_hz) / len(subset)
+    forms_agree = max(np.min(np.abs(c - q)) / abs(q) for ws, c in zip(full, companion) for q in ws.kappa[:8])
     kappa_error = max(np.nanmin(np.abs(result.kappa[i] - q)) / abs(q)
                       for i, ws in zip(subset, full) for q in ws.kappa[:8])
     m = result.model.properties.mass_per_length_kg_m
@@ -73,9 +94,12 @@ def main() -> None:
           f"kappa within {kappa_error:.1e} of the full model (8 least-decaying waves, 40 frequencies); "
           f"largest backward error {result.max_wave_residual:.1e}; "
           f"reduced basis {result.basis_size} columns, {len(result.enriched_hz)} enrichments")
-    print(f"{'baseline: full-model Arnoldi, dispersion only':44s} {baseline:9.2f} {'':>10s} {ops.n_dofs:6d}  "
-          f"(40 of 400 frequencies timed, scaled)")
-    print(f"\nspeed-up over the baseline: {baseline / seconds:.1f}x; issue target 15 s")
+    print(f"{'baseline: full-model Arnoldi, kappa^2 form':44s} {baseline:9.2f} {'':>10s} {ops.n_dofs:6d}  "
+          f"dispersion only (40 of 400 frequencies timed, scaled)")
+    print(f"{'baseline: full-model Arnoldi, 2n companion':44s} {companion_s:9.2f} {'':>10s} {2 * ops.n_dofs:6d}  "
+          f"dispersion only; its waves within {forms_agree:.1e} of the kappa^2 form's")
+    print(f"\nspeed-up: {baseline / seconds:.1f}x over the kappa^2 Arnoldi, {companion_s / seconds:.1f}x over the companion "
+          f"Arnoldi (dispersion alone); issue target 15 s")
     print(f"vertical cut-on {vertical:.1f} Hz vs sqrt(s/m')/2pi {target:.1f} Hz ({100 * (vertical / target - 1):+.2f} %)")
     if args.dense:
         print(f"mobility at 5.5 kHz vs all full-model waves: {100 * dense_mobility_error(result, 5500.0):.3f} % of the largest entry")
