@@ -78,6 +78,20 @@ def test_any_closed_outline_from_csv(tmp_path):
     assert np.all(np.isfinite(result.mobility)) and result.enriched_hz == ()
 
 
+def test_shipped_60e1_outline_is_centred_on_its_symmetry_axis():
+    """Response points are lateral positions from the head centre: the shipped outline's mirror image
+    about y = 0 lies within 0.05 mm of it (the published file is symmetric about y = +0.4 mm)."""
+    from shapely.geometry import Point, Polygon
+
+    from femodal.geometry import read_outline_csv
+    from femodal.rail import _RAIL_DIR, SHIPPED_RAILS
+
+    outline = read_outline_csv(_RAIL_DIR / SHIPPED_RAILS["60E1"], half_plane=False)
+    ring = Polygon(outline).exterior
+    assert max(ring.distance(Point(-y, z)) for y, z in outline) < 5e-5
+    assert outline[:, 0].min() == pytest.approx(-0.075, abs=1e-6) and outline[:, 0].max() == pytest.approx(0.075, abs=1e-6)
+
+
 def test_pad_stiffness_input_forms():
     assert pad_stiffness_per_length(PAD) == pytest.approx(100e6 / 0.6)
     with pytest.raises(InputError, match="stiffness"):
@@ -403,7 +417,7 @@ def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result
 
 def test_off_centre_point_sees_the_lateral_waves(example_result):
     """At the head centre the vertical-lateral cross mobility vanishes by symmetry (up to the mesh's
-    asymmetry: 2 % of the vertical point mobility) and the vertical mobility shows no web bending;
+    asymmetry: 1.3 % of the vertical point mobility) and the vertical mobility shows no web bending;
     18.5 mm off centre both appear (physics.md section 13: 'the off-centre vertical mobility also
     shows lateral cut-ons')."""
     Y = example_result.mobility
