@@ -253,7 +253,9 @@ def write_rail_results(result: RailResult, out_dir: str | Path) -> tuple[Path, .
 
     def h5(tmp):
         with h5py.File(tmp, "w") as h:
-            h.attrs.update({"schema_version": 1, "axes": "x along the rail, y lateral, z up; waves exp(i(w t - kappa x))"})
+            h.attrs.update({"schema_version": 1, "axes": "x along the rail, y lateral, z up; waves exp(i(w t - kappa x))",
+                            "reduced_basis_size": result.basis_size, "max_wave_residual": result.max_wave_residual,
+                            "enriched_hz": np.asarray(result.enriched_hz, dtype=float)})
             h["f_hz"] = result.f_hz
             h["kappa_rad_per_m"] = result.kappa
             h["decay_db_per_m"] = decay_rate_db_per_m(result.kappa)

@@ -21,7 +21,7 @@ from rich.progress import Progress
 from rich.table import Table
 
 from .common import job_from_args
-from ..rail_job import example_rail_job, load_rail_job, solve_rail, write_rail_results
+from ..rail_job import WAVE_RESIDUAL_TOLERANCE, example_rail_job, load_rail_job, solve_rail, write_rail_results
 
 __all__ = ["add_parser", "run"]
 
@@ -52,6 +52,9 @@ def run(args: argparse.Namespace) -> int:
         for f, label in zip(result.cut_on_hz, result.cut_on_labels):
             table.add_row(f"{f:.1f}", label)
         Console().print(table)
+        enriched = f", basis enriched at {len(result.enriched_hz)} frequencies" if result.enriched_hz else ""
+        console.print(f"solved on a reduced model of {result.basis_size} unknowns{enriched}; largest backward error "
+                      f"of a tracked wave in the full model {result.max_wave_residual:.1e} (limit {WAVE_RESIDUAL_TOLERANCE:.0e})")
     console.print(f"wrote {', '.join(str(f) for f in files)}")
     if args.view is not None:
         from viz.views import view_rail
