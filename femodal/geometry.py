@@ -86,6 +86,9 @@ class Section:
         Names of the parts along which the mesh is refined (the tread and flange).
     axisymmetric
         True for (r, z) sections of solids of revolution, False for prismatic (y, z) sections.
+    mirrored
+        The section is symmetric about its first coordinate's zero (y = 0): the mesh is made
+        mirror-symmetric too, so that symmetric and antisymmetric responses do not mix.
     """
 
     regions: tuple[Region, ...]
@@ -94,6 +97,7 @@ class Section:
     contact_point: tuple[float, float] | None = None
     refine_parts: tuple[str, ...] = field(default=("tread", "flange"))
     axisymmetric: bool = True
+    mirrored: bool = False
 
     def part(self, name: str) -> BoundaryPart:
         """The boundary part called ``name``."""

@@ -95,17 +95,39 @@ def _add_regions(gmsh, section: Section) -> dict[str, list[int]]:
         lines = [gmsh.model.occ.addLine(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
         loop = gmsh.model.occ.addCurveLoop(lines)
         surfaces.append(gmsh.model.occ.addPlaneSurface([loop]))
+    tools = []
     if section.contact_point is not None:
-        contact = gmsh.model.occ.addPoint(*section.contact_point, 0.0)
-    if len(surfaces) > 1 or section.contact_point is not None:
-        tools = [(0, contact)] if section.contact_point is not None else []
+        tools.append((0, gmsh.model.occ.addPoint(*section.contact_point, 0.0)))
+    if section.mirrored:  # cut along y = 0; the right halves are meshed as mirror images of the left
+        z = np.concatenate([np.asarray(r.outline)[:, 1] for r in section.regions])
+        ends = [gmsh.model.occ.addPoint(0.0, v, 0.0) for v in (z.min() - 1.0, z.max() + 1.0)]
+        tools.append((1, gmsh.model.occ.addLine(*ends)))
+    if len(surfaces) > 1 or tools:
         _, out_map = gmsh.model.occ.fragment([(2, s) for s in surfaces], tools)
         gmsh.model.occ.synchronize()
         mapping = {r.name: [tag for dim, tag in out_map[i] if dim == 2] for i, r in enumerate(section.regions)}
     else:
         gmsh.model.occ.synchronize()
         mapping = {section.regions[0].name: surfaces}
+    if section.mirrored:
+        loose = [(1, t) for _, t in gmsh.model.getEntities(1) if len(gmsh.model.getAdjacencies(1, t)[0]) == 0]
+        gmsh.model.occ.remove(loose, recursive=True)
+        gmsh.model.occ.synchronize()
+        _mirror_surfaces(gmsh, [t for tags in mapping.values() for t in tags])
     return mapping
+
+
+def _mirror_surfaces(gmsh, surfaces: list[int]) -> None:
+    """Mesh each surface right of y = 0 as the mirror image of its partner on the left."""
+    centre = {t: np.asarray(gmsh.model.occ.getCenterOfMass(2, t))[:2] for t in surfaces}
+    left = [t for t in surfaces if centre[t][0] < 0]
+    mirror = [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
+    for right in (t for t in surfaces if centre[t][0] > 0):
+        target = centre[right] * np.array([-1.0, 1.0])
+        partner = min(left, key=lambda t: np.linalg.norm(centre[t] - target))
+        if np.linalg.norm(centre[partner] - target) > 1e-6 * (1.0 + np.linalg.norm(target)):
+            raise MeshError("section.mirrored: the section is not symmetric about y = 0.")
+        gmsh.model.mesh.setPeriodic(2, [right], [partner], mirror)
 
 
 def _curve_points(gmsh, tag: int) -> np.ndarray:

@@ -168,19 +168,59 @@ def crown_points(outline: np.ndarray, y_positions) -> np.ndarray:
     return np.array(out).reshape(-1, 2)
 
 
+MIRROR_TOLERANCE_M = 1e-4
+"""An outline whose mirror image about y = 0 lies within this distance (m) of it is treated as
+symmetric: it is rebuilt from its right half and meshed mirror-symmetrically."""
+
+
+def mirror_deviation(outline: np.ndarray) -> float:
+    """Largest distance (m) of the outline's mirror image about y = 0 from the outline."""
+    from shapely import distance, points
+    from shapely.geometry import Polygon
+
+    ring = Polygon(outline).exterior
+    return float(np.max(distance(ring, points(outline * np.array([-1.0, 1.0])))))
+
+
 def rail_outline(name: str, crown_y_m=(0.0,)) -> np.ndarray:
     """The (y, z) outline of a shipped rail (``"60E1"``) or of a CSV file, metres, with vertices
-    on the crown at the lateral positions ``crown_y_m`` (m) so that the mesh has nodes there."""
+    on the crown at the lateral positions ``crown_y_m`` (m) so that the mesh has nodes there.
+
+    An outline symmetric about y = 0 (within :data:`MIRROR_TOLERANCE_M`) comes back exactly
+    symmetric, rebuilt from its right half, with crown vertices at +-y."""
     path = _RAIL_DIR / SHIPPED_RAILS[name] if name in SHIPPED_RAILS else Path(name)
     if not path.exists():
         raise InputError(f"rail outline '{name}': no such file and not a shipped rail; shipped: {sorted(SHIPPED_RAILS)}.")
     outline = read_outline_csv(path, half_plane=False)
+    where = f"rail outline '{name}'"
+    if mirror_deviation(outline) <= MIRROR_TOLERANCE_M:
+        return validate_outline(_mirrored_outline(outline, crown_y_m), where=where, half_plane=False)
     # measured outlines have sub-millimetre point spacing; fewer points give a mesh sized by MeshSpec
     # alone. The ends of the foot's flat underside stay vertices (the pad is attached there).
     y0, y1, z_foot = _foot_flat(outline)
     keep = np.vstack([[[y0, z_foot], [y1, z_foot]], crown_points(outline, crown_y_m)])
     simplified = simplify_outline(outline, OUTLINE_SIMPLIFY_M, keep=keep)
-    return validate_outline(np.vstack([simplified, simplified[:1]]), where=f"rail outline '{name}'", half_plane=False)
+    return validate_outline(np.vstack([simplified, simplified[:1]]), where=where, half_plane=False)
+
+
+def _mirrored_outline(outline: np.ndarray, crown_y_m) -> np.ndarray:
+    """Closed outline made of the simplified right half (y >= 0) and its mirror image."""
+    from shapely.geometry import Polygon, box
+    from shapely.geometry.polygon import orient
+
+    poly = Polygon(outline)
+    lo_y, lo_z, hi_y, hi_z = poly.bounds
+    half = np.asarray(orient(poly.intersection(box(0.0, lo_z - 1.0, hi_y + 1.0, hi_z + 1.0))).exterior.coords)[:-1]
+    _, y1, z_foot = _foot_flat(outline)
+    on_axis = half[np.abs(half[:, 0]) < 1e-12]
+    bottom, top = on_axis[np.argmin(on_axis[:, 1])], on_axis[np.argmax(on_axis[:, 1])]
+    keep = np.vstack([[bottom, top, [y1, z_foot]], crown_points(outline, sorted({abs(y) for y in crown_y_m if abs(y) > 0}))])
+    half = simplify_outline(half, OUTLINE_SIMPLIFY_M, keep=keep)
+    start = int(np.argmin(np.linalg.norm(half - bottom, axis=1)))
+    half = np.roll(half, -start, axis=0)  # counter-clockwise from the bottom of the axis
+    chain = half[: int(np.argmin(np.linalg.norm(half - top, axis=1))) + 1]
+    full = np.vstack([chain, (chain[1:-1] * np.array([-1.0, 1.0]))[::-1]])
+    return np.vstack([full, full[:1]])
 
 
 def _foot_flat(outline: np.ndarray) -> tuple[float, float, float]:
@@ -215,7 +255,7 @@ def build_rail_section(spec: RailSpec, pad_material: Material | None = None) -> 
         parts.append(BoundaryPart(name="pad_base", points=np.array([[y0, z_foot - t], [y1, z_foot - t]])))
     y_top, z_crown = crown_points(outline, spec.response_y_m[:1])[0]
     section = Section(regions=tuple(regions), materials=materials, parts=tuple(parts), contact_point=(float(y_top), float(z_crown)),
-                      refine_parts=("head",), axisymmetric=False)
+                      refine_parts=("head",), axisymmetric=False, mirrored=mirror_deviation(outline) < 1e-9)
     return validate_section(section)
 
 

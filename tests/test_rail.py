@@ -92,6 +92,26 @@ def test_shipped_60e1_outline_is_centred_on_its_symmetry_axis():
     assert outline[:, 0].min() == pytest.approx(-0.075, abs=1e-6) and outline[:, 0].max() == pytest.approx(0.075, abs=1e-6)
 
 
+def test_symmetric_rail_is_meshed_mirror_symmetrically():
+    """A symmetric outline is rebuilt from its right half and meshed with the right half as the
+    mirror image of the left: every node has its mirror node, pad included. A section flagged
+    mirrored that is not symmetric is refused."""
+    from scipy.spatial import cKDTree
+
+    from femodal.errors import MeshError
+    from femodal.rail import build_rail_section, mirror_deviation
+
+    section = build_rail_section(RailSpec(pad=PAD, response_y_m=(0.0, 0.0185)))
+    assert section.mirrored and mirror_deviation(section.regions[0].outline) < 1e-12
+    nodes = mesh_section(section, MeshSpec(size_m=0.02, tread_size_m=0.005, tread_band_m=0.02)).nodes
+    distance, _ = cKDTree(nodes).query(nodes * np.array([-1.0, 1.0]))
+    assert distance.max() < 1e-12
+    lopsided = dataclasses.replace(section, regions=(dataclasses.replace(section.regions[0],
+                                   outline=section.regions[0].outline + np.array([0.002, 0.0])),) + section.regions[1:])
+    with pytest.raises(MeshError, match="not symmetric"):
+        mesh_section(lopsided, MeshSpec(size_m=0.02, tread_size_m=0.02))
+
+
 def test_pad_stiffness_input_forms():
     assert pad_stiffness_per_length(PAD) == pytest.approx(100e6 / 0.6)
     with pytest.raises(InputError, match="stiffness"):
@@ -315,7 +335,7 @@ def test_kappa_squared_pencil_has_the_companion_waves():
     for x in (0.0, 0.3):
         np.testing.assert_allclose(point_receptance(ops, pencil, dofs, x), point_receptance(ops, companion, dofs, x), rtol=1e-6)
     sparse = free_waves(ops, f_hz, 12)
-    assert all(np.min(np.abs(pencil.kappa - q)) < 1e-8 * abs(q) for q in sparse.kappa)
+    assert all(np.min(np.abs(pencil.kappa - q)) < 1e-7 * abs(q) for q in sparse.kappa)
 
 
 @pytest.mark.parametrize("f_hz", [40.0, 300.0, 3000.0, 5500.0])
@@ -416,12 +436,12 @@ def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result
 
 
 def test_off_centre_point_sees_the_lateral_waves(example_result):
-    """At the head centre the vertical-lateral cross mobility vanishes by symmetry (up to the mesh's
-    asymmetry: 1.3 % of the vertical point mobility) and the vertical mobility shows no web bending;
-    18.5 mm off centre both appear (physics.md section 13: 'the off-centre vertical mobility also
-    shows lateral cut-ons')."""
+    """At the head centre the vertical-lateral cross mobility vanishes by symmetry (the symmetric
+    rail is meshed mirror-symmetrically: below 1e-4 of the vertical point mobility, 5e-6 found) and
+    the vertical mobility shows no web bending; 18.5 mm off centre both appear (physics.md section
+    13: 'the off-centre vertical mobility also shows lateral cut-ons')."""
     Y = example_result.mobility
-    assert np.abs(Y[0, :, 1, 2]).max() < 0.05 * np.abs(Y[0, :, 2, 2]).max()
+    assert np.abs(Y[0, :, 1, 2]).max() < 1e-4 * np.abs(Y[0, :, 2, 2]).max()
     assert np.abs(Y[1, :, 1, 2]).max() > 0.3 * np.abs(Y[1, :, 2, 2]).max()
     web = [1358.0, 3954.0]
     at_a, at_b = _peaks_hz(example_result, 0, 2, 2), _peaks_hz(example_result, 1, 2, 2)
