@@ -139,7 +139,7 @@ def test_web_bending_and_foot_flapping_cut_ons(on_pads):
 def test_shear_rotation_cut_on_is_timoshenkos_second_spectrum(on_pads):
     """The section mode rotating about the lateral axis (kappa = 0) is the cut-on of the Timoshenko
     beam's second spectrum, sqrt(k G A / (rho I)) / 2 pi: within 3 % for the shear coefficient 0.4
-    the beam checks use (5063 Hz against 5136 Hz; the SAFE value means k = 0.389)."""
+    the beam checks use (5057 Hz against 5136 Hz; the SAFE value means k = 0.388)."""
     f, shapes = section_cut_ons(on_pads.operators, 6000.0)
     labels = label_shapes(on_pads.operators, shapes.astype(complex), on_pads.rail_nodes, on_pads.outline)
     p = on_pads.properties
@@ -427,7 +427,7 @@ def _peaks_hz(result, point, i, j, contact=False):
 def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result, where, component, published_hz, rel):
     """physics.md section 13 (Ding 2018, ch. 7, UIC60 on 100 MN/m pads): vertical at the head centre A
     peaks at about 270 Hz and 5.4 kHz (foot flapping); lateral at B (18.5 mm off centre, contact
-    angle 3.5 degrees) at about 70, 220, 1360 and 3910 Hz. Found: 265, 5159; 70, 205, 1361, 3958 Hz.
+    angle 3.5 degrees) at about 70, 220, 1360 and 3910 Hz. Found: 265, 5159; 70, 205, 1361, 3928 Hz.
     5 % for the rail's own waves, 10 % for the pad rocking peak and foot flapping, which depend on
     the pad layer (the published pad modulus is marked ambiguous there)."""
     point, axis = {"A": 0, "B": 1}[where], {"lateral": 1, "vertical": 2}[component]
@@ -443,7 +443,7 @@ def test_off_centre_point_sees_the_lateral_waves(example_result):
     Y = example_result.mobility
     assert np.abs(Y[0, :, 1, 2]).max() < 1e-4 * np.abs(Y[0, :, 2, 2]).max()
     assert np.abs(Y[1, :, 1, 2]).max() > 0.3 * np.abs(Y[1, :, 2, 2]).max()
-    web = [1358.0, 3954.0]
+    web = [1355.0, 3930.0]  # the cut-ons
     at_a, at_b = _peaks_hz(example_result, 0, 2, 2), _peaks_hz(example_result, 1, 2, 2)
     for f in web:
         assert np.min(np.abs(at_b / f - 1)) < 0.02 and np.min(np.abs(at_a / f - 1)) > 0.05
