@@ -209,6 +209,7 @@ def solve_rail(job: RailJob, progress: Callable[[int], None] | None = None) -> R
     patches = [patch_loads(ops, model.section_mesh, y, job.spec.load_half_width_m) for y, _ in model.points_m]
     axial = [axial_patterns(ops, L) for L in patches]
     reduced = reduce_waveguide(ops, np.hstack(patches), sample_frequencies(s), s.n_waves + 4)
+    projected = [reduced.V.T @ L for L in patches]
     enriched, max_residual = [], 0.0
 
     def solve_at(fr):
@@ -224,13 +225,14 @@ def solve_rail(job: RailJob, progress: Callable[[int], None] | None = None) -> R
             everything, near, worst = solve_at(fr)
             if worst > WAVE_RESIDUAL_TOLERANCE:
                 reduced = enrich_waveguide(ops, reduced, fr, s.n_waves + 4)
+                projected = [reduced.V.T @ L for L in patches]
                 enriched.append(float(fr))
                 everything, near, worst = solve_at(fr)
             max_residual = max(max_residual, worst)
             wavesets.append(near)
             kappa[i, : len(near.kappa)] = near.kappa
-            for p, L in enumerate(patches):  # loads in the reduced coordinates: no shape expansion
-                mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, reduced.V.T @ L, axial=axial[p])
+            for p, L in enumerate(projected):  # loads in the reduced coordinates: no shape expansion
+                mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, L, axial=axial[p])
             if progress is not None:
                 progress(i)
     labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)

@@ -190,9 +190,14 @@ def waves_from_pencil(lam: np.ndarray, W: np.ndarray, axial: np.ndarray, K1, K2,
     return kappa, U / np.sqrt(norm)
 
 
+def _least_decaying_first(kappa: np.ndarray) -> np.ndarray:
+    """Order of the waves by |Im kappa| (ties broken by |kappa|)."""
+    return np.argsort(np.abs(kappa.imag) + 1e-9 * np.abs(kappa))
+
+
 def nearest_waves(waves: "WaveSet", n_waves: int) -> "WaveSet":
     """The ``n_waves`` least-decaying waves of a set (smallest |Im kappa|), in that order."""
-    order = np.argsort(np.abs(waves.kappa.imag) + 1e-9 * np.abs(waves.kappa))[:n_waves]
+    order = _least_decaying_first(waves.kappa)[:n_waves]
     return WaveSet(f_hz=waves.f_hz, kappa=waves.kappa[order], shapes=waves.shapes[:, order])
 
 
@@ -458,11 +463,8 @@ def _split_basis(ops: WaveguideOperators, leading: np.ndarray, rest: np.ndarray,
                  leading_rtol: float) -> tuple[np.ndarray, np.ndarray]:
     """Axial and in-plane bases: ``leading`` columns compressed to ``leading_rtol``, then what
     ``rest`` adds to them, compressed to ``rtol``."""
-    blocks = []
-    for rows in (ops.axial_mask, ~ops.axial_mask):
-        first = _orthonormal(np.where(rows[:, None], leading, 0.0), leading_rtol)
-        first[~rows] = 0.0
-        blocks.append(_extend(first, rest, rtol, rows))
+    empty = np.zeros((ops.n_dofs, 0))
+    blocks = [_extend(_extend(empty, leading, leading_rtol, rows), rest, rtol, rows) for rows in (ops.axial_mask, ~ops.axial_mask)]
     return blocks[0], blocks[1]
 
 
@@ -523,5 +525,5 @@ def all_waves(red: ReducedWaveguide, f_hz: float, expand: bool = True) -> WaveSe
     G0, GM = red.pencil_blocks
     lam, W = la.eig((2 * np.pi * f_hz) ** 2 * GM - G0, check_finite=False)
     kappa, U = waves_from_pencil(lam, W, red.axial_rows, red.K1, red.K2, red.M)
-    order = np.argsort(np.abs(kappa.imag) + 1e-9 * np.abs(kappa))
+    order = _least_decaying_first(kappa)
     return WaveSet(f_hz=float(f_hz), kappa=kappa[order], shapes=red.V @ U[:, order] if expand else U[:, order])
