@@ -10,7 +10,7 @@ HDF5 schema (``schema_version`` 2; every array's unit in its ``unit`` attribute)
     /modes/f_hz            (n_modes,)            Hz
     /modes/n               (n_modes,)            nodal diameters
     /modes/m               (n_modes,)            nodal circles (-1: not an axial mode)
-    /modes/family          (n_modes,) str        axial | radial | circumferential | layer | rigid
+    /modes/family          (n_modes,) str        axial | radial | circumferential | layer | centre | rigid
     /modes/label           (n_modes,) str        "(2,0)", "(3,r)", "(0,c)", ...
     /modes/multiplicity    (n_modes,)            1 for n = 0, 2 for n >= 1
     /modes/modal_mass_kg   (n_modes,)            3D modal mass of each member (1: mass-normalised)
@@ -18,9 +18,13 @@ HDF5 schema (``schema_version`` 2; every array's unit in its ``unit`` attribute)
     /modes/energy_share    (n_modes, 3)          kinetic energy share (radial, circumferential, axial)
     /modes/contact_share   (n_modes, 3)          contact-point share (radial, circumferential, axial)
     /modes/label_confidence (n_modes,)           margin of the labelling rule, 0..1  (optional)
-    /modes/label_reason    (n_modes,) str        energy | contact | torsion | layer | ladder | rigid (optional)
+    /modes/label_reason    (n_modes,) str        energy | contact | torsion | layer | centre | ladder | repeat | rigid
+                                                 (optional)
     /modes/region_kinetic_share (n_modes, n_regions) kinetic energy share of each region  (optional,
     /modes/region_strain_share  (n_modes, n_regions) strain energy share of each region    attrs region_names)
+    /modes/label_evidence  (n_modes, n_evidence)  what the labels were decided from  (optional, attrs
+                                                 evidence_names: nodal_circles_counted, rim_rigid_share,
+                                                 rim_radial, rim_circumferential, rim_axial, rim_rotation)
     /modes/shapes          (n_modes, n_nodes, 3) S-family amplitudes (U_r, U_theta, U_z), kg^-1/2
     /mesh/nodes            (n_nodes, 2)          (r, z) in m
     /mesh/triangles        (n_elements, 6)       node indices (scikit-fem P2 order: 3 vertices, 3 edges)
@@ -93,6 +97,9 @@ class ModalBasis:
     region_kinetic_share, region_strain_share
         Kinetic and strain energy share of each region, shape (n_modes, n_regions); None when
         not recorded.
+    evidence_names, label_evidence
+        Names and values (shape (n_modes, n_evidence)) of the evidence the labels were decided
+        from (:data:`femodal.classify.EVIDENCE`); () and None when not recorded.
     nodes
         Node coordinates (r, z), shape (n_nodes, 2), m.
     triangles
@@ -137,6 +144,8 @@ class ModalBasis:
     region_names: tuple[str, ...] = ()
     region_kinetic_share: np.ndarray | None = None
     region_strain_share: np.ndarray | None = None
+    evidence_names: tuple[str, ...] = ()
+    label_evidence: np.ndarray | None = None
 
     def __post_init__(self):
         k = len(self.f_hz)
@@ -149,10 +158,11 @@ class ModalBasis:
             raise InputError(f"ModalBasis.contact_psi has shape {self.contact_psi.shape}, expected {(k, 6)}.")
         if self.label_confidence is not None and (len(self.label_confidence) != k or len(self.label_reason) != k):
             raise InputError(f"ModalBasis.label_confidence and label_reason need {k} entries each.")
-        for name in ("region_kinetic_share", "region_strain_share"):
+        for name, columns in (("region_kinetic_share", self.region_names), ("region_strain_share", self.region_names),
+                              ("label_evidence", self.evidence_names)):
             value = getattr(self, name)
-            if value is not None and np.shape(value) != (k, len(self.region_names)):
-                raise InputError(f"ModalBasis.{name} has shape {np.shape(value)}, expected {(k, len(self.region_names))}.")
+            if value is not None and np.shape(value) != (k, len(columns)):
+                raise InputError(f"ModalBasis.{name} has shape {np.shape(value)}, expected {(k, len(columns))}.")
 
     @property
     def n_modes(self) -> int:
@@ -176,7 +186,7 @@ class ModalBasis:
         order = np.asarray(order, dtype=np.int64)
         per_mode = {}
         for name in (*_MODE_FIELDS, "contact_psi", "label_confidence", "label_reason", "region_kinetic_share",
-                     "region_strain_share"):
+                     "region_strain_share", "label_evidence"):
             value = getattr(self, name)
             if value is not None and len(value):
                 per_mode[name] = tuple(value[i] for i in order) if isinstance(value, tuple) else np.asarray(value)[order]
@@ -204,7 +214,16 @@ class ModalBasis:
                 rows[-1]["region_energy"] = {
                     name: {"kinetic": float(self.region_kinetic_share[i, j]), "strain": float(self.region_strain_share[i, j])}
                     for j, name in enumerate(self.region_names)}
+            if self.label_evidence is not None:
+                rows[-1]["evidence"] = {name: _plain(name, self.label_evidence[i, j]) for j, name in enumerate(self.evidence_names)}
         return rows
+
+
+def _plain(name: str, value: float) -> float | int | None:
+    """A JSON-safe evidence value: counts as int, NaN (not measured) as null."""
+    if not np.isfinite(value):
+        return None
+    return int(value) if name.endswith("_counted") else float(value)
 
 
 def save_basis(basis: ModalBasis, path: str | Path) -> None:
@@ -235,6 +254,9 @@ def save_basis(basis: ModalBasis, path: str | Path) -> None:
                 g.attrs["region_names"] = np.asarray(basis.region_names, dtype=h5py.string_dtype())
                 g.create_dataset("region_kinetic_share", data=basis.region_kinetic_share)
                 g.create_dataset("region_strain_share", data=basis.region_strain_share)
+            if basis.label_evidence is not None:
+                ds = g.create_dataset("label_evidence", data=basis.label_evidence)
+                ds.attrs["evidence_names"] = np.asarray(basis.evidence_names, dtype=h5py.string_dtype())
             if basis.residual_flexibility is not None:
                 h.create_dataset("contact/residual_flexibility", data=basis.residual_flexibility).attrs["unit"] = "m/N"
 
@@ -263,6 +285,10 @@ def load_basis(path: str | Path) -> ModalBasis:
             modes["region_names"] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in h["modes"].attrs["region_names"])
             modes["region_kinetic_share"] = h["modes/region_kinetic_share"][()]
             modes["region_strain_share"] = h["modes/region_strain_share"][()]
+        if "label_evidence" in h["modes"]:
+            ds = h["modes/label_evidence"]
+            modes["evidence_names"] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in ds.attrs["evidence_names"])
+            modes["label_evidence"] = ds[()]
         return ModalBasis(
             **modes, nodes=h["mesh/nodes"][()], triangles=h["mesh/triangles"][()],
             contact_point=h["contact/point"][()], contact_node=int(h["contact/node"][()]),

@@ -14,7 +14,9 @@ from scipy.spatial import cKDTree
 
 from .assemble import Boundary, HarmonicOperators, assemble_operators
 from .basis import ModalBasis
-from .classify import (classify_mode, family_rule_for, fill_ladder, radial_midline, soft_regions, stiff_parts_mass,
+from .tracking import mac_matrix
+from .classify import (EVIDENCE, classify_mode, contact_region, family_rule_for, fill_ladder, follow_families_down, radial_midline, rim_motion, rim_nodes,
+                       soft_regions, stiff_parts_mass,
                        unique_labels)
 from .contact import DEFAULT_FIT_RADIUS_M, TYPE_I, RotationMethod, cylindrical_to_contact, observation_operator
 from .eigen import solve_harmonic
@@ -31,10 +33,10 @@ MAX_HARMONIC = 50
 """Highest n_max accepted without ``allow_high_harmonics``: 51 solves already take minutes, and
 wheel squeal lives below n = 12 or so."""
 
-FAMILIES = ("axial", "radial", "circumferential", "layer", "rigid")
-_LABEL = re.compile(r"^\((\d+),(\d+|r|c|layer)\)(#\d+)?$")
+FAMILIES = ("axial", "radial", "circumferential", "layer", "centre", "rigid")
+_LABEL = re.compile(r"^\((\d+),(\d+|r|c|layer|centre)\)(#\d+)?$")
 
-DEFAULT_DAMPING = {"axial": 1e-4, "radial": 1e-4, "circumferential": 1e-4, "layer": 0.05, "rigid": 0.0}
+DEFAULT_DAMPING = {"axial": 1e-4, "radial": 1e-4, "circumferential": 1e-4, "layer": 0.05, "centre": 1e-4, "rigid": 0.0}
 """Viscous damping ratios of n >= 2 modes by family: the order of magnitude of measured
 solid wheels, whose axial n >= 2 modes have zeta near 1e-4; soft-layer modes get
 zeta = eta / 2 for a rubber loss factor eta of about 0.1."""
@@ -137,6 +139,25 @@ def _midline_probe(ops: HarmonicOperators, section: Section) -> Callable[[np.nda
     return lambda vector: probes @ vector[uz]
 
 
+def _rim_probe(ops: HarmonicOperators, section: Section, nodes: np.ndarray) -> Callable[[np.ndarray], tuple[float, ...]]:
+    rim = rim_nodes(nodes, section.contact_point)
+    dofs = [d[rim] for d in ops.component_dofs]
+    weights = ops.M.diagonal()[dofs[0]]
+    return lambda vector: rim_motion(vector, dofs, nodes[rim], weights)
+
+
+def _follow_families(rows: list[_Mode], M_ordered) -> list[_Mode]:
+    """:func:`follow_families_down` on the settled rows, with mass-weighted MAC of their shapes."""
+    def mac_with_next(here, above):
+        def stack(ids):
+            return np.array([rows[i].shape.T.ravel() for i in ids]).T
+        return mac_matrix(stack(here), stack(above), M_ordered)
+
+    classes = follow_families_down([row.cls for row in rows], np.array([row.n for row in rows]),
+                                   np.array([row.f_hz for row in rows]), mac_with_next)
+    return [row._replace(cls=cls) for row, cls in zip(rows, classes)]
+
+
 def _residual(ops: HarmonicOperators, n: int, O: np.ndarray, psi: np.ndarray, f_hz: np.ndarray) -> np.ndarray:
     """Static flexibility of harmonic n at the contact point not captured by its modes (6, 6), m/N."""
     free = ops.free_dofs
@@ -207,8 +228,13 @@ def solve_modal_basis(
     rule = family_rule_for(section, family_rule)
     soft = soft_regions(section)
     stiff_mass = stiff_parts_mass(ops, soft) if soft else None
+    centre = tuple(name for name in ops.regions if name not in soft and name != contact_region(section)) if soft else ()
+    rim = _rim_probe(ops, section, section_mesh.nodes)
     comps = ops.component_dofs
     rows, residual = [], np.zeros((6, 6))
+    order = np.concatenate(comps)  # shapes stacked component by component, as below
+    M_ordered = ops.M[order][:, order]
+    previous: tuple[list[int], np.ndarray] = ([], np.zeros((len(order), 0)))
     for n in range(n_max + 1):
         O = observation_operator(ops, node, n, rotation_method, fit_radius_m)
         harmonic_psi, harmonic_f, harmonic = [], [], []
@@ -216,20 +242,25 @@ def solve_modal_basis(
             for j in range(len(block.f_hz)):
                 vec = block.vectors[:, j]
                 cls = classify_mode(ops, vec, n, float(block.f_hz[j]), node, probe, torsional=block.subfamily == "torsional",
-                                    rule=rule, soft=soft, stiff_mass=stiff_mass)
+                                    rule=rule, soft=soft, stiff_mass=stiff_mass, rim=rim, centre=centre)
                 psi = O @ vec
                 harmonic.append(_Mode(float(block.f_hz[j]), n, cls, psi, np.stack([vec[c] for c in comps], axis=1)))
                 if block.f_hz[j] > 0:
                     harmonic_psi.append(psi)
                     harmonic_f.append(block.f_hz[j])
-        settled = fill_ladder(n, [row.f_hz for row in harmonic], [row.cls for row in harmonic])
+        vectors = np.array([row.shape.T.ravel() for row in harmonic]).reshape(len(harmonic), len(order)).T
+        continuity = mac_matrix(vectors, previous[1], M_ordered) if previous[0] and harmonic else None
+        settled = fill_ladder(n, [row.f_hz for row in harmonic], [row.cls for row in harmonic], continuity, previous[0])
         rows += [row._replace(cls=cls) for row, cls in zip(harmonic, settled)]
+        axial = [j for j, cls in enumerate(settled) if cls.family == "axial"]
+        previous = ([settled[j].m for j in axial], vectors[:, axial])
         if boundary == "clamped":
             psi_n = np.array(harmonic_psi).reshape(-1, 6)
             residual += _residual(ops, n, O, psi_n, np.array(harmonic_f))
         log.info("harmonic n = %d: %d modes below %g Hz", n, sum(1 for row in rows if row.n == n), f_max_hz)
         if progress is not None:
             progress(n)
+    rows = _follow_families(rows, M_ordered)
     rows.sort(key=lambda row: (row.f_hz, row.n))
     labels = unique_labels([row.cls.label for row in rows])
     unknown = sorted(set(overrides) - set(labels) - set(FAMILIES))
@@ -253,6 +284,8 @@ def solve_modal_basis(
         region_names=tuple(ops.regions),
         region_kinetic_share=np.array([r.cls.region_kinetic for r in rows]).reshape(len(rows), len(ops.regions)),
         region_strain_share=np.array([r.cls.region_strain for r in rows]).reshape(len(rows), len(ops.regions)),
+        evidence_names=EVIDENCE,
+        label_evidence=np.array([r.cls.evidence for r in rows]).reshape(len(rows), len(EVIDENCE)),
         shapes=np.array([r.shape for r in rows]).reshape(len(rows), -1, 3),
         nodes=section_mesh.nodes.copy(),
         triangles=_p2_triangles(ops),

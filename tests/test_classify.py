@@ -107,32 +107,70 @@ def test_a_missing_rung_is_filled_from_the_in_plane_repeat_only():
     from femodal.classify import ModeClass, fill_ladder
 
     def cls(family, m, axial):
-        return ModeClass(family=family, m=m, label="", energy_share=(1 - axial, 0.0, axial), contact_share=(0, 0, 1))
+        label = f"(2,{m})" if family == "axial" else f"(2,{family[0]})"
+        return ModeClass(family=family, m=m, label=label, energy_share=(1 - axial, 0.0, axial), contact_share=(0, 0, 1))
 
     f = [300.0, 1600.0, 2100.0, 3000.0]
     classes = [cls("axial", 0, 0.9), cls("radial", -1, 0.39), cls("radial", -1, 0.40), cls("axial", 2, 0.6)]
     filled = fill_ladder(2, f, classes)
-    assert [c.label for c in filled] == ["", "", "(2,1)", ""] and filled[1] == classes[1]
-    assert fill_ladder(2, f, [classes[0], classes[1], cls("radial", -1, 0.1), classes[3]])[2].family == "radial"
+    assert [c.label for c in filled] == ["(2,0)", "(2,r)", "(2,1)", "(2,2)"] and filled[1] == classes[1]
+    assert filled[2].reason == "ladder"
+    unfilled = fill_ladder(2, f, [classes[0], classes[1], cls("radial", -1, 0.1), classes[3]])
+    assert unfilled[2].family == "radial" and unfilled[2].reason == "repeat"  # a second (2,r), and said so
+    assert unfilled[3].label == "(2,2)"  # a gap nothing can close stays visible, not renumbered away
 
 
-def test_every_label_carries_its_margin_and_mixed_modes_are_marked(example_basis):
+def test_the_ladder_is_one_to_one_in_frequency_order():
+    """Two axial modes counted with the same m (the hub node of a high-n (n,1) lies below the
+    amplitude floor) become consecutive rungs; the count is kept as evidence."""
+    from femodal.classify import ModeClass, fill_ladder
+
+    def axial(m):
+        return ModeClass(family="axial", m=m, label=f"(8,{m})", energy_share=(0.2, 0.0, 0.8), contact_share=(0, 0, 1))
+
+    out = fill_ladder(8, [8547.0, 7703.0, 9900.0], [axial(0), axial(0), axial(2)])
+    assert [c.label for c in out] == ["(8,1)", "(8,0)", "(8,2)"]
+    assert [c.reason for c in out] == ["ladder", "energy", "energy"]
+
+
+def test_continuity_in_n_settles_a_miscounted_ladder():
+    """A gap in the counted rungs ((6,1) with no (6,0)) is closed by the MAC with the axial modes
+    of n - 1; a clean count is left alone whatever the MAC says."""
+    from femodal.classify import ModeClass, fill_ladder
+
+    def axial(m):
+        return ModeClass(family="axial", m=m, label=f"(6,{m})", energy_share=(0.2, 0.0, 0.8), contact_share=(0, 0, 1),
+                         evidence=(float(m),) + (0.5,) * 5 + (np.nan,))
+
+    mac = np.array([[0.65, 0.03], [0.12, 0.59]])  # rows: this harmonic's modes; columns: (5,0), (5,centre-like (5,1))
+    out = fill_ladder(6, [5245.0, 5687.0], [axial(1), axial(2)], mac, previous_rungs=[0, 1])
+    assert [c.label for c in out] == ["(6,0)", "(6,1)"] and {c.reason for c in out} == {"continuity"}
+    clean = fill_ladder(6, [5245.0, 5687.0], [axial(0), axial(1)], mac[:, ::-1], previous_rungs=[0, 1])
+    assert [c.label for c in clean] == ["(6,0)", "(6,1)"] and {c.reason for c in clean} == {"energy"}
+
+
+def test_every_label_carries_its_margin_and_mixed_modes_are_marked(example_basis, tram):
     from femodal.app.wheel import low_confidence_note
-    from femodal.classify import LOW_CONFIDENCE
+    from femodal.classify import EVIDENCE, LOW_CONFIDENCE
 
     b = example_basis
     assert np.all((b.label_confidence >= 0) & (b.label_confidence <= 1))
-    assert set(b.label_reason) <= {"energy", "contact", "torsion", "layer", "ladder", "rigid"}
-    assert b.label_reason[b.index("(2,1)")] == "ladder"
-    rows = b.mode_table()
-    low = [r["label"] for r in rows if r["low_confidence"]]
-    assert low == [b.label[i] for i in range(b.n_modes) if b.label_confidence[i] < LOW_CONFIDENCE]
-    # the n = 1 in-plane modes move the contact point radially and circumferentially almost
-    # equally (about 0.5 / 0.45): (1,r) is a near tie and must be flagged, clear (n,0) modes not
-    assert "(1,r)" in low and "(4,0)" not in low
-    assert all(label in low_confidence_note(b) for label in low)
-    i = b.index("(4,0)")
-    assert b.label_confidence[i] == pytest.approx(abs(2 * b.energy_share[i, 2] - 1))
+    assert set(b.label_reason) <= {"energy", "contact", "torsion", "layer", "centre", "continuity", "ladder", "repeat", "rigid"}
+    assert b.label_reason[b.index("(2,1)")] == "continuity"  # the n = 2 pair is mixed; (3,1) and (4,1) settle it
+    assert all(b.label_reason[i] == "repeat" for i in range(b.n_modes) if "#" in b.label[i])  # every duplicate says why
+    # (4,0): energy and rim agree that it is out of plane, so the margin is the mean of theirs
+    i, ev = b.index("(4,0)"), dict(zip(EVIDENCE, b.label_evidence[b.index("(4,0)")]))
+    rim_out = ev["rim_axial"] + ev["rim_rotation"]
+    assert rim_out > 0.5 and b.label_confidence[i] == pytest.approx(
+        0.5 * (abs(2 * b.energy_share[i, 2] - 1) + ev["rim_rigid_share"] * abs(2 * rim_out - 1)))
+    # the tram wheel's (4,1) has barely more axial than radial energy (0.53) while its rim
+    # translates radially (0.67): energy and rim disagree, a mixed mode that must be flagged
+    r = tram[1]
+    rows = r.mode_table()
+    low = [row["label"] for row in rows if row["low_confidence"]]
+    assert low == [r.label[i] for i in range(r.n_modes) if r.label_confidence[i] < LOW_CONFIDENCE]
+    assert "(4,1)" in low and "(2,0)" not in low
+    assert all(label in low_confidence_note(r) for label in low)
 
 
 STEEL = fm.Material(name="steel", E=2.1e11, nu=0.3, rho=7850.0)
@@ -197,3 +235,97 @@ def test_labels_survive_hollow_wear_and_the_shipped_worn_profile(example_basis, 
     assert len(pairs) == new.n_modes
     assert all(abs(p.df_percent) < 5 and p.label_a == p.label_b for p in pairs), \
         [(p.label_a, p.label_b, p.df_percent) for p in pairs if p.label_a != p.label_b]
+
+
+def test_rim_fit_recovers_rigid_translations_and_rocking():
+    from femodal.classify import rim_motion
+
+    rng = np.random.default_rng(0)
+    coords = np.column_stack([0.40 + 0.06 * rng.random(40), -0.06 + 0.12 * rng.random(40)])
+    weights = 0.5 + rng.random(40)
+    dofs = [np.arange(40), np.arange(40, 80), np.arange(80, 120)]
+    centre = weights @ coords / weights.sum()
+    dr, dz = (coords - centre).T
+
+    def vector(u_r, u_t, u_z):
+        return np.concatenate([u_r, u_t, u_z])
+
+    one, zero = np.ones(40), np.zeros(40)
+    assert rim_motion(vector(one, zero, zero), dofs, coords, weights) == pytest.approx((1, 1, 0, 0, 0))
+    assert rim_motion(vector(zero, 2 * one, zero), dofs, coords, weights) == pytest.approx((1, 0, 1, 0, 0))
+    assert rim_motion(vector(zero, zero, one), dofs, coords, weights) == pytest.approx((1, 0, 0, 1, 0))
+    assert rim_motion(vector(-1e-3 * dz, zero, 1e-3 * dr), dofs, coords, weights) == pytest.approx((1, 0, 0, 0, 1))
+    bent = rim_motion(vector(zero, zero, np.sin(40 * dr)), dofs, coords, weights)
+    assert bent[0] < 0.5  # a deforming rim is not explained by a rigid motion
+
+
+@pytest.fixture(scope="module")
+def tram():
+    job = load_job(EXAMPLES / "wheel_680_tram.toml")
+    return job, fm.solve_modal_basis(job.section, fm.mesh_section(job.section, job.mesh), f_max_hz=10000.0, n_max=12)
+
+
+def test_tram_wheel_ladder_is_one_to_one_and_its_low_zero_ring_mode_is_out_of_plane(tram):
+    """A 680 mm wheel with a straight thin web, built through [wheel]: the mode near 2.1 kHz that
+    moves the tread axially is (0,1), not an in-plane (0,r); at n = 8, 9 the count finds no hub
+    node in (n,1) and the ladder (or continuity) gives the rung; below 6 kHz only flagged repeats."""
+    _, b = tram
+    i = int(np.argmin(np.abs(b.f_hz - 2080.0)))
+    assert b.label[i] == "(0,1)" and b.contact_share[i, 2] > 0.8
+    for n in range(0, 13):
+        axial = sorted((b.f_hz[j], int(b.m[j])) for j in range(b.n_modes) if b.n[j] == n and b.family[j] == "axial")
+        assert [m for _, m in axial] == list(range(len(axial))), n
+    assert not [label for label in b.label if label.startswith(("(8,0)#", "(9,0)#"))]
+    below = [j for j in range(b.n_modes) if b.f_hz[j] < 6000.0]
+    assert all(b.label_reason[j] == "repeat" for j in below if "#" in b.label[j])
+    assert {"(0,0)", "(1,0)", "(2,0)", "(2,r)", "(3,r)", "(2,c)", "(0,c)", "(1,c)"} <= set(b.label)
+
+
+def test_tram_wheel_labels_survive_mesh_refinement_below_6_khz(tram):
+    job, _ = tram
+    coarse, fine = (fm.solve_modal_basis(job.section, fm.mesh_section(job.section, spec), f_max_hz=6000.0, n_max=12)
+                    for spec in (job.mesh, job.mesh.scaled(0.5)))
+    assert coarse.label == fine.label
+
+
+def test_families_are_continuous_in_n(example_basis, tram):
+    """Each (n,m) continues (n-1,m): the MAC of their section shapes (mass-weighted) is recorded.
+    From n = 2 up: at n = 1 a rim moving sideways moves u_r and u_theta alike, and (1,1), (1,r),
+    (1,c) are mixtures whose MAC with n = 2 is only about 0.75 for any labelling. The tram wheel's
+    (n,1) and (n,r) lie within 3 % of each other for n = 4 to 9 and trade character (MAC 0.75 / 0.25
+    between neighbouring n): such veering pairs are labelled from their own evidence."""
+    from femodal.classify import EVIDENCE, _veering
+
+    column = EVIDENCE.index("continuity_mac")
+    for b, enough in ((example_basis, 15), (tram[1], 7)):
+        checked = 0
+        for j in range(b.n_modes):
+            if b.family[j] != "axial" or b.n[j] <= 2 or b.f_hz[j] > 6000.0:
+                continue
+            same_n = [k for k in range(b.n_modes) if b.n[k] == b.n[j] and b.family[k] in ("axial", "radial", "circumferential")]
+            if _veering(j, same_n, b.f_hz):
+                continue  # a near-degenerate pair trades character with n: labelled by its own evidence
+            below = [k for k in range(b.n_modes) if b.n[k] == b.n[j] - 1 and b.family[k] == "axial" and b.m[k] == b.m[j]]
+            if below:
+                assert b.label_evidence[j, column] >= 0.4, b.label[j]
+                checked += 1
+        assert checked >= enough
+
+
+def test_resilient_wheel_centre_modes_and_continuity_across_the_layer(resilient):
+    """Modes in which the wheel centre moves and the tyre does not are (n,centre); the tyre's
+    (n,0) and (n,1) families run on across n where the count sees the centre web's node:
+    (4,1) and (6,0) continue (3,1) and (5,0)."""
+    _, _, b = resilient
+    centre = b.region_names.index("centre")
+    modes = np.flatnonzero(np.array(b.family) == "centre")
+    assert len(modes) >= 10 and np.all(b.region_kinetic_share[modes, centre] >= 0.5)
+    assert all(re.match(r"^\(\d+,centre\)(#\d+)?$", b.label[i]) for i in modes)
+    wheel = np.flatnonzero(np.isin(b.family, ("axial", "radial", "circumferential")))
+    assert np.all(b.region_kinetic_share[wheel, centre] < 0.5)
+    zero = {int(b.n[i]): b.f_hz[i] for i in range(b.n_modes) if b.label[i] == f"({b.n[i]},0)"}
+    assert sorted(zero) == list(range(7)) and np.all(np.diff([zero[n] for n in range(1, 7)]) > 0)
+    one = {int(b.n[i]): b.f_hz[i] for i in range(b.n_modes) if b.label[i] == f"({b.n[i]},1)"}
+    assert sorted(one)[:5] == list(range(5)) and np.all(np.diff([one[n] for n in range(5)]) > 0)
+    assert b.label_reason[b.index("(4,1)")] == "continuity" and b.label_reason[b.index("(6,0)")] == "continuity"
+    assert DEFAULT_DAMPING["centre"] == DEFAULT_DAMPING["axial"]

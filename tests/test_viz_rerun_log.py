@@ -5,7 +5,9 @@ import subprocess
 
 from femodal.mesh import MeshSpec
 from femodal.rail import PadSpec, RailSpec, build_rail_model, propagating_waves
+from femodal.viz.atlas import atlas_layout
 from femodal.viz.rerun_log import (
+    log_mode_atlas,
     log_rail_waves,
     log_travelling_waves,
     log_wheel_modes,
@@ -33,6 +35,16 @@ def test_rrd_holds_one_entity_per_mode_with_its_frames(example_basis, tmp_path):
     if rerun:
         done = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True, timeout=120)
         assert done.returncode == 0, done.stderr
+
+def test_rrd_atlas_view_has_one_static_panel_per_atlas_mode(example_basis, tmp_path):
+    path = tmp_path / "atlas.rrd"
+    write_rrd(path, lambda rec: log_mode_atlas(example_basis, rec))
+    static = rrd_entities(path, static=True)
+    panels = {k for k in static if k.startswith("/atlas/") and not k.endswith("/section")}
+    shown = atlas_layout(example_basis).values()
+    assert panels == {"/" + mode_entity(example_basis.label[i], example_basis.f_hz[i], root="atlas") for i in shown}
+    assert all(k + "/section" in static for k in panels)  # the undeformed outline beside each
+
 
 def test_rail_waves_recording(tmp_path):
     pad = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)

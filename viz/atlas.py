@@ -17,7 +17,7 @@ __all__ = ["mode_atlas_figure", "atlas_layout"]
 
 def _row_key(basis: ModalBasis, i: int) -> tuple:
     family, m = basis.family[i], int(basis.m[i])
-    order = {"axial": 0, "radial": 1, "circumferential": 2, "layer": 3}.get(family, 4)
+    order = {"axial": 0, "radial": 1, "circumferential": 2, "centre": 3, "layer": 4}.get(family, 5)
     return (order, m if family == "axial" else 0, "#" in basis.label[i])
 
 

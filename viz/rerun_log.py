@@ -3,7 +3,10 @@
 Entity paths: ``wheel/modes/<label> <f> Hz`` (one per mode, S member, animated over one period),
 ``wheel/rolling/<label> forward|backward`` (travelling waves of a rolling wheel's doublets),
 ``wheel/section`` (undeformed outline in the theta = 0 plane), ``wheel/contact`` (contact point),
-``wheel/mode_table`` (markdown), and ``rail/waves/<label> <f> Hz`` for rail waveguide waves.
+``wheel/mode_table`` (markdown), ``atlas/<label> <f> Hz`` (the mode atlas: every mode's deformed
+section outline, static, on a grid of columns n and rows family and m as in
+:func:`femodal.viz.atlas.atlas_layout`, drawn in a 2D view with its label), and
+``rail/waves/<label> <f> Hz`` for rail waveguide waves.
 
 The animations follow one another on the ``frame`` timeline (mode 0 on frames 0 .. n-1, mode 1
 on n .. 2n-1, ...), each entity cleared when its turn ends, so scrubbing the timeline walks
@@ -22,10 +25,11 @@ from femodal.rail import RailWaves
 from femodal.errors import InputError
 from femodal.files import atomic_write
 
-from .surface import revolved_surface, surface_displacement
+from .atlas import atlas_layout
+from .surface import outline_loops, revolved_surface, surface_displacement
 
 __all__ = ["mode_entity", "mode_frames", "colours", "log_wheel_modes", "log_travelling_waves", "log_rail_waves",
-           "write_rrd", "rrd_entities"]
+           "log_mode_atlas", "write_rrd", "rrd_entities"]
 
 
 def mode_entity(label: str, f_hz: float, root: str = "wheel/modes") -> str:
@@ -103,6 +107,31 @@ def log_wheel_modes(basis: ModalBasis, rec, *, modes: Sequence[int] | None = Non
     return paths, start
 
 
+def log_mode_atlas(basis: ModalBasis, rec, *, f_max_hz: float | None = None, scale: float = 0.08) -> list[str]:
+    """Log the mode atlas as static 2D line strips: per mode the undeformed outline (grey) and the
+    outline deformed by its in-plane amplitudes (U_z across, U_r up; ``scale`` is the largest
+    displacement as a share of the section's size), placed at its atlas panel. Returns the paths."""
+    import rerun as rr
+
+    loops = outline_loops(basis.triangles)
+    size = float(np.ptp(basis.nodes, axis=0).max())
+    pitch = 1.6 * size
+    rmin, zmin = basis.nodes[:, 0].min(), basis.nodes[:, 1].min()
+    paths = []
+    for (row, n), i in atlas_layout(basis, f_max_hz).items():
+        U = basis.shapes[i]
+        d = scale * size / (np.abs(U).max() or 1.0)
+        offset = np.array([n * pitch - zmin, -row * pitch - rmin])
+        still = [np.column_stack([basis.nodes[l, 1], basis.nodes[l, 0]]) + offset for l in loops]
+        moved = [np.column_stack([basis.nodes[l, 1] + d * U[l, 2], basis.nodes[l, 0] + d * U[l, 0]]) + offset for l in loops]
+        path = mode_entity(basis.label[i], basis.f_hz[i], root="atlas")
+        rec.log(f"{path}/section", rr.LineStrips2D([np.vstack([c, c[:1]]) for c in still], colors=[[190, 190, 190]]), static=True)
+        rec.log(path, rr.LineStrips2D([np.vstack([c, c[:1]]) for c in moved], colors=[[40, 90, 200]],
+                                      labels=[f"{basis.label[i]} {basis.f_hz[i]:.0f} Hz"]), static=True)
+        paths.append(path)
+    return paths
+
+
 def log_travelling_waves(basis: ModalBasis, rec, labels: Sequence[str], *, n_frames: int = 24, n_theta: int = 40,
                          max_loop_points: int = 80, amplitude: float = 0.04, start: int = 0) -> tuple[list[str], int]:
     """The rolling wheel's doublets as travelling waves S cos(phi) +- A sin(phi) (physics.md section 4),
@@ -174,14 +203,14 @@ def write_rrd(path: str | Path, log: Callable, application_id: str = "femodal") 
     atomic_write(Path(path), write)
 
 
-def rrd_entities(path: str | Path) -> dict[str, int]:
-    """Animation frames per entity path of an ``.rrd`` file: temporal rows that carry vertex
-    positions or line strips (read back with rerun's own reader)."""
+def rrd_entities(path: str | Path, static: bool = False) -> dict[str, int]:
+    """Animation frames per entity path of an ``.rrd`` file: temporal rows (static rows with
+    ``static=True``) that carry vertex positions or line strips (read back with rerun's own reader)."""
     from rerun.chunk import RrdReader
 
     rows: dict[str, int] = {}
     for chunk in RrdReader(str(path)).stream():
-        if chunk.is_static:
+        if chunk.is_static != static:
             continue
         batch = chunk.to_record_batch()
         cols = [c for c in batch.schema.names if c.endswith("vertex_positions") or c.endswith("strips")]

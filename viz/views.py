@@ -8,17 +8,19 @@ from typing import Sequence
 from femodal.basis import ModalBasis
 from femodal.rail import RailWaves
 
-from .rerun_log import log_rail_waves, log_travelling_waves, log_wheel_modes, write_rrd
+from .rerun_log import log_mode_atlas, log_rail_waves, log_travelling_waves, log_wheel_modes, write_rrd
 
 __all__ = ["view_wheel", "view_rail", "spawn_viewer"]
 
 
 def view_wheel(basis: ModalBasis, out_dir: str | Path, rolling: Sequence[str] = (), n_frames: int = 12) -> Path:
-    """Write ``out_dir/wheel.rrd``: every mode animated, plus travelling waves for ``rolling`` labels."""
+    """Write ``out_dir/wheel.rrd``: every mode animated, the mode atlas, plus travelling waves for
+    ``rolling`` labels."""
     path = Path(out_dir) / "wheel.rrd"
 
     def log(rec):
         _, next_frame = log_wheel_modes(basis, rec, n_frames=n_frames)
+        log_mode_atlas(basis, rec)
         if rolling:
             log_travelling_waves(basis, rec, rolling, start=next_frame)
 
