@@ -213,25 +213,29 @@ def test_thick_disc_separates_in_plane_from_out_of_plane_modes():
     assert {"(2,r)", "(3,r)", "(1,c)", "(0,c)", "(2,0)", "(0,1)", "(2,1)"} <= set(b.label)
 
 
+@pytest.mark.parametrize("wheel", ["example", "tram"])
 @pytest.mark.parametrize("wear", ["hollow 1 mm", "worn profile"])
-def test_labels_survive_hollow_wear_and_the_shipped_worn_profile(example_basis, wear):
+def test_labels_survive_hollow_wear_and_the_shipped_worn_profile(example_basis, tram, wheel, wear):
     """Every mode below 6 kHz pairs (MAC, femodal.compare) with a mode of the worn wheel that
-    moved by less than 5 % and carries the same label."""
+    moved by less than 5 % and carries the same label (both solved to 10 kHz: a rung filled from
+    above depends on the modes above)."""
     import dataclasses
 
     from femodal.app.study.config import _matching_reference
     from femodal.compare import pair_bases
     from femodal.wheel import profile_path
 
+    base, basis = (fm.EXAMPLE_WHEEL, example_basis) if wheel == "example" else (tram[0].design, tram[1])
     if wear == "hollow 1 mm":
-        design = dataclasses.replace(fm.EXAMPLE_WHEEL, hollow_depth_m=0.001)
+        design = dataclasses.replace(base, hollow_depth_m=0.001)
     else:
         reference = _matching_reference({}, str(profile_path("worn_high_mileage")))
-        design = dataclasses.replace(fm.EXAMPLE_WHEEL, profile="worn_high_mileage", profile_reference_y_m=reference)
+        design = dataclasses.replace(base, profile="worn_high_mileage", profile_reference_y_m=reference)
     section = fm.build_wheel_section(design)
-    worn = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec()), f_max_hz=6000.0, n_max=12)
-    new = example_basis.take(np.flatnonzero(example_basis.f_hz < 6000.0))
-    pairs = pair_bases(new, worn)
+    spec = fm.MeshSpec() if wheel == "example" else tram[0].mesh
+    worn = fm.solve_modal_basis(section, fm.mesh_section(section, spec), f_max_hz=10000.0, n_max=12)
+    new = basis.take(np.flatnonzero(basis.f_hz < 6000.0))
+    pairs = pair_bases(new, worn.take(np.flatnonzero(worn.f_hz < 6500.0)))
     assert len(pairs) == new.n_modes
     assert all(abs(p.df_percent) < 5 and p.label_a == p.label_b for p in pairs), \
         [(p.label_a, p.label_b, p.df_percent) for p in pairs if p.label_a != p.label_b]
@@ -329,3 +333,13 @@ def test_resilient_wheel_centre_modes_and_continuity_across_the_layer(resilient)
     assert sorted(one)[:5] == list(range(5)) and np.all(np.diff([one[n] for n in range(5)]) > 0)
     assert b.label_reason[b.index("(4,1)")] == "continuity" and b.label_reason[b.index("(6,0)")] == "continuity"
     assert DEFAULT_DAMPING["centre"] == DEFAULT_DAMPING["axial"]
+
+
+def test_resilient_wheel_labels_survive_mesh_refinement(resilient):
+    """Halving the element size of the resilient wheel changes no wheel, centre or layer label
+    below 4.8 kHz (above, the 59 rubber-ring modes crowd within a few hertz of each other and
+    their order is mesh-dependent; they are all (n,layer) either way)."""
+    section, _, b = resilient
+    job = load_job(EXAMPLES / "resilient_wheel.toml")
+    fine = fm.solve_modal_basis(section, fm.mesh_section(section, job.mesh.scaled(0.5)), f_max_hz=4800.0, n_max=8)
+    assert [b.label[i] for i in range(b.n_modes) if b.f_hz[i] < 4800.0] == list(fine.label)
