@@ -1,6 +1,7 @@
 """femodal squeal (femodal.app.squeal): the example, options, two contacts, bad jobs."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -132,3 +133,57 @@ def test_a_table_mirrors_to_the_other_side(example_basis):
     (left,) = mirror_side([right])
     assert left.side == "left"
     np.testing.assert_allclose([left.shapes["tread"][d] for d in TABLE_DIRECTIONS], psi["left"], atol=1e-14)
+
+
+def test_measured_modes_from_a_uff_calibrate_the_squeal_job(basis_file, tmp_path, capsys):
+    """A measured-mode UFF made here: the exported (2,0) and (3,0) shapes with frequencies 2 % up
+    and damping 5e-4. The squeal job pairs them by MAC, runs on the calibrated basis, and the
+    falling-friction roots of (2,0) move up with its measured frequency."""
+    import pyuff
+
+    from femodal.basis import load_basis
+
+    uff = tmp_path / "wheel.uff"
+    assert main(["export", str(basis_file), "--to", "uff", "--out", str(uff)]) == 0
+    basis = load_basis(basis_file)
+    measured = tmp_path / "measured.uff"
+    sets = pyuff.UFF(str(uff)).read_sets()
+    keep = []
+    for s in sets:
+        if s["type"] == 55 and s["id1"].split()[1] in ("(2,0)", "(3,0)"):
+            s["freq"] *= 1.02
+            s["modal_damp_vis"] = 5e-4
+            keep.append(s)
+    assert len(keep) == 4  # two members each
+    pyuff.UFF(str(measured)).write_sets(keep, mode="overwrite")
+    job = (Path(__file__).resolve().parents[1] / "examples" / "squeal_measured_modes.toml").read_text()
+    (tmp_path / "job.toml").write_text(job.replace('"../out/example/measured.uff"', '"measured.uff"'))
+    assert main(["squeal", str(tmp_path / "job.toml"), "--basis", str(basis_file), "--out", str(tmp_path / "cal")]) == 0
+    assert "calibrated with" in capsys.readouterr().out
+    result = json.loads((tmp_path / "cal" / "squeal.json").read_text())
+    labels = sorted(c["label"] for c in result["calibration"])
+    assert labels == ["(2,0)", "(3,0)"] and all(c["mac"] > 0.99 and c["df"] == pytest.approx(0.02, abs=1e-5) for c in result["calibration"])
+    (tmp_path / "plain.toml").write_text(job.replace('ema = "../out/example/measured.uff"\n', ""))
+    assert main(["squeal", str(tmp_path / "plain.toml"), "--basis", str(basis_file), "--out", str(tmp_path / "fe"), "--quiet"]) == 0
+    plain = json.loads((tmp_path / "fe" / "squeal.json").read_text())
+
+    def roots(r, label):
+        return sorted(u["f_hz"] for u in r["cea"]["unstable"] if list(u["wheel_participation"])[0] == label)
+
+    # the (2,0) doublet's falling-friction roots move up with the measured frequency; the (3,0)
+    # roots, five times more damped as measured than the FE default, are gone
+    assert len(roots(result, "(2,0)")) == 2
+    np.testing.assert_allclose(np.divide(roots(result, "(2,0)"), roots(plain, "(2,0)")), 1.02, atol=0.002)
+    assert roots(plain, "(3,0)") and not roots(result, "(3,0)")
+
+
+def test_measured_modes_bad_input_gives_one_line_and_no_output(basis_file, tmp_path, capsys):
+    job = tmp_path / "job.toml"
+    job.write_text('[wheel]\nema = "missing.uff"\n')
+    assert main(["squeal", str(job), "--basis", str(basis_file), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "[wheel] ema" in err and "no such file" in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()
+    job.write_text('[wheel]\nema = "m.csv"\n[[wheel.modes]]\nlabel = "(2,0)"\nf_hz = 300.0\ndamping = 0.001\n')
+    assert main(["squeal", str(job), "--out", str(tmp_path / "o")]) == 2
+    assert "ema" in capsys.readouterr().err and not (tmp_path / "o").exists()

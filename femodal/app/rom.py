@@ -26,7 +26,8 @@ from ..errors import InputError
 from ..files import atomic_write
 from ..mobility import contact_shapes, mobility
 from ..rail import load_rail_result
-from ..rom.exchange import calibrate_basis, pair_modes, read_modes_csv, read_uff_modes, save_state_space
+from ..rom.exchange import save_state_space
+from .measured import calibrate_with_measured
 from ..rom.rail_rom import RailFit, fit_rail_mobility
 from ..rom.squeal.reduced import equivalent_wheel
 from ..rom.statespace import combine, state_space
@@ -143,15 +144,13 @@ def run(args: argparse.Namespace) -> int:
         if not abs(args.contact_angle) < 90:
             raise InputError(f"--contact-angle {args.contact_angle:g} must be within +-90 degrees.")
         basis = load_basis(args.basis)
-        pairs = []
+        calibration = []
         if args.ema is not None:
-            measured = read_modes_csv(args.ema) if args.ema.suffix.lower() == ".csv" else read_uff_modes(args.ema)
-            pairs = pair_modes(basis, measured)
-            basis = calibrate_basis(basis, measured, pairs)
+            basis, calibration = calibrate_with_measured(basis, args.ema)
         f_max = args.f_max if args.f_max is not None else basis.f_max_hz
         rom = wheel_rom_for(basis, args.f_min, f_max, args.side, args.speed, args.contact_angle, args.min_participation)
         report = wheel_rom_report(basis, rom, args.f_min, f_max, args.side, args.contact_angle)
-        report["calibration"] = [{"fe_mode": p.fe_mode, "measured": p.measured, "mac": p.mac, "df": p.df} for p in pairs]
+        report["calibration"] = calibration
         with staged_output(args.out) as tmp:
             write_rom(rom.model, report, tmp, "wheel_rom")
         paths = [args.out / f"wheel_rom{s}" for s in (".npz", ".mat", ".json")]

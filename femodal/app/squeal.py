@@ -16,7 +16,9 @@ section 9: right wheel, 10 m/s, 62 kN, a = 6.1 mm, b = 4.1 mm, k_H = 1.12e9 N/m,
 lambda_f = 0.1, kappa = 0.005, soft-pad track)::
 
     [wheel]    basis (path to basis.h5; empty: the built-in example wheel), side, speed_m_s,
-               f_min_hz, f_max_hz, min_participation
+               f_min_hz, f_max_hz, min_participation; ema (measured modes, UFF 55 or CSV: the
+               paired basis modes take their frequencies and damping); or the wheel as a
+               mode table: [[wheel.modes]] or modes_csv
     [rail]     model = "ding" (published equivalent track), "fit" (fitted to the analytical
                track models) or "rigid"
     [friction] law = "constant" | "vj_huang" | "fastsim" | "polach", mu0, lambda_f, kappa
@@ -56,6 +58,7 @@ from ..rom.wheel_rom import wheel_rom
 from ..track import track_point_mobilities
 from .common import add_job_arguments, check_output, job_from_args, positive, progress_bar, staged_output, stderr_console
 from .config import build_from_table, check_keys, number_list, read_toml
+from .measured import calibrate_with_measured
 from .modes_table import parse_modes_table, read_modes_csv
 
 __all__ = ["LAWS", "WheelInput", "RailInput", "FrictionInput", "ContactInput", "SquealJob", "SquealResult", "parse_squeal_job",
@@ -67,6 +70,7 @@ __all__ = ["LAWS", "WheelInput", "RailInput", "FrictionInput", "ContactInput", "
 class WheelInput:
     basis: str = ""
     modes_csv: str = ""
+    ema: str = ""
     side: str = "right"
     speed_m_s: float = 10.0
     f_min_hz: float = 200.0
@@ -144,8 +148,12 @@ def parse_squeal_job(data: Mapping[str, Any], base: Path = Path(".")) -> SquealJ
     wheel = build_from_table(WheelInput, wheel_table, "wheel")
     if wheel.basis:
         wheel = WheelInput(**{**asdict(wheel), "basis": str((base / wheel.basis).resolve())})
-    if wheel.modes_csv:
-        wheel = WheelInput(**{**asdict(wheel), "modes_csv": str((base / wheel.modes_csv).resolve())})
+    for key in ("modes_csv", "ema"):
+        if getattr(wheel, key):
+            wheel = WheelInput(**{**asdict(wheel), key: str((base / getattr(wheel, key)).resolve())})
+    if wheel.ema and (wheel.modes_csv or tables):
+        raise InputError("[wheel] ema calibrates a basis (its measured modes pair with the basis's modes); "
+                         "a mode table is already the measured wheel: drop ema or give a basis.")
     if sum(bool(x) for x in (wheel.basis, wheel.modes_csv, tables)) > 1:
         raise InputError("[wheel]: give one of basis, modes_csv or [[wheel.modes]].")
     wheel_modes = parse_modes_table(tables) if tables else read_modes_csv(wheel.modes_csv) if wheel.modes_csv else ()
@@ -274,13 +282,19 @@ def coupled_models(job: SquealJob, basis: ModalBasis):
     return contacts, wheel, rail, notes
 
 
+def wheel_basis(job: SquealJob, path: str | Path) -> tuple[ModalBasis, list[dict]]:
+    """The job's basis from ``path``, calibrated with ``[wheel] ema`` when given, and the pairs."""
+    basis = load_basis(path)
+    return calibrate_with_measured(basis, job.wheel.ema, "[wheel] ema") if job.wheel.ema else (basis, [])
+
+
 def run_squeal(job: SquealJob, basis: ModalBasis | None = None) -> SquealResult:
     """Linearise the contacts, build the wheel and rail ROMs, run CEA and Nyquist (with the
     responsible wheel modes of each unstable crossing)."""
     if basis is None and not job.wheel_modes:
         if not job.wheel.basis:
             raise InputError("[wheel] basis: give the path of a basis.h5 (femodal wheel writes one).")
-        basis = load_basis(job.wheel.basis)
+        basis = wheel_basis(job, job.wheel.basis)[0]
     job = resolve_contacts(job, basis)
     w = job.wheel
     contacts, wheel, rail, notes = coupled_models(job, basis)
@@ -349,7 +363,7 @@ def run(args: argparse.Namespace) -> int:
     if basis_path and job.wheel_modes:
         raise InputError("--basis and a mode table ([[wheel.modes]] or modes_csv): give one wheel.")
     check_output(args.out)
-    basis = load_basis(basis_path) if basis_path else None
+    basis, calibration = wheel_basis(job, basis_path) if basis_path else (None, [])
     if args.two_mode:
         labels = basis.label if basis is not None else tuple(m.label for m in job.wheel_modes)
         missing = [label for label in args.two_mode if label not in labels]
@@ -357,7 +371,8 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(f"--two-mode {' '.join(args.two_mode)}: {missing} not in the wheel's modes; they are "
                              f"{sorted(set(labels))}.")
     console = stderr_console()
-    extra, lines = {}, []
+    extra, lines = ({"calibration": calibration}, [f"calibrated with {len(calibration)} measured modes: " + ", ".join(
+        f"{c['label']} (MAC {c['mac']:.2f}, {100 * c['df']:+.1f} %)" for c in calibration)]) if calibration else ({}, [])
     with staged_output(args.out) as tmp:
         with console.status(f"{name}: CEA and Nyquist"):
             result = run_squeal(job, basis)
