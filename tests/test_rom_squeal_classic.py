@@ -2,6 +2,8 @@
 threshold and the destabilisation paradox; the mass on a belt against the closed-form stick-slip
 cycle and against an independent (regularised, event-free) integration."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -71,3 +73,49 @@ def test_stribeck_stick_slip_agrees_with_an_independent_integration():
     durations = [(t[e] - t[s]) for s in edges for e in ends[ends > s][:1]]
     assert durations and np.median(durations) == pytest.approx(cycle["stick_s"], rel=0.02)
     assert np.ptp(x[late]) == pytest.approx(cycle["x_peak_to_peak_m"], rel=0.02)
+
+
+def test_hoffmann_map_is_positive_exactly_where_the_model_is_unstable():
+    from femodal.rom.squeal import hoffmann_map
+
+    model = HoffmannModel()  # its default geometry flutters for negative mu (critical mu = -0.674)
+    mu = -np.linspace(0.0, 1.5, 151)
+    c2 = np.array([0.0, 0.01, 0.05])
+    growth = hoffmann_map(model, mu, "c2_n_s_per_m", c2)
+    assert growth.shape == (3, 151)
+    for row, c in zip(growth, c2):
+        damped = HoffmannModel(c2_n_s_per_m=float(c))
+        unstable = damped.is_unstable(mu)
+        clear = np.abs(row) > 1e-9  # leave out the marginal undamped roots below flutter
+        assert np.array_equal(row[clear] > 0, unstable[clear])
+    # damping the normal direction alone lowers the threshold (destabilisation paradox)
+    first = [abs(mu[np.argmax(row > 1e-9)]) for row in growth]
+    assert first[0] == pytest.approx(abs(model.undamped_critical_mu()), abs=0.01)
+    assert 0 < first[1] < first[0] and 0 < first[2] < first[0]
+
+
+def test_mass_on_belt_steady_sliding_threshold_is_the_closed_form_and_grows_into_stick_slip():
+    """Negative damping of a falling law: steady sliding is unstable below v_crit = v_s ln(N dmu /
+    (v_s c)); the map's boundary is there, and an independent integration started next to steady
+    sliding decays above it and grows (to stick-slip) below it."""
+    from femodal.rom.squeal import mass_on_belt_map
+
+    base = MassOnBelt(damping_n_s_per_m=20.0, v_stribeck_m_s=0.05)
+    v_crit = base.critical_belt_speed_m_s()
+    assert v_crit == pytest.approx(0.05 * np.log(100 * 0.15 / (0.05 * 20.0)))
+    speeds = np.linspace(0.02, 0.3, 57)
+    growth = mass_on_belt_map(base, speeds, [20.0])[0]
+    boundary = speeds[np.argmax(growth < 0)]
+    assert boundary == pytest.approx(v_crit, abs=speeds[1] - speeds[0])
+    at = replace(base, belt_speed_m_s=v_crit)
+    assert abs(at.growth_rate()) < 1e-9 and at.critical_damping_n_s_per_m() == pytest.approx(20.0)
+
+    def amplitude_ratio(v):
+        m = replace(base, belt_speed_m_s=v)
+        x0 = m.mu_dynamic * m.normal_load_n / m.stiffness_n_per_m + (m.mu_static - m.mu_dynamic) * np.exp(-v / 0.05) * m.normal_load_n / m.stiffness_n_per_m
+        h = m.simulate(0.4, sample_hz=5e3, x0=x0 + 1e-5, v0=0.0)
+        early, late = h.x[(h.t > 0.0) & (h.t < 0.05)], h.x[h.t > 0.35]
+        return np.ptp(late) / np.ptp(early)
+
+    assert amplitude_ratio(1.3 * v_crit) < 0.5
+    assert amplitude_ratio(0.6 * v_crit) > 2.0

@@ -5,7 +5,8 @@ Nyquist loop and nonlinear time integration; all take contact points as a sequen
 (:class:`rom.contacts.ContactPoint`), one contact being the special case.
 """
 
-from .classic import HoffmannModel, MassOnBelt, StickSlipHistory, stick_slip_closed_form, stribeck
+from .classic import (HoffmannModel, MassOnBelt, StickSlipHistory, hoffmann_map, mass_on_belt_map, stick_slip_closed_form,
+                      stribeck)
 from .cea import CEAResult, Instability, complex_eigenvalues, coupled_matrices, coupled_state_matrix, max_growth_rates
 from .nyquist import Crossing, NyquistResult, crossings, eigenloci, encirclements, frequency_grid, nyquist, open_loop, responsible_modes
 from .reduced import (EquivalentWheel, RailElement, critical_slope, equivalent_wheel, equivalent_wheel_model,
@@ -16,7 +17,7 @@ from .timedomain import LimitCycle, NonlinearContact, TimeHistory, limit_cycle, 
 from .twomode import CriticalFriction, TwoModeModel, WheelMode, modes_from_basis
 
 __all__ = [
-    "HoffmannModel", "MassOnBelt", "StickSlipHistory", "stick_slip_closed_form", "stribeck", "CEAResult", "Instability", "complex_eigenvalues", "max_growth_rates", "coupled_matrices", "coupled_state_matrix", "Crossing",
+    "HoffmannModel", "MassOnBelt", "StickSlipHistory", "stick_slip_closed_form", "stribeck", "hoffmann_map", "mass_on_belt_map", "CEAResult", "Instability", "complex_eigenvalues", "max_growth_rates", "coupled_matrices", "coupled_state_matrix", "Crossing",
     "NyquistResult", "crossings", "eigenloci", "encirclements", "frequency_grid", "nyquist", "open_loop",
     "responsible_modes", "EquivalentWheel", "RailElement", "critical_slope", "equivalent_wheel",
     "equivalent_wheel_model", "fractional_mobility", "fractional_stability_map", "min_damping_ratio", "rail_element",

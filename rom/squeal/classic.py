@@ -23,12 +23,19 @@ falling (Stribeck) law mu(v) = mu_d + (mu_s - mu_d) exp(-|v| / v_s); in stick x'
 |k x + c v_b| <= mu_s N. Undamped with a constant kinetic friction mu_d (v_s -> 0) the limit cycle
 is closed-form: slip on a circle about x_d = mu_d N / k of radius R = sqrt(A^2 + (v_b / w)^2),
 A = (mu_s - mu_d) N / k, w = sqrt(k / m); stick from x_d - A to x_d + A, for 2 A / v_b.
+
+Steady sliding of the mass on the belt (x = mu(v_b) N / k, x' = 0) linearises to
+m x'' + (c + N mu'(v_b)) x' + k x = 0: a falling law (mu' < 0) is negative damping, and steady
+sliding is unstable where c < c_crit = -N mu'(v_b) = N (mu_s - mu_d) exp(-v_b / v_s) / v_s, i.e.
+below the belt speed v_crit = v_s ln(N (mu_s - mu_d) / (v_s c)) (Popp & Stelter 1990); from
+there it grows into the stick-slip cycle. The maps of both models are the largest real part of
+their eigenvalues over a grid (:func:`hoffmann_map`, :func:`mass_on_belt_map`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Callable
+from dataclasses import dataclass, replace
+from typing import Callable, Sequence
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -38,7 +45,7 @@ from femodal.errors import InputError
 from .twomode import CriticalFriction, hurwitz_quartic
 
 __all__ = ["HoffmannModel", "MassOnBelt", "StickSlipHistory", "stribeck", "critical_friction_scan",
-           "stick_slip_closed_form"]
+           "stick_slip_closed_form", "hoffmann_map", "mass_on_belt_map"]
 
 
 def critical_friction_scan(is_unstable: Callable, frequency: Callable, mu_max: float = 1.0, mu_sign: float | None = None,
@@ -133,6 +140,10 @@ class HoffmannModel:
             return ~((a2 > 0) & (a0 > 0) & (a2**2 - 4 * a0 >= 0))
         return ~((H[0] > 0) & (H[1] > 0) & (H[2] > 0) & (H[3] > 0))
 
+    def growth_rate(self, mu) -> np.ndarray:
+        """Largest real part of the eigenvalues (1/s), broadcast over mu."""
+        return self.eigenvalues(mu).real.max(axis=-1)
+
     def critical_friction(self, mu_max: float = 2.0, mu_sign: float | None = None) -> CriticalFriction | None:
         """Lowest |mu| at which the model is unstable (both signs by default)."""
         def frequency(mu):
@@ -185,6 +196,35 @@ class MassOnBelt:
 
     def __post_init__(self):
         _require_positive(self, ("mass_kg", "stiffness_n_per_m", "normal_load_n", "belt_speed_m_s"))
+
+    def friction_slope(self) -> float:
+        """d mu / d v_r of the law at the belt speed (s/m); 0 for Coulomb friction."""
+        if self.v_stribeck_m_s == 0:
+            return 0.0
+        return float(-(self.mu_static - self.mu_dynamic) / self.v_stribeck_m_s * np.exp(-self.belt_speed_m_s / self.v_stribeck_m_s))
+
+    def eigenvalues(self) -> np.ndarray:
+        """The two eigenvalues (1/s) of steady sliding, linearised (module docstring)."""
+        c_eff = self.damping_n_s_per_m + self.normal_load_n * self.friction_slope()
+        return np.roots([self.mass_kg, c_eff, self.stiffness_n_per_m])
+
+    def growth_rate(self) -> float:
+        """Largest real part of the steady-sliding eigenvalues (1/s)."""
+        return float(self.eigenvalues().real.max())
+
+    def critical_damping_n_s_per_m(self) -> float:
+        """The damper that just stabilises steady sliding, c_crit = -N mu'(v_b) (N s/m)."""
+        return -self.normal_load_n * self.friction_slope()
+
+    def critical_belt_speed_m_s(self) -> float:
+        """Belt speed below which steady sliding is unstable (m/s): inf undamped on a falling law,
+        0 with Coulomb friction or where the damper outweighs the steepest slope."""
+        drop = self.normal_load_n * (self.mu_static - self.mu_dynamic)
+        if self.v_stribeck_m_s == 0 or drop == 0:
+            return 0.0
+        if self.damping_n_s_per_m == 0:
+            return float("inf")
+        return float(max(self.v_stribeck_m_s * np.log(drop / (self.v_stribeck_m_s * self.damping_n_s_per_m)), 0.0))
 
     def simulate(self, t_end_s: float, sample_hz: float = 20e3, x0: float = 0.0, v0: float = 0.0) -> StickSlipHistory:
         """Event-driven integration: slip phases with the law, stick phases moving with the belt,
@@ -257,3 +297,15 @@ def stick_slip_closed_form(model: MassOnBelt) -> dict:
     theta0 = np.arctan2(vb / w, A)
     stick, slip = 2 * A / vb, (np.pi + 2 * theta0) / w
     return {"stick_s": float(stick), "slip_s": float(slip), "period_s": float(stick + slip), "x_peak_to_peak_m": float(2 * R)}
+
+
+def hoffmann_map(model: HoffmannModel, mu, field: str, values: Sequence[float]) -> np.ndarray:
+    """Growth rate (1/s) of ``model`` with ``field`` (e.g. ``"c2_n_s_per_m"``) set to each of
+    ``values``, over ``mu``: shape (len(values), len(mu)); positive is unstable."""
+    return np.array([replace(model, **{field: float(v)}).growth_rate(mu) for v in values])
+
+
+def mass_on_belt_map(model: MassOnBelt, belt_speeds_m_s: Sequence[float], dampings_n_s_per_m: Sequence[float]) -> np.ndarray:
+    """Growth rate (1/s) of steady sliding over damping (rows) x belt speed (columns)."""
+    return np.array([[replace(model, belt_speed_m_s=float(v), damping_n_s_per_m=float(c)).growth_rate()
+                      for v in belt_speeds_m_s] for c in dampings_n_s_per_m])
