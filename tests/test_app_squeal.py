@@ -187,3 +187,27 @@ def test_measured_modes_bad_input_gives_one_line_and_no_output(basis_file, tmp_p
     job.write_text('[wheel]\nema = "m.csv"\n[[wheel.modes]]\nlabel = "(2,0)"\nf_hz = 300.0\ndamping = 0.001\n')
     assert main(["squeal", str(job), "--out", str(tmp_path / "o")]) == 2
     assert "ema" in capsys.readouterr().err and not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("case", ["tread (Case 1)", "flange (Case 5)"])
+def test_inner_wheel_of_a_left_hand_curve_maps_onto_the_right_wheel_frame(basis_file, case):
+    """The thesis's Case 1 is the inner (left) wheel of the leading axle in a left-hand curve at
+    the tread; Case 5 the same wheel in flange contact. In femodal's frame the left wheel has
+    alpha > 0 and l2 > 0 towards the flange, and a left-hand curve gives gamma2 > 0. Mirrored
+    (right wheel, alpha, l2 and gamma2 negated, shapes by mirror rules) it is the same physical
+    problem: the same unstable roots."""
+    from femodal.app.squeal import parse_squeal_job, run_squeal
+    from femodal.basis import load_basis
+
+    basis = load_basis(basis_file)
+    angle, offset = (1.5, 0.002) if case.startswith("tread") else (70.0, 0.02)
+    def job(side, sign):
+        return parse_squeal_job({
+            "wheel": {"side": side, "f_min_hz": 300.0, "f_max_hz": 5000.0},
+            "contacts": [{"name": "contact", "contact_angle_deg": sign * angle, "offset_m": [0.0, sign * offset, 0.0],
+                          "creepage": [0.0, sign * 0.025, 0.0]}]})
+
+    left, right = (run_squeal(job(side, sign), basis) for side, sign in (("left", 1.0), ("right", -1.0)))
+    roots = [sorted((u.f_hz, u.growth_rate) for u in r.cea.unstable) for r in (left, right)]
+    assert roots[0], "the case must be unstable for the check to mean something"
+    np.testing.assert_allclose(roots[0], roots[1], rtol=1e-9)
