@@ -107,12 +107,12 @@ def label_shapes(ops: WaveguideOperators, shapes: np.ndarray, rail_nodes: np.nda
 
 def physical_receptance(ops: WaveguideOperators, waves: WaveSet, loads: np.ndarray, x_m: float = 0.0,
                         axial=None) -> np.ndarray:
-    """Receptance (3, 3), m/N, in rail axes (x along the rail, y lateral, z up) between the three
-    load patterns ``loads`` (n_dofs, 3: x, y, z) at distance ``x_m`` (m).
+    """Receptance (3 P, 3 P), m/N, in rail axes (x along the rail, y lateral, z up) between the load
+    patterns ``loads`` (n_dofs, 3 P: x, y, z at each of P points) at distance ``x_m`` (m).
 
     Undoes U~_x = i U_x and F~_x = i F_x (physics.md section 13). ``axial`` as in
     :func:`~femodal.rail.waves.point_receptance` (for reduced waves and projected loads).
     """
     tilde = point_receptance(ops, waves, loads, x_m, axial)
-    s = np.array([-1j, 1.0, 1.0])  # U = s U~ ; F~ = conj(s) F, so alpha = s alpha~ conj(s)
+    s = np.tile([-1j, 1.0, 1.0], np.shape(loads)[1] // 3)  # U = s U~ ; F~ = conj(s) F, so alpha = s alpha~ conj(s)
     return s[:, None] * tilde * np.conj(s)[None, :]

@@ -86,6 +86,10 @@ class RailResult:
         failed the check against the full model (usually none).
     max_wave_residual
         Largest backward error in the full model of a tracked wave (after any enrichment).
+    transfer
+        Mobility matrix between all response points in one cross-section, rail axes, shape
+        (n_f, 3 n_points, 3 n_points), point-major (x, y, z of point 0, then point 1, ...), m/(s N);
+        its diagonal blocks are ``mobility``. None where not computed.
     """
 
     f_hz: np.ndarray
@@ -101,6 +105,7 @@ class RailResult:
     enriched_hz: tuple[float, ...] = ()
     max_wave_residual: float = 0.0
     contact_angle_deg: float = 0.0
+    transfer: np.ndarray | None = field(default=None, repr=False)
 
 
 def build_rail_model(spec: RailSpec, mesh: MeshSpec = RAIL_MESH) -> RailModel:
@@ -173,11 +178,13 @@ def solve_rail(spec: RailSpec, mesh: MeshSpec = RAIL_MESH, options: RailSolve = 
     f = np.linspace(s.f_min_hz, s.f_max_hz, s.n_frequencies)
     wavesets = []
     kappa = np.full((len(f), s.n_waves), np.nan + 0j)
-    mobility = np.zeros((len(model.point_nodes), len(f), 3, 3), dtype=complex)
+    n_points = len(model.point_nodes)
+    transfer = np.zeros((len(f), 3 * n_points, 3 * n_points), dtype=complex)
     patches = [patch_loads(ops, model.section_mesh, y, spec.load_half_width_m) for y, _ in model.points_m]
     axial = [axial_patterns(ops, L) for L in patches]
     reduced = reduce_waveguide(ops, np.hstack(patches), sample_frequencies(s), s.n_waves + 4)
-    projected = [reduced.V.T @ L for L in patches]
+    axial_all = np.concatenate(axial)
+    projected = reduced.V.T @ np.hstack(patches)
     enriched, max_residual = [], 0.0
 
     def solve_at(fr):
@@ -193,26 +200,28 @@ def solve_rail(spec: RailSpec, mesh: MeshSpec = RAIL_MESH, options: RailSolve = 
             everything, near, worst = solve_at(fr)
             if worst > WAVE_RESIDUAL_TOLERANCE:
                 reduced = enrich_waveguide(ops, reduced, fr, s.n_waves + 4)
-                projected = [reduced.V.T @ L for L in patches]
+                projected = reduced.V.T @ np.hstack(patches)
                 enriched.append(float(fr))
                 everything, near, worst = solve_at(fr)
             max_residual = max(max_residual, worst)
             wavesets.append(near)
             kappa[i, : len(near.kappa)] = near.kappa
-            for p, L in enumerate(projected):  # loads in the reduced coordinates: no shape expansion
-                mobility[p, i] = 2j * np.pi * fr * physical_receptance(ops, everything, L, axial=axial[p])
+            # every point's loads at once, in the reduced coordinates (no shape expansion): the point
+            # mobilities and the transfer mobilities between the points
+            transfer[i] = 2j * np.pi * fr * physical_receptance(ops, everything, projected, axial=axial_all)
             if progress is not None:
                 progress(i)
     labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)
     branches = track_branches(ops, wavesets, labels_of, s.max_decay_db_per_m)
     cut_on, shapes = section_cut_ons(ops, s.f_max_hz)
     cut_labels = labels_of(shapes.astype(complex))
+    mobility = np.stack([transfer[:, 3 * p:3 * p + 3, 3 * p:3 * p + 3] for p in range(n_points)])
     R = axial_rotation(s.contact_angle_deg)
     rotated = np.einsum("ij,pfjk,lk->pfil", R, mobility, R)
     return RailResult(f_hz=f, kappa=kappa, branches=branches, cut_on_hz=cut_on, cut_on_labels=cut_labels,
                       points_m=model.points_m, mobility=mobility, mobility_contact=rotated, model=model,
                       basis_size=reduced.V.shape[1], enriched_hz=tuple(enriched), max_wave_residual=max_residual,
-                      contact_angle_deg=s.contact_angle_deg)
+                      contact_angle_deg=s.contact_angle_deg, transfer=transfer)
 
 
 @dataclass(frozen=True, kw_only=True)

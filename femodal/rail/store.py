@@ -9,6 +9,10 @@ rail.h5 (attributes ``kind = "femodal rail"``, ``schema_version``; arrays in SI 
     points_m (n_points, 2)             response points (y, z) on the crown
     mobility_m_per_s_n (n_points, n_f, 3, 3)          rail axes x, y, z
     mobility_contact_m_per_s_n (n_points, n_f, 3, 3)  rotated by contact_angle_deg about x
+    transfer_m_per_s_n (n_f, 3 n_points, 3 n_points)  mobility matrix between all points in one
+                                       cross-section, point-major (x, y, z of point 0, ...); optional
+                                       (files written before it have none; [rail] model = "safe"
+                                       needs it)
     branches/NNN  label; f_hz, kappa_rad_per_m        tracked dispersion branches
     section       attributes: section properties (and pad_modulus_pa)
 
@@ -51,6 +55,7 @@ class RailData:
     contact_angle_deg: float
     branches: tuple[Branch, ...]
     schema_version: int
+    transfer: np.ndarray | None = None
 
 
 def _csv(path: Path, rows: list[str]) -> None:
@@ -80,6 +85,8 @@ def save_rail_result(result: RailResult, out_dir: str | Path) -> tuple[Path, ...
             h["points_m"] = result.points_m
             h["mobility_m_per_s_n"] = result.mobility
             h["mobility_contact_m_per_s_n"] = result.mobility_contact
+            if result.transfer is not None:
+                h["transfer_m_per_s_n"] = result.transfer
             for i, b in enumerate(result.branches):
                 g = h.create_group(f"branches/{i:03d}")
                 g.attrs["label"] = b.label
@@ -137,4 +144,5 @@ def load_rail_result(path: str | Path) -> RailData:
                         points_m=h["points_m"][()], mobility=h["mobility_m_per_s_n"][()],
                         mobility_contact=h["mobility_contact_m_per_s_n"][()],
                         contact_angle_deg=float(h.attrs.get("contact_angle_deg", np.nan)), branches=branches,
-                        schema_version=version)
+                        schema_version=version,
+                        transfer=h["transfer_m_per_s_n"][()] if "transfer_m_per_s_n" in h else None)
