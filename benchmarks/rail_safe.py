@@ -4,8 +4,7 @@
 two points (``solve_rail``: one reduced model, one small dense eigen solution per frequency).
 
 Baselines, in the same run, timed on every 10th frequency and scaled to 400: the full model's
-shift-invert Arnoldi at every frequency on the kappa^2 form (n unknowns), and on physics.md
-section 13's companion linearisation (2n unknowns, what femodal did before), both for the
+shift-invert Arnoldi at every frequency on the kappa^2 form (n unknowns), and on docs/theory/rail-waveguide.md#formulation's companion linearisation (2n unknowns, what femodal did before), both for the
 dispersion alone (the full model gives the mobilities, near field included, only from a dense
 eigen solution: about 75 s a frequency). Accuracy:
 the job's least-decaying waves against that full-model solution, and the largest backward error

@@ -26,7 +26,7 @@ def harmonic_weight(n: int) -> float:
 
     This is the one place where the 2D-to-3D normalisation lives: matrices scaled by
     it give 3D energies, so U^T M U = 1 means a 3D modal mass of 1 kg for each member
-    of an n >= 1 pair (physics.md section 2).
+    of an n >= 1 pair (docs/theory/harmonic-fe.md#formulation).
     """
     if n < 0:
         raise InputError(f"harmonic n = {n} must be >= 0.")

@@ -39,7 +39,7 @@ Version 1 files (contact_share ordered (axial, radial, circumferential)) are rea
 
 Normalisation: shapes satisfy U^T M_n U = 1 with M_n integrated over theta with weight
 2 pi (n = 0) or pi (n >= 1), i.e. each 3D mode has a modal mass of 1 kg
-(physics.md section 2).
+(docs/theory/harmonic-fe.md#formulation).
 """
 
 from __future__ import annotations

@@ -2,8 +2,7 @@
 
 Family, ``rule="energy"`` (solid wheels): a mode is *axial* when most of its kinetic
 energy is axial (out of plane); otherwise *radial* or *circumferential* by the larger
-in-plane component at the contact point. ``rule="contact"`` (resilient wheels, physics.md
-section 1, after Castellini et al.): the largest contact-point component decides. n = 0
+in-plane component at the contact point. ``rule="contact"`` (resilient wheels, docs/theory/conventions.md#directions, after Castellini et al.): the largest contact-point component decides. n = 0
 torsional modes are circumferential under both rules. In a multi-material section a mode whose
 kinetic energy lies mostly (``LAYER_ENERGY_SHARE``) in a soft layer (Young's modulus below
 ``SOFT_LAYER_RATIO`` of the stiffest material's) is a *layer* mode labelled ``(n,layer)``; the

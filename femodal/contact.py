@@ -3,9 +3,9 @@
 Amplitude vectors ``psi`` are S-family amplitudes in cylindrical order
 (u_r, u_theta, u_z, beta_r, beta_theta, beta_z): type I entries (u_r, u_z, beta_theta)
 multiply cos(n theta), type II entries (u_theta, beta_r, beta_z) multiply sin(n theta)
-(physics.md section 2). :func:`cylindrical_to_contact` maps them to the contact indices
-1..6 of physics.md section 1, and :func:`contact_transform` moves them to an offset
-point and rotates them to a contact angle (physics.md section 5).
+(docs/theory/harmonic-fe.md#formulation). :func:`cylindrical_to_contact` maps them to the contact indices
+1..6 of docs/theory/conventions.md#directions, and :func:`contact_transform` moves them to an offset
+point and rotates them to a contact angle (docs/theory/mobility.md#contact-point).
 """
 
 from __future__ import annotations
@@ -115,7 +115,7 @@ def cylindrical_to_contact(side: Side = "right") -> np.ndarray:
     """Matrix (6, 6) from cylindrical (u_r, u_t, u_z, b_r, b_t, b_z) to contact indices 1..6.
 
     Right wheel: u1 = u_t, u2 = u_z, u3 = u_r, b4 = b_t, b5 = b_z, b6 = b_r; the left wheel
-    flips the signs of u1, u2, b4, b5 (physics.md section 1, e_z towards the field side).
+    flips the signs of u1, u2, b4, b5 (docs/theory/conventions.md#directions, e_z towards the field side).
     """
     if side not in ("right", "left"):
         raise InputError(f"side = '{side}' is not known; use 'right' or 'left'.")
@@ -128,7 +128,7 @@ def cylindrical_to_contact(side: Side = "right") -> np.ndarray:
 
 
 def contact_transform(offset_m=(0.0, 0.0, 0.0), contact_angle_deg: float = 0.0) -> np.ndarray:
-    """T_tot = T_rot T_off (6, 6) of physics.md section 5.
+    """T_tot = T_rot T_off (6, 6) of docs/theory/mobility.md#contact-point.
 
     Parameters
     ----------

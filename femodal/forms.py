@@ -1,4 +1,4 @@
-"""Weak forms of axisymmetric Fourier-harmonic elasticity (physics.md section 2).
+"""Weak forms of axisymmetric Fourier-harmonic elasticity (docs/theory/harmonic-fe.md#formulation).
 
 The unknowns are the S-family amplitudes (U_r, U_theta, U_z) of harmonic n on the
 (r, z) section; ``w.x[0]`` is r. The strain amplitude is B u = B0 u + n B1 u, so the
@@ -31,7 +31,7 @@ def strain_b1(u, r):
 
 
 def _energy(a, b, lam, mu):
-    """Strain energy product a^T D b of the isotropic D (physics.md section 2)."""
+    """Strain energy product a^T D b of the isotropic D (docs/theory/harmonic-fe.md#formulation)."""
     normal = 2 * mu * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
     shear = mu * (a[3] * b[3] + a[4] * b[4] + a[5] * b[5])
     return lam * (a[0] + a[1] + a[2]) * (b[0] + b[1] + b[2]) + normal + shear
@@ -72,7 +72,7 @@ def mass_form(rho: float) -> BilinearForm:
 def waveguide_strain_b0(u):
     """The kappa-independent part of the waveguide strain (e_xx, e_yy, e_zz, g_yz, g_xy, g_xz).
 
-    Unknowns (U~_x, U_y, U_z) with U~_x = i U_x (physics.md section 13, real symmetric form),
+    Unknowns (U~_x, U_y, U_z) with U~_x = i U_x (docs/theory/rail-waveguide.md#formulation, real symmetric form),
     on the (y, z) section; waves exp(i(w t - kappa x)).
     """
     (ux_y, ux_z), (uy_y, uy_z), (uz_y, uz_z) = u.grad

@@ -32,10 +32,10 @@ class Material:
 
 
 STEEL = Material(name="steel", E=2.1e11, nu=0.3, rho=7850.0)
-"""Wheel steel, the values of physics.md section 18."""
+"""Wheel steel, the values of docs/theory/data.md#wheels-and-tracks."""
 
 RUBBER = Material(name="rubber", E=36e6, nu=0.475, rho=1200.0)
-"""Equivalent rubber ring of a resilient tram wheel (Castellini et al., physics.md section 18)."""
+"""Equivalent rubber ring of a resilient tram wheel (Castellini et al., docs/theory/data.md#wheels-and-tracks)."""
 
 
 def validate_material(material: Material, where: str = "material", massless_allowed: bool = False) -> Material:

@@ -1,7 +1,7 @@
 """Contact-point mobilities of a standing or rolling wheel from its modal basis.
 
-Standing wheel: physics.md eq. (3.1), both members of each n >= 1 pair summed.
-Rolling wheel, seen from the fixed contact point (physics.md eq. (4.1)): with the
+Standing wheel: docs/theory/mobility.md#standing, both members of each n >= 1 pair summed.
+Rolling wheel, seen from the fixed contact point (docs/theory/mobility.md#rolling): with the
 complex wave shape a = psi_I + i psi_II of each n >= 1 pair (contact indices),
 ``eps_jk psi_j psi_k = (a a^H)_jk`` so
 
@@ -9,7 +9,7 @@ complex wave shape a = psi_I + i psi_II of each n >= 1 pair (contact indices),
     d_+- = w_n^2 - (w +- n Omega)^2 + 2 i zeta w_n (w +- n Omega),
 
 which reduces to (3.1) for Omega = 0; the doublets sit at f -+ n Omega / 2 pi.
-Offsets and contact angles act linearly on a (physics.md section 5).
+Offsets and contact angles act linearly on a (docs/theory/mobility.md#contact-point).
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ def contact_shapes(basis: ModalBasis, side: Side = "right", offset_m=(0.0, 0.0, 
     """S-family amplitude vectors psi in contact indices 1..6, shape (n_modes, 6).
 
     ``offset_m`` = (l1, l2, l3) in metres in the nominal contact frame, ``contact_angle_deg``
-    in degrees (physics.md section 5). ``psi``: cylindrical shapes (n_modes, 6) at another point
+    in degrees (docs/theory/mobility.md#contact-point). ``psi``: cylindrical shapes (n_modes, 6) at another point
     (e.g. :func:`femodal.boundary.boundary_psi` at a contact found from the profiles) in place of
     the basis's contact-node shapes; the offset is then from that point.
     """
@@ -113,7 +113,7 @@ def mobility(
     directions
         Contact indices of the rows and columns (1, 2, 3 translations; 4, 5, 6 rotations).
     side
-        ``"right"`` or ``"left"`` wheel (frame maps of physics.md section 1).
+        ``"right"`` or ``"left"`` wheel (frame maps of docs/theory/conventions.md#directions).
     speed_m_s
         Rolling speed V0 in m/s; 0 for a standing wheel.
     offset_m, contact_angle_deg

@@ -165,7 +165,7 @@ def tread_on_wheel(profile: Profile, nominal_radius_m: float, reference_y_m: flo
     The profile point at ``y = reference_y_m`` (profile frame, metres; the tape
     circle, y = 0 for S1002) is put at radius ``nominal_radius_m`` and at axial
     position z = 0. The axial coordinate z of the wheel points to the field side
-    (physics.md section 1), so the flange lies at z < 0, whatever the file's own
+    (docs/theory/conventions.md#directions), so the flange lies at z < 0, whatever the file's own
     y direction: the flange is found as the highest point of the profile.
 
     Returns

@@ -1,4 +1,4 @@
-"""Analytical track models (physics.md section 12), SI units.
+"""Analytical track models (docs/theory/track.md#beam-models), SI units.
 
 A Timoshenko beam on a continuous one- or two-layer support for vertical and lateral
 bending (force and moment receptance, transfer receptance, decay rate), a rod for
@@ -54,18 +54,18 @@ class Support:
 
 
 DING_VERTICAL_BEAM = Beam()
-"""UIC60 vertical data of Ding (2018) Table 4-1 (physics.md section 11)."""
+"""UIC60 vertical data of Ding (2018) Table 4-1 (docs/theory/track.md#equivalent-track)."""
 DING_VERTICAL_SUPPORT = Support(pad_n_per_m2=100e6 / 0.6, pad_loss_factor=0.25, sleeper_mass_kg_per_m=162.0 / 0.6,
                                 ballast_n_per_m2=80e6 / 0.6, ballast_loss_factor=1.0)
 """Pad 100 MN/m, half sleeper 162 kg, ballast 80 MN/m per support at 0.6 m spacing."""
 
 DING_LATERAL_BEAM = Beam(I_m4=5.123e-6, shear_coefficient=0.7)
 """UIC60 lateral bending (I_zz of EN 13674-1). The vertical shear coefficient 0.4 is not valid
-laterally (physics.md section 12): 0.7 is the head-plus-foot share of the area, which carries
+laterally (docs/theory/track.md#beam-models): 0.7 is the head-plus-foot share of the area, which carries
 the lateral shear."""
 DING_LATERAL_SUPPORT = Support(pad_n_per_m2=13e6 / 0.6, pad_loss_factor=0.25, sleeper_mass_kg_per_m=162.0 / 0.6,
                                ballast_n_per_m2=60e6 / 0.6, ballast_loss_factor=1.0)
-"""Pad lateral (also longitudinal) 13 MN/m, ballast 60 MN/m per support at 0.6 m (physics.md section 11)."""
+"""Pad lateral (also longitudinal) 13 MN/m, ballast 60 MN/m per support at 0.6 m (docs/theory/track.md#equivalent-track)."""
 
 
 def foundation_stiffness(support: Support, omega) -> np.ndarray:
@@ -107,7 +107,7 @@ def timoshenko_wavenumbers(beam: Beam, support: Support | None, f_hz) -> tuple[n
 
 
 def _waves(beam: Beam, support: Support | None, f_hz):
-    """kGA, EI, the two wavenumbers and d_j = rho I w^2 - kGA - EI k_j^2 (physics.md section 12)."""
+    """kGA, EI, the two wavenumbers and d_j = rho I w^2 - kGA - EI k_j^2 (docs/theory/track.md#beam-models)."""
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
     E, kGA, _, rI = _parts(beam)
     EI = E * beam.I_m4
@@ -125,7 +125,7 @@ def timoshenko_receptance(beam: Beam, support: Support | None, f_hz) -> tuple[np
 
 
 def timoshenko_transfer_receptance(beam: Beam, support: Support | None, f_hz, x_m: float) -> np.ndarray:
-    """Deflection at distance x_m (m) per point force at 0, m/N (physics.md section 12)."""
+    """Deflection at distance x_m (m) per point force at 0, m/N (docs/theory/track.md#beam-models)."""
     kGA, EI, k1, k2, d1, d2 = _waves(beam, support, f_hz)
     A1 = -1j * d1 / (2 * kGA * k1 * (d1 - d2))
     A2 = 1j * d2 / (2 * kGA * k2 * (d1 - d2))

@@ -1,4 +1,4 @@
-"""Hertz normal contact with coefficients from complete elliptic integrals (physics.md section 6).
+"""Hertz normal contact with coefficients from complete elliptic integrals (docs/theory/contact.md#hertz).
 
 SI units: radii in metres (convex positive, concave negative, ``math.inf`` for flat), load in N,
 moduli in Pa. Identical elastic materials for wheel and rail.
@@ -89,7 +89,7 @@ def hertz_contact(
     E: float = 2.1e11,
     nu: float = 0.3,
 ) -> HertzContact:
-    """Hertz contact of wheel and rail (physics.md section 6)."""
+    """Hertz contact of wheel and rail (docs/theory/contact.md#hertz)."""
     if not normal_load_n > 0:
         raise InputError(f"normal_load_n = {normal_load_n!r} must be a positive compressive load in N.")
     for name, r in (("wheel_rolling_radius_m", wheel_rolling_radius_m), ("rail_transverse_radius_m", rail_transverse_radius_m)):

@@ -3,7 +3,7 @@
 One wheel may touch the rail at several points (tread and flange; flange back on a check
 rail). Each :class:`ContactPoint` carries its own position (offset from the nominal tread
 point, metres, nominal contact frame), contact angle, Hertz stiffness, normal load and the
-steady adhesion coefficients with their derivatives, in the frame of physics.md section 0:
+steady adhesion coefficients with their derivatives, in the frame of docs/theory/conventions.md#frame:
 directions 1 (longitudinal), 2 (lateral), 6 (spin; mu_6 = M_6 / N in metres) and the normal 3.
 The solvers sum over a sequence of these; one contact is the special case of a 1-sequence.
 """
@@ -37,7 +37,7 @@ class ContactPoint:
     offset_m
         (l1, l2, l3) from the nominal contact point, metres, nominal contact frame.
     contact_angle_deg
-        Rotation of the contact frame about e1, degrees (physics.md section 5 signs).
+        Rotation of the contact frame about e1, degrees (docs/theory/mobility.md#contact-point signs).
     k_hertz_n_per_m
         Linearised normal contact stiffness, N/m.
     normal_load_n
@@ -79,7 +79,7 @@ class ContactPoint:
 
     @property
     def r(self) -> np.ndarray:
-        """r_i = mu_i + N0 d mu_i / dN (physics.md section 9), shape (3,)."""
+        """r_i = mu_i + N0 d mu_i / dN (docs/theory/squeal.md#frequency-domain), shape (3,)."""
         return np.asarray(self.mu) + self.normal_load_n * np.asarray(self.dmu_dN)
 
     def outputs(self, directions: Sequence[int] = (1, 2, 3, 6)) -> tuple[str, ...]:
@@ -107,7 +107,7 @@ def linearise_law(law: Callable[[np.ndarray, float], np.ndarray], gamma0, normal
     """Central-difference linearisation of any creep law ``law(gamma (3,), N) -> mu (3,)``.
 
     Returns (mu, dmu_dgamma (3, 3), dmu_dN (3,)). The step is ``rel_step`` times the largest
-    creepage (at least 1e-7), as physics.md section 7 advises for FASTSIM.
+    creepage (at least 1e-7), as docs/theory/contact.md#creep advises for FASTSIM.
     """
     g0 = np.asarray(gamma0, dtype=float)
     h = max(rel_step * np.max(np.abs(g0[:2])), 1e-7)
@@ -125,7 +125,7 @@ def linearise_law(law: Callable[[np.ndarray, float], np.ndarray], gamma0, normal
 def vj_huang_contact(gamma2: float, creep: CreepContact, *, k_hertz_n_per_m: float, speed_m_s: float,
                      lambda_f: float = 0.0, kappa: float = 0.005, **geometry) -> ContactPoint:
     """A contact in pure lateral creepage ``gamma2`` with Vermeulen-Johnson times Huang's falling
-    factor (analytic slope; load sensitivity of the VJ part, physics.md section 7)."""
+    factor (analytic slope; load sensitivity of the VJ part, docs/theory/contact.md#creep)."""
     mu2, slope = huang_creep(gamma2, creep, lambda_f, kappa)
     _, _, dmu_dN = vermeulen_johnson(0.0, gamma2, creep)
     tau, _ = huang_falling(gamma2, lambda_f, kappa)
@@ -137,7 +137,7 @@ def vj_huang_contact(gamma2: float, creep: CreepContact, *, k_hertz_n_per_m: flo
 
 
 def tangential_matrices(contact: ContactPoint) -> tuple[np.ndarray, np.ndarray]:
-    """Contact stiffness and damping in directions (1, 2, 3, 6), physics.md section 16.
+    """Contact stiffness and damping in directions (1, 2, 3, 6), docs/theory/squeal.md#cea.
 
     ``F = Kc du + Cc du'`` with ``du = u_wheel - u_rail``: ``Kc[:, 3] = k_H (r1, r2, 1, r6)``,
     ``Cc[i, j] = -N0 / V0 d mu_i / d gamma_j`` on the tangential rows and columns.

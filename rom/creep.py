@@ -1,6 +1,6 @@
-"""Creep-force laws and their derivatives (physics.md section 7), one contact, SI units.
+"""Creep-force laws and their derivatives (docs/theory/contact.md#creep), one contact, SI units.
 
-Sign convention (physics.md section 0): creepage gamma is rail minus wheel over V0; the
+Sign convention (docs/theory/conventions.md#frame): creepage gamma is rail minus wheel over V0; the
 adhesion coefficient mu = F / N on the rail is odd in gamma with the opposite sign, so
 d mu / d gamma is even (< 0 in micro-slip, > 0 on a falling branch).
 """
@@ -105,8 +105,7 @@ def huang_falling(gamma, lambda_f: float, kappa: float):
 
 
 def huang_creep(gamma, contact: CreepContact, lambda_f: float, kappa: float):
-    """Lateral adhesion coefficient with falling friction, |mu| = tau(gamma) mu0 f(Gamma) (physics.md
-    section 7, Gamma normalised by the constant mu0). Returns (mu, d mu / d gamma)."""
+    """Lateral adhesion coefficient with falling friction, |mu| = tau(gamma) mu0 f(Gamma) (docs/theory/contact.md#creep, Gamma normalised by the constant mu0). Returns (mu, d mu / d gamma)."""
     g = np.asarray(gamma, dtype=float)
     mu_vj, jac, _ = vermeulen_johnson(np.zeros_like(g), g, contact)
     tau, dtau = huang_falling(g, lambda_f, kappa)
@@ -149,7 +148,7 @@ def vj_huang_law(contact: CreepContact, lambda_f: float = 0.0, kappa: float = 0.
 
 def polach_law(contact: CreepContact, speed_m_s: float, *, A: float = 0.4, B_s_per_m: float = 0.6, k_A: float = 1.0,
                k_S: float = 0.4):
-    """Polach's creep force (physics.md section 7, no spin) with his falling friction limit
+    """Polach's creep force (docs/theory/contact.md#creep, no spin) with his falling friction limit
     mu(w) = mu0 ((1 - A) exp(-B w) + A), w = V0 |gamma|, as ``law(gamma (3,), N) -> mu (3,)``:
 
         F = 2 N mu / pi [k_A eps / (1 + (k_A eps)^2) + atan(k_S eps)],

@@ -1,4 +1,4 @@
-"""Kalker's FASTSIM with spin (physics.md section 7), vectorised over the strips, SI units.
+"""Kalker's FASTSIM with spin (docs/theory/contact.md#creep), vectorised over the strips, SI units.
 
 The contact patch (semi-axes a along the rolling direction, b lateral, metres) is cut into
 ``ny`` strips; on each, tractions are marched from the leading edge x = a(y) with the
@@ -73,7 +73,7 @@ def fastsim_law(contact: CreepContact, nx: int = 30, ny: int = 20, lambda_f: flo
     """A creep law ``law(gamma (3,), N) -> mu (mu1, mu2, mu6)`` from FASTSIM, with the patch scaled
     by Hertz (a, b ~ N^(1/3)) for loads other than ``contact.normal_load_n``; mu6 = M6 / N (m).
     With ``lambda_f`` > 0 the creep curve is multiplied by Huang's falling factor of the total
-    creepage (physics.md section 7)."""
+    creepage (docs/theory/contact.md#creep)."""
     from dataclasses import replace
 
     def law(gamma, normal_load_n):

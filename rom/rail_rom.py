@@ -1,4 +1,4 @@
-"""Rail reduced-order models: equivalent modal track fitted to a rail mobility (physics.md section 11).
+"""Rail reduced-order models: equivalent modal track fitted to a rail mobility (docs/theory/track.md#equivalent-track).
 
 Per direction, ``Y(w) = sum_k i w phi_k^2 / (w_k^2 - w^2 + 2 i zeta_k w w_k)`` (mass-normalised
 phi_k, kg^-1/2 or (kg m^2)^-1/2 for spin) plus an over-damped extra mode at ``extra_hz`` that
@@ -48,7 +48,7 @@ DING_TRACK_MODES: Mapping[str, RailModes] = {
     "1": RailModes((90.0, 20e3), (0.03, 5.46), (0.29, 66.11)),
     "6": RailModes((95.0, 20e3), (0.24, 40.0), (0.40, 20.0)),
 }
-"""Ding (2018) Tables 4-3 to 4-6: UIC60, concrete sleepers, soft pad (physics.md section 11)."""
+"""Ding (2018) Tables 4-3 to 4-6: UIC60, concrete sleepers, soft pad (docs/theory/track.md#equivalent-track)."""
 
 
 def modal_mobility(f_hz, f_n, phi, zeta) -> np.ndarray:
@@ -191,7 +191,7 @@ def track_rom(modes: Mapping[str, RailModes] = DING_TRACK_MODES) -> ModalModel:
 
 def fractional_parameters(f_hz, Y, f0_hz: float) -> tuple[float, float]:
     """(Y0, alpha) of the fractional mobility Y0 (i w / w0)^alpha matched to ``Y`` at ``f0_hz``:
-    Y0 = |Y(f0)| and alpha = 2 arg Y(f0) / pi (physics.md section 15)."""
+    Y0 = |Y(f0)| and alpha = 2 arg Y(f0) / pi (docs/theory/squeal.md#reduced)."""
     f = np.asarray(f_hz, dtype=float)
     Yc = np.asarray(Y, dtype=complex)
     y0 = np.interp(f0_hz, f, Yc.real) + 1j * np.interp(f0_hz, f, Yc.imag)

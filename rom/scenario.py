@@ -2,7 +2,7 @@
 point's geometry, load, Hertz stiffness and steady creepage (SI units), with their checks and
 the linearisation of the chosen creep law into a :class:`~femodal.rom.contacts.ContactPoint`.
 
-The defaults are Ding's (2018) reference input set (physics.md section 9): 62 kN, a = 6.1 mm,
+The defaults are Ding's (2018) reference input set (docs/theory/squeal.md#frequency-domain): 62 kN, a = 6.1 mm,
 b = 4.1 mm, k_H = 1.12e9 N/m, contact angle -1.5 degrees, lateral creepage -0.025, mu0 = 0.3,
 Huang lambda_f = 0.1, kappa = 0.005.
 """

@@ -1,4 +1,4 @@
-"""Second-order modal models and their state-space form (physics.md section 10), SI units.
+"""Second-order modal models and their state-space form (docs/theory/squeal.md#time-domain), SI units.
 
 A :class:`ModalModel` is ``q'' + C q' + K q = Phi^T f``, ``u = Phi q`` in mass-normalised
 modal coordinates: a wheel (standing or rolling), a fitted rail, or any other body seen at
@@ -159,7 +159,7 @@ def modal_model(f_hz, damping_ratio, shapes, outputs: Sequence[str], mode_labels
     """A standing modal model from frequencies (Hz), viscous damping ratios and output shapes.
 
     ``shapes`` has shape (n_outputs, n_modes); with ``modal_mass_kg`` given, columns are divided
-    by sqrt(m_n) so that the model is mass-normalised (physics.md section 10).
+    by sqrt(m_n) so that the model is mass-normalised (docs/theory/squeal.md#time-domain).
     """
     wn = 2 * np.pi * np.asarray(f_hz, dtype=float)
     zeta = np.broadcast_to(np.asarray(damping_ratio, dtype=float), wn.shape)

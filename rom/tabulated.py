@@ -4,7 +4,7 @@ Each mode has a frequency (Hz), a viscous damping ratio, a modal mass (kg) and, 
 point, its shape components in contact directions 1, 2, 3 (translations) and 4, 5, 6 (rotations;
 6 is spin), in the nominal contact frame of the wheel (the squeal solvers turn them to each
 contact's angle). A table describes one wheel side: ``side`` says which, and :func:`mirror_side`
-converts a table to the other side (physics.md section 1: directions 1, 2, 4 and 5 change sign).
+converts a table to the other side (docs/theory/conventions.md#directions: directions 1, 2, 4 and 5 change sign).
 """
 
 from __future__ import annotations

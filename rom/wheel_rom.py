@@ -1,4 +1,4 @@
-"""Wheel reduced-order model from a femodal modal basis (physics.md sections 3, 4, 10).
+"""Wheel reduced-order model from a femodal modal basis (docs/theory/mobility.md#standing, 10).
 
 Modes are kept by band and by participation at the contact points; each n >= 1 pair gives
 two coordinates, the standing waves seen from the contact point with shapes psi_I and psi_II.
@@ -36,7 +36,7 @@ _J = np.array([[0.0, 1.0], [-1.0, 0.0]])
 @dataclass(frozen=True, kw_only=True)
 class ContactGeometry:
     """Where a wheel is observed: output prefix, offset (l1, l2, l3) in metres from the nominal
-    contact point (nominal contact frame) and contact angle in degrees (physics.md section 5);
+    contact point (nominal contact frame) and contact angle in degrees (docs/theory/mobility.md#contact-point);
     or, with ``point_rz``, the shapes at that point (r, z) of the section's boundary
     (:func:`femodal.boundary.boundary_psi`), the offset then from that point."""
 

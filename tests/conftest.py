@@ -1,9 +1,45 @@
-"""Shared fixtures: the example wheel solved once per test session, and files made from it."""
+"""Shared fixtures: the example wheel solved once per test session, and files made from it; and
+the validation record (``validation``), from which the docs' validation page is built."""
+
+import json
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import femodal as fm
+
+VALIDATION_FILE = Path(__file__).resolve().parents[1] / "build" / "validation.json"
+_RECORDS: dict[tuple[str, str], dict] = {}
+
+
+@pytest.fixture
+def validation():
+    """``validation(case, quantity, reference, measured, tolerance, source)``: record one published
+    comparison (case: the section anchor of docs/validation.md); returns the relative deviation.
+    ``tolerance`` is relative unless given as a string (e.g. ``"0.02 abs"``)."""
+    def record(case: str, quantity: str, reference: float, measured: float, tolerance, source: str) -> float:
+        deviation = float(measured) / float(reference) - 1 if reference else float(measured)
+        if isinstance(tolerance, str):
+            text, ok = tolerance, None
+        else:
+            text, ok = f"{100 * tolerance:g} %", abs(deviation) <= tolerance
+        _RECORDS[(case, quantity)] = {"case": case, "quantity": quantity, "reference": float(reference), "measured": float(measured),
+                                      "deviation": f"{100 * deviation:+.2f} %" if reference else f"{deviation:+.3g}",
+                                      "tolerance": text, "within": ok, "source": source}
+        return deviation
+    return record
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """Merge this run's records into build/validation.json (a partial run keeps the others)."""
+    if not _RECORDS:
+        return
+    old = json.loads(VALIDATION_FILE.read_text()) if VALIDATION_FILE.exists() else []
+    merged = {(r["case"], r["quantity"]): r for r in old}
+    merged.update(_RECORDS)
+    VALIDATION_FILE.parent.mkdir(exist_ok=True)
+    VALIDATION_FILE.write_text(json.dumps(sorted(merged.values(), key=lambda r: (r["case"], r["quantity"])), indent=1))
 
 
 @pytest.fixture(scope="session")

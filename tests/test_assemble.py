@@ -1,4 +1,4 @@
-"""Invariants of the harmonic operators (physics.md section 2)."""
+"""Invariants of the harmonic operators (docs/theory/harmonic-fe.md#formulation)."""
 
 import numpy as np
 import pytest

@@ -29,7 +29,7 @@ def test_offset_adds_beta_cross_l(offset, psi):
 
 
 def test_lateral_offset_changes_only_the_normal_component():
-    # physics.md section 5: a lateral offset l2 gives du3 = beta4 l2 and leaves u2 unchanged
+    # docs/theory/mobility.md#contact-point: a lateral offset l2 gives du3 = beta4 l2 and leaves u2 unchanged
     psi = np.array([0.0, 0.0, 0.0, 2.0, 0.0, 0.0])
     moved = contact_transform((0.0, 0.01, 0.0), 0.0) @ psi
     np.testing.assert_allclose(moved[:3], [0.0, 0.0, 0.02])
@@ -48,7 +48,7 @@ def free_ops(example_section, example_mesh):
 
 @pytest.mark.parametrize("method", ["fit", "curl"])
 def test_rotations_of_rigid_rocking(free_ops, example_basis, method):
-    """n = 1 rocking U_r = z, U_t = -z, U_z = -r has beta_t = beta_r = 1, beta_z = 0 (physics.md section 2)."""
+    """n = 1 rocking U_r = z, U_t = -z, U_z = -r has beta_t = beta_r = 1, beta_z = 0 (docs/theory/harmonic-fe.md#formulation)."""
     r, z = free_ops.basis.mesh.doflocs
     u = np.zeros(free_ops.basis.N)
     for dofs, f in zip(free_ops.component_dofs, (z, -z, -r)):

@@ -65,7 +65,7 @@ def test_standing_wheel_has_no_type_I_II_cross_terms(example_basis):
 def test_doublets_are_the_poles_of_the_rolling_pair(f, n, speed, radius):
     """doublet_frequencies against an independent route: the eigenvalues of the rolling pair's
     equations (coordinates w = p_I - i p_II seen from the travelling contact, gyroscopic 2 n Omega J
-    and (n Omega)^2 terms, physics.md section 4) in first-order form, undamped."""
+    and (n Omega)^2 terms, docs/theory/mobility.md#rolling) in first-order form, undamped."""
     from femodal.rom.statespace import first_order_matrix
 
     wn, n_omega = 2 * np.pi * f, n * speed / radius
@@ -76,9 +76,11 @@ def test_doublets_are_the_poles_of_the_rolling_pair(f, n, speed, radius):
     np.testing.assert_allclose(poles, np.sort(np.abs([lo, hi])), rtol=1e-9)  # lo < 0 once n Omega > omega
 
 
-def test_published_doublet():
-    # validation.md section 4: r0 = 0.42 m, 10 m/s, (4,0) at 1976.2 Hz -> 1961 and 1991 Hz
+def test_published_doublet(validation):
+    # docs/validation.md#rolling-doublets: r0 = 0.42 m, 10 m/s, (4,0) at 1976.2 Hz -> 1961 and 1991 Hz
     lo, hi = doublet_frequencies(1976.2, 4, 10.0, 0.42)
+    validation("rolling-doublets", "(4,0) backward doublet [Hz]", 1961.0, lo, "0.1 Hz abs", "Thompson (2009), Ding (2018)")
+    validation("rolling-doublets", "(4,0) forward doublet [Hz]", 1991.4, hi, "0.1 Hz abs", "Thompson (2009), Ding (2018)")
     assert lo == pytest.approx(1961.0, abs=0.1) and hi == pytest.approx(1991.4, abs=0.1)
 
 
@@ -103,7 +105,7 @@ def test_rolling_reduces_to_standing_at_zero_speed_and_is_not_reciprocal(example
     np.testing.assert_allclose(mobility(example_basis, f, speed_m_s=1e-12), standing, rtol=1e-6, atol=1e-9 * np.abs(standing).max())
     Yr = mobility(example_basis, f, speed_m_s=15.0)
     Yl = mobility(example_basis, f, speed_m_s=-15.0)
-    # physics.md section 4: Y_jk(Omega) = Y_kj(-Omega); cross terms differ from their transpose
+    # docs/theory/mobility.md#rolling: Y_jk(Omega) = Y_kj(-Omega); cross terms differ from their transpose
     np.testing.assert_allclose(Yr, np.swapaxes(Yl, 1, 2), atol=1e-12 * np.abs(Yr).max())
     assert np.abs(Yr - np.swapaxes(Yr, 1, 2)).max() > 1e-6 * np.abs(Yr).max()
 

@@ -20,9 +20,12 @@ from femodal.rail import (
 from reference_helpers import RAIL_PAD as PAD
 
 
-def test_60e1_section_properties_match_en_13674(on_pads):
+def test_60e1_section_properties_match_en_13674(on_pads, validation):
     """EN 13674-1 values within 1 % (the outline is simplified by 0.2 mm for meshing)."""
     p = on_pads.properties
+    for name, ref, got in (("area [m^2]", 76.70e-4, p.area_m2), ("I_yy [m^4]", 3038.3e-8, p.I_yy_m4),
+                           ("I_zz [m^4]", 512.3e-8, p.I_zz_m4), ("mass [kg/m]", 60.21, p.mass_per_length_kg_m)):
+        validation("rail-60e1", name, ref, got, 0.01, "EN 13674-1, 60E1")
     assert p.area_m2 == pytest.approx(76.70e-4, rel=0.01)
     assert p.I_yy_m4 == pytest.approx(3038.3e-8, rel=0.01)
     assert p.I_zz_m4 == pytest.approx(512.3e-8, rel=0.01)
@@ -126,7 +129,7 @@ def test_60e1_shear_centre_and_torsion_constant_cross_check(on_pads):
 def test_lateral_pad_stiffness_option():
     """With a lateral stiffness the layer's Poisson's ratio is set so that the FE layer has both the
     vertical and the lateral stiffness; the lateral cut-on rises from 65 Hz towards the published
-    ~70 Hz with the 13 MN/m per pad of physics.md section 11."""
+    ~70 Hz with the 13 MN/m per pad of docs/theory/track.md#equivalent-track."""
     from femodal.materials import Material
     from femodal.rail.section import _layer_reaction, build_rail_section, calibrate_pad
 

@@ -37,7 +37,7 @@ def _peaks_hz(result, point, i, j, contact=False):
     ("A", "vertical", 270.0, 0.05), ("A", "vertical", 5400.0, 0.10),
 ])
 def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result, where, component, published_hz, rel):
-    """physics.md section 13 (Ding 2018, ch. 7, UIC60 on 100 MN/m pads): vertical at the head centre A
+    """docs/theory/rail-waveguide.md#formulation (Ding 2018, ch. 7, UIC60 on 100 MN/m pads): vertical at the head centre A
     peaks at about 270 Hz and 5.4 kHz (foot flapping); lateral at B (18.5 mm off centre, contact
     angle 3.5 degrees) at about 70, 220, 1360 and 3910 Hz. Found: 265, 5159; 70, 205, 1361, 3928 Hz.
     5 % for the rail's own waves, 10 % for the pad rocking peak and foot flapping, which depend on
@@ -49,8 +49,7 @@ def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result
 def test_off_centre_point_sees_the_lateral_waves(example_result):
     """At the head centre the vertical-lateral cross mobility vanishes by symmetry (the symmetric
     rail is meshed mirror-symmetrically: below 1e-4 of the vertical point mobility, 5e-6 found) and
-    the vertical mobility shows no web bending; 18.5 mm off centre both appear (physics.md section
-    13: 'the off-centre vertical mobility also shows lateral cut-ons')."""
+    the vertical mobility shows no web bending; 18.5 mm off centre both appear (docs/theory/rail-waveguide.md#formulation: 'the off-centre vertical mobility also shows lateral cut-ons')."""
     Y = example_result.mobility
     assert np.abs(Y[0, :, 1, 2]).max() < 1e-4 * np.abs(Y[0, :, 2, 2]).max()
     assert np.abs(Y[1, :, 1, 2]).max() > 0.3 * np.abs(Y[1, :, 2, 2]).max()

@@ -36,7 +36,7 @@ def test_vertical_cut_on_is_rail_mass_on_pad_stiffness(on_pads):
     assert vertical == pytest.approx(expected, rel=0.03)
 
 def test_web_bending_and_foot_flapping_cut_ons(on_pads):
-    """physics.md section 13 (Ding 2018): web bending near 1.36 and 3.91 kHz, foot flapping near 5.4 kHz."""
+    """docs/theory/rail-waveguide.md#formulation (Ding 2018): web bending near 1.36 and 3.91 kHz, foot flapping near 5.4 kHz."""
     f, shapes = section_cut_ons(on_pads.operators, 6000.0)
     labels = label_shapes(on_pads.operators, shapes.astype(complex), on_pads.rail_nodes, on_pads.outline)
     web = [fi for fi, l in zip(f, labels) if l == "web bending"]
@@ -144,7 +144,7 @@ def test_transfer_receptance_is_reciprocal(on_pads):
 
 @pytest.mark.slow  # dense reference solution: run by .ci/run's second step and `pytest -m slow`
 def test_residue_sum_of_all_waves_equals_the_fourier_integral():
-    """The wave superposition (physics.md section 13) against the 2.5D Fourier integral: all waves of
+    """The wave superposition (docs/theory/rail-waveguide.md#formulation) against the 2.5D Fourier integral: all waves of
     the full model (dense) within 5 % (0.5 % found), and all waves of a reduced model with the
     denser near-field set a nodal force needs within 1 %."""
     model = build_rail_model(RailSpec(pad=PAD), COARSE)
@@ -203,7 +203,7 @@ def test_kappa_squared_pencil_has_the_companion_waves():
 
 def test_safe_and_timoshenko_agree_between_300_hz_and_1500_hz():
     """Vertical point mobility at the head centre within 2 dB of the Timoshenko beam on the same
-    pad (one layer) and on the two-layer track of physics.md section 12 (sleepers decouple above ~300 Hz)."""
+    pad (one layer) and on the two-layer track of docs/theory/track.md#beam-models (sleepers decouple above ~300 Hz)."""
     from femodal.rail import all_waves, patch_loads, reduce_waveguide
     from femodal.track import (
         DING_VERTICAL_SUPPORT,

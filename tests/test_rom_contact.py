@@ -1,4 +1,4 @@
-"""Hertz contact (rom/contact.py) against physics.md section 6 and the closed form for spheres."""
+"""Hertz contact (rom/contact.py) against docs/theory/contact.md#hertz and the closed form for spheres."""
 
 
 import pytest
@@ -12,7 +12,7 @@ from femodal.rom.contact import (
     tangential_stiffness_factor,
 )
 
-# physics.md section 6 check table: 62 kN, E = 210 GPa, nu = 0.3, R_w = 0.42 m, conical tread, straight rail
+# docs/theory/contact.md#hertz check table: 62 kN, E = 210 GPa, nu = 0.3, R_w = 0.42 m, conical tread, straight rail
 TABLE = [  # R_rt, a mm, b mm, g, sigma1, sigma2, xi, k_H
     (0.30, 5.84, 4.67, 1.25, 1.122, 0.897, 1.988, 1.21e9),
     (0.23, 6.08, 4.07, 1.49, 1.234, 0.827, 1.961, 1.16e9),
@@ -22,9 +22,13 @@ TABLE = [  # R_rt, a mm, b mm, g, sigma1, sigma2, xi, k_H
 
 
 @pytest.mark.parametrize("row", TABLE)
-def test_check_table(row):
+def test_check_table(row, validation):
     R_rt, a, b, g, s1, s2, xi, k = row
     c = hertz_contact(62e3, 0.42, R_rt)
+    source = "Hertz check table (62 kN, R_w = 0.42 m), after Thompson (2009)"
+    validation("hertz-contact", f"a [mm], R_rt = {R_rt} m", a, c.a_m * 1e3, "0.01 mm abs", source)
+    validation("hertz-contact", f"b [mm], R_rt = {R_rt} m", b, c.b_m * 1e3, "0.01 mm abs", source)
+    validation("hertz-contact", f"k_H [N/m], R_rt = {R_rt} m", k, c.normal_stiffness_n_per_m, 0.01, source)
     # the table is printed to 3 significant figures
     assert c.a_m * 1e3 == pytest.approx(a, abs=0.01) and c.b_m * 1e3 == pytest.approx(b, abs=0.01)
     assert c.a_m / c.b_m == pytest.approx(g, abs=0.01)
@@ -40,7 +44,7 @@ def test_tangential_factors_of_the_table():
 
 
 def test_published_stiffness_is_plausible():
-    """validation.md section 5: about 1.12e9 N/m at 62 kN (+-5 %; the source's a, b and k_H disagree)."""
+    """docs/validation.md#hertz-contact: about 1.12e9 N/m at 62 kN (+-5 %; the source's a, b and k_H disagree)."""
     assert hertz_contact(62e3, 0.42, 0.18).normal_stiffness_n_per_m == pytest.approx(1.12e9, rel=0.05)
 
 

@@ -1,4 +1,4 @@
-"""Creep-force laws (rom/creep.py) against physics.md section 7."""
+"""Creep-force laws (rom/creep.py) against docs/theory/contact.md#creep."""
 
 import numpy as np
 import pytest
@@ -31,7 +31,7 @@ def test_vj_initial_slope_is_kalker_and_saturation_creepage():
     _, jac, _ = vermeulen_johnson(0.0, 1e-9, D1)
     assert jac[1, 1] == pytest.approx(-D1.G * D1.a_m * D1.b_m * D1.C22 / D1.normal_load_n, rel=1e-6)
     gamma_sat = 3 * D1.mu0 * D1.normal_load_n / (D1.G * D1.a_m * D1.b_m * D1.C22)
-    assert gamma_sat == pytest.approx(0.0099, abs=1e-4)  # physics.md: 0.0099 for set D1
+    assert gamma_sat == pytest.approx(0.0099, abs=1e-4)  # docs/validation.md: 0.0099 for set D1
     mu, jac, _ = vermeulen_johnson(0.0, 1.2 * gamma_sat, D1)
     assert mu[1] == pytest.approx(-D1.mu0) and abs(jac[1, 1]) < 1e-10  # zero up to rounding
 
@@ -60,7 +60,7 @@ def test_vj_is_odd_opposes_creepage_and_derivatives_match_finite_differences(g1,
 
 
 def test_huang_slope_turning_point():
-    """physics.md section 7: lambda_f = 0.7, kappa = 0.005, set D1 at 42 kN peak at gamma_c = 0.004."""
+    """docs/theory/contact.md#creep: lambda_f = 0.7, kappa = 0.005, set D1 at 42 kN peak at gamma_c = 0.004."""
     from dataclasses import replace
 
     contact = replace(D1, normal_load_n=42e3)

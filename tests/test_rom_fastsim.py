@@ -1,4 +1,4 @@
-"""FASTSIM against Kalker's linear theory, full slip and Vermeulen-Johnson (physics.md section 7)."""
+"""FASTSIM against Kalker's linear theory, full slip and Vermeulen-Johnson (docs/theory/contact.md#creep)."""
 
 import numpy as np
 import pytest

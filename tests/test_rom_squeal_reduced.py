@@ -1,4 +1,4 @@
-"""Reduced wheel-rail model (physics.md section 15) and its cross-checks."""
+"""Reduced wheel-rail model (docs/theory/squeal.md#reduced) and its cross-checks."""
 
 import numpy as np
 import pytest
@@ -19,7 +19,7 @@ from femodal.rom.statespace import modal_model
 THETA = np.deg2rad(30.0)
 WHEEL = equivalent_wheel(2000.0, 1.0, np.cos(THETA) / 10, np.sin(THETA) / 10, 1e-3)
 K_H = 1.12e9
-Y_RAIL = 4e-6  # |Y_r| at 2 kHz, s/kg (physics.md section 12 check values)
+Y_RAIL = 4e-6  # |Y_r| at 2 kHz, s/kg (docs/theory/track.md#beam-models check values)
 MU = np.linspace(-1.5, 1.5, 301)
 
 

@@ -1,4 +1,4 @@
-"""Two-mode model (physics.md section 14) and single-mode falling friction (section 8)."""
+"""Two-mode model (docs/theory/squeal.md#two-mode) and single-mode falling friction (section 8)."""
 
 import numpy as np
 import pytest
@@ -73,7 +73,7 @@ def test_flutter_frequency_lies_between_the_natural_frequencies(model):
 
 def test_single_mode_threshold_both_sides():
     """One mode with falling friction is unstable exactly when its damping is below the friction-induced
-    negative damping (physics.md section 8)."""
+    negative damping (docs/theory/squeal.md#falling-friction)."""
     mode = WheelMode(f_hz=1102.0, modal_mass=1.0, lateral=1 / np.sqrt(78.0), vertical=0.0, damping=1e-3)
     m = TwoModeModel((mode,), K_H, normal_load_n=42e3, speed_m_s=10.0)
     crit = critical_slope(1102.0, 1e-3, 1 / np.sqrt(78.0), 42e3, 10.0)
@@ -82,8 +82,11 @@ def test_single_mode_threshold_both_sides():
     assert not m.is_unstable(np.linspace(-1, 1, 101), 0.0).any()  # constant friction: never
 
 
-def test_ding_single_mode_check_values():
-    """Class 158, 78 kg at 1102 Hz, N0 = 42 kN, V0 = 10 m/s: slope 8.49 -> zeta_min 0.033 (physics.md section 8)."""
+def test_ding_single_mode_check_values(validation):
+    """Class 158, 78 kg at 1102 Hz, N0 = 42 kN, V0 = 10 m/s: slope 8.49 -> zeta_min 0.033 (docs/theory/squeal.md#falling-friction)."""
+    for slope, ref in ((8.49, 0.033), (11.5, 0.045)):
+        validation("squeal-models", f"single-mode minimum damping, slope {slope}", ref, min_damping_ratio(slope, 1102.0, 78.0, 42e3, 10.0),
+                   "5e-4 abs", "Ding (2018), Class 158 wheel mode at 1102 Hz")
     assert min_damping_ratio(8.49, 1102.0, 78.0, 42e3, 10.0) == pytest.approx(0.033, abs=5e-4)
     assert min_damping_ratio(11.5, 1102.0, 78.0, 42e3, 10.0) == pytest.approx(0.045, abs=5e-4)
 

@@ -100,12 +100,14 @@ def s1002_table():
     return contact_table(_s1002_pair(), np.linspace(-0.01, 0.01, 401))
 
 
-def test_s1002_on_60e1_flange_contact_onset(s1002_table):
+def test_s1002_on_60e1_flange_contact_onset(s1002_table, validation):
     """S1002 on 60E1 at 1:40, 1435/1360: the flange root meets the gauge corner at a shift of
     about 6.2 mm (the flangeway clearance of the nominal pair is about 7 mm); the contact angle
     jumps from tread values (below 5 degrees) to the flange (above 60 degrees), and a two-point
     state (tread + flange) is reported at the onset."""
     right, left = flange_onset(s1002_table, "right"), flange_onset(s1002_table, "left")
+    validation("contact-geometry", "S1002 / 60E1 1:40 flange contact onset [mm]", 6.25, 1e3 * right, "5-7.5 mm",
+               "Manchester benchmark profiles (MBench S1002 / UIC60), Shackleton & Iwnicki (2008)")
     assert right == pytest.approx(-left, abs=1e-12) and 0.005 < right < 0.0075
     k = int(np.searchsorted(s1002_table.y_m, right - 1e-12))
     at, before = s1002_table.contacts[k], s1002_table.contacts[k - 1]

@@ -1,4 +1,4 @@
-"""Analytical track models against the computed check values of physics.md section 12."""
+"""Analytical track models against the computed check values of docs/theory/track.md#beam-models."""
 
 import dataclasses
 
@@ -20,25 +20,29 @@ from femodal.track import (
 )
 
 
-def test_two_layer_vertical_mobility_check_values():
+def test_two_layer_vertical_mobility_check_values(validation):
     for f, magnitude, phase in ((500.0, 7.8e-6, -32.0), (1000.0, 4.7e-6, -26.0), (2000.0, 3.8e-6, -14.0)):
         alpha, _ = timoshenko_receptance(DING_VERTICAL_BEAM, DING_VERTICAL_SUPPORT, f)
         Y = point_mobility(alpha, f)[0]
+        validation("track-models", f"|Y_33| at {f:g} Hz [m/(s N)]", magnitude, abs(Y), 0.02, "Ding (2018), two-layer Timoshenko track")
         assert abs(Y) == pytest.approx(magnitude, rel=0.02)  # two-digit check values
         assert np.angle(Y, deg=True) == pytest.approx(phase, abs=1.0)
 
 
-def test_two_layer_peaks_and_static_stiffness():
+def test_two_layer_peaks_and_static_stiffness(validation):
     f = np.linspace(20, 1000, 20000)
     alpha, _ = timoshenko_receptance(DING_VERTICAL_BEAM, DING_VERTICAL_SUPPORT, f)
     peaks, _ = find_peaks(np.abs(point_mobility(alpha, f)))
     np.testing.assert_allclose(f[peaks], [116.0, 307.0], rtol=0.01)
     static, _ = timoshenko_receptance(DING_VERTICAL_BEAM, DING_VERTICAL_SUPPORT, 1e-3)
+    for ref, got in zip((116.0, 307.0), f[peaks]):
+        validation("track-models", f"vertical track resonance near {ref:g} Hz [Hz]", ref, got, 0.01, "Ding (2018), two-layer track")
+    validation("track-models", "static vertical stiffness [N/m]", 118e6, (1 / static[0]).real, 0.01, "Ding (2018)")
     assert (1 / static[0]).real == pytest.approx(118e6, rel=0.01)
 
 
 def test_decay_rates_of_the_check_are_without_rail_damping():
-    # physics.md's 0.83 / 0.25 / 0.11 dB/m follow with no rail loss factor (its table lists 0.02)
+    # the reference's 0.83 / 0.25 / 0.11 dB/m follow with no rail loss factor (its table lists 0.02)
     beam = dataclasses.replace(DING_VERTICAL_BEAM, loss_factor=0.0)
     np.testing.assert_allclose(timoshenko_decay_rate_db_per_m(beam, DING_VERTICAL_SUPPORT, [500.0, 1000.0, 2000.0]),
                                [0.83, 0.25, 0.11], rtol=0.03)
@@ -67,7 +71,7 @@ def test_transfer_receptance_at_zero_is_the_point_receptance():
 
 
 def test_rod_is_a_string_check():
-    # physics.md section 13: D = T k^2 - m w^2 gives U(0) = -i F / (2 k T), impedance 2 sqrt(T m)
+    # docs/theory/rail-waveguide.md#formulation: D = T k^2 - m w^2 gives U(0) = -i F / (2 k T), impedance 2 sqrt(T m)
     T, m, f = 1e8, 60.0, 500.0
     alpha = rod_receptance(T, m, None, f, loss_factor=0.0)[0]
     assert 1 / (2j * np.pi * f * alpha) == pytest.approx(2 * np.sqrt(T * m))

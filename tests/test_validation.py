@@ -9,7 +9,7 @@ from femodal.geometry import rectangle_section
 from femodal.materials import Material
 
 PLATE = Material(name="plate", E=2.1e11, nu=0.3, rho=7850.0)
-# validation.md section 1: lambda^2 = omega a^2 sqrt(rho h / D), clamped inside, free outside
+# docs/validation.md#annular-plate: lambda^2 = omega a^2 sqrt(rho h / D), clamped inside, free outside
 LAMBDA2 = {
     0.1: {0: (4.237, 3.478, 5.623, 12.45), 1: (25.26, 27.67, 36.94, 53.20)},
     0.5: {0: (13.02, 13.29, 14.70, 18.56), 1: (85.03, 86.71, 91.74, 100.2)},
@@ -31,11 +31,13 @@ def plate_parameters(b_over_a: float, size_m: float) -> dict[tuple[int, int], fl
 
 
 @pytest.mark.parametrize("b_over_a", [0.1, 0.5])
-def test_annular_plate_frequency_parameters(b_over_a):
+def test_annular_plate_frequency_parameters(b_over_a, validation):
     """Within 1.5 % (the issue's tolerance; Kirchhoff vs 3D elasticity differs by < 0.5 % here)."""
     found = plate_parameters(b_over_a, size_m=0.01)
     for m in (0, 1):
         for n in range(4):
+            validation("annular-plate", f"b/a = {b_over_a}, lambda^2 of ({n},{m})", LAMBDA2[b_over_a][m][n], found[(n, m)], 0.015,
+                       "Leissa (1969), Blevins (1979): clamped-free annular plate")
             assert found[(n, m)] == pytest.approx(LAMBDA2[b_over_a][m][n], rel=0.015), (n, m)
 
 
@@ -79,7 +81,7 @@ FV41 = Material(name="fv41", E=2e11, nu=0.3, rho=8000.0)
 FV41_HZ = (243.53, 377.41, 394.11, 397.72, 405.28)
 
 
-def test_nafems_fv41_free_thick_cylinder():
+def test_nafems_fv41_free_thick_cylinder(validation):
     """n = 0 axial-radial modes within 0.5 % (commercial quadratic elements: 0.3 %)."""
     section = rectangle_section(1.8, 2.2, -5.0, 5.0, FV41)
     mesh = fm.mesh_section(section, fm.MeshSpec(size_m=0.2, tread_size_m=0.2))
@@ -87,9 +89,11 @@ def test_nafems_fv41_free_thick_cylinder():
     rigid = [i for i in range(basis.n_modes) if basis.f_hz[i] == 0.0]
     assert len(rigid) == 2  # axial translation and rotation about the axis
     axial_radial = [basis.f_hz[i] for i in range(basis.n_modes) if basis.f_hz[i] > 0 and basis.family[i] != "circumferential"]
+    for k, (ref, got) in enumerate(zip(FV41_HZ, axial_radial[:5])):
+        validation("nafems-fv41", f"axial-radial mode {k + 1} [Hz]", ref, got, 0.005, "NAFEMS FV41 (free thick hollow cylinder)")
     np.testing.assert_allclose(axial_radial[:5], FV41_HZ, rtol=0.005)
     torsional = [basis.f_hz[i] for i in range(basis.n_modes) if basis.family[i] == "circumferential"]
-    # torsional family: c_s / (2 L) and c_s / L with c_s = sqrt(G / rho), the 155 / 310 Hz of validation.md
+    # torsional family: c_s / (2 L) and c_s / L with c_s = sqrt(G / rho), the 155 / 310 Hz of docs/validation.md#nafems-fv41
     c_s = np.sqrt(FV41.E / (2 * (1 + FV41.nu)) / FV41.rho)
     np.testing.assert_allclose(torsional[:2], [c_s / 20.0, c_s / 10.0], rtol=1e-3)
 

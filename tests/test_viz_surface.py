@@ -19,7 +19,7 @@ def test_surface_is_watertight_with_pappus_volume(example_basis, n_theta):
     assert mesh.is_watertight
     d = 2 * np.pi / n_theta
     assert mesh.volume == pytest.approx(pappus_volume(example_basis) * np.sin(d) / d, rel=2e-5)
-    # the section's own mass check: Pappus volume times density is the body mass of physics.md section 2
+    # the section's own mass check: Pappus volume times density is the body mass of docs/theory/harmonic-fe.md#formulation
     assert pappus_volume(example_basis) * 7850 == pytest.approx(337.541, rel=1e-4)
 
 def test_surface_displacement_at_theta_zero_is_the_basis_shape(example_basis):

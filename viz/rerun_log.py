@@ -134,7 +134,7 @@ def log_mode_atlas(basis: ModalBasis, rec, *, f_max_hz: float | None = None, sca
 
 def log_travelling_waves(basis: ModalBasis, rec, labels: Sequence[str], *, n_frames: int = 24, n_theta: int = 40,
                          max_loop_points: int = 80, amplitude: float = 0.04, start: int = 0) -> tuple[list[str], int]:
-    """The rolling wheel's doublets as travelling waves S cos(phi) +- A sin(phi) (physics.md section 4),
+    """The rolling wheel's doublets as travelling waves S cos(phi) +- A sin(phi) (docs/theory/mobility.md#rolling),
     from frame ``start``; returns the entity paths and the next free frame."""
     import rerun as rr
 

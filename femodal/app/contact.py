@@ -181,7 +181,7 @@ def run_contact(job: ContactJob) -> dict:
                "flange_onset_y_m": onset, "lambda_eq_3mm": at3, "hertz_at_centre": hertz,
                "linear_parameters": linear_parameters(table),
                "contact_angle_convention": "degrees from the vertical in track axes, positive towards the field side; "
-                                           "alpha_deg is physics.md's signed angle (-s delta)"}
+                                           "alpha_deg is the signed contact angle of docs/theory/conventions.md#contact-angle (-s delta)"}
     return {"pair": pair, "table": table, "conicity": conicity, "summary": summary}
 
 

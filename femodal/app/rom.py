@@ -41,7 +41,7 @@ __all__ = ["wheel_rom_report", "rail_targets", "fit_rail_targets", "write_rom", 
 
 def wheel_rom_report(basis: ModalBasis, rom: WheelROM, f_min_hz: float, f_max_hz: float, side: str = "right",
                      contact_angle_deg: float = 0.0) -> dict:
-    """Kept modes, their equivalent single-DOF parameters (physics.md section 15) and the ROM's
+    """Kept modes, their equivalent single-DOF parameters (docs/theory/squeal.md#reduced) and the ROM's
     error against the full modal sum of the basis (point mobilities, 200 log-spaced frequencies)."""
     f = np.geomspace(max(f_min_hz, 20.0), f_max_hz, 200)
     full = mobility(basis, f, side=side, speed_m_s=rom.speed_m_s, contact_angle_deg=contact_angle_deg)
@@ -122,7 +122,7 @@ def add_parser(subparsers) -> None:
                         "modes use the measured frequency and damping with FE shapes")
     w.add_argument("--out", type=Path, default=Path("out/rom"), help="output folder [default: %(default)s]")
     r = sub.add_parser("rail", help="equivalent modal track fitted to a rail mobility",
-                       description="Equivalent modal track (physics.md section 11) fitted per direction.")
+                       description="Equivalent modal track (docs/theory/track.md#equivalent-track) fitted per direction.")
     r.add_argument("rail", nargs="?", type=Path, help="rail.h5 written by femodal rail (default: analytical track)")
     r.add_argument("--f-min", type=float, default=50.0, help="fit band start, Hz [default: %(default)s]")
     r.add_argument("--f-max", type=float, default=5000.0, help="fit band end, Hz [default: %(default)s]")
@@ -161,7 +161,7 @@ def run(args: argparse.Namespace) -> int:
         targets = rail_targets(args.rail, f)
         with stderr_console().status("fitting the rail mobilities"):
             fits = fit_rail_targets(targets, f)
-        report = {"source": str(args.rail) if args.rail else "analytical track (physics.md sections 11-12)",
+        report = {"source": str(args.rail) if args.rail else "analytical track (docs/theory/track.md#equivalent-track)",
                   "fits": [fit.report() for fit in fits.values()]}
         with staged_output(args.out) as tmp:
             write_rom(rail_model_of(fits), report, tmp, "rail_rom")

@@ -10,8 +10,7 @@ Examples:
   femodal squeal --example --basis out/example/basis.h5 --out out/squeal
   femodal squeal my_case.toml --out out/my_case
 
-Job schema (TOML, every key optional; defaults are Ding's (2018) reference input set, physics.md
-section 9: right wheel, 10 m/s, 62 kN, a = 6.1 mm, b = 4.1 mm, k_H = 1.12e9 N/m, contact angle
+Job schema (TOML, every key optional; defaults are Ding's (2018) reference input set, docs/theory/squeal.md#frequency-domain: right wheel, 10 m/s, 62 kN, a = 6.1 mm, b = 4.1 mm, k_H = 1.12e9 N/m, contact angle
 -1.5 degrees, lateral creepage -0.025 (right-hand curve, leading axle), mu0 = 0.3, Huang
 lambda_f = 0.1, kappa = 0.005, soft-pad track)::
 
@@ -328,7 +327,7 @@ def two_mode_study(basis: ModalBasis, labels, job: SquealJob, n_mu: int = 401, n
 def add_parser(subparsers) -> None:
     p = subparsers.add_parser("squeal", help="squeal stability: CEA and Nyquist, unstable frequencies and modes",
                               description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_job_arguments(p, "run Ding's reference case (physics.md section 9)", "out/squeal")
+    add_job_arguments(p, "run Ding's reference case (docs/theory/squeal.md#frequency-domain)", "out/squeal")
     p.add_argument("--basis", type=Path, help="wheel basis.h5 (overrides [wheel] basis)")
     p.add_argument("--time-domain", type=float, default=None, metavar="SECONDS",
                    help="also integrate the nonlinear model for SECONDS (s): limit-cycle frequency, amplitudes and "

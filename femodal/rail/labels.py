@@ -110,7 +110,7 @@ def physical_receptance(ops: WaveguideOperators, waves: WaveSet, loads: np.ndarr
     """Receptance (3 P, 3 P), m/N, in rail axes (x along the rail, y lateral, z up) between the load
     patterns ``loads`` (n_dofs, 3 P: x, y, z at each of P points) at distance ``x_m`` (m).
 
-    Undoes U~_x = i U_x and F~_x = i F_x (physics.md section 13). ``axial`` as in
+    Undoes U~_x = i U_x and F~_x = i F_x (docs/theory/rail-waveguide.md#formulation). ``axial`` as in
     :func:`~femodal.rail.waves.point_receptance` (for reduced waves and projected loads).
     """
     tilde = point_receptance(ops, waves, loads, x_m, axial)

@@ -384,8 +384,7 @@ def calibrate_pad(section_mesh: SectionMesh, pad: PadSpec, trial: Material) -> M
     of ``pad`` (N/m^2).
 
     A unit displacement of the layer's top (base fixed, plane strain along the rail as for
-    kappa = 0) gives the reaction per unit length; the modulus is linear in it (physics.md
-    section 13: calibrate E_p so that k' = k_pad / d). The lateral-to-vertical ratio depends on
+    kappa = 0) gives the reaction per unit length; the modulus is linear in it (docs/theory/rail-waveguide.md#formulation: calibrate E_p so that k' = k_pad / d). The lateral-to-vertical ratio depends on
     Poisson's ratio only, which is then found first (root of the FE ratio in nu).
     """
     from scipy.optimize import brentq

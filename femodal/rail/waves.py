@@ -45,8 +45,7 @@ def waves_from_pencil(lam: np.ndarray, W: np.ndarray, axial: np.ndarray, K1, K2,
     """Positive-going waves from eigenpairs (lambda, w) of the lambda = kappa^2 problem.
 
     kappa = +-sqrt(lambda) with Im kappa < 0; for an undamped propagating wave (real kappa) the sign
-    that gives a positive group velocity U^T (2 kappa K2 + K1) U / (2 w U^T M U) (physics.md section
-    13). U~_a = w_a / kappa, U_p = w_p; shapes scaled so that U^T (K1 + 2 kappa K2) U = 1 (the residue
+    that gives a positive group velocity U^T (2 kappa K2 + K1) U / (2 w U^T M U) (docs/theory/rail-waveguide.md#formulation). U~_a = w_a / kappa, U_p = w_p; shapes scaled so that U^T (K1 + 2 kappa K2) U = 1 (the residue
     normalisation). ``axial`` marks the rows of ``W`` that are axial. Returns kappa (k,) and shapes (n, k).
     """
     kappa = np.sqrt(lam.astype(complex))
@@ -100,7 +99,7 @@ def wave_residuals(ops: WaveguideOperators, waves: "WaveSet") -> np.ndarray:
 
 
 def decay_rate_db_per_m(kappa) -> np.ndarray:
-    """Decay rate 20 log10(e) |Im kappa| in dB/m (physics.md section 12)."""
+    """Decay rate 20 log10(e) |Im kappa| in dB/m (docs/theory/track.md#beam-models)."""
     return 20 * np.log10(np.e) * np.abs(np.imag(kappa))
 
 
@@ -122,7 +121,7 @@ def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float 
     ``loads`` is a load matrix (n_dofs, k) (columns: unit load patterns, e.g. a traction over a
     contact patch; the response is the same pattern's weighted displacement, so reciprocity holds)
     or a sequence of free-DOF indices (unit nodal forces). alpha = -i (L^T U) diag(exp(-i kappa |x|))
-    (U^T L) for x > 0 (shapes residue-normalised, physics.md section 13). The negative-going waves are
+    (U^T L) for x > 0 (shapes residue-normalised, docs/theory/rail-waveguide.md#formulation). The negative-going waves are
     mirror images (kappa -> -kappa, U~_x -> -U~_x), so alpha(-x) = P alpha(x) P with P flipping axial
     patterns; at x = 0 the mean of both sides is returned (axial-transverse cross terms jump there).
     ``axial`` (one bool per load column) says which patterns are axial; it is found from the loads'

@@ -1,4 +1,4 @@
-"""Squeal stability solvers (physics.md sections 8, 9, 14-16), SI units.
+"""Squeal stability solvers (docs/theory/squeal.md#falling-friction, 14-16), SI units.
 
 Two-mode model on a rigid rail, reduced wheel-rail model, complex eigenvalue analysis, the
 Nyquist loop and nonlinear time integration; all take contact points as a sequence

@@ -1,4 +1,4 @@
-"""Complex eigenvalue analysis of wheel + rail + contacts (physics.md section 16), SI units.
+"""Complex eigenvalue analysis of wheel + rail + contacts (docs/theory/squeal.md#cea), SI units.
 
 With wheel and rail modal models seen at every contact (outputs ``contact.d``), the relative
 displacement at contact c is ``du_c = P_c q``, ``P_c = [Phi_w,c, -Phi_r,c]``; the linearised
@@ -113,8 +113,7 @@ def complex_eigenvalues(wheel: ModalModel, rail: ModalModel | None, contacts: Se
                         tolerance: float = 1e-9, f_max_hz: float | None = None) -> CEAResult:
     """Eigenvalues of the coupled system; roots with sigma > ``tolerance`` |s| and a positive
     frequency up to ``f_max_hz`` (e.g. the ROM's band, leaving out pseudo-modes) are reported
-    with their modal participation (displacement part of the right eigenvector, physics.md
-    section 16) and mechanism (re-solved without friction slopes, as section 16 advises).
+    with their modal participation (displacement part of the right eigenvector, docs/theory/squeal.md#cea) and mechanism (re-solved without friction slopes, as section 16 advises).
     Models without contact frames are rotated to the contacts (:func:`~.sources.in_contact_frames`)."""
     wheel, rail = _framed(wheel, rail, contacts)
     A = coupled_state_matrix(wheel, rail, contacts)

@@ -1,6 +1,6 @@
-"""Frequency-domain (Nyquist) squeal model for one or several contact points (physics.md section 9).
+"""Frequency-domain (Nyquist) squeal model for one or several contact points (docs/theory/squeal.md#frequency-domain).
 
-Generalisation to C contacts (documented here, physics.md writes one): stack each contact's
+Generalisation to C contacts (documented here and in docs/theory/squeal.md#nyquist): stack each contact's
 tangential forces F_t = (F1, F2, F6) and normal forces F_n = F3 over the contacts. With the
 total mobility Y = Y^w + Y^r + Y^c between all contact DOFs (wheel and rail cross mobilities
 between the points included; Y^c = i w / k_H on each normal DOF), no normal sliding at any
@@ -36,7 +36,7 @@ __all__ = ["frequency_grid", "encirclements", "open_loop", "eigenloci", "Crossin
 def frequency_grid(f_min_hz: float, f_max_hz: float, poles_hz=(), damping_ratios=(), n_base: int = 2000,
                    n_pole: int = 41) -> np.ndarray:
     """Log-spaced grid refined around lightly damped poles: n_pole points within about
-    +-75 half-bandwidths of each pole (physics.md section 3 asks for <= 1/10 of the bandwidth)."""
+    +-75 half-bandwidths of each pole (docs/theory/mobility.md#standing asks for <= 1/10 of the bandwidth)."""
     if not 0 < f_min_hz < f_max_hz:
         raise InputError(f"frequency range {f_min_hz}..{f_max_hz} Hz must be positive and increasing.")
     parts = [np.geomspace(f_min_hz, f_max_hz, n_base)]

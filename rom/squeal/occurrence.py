@@ -1,4 +1,4 @@
-"""Statistical squeal occurrence (physics.md section 17; Castellini et al.), SI units.
+"""Statistical squeal occurrence (docs/theory/studies.md#occurrence; Castellini et al.), SI units.
 
 For a scenario (nominal contact points, speed, friction), ``n`` variants are drawn by
 perturbing the contact parameters: speed, normal load, creepages and contact angle by a
@@ -8,7 +8,7 @@ default) and analysed with the Nyquist loop; a variant counts once in every one-
 band that holds one of its unstable frequencies; P_b = 100 N_unstable,b / N_total.
 
 Near-zero nominal values (spin creepage, a contact angle close to 0 degrees) hardly vary
-under a relative perturbation (physics.md pitfall): :class:`Variation` accepts absolute
+under a relative perturbation (docs/theory/studies.md#occurrence): :class:`Variation` accepts absolute
 half-ranges for them.
 """
 
@@ -32,7 +32,7 @@ __all__ = ["Variation", "Variant", "third_octave_bands", "draw_variants", "varia
 
 @dataclass(frozen=True, kw_only=True)
 class Variation:
-    """Ranges of the variants (physics.md section 17 defaults)."""
+    """Ranges of the variants (docs/theory/studies.md#occurrence defaults)."""
 
     relative: float = 0.2
     lateral_shift_m: float = 0.005

@@ -1,4 +1,4 @@
-"""Single-mode falling friction (physics.md section 8) and the reduced wheel-rail model
+"""Single-mode falling friction (docs/theory/squeal.md#falling-friction) and the reduced wheel-rail model
 (section 15; Ding 2018 Sec. 7.3), SI units.
 
 One wheel mode becomes an equivalent mass-spring-damper along the direction theta =
@@ -26,7 +26,7 @@ __all__ = ["critical_slope", "min_damping_ratio", "EquivalentWheel", "equivalent
 
 def critical_slope(f_hz: float, damping_ratio: float, phi_t: float, normal_load_n: float, speed_m_s: float) -> float:
     """Friction slope mu'_crit = 2 zeta w V0 / (N0 phi_t^2) above which one mass-normalised mode
-    (tangential shape phi_t, kg^-1/2) is unstable (physics.md section 8)."""
+    (tangential shape phi_t, kg^-1/2) is unstable (docs/theory/squeal.md#falling-friction)."""
     return 2 * damping_ratio * 2 * np.pi * f_hz * speed_m_s / (normal_load_n * phi_t**2)
 
 
@@ -69,7 +69,7 @@ class RailElement:
 
 
 def rail_element(kind: Literal["mass", "spring", "damper"], mobility_abs: float, f_hz: float) -> RailElement:
-    """The rail idealisation matched to |Y_r| (s/kg) at ``f_hz`` (physics.md section 15)."""
+    """The rail idealisation matched to |Y_r| (s/kg) at ``f_hz`` (docs/theory/squeal.md#reduced)."""
     w = 2 * np.pi * f_hz
     if kind == "mass":
         return RailElement(mass_kg=1.0 / (w * mobility_abs))
@@ -148,7 +148,7 @@ def fractional_mobility(f_hz, Y0: float, f0_hz: float, alpha) -> np.ndarray:
 def fractional_stability_map(wheel: EquivalentWheel, k_hertz: float, Y0: float, f0_hz: float, alpha, mu,
                              f_range_hz=(1.0, 1e6)) -> np.ndarray:
     """Unstable-root count Z(alpha, mu) of the reduced model on the fractional rail, by the Nyquist
-    criterion on Q = -mu Y32 / Y33 (physics.md section 9 with Y^r_32 = 0), shape (n_alpha, n_mu)."""
+    criterion on Q = -mu Y32 / Y33 (docs/theory/squeal.md#frequency-domain with Y^r_32 = 0), shape (n_alpha, n_mu)."""
     f_n = np.sqrt(wheel.stiffness_n_per_m / wheel.mass_kg) / (2 * np.pi)
     zeta = wheel.damping_n_s_per_m / (2 * np.sqrt(wheel.stiffness_n_per_m * wheel.mass_kg))
     f = frequency_grid(*f_range_hz, poles_hz=[f_n], damping_ratios=[max(zeta, 1e-5)])

@@ -1,4 +1,4 @@
-"""Nonlinear time-domain integration of wheel + rail + contacts (physics.md section 10), SI units.
+"""Nonlinear time-domain integration of wheel + rail + contacts (docs/theory/squeal.md#time-domain), SI units.
 
 State x = [q'; q] of the wheel and rail modal models. At each contact: compression
 d3 = u3_wheel - u3_rail, normal load N = N0 (1 + d3 / delta0)^(3/2) (Hertz, delta0 = 3 N0 / 2 k_H)

@@ -1,7 +1,7 @@
-"""Wheel mode-coupling model on a rigid rail (physics.md section 14; Ding 2018 Ch. 6).
+"""Wheel mode-coupling model on a rigid rail (docs/theory/squeal.md#two-mode; Ding 2018 Ch. 6).
 
 N mass-normalised wheel modes (usually two) touch a rigid rail through a Hertz spring with
-friction mu (signed, physics.md section 0) and friction slope mu' = d mu / d gamma:
+friction mu (signed, docs/theory/conventions.md#frame) and friction slope mu' = d mu / d gamma:
 
     q'' + (C_q - C_qF) q' + (K_q - K_qF) q = 0,
     (C_qF)_ij = N0/V0 mu' phi_ti phi_tj,     (K_qF)_ij = -k_H phi_nj (mu phi_ti + phi_ni),
@@ -33,7 +33,7 @@ class WheelMode:
     """One wheel mode at the nominal contact point.
 
     ``lateral``, ``vertical`` (m) and ``roll`` (rad) are the mode-shape components (directions 2,
-    3 and 4 of physics.md section 1) for the modal mass ``modal_mass`` (kg); ``damping`` is the
+    3 and 4 of docs/theory/conventions.md#directions) for the modal mass ``modal_mass`` (kg); ``damping`` is the
     viscous damping ratio; ``side`` the wheel the components are for (:meth:`on_side` converts).
     """
 
@@ -48,7 +48,7 @@ class WheelMode:
 
     def on_side(self, side: str) -> "WheelMode":
         """The mode seen on wheel ``side``: the lateral and roll components change sign between the
-        right and the left wheel (physics.md section 1: e_2 points to the field side), vertical not."""
+        right and the left wheel (docs/theory/conventions.md#directions: e_2 points to the field side), vertical not."""
         if side == self.side:
             return self
         if side not in ("right", "left"):
@@ -155,7 +155,7 @@ class TwoModeModel:
 
     def routh_hurwitz(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
         """Hurwitz determinants (H1, H2, H3, H4) of the two-mode characteristic quartic
-        (physics.md section 14, general damping matrix); stable iff all are positive."""
+        (docs/theory/squeal.md#two-mode, general damping matrix); stable iff all are positive."""
         return hurwitz_quartic(*self._quartic(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio))
 
     def _quartic(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):

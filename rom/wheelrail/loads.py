@@ -9,7 +9,7 @@ Hertz constant C_j (N = C d^(3/2)); d_Z solves sum_j N_j cos delta_j = Q, the ve
 The FE point: the wheel section's axial z points to the field side with the tape circle at
 z = 0 and r = r0 (``femodal.profiles.tread_on_wheel``), so a wheel contact at profile position
 (y_p, z_p) is (r, z) = (r0 + z_p, y_p). The contact angle given to the wheel's shapes is the one
-in wheel axes, alpha = -s delta_w (physics.md section 5; roll and rail inclination enter the rail
+in wheel axes, alpha = -s delta_w (docs/theory/mobility.md#contact-point; roll and rail inclination enter the rail
 side, which the one-angle contact model here also rotates by it: the difference is the roll, a few
 mrad, and the 1:40 inclination on the rail only).
 """

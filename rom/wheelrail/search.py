@@ -303,7 +303,7 @@ class ContactPointGeometry:
     wheel_angle_deg, rail_angle_deg
         The same in wheel axes (roll removed) and in upright rail axes (inclination removed).
     alpha_deg
-        physics.md section 5's signed contact angle in track axes: -s delta.
+        docs/theory/mobility.md#contact-point's signed contact angle in track axes: -s delta.
     rolling_radius_m
         Wheel radius at the contact, m.
     gap_m

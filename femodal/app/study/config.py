@@ -16,7 +16,7 @@ Schema (SI units; see the README and ``examples/study_*.toml``)::
     [wear]       radius_loss_m = [...] (re-profiling), hollow_depth_m = [...], profiles = [paths, or
                  tables {path, reference_y_m}; by default the tape circle is put at the base
                  profile's distance from the flange tip]
-    [variation]  overrides of the physics.md section 17 variation table (rom.squeal.occurrence.Variation)
+    [variation]  overrides of the docs/theory/studies.md#occurrence variation table (rom.squeal.occurrence.Variation)
 
 Several [[sweep]] tables make a grid (their product) or, with ``samples``, joint random draws.
 """

@@ -1,0 +1,69 @@
+site_name: femodal
+site_description: Railway wheel/rail squeal toolkit - axisymmetric wheel modal bases, rail waveguides, ROMs and squeal stability
+repo_url: https://github.com/femodal/femodal
+strict: true
+theme:
+  name: material
+  features: [navigation.sections, content.code.copy]
+markdown_extensions:
+  - attr_list
+  - admonition
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.arithmatex:
+      generic: true
+  - pymdownx.superfences
+  - pymdownx.snippets:
+      base_path: [.]
+      check_paths: true
+extra_javascript:
+  - https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
+hooks:
+  - docs/hooks.py
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [.]
+          options:
+            docstring_style: numpy
+            show_source: false
+            show_root_heading: true
+            members_order: source
+            show_if_no_docstring: false
+            filters: ["!^_"]
+nav:
+  - Home: index.md
+  - User guide:
+      - Wheel modal basis: guide/wheel.md
+      - Mode labels: guide/labels.md
+      - Rail and track: guide/rail.md
+      - Contact geometry: guide/contact.md
+      - ROMs and export: guide/export.md
+      - Squeal: guide/squeal.md
+      - Studies: guide/studies.md
+      - Commands and files: guide/commands.md
+  - Theory:
+      - Conventions: theory/conventions.md
+      - Harmonic FE: theory/harmonic-fe.md
+      - Mobilities: theory/mobility.md
+      - Contact mechanics: theory/contact.md
+      - Contact geometry: theory/contact-geometry.md
+      - Rail waveguide: theory/rail-waveguide.md
+      - Track models: theory/track.md
+      - ROMs and state space: theory/roms.md
+      - Squeal models: theory/squeal.md
+      - Studies and occurrence: theory/studies.md
+      - Reference data: theory/data.md
+  - Validation: validation.md
+  - Tutorials:
+      - Wheel to squeal: tutorials/wheel_to_squeal.md
+      - The rail: tutorials/rail.md
+      - A worn-profile study: tutorials/wear_study.md
+      - Export to another solver: tutorials/export.md
+  - Reference:
+      - Python API: reference/api.md
+      - Command line: reference/cli.md
+      - File schemas: reference/files.md

@@ -1,0 +1,69 @@
+"""The documentation (docs/, mkdocs): cited anchors exist, nothing points outside the repository,
+the tutorials run and make the figures their pages show, the CLI reference covers every command."""
+
+import os
+import re
+import runpy
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCS = ROOT / "docs"
+CITATION = re.compile(r"docs/([a-z0-9_/-]+\.md)#([a-z0-9-]+)")
+HEADING = re.compile(r"^#+\s+(.*?)\s*(?:\{#([a-z0-9-]+)\})?\s*$", re.M)
+
+
+def tracked_files() -> list[Path]:
+    names = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    return [ROOT / n for n in names if (ROOT / n).is_file() and Path(n).suffix in (".py", ".md", ".toml", ".yml", ".cfg", ".txt")]
+
+
+def anchors(page: Path) -> set[str]:
+    """Explicit {#anchor} ids and the toc slugs of a page's headings."""
+    found = set()
+    for title, explicit in HEADING.findall(page.read_text()):
+        found.add(explicit) if explicit else found.add(re.sub(r"[^a-z0-9 -]", "", title.lower()).strip().replace(" ", "-"))
+    return found
+
+
+def test_every_cited_docs_anchor_exists():
+    cited = {(page, anchor, path.relative_to(ROOT)) for path in tracked_files() for page, anchor in CITATION.findall(path.read_text())}
+    assert len(cited) > 50  # the code and tests cite the theory manual throughout
+    missing = sorted(f"{where}: docs/{page}#{anchor}" for page, anchor, where in cited
+                     if not (DOCS / page).exists() or anchor not in anchors(DOCS / page))
+    assert not missing, missing
+
+
+def test_nothing_points_outside_the_repository():
+    old_manual, outside = "physics" + ".md", "../" + "shared"
+    offenders = [str(p.relative_to(ROOT)) for p in tracked_files() if old_manual in p.read_text() or outside in p.read_text()]
+    assert not offenders, offenders
+
+
+TUTORIALS = sorted((DOCS / "tutorials").glob("*.py"))
+
+
+@pytest.mark.parametrize("script", TUTORIALS, ids=[s.stem for s in TUTORIALS])
+def test_tutorial_runs_and_makes_the_figures_its_page_shows(script, tmp_path, monkeypatch):
+    monkeypatch.setenv("FEMODAL_DOCS_FIGURES", str(tmp_path))
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    monkeypatch.setattr(sys, "argv", [str(script)])
+    runpy.run_path(str(script), run_name="__main__")
+    shown = re.findall(r"\]\(figures/([^)]+)\)", script.with_suffix(".md").read_text())
+    assert shown and all((tmp_path / name).exists() for name in shown), shown
+
+
+def test_cli_reference_has_every_command():
+    sys.path.insert(0, str(DOCS))
+    try:
+        from hooks import _cli_reference
+    finally:
+        sys.path.remove(str(DOCS))
+    from femodal.app.cli import COMMANDS
+
+    text = _cli_reference()
+    assert all(f"## femodal {name} {{#{name}}}" in text for name in COMMANDS)
+    assert text.count("usage: femodal") == len(COMMANDS) + 1
