@@ -36,7 +36,7 @@ def _peaks_hz(result, point, i, j, contact=False):
     ("B", "lateral", 70.0, 0.05), ("B", "lateral", 220.0, 0.10), ("B", "lateral", 1360.0, 0.05), ("B", "lateral", 3910.0, 0.05),
     ("A", "vertical", 270.0, 0.05), ("A", "vertical", 5400.0, 0.10),
 ])
-def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result, where, component, published_hz, rel):
+def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result, where, component, published_hz, rel, validation):
     """docs/theory/rail-waveguide.md#formulation (Ding 2018, ch. 7, UIC60 on 100 MN/m pads): vertical at the head centre A
     peaks at about 270 Hz and 5.4 kHz (foot flapping); lateral at B (18.5 mm off centre, contact
     angle 3.5 degrees) at about 70, 220, 1360 and 3910 Hz. Found: 265, 5159; 70, 205, 1361, 3928 Hz.
@@ -44,6 +44,9 @@ def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result
     the pad layer (the published pad modulus is marked ambiguous there)."""
     point, axis = {"A": 0, "B": 1}[where], {"lateral": 1, "vertical": 2}[component]
     peaks = _peaks_hz(example_result, point, axis, axis, contact=where == "B")
+    nearest = float(peaks[np.argmin(np.abs(peaks / published_hz - 1))])
+    validation("rail-waveguide", f"{component} mobility peak at {where} near {published_hz:g} Hz [Hz]", published_hz, nearest, rel,
+               "Ding (2018), ch. 7: UIC60 on 100 MN/m pads")
     assert np.min(np.abs(peaks / published_hz - 1)) < rel, peaks
 
 def test_off_centre_point_sees_the_lateral_waves(example_result):

@@ -35,12 +35,15 @@ def test_vertical_cut_on_is_rail_mass_on_pad_stiffness(on_pads):
     expected = np.sqrt(100e6 / 0.6 / on_pads.properties.mass_per_length_kg_m) / (2 * np.pi)
     assert vertical == pytest.approx(expected, rel=0.03)
 
-def test_web_bending_and_foot_flapping_cut_ons(on_pads):
+def test_web_bending_and_foot_flapping_cut_ons(on_pads, validation):
     """docs/theory/rail-waveguide.md#formulation (Ding 2018): web bending near 1.36 and 3.91 kHz, foot flapping near 5.4 kHz."""
     f, shapes = section_cut_ons(on_pads.operators, 6000.0)
     labels = label_shapes(on_pads.operators, shapes.astype(complex), on_pads.rail_nodes, on_pads.outline)
     web = [fi for fi, l in zip(f, labels) if l == "web bending"]
     foot = [fi for fi, l in zip(f, labels) if l == "foot flapping"]
+    for name, ref, got, band in (("web bending 1", 1360.0, web[0], "1.3-1.5 kHz"), ("web bending 2", 3910.0, web[1], "3.7-4.2 kHz"),
+                                 ("foot flapping", 5400.0, foot[0], "4.8-5.6 kHz")):
+        validation("rail-waveguide", f"{name} cut-on [Hz]", ref, got, band, "Ding (2018), UIC60 on pads")
     assert 1300 < web[0] < 1500 and 3700 < web[1] < 4200
     assert 4800 < foot[0] < 5600
 

@@ -17,7 +17,9 @@ from femodal.rom.creep import (
 D1 = CreepContact(a_m=0.005, b_m=0.005, G=8.1e10, normal_load_n=62e3, mu0=0.4, C11=3.699, C22=3.699)
 
 
-def test_kalker_table_nodes_and_interpolation():
+def test_kalker_table_nodes_and_interpolation(validation):
+    for name, ref, got in zip(("c11", "c22", "c23"), (4.12, 3.67, 1.47), kalker_coefficients(1.0, 0.25)):
+        validation("creep", f"Kalker {name} at a/b = 1, nu = 0.25", ref, got, 1e-6, "Kalker (1967), table of creepage coefficients")
     assert kalker_coefficients(1.0, 0.25) == pytest.approx((4.12, 3.67, 1.47))
     assert kalker_coefficients(1.0, 0.0) == pytest.approx((3.40, 3.40, 1.33))
     c22 = kalker_coefficients(1.0, 0.3)[1]
@@ -27,11 +29,12 @@ def test_kalker_table_nodes_and_interpolation():
         kalker_coefficients(1.0, 0.6)
 
 
-def test_vj_initial_slope_is_kalker_and_saturation_creepage():
+def test_vj_initial_slope_is_kalker_and_saturation_creepage(validation):
     _, jac, _ = vermeulen_johnson(0.0, 1e-9, D1)
     assert jac[1, 1] == pytest.approx(-D1.G * D1.a_m * D1.b_m * D1.C22 / D1.normal_load_n, rel=1e-6)
     gamma_sat = 3 * D1.mu0 * D1.normal_load_n / (D1.G * D1.a_m * D1.b_m * D1.C22)
-    assert gamma_sat == pytest.approx(0.0099, abs=1e-4)  # docs/validation.md: 0.0099 for set D1
+    validation("creep", "saturation creepage of contact set D1", 0.0099, gamma_sat, "1e-4 abs", "Ding (2018), contact set D1")
+    assert gamma_sat == pytest.approx(0.0099, abs=1e-4)  # docs/validation.md#creep: 0.0099 for set D1
     mu, jac, _ = vermeulen_johnson(0.0, 1.2 * gamma_sat, D1)
     assert mu[1] == pytest.approx(-D1.mu0) and abs(jac[1, 1]) < 1e-10  # zero up to rounding
 
