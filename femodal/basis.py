@@ -28,6 +28,8 @@ HDF5 schema (``schema_version`` 2; every array's unit in its ``unit`` attribute)
     /modes/shapes          (n_modes, n_nodes, 3) S-family amplitudes (U_r, U_theta, U_z), kg^-1/2
     /mesh/nodes            (n_nodes, 2)          (r, z) in m
     /mesh/triangles        (n_elements, 6)       node indices (scikit-fem P2 order: 3 vertices, 3 edges)
+    /mesh/element_properties (n_elements, 3)     (E Pa, nu, rho kg/m^3) of each triangle  (optional)
+    /mesh/interface_nodes  (n_bore,)             nodes on the hub bore  (optional)
     /contact/point         (2,)                  (r, z) in m
     /contact/node          ()                    node index of the contact point
     /contact/psi           (n_modes, 6)          (u_r, u_theta, u_z, beta_r, beta_theta, beta_z) amplitudes,
@@ -97,6 +99,10 @@ class ModalBasis:
     region_kinetic_share, region_strain_share
         Kinetic and strain energy share of each region, shape (n_modes, n_regions); None when
         not recorded.
+    element_properties
+        (E, nu, rho) of each triangle, shape (n_elements, 3), Pa, -, kg/m^3; None when not recorded.
+    interface_nodes
+        Nodes on the hub bore (the interface of a flexible body); None when not recorded.
     evidence_names, label_evidence
         Names and values (shape (n_modes, n_evidence)) of the evidence the labels were decided
         from (:data:`femodal.classify.EVIDENCE`); () and None when not recorded.
@@ -146,6 +152,8 @@ class ModalBasis:
     region_strain_share: np.ndarray | None = None
     evidence_names: tuple[str, ...] = ()
     label_evidence: np.ndarray | None = None
+    element_properties: np.ndarray | None = None
+    interface_nodes: np.ndarray | None = None
 
     def __post_init__(self):
         k = len(self.f_hz)
@@ -254,6 +262,9 @@ def save_basis(basis: ModalBasis, path: str | Path) -> None:
                 g.attrs["region_names"] = np.asarray(basis.region_names, dtype=h5py.string_dtype())
                 g.create_dataset("region_kinetic_share", data=basis.region_kinetic_share)
                 g.create_dataset("region_strain_share", data=basis.region_strain_share)
+            for name in ("element_properties", "interface_nodes"):
+                if getattr(basis, name) is not None:
+                    h.create_dataset(f"mesh/{name}", data=getattr(basis, name))
             if basis.label_evidence is not None:
                 ds = g.create_dataset("label_evidence", data=basis.label_evidence)
                 ds.attrs["evidence_names"] = np.asarray(basis.evidence_names, dtype=h5py.string_dtype())
@@ -289,6 +300,9 @@ def load_basis(path: str | Path) -> ModalBasis:
             ds = h["modes/label_evidence"]
             modes["evidence_names"] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in ds.attrs["evidence_names"])
             modes["label_evidence"] = ds[()]
+        for name in ("element_properties", "interface_nodes"):
+            if f"mesh/{name}" in h:
+                modes[name] = h[f"mesh/{name}"][()]
         return ModalBasis(
             **modes, nodes=h["mesh/nodes"][()], triangles=h["mesh/triangles"][()],
             contact_point=h["contact/point"][()], contact_node=int(h["contact/node"][()]),

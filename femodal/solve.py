@@ -269,6 +269,8 @@ def solve_modal_basis(
     zeta = [overrides.get(label, overrides.get(row.cls.family, default_damping(row.n, row.cls.family)))
             for row, label in zip(rows, labels)]
     return ModalBasis(
+        element_properties=_element_properties(section, section_mesh),
+        interface_nodes=_bore_nodes(ops, section_mesh),
         f_hz=np.array([r.f_hz for r in rows]),
         n=np.array([r.n for r in rows], dtype=np.int64),
         m=np.array([r.cls.m for r in rows], dtype=np.int64),
@@ -298,6 +300,23 @@ def solve_modal_basis(
         n_max=int(n_max),
         rotation_method=rotation_method,
     )
+
+
+def _element_properties(section: Section, section_mesh: SectionMesh) -> np.ndarray:
+    """(E, nu, rho) of every triangle, shape (n_elements, 3), Pa, -, kg/m^3."""
+    props = np.zeros((section_mesh.mesh.t.shape[1], 3))
+    for region, elements in section_mesh.regions.items():
+        m = section.materials[section_mesh.region_materials[region]]
+        props[elements] = (m.E, m.nu, m.rho)
+    return props
+
+
+def _bore_nodes(ops: HarmonicOperators, section_mesh: SectionMesh, part: str = "hub_bore") -> np.ndarray:
+    """Indices of the nodes (vertices and edge midpoints) on the hub bore; empty without one."""
+    if part not in section_mesh.boundaries:
+        return np.zeros(0, dtype=np.int64)
+    dofs = np.unique(ops.basis.get_dofs(section_mesh.boundaries[part]).flatten())
+    return np.flatnonzero(np.isin(ops.component_dofs[0], dofs)).astype(np.int64)
 
 
 def _p2_triangles(ops: HarmonicOperators) -> np.ndarray:

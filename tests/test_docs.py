@@ -1,7 +1,6 @@
 """The documentation (docs/, mkdocs): cited anchors exist, nothing points outside the repository,
 the tutorials run and make the figures their pages show, the CLI reference covers every command."""
 
-import os
 import re
 import runpy
 import subprocess

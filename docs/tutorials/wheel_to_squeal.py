@@ -6,7 +6,6 @@ Run: python3 docs/tutorials/wheel_to_squeal.py   (figures into $FEMODAL_DOCS_FIG
 import os
 from pathlib import Path
 
-import numpy as np
 
 import femodal as fm
 from femodal.app.squeal import parse_squeal_job, run_squeal

@@ -8,10 +8,15 @@
   --to npz   the same as NumPy .npz
   --to toml  the modes as a table ([[wheel.modes]] of a squeal job: frequency, damping, modal mass
              and the contact-point shapes in directions 1 ... 6; --labels picks modes)
+  --to bdf   Nastran bulk data of the Craig-Bampton body with --interface hub: the master GRID at
+             the wheel centre, one SPOINT per fixed-interface mode, DMIG KAAX, MAAX, BAAX
+  --to op4   the same three matrices as a binary OP4 file (coordinates: master X, Y, Z, RX, RY, RZ,
+             then the fixed-interface modes in the order femodal export --to bdf lists them)
 
 Examples:
   femodal export out/example/basis.h5 --to uff --out out/example/wheel.uff
   femodal export out/example/basis.h5 --to vtu --out out/example/wheel.vtu --n-theta 32
+  femodal export out/example/basis.h5 --to bdf --interface hub --out out/example/wheel.bdf
 """
 
 from __future__ import annotations
@@ -61,7 +66,10 @@ def add_parser(subparsers) -> None:
     p = subparsers.add_parser("export", help="write a basis as UFF, VTU, MATLAB or NumPy files",
                               description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
-    p.add_argument("--to", choices=("uff", "vtu", "mat", "npz", "toml"), required=True, help="output format")
+    p.add_argument("--to", choices=("uff", "vtu", "mat", "npz", "toml", "bdf", "op4"), required=True, help="output format")
+    p.add_argument("--interface", choices=("hub",), default=None,
+                   help="with --to bdf or op4: the flexible body's interface (the hub bore, rigid to a master node)")
+    p.add_argument("--f-max", type=float, default=None, help="with --to bdf or op4: highest fixed-interface mode kept, Hz [all]")
     p.add_argument("--labels", nargs="*", default=None, metavar="LABEL", help="with --to toml: the modes to write [all]")
     p.add_argument("--side", choices=("right", "left"), default="right", help="with --to toml: wheel side [right]")
     p.add_argument("--out", type=Path, required=True, help="output file")
@@ -73,8 +81,13 @@ def run(args: argparse.Namespace) -> int:
     if args.out.suffix.lower() != f".{args.to}":
         raise InputError(f"--out {args.out} should end in .{args.to} for --to {args.to}.")
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
-    if args.n_theta is not None and args.to in ("mat", "npz", "toml"):
+    flexible = args.to in ("bdf", "op4")
+    if args.n_theta is not None and args.to in ("mat", "npz", "toml", "bdf", "op4"):
         raise InputError(f"--n-theta applies to uff and vtu, not to --to {args.to}.")
+    if (args.interface is not None) != flexible:
+        raise InputError("--interface hub goes with --to bdf or op4 (a flexible body needs its interface); drop it for other "
+                         "formats." if args.interface else f"--to {args.to} needs --interface hub (the hub bore, rigid to the "
+                         "master node).")
     check_output(args.out, is_file=True)
     basis = load_basis(args.basis)
     if args.labels:
@@ -85,6 +98,11 @@ def run(args: argparse.Namespace) -> int:
     if args.to == "vtu" and n_theta < 2 * basis.n_max + 1:  # a UFF grid is a test grid: coarse on purpose
         raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
                          f"{2 * basis.n_max + 1} angles for the VTU.")
+    body = None
+    if flexible:
+        from ..rom.craig_bampton import craig_bampton
+
+        body = craig_bampton(basis, f_max_hz=args.f_max)  # checks the basis has a clamped hub bore
     console = stderr_console()
     with staged_output(args.out, is_file=True) as tmp, console.status(f"writing {args.out.name}"):
         target = tmp / args.out.name
@@ -96,6 +114,14 @@ def run(args: argparse.Namespace) -> int:
             write_vtu(basis, target, n_theta=n_theta)
         elif args.to == "toml":
             target.write_text(_modes_toml(basis, args.labels, args.side))
+        elif args.to == "bdf":
+            from ..rom.nastran import write_nastran_dmig
+
+            write_nastran_dmig(body, target, title=args.basis.parent.name or "wheel")
+        elif args.to == "op4":
+            from ..rom.craig_bampton import write_op4
+
+            write_op4(body, target)
         else:
             save_state_space(state_space(wheel_rom(basis).model), target)
     console.print(f"wrote {args.out}")

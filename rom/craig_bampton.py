@@ -1,0 +1,220 @@
+"""Flexible bodies of a wheel for multibody and FE codes: the Craig-Bampton body of a clamped
+basis with the hub bore as a rigid interface to one 6-DOF master node at the wheel centre.
+
+Coordinates: the master node's (X, Y, Z, RX, RY, RZ) (m, rad; Z along the axle, master point on the
+axle at ``z_master_m``) followed by the modal coordinates of the fixed-interface (clamped) modes, one
+per 3D mode member (S and A for n >= 1). With a single rigid interface the six static constraint
+modes of the Craig-Bampton basis are the wheel's rigid-body motions, and they belong to harmonics
+0 (Z: U = (0, 0, 1); RZ: U = (0, r, 0)) and 1 (X on the S member and Y on the A member:
+U = (1, -1, 0); RY on S: U = (dz, -dz, -r); RX on A: U = (-dz, dz, r), dz = z - z_master): they are
+exact on the section, nothing is computed in 3D. Hence
+
+    K = [[0, 0], [0, diag(w_k^2)]],   M = [[M_bb, M_bq], [M_qb, I]],
+
+with M_bb the rigid-body mass matrix about the master point (mass, static moments, inertia) and
+M_qb = Phi^T M Psi the modal coupling (participation) of the clamped modes; only n = 0 and n = 1
+modes couple. Every product is w_n U^T M_s V with the section mass matrix M_s per radian and the
+harmonic weight w_n (2 pi for n = 0, pi for n = 1), assembled here from the basis's own mesh and
+element densities (:func:`section_mass_matrix`), independently of the solver's operators.
+
+Damping: modal, zeta_k of the basis on the modal coordinates, none on the master DOFs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from femodal.basis import ModalBasis
+from femodal.errors import InputError
+
+__all__ = ["MASTER_DOFS", "CraigBamptonBody", "craig_bampton", "section_mass_matrix", "rigid_patterns", "section_inertia",
+           "write_op4"]
+
+MASTER_DOFS = ("X", "Y", "Z", "RX", "RY", "RZ")
+
+# Dunavant's 7-point rule, exact to degree 5 (P2 x P2 x r is degree 5): (xi, eta, weight on area 1/2)
+_A, _B = 0.059715871789770, 0.470142064105115
+_C, _D = 0.797426985353087, 0.101286507323456
+_Q = np.array([[1 / 3, 1 / 3], [_A, _B], [_B, _A], [_B, _B], [_C, _D], [_D, _C], [_D, _D]])
+_W = np.array([0.225, *[0.132394152788506] * 3, *[0.125939180544827] * 3]) / 2
+
+
+def _p2_shapes(xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
+    """P2 shape functions in scikit-fem's order (3 vertices, then edges 01, 12, 02), shape (6, n_q)."""
+    l0, l1, l2 = 1 - xi - eta, xi, eta
+    return np.array([l0 * (2 * l0 - 1), l1 * (2 * l1 - 1), l2 * (2 * l2 - 1), 4 * l0 * l1, 4 * l1 * l2, 4 * l0 * l2])
+
+
+def section_mass_matrix(basis: ModalBasis) -> sp.csr_matrix:
+    """Mass matrix per radian of the section, integral of rho N_i N_j r dA, for the stacked
+    components (U_r of every node, then U_theta, then U_z), shape (3 n_nodes, 3 n_nodes), kg."""
+    if basis.element_properties is None:
+        raise InputError("the basis has no element densities (written before femodal stored them): solve it again "
+                         "with femodal wheel.")
+    tri, nodes = basis.triangles, basis.nodes
+    x = nodes[tri[:, :3]]  # (n_e, 3, 2)
+    jac = np.abs((x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]))
+    N = _p2_shapes(_Q[:, 0], _Q[:, 1])  # (6, n_q)
+    lam = np.array([1 - _Q[:, 0] - _Q[:, 1], _Q[:, 0], _Q[:, 1]])  # (3, n_q) barycentric
+    r_q = np.einsum("ek,kq->eq", x[:, :, 0], lam)  # radius at the points
+    rho = basis.element_properties[:, 2]
+    local = np.einsum("q,eq,iq,jq->eij", _W, r_q, N, N) * (rho * jac)[:, None, None]
+    rows = np.repeat(tri, 6, axis=1).ravel()
+    cols = np.tile(tri, (1, 6)).ravel()
+    Ms = sp.coo_matrix((local.ravel(), (rows, cols)), shape=(len(nodes), len(nodes))).tocsr()
+    return sp.block_diag([Ms, Ms, Ms]).tocsr()
+
+
+def rigid_patterns(nodes: np.ndarray, z_master_m: float) -> dict[str, tuple[int, str, np.ndarray]]:
+    """Per master DOF: (harmonic, member, stacked section amplitude (3 n_nodes,)) of its rigid motion."""
+    r, dz = nodes[:, 0], nodes[:, 1] - z_master_m
+    one, zero = np.ones_like(r), np.zeros_like(r)
+
+    def stack(*u):
+        return np.concatenate(u)
+
+    return {"X": (1, "S", stack(one, -one, zero)), "Y": (1, "A", stack(one, -one, zero)), "Z": (0, "S", stack(zero, zero, one)),
+            "RX": (1, "A", stack(-dz, dz, r)), "RY": (1, "S", stack(dz, -dz, -r)), "RZ": (0, "S", stack(zero, r, zero))}
+
+
+def _weight(n: int) -> float:
+    return 2 * np.pi if n == 0 else np.pi
+
+
+def section_inertia(basis: ModalBasis) -> dict:
+    """Mass (kg), centre of mass (3,) and inertia tensor about it (3, 3) of the revolved body by
+    Pappus: exact integrals of rho r^a z^b over the section's (straight-sided) triangles."""
+    if basis.element_properties is None:
+        raise InputError("the basis has no element densities: solve it again with femodal wheel.")
+    x = basis.nodes[basis.triangles[:, :3]]
+    area = 0.5 * np.abs((x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]))
+    lam = np.array([1 - _Q[:, 0] - _Q[:, 1], _Q[:, 0], _Q[:, 1]])
+    r = np.einsum("ek,kq->eq", x[:, :, 0], lam)
+    z = np.einsum("ek,kq->eq", x[:, :, 1], lam)
+    rho = basis.element_properties[:, 2]
+
+    def integral(f):  # 2 pi * sum over triangles of rho * f dA (degree <= 5 exact)
+        return 2 * np.pi * np.sum(rho * 2 * area * np.einsum("q,eq->e", _W, f))
+
+    mass = integral(r)
+    zc = integral(r * z) / mass
+    axial = integral(r**3)
+    transverse = integral(0.5 * r**3 + r * (z - zc) ** 2)
+    return {"mass_kg": mass, "centre_of_mass_m": np.array([0.0, 0.0, zc]),
+            "inertia_kg_m2": np.diag([transverse, transverse, axial])}
+
+
+@dataclass(frozen=True, kw_only=True)
+class CraigBamptonBody:
+    """A wheel as a Craig-Bampton flexible body (module docstring).
+
+    Attributes
+    ----------
+    mass_matrix, stiffness_matrix, damping_matrix
+        Reduced matrices, shape (6 + n_modes, 6 + n_modes): kg, kg m, kg m^2 on the master block,
+        kg^1/2 (m) couplings, 1 on the modal block; N/m and 1/s^2; N s/m and 1/s.
+    f_hz, damping_ratio
+        Fixed-interface frequencies (Hz) and damping ratios of the modal coordinates.
+    modes
+        (label, member) of each modal coordinate.
+    master_point_m
+        The master node (0, 0, z) in metres, on the axle in the hub's mid-plane.
+    mass_kg, centre_of_mass_m, inertia_kg_m2
+        Rigid-body invariants from the reduced mass matrix: mass, centre of mass (3,) and inertia
+        tensor about the centre of mass (3, 3).
+    """
+
+    mass_matrix: np.ndarray
+    stiffness_matrix: np.ndarray
+    damping_matrix: np.ndarray
+    f_hz: np.ndarray
+    damping_ratio: np.ndarray
+    modes: tuple[tuple[str, str], ...]
+    master_point_m: np.ndarray
+    mass_kg: float
+    centre_of_mass_m: np.ndarray
+    inertia_kg_m2: np.ndarray
+
+    @property
+    def n_modes(self) -> int:
+        return len(self.f_hz)
+
+    @property
+    def coupling(self) -> np.ndarray:
+        """Modal participation of the master motions M_qb, shape (n_modes, 6): the translational
+        and rotational coupling terms of the floating-frame formulation."""
+        return self.mass_matrix[6:, :6]
+
+    def frequencies_hz(self, master: str = "free") -> np.ndarray:
+        """Natural frequencies of the reduced body with the master node ``"free"`` (six rigid-body
+        zeros first) or ``"fixed"`` (the fixed-interface frequencies)."""
+        from scipy.linalg import eigh
+
+        if master == "fixed":
+            K, M = self.stiffness_matrix[6:, 6:], self.mass_matrix[6:, 6:]
+        elif master == "free":
+            K, M = self.stiffness_matrix, self.mass_matrix
+        else:
+            raise InputError(f"master = {master!r} must be 'free' or 'fixed'.")
+        w2 = eigh(K, M, eigvals_only=True)
+        return np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi)
+
+
+def craig_bampton(basis: ModalBasis, *, f_max_hz: float | None = None, z_master_m: float | None = None) -> CraigBamptonBody:
+    """The Craig-Bampton body of a clamped basis (hub bore = the interface), modes up to ``f_max_hz``
+    (default all). ``z_master_m`` defaults to the middle of the hub bore."""
+    if basis.boundary != "clamped" or basis.interface_nodes is None or len(basis.interface_nodes) == 0:
+        raise InputError("--interface hub needs a basis clamped at its hub bore (femodal wheel with [solve] boundary = "
+                         "'clamped'); this basis is free or has no hub bore.")
+    nodes = basis.nodes
+    zm = float(np.mean(nodes[basis.interface_nodes, 1])) if z_master_m is None else float(z_master_m)
+    M = section_mass_matrix(basis)
+    patterns = rigid_patterns(nodes, zm)
+    keep = [i for i in range(basis.n_modes) if f_max_hz is None or basis.f_hz[i] <= f_max_hz]
+    members = [(i, m) for i in keep for m in (("S",) if basis.n[i] == 0 else ("S", "A"))]
+    Mbb = np.zeros((6, 6))
+    for a, da in enumerate(MASTER_DOFS):
+        for b, db in enumerate(MASTER_DOFS):
+            (na, ma, ua), (nb, mb, ub) = patterns[da], patterns[db]
+            if (na, ma) == (nb, mb):
+                Mbb[a, b] = _weight(na) * ua @ (M @ ub)
+    Mqb = np.zeros((len(members), 6))
+    for k, (i, member) in enumerate(members):
+        n = int(basis.n[i])
+        U = basis.shapes[i].T.ravel()
+        MU = M @ U
+        for b, d in enumerate(MASTER_DOFS):
+            nb, mb, ub = patterns[d]
+            if nb == n and (mb == member or n == 0):
+                Mqb[k, b] = _weight(n) * ub @ MU
+    f = np.array([basis.f_hz[i] for i, _ in members])
+    zeta = np.array([basis.damping_ratio[i] for i, _ in members])
+    w = 2 * np.pi * f
+    n_all = 6 + len(members)
+    Mr = np.eye(n_all)
+    Mr[:6, :6], Mr[6:, :6], Mr[:6, 6:] = Mbb, Mqb, Mqb.T
+    Kr, Cr = np.zeros((n_all, n_all)), np.zeros((n_all, n_all))
+    Kr[6:, 6:], Cr[6:, 6:] = np.diag(w**2), np.diag(2 * zeta * w)
+    mass = Mbb[0, 0]
+    com = np.array([0.0, 0.0, zm + Mbb[0, 4] / mass])  # the X-RY static moment is m (z_G - z_master)
+    d = com - np.array([0.0, 0.0, zm])
+    inertia = Mbb[3:, 3:] - mass * (d @ d * np.eye(3) - np.outer(d, d))  # parallel axes, to the centre of mass
+    return CraigBamptonBody(mass_matrix=Mr, stiffness_matrix=Kr, damping_matrix=Cr, f_hz=f, damping_ratio=zeta,
+                            modes=tuple((basis.label[i], m) for i, m in members), master_point_m=np.array([0.0, 0.0, zm]),
+                            mass_kg=float(mass), centre_of_mass_m=com, inertia_kg_m2=inertia)
+
+
+def write_op4(body: CraigBamptonBody, path) -> None:
+    """The reduced KAAX, MAAX and BAAX as a binary OP4 file (pyyeti), atomically; coordinates as in
+    :class:`CraigBamptonBody` (master X, Y, Z, RX, RY, RZ, then the modal coordinates)."""
+    from pathlib import Path
+
+    from pyyeti.nastran import op4
+
+    from femodal.files import atomic_write
+
+    matrices = {"KAAX": body.stiffness_matrix, "MAAX": body.mass_matrix, "BAAX": body.damping_matrix}
+    atomic_write(Path(path), lambda tmp: op4.write(str(tmp), matrices, binary=True))

@@ -1,0 +1,190 @@
+"""The Craig-Bampton body of a clamped wheel basis (femodal.rom.craig_bampton) and its Nastran
+bulk data (femodal.rom.nastran): fixed and free master node, rigid-body invariants, the section
+mass matrix, convergence, and the deck read back by independent readers."""
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from scipy.sparse.linalg import eigsh
+
+import femodal as fm
+from femodal.assemble import assemble_operators
+from femodal.geometry import rectangle_section
+from femodal.materials import Material
+from femodal.rom.craig_bampton import MASTER_DOFS, craig_bampton, rigid_patterns, section_inertia, section_mass_matrix
+
+STEEL = Material(name="steel", E=2.1e11, nu=0.3, rho=7850.0)
+
+
+@pytest.fixture(scope="module")
+def body(example_basis):
+    return craig_bampton(example_basis)
+
+
+def test_master_fixed_gives_the_clamped_basis(example_basis, body):
+    members = sorted(f for i, f in enumerate(example_basis.f_hz) for _ in range(1 if example_basis.n[i] == 0 else 2))
+    np.testing.assert_allclose(body.frequencies_hz("fixed"), members, rtol=1e-6)
+
+
+def test_independent_section_mass_matrix_reproduces_the_normalisation(example_basis):
+    """The basis's 1 kg modal masses with a mass matrix assembled here from the mesh and densities
+    (7-point rule, exact for P2 x P2 x r), not the solver's operators, weighted 2 pi / pi."""
+    M = section_mass_matrix(example_basis)
+    for i in range(0, example_basis.n_modes, 7):
+        u = example_basis.shapes[i].T.ravel()
+        w = 2 * np.pi if example_basis.n[i] == 0 else np.pi
+        assert w * u @ (M @ u) == pytest.approx(1.0, rel=1e-8)
+
+
+def test_rigid_body_invariants_are_pappus_and_the_closed_form_of_a_tube():
+    """A thick tube (a, b, L): m = rho pi (b^2 - a^2) L, I_axial = m (a^2 + b^2) / 2,
+    I_transverse = m ((a^2 + b^2) / 4 + L^2 / 12), centre at mid-length: to 1e-9 (the quadrature
+    is exact on straight-sided triangles)."""
+    a, b, L = 0.1, 0.25, 0.4
+    section = rectangle_section(a, b, -0.1, L - 0.1, STEEL)
+    basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec(size_m=0.05, tread_size_m=0.05)), f_max_hz=3000.0,
+                                 n_max=2, boundary="free")
+    m = STEEL.rho * np.pi * (b**2 - a**2) * L
+    inertia = section_inertia(basis)
+    assert inertia["mass_kg"] == pytest.approx(m, rel=1e-9)
+    assert inertia["centre_of_mass_m"][2] == pytest.approx(L / 2 - 0.1, abs=1e-12)
+    np.testing.assert_allclose(np.diag(inertia["inertia_kg_m2"]), [m * ((a**2 + b**2) / 4 + L**2 / 12)] * 2 + [m * (a**2 + b**2) / 2],
+                               rtol=1e-9)
+
+
+def test_reduced_mass_matrix_carries_the_wheels_mass_centre_and_inertia(example_basis, body):
+    """From the rigid-body block of the reduced mass matrix (harmonic patterns and the section
+    mass matrix) against the section integrals (Pappus): 1e-4."""
+    ref = section_inertia(example_basis)
+    assert body.mass_kg == pytest.approx(ref["mass_kg"], rel=1e-4)
+    np.testing.assert_allclose(body.centre_of_mass_m, ref["centre_of_mass_m"], atol=1e-4 * 0.46)
+    np.testing.assert_allclose(body.inertia_kg_m2, ref["inertia_kg_m2"], rtol=1e-4, atol=1e-4 * ref["inertia_kg_m2"].max())
+    Mbb = body.mass_matrix[:6, :6]
+    np.testing.assert_allclose(Mbb, Mbb.T, atol=1e-12 * Mbb.max())
+    assert np.all(np.linalg.eigvalsh(Mbb) > 0)
+    # only n = 0 and n = 1 modes couple to the master node
+    coupled = {body.modes[k][0] for k in np.flatnonzero(np.abs(body.coupling).max(axis=1) > 1e-9)}
+    assert coupled and all(label.startswith(("(0,", "(1,")) for label in coupled)
+
+
+def _rigid_hub_free_reference(section, section_mesh, n_modes=8):
+    """The free wheel whose hub bore moves rigidly, solved in the harmonic model with the bore's
+    DOFs tied to the rigid patterns of harmonics 0 and 1 (an independent route to what the
+    Craig-Bampton body must converge to)."""
+    ops = assemble_operators(section_mesh, section.materials, boundary="free")
+    nodes = section_mesh.nodes
+    bore_dofs = np.unique(ops.basis.get_dofs(section_mesh.boundaries["hub_bore"]).flatten())
+    bore_nodes = np.flatnonzero(np.isin(ops.component_dofs[0], bore_dofs))
+    zm = float(np.mean(nodes[bore_nodes, 1]))
+    patterns = rigid_patterns(nodes, zm)
+    order = np.concatenate(ops.component_dofs)  # stacked (U_r, U_theta, U_z) order -> operator dofs
+    stacked_bore = np.concatenate([bore_nodes + k * len(nodes) for k in range(3)])
+    interior = np.setdiff1d(np.arange(3 * len(nodes)), stacked_bore)
+    out = {}
+    for n, dofs in ((0, ("Z", "RZ")), (1, ("X", "RY"))):
+        R = np.column_stack([patterns[d][2][stacked_bore] for d in dofs])
+        T = sp.lil_matrix((3 * len(nodes), len(interior) + 2))
+        T[interior, np.arange(len(interior))] = 1.0
+        T[stacked_bore, len(interior):] = R
+        P = sp.csr_matrix((np.ones(len(order)), (order, np.arange(len(order)))), shape=(len(order), len(order)))
+        T = (P @ T.tocsr()).tocsc()
+        K, M = T.T @ ops.stiffness(n) @ T, T.T @ ops.mass(n) @ T
+        w2 = eigsh(K.tocsc(), k=n_modes + 2, M=M.tocsc(), sigma=-1.0, return_eigenvectors=False)
+        out[n] = np.sort(np.sqrt(np.clip(w2, 0, None)) / (2 * np.pi))[2:]  # drop the two rigid-body modes
+    return out
+
+
+def test_master_free_has_six_rigid_modes_and_the_free_rigid_hub_frequencies(example_section, example_mesh, example_basis, body):
+    """Six zeros; the flexible frequencies of n = 0 and 1 (n >= 2 do not couple to a rigid hub)
+    equal the free wheel with a rigid hub bore within 0.5 % below 3 kHz."""
+    free = body.frequencies_hz("free")
+    assert np.all(free[:6] < 1e-3) and free[6] > 100.0
+    reference = _rigid_hub_free_reference(example_section, example_mesh)
+    clamped = [f for i, f in enumerate(example_basis.f_hz) if example_basis.n[i] >= 2 for _ in range(2)]
+    expected = np.sort(np.concatenate([reference[0], reference[1], reference[1], clamped]))
+    expected = expected[expected < 3000.0]
+    np.testing.assert_allclose(free[6:6 + len(expected)], expected, rtol=0.005)
+
+
+def test_free_frequencies_converge_as_normal_modes_are_added(example_section, example_mesh, example_basis):
+    reference = _rigid_hub_free_reference(example_section, example_mesh)
+    target = np.sort(np.concatenate([reference[0][:2], reference[1][:2]]))  # the lowest coupled modes
+
+    def error(f_max):
+        free = craig_bampton(example_basis, f_max_hz=f_max).frequencies_hz("free")[6:]
+        return max(np.min(np.abs(free / t - 1)) for t in target)
+
+    errors = [error(f) for f in (2000.0, 5000.0, 10000.0)]
+    assert errors[0] > errors[1] > errors[2] and errors[2] < 0.005, errors
+
+
+def test_nastran_deck_reads_back_with_pyyeti_and_pynastran(body, tmp_path):
+    import pandas as pd
+    from pyyeti.nastran import bulk
+
+    from femodal.rom.nastran import dof_index, write_nastran_dmig
+
+    path = tmp_path / "wheel.bdf"
+    write_nastran_dmig(body, path)
+    index = dof_index(body)
+    back = bulk.rddmig(str(path))
+    for name, matrix in (("kaax", body.stiffness_matrix), ("maax", body.mass_matrix), ("baax", body.damping_matrix)):
+        frame = back[name].reindex(index=pd.MultiIndex.from_tuples(index), columns=pd.MultiIndex.from_tuples(index), fill_value=0.0)
+        np.testing.assert_allclose(frame.to_numpy(), matrix, rtol=1e-9, atol=1e-12 * np.abs(matrix).max())
+    if not hasattr(np, "in1d"):  # pyNastran 1.4.1 still calls np.in1d, which NumPy 2.4 removed
+        np.in1d = np.isin
+    pynastran = pytest.importorskip("pyNastran.bdf.bdf", reason="pyNastran is installed by .ci/run (it pins numpy < 2)")
+    deck = pynastran.read_bdf(str(path), debug=None, xref=False, punch=True)
+    assert sorted(deck.spoints) == [k for k, c in index if c == 0]
+    np.testing.assert_allclose(deck.nodes[1].xyz, body.master_point_m)
+    for name, matrix in (("KAAX", body.stiffness_matrix), ("MAAX", body.mass_matrix)):
+        values, rows, cols = deck.dmig[name].get_matrix(is_sparse=False)
+        pick = [index.index(tuple(rows[k])) for k in range(len(rows))]
+        np.testing.assert_allclose(values, matrix[np.ix_(pick, pick)], rtol=1e-9, atol=1e-12 * np.abs(matrix).max())
+
+
+def test_op4_reads_back_with_pyyeti_and_pynastran(basis_file, body, tmp_path):
+    from pyyeti.nastran import op4
+
+    from femodal.app.cli import main
+
+    path = tmp_path / "wheel.op4"
+    assert main(["export", str(basis_file), "--to", "op4", "--interface", "hub", "--out", str(path)]) == 0
+    back = op4.read(str(path))
+    for name, matrix in (("KAAX", body.stiffness_matrix), ("MAAX", body.mass_matrix), ("BAAX", body.damping_matrix)):
+        np.testing.assert_allclose(back[name.lower()], matrix, rtol=1e-12, atol=1e-14 * np.abs(matrix).max())  # pyyeti lowercases
+    if not hasattr(np, "in1d"):
+        np.in1d = np.isin
+    reader = pytest.importorskip("pyNastran.op4.op4", reason="pyNastran is installed by .ci/run")
+    matrices = {k.upper(): v for k, v in reader.read_op4(str(path)).items()}
+    data = matrices["MAAX"].data
+    np.testing.assert_allclose(np.asarray(data.todense() if hasattr(data, "todense") else data), body.mass_matrix, rtol=1e-12,
+                               atol=1e-14 * body.mass_matrix.max())
+
+
+def test_export_bdf_command_and_its_bad_inputs(basis_file, tmp_path, capsys):
+    from femodal.app.cli import main
+
+    out = tmp_path / "wheel.bdf"
+    assert main(["export", str(basis_file), "--to", "bdf", "--interface", "hub", "--f-max", "3000", "--out", str(out)]) == 0
+    assert out.read_text().count("SPOINT 10") > 10
+    capsys.readouterr()
+    for argv, word in ((["--to", "bdf", "--out", str(tmp_path / "a.bdf")], "--interface hub"),
+                       (["--to", "uff", "--interface", "hub", "--out", str(tmp_path / "a.uff")], "--interface hub goes with"),
+                       (["--to", "bdf", "--interface", "hub", "--n-theta", "32", "--out", str(tmp_path / "a.bdf")], "--n-theta")):
+        assert main(["export", str(basis_file), *argv]) == 2
+        err = capsys.readouterr().err
+        assert word in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "a.bdf").exists() and not (tmp_path / "a.uff").exists()
+
+
+def test_a_free_basis_has_no_hub_interface(tmp_path, capsys):
+    from femodal.app.cli import main
+
+    section = rectangle_section(0.1, 0.25, -0.05, 0.05, STEEL)
+    free = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec(size_m=0.03, tread_size_m=0.03)), f_max_hz=3000.0,
+                                n_max=2, boundary="free")
+    fm.save_basis(free, tmp_path / "free.h5")
+    assert main(["export", str(tmp_path / "free.h5"), "--to", "bdf", "--interface", "hub", "--out", str(tmp_path / "w.bdf")]) == 2
+    assert "clamped at its hub bore" in capsys.readouterr().err and not (tmp_path / "w.bdf").exists()
+    assert MASTER_DOFS == ("X", "Y", "Z", "RX", "RY", "RZ")
