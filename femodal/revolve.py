@@ -13,7 +13,8 @@ import numpy as np
 from .basis import ModalBasis
 from .errors import InputError
 
-__all__ = ["revolved_points", "mode_displacement", "boundary_nodes", "revolved_wedges", "member_list"]
+__all__ = ["revolved_points", "mode_displacement", "boundary_nodes", "revolved_wedges", "member_list", "revolved_wedge15",
+           "revolved_shape"]
 
 
 def revolved_points(nodes: np.ndarray, theta: np.ndarray) -> np.ndarray:
@@ -70,3 +71,47 @@ def revolved_wedges(triangles: np.ndarray, n_nodes: int, n_theta: int) -> np.nda
     lower = corners[None] + k * n_nodes
     upper = corners[None] + ((k + 1) % n_theta) * n_nodes
     return np.concatenate([lower, upper], axis=-1).reshape(-1, 6)
+
+
+def revolved_wedge15(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The section revolved into a closed ring of 15-node wedges (quadratic, Nastran CPENTA15 order).
+
+    Node numbering: node ``k * n_nodes + j`` is section node j at angle theta_k = 2 pi k / n_theta;
+    after those, node ``n_theta * n_nodes + k * n_corners + c`` is corner (vertex) node
+    ``corners[c]`` at the half angle theta_k + pi / n_theta (the midside nodes of the wedges'
+    circumferential edges). Wedge (triangle e, sector k) has its bottom face at theta_k, its top at
+    theta_k+1, and nodes: 3 bottom corners, 3 top corners, 3 bottom edge midsides (1-2, 2-3, 3-1),
+    3 circumferential midsides (1-4, 2-5, 3-6), 3 top edge midsides; each triangle is ordered so
+    that the wedge's volume is positive.
+
+    Returns (points (n_points, 3) in metres, cells (n_triangles * n_theta, 15), corners).
+    """
+    if n_theta < 3:
+        raise InputError(f"n_theta = {n_theta} must be at least 3 for a closed ring.")
+    tri = np.asarray(triangles).copy()
+    x = nodes[tri[:, :3]]
+    # (r, z) orientation: with theta increasing, a counter-clockwise triangle in (r, z) gives a negative volume
+    ccw = (x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]) > 0
+    tri[ccw] = tri[ccw][:, [0, 2, 1, 5, 4, 3]]  # swap vertices 1, 2 and edges 01 <-> 02 (12 stays)
+    corners = np.unique(tri[:, :3])
+    position = np.full(len(nodes), -1)
+    position[corners] = np.arange(len(corners))
+    theta = 2 * np.pi * np.arange(n_theta) / n_theta
+    half = theta + np.pi / n_theta
+    points = np.vstack([revolved_points(nodes, theta), revolved_points(nodes[corners], half)])
+    n_nodes, base = len(nodes), n_theta * len(nodes)
+    cells = []
+    for k in range(n_theta):
+        lo, hi = k * n_nodes, ((k + 1) % n_theta) * n_nodes
+        mid = base + k * len(corners)
+        v, e = tri[:, :3], tri[:, [3, 4, 5]]  # edges 01, 12, 02 -> Nastran 1-2, 2-3, 3-1
+        cells.append(np.column_stack([v + lo, v + hi, e + lo, position[v] + mid, e + hi]))
+    return points, np.vstack(cells).astype(np.int64), corners
+
+
+def revolved_shape(basis: ModalBasis, mode: int, member: str, n_theta: int, corners: np.ndarray) -> np.ndarray:
+    """Cartesian displacement (n_points, 3) of one member of a mode on the nodes of
+    :func:`revolved_wedge15` (same numbering), kg^-1/2."""
+    theta = 2 * np.pi * np.arange(n_theta) / n_theta
+    return np.vstack([mode_displacement(basis, mode, theta, member),
+                      mode_displacement(basis, mode, theta + np.pi / n_theta, member, nodes=corners)])

@@ -188,3 +188,60 @@ def test_a_free_basis_has_no_hub_interface(tmp_path, capsys):
     assert main(["export", str(tmp_path / "free.h5"), "--to", "bdf", "--interface", "hub", "--out", str(tmp_path / "w.bdf")]) == 2
     assert "clamped at its hub bore" in capsys.readouterr().err and not (tmp_path / "w.bdf").exists()
     assert MASTER_DOFS == ("X", "Y", "Z", "RX", "RY", "RZ")
+
+
+def test_exudyn_example_reproduces_the_first_ten_frequencies(tmp_path):
+    """The shipped EXUDYN example on a coarse wheel: frame held -> the clamped frequencies, frame
+    free -> six rigid modes and the free rigid-hub frequencies, the first ten within 1 %."""
+    pytest.importorskip("exudyn")
+    import runpy
+    from pathlib import Path
+
+    from femodal.app.cli import main
+
+    section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
+    basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec().scaled(1.5)), f_max_hz=3000.0, n_max=8)
+    fm.save_basis(basis, tmp_path / "basis.h5")
+    body = tmp_path / "wheel.npz"
+    assert main(["export", str(tmp_path / "basis.h5"), "--to", "exudyn", "--interface", "hub", "--out", str(body)]) == 0
+    example = runpy.run_path(str(Path(__file__).resolve().parents[1] / "examples" / "exudyn_wheel.py"))
+    assert example["main"](str(body), str(tmp_path / "basis.h5")) < 0.01
+    assert main(["export", str(tmp_path / "basis.h5"), "--to", "exudyn", "--interface", "hub", "--n-theta", "12", "--out",
+                 str(tmp_path / "few.npz")]) == 2  # n_max = 8 needs 17 angles
+    assert not (tmp_path / "few.npz").exists()
+
+
+def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally(example_basis):
+    """The expanded shapes on the 15-node wedge ring: at theta = 0 the section's (U_r, U_z) (S) and
+    -U_theta (A); with the 3D consistent mass matrix of the wedges (assembled in 3D, no harmonic
+    weight) modes of different harmonics and the cos / sin members of a pair are orthogonal to
+    1e-12 (the ring's rotational and mirror symmetry), modes of one harmonic and member to the
+    circumferential interpolation error, which falls like (2 pi / n_theta)^3."""
+    from femodal.revolve import member_list, revolved_shape, revolved_wedge15
+    from femodal.wedge import wedge15_mass_matrix
+
+    b = example_basis.take(np.flatnonzero(example_basis.f_hz < 4000.0))
+    members = member_list(b)
+    worst = {}
+    for n_theta in (28, 56):
+        points, cells, corners = revolved_wedge15(b.nodes, b.triangles, n_theta)
+        M, volume = wedge15_mass_matrix(points, cells, np.tile(b.element_properties[:, 2], n_theta))
+        assert np.all(volume > 0) and M.sum() == pytest.approx(section_inertia(b)["mass_kg"], rel=1e-4)
+        Phi = np.array([revolved_shape(b, i, m, n_theta, corners) for i, m in members])
+        i0, member = members[0]
+        n0 = len(b.nodes)
+        if n_theta == 28:
+            for k, (i, m) in enumerate(members):
+                U = b.shapes[i]
+                expected = np.column_stack([U[:, 0], 0 * U[:, 1], U[:, 2]]) if m == "S" else np.column_stack([0 * U[:, 0], -U[:, 1], 0 * U[:, 2]])
+                if b.n[i] == 0:
+                    expected = np.column_stack([U[:, 0], U[:, 1], U[:, 2]])
+                np.testing.assert_allclose(Phi[k, :n0], expected, atol=1e-14)
+        G = sum(Phi[:, :, x] @ (M @ Phi[:, :, x].T) for x in range(3))
+        d = np.sqrt(np.diag(G))
+        C = np.abs(G / np.outer(d, d) - np.eye(len(members)))
+        key = [(int(b.n[i]), m) for i, m in members]
+        same = np.array([[key[a] == key[c] for c in range(len(key))] for a in range(len(key))])
+        assert C[~same].max() < 1e-12
+        worst[n_theta] = C[same].max()
+    assert worst[28] < 2e-3 and worst[28] / worst[56] > 5  # about (56 / 28)^3 = 8

@@ -12,11 +12,15 @@
              the wheel centre, one SPOINT per fixed-interface mode, DMIG KAAX, MAAX, BAAX
   --to op4   the same three matrices as a binary OP4 file (coordinates: master X, Y, Z, RX, RY, RZ,
              then the fixed-interface modes in the order femodal export --to bdf lists them)
+  --to exudyn  an EXUDYN flexible body (.npz, ObjectFFRFreducedOrderInterface.LoadFromFile) with
+             --interface hub: the clamped modes on the revolved 15-node wedge mesh (--n-theta
+             angles, default 2 n_max + 4) and its 3D mass matrix; see examples/exudyn_wheel.py
 
 Examples:
   femodal export out/example/basis.h5 --to uff --out out/example/wheel.uff
   femodal export out/example/basis.h5 --to vtu --out out/example/wheel.vtu --n-theta 32
   femodal export out/example/basis.h5 --to bdf --interface hub --out out/example/wheel.bdf
+  femodal export out/example/basis.h5 --to exudyn --interface hub --out out/example/wheel_exudyn.npz
 """
 
 from __future__ import annotations
@@ -66,22 +70,23 @@ def add_parser(subparsers) -> None:
     p = subparsers.add_parser("export", help="write a basis as UFF, VTU, MATLAB or NumPy files",
                               description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
-    p.add_argument("--to", choices=("uff", "vtu", "mat", "npz", "toml", "bdf", "op4"), required=True, help="output format")
+    p.add_argument("--to", choices=("uff", "vtu", "mat", "npz", "toml", "bdf", "op4", "exudyn"), required=True, help="output format")
     p.add_argument("--interface", choices=("hub",), default=None,
-                   help="with --to bdf or op4: the flexible body's interface (the hub bore, rigid to a master node)")
-    p.add_argument("--f-max", type=float, default=None, help="with --to bdf or op4: highest fixed-interface mode kept, Hz [all]")
+                   help="with --to bdf, op4 or exudyn: the flexible body's interface (the hub bore, rigid to a master node)")
+    p.add_argument("--f-max", type=float, default=None, help="with --to bdf, op4 or exudyn: highest fixed-interface mode kept, Hz [all]")
     p.add_argument("--labels", nargs="*", default=None, metavar="LABEL", help="with --to toml: the modes to write [all]")
     p.add_argument("--side", choices=("right", "left"), default="right", help="with --to toml: wheel side [right]")
     p.add_argument("--out", type=Path, required=True, help="output file")
     p.add_argument("--n-theta", type=int, default=None,
-                   help=f"angles of the revolved grid, at least {MIN_N_THETA} [uff: 16; vtu: 2 n_max + 4, at least 2 n_max + 1]")
+                   help=f"angles of the revolved grid, at least {MIN_N_THETA} [uff: 16; vtu, exudyn: 2 n_max + 4, at least 2 n_max + 1]")
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.out.suffix.lower() != f".{args.to}":
-        raise InputError(f"--out {args.out} should end in .{args.to} for --to {args.to}.")
+    ending = {"exudyn": ".npz"}.get(args.to, f".{args.to}")
+    if args.out.suffix.lower() != ending:
+        raise InputError(f"--out {args.out} should end in {ending} for --to {args.to}.")
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
-    flexible = args.to in ("bdf", "op4")
+    flexible = args.to in ("bdf", "op4", "exudyn")
     if args.n_theta is not None and args.to in ("mat", "npz", "toml", "bdf", "op4"):
         raise InputError(f"--n-theta applies to uff and vtu, not to --to {args.to}.")
     if (args.interface is not None) != flexible:
@@ -99,6 +104,12 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
                          f"{2 * basis.n_max + 1} angles for the VTU.")
     body = None
+    if args.to == "exudyn":
+        from ..rom.exudyn_body import min_angles
+
+        if args.n_theta is not None and args.n_theta < min_angles(basis):
+            raise InputError(f"--n-theta {args.n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
+                             f"{min_angles(basis)} angles.")
     if flexible:
         from ..rom.craig_bampton import craig_bampton
 
@@ -122,6 +133,10 @@ def run(args: argparse.Namespace) -> int:
             from ..rom.craig_bampton import write_op4
 
             write_op4(body, target)
+        elif args.to == "exudyn":
+            from ..rom.exudyn_body import exudyn_body, write_exudyn_body
+
+            write_exudyn_body(exudyn_body(basis, args.n_theta, args.f_max), target)
         else:
             save_state_space(state_space(wheel_rom(basis).model), target)
     console.print(f"wrote {args.out}")

@@ -1,0 +1,75 @@
+"""A wheel basis as an EXUDYN flexible body (floating frame of reference, reduced order).
+
+The basis's fixed-interface (clamped) modes are expanded onto the revolved 15-node wedge mesh
+(:func:`femodal.revolve.revolved_wedge15`, its node numbering) and handed to EXUDYN's FEM
+interface with the 3D consistent mass matrix assembled on that mesh (:mod:`femodal.wedge`); EXUDYN
+computes its floating-frame invariants (mass, centre of mass, inertia, modal coupling) from them.
+The reduced stiffness is diagonal, omega_k^2 times the modal mass on the 3D mesh, so that the body
+clamped at its frame has the basis's frequencies. The frame sits at the origin of the section
+coordinates on the axle, with Z along the axle; the modes are clamped at the hub bore, so the frame
+is the hub.
+
+No stiffness matrix of the 3D mesh is assembled: EXUDYN only uses Phi^T K Phi, which the modes give.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import scipy.sparse as sp
+
+from femodal.basis import ModalBasis
+from femodal.errors import InputError
+from femodal.revolve import member_list, revolved_shape, revolved_wedge15
+from femodal.wedge import wedge15_mass_matrix
+
+__all__ = ["exudyn_body", "write_exudyn_body", "min_angles"]
+
+
+def min_angles(basis: ModalBasis) -> int:
+    """Fewest angles of the revolved mesh that resolve the basis's highest harmonic: 2 n_max + 1."""
+    return 2 * int(basis.n_max) + 1
+
+
+def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float | None = None):
+    """EXUDYN's ``ObjectFFRFreducedOrderInterface`` of the basis's clamped modes (module docstring);
+    ``n_theta`` defaults to 2 n_max + 4."""
+    from exudyn.FEM import FEMinterface, ObjectFFRFreducedOrderInterface
+
+    if basis.boundary != "clamped" or basis.interface_nodes is None or len(basis.interface_nodes) == 0:
+        raise InputError("--interface hub needs a basis clamped at its hub bore (femodal wheel with [solve] boundary = "
+                         "'clamped'); this basis is free or has no hub bore.")
+    n_theta = 2 * int(basis.n_max) + 4 if n_theta is None else int(n_theta)
+    if n_theta < min_angles(basis):
+        raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
+                         f"{min_angles(basis)} angles.")
+    points, cells, corners = revolved_wedge15(basis.nodes, basis.triangles, n_theta)
+    scalar, _ = wedge15_mass_matrix(points, cells, np.tile(basis.element_properties[:, 2], n_theta))
+    members = [(i, m) for i, m in member_list(basis) if f_max_hz is None or basis.f_hz[i] <= f_max_hz]
+    fem = FEMinterface()
+    fem.nodes = {"Position": points}
+    fem.massMatrix = sp.kron(scalar, sp.eye(3)).tocsr()  # EXUDYN's coordinates: x, y, z of node 0, then node 1, ...
+    fem.stiffnessMatrix = sp.csr_matrix(fem.massMatrix.shape)
+    fem.modeBasis = {"matrix": np.column_stack([revolved_shape(basis, i, m, n_theta, corners).ravel() for i, m in members])}
+    fem.surface = []
+    fem.postProcessingModes = {}
+    body = ObjectFFRFreducedOrderInterface(fem, rigidBodyNodeType="NodeType.RotationRxyz")
+    omega = 2 * np.pi * np.array([basis.f_hz[i] for i, _ in members])
+    body.stiffnessMatrixReduced = np.diag(omega**2 * np.diag(body.massMatrixReduced))
+    return body
+
+
+def write_exudyn_body(body, path: str | Path) -> None:
+    """Save the body with EXUDYN's own ``SaveToFile`` as ``.npz`` (read it back with
+    ``ObjectFFRFreducedOrderInterface().LoadFromFile(path)``); written beside the target and renamed."""
+    import os
+    import tempfile
+
+    path = Path(path)
+    if path.suffix != ".npz":
+        raise InputError(f"--out {path}: an EXUDYN body file ends in .npz.")
+    with tempfile.TemporaryDirectory(dir=path.parent, prefix=f".{path.name}.") as tmp:
+        staged = Path(tmp) / path.name
+        body.SaveToFile(str(staged))
+        os.replace(staged, path)
