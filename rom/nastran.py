@@ -11,23 +11,62 @@ one SPOINT per modal coordinate (``FIRST_SPOINT`` + k, in the order of ``CraigBa
 listed in the header comments with label, member and frequency), and the symmetric DMIG matrices
 KAAX (N/m, N/rad, ...), MAAX (kg, kg m, kg m^2 and the modal couplings) and BAAX (modal viscous
 damping). The master DOFs are GRID components 1-6 (X, Y, Z translations, rotations about them;
-Z along the axle). Geometry (GRIDs and solid elements of the revolved wheel) is not written.
+Z along the axle).
+
+With ``geometry`` the deck also holds the revolved wheel as a solid model: GRID ``GEOMETRY_GRID``
++ i for node i of :func:`femodal.revolve.revolved_wedge15` (its numbering: section node j at angle
+k is node k n_nodes + j, the wedges' circumferential midside nodes after them), CPENTA (15-node)
+elements, one MAT1 and PSOLID per material, and the RBE2 ``RBE2_ID`` that ties every hub-bore node to
+GRID 1. That solid model and the DMIG are two descriptions of one body: a run uses either the
+solid elements (e.g. for its own reduction or stress recovery) or K2GG/M2GG, not both.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from femodal.basis import ModalBasis
 from femodal.files import atomic_write
 
 from .craig_bampton import CraigBamptonBody
 
-__all__ = ["write_nastran_dmig", "MASTER_GRID", "FIRST_SPOINT", "dof_index"]
+__all__ = ["write_nastran_dmig", "MASTER_GRID", "FIRST_SPOINT", "GEOMETRY_GRID", "RBE2_ID", "dof_index", "RevolvedGeometry",
+           "revolved_geometry"]
 
 MASTER_GRID = 1
 FIRST_SPOINT = 1001
+GEOMETRY_GRID = 1_000_001
+RBE2_ID = 9_000_001
+
+
+@dataclass(frozen=True)
+class RevolvedGeometry:
+    """The revolved solid: points (n, 3) m, CPENTA15 cells (n_cells, 15) as point indices, each
+    cell's material row, the materials (E Pa, nu, rho kg/m^3) and the hub-bore point indices."""
+
+    points: np.ndarray
+    cells: np.ndarray
+    cell_material: np.ndarray
+    materials: np.ndarray
+    bore_points: np.ndarray
+
+
+def revolved_geometry(basis: ModalBasis, n_theta: int) -> RevolvedGeometry:
+    """The basis's section revolved at ``n_theta`` angles (:func:`femodal.revolve.revolved_wedge15`)."""
+    from femodal.revolve import revolved_wedge15
+
+    points, cells, corners = revolved_wedge15(basis.nodes, basis.triangles, n_theta)
+    materials, which = np.unique(basis.element_properties, axis=0, return_inverse=True)
+    n_nodes = len(basis.nodes)
+    bore = np.asarray(basis.interface_nodes)
+    on_bore = np.flatnonzero(np.isin(corners, bore))
+    bore_points = np.concatenate([k * n_nodes + bore for k in range(n_theta)]
+                                 + [n_theta * n_nodes + k * len(corners) + on_bore for k in range(n_theta)])
+    return RevolvedGeometry(points=points, cells=cells, cell_material=np.tile(which.ravel(), n_theta), materials=materials,
+                            bore_points=np.sort(bore_points))
 
 
 def dof_index(body: CraigBamptonBody) -> list[tuple[int, int]]:
@@ -35,8 +74,9 @@ def dof_index(body: CraigBamptonBody) -> list[tuple[int, int]]:
     return [(MASTER_GRID, c) for c in range(1, 7)] + [(FIRST_SPOINT + k, 0) for k in range(body.n_modes)]
 
 
-def write_nastran_dmig(body: CraigBamptonBody, path: str | Path, title: str = "femodal wheel") -> None:
-    """Write ``body`` as bulk data (module docstring), atomically."""
+def write_nastran_dmig(body: CraigBamptonBody, path: str | Path, title: str = "femodal wheel",
+                       geometry: RevolvedGeometry | None = None) -> None:
+    """Write ``body`` (and the solid ``geometry``) as bulk data (module docstring), atomically."""
     import pandas as pd
     from pyyeti.nastran import bulk
 
@@ -54,5 +94,21 @@ def write_nastran_dmig(body: CraigBamptonBody, path: str | Path, title: str = "f
             bulk.wtgrids(f, [MASTER_GRID], xyz=np.atleast_2d(body.master_point_m))
             bulk.wtspoints(f, list(range(FIRST_SPOINT, FIRST_SPOINT + body.n_modes)))
             bulk.wtdmig(f, matrices)
+            if geometry is not None:
+                _write_geometry(f, geometry, bulk)
 
     atomic_write(Path(path), write)
+
+
+def _write_geometry(f, g: RevolvedGeometry, bulk) -> None:
+    f.write(f"$ solid model: {len(g.points)} GRIDs from {GEOMETRY_GRID}, {len(g.cells)} CPENTA (15 nodes), RBE2 {RBE2_ID} "
+            "from the hub bore to GRID 1\n")
+    bulk.wtgrids(f, GEOMETRY_GRID + np.arange(len(g.points)), xyz=g.points)
+    for k, (E, nu, rho) in enumerate(g.materials):
+        bulk.wtcard8(f, ["MAT1", k + 1, float(E), "", float(nu), float(rho)])
+        bulk.wtcard8(f, ["PSOLID", k + 1, k + 1])
+    ids = GEOMETRY_GRID + g.cells
+    for e, (nodes, pid) in enumerate(zip(ids, g.cell_material + 1)):
+        f.write(("CPENTA  " + "%8d" * 8 + "\n        " + "%8d" * 8 + "\n        %8d\n")
+                % (e + 1, pid, *nodes))
+    bulk.wtrbe2(f, RBE2_ID, MASTER_GRID, 123456, GEOMETRY_GRID + g.bore_points)

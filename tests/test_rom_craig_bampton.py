@@ -171,7 +171,8 @@ def test_export_bdf_command_and_its_bad_inputs(basis_file, tmp_path, capsys):
     capsys.readouterr()
     for argv, word in ((["--to", "bdf", "--out", str(tmp_path / "a.bdf")], "--interface hub"),
                        (["--to", "uff", "--interface", "hub", "--out", str(tmp_path / "a.uff")], "--interface hub goes with"),
-                       (["--to", "bdf", "--interface", "hub", "--n-theta", "32", "--out", str(tmp_path / "a.bdf")], "--n-theta")):
+                       (["--to", "bdf", "--interface", "hub", "--n-theta", "12", "--out", str(tmp_path / "a.bdf")], "at least 25 angles"),
+                       (["--to", "op4", "--interface", "hub", "--n-theta", "32", "--out", str(tmp_path / "a.op4")], "--n-theta")):
         assert main(["export", str(basis_file), *argv]) == 2
         err = capsys.readouterr().err
         assert word in err and len(err.strip().splitlines()) == 1
@@ -245,3 +246,37 @@ def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally
         assert C[~same].max() < 1e-12
         worst[n_theta] = C[same].max()
     assert worst[28] < 2e-3 and worst[28] / worst[56] > 5  # about (56 / 28)^3 = 8
+
+
+def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(example_basis, basis_file, tmp_path):
+    """The deck's revolved solid (GRIDs, CPENTA15, MAT1, PSOLID, hub RBE2) read by pyNastran: node
+    and element counts of the documented numbering, positive volumes, and pyNastran's own mass
+    properties against Pappus: mass within 0.5 %, inertia within 2 % (pyNastran integrates the
+    wedges with straight circumferential edges: at 28 angles the chords lose about
+    (2 pi / 28)^2 / 6 of r^2), centre of mass within 0.1 mm."""
+    from femodal.app.cli import main
+    from femodal.rom.nastran import GEOMETRY_GRID, MASTER_GRID, RBE2_ID
+
+    out = tmp_path / "wheel.bdf"
+    assert main(["export", str(basis_file), "--to", "bdf", "--interface", "hub", "--out", str(out)]) == 0
+    if not hasattr(np, "in1d"):
+        np.in1d = np.isin
+    reader = pytest.importorskip("pyNastran.bdf.bdf", reason="pyNastran is installed by .ci/run")
+    from pyNastran.bdf.mesh_utils.mass_properties import mass_properties
+
+    deck = reader.read_bdf(str(out), debug=None, xref=True, punch=True)
+    n_theta = 2 * example_basis.n_max + 4
+    n_corners = len(np.unique(example_basis.triangles[:, :3]))
+    assert len(deck.nodes) == 1 + n_theta * (len(example_basis.nodes) + n_corners)
+    assert len(deck.elements) == n_theta * len(example_basis.triangles)
+    assert all(e.type == "CPENTA" and len(e.node_ids) == 15 and e.Volume() > 0 for e in list(deck.elements.values())[::97])
+    rbe2 = deck.rigid_elements[RBE2_ID]
+    assert rbe2.gn == MASTER_GRID and len(rbe2.Gmi) == n_theta * (len(example_basis.interface_nodes)
+                                                                  + np.isin(np.unique(example_basis.triangles[:, :3]),
+                                                                            example_basis.interface_nodes).sum())
+    np.testing.assert_allclose(deck.nodes[GEOMETRY_GRID].xyz, [example_basis.nodes[0, 0], 0.0, example_basis.nodes[0, 1]])
+    mass, cg, inertia = mass_properties(deck)
+    ref = section_inertia(example_basis)
+    assert mass == pytest.approx(ref["mass_kg"], rel=0.005)
+    np.testing.assert_allclose(cg, ref["centre_of_mass_m"], atol=1e-4)
+    np.testing.assert_allclose(inertia[:3], np.diag(ref["inertia_kg_m2"]), rtol=0.02)

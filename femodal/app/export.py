@@ -9,7 +9,8 @@
   --to toml  the modes as a table ([[wheel.modes]] of a squeal job: frequency, damping, modal mass
              and the contact-point shapes in directions 1 ... 6; --labels picks modes)
   --to bdf   Nastran bulk data of the Craig-Bampton body with --interface hub: the master GRID at
-             the wheel centre, one SPOINT per fixed-interface mode, DMIG KAAX, MAAX, BAAX
+             the wheel centre, one SPOINT per fixed-interface mode, DMIG KAAX, MAAX, BAAX, and the
+             revolved solid (GRIDs, CPENTA15, MAT1, PSOLID, the hub RBE2; --n-theta angles)
   --to op4   the same three matrices as a binary OP4 file (coordinates: master X, Y, Z, RX, RY, RZ,
              then the fixed-interface modes in the order femodal export --to bdf lists them)
   --to exudyn  an EXUDYN flexible body (.npz, ObjectFFRFreducedOrderInterface.LoadFromFile) with
@@ -87,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--out {args.out} should end in {ending} for --to {args.to}.")
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
     flexible = args.to in ("bdf", "op4", "exudyn")
-    if args.n_theta is not None and args.to in ("mat", "npz", "toml", "bdf", "op4"):
+    if args.n_theta is not None and args.to in ("mat", "npz", "toml", "op4"):
         raise InputError(f"--n-theta applies to uff and vtu, not to --to {args.to}.")
     if (args.interface is not None) != flexible:
         raise InputError("--interface hub goes with --to bdf or op4 (a flexible body needs its interface); drop it for other "
@@ -104,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
                          f"{2 * basis.n_max + 1} angles for the VTU.")
     body = None
-    if args.to == "exudyn":
+    if args.to in ("exudyn", "bdf"):
         from ..rom.exudyn_body import min_angles
 
         if args.n_theta is not None and args.n_theta < min_angles(basis):
@@ -128,7 +129,10 @@ def run(args: argparse.Namespace) -> int:
         elif args.to == "bdf":
             from ..rom.nastran import write_nastran_dmig
 
-            write_nastran_dmig(body, target, title=args.basis.parent.name or "wheel")
+            from ..rom.nastran import revolved_geometry
+
+            write_nastran_dmig(body, target, title=args.basis.parent.name or "wheel",
+                               geometry=revolved_geometry(basis, args.n_theta or vtu_angles(basis.n_max)))
         elif args.to == "op4":
             from ..rom.craig_bampton import write_op4
 
