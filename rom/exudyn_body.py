@@ -10,6 +10,8 @@ coordinates on the axle, with Z along the axle; the modes are clamped at the hub
 is the hub.
 
 No stiffness matrix of the 3D mesh is assembled: EXUDYN only uses Phi^T K Phi, which the modes give.
+EXUDYN's skew-matrix helper loops in Python over every node and mode (23 s of the example's 37);
+while the body is built it is replaced by :func:`skew_matrix`, which returns the same array.
 """
 
 from __future__ import annotations
@@ -24,7 +26,19 @@ from femodal.errors import InputError
 from femodal.revolve import member_list, revolved_shape, revolved_wedge15
 from femodal.wedge import wedge15_mass_matrix
 
-__all__ = ["exudyn_body", "write_exudyn_body", "min_angles"]
+__all__ = ["exudyn_body", "write_exudyn_body", "min_angles", "skew_matrix"]
+
+
+def skew_matrix(v: np.ndarray) -> np.ndarray:
+    """EXUDYN's ``ComputeSkewMatrix``, vectorised: for a vector of n points (3 n,) the (3 n, 3) stack
+    of their cross-product matrices; for a matrix (3 n, m) the (3 n, 3 m) one, column by column."""
+    v = np.asarray(v, dtype=float)
+    single = v.ndim == 1
+    V = v.reshape(-1, 3, 1) if single else v.reshape(-1, 3, v.shape[1])  # (n, 3, m)
+    x, y, z = V[:, 0], V[:, 1], V[:, 2]
+    zero = np.zeros_like(x)
+    S = np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)], 1)  # (n, 3, m, 3)
+    return S.reshape(-1, 3) if single else S.reshape(V.shape[0] * 3, -1)
 
 
 def min_angles(basis: ModalBasis) -> int:
@@ -54,7 +68,14 @@ def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float |
     fem.modeBasis = {"matrix": np.column_stack([revolved_shape(basis, i, m, n_theta, corners).ravel() for i, m in members])}
     fem.surface = []
     fem.postProcessingModes = {}
-    body = ObjectFFRFreducedOrderInterface(fem, rigidBodyNodeType="NodeType.RotationRxyz")
+    import exudyn.FEM
+
+    slow = exudyn.FEM.ComputeSkewMatrix
+    exudyn.FEM.ComputeSkewMatrix = skew_matrix
+    try:
+        body = ObjectFFRFreducedOrderInterface(fem, rigidBodyNodeType="NodeType.RotationRxyz")
+    finally:
+        exudyn.FEM.ComputeSkewMatrix = slow
     omega = 2 * np.pi * np.array([basis.f_hz[i] for i, _ in members])
     body.stiffnessMatrixReduced = np.diag(omega**2 * np.diag(body.massMatrixReduced))
     return body

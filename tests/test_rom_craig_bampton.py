@@ -280,3 +280,12 @@ def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(exampl
     assert mass == pytest.approx(ref["mass_kg"], rel=0.005)
     np.testing.assert_allclose(cg, ref["centre_of_mass_m"], atol=1e-4)
     np.testing.assert_allclose(inertia[:3], np.diag(ref["inertia_kg_m2"]), rtol=0.02)
+
+
+def test_vectorised_skew_matrix_is_exudyns():
+    exudyn = pytest.importorskip("exudyn.rigidBodyUtilities")
+    from femodal.rom.exudyn_body import skew_matrix
+
+    rng = np.random.default_rng(3)
+    for v in (rng.normal(size=15), rng.normal(size=(15, 4))):
+        assert np.array_equal(skew_matrix(v), exudyn.ComputeSkewMatrix(v))
