@@ -31,7 +31,7 @@ from femodal.basis import ModalBasis
 from femodal.errors import InputError
 
 __all__ = ["MASTER_DOFS", "CraigBamptonBody", "craig_bampton", "section_mass_matrix", "rigid_patterns", "section_inertia",
-           "write_op4"]
+           "write_op4", "FreeInterfaceBody", "free_interface_body"]
 
 MASTER_DOFS = ("X", "Y", "Z", "RX", "RY", "RZ")
 
@@ -218,3 +218,50 @@ def write_op4(body: CraigBamptonBody, path) -> None:
 
     matrices = {"KAAX": body.stiffness_matrix, "MAAX": body.mass_matrix, "BAAX": body.damping_matrix}
     atomic_write(Path(path), lambda tmp: op4.write(str(tmp), matrices, binary=True))
+
+
+@dataclass(frozen=True, kw_only=True)
+class FreeInterfaceBody:
+    """The free-interface form of a body: coordinates (6 rigid-body motions of the master node, the
+    kept free flexible modes, 6 residual attachment modes), their mass, stiffness and damping
+    matrices, and ``master`` (6, n): the master node's (X, Y, Z, RX, RY, RZ) from the coordinates."""
+
+    mass_matrix: np.ndarray
+    stiffness_matrix: np.ndarray
+    damping_matrix: np.ndarray
+    master: np.ndarray
+    free_hz: np.ndarray
+
+    def receptance(self, f_hz) -> np.ndarray:
+        """Master-node receptance (6, 6) per frequency, m/N and rad/(N m), shape (n_f, 6, 6)."""
+        w = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
+        return np.array([self.master @ np.linalg.solve(self.stiffness_matrix + 1j * x * self.damping_matrix - x**2 * self.mass_matrix,
+                                                       self.master.T) for x in w])
+
+
+def free_interface_body(body: CraigBamptonBody, n_free: int) -> FreeInterfaceBody:
+    """Free modes plus residual attachment modes at the master node, from a Craig-Bampton body.
+
+    The free modes are the body's own eigenvectors with the master node free (the wheel free in
+    space with its rigid hub); the residual attachment modes are the inertia-relieved static
+    responses to unit master loads less what the ``n_free`` kept modes carry, so that the static
+    flexibility at the master node stays exact. All of it lives in the Craig-Bampton subspace: a
+    change of coordinates, with the same physics, for codes that want free-interface bodies.
+    """
+    from scipy.linalg import eigh
+
+    K, M = body.stiffness_matrix, body.mass_matrix
+    w2, V = eigh(K, M)
+    flexible = V[:, 6:]
+    if not 0 < n_free <= flexible.shape[1] - 6:
+        raise InputError(f"n_free = {n_free} must be between 1 and {flexible.shape[1] - 6} (the body's flexible modes, less six).")
+    lam = w2[6:]
+    rigid = np.eye(len(K))[:, :6]  # the master moving, no deformation: exact rigid-body motions
+    kept, rest = flexible[:, :n_free], flexible[:, n_free:]
+    residual = rest @ (rest[:6].T / lam[n_free:, None])  # G_res e_d for unit master loads d
+    T = np.hstack([rigid, kept, residual])
+    zeta = np.interp(np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi), body.f_hz, body.damping_ratio) if body.n_modes else []
+    C = T.T @ body.damping_matrix @ T
+    C[6:6 + n_free, 6:6 + n_free] = np.diag(2 * np.asarray(zeta) * np.sqrt(lam[:n_free]))  # modal damping on the free modes
+    return FreeInterfaceBody(mass_matrix=T.T @ M @ T, stiffness_matrix=T.T @ K @ T, damping_matrix=C, master=T[:6],
+                             free_hz=np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi))

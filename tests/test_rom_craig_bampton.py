@@ -289,3 +289,34 @@ def test_vectorised_skew_matrix_is_exudyns():
     rng = np.random.default_rng(3)
     for v in (rng.normal(size=15), rng.normal(size=(15, 4))):
         assert np.array_equal(skew_matrix(v), exudyn.ComputeSkewMatrix(v))
+
+
+def test_free_interface_body_keeps_the_free_modes_and_the_static_flexibility(body):
+    """Free modes plus residual attachment modes (a change of coordinates within the body): its six
+    rigid and first 20 flexible frequencies are the body's free ones (1e-9); below the first free
+    frequency its master-node receptance equals the body's (1e-6) - without the residual
+    attachment modes it would be off by far more."""
+    from scipy.linalg import eigh
+
+    from femodal.rom.craig_bampton import free_interface_body
+
+    fi = free_interface_body(body, 20)
+    f = np.sqrt(np.clip(eigh(fi.stiffness_matrix, fi.mass_matrix, eigvals_only=True), 0, None)) / (2 * np.pi)
+    free = body.frequencies_hz("free")
+    assert np.all(f[:6] < 1e-3)
+    np.testing.assert_allclose(f[6:26], free[6:26], rtol=1e-9)
+    np.testing.assert_allclose(fi.free_hz, free[6:26], rtol=1e-9)
+
+    def receptance(M, K, C, f_hz):
+        w = 2 * np.pi * f_hz
+        return C @ np.linalg.solve(K - w**2 * M, C.T)
+
+    cb = receptance(body.mass_matrix, body.stiffness_matrix, np.eye(len(body.mass_matrix))[:6], 150.0)
+    with_residual = receptance(fi.mass_matrix, fi.stiffness_matrix, fi.master, 150.0)
+    k = 6 + 20  # the same body without its residual attachment modes
+    without = receptance(fi.mass_matrix[:k, :k], fi.stiffness_matrix[:k, :k], fi.master[:, :k], 150.0)
+    scale = np.abs(cb).max()
+    assert np.abs(with_residual - cb).max() < 1e-6 * scale
+    assert np.abs(without - cb).max() > 100 * np.abs(with_residual - cb).max()
+    with pytest.raises(fm.InputError, match="n_free"):
+        free_interface_body(body, 0)

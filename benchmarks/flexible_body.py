@@ -1,0 +1,114 @@
+"""Benchmark: flexible-body export of the example wheel (Craig-Bampton, Nastran and EXUDYN) and a
+3D Craig-Bampton reduction of the same wheel done directly in 3D (the baseline).
+
+Prints one table: wall time, peak memory (resident set of the process that ran the case), size,
+accuracy, and the ratio against the 3D baseline in the same run. Each case runs in a fresh process.
+
+    python3 benchmarks/flexible_body.py [--size3d 0.02] [--f3d 2500] [--no3d]
+
+The 3D baseline is the clamped (fixed-interface) eigen-solution of the revolved wheel in 3D P2
+tetrahedra (scikit-fem, sparse factorisation; benchmarks/wheel_basis.py's model); the six
+constraint modes of a rigid hub are rigid-body motions in 3D as well, so the eigen-solution is
+the cost of a 3D Craig-Bampton body. The femodal cases for the ratio solve the same band.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from wheel_basis import _peak_mb, benchmark_section, solid_3d  # noqa: E402
+
+
+def femodal_body(f_max_hz: float, n_max: int, simplify_m: float, exports: bool) -> dict:
+    import femodal as fm
+    from femodal.rom.craig_bampton import craig_bampton
+
+    t0 = time.perf_counter()
+    section = benchmark_section(simplify_m)
+    basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec()), f_max_hz=f_max_hz, n_max=n_max)
+    body = craig_bampton(basis)
+    out = {"seconds": time.perf_counter() - t0, "members": body.n_modes, "fixed_hz": body.frequencies_hz("fixed"),
+           "basis_hz": np.sort(np.repeat(basis.f_hz, basis.multiplicity))}
+    if exports:
+        from femodal.app.cli import main
+
+        with tempfile.TemporaryDirectory() as tmp:
+            fm.save_basis(basis, Path(tmp) / "basis.h5")
+            for fmt, name in (("bdf", "wheel.bdf"), ("exudyn", "wheel.npz")):
+                t = time.perf_counter()
+                assert main(["export", str(Path(tmp) / "basis.h5"), "--to", fmt, "--interface", "hub", "--out",
+                             str(Path(tmp) / name)]) == 0
+                out[f"{fmt}_seconds"] = time.perf_counter() - t
+                out[f"{fmt}_mb"] = (Path(tmp) / name).stat().st_size / 1e6
+    out["peak_mb"] = _peak_mb()
+    return out
+
+
+def exudyn_check(f_max_hz: float) -> dict:
+    """The EXUDYN example on the exported body: largest difference of the first ten frequencies."""
+    import runpy
+
+    import femodal as fm
+    from femodal.app.cli import main
+
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory() as tmp:
+        section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
+        basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec()), f_max_hz=f_max_hz, n_max=12)
+        fm.save_basis(basis, Path(tmp) / "basis.h5")
+        main(["export", str(Path(tmp) / "basis.h5"), "--to", "exudyn", "--interface", "hub", "--out", str(Path(tmp) / "w.npz")])
+        example = runpy.run_path(str(Path(__file__).resolve().parents[1] / "examples" / "exudyn_wheel.py"))
+        worst = example["main"](str(Path(tmp) / "w.npz"), str(Path(tmp) / "basis.h5"))
+    return {"seconds": time.perf_counter() - t0, "peak_mb": _peak_mb(), "worst": worst}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--size3d", type=float, default=0.02, help="3D element size, m [default: %(default)s]")
+    parser.add_argument("--f3d", type=float, default=2500.0, help="band of the 3D comparison, Hz [default: %(default)s]")
+    parser.add_argument("--simplify", type=float, default=5e-4, help="outline simplification for the 3D comparison, m")
+    parser.add_argument("--no3d", action="store_true", help="skip the 3D baseline")
+    args = parser.parse_args()
+    spawn = get_context("spawn")
+
+    def run(fn, *a):
+        with ProcessPoolExecutor(max_workers=1, mp_context=spawn) as pool:
+            return pool.submit(fn, *a).result()
+
+    full = run(femodal_body, 10000.0, 12, 0.0, True)
+    exu = run(exudyn_check, 10000.0)
+    rows = [("femodal basis + Craig-Bampton, f < 10 kHz", full["seconds"], full["peak_mb"], f"{full['members']} mode members",
+             f"master fixed = clamped basis to {np.abs(full['fixed_hz'] / full['basis_hz'] - 1).max():.1e}"),
+            ("  export --to bdf (DMIG + revolved solid)", full["bdf_seconds"], full["peak_mb"], f"{full['bdf_mb']:.0f} MB", ""),
+            ("  export --to exudyn", full["exudyn_seconds"], full["peak_mb"], f"{full['exudyn_mb']:.0f} MB", ""),
+            ("  EXUDYN example (load, eigenvalues)", exu["seconds"], exu["peak_mb"], "",
+             f"first ten frequencies within {100 * exu['worst']:.4f} %")]
+    base = None
+    if not args.no3d:
+        band = run(femodal_body, args.f3d, 12, args.simplify, False)
+        solid = run(solid_3d, args.size3d, args.f3d, args.simplify)
+        ref = band["basis_hz"]
+        k = min(len(ref), len(solid["f_hz"]))
+        dev = 100 * np.abs(solid["f_hz"][:k] / ref[:k] - 1)
+        base = solid["seconds"]
+        rows.append((f"femodal, simplified outline, f < {args.f3d:g} Hz", band["seconds"], band["peak_mb"],
+                     f"{band['members']} members", ""))
+        rows.append((f"3D P2 tetrahedra clamped modes (baseline)", solid["seconds"], solid["peak_mb"], f"{solid['dofs']} DOFs",
+                     f"vs femodal max {dev.max():.2f} %, median {np.median(dev):.2f} %"))
+    print(f"{'case':46s} {'time [s]':>9s} {'peak [MB]':>10s} {'size':>18s} {'ratio':>7s}  accuracy")
+    for name, seconds, peak, size, note in rows:
+        ratio = f"{base / seconds:.0f}x" if base else ""
+        print(f"{name:46s} {seconds:9.2f} {peak:10.0f} {size:>18s} {ratio:>7s}  {note}")
+
+
+if __name__ == "__main__":
+    main()
