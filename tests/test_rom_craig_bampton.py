@@ -227,7 +227,14 @@ def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally
     for n_theta in (28, 56):
         points, cells, corners = revolved_wedge15(b.nodes, b.triangles, n_theta)
         M, volume = wedge15_mass_matrix(points, cells, np.tile(b.element_properties[:, 2], n_theta))
-        assert np.all(volume > 0) and M.sum() == pytest.approx(section_inertia(b)["mass_kg"], rel=1e-4)
+        pappus = section_inertia(b)
+        assert np.all(volume > 0) and M.sum() == pytest.approx(pappus["mass_kg"], rel=1e-4)
+        x, y, z = points.T
+        zc = (M @ z).sum() / M.sum()
+        assert zc == pytest.approx(pappus["centre_of_mass_m"][2], abs=1e-4 * 0.46)
+        axial = x @ (M @ x) + y @ (M @ y)
+        transverse = y @ (M @ y) + (z - zc) @ (M @ (z - zc))
+        assert (transverse, transverse, axial) == pytest.approx(tuple(np.diag(pappus["inertia_kg_m2"])), rel=1e-4)
         Phi = np.array([revolved_shape(b, i, m, n_theta, corners) for i, m in members])
         i0, member = members[0]
         n0 = len(b.nodes)
