@@ -62,13 +62,14 @@ def test_vj_is_odd_opposes_creepage_and_derivatives_match_finite_differences(g1,
     np.testing.assert_allclose(dN, fd_n, rtol=1e-3, atol=1e-9)
 
 
-def test_huang_slope_turning_point():
+def test_huang_slope_turning_point(validation):
     """docs/theory/contact.md#creep: lambda_f = 0.7, kappa = 0.005, set D1 at 42 kN peak at gamma_c = 0.004."""
     from dataclasses import replace
 
     contact = replace(D1, normal_load_n=42e3)
     g = np.linspace(1e-5, 0.02, 200001)
     mu, slope = huang_creep(g, contact, 0.7, 0.005)
+    validation("creep", "Huang law turning point, set D1 at 42 kN", 0.0040, g[np.argmax(np.abs(mu))], "5e-5 abs", "Ding (2018)")
     assert g[np.argmax(np.abs(mu))] == pytest.approx(0.0040, abs=5e-5)
     fd = np.gradient(mu, g)
     np.testing.assert_allclose(slope[1000:-1000:5000], fd[1000:-1000:5000], rtol=1e-3, atol=1e-6)

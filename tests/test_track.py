@@ -41,9 +41,12 @@ def test_two_layer_peaks_and_static_stiffness(validation):
     assert (1 / static[0]).real == pytest.approx(118e6, rel=0.01)
 
 
-def test_decay_rates_of_the_check_are_without_rail_damping():
+def test_decay_rates_of_the_check_are_without_rail_damping(validation):
     # the reference's 0.83 / 0.25 / 0.11 dB/m follow with no rail loss factor (its table lists 0.02)
     beam = dataclasses.replace(DING_VERTICAL_BEAM, loss_factor=0.0)
+    rates = timoshenko_decay_rate_db_per_m(beam, DING_VERTICAL_SUPPORT, [500.0, 1000.0, 2000.0])
+    for f, ref, got in zip((500, 1000, 2000), (0.83, 0.25, 0.11), rates):
+        validation("track-models", f"vertical decay rate at {f} Hz [dB/m], no rail loss", ref, got, 0.03, "Ding (2018), two-layer track")
     np.testing.assert_allclose(timoshenko_decay_rate_db_per_m(beam, DING_VERTICAL_SUPPORT, [500.0, 1000.0, 2000.0]),
                                [0.83, 0.25, 0.11], rtol=0.03)
 
