@@ -34,6 +34,11 @@ with tempfile.TemporaryDirectory() as tmp:
 
     mat = loadmat(tmp / "wheel.mat")
     print("MAT state space:", {k: v.shape for k, v in mat.items() if k in ("A", "B", "C", "D")})
+    assert main(["export", str(tmp / "basis.h5"), "--to", "bdf", "--interface", "hub", "--out", str(tmp / "wheel.bdf")]) == 0
+    from pyyeti.nastran import bulk  # the Craig-Bampton body's DMIG matrices, read back
+
+    dmig = bulk.rddmig(str(tmp / "wheel.bdf"))
+    print("Nastran DMIG:", {k: v.shape for k, v in dmig.items()})
     vertical = next(s for s in frfs if s["rsp_dir"] == 3 and s["ref_dir"] == 3)
     fig = mobility_figure(np.real(vertical["x"]), {"Y33 read back from the UFF (dataset 58)": vertical["data"]},
                           title="example wheel: exported vertical point mobility")
