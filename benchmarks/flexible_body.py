@@ -14,18 +14,15 @@ the cost of a 3D Craig-Bampton body. The femodal cases for the ratio solve the s
 
 from __future__ import annotations
 
-import argparse
 import sys
 import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor
-from multiprocessing import get_context
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from wheel_basis import _peak_mb, benchmark_section, solid_3d  # noqa: E402
+from wheel_basis import _peak_mb, baseline_arguments, benchmark_section, in_fresh_process, solid_3d  # noqa: E402
 
 
 def femodal_body(f_max_hz: float, n_max: int, simplify_m: float, exports: bool) -> dict:
@@ -72,17 +69,8 @@ def exudyn_check(f_max_hz: float) -> dict:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--size3d", type=float, default=0.02, help="3D element size, m [default: %(default)s]")
-    parser.add_argument("--f3d", type=float, default=2500.0, help="band of the 3D comparison, Hz [default: %(default)s]")
-    parser.add_argument("--simplify", type=float, default=5e-4, help="outline simplification for the 3D comparison, m")
-    parser.add_argument("--no3d", action="store_true", help="skip the 3D baseline")
-    args = parser.parse_args()
-    spawn = get_context("spawn")
-
-    def run(fn, *a):
-        with ProcessPoolExecutor(max_workers=1, mp_context=spawn) as pool:
-            return pool.submit(fn, *a).result()
+    args = baseline_arguments(__doc__)
+    run = in_fresh_process
 
     full = run(femodal_body, 10000.0, 12, 0.0, True)
     exu = run(exudyn_check, 10000.0)

@@ -125,18 +125,25 @@ def expanded(result: dict, f_max_hz: float) -> np.ndarray:
     return np.sort(f[f <= f_max_hz])
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def baseline_arguments(description: str) -> argparse.Namespace:
+    """The command line of the benchmarks with the 3D baseline (--size3d, --f3d, --simplify, --no3d)."""
+    parser = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--size3d", type=float, default=0.02, help="3D element size, m [default: %(default)s]")
     parser.add_argument("--f3d", type=float, default=2500.0, help="3D comparison band, Hz [default: %(default)s]")
     parser.add_argument("--simplify", type=float, default=5e-4, help="outline simplification for the 3D comparison, m [default: %(default)s]")
     parser.add_argument("--no3d", action="store_true", help="skip the 3D model")
-    args = parser.parse_args()
-    spawn = get_context("spawn")
+    return parser.parse_args()
 
-    def run(fn, *a):
-        with ProcessPoolExecutor(max_workers=1, mp_context=spawn) as pool:
-            return pool.submit(fn, *a).result()
+
+def in_fresh_process(fn, *a):
+    """``fn(*a)`` in a new (spawned) process, so that its peak memory is its own."""
+    with ProcessPoolExecutor(max_workers=1, mp_context=get_context("spawn")) as pool:
+        return pool.submit(fn, *a).result()
+
+
+def main() -> None:
+    args = baseline_arguments(__doc__)
+    run = in_fresh_process
 
     full = run(axisymmetric, 1.0, 10000.0, 12)
     fine = run(axisymmetric, 0.5, 10000.0, 12)
