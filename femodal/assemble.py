@@ -15,7 +15,7 @@ from .forms import harmonic_stiffness_forms, mass_form
 from .materials import Material, lame_parameters
 from .mesh import SectionMesh
 
-__all__ = ["HarmonicOperators", "assemble_operators", "harmonic_weight", "Boundary"]
+__all__ = ["HarmonicOperators", "assemble_operators", "harmonic_weight", "Boundary", "group_operators"]
 
 Boundary = Literal["clamped", "free"]
 COMPONENTS = ("r", "theta", "z")
@@ -143,3 +143,28 @@ def assemble_operators(
         basis=full, K0=K0.tocsr(), K1=K1.tocsr(), K2=K2.tocsr(), M=M.tocsr(),
         component_dofs=dofs, fixed_dofs=fixed, boundary=boundary, regions=parts,
     )
+
+
+def group_operators(section_mesh: SectionMesh, materials: Mapping[str, Material],
+                    groups: Mapping[str, np.ndarray]) -> dict[str, tuple[sp.csr_matrix, ...]]:
+    """(K0, K1, K2, M) of each group of elements (name -> element indices), each element with its
+    region's material; same DOF numbering as :func:`assemble_operators`."""
+    mesh = section_mesh.mesh
+    element = ElementVector(ElementTriP2(), 3)
+    out = {}
+    for name, elements in groups.items():
+        total = None
+        for region, in_region in section_mesh.regions.items():
+            chosen = np.intersect1d(in_region, elements)
+            if not len(chosen):
+                continue
+            material = materials[section_mesh.region_materials[region]]
+            lam, mu = lame_parameters(material)
+            basis = Basis(mesh, element, intorder=4, elements=chosen)
+            k0, k1, k2 = harmonic_stiffness_forms(lam, mu)
+            mats = tuple(m.tocsr() for m in (k0.assemble(basis), k1.assemble(basis), k2.assemble(basis),
+                                             mass_form(material.rho).assemble(basis)))
+            total = mats if total is None else tuple(a + b for a, b in zip(total, mats))
+        if total is not None:
+            out[name] = total
+    return out

@@ -55,7 +55,8 @@ from .tracking import assign
 from .errors import InputError
 from .geometry import Section, outline_polygon
 
-__all__ = ["ModeClass", "classify_mode", "rim_nodes", "rim_motion", "contact_region", "EVIDENCE", "radial_midline", "count_nodal_circles", "unique_labels", "FamilyRule", "family_rule_for", "soft_regions",
+__all__ = ["ModeClass", "classify_mode", "rim_nodes", "rim_motion", "contact_region", "EVIDENCE", "wheel_parts", "part_energy_shares",
+           "WHEEL_PARTS", "radial_midline", "count_nodal_circles", "unique_labels", "FamilyRule", "family_rule_for", "soft_regions",
            "region_energy_shares", "stiff_parts_mass", "fill_ladder",
            "follow_families_down"]
 
@@ -71,8 +72,9 @@ RIM_DEPTH_SHARE = 0.15
 CONTINUITY_MAC = 0.4
 FAMILY_MAC = 0.85
 VEERING_GAP = 0.03
+WHEEL_PARTS = ("hub", "web", "rim")
 EVIDENCE = ("nodal_circles_counted", "rim_rigid_share", "rim_radial", "rim_circumferential", "rim_axial", "rim_rotation",
-            "continuity_mac")
+            "kinetic_hub", "kinetic_web", "kinetic_rim", "strain_hub", "strain_web", "strain_rim", "continuity_mac")
 """Names of the per-mode evidence columns (ModeClass.evidence, basis.h5 /modes/label_evidence)."""
 
 
@@ -111,8 +113,9 @@ class ModeClass:
     ``repeat`` or ``rigid``."""
     evidence: tuple[float, ...] = ()
     """The values named by :data:`EVIDENCE`: counted nodal circles, the share of the rim's motion a
-    rigid-body fit explains, that fit's radial, circumferential, axial and rotation shares, and the
-    MAC with the same rung at n - 1 (NaN where not compared)."""
+    rigid-body fit explains, that fit's radial, circumferential, axial and rotation shares, the
+    kinetic and strain energy shares of hub, web and rim, and the MAC with the same rung at n - 1
+    (NaN where not compared)."""
 
 
 def soft_regions(section: Section) -> tuple[str, ...]:
@@ -141,6 +144,32 @@ def contact_region(section: Section) -> str:
 
     point = Point(section.contact_point)
     return min(section.regions, key=lambda region: outline_polygon(region.outline).distance(point)).name
+
+
+def wheel_parts(nodes: np.ndarray, triangles: np.ndarray, contact_point: Sequence[float]) -> dict[str, np.ndarray]:
+    """Element indices of the hub, web and rim by the radius of each triangle's centroid: the rim
+    as in :func:`rim_nodes`, the hub within the same share of the bore-to-contact distance above
+    the bore, the web between."""
+    r = nodes[triangles[:, :3], 0].mean(axis=1)
+    r_contact, r_bore = contact_point[0], nodes[:, 0].min()
+    band = RIM_DEPTH_SHARE * (r_contact - r_bore)
+    return {"hub": np.flatnonzero(r <= r_bore + band), "web": np.flatnonzero((r > r_bore + band) & (r < r_contact - band)),
+            "rim": np.flatnonzero(r >= r_contact - band)}
+
+
+def part_energy_shares(parts: dict, vector: np.ndarray, n: int) -> tuple[float, ...]:
+    """Kinetic shares of hub, web, rim, then their strain shares (zeros for a part not present)."""
+    kinetic, strain = [], []
+    for name in WHEEL_PARTS:
+        if name not in parts:
+            kinetic.append(0.0)
+            strain.append(0.0)
+            continue
+        K0, K1, K2, M = parts[name]
+        kinetic.append(vector @ (M @ vector))
+        strain.append(vector @ (K0 @ vector) + n * (vector @ (K1 @ vector)) + n * n * (vector @ (K2 @ vector)))
+    kinetic, strain = np.array(kinetic), np.array(strain)
+    return (*(kinetic / kinetic.sum()), *(strain / strain.sum() if strain.sum() > 0 else np.zeros(3)))
 
 
 def rim_nodes(nodes: np.ndarray, contact_point: Sequence[float]) -> np.ndarray:
@@ -223,6 +252,7 @@ def classify_mode(
     stiff_mass: sp.csr_matrix | None = None,
     rim=None,
     centre: tuple[str, ...] = (),
+    parts: dict | None = None,
 ) -> ModeClass:
     """Classify one mode from its amplitude vector (shape (n_dofs,)).
 
@@ -230,7 +260,8 @@ def classify_mode(
     ``soft`` names the soft-layer regions (:func:`soft_regions`) and ``stiff_mass`` is the mass
     of the other regions (:func:`stiff_parts_mass`, default the whole mass). ``rim`` maps a vector
     to its :func:`rim_motion` (None: the contact point decides the in-plane family); ``centre``
-    names the stiff regions that do not carry the contact point (resilient wheel centres).
+    names the stiff regions that do not carry the contact point (resilient wheel centres);
+    ``parts`` holds the hub, web and rim operators (:func:`wheel_parts`) for the energy evidence.
     """
     dofs = ops.component_dofs
     names = list(ops.regions)
@@ -245,7 +276,8 @@ def classify_mode(
                   region_kinetic=tuple(kinetic) if names else (), region_strain=tuple(strain) if names else ())
     counted = count_nodal_circles(midline_probe(vector), np.abs(vector).max())
     rim_fit = rim(vector) if rim is not None else (np.nan,) * 5
-    shares["evidence"] = (float(counted), *rim_fit, np.nan)
+    by_part = part_energy_shares(parts, vector, n) if parts else (np.nan,) * 6
+    shares["evidence"] = (float(counted), *rim_fit, *by_part, np.nan)
     if f_hz == 0.0:
         return ModeClass(family="rigid", m=-1, label="rigid", reason="rigid", **shares)
     layer_share = sum(k for name, k in zip(names, kinetic) if name in soft)

@@ -12,10 +12,10 @@ import numpy as np
 import scipy.sparse.linalg as sla
 from scipy.spatial import cKDTree
 
-from .assemble import Boundary, HarmonicOperators, assemble_operators
+from .assemble import Boundary, HarmonicOperators, assemble_operators, group_operators
 from .basis import ModalBasis
 from .tracking import mac_matrix
-from .classify import (EVIDENCE, classify_mode, contact_region, family_rule_for, fill_ladder, follow_families_down, radial_midline, rim_motion, rim_nodes,
+from .classify import (EVIDENCE, classify_mode, wheel_parts, contact_region, family_rule_for, fill_ladder, follow_families_down, radial_midline, rim_motion, rim_nodes,
                        soft_regions, stiff_parts_mass,
                        unique_labels)
 from .contact import DEFAULT_FIT_RADIUS_M, TYPE_I, RotationMethod, cylindrical_to_contact, observation_operator
@@ -230,6 +230,7 @@ def solve_modal_basis(
     stiff_mass = stiff_parts_mass(ops, soft) if soft else None
     centre = tuple(name for name in ops.regions if name not in soft and name != contact_region(section)) if soft else ()
     rim = _rim_probe(ops, section, section_mesh.nodes)
+    parts = group_operators(section_mesh, section.materials, wheel_parts(section_mesh.nodes, _p2_triangles(ops), section.contact_point))
     comps = ops.component_dofs
     rows, residual = [], np.zeros((6, 6))
     order = np.concatenate(comps)  # shapes stacked component by component, as below
@@ -242,7 +243,8 @@ def solve_modal_basis(
             for j in range(len(block.f_hz)):
                 vec = block.vectors[:, j]
                 cls = classify_mode(ops, vec, n, float(block.f_hz[j]), node, probe, torsional=block.subfamily == "torsional",
-                                    rule=rule, soft=soft, stiff_mass=stiff_mass, rim=rim, centre=centre)
+                                    rule=rule, soft=soft, stiff_mass=stiff_mass, rim=rim, centre=centre,
+                                    parts=parts)
                 psi = O @ vec
                 harmonic.append(_Mode(float(block.f_hz[j]), n, cls, psi, np.stack([vec[c] for c in comps], axis=1)))
                 if block.f_hz[j] > 0:

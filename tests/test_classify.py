@@ -343,3 +343,23 @@ def test_resilient_wheel_labels_survive_mesh_refinement(resilient):
     job = load_job(EXAMPLES / "resilient_wheel.toml")
     fine = fm.solve_modal_basis(section, fm.mesh_section(section, job.mesh.scaled(0.5)), f_max_hz=4800.0, n_max=8)
     assert [b.label[i] for i in range(b.n_modes) if b.f_hz[i] < 4800.0] == list(fine.label)
+
+
+def test_energy_by_wheel_part_is_evidence_of_every_label(example_basis):
+    """Kinetic and strain energy of hub, web and rim: shares summing to 1; an (n,0) mode moves the
+    rim (most kinetic energy there), the mixed (2,1)/(2,r) pair bends the web (most strain there),
+    and the clamped hub hardly moves."""
+    from femodal.classify import EVIDENCE
+
+    b = example_basis
+    col = {name: EVIDENCE.index(name) for name in EVIDENCE}
+    E = b.label_evidence
+    kinetic = E[:, [col["kinetic_hub"], col["kinetic_web"], col["kinetic_rim"]]]
+    strain = E[:, [col["strain_hub"], col["strain_web"], col["strain_rim"]]]
+    np.testing.assert_allclose(kinetic.sum(axis=1), 1.0, rtol=1e-10)
+    np.testing.assert_allclose(strain.sum(axis=1), 1.0, rtol=1e-10)
+    for n in range(2, 8):
+        assert E[b.index(f"({n},0)"), col["kinetic_rim"]] > 0.6
+    for label in ("(2,1)", "(2,r)"):
+        assert E[b.index(label), col["strain_web"]] > 0.5
+    assert kinetic[:, 0].max() < 0.1  # some high modes flex the hub itself (5 % of their kinetic energy)
