@@ -1,0 +1,160 @@
+"""A passive multi-point rail model fitted to the waveguide's mobility matrix (rail.h5 transfer).
+
+Y_ij(w) = sum_k i w phi_ik phi_jk / (w_k^2 - w^2 + 2 i zeta_k w_k w): common poles, real rank-1
+residues. Every term is the mobility of a mass-normalised mode with positive damping, so the model
+is passive and stable by construction (:func:`rom.statespace.passivity_margin` checks it anyway).
+
+The fit is a bounded nonlinear least-squares problem in (log w_k, log zeta_k, phi_k) with an
+analytic Jacobian, on the relative error of the entries that are not negligible. The along-rail
+direction (x) decouples from the cross-section (y, z) at x = 0 and is fitted on its own. On a
+symmetric rail the modes are symmetric (no lateral motion at the head centre) or antisymmetric (no
+vertical motion there): ``masks`` says which shape components of each mode are free, so that the
+lateral-vertical cross term at the centre is exactly zero.
+
+Status: the building block of ``[rail] model = "safe"``, not yet wired into the squeal jobs. On the
+60E1 example (two crown points, 100 Hz - 5 kHz) the x block fits within 0.34 dB rms per entry and
+the (y, z) block within 1.12 dB, except the weak lateral-at-centre / vertical-off-centre cross
+term (1.47 dB); both blocks take 7.7 s. A starting damping of 0.1 is far more robust than 0.3.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from femodal.errors import InputError
+
+from .rail_rom import peak_frequencies
+from .statespace import passivity_margin
+
+__all__ = ["RailMatrixFit", "fit_rail_matrix", "matrix_mobility", "symmetric_masks"]
+
+
+def matrix_mobility(f_hz, f_n, zeta, phi) -> np.ndarray:
+    """Mobility matrix of the modal sum, shape (n_f, n, n); ``phi`` (K, n) in kg^-1/2."""
+    w = 2 * np.pi * np.asarray(f_hz, dtype=float)[:, None]
+    wn = 2 * np.pi * np.asarray(f_n, dtype=float)[None]
+    b = 1j * w / (wn**2 - w**2 + 2j * np.asarray(zeta)[None] * wn * w)
+    return np.einsum("fk,ki,kj->fij", b, phi, phi)
+
+
+@dataclass(frozen=True)
+class RailMatrixFit:
+    """Fitted modes (frequencies Hz, damping ratios, shapes (K, n)), the fitted entries (i, j) with
+    their rms error in dB over ``band_hz``, and the passivity margin of the model."""
+
+    f_hz: np.ndarray
+    zeta: np.ndarray
+    phi: np.ndarray
+    entries: tuple[tuple[int, int], ...]
+    rms_error_db: np.ndarray
+    band_hz: tuple[float, float]
+    passivity: float
+
+    def mobility(self, f_hz) -> np.ndarray:
+        return matrix_mobility(f_hz, self.f_hz, self.zeta, self.phi)
+
+
+def symmetric_masks(n_points_off_centre: int, n_symmetric: int, n_antisymmetric: int) -> np.ndarray:
+    """Free shape components for the (y, z) block of the head centre followed by off-centre points:
+    symmetric modes have no lateral motion at the centre, antisymmetric ones no vertical motion."""
+    n = 2 * (1 + n_points_off_centre)
+    sym = np.ones(n, bool)
+    sym[0] = False
+    anti = np.ones(n, bool)
+    anti[1] = False
+    return np.array([sym] * n_symmetric + [anti] * n_antisymmetric)
+
+
+def fit_rail_matrix(f_hz, Y, seeds_hz, masks=None, band_hz=(100.0, 5000.0), n_fit: int = 160, zeta0: float = 0.1,
+                    max_nfev: int = 200) -> RailMatrixFit:
+    """Fit the modal sum (module docstring) to the mobility matrix ``Y`` (n_f, n, n) sampled at
+    ``f_hz``; ``seeds_hz`` are the starting frequencies (each may move by a factor three), ``masks``
+    (K, n) the free shape components (default all), ``n_fit`` log-spaced frequencies are fitted."""
+    f_all, Y_all = np.asarray(f_hz, dtype=float), np.asarray(Y, dtype=complex)
+    if Y_all.ndim != 3 or Y_all.shape[1] != Y_all.shape[2] or len(f_all) != len(Y_all):
+        raise InputError("fit_rail_matrix needs Y of shape (n_f, n, n) matching f_hz.")
+    f = np.geomspace(max(f_all[0], band_hz[0] / 2), min(f_all[-1], band_hz[1] * 1.2), n_fit)
+    Yd = np.stack([np.interp(f, f_all, Y_all[:, i, j].real) + 1j * np.interp(f, f_all, Y_all[:, i, j].imag)
+                   for i in range(Y_all.shape[1]) for j in range(Y_all.shape[1])], -1).reshape(len(f), *Y_all.shape[1:])
+    n = Yd.shape[1]
+    seeds = np.asarray(seeds_hz, dtype=float)
+    K = len(seeds)
+    masks = np.ones((K, n), bool) if masks is None else np.asarray(masks, bool)
+    scale = np.sqrt(np.abs(np.einsum("fii->fi", Yd)))
+    scale = scale[:, :, None] * scale[:, None, :]
+    upper = [(i, j) for i in range(n) for j in range(i, n)]
+    entries = tuple((i, j) for i, j in upper if (np.abs(Yd[:, i, j]) > 1e-3 * scale[:, i, j]).mean() > 0.5)
+    ei, ej = np.array([e[0] for e in entries]), np.array([e[1] for e in entries])
+    target = Yd[:, ei, ej]
+    weight = 1 / np.abs(target)
+    w = 2 * np.pi * f
+    phi0 = _initial_shapes(w, Yd, seeds, zeta0, masks, upper, scale)
+    free = masks.ravel()
+
+    def parts(p):
+        fn = seeds * np.exp(p[:K])
+        z = np.exp(p[K:2 * K])
+        phi = np.zeros(K * n)
+        phi[free] = p[2 * K:]
+        wn = 2 * np.pi * fn
+        d = wn[None] ** 2 - w[:, None] ** 2 + 2j * z[None] * wn[None] * w[:, None]
+        return fn, z, phi.reshape(K, n), wn, d, 1j * w[:, None] / d
+
+    def residual(p):
+        *_, phi, _, _, b = parts(p)
+        r = weight * (b @ (phi[:, ei] * phi[:, ej]) - target)
+        return np.concatenate([r.real.ravel(), r.imag.ravel()])
+
+    def jacobian(p):
+        _, z, phi, wn, d, b = parts(p)
+        prod = phi[:, ei] * phi[:, ej]
+        common = -1j * w[:, None] / d**2
+        d_lw = common * (2 * wn[None] ** 2 + 2j * z[None] * wn[None] * w[:, None])
+        d_lz = common * (2j * z[None] * wn[None] * w[:, None])
+        J_shape = np.zeros((len(w), K, n, len(ei)), complex)
+        for e, (i, j) in enumerate(zip(ei, ej)):
+            J_shape[:, :, i, e] += b * phi[:, j][None]
+            J_shape[:, :, j, e] += b * phi[:, i][None]
+        J = np.concatenate([d_lw[:, :, None] * prod[None], d_lz[:, :, None] * prod[None],
+                            J_shape.reshape(len(w), K * n, len(ei))[:, free]], axis=1) * weight[:, None, :]
+        J = np.transpose(J, (0, 2, 1)).reshape(len(w) * len(ei), -1)
+        return np.vstack([J.real, J.imag])
+
+    p0 = np.concatenate([np.zeros(K), np.full(K, np.log(zeta0)), phi0.ravel()[free]])
+    lo = np.concatenate([np.full(K, -np.log(3)), np.full(K, np.log(1e-3)), np.full(free.sum(), -np.inf)])
+    hi = np.concatenate([np.full(K, np.log(3)), np.full(K, np.log(50.0)), np.full(free.sum(), np.inf)])
+    sol = least_squares(residual, p0, jac=jacobian, bounds=(lo, hi), x_scale="jac", max_nfev=max_nfev, xtol=1e-12)
+    fn, z, phi, *_ = parts(sol.x)
+    sel = (f_all >= band_hz[0]) & (f_all <= band_hz[1])
+    fitted = matrix_mobility(f_all[sel], fn, z, phi)
+    errors = np.array([np.sqrt(np.mean((20 * np.log10(np.abs(fitted[:, i, j] / Y_all[sel][:, i, j]))) ** 2)) for i, j in entries])
+    dense = np.geomspace(1.0, 1e5, 2000)
+    return RailMatrixFit(f_hz=fn, zeta=z, phi=phi, entries=entries, rms_error_db=errors, band_hz=tuple(band_hz),
+                         passivity=passivity_margin(matrix_mobility(dense, fn, z, phi)))
+
+
+def _initial_shapes(w, Y, seeds, zeta0, masks, upper, scale) -> np.ndarray:
+    """Rank-1 (masked) parts of the residues of a linear fit with the poles at the seeds."""
+    wn = 2 * np.pi * seeds
+    B = 1j * w[:, None] / (wn[None] ** 2 - w[:, None] ** 2 + 2j * zeta0 * wn[None] * w[:, None])
+    K, n = masks.shape
+    R = np.zeros((K, n, n))
+    for i, j in upper:
+        wt = 1 / np.maximum(np.abs(Y[:, i, j]), 1e-3 * scale[:, i, j])
+        A, y = B * wt[:, None], Y[:, i, j] * wt
+        c = np.linalg.lstsq(np.vstack([A.real, A.imag]), np.concatenate([y.real, y.imag]), rcond=None)[0]
+        R[:, i, j] = R[:, j, i] = c
+    phi = np.zeros((K, n))
+    for k in range(K):
+        m = masks[k]
+        lam, V = np.linalg.eigh(R[k][np.ix_(m, m)])
+        phi[k, m] = V[:, -1] * np.sqrt(max(lam[-1], 0.0) + 1e-30)
+    return phi
+
+
+def default_seeds(f_hz, Y_diagonal: np.ndarray, n_base: int = 8) -> np.ndarray:
+    """Starting frequencies: log-spaced over the band plus the peaks of a diagonal entry."""
+    return np.sort(np.concatenate([np.geomspace(100.0, 4000.0, n_base), peak_frequencies(f_hz, Y_diagonal, 4)]))

@@ -1,0 +1,59 @@
+"""The passive multi-point rail model fitted to the waveguide's mobility matrix (femodal.rom.rail_mimo)."""
+
+import numpy as np
+import pytest
+
+from femodal.rail import RailSolve, solve_rail
+from femodal.rail.section import RailSpec
+from femodal.rom.rail_mimo import default_seeds, fit_rail_matrix, matrix_mobility, symmetric_masks
+from femodal.rom.statespace import passivity_margin
+from reference_helpers import COARSE_RAIL_MESH, RAIL_PAD
+
+
+@pytest.fixture(scope="module")
+def rail():
+    spec = RailSpec(pad=RAIL_PAD, response_y_m=(0.0, 0.0185))
+    return solve_rail(spec, COARSE_RAIL_MESH, RailSolve(f_min_hz=40.0, f_max_hz=6000.0, n_frequencies=150))
+
+
+@pytest.fixture(scope="module")
+def fits(rail):
+    f, T = rail.f_hz, rail.transfer
+    x = T[:, [0, 3]][:, :, [0, 3]]
+    yz = T[:, [1, 2, 4, 5]][:, :, [1, 2, 4, 5]]
+    sy, sz = (np.append(default_seeds(f, yz[:, k, k], 8), 20e3) for k in (0, 1))
+    return {"x": (x, fit_rail_matrix(f, x, np.append(default_seeds(f, x[:, 0, 0], 4), 20e3))),
+            "yz": (yz, fit_rail_matrix(f, yz, np.concatenate([sy, sz]), symmetric_masks(1, len(sy), len(sz))))}
+
+
+def test_fit_follows_the_waveguide_matrix(fits):
+    """100 Hz - 5 kHz, rms per entry: the along-rail block and the dominant cross-section entries
+    within 1.5 dB, the weak lateral-at-centre / vertical-off-centre cross term within 3 dB (the
+    1 dB of the squeal issue is not reached yet: see the module docstring)."""
+    x, yz = fits["x"][1], fits["yz"][1]
+    assert x.rms_error_db.max() < 1.5
+    weak = yz.entries.index((0, 3))
+    assert np.delete(yz.rms_error_db, weak).max() < 1.5 and yz.rms_error_db[weak] < 3.0
+
+
+def test_fit_is_passive_and_a_non_passive_one_is_caught(fits):
+    Y_model, fit = fits["yz"][1].mobility, fits["yz"][1]
+    assert fit.passivity >= 0
+    f = np.geomspace(1.0, 1e5, 2000)
+    bad = fit.mobility(f) - 2 * matrix_mobility(f, fit.f_hz[:1], fit.zeta[:1], fit.phi[:1])  # one mode pumps energy in
+    assert passivity_margin(bad) < 0 and passivity_margin(Y_model(f)) >= 0
+
+
+def test_cross_terms_vanish_at_the_head_centre_of_the_symmetric_rail(fits, rail):
+    """Symmetric modes have no lateral motion at the centre, antisymmetric ones no vertical motion:
+    the model's lateral-vertical term there is zero, as the waveguide's (below 1e-4 of vertical)."""
+    Y = fits["yz"][1].mobility(rail.f_hz)
+    assert np.all(Y[:, 0, 1] == 0) and np.abs(rail.transfer[:, 1, 2]).max() < 1e-4 * np.abs(rail.transfer[:, 2, 2]).max()
+    assert np.abs(Y[:, 2, 3]).max() > 0.1 * np.abs(Y[:, 3, 3]).max()  # off centre the coupling is kept
+
+
+def test_bad_shapes_are_refused():
+    from femodal.errors import InputError
+
+    with pytest.raises(InputError, match="n_f, n, n"):
+        fit_rail_matrix(np.arange(10.0), np.zeros((10, 2, 3)), [100.0])
