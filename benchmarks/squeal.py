@@ -74,13 +74,17 @@ def main() -> None:
     wheel = rom.model
     rail = rail_at_contacts(track_rom(), [c0])
     rng = np.random.default_rng(0)
-    sets = [[constant_friction(m, k_hertz_n_per_m=1.12e9, normal_load_n=62e3, speed_m_s=10.0, contact_angle_deg=a)]
-            for m, a in zip(rng.uniform(-0.6, 0.6, 1000), rng.uniform(-10, 10, 1000))]
+    # friction and contact stiffness vary; the contact angle stays that of the ROMs' contact frame
+    # (a model built for one frame refuses another: rebuild the ROMs per angle)
+    sets = [[constant_friction(m, k_hertz_n_per_m=k, normal_load_n=62e3, speed_m_s=10.0, contact_angle_deg=-1.5)]
+            for m, k in zip(rng.uniform(-0.6, 0.6, 1000), rng.uniform(0.8e9, 1.4e9, 1000))]
     (g, f), t_cea, m_cea = _timed(lambda: max_growth_rates(wheel, rail, sets, f_max_hz=6000.0))
     full, t_full, _ = _timed(lambda: [complex_eigenvalues(wheel, rail, c, f_max_hz=6000.0) for c in sets[:100]])
     agree = np.mean([(len(r.unstable) > 0) == (gi > 1e-9 * 2 * np.pi * fi) for r, gi, fi in zip(full, g[:100], f[:100])])
     _row(f"CEA {wheel.n_modes} wheel + {rail.n_modes} rail coords, 1000 sets", t_cea, m_cea, 10 * t_full,
          f"{100 * agree:.0f} % same verdict as full CEA; {np.mean(g > 0) * 100:.0f} % sets unstable")
+
+    _waveguide_rail(wheel, sets, c0)
 
     freqs = np.geomspace(200.0, 6000.0, 2000)
     names = contact_outputs([c0])
@@ -97,6 +101,28 @@ def main() -> None:
          f"{len(full_nyq.crossings)} crossings on the refined grid ({len(full_nyq.f_hz)} points)")
     if "--quick" not in sys.argv:
         _time_domain(basis)
+
+
+def _waveguide_rail(wheel, sets, c0) -> None:
+    """The 60E1 waveguide (examples/rail_60e1_pads.toml's rail): the passive fit for two contact
+    points (head centre and 18.5 mm off it), and CEA with the one-contact model for the 1000 sets."""
+    import dataclasses
+    from pathlib import Path
+
+    from femodal.app.rail import load_rail_job
+    from femodal.rail import solve_rail
+    from femodal.rom.rail_mimo import waveguide_rail_model
+
+    job = load_rail_job(Path(__file__).resolve().parents[1] / "examples" / "rail_60e1_pads.toml")
+    result = solve_rail(job.spec, job.mesh, job.solve)
+    two = [dataclasses.replace(c0, name="tread"), dataclasses.replace(c0, name="off", offset_m=(0.0, -0.0185, 0.0))]
+    (model2, fits2), t_fit, m_fit = _timed(lambda: waveguide_rail_model(result.f_hz, result.transfer, result.points_m, two, "right"))
+    _row("waveguide rail fit, 2 contact points", t_fit, m_fit, t_fit,
+         f"{model2.n_modes} modes; worst entry {max(f.rms_error_db.max() for f in fits2):.2f} dB rms, passive")
+    rail, _ = waveguide_rail_model(result.f_hz, result.transfer, result.points_m, [c0], "right")
+    (g, _), t_cea, m_cea = _timed(lambda: max_growth_rates(wheel, rail, sets, f_max_hz=6000.0))
+    _row(f"CEA with the waveguide rail ({rail.n_modes} coords), 1000 sets", t_cea, m_cea, t_cea,
+         f"{np.mean(g > 0) * 100:.0f} % sets unstable")
 
 
 def _time_domain(basis) -> None:

@@ -29,7 +29,8 @@ from femodal.errors import InputError
 from .rail_rom import peak_frequencies
 from .statespace import passivity_margin
 
-__all__ = ["RailMatrixFit", "fit_rail_matrix", "matrix_mobility", "symmetric_masks"]
+__all__ = ["RailMatrixFit", "fit_rail_matrix", "matrix_mobility", "symmetric_masks", "default_seeds", "rail_points_for",
+           "waveguide_rail_model"]
 
 
 def matrix_mobility(f_hz, f_n, zeta, phi) -> np.ndarray:
@@ -151,10 +152,103 @@ def _initial_shapes(w, Y, seeds, zeta0, masks, upper, scale) -> np.ndarray:
     for k in range(K):
         m = masks[k]
         lam, V = np.linalg.eigh(R[k][np.ix_(m, m)])
-        phi[k, m] = V[:, -1] * np.sqrt(max(lam[-1], 0.0) + 1e-30)
+        # a residue the linear fit made negative still starts the mode with some amplitude: at zero
+        # the shape's gradient vanishes and the mode could never come back
+        phi[k, m] = V[:, -1] * np.sqrt(max(lam[-1], 1e-2 * np.abs(lam).max(), 1e-30))
     return phi
 
 
 def default_seeds(f_hz, Y_diagonal: np.ndarray, n_base: int = 8) -> np.ndarray:
     """Starting frequencies: log-spaced over the band plus the peaks of a diagonal entry."""
     return np.sort(np.concatenate([np.geomspace(100.0, 4000.0, n_base), peak_frequencies(f_hz, Y_diagonal, 4)]))
+
+
+def rail_points_for(points_y_m: np.ndarray, lateral_m: np.ndarray, tolerance_m: float = 5e-4) -> tuple[np.ndarray, float]:
+    """Indices of the stored crown points at the contacts' lateral positions on the rail head and
+    the mirror sign (+1, or -1 when every position is on the negative side of a symmetric rail)."""
+    lateral = np.asarray(lateral_m, dtype=float)
+    if np.any(lateral > tolerance_m) and np.any(lateral < -tolerance_m):
+        raise InputError("[rail] model = 'safe': the contacts lie on both sides of the head centre; give points on one side "
+                         "(the rail is mirrored for the other).")
+    sign = -1.0 if np.any(lateral < -tolerance_m) else 1.0
+    index = []
+    for y in sign * lateral:
+        k = int(np.argmin(np.abs(points_y_m - y)))
+        if abs(points_y_m[k] - y) > tolerance_m:
+            raise InputError(f"[rail] model = 'safe': no rail.h5 response point at y = {y * 1e3:.1f} mm (it has "
+                             f"{[round(v * 1e3, 1) for v in points_y_m]} mm); add it to [rail] response_y_m of the rail job.")
+        index.append(k)
+    return np.array(index), sign
+
+
+def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=None, seeds_base: int = 8, cross_terms: bool = True):
+    """A passive rail model at the ``contacts`` (outputs ``name.1 .2 .3 .6``, each contact's frame)
+    from the waveguide's mobility matrix ``transfer`` (n_f, 3 P, 3 P, rail axes x, y, z of the
+    points ``points_y_m``): the x block and the (y, z) block fitted with :func:`fit_rail_matrix`
+    (symmetric/antisymmetric masks when a contact is at the head centre), the spin from ``spin``
+    (a one-output ModalModel ``"6"``, e.g. the analytical beam's fit, shared by every contact).
+
+    The rail's section y points to the field side: e2 of the right wheel's contact frame is +y and
+    the left's -y; e3 (into the rail) is -z. ``cross_terms=False`` keeps the point mobilities of
+    each direction only (no lateral-vertical and no transfer terms), for comparison. Returns (model,
+    fits)."""
+    from .squeal.sources import contact_outputs, rail_rotation
+    from .statespace import ContactFrame, ModalModel, ModeId
+
+    lateral = np.array([(1.0 if side == "right" else -1.0) * c.offset_m[1] for c in contacts])
+    index, mirror = rail_points_for(np.asarray(points_y_m)[:, 0], lateral)
+    points = np.unique(index)
+    points = points[np.argsort(np.abs(np.asarray(points_y_m)[points, 0]))]  # the head centre first, if there
+    at_centre = abs(np.asarray(points_y_m)[points[0], 0]) < 5e-4
+    flip = np.array([1.0, mirror, 1.0])  # y of mirrored points
+    rows_x = [3 * p for p in points]
+    rows_yz = [3 * p + k for p in points for k in (1, 2)]
+    signs_yz = np.array([flip[k] for _ in points for k in (1, 2)])
+    T = np.asarray(transfer)
+    Yx = T[:, rows_x][:, :, rows_x]
+    Yyz = T[:, rows_yz][:, :, rows_yz] * np.outer(signs_yz, signs_yz)[None]
+    if cross_terms:
+        fit_x = fit_rail_matrix(f_hz, Yx, np.append(default_seeds(f_hz, Yx[:, 0, 0], max(seeds_base // 2, 3)), 20e3))
+        sy, sz = (np.append(default_seeds(f_hz, Yyz[:, k, k], seeds_base), 20e3) for k in (0, 1))
+        # symmetric (vertical-type) modes start from the vertical peaks, antisymmetric from the lateral
+        masks = symmetric_masks(len(points) - 1, len(sz), len(sy)) if at_centre else None
+        fit_yz = fit_rail_matrix(f_hz, Yyz, np.concatenate([sz, sy]), masks)
+    else:
+        fit_x, fit_yz = (_diagonal_fit(f_hz, Y, seeds_base) for Y in (Yx, Yyz))
+    e2 = 1.0 if side == "right" else -1.0
+    n_x, n_yz = len(fit_x.f_hz), len(fit_yz.f_hz)
+    n_spin = 0 if spin is None else spin.n_modes
+    shapes = np.zeros((4 * len(contacts), n_x + n_yz + n_spin))
+    for c_i, (contact, p) in enumerate(zip(contacts, index)):
+        local = int(np.flatnonzero(points == p)[0])
+        block = np.zeros((4, shapes.shape[1]))
+        block[0, :n_x] = fit_x.phi[:, local]
+        block[1, n_x:n_x + n_yz] = e2 * fit_yz.phi[:, 2 * local]
+        block[2, n_x:n_x + n_yz] = -fit_yz.phi[:, 2 * local + 1]
+        if spin is not None:
+            block[3, n_x + n_yz:] = spin.shapes[spin.outputs.index("6")]
+        shapes[4 * c_i:4 * c_i + 4] = rail_rotation(contact.contact_angle_deg) @ block
+    f_n = np.concatenate([fit_x.f_hz, fit_yz.f_hz])
+    zeta = np.concatenate([fit_x.zeta, fit_yz.zeta])
+    w = 2 * np.pi * f_n
+    K = np.diag(w**2)
+    C = np.diag(2 * zeta * w)
+    if spin is not None:
+        from scipy.linalg import block_diag
+
+        K, C = block_diag(K, spin.stiffness), block_diag(C, spin.damping)
+    modes = tuple(ModeId(label=f"rail {'x' if k < n_x else 'yz'} {k}: {f:.0f} Hz")
+                  for k, f in enumerate(f_n)) + (tuple(spin.modes) if spin is not None else ())
+    model = ModalModel(stiffness=K, damping=C, shapes=shapes, outputs=contact_outputs(contacts), modes=modes,
+                       frames=tuple(ContactFrame.of(c) for c in contacts))
+    return model, (fit_x, fit_yz)
+
+
+def _diagonal_fit(f_hz, Y, seeds_base: int) -> RailMatrixFit:
+    """Each diagonal entry fitted by modes that move only its own component (no coupling at all)."""
+    n = Y.shape[1]
+    diagonal = np.zeros_like(Y)
+    diagonal[:, np.arange(n), np.arange(n)] = Y[:, np.arange(n), np.arange(n)]
+    seeds = [np.append(default_seeds(f_hz, Y[:, k, k], seeds_base), 20e3) for k in range(n)]
+    masks = np.vstack([np.tile(np.arange(n) == k, (len(s), 1)) for k, s in enumerate(seeds)])
+    return fit_rail_matrix(f_hz, diagonal, np.concatenate(seeds), masks)

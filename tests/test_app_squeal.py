@@ -211,3 +211,74 @@ def test_inner_wheel_of_a_left_hand_curve_maps_onto_the_right_wheel_frame(basis_
     roots = [sorted((u.f_hz, u.growth_rate) for u in r.cea.unstable) for r in (left, right)]
     assert roots[0], "the case must be unstable for the check to mean something"
     np.testing.assert_allclose(roots[0], roots[1], rtol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def waveguide_rail_file(tmp_path_factory):
+    from femodal.rail import RailSolve, save_rail_result, solve_rail
+    from femodal.rail.section import RailSpec
+    from reference_helpers import COARSE_RAIL_MESH, RAIL_PAD
+
+    result = solve_rail(RailSpec(pad=RAIL_PAD, response_y_m=(0.0, 0.0185)), COARSE_RAIL_MESH,
+                        RailSolve(f_min_hz=40.0, f_max_hz=6000.0, n_frequencies=150))
+    folder = tmp_path_factory.mktemp("safe")
+    save_rail_result(result, folder)
+    return folder / "rail.h5", result
+
+
+def _safe_job(tmp_path, basis_file, rail_h5, contacts, cross_terms=True):
+    text = (f'[wheel]\nbasis = "{basis_file}"\nf_min_hz = 200.0\nf_max_hz = 5000.0\n[rail]\nmodel = "safe"\nfile = "{rail_h5}"\n'
+            f"cross_terms = {'true' if cross_terms else 'false'}\n")
+    for name, offset, angle in contacts:
+        text += f'[[contacts]]\nname = "{name}"\noffset_m = [0.0, {offset}, 0.0]\ncontact_angle_deg = {angle}\n'
+    path = tmp_path / f"safe_{len(contacts)}_{cross_terms}.toml"
+    path.write_text(text)
+    return path
+
+
+def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, waveguide_rail_file, tmp_path):
+    """[rail] model = "safe": the rail at two contacts of one wheel (head centre and 18.5 mm towards
+    the flange of the right wheel) from the waveguide's matrix. Its mobility at the contacts is the
+    waveguide's, turned to each contact frame: the lateral-vertical term of the off-centre contact
+    and the transfer terms between the contacts are there, the centre's lateral-vertical term is
+    zero, and cross_terms = false removes them. CEA and Nyquist run on it."""
+    from femodal.app.squeal import coupled_models, load_squeal_job, run_squeal
+
+    rail_h5, result = waveguide_rail_file
+    contacts = [("tread", 0.0, 0.0), ("off", -0.0185, 0.0)]
+    job = load_squeal_job(_safe_job(tmp_path, basis_file, rail_h5, contacts))
+    from femodal.basis import load_basis
+
+    basis = load_basis(basis_file)
+    _, _, rail, notes = coupled_models(job, basis)
+    f = np.array([600.0, 1500.0, 3000.0])  # away from the sharp pad resonance near 270 Hz
+    Y = rail.mobility(f)
+    names = list(rail.outputs)
+    i = {n: names.index(n) for n in names}
+    T = np.array([np.interp(f, result.f_hz, result.transfer[:, a, b].real) + 1j * np.interp(f, result.f_hz, result.transfer[:, a, b].imag)
+                  for a, b in ((2, 2), (4, 5), (2, 5))])  # rail axes: z z at the centre, y z off centre (mirrored), z z transfer
+    # within 2.5 dB (the two-point fit's bound, tests/test_rom_rail_mimo.py): e2 = -y mirrored, e3 = -z
+    for model, rail_value in ((Y[:, i["tread.3"], i["tread.3"]], T[0]), (Y[:, i["off.2"], i["off.3"]], T[1]),
+                              (Y[:, i["tread.3"], i["off.3"]], T[2])):
+        assert np.all(np.abs(20 * np.log10(np.abs(model) / np.abs(rail_value))) < 2.5)
+    assert np.all(Y[:, i["tread.2"], i["tread.3"]] == 0) and "dB rms" in notes[1]
+    plain = load_squeal_job(_safe_job(tmp_path, basis_file, rail_h5, contacts, cross_terms=False))
+    Yd = coupled_models(plain, basis)[2].mobility(f)
+    assert np.all(Yd[:, i["off.2"], i["off.3"]] == 0) and np.all(Yd[:, i["tread.3"], i["off.3"]] == 0)
+    result_full = run_squeal(job, basis)
+    assert result_full.nyquist is not None and result_full.cea is not None
+
+
+def test_waveguide_rail_bad_inputs_exit_2_with_one_line(basis_file, waveguide_rail_file, tmp_path, capsys):
+    rail_h5, _ = waveguide_rail_file
+    cases = [('[rail]\nmodel = "safe"\n', "needs file"),
+             (f'[rail]\nmodel = "ding"\nfile = "{rail_h5}"\n', "goes with model = 'safe'"),
+             (f'[rail]\nmodel = "safe"\nfile = "{rail_h5}"\n[[contacts]]\nname = "t"\noffset_m = [0.0, -0.01, 0.0]\n', "no rail.h5 response point"),
+             (f'[rail]\nmodel = "safe"\nfile = "{basis_file}"\n', "rail file")]
+    for k, (text, word) in enumerate(cases):
+        job = tmp_path / f"bad{k}.toml"
+        job.write_text(f'[wheel]\nbasis = "{basis_file}"\n' + text)
+        assert main(["squeal", str(job), "--out", str(tmp_path / f"o{k}")]) == 2
+        err = capsys.readouterr().err
+        assert word in err and len(err.strip().splitlines()) == 1, err
+        assert not (tmp_path / f"o{k}").exists()

@@ -23,17 +23,21 @@ def fits(rail):
     yz = T[:, [1, 2, 4, 5]][:, :, [1, 2, 4, 5]]
     sy, sz = (np.append(default_seeds(f, yz[:, k, k], 8), 20e3) for k in (0, 1))
     return {"x": (x, fit_rail_matrix(f, x, np.append(default_seeds(f, x[:, 0, 0], 4), 20e3))),
-            "yz": (yz, fit_rail_matrix(f, yz, np.concatenate([sy, sz]), symmetric_masks(1, len(sy), len(sz))))}
+            "yz": (yz, fit_rail_matrix(f, yz, np.concatenate([sz, sy]), symmetric_masks(1, len(sz), len(sy))))}
 
 
-def test_fit_follows_the_waveguide_matrix(fits):
-    """100 Hz - 5 kHz, rms per entry: the along-rail block and the dominant cross-section entries
-    within 1.5 dB, the weak lateral-at-centre / vertical-off-centre cross term within 3 dB (the
-    1 dB of the squeal issue is not reached yet: see the module docstring)."""
-    x, yz = fits["x"][1], fits["yz"][1]
-    assert x.rms_error_db.max() < 1.5
-    weak = yz.entries.index((0, 3))
-    assert np.delete(yz.rms_error_db, weak).max() < 1.5 and yz.rms_error_db[weak] < 3.0
+def test_fit_follows_the_waveguide_matrix(fits, rail):
+    """100 Hz - 5 kHz, rms per entry. One contact position (the head centre, or 18.5 mm off it with
+    its lateral-vertical cross term): within 1 dB. Both positions at once (transfer terms
+    included): within 2.5 dB - the common-pole fit of the 4 x 4 matrix does not reach 1 dB yet."""
+    f, T = rail.f_hz, rail.transfer
+    for rows in ([1, 2], [4, 5]):
+        Y = T[:, rows][:, :, rows]
+        sy, sz = (np.append(default_seeds(f, Y[:, k, k], 8), 20e3) for k in (0, 1))
+        masks = symmetric_masks(0, len(sz), len(sy)) if rows[0] == 1 else None
+        assert fit_rail_matrix(f, Y, np.concatenate([sz, sy]), masks).rms_error_db.max() < 1.0, rows
+    assert fits["x"][1].rms_error_db.max() < 1.5
+    assert fits["yz"][1].rms_error_db.max() < 2.5
 
 
 def test_fit_is_passive_and_a_non_passive_one_is_caught(fits):

@@ -19,7 +19,10 @@ lambda_f = 0.1, kappa = 0.005, soft-pad track)::
                paired basis modes take their frequencies and damping); or the wheel as a
                mode table: [[wheel.modes]] or modes_csv
     [rail]     model = "ding" (published equivalent track), "fit" (fitted to the analytical
-               track models) or "rigid"
+               track models), "safe" (the waveguide rail of ``file`` = rail.h5: a passive model of
+               its mobility matrix at the contacts' positions on the head, cross and transfer terms
+               included, or only the point mobilities with cross_terms = false; spin from the
+               analytical beam) or "rigid"
     [friction] law = "constant" | "vj_huang" | "fastsim" | "polach", mu0, lambda_f, kappa
                (Huang, for vj_huang and fastsim), polach_A, polach_B_s_per_m, polach_kA,
                polach_kS (Polach), shear_modulus_pa, poisson
@@ -80,6 +83,8 @@ class WheelInput:
 @dataclass(frozen=True, kw_only=True)
 class RailInput:
     model: str = "ding"
+    file: str = ""
+    cross_terms: bool = True
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -158,8 +163,13 @@ def parse_squeal_job(data: Mapping[str, Any], base: Path = Path(".")) -> SquealJ
     wheel_modes = parse_modes_table(tables) if tables else read_modes_csv(wheel.modes_csv) if wheel.modes_csv else ()
     _check_wheel_input(wheel)
     rail = build_from_table(RailInput, data.get("rail", {}), "rail")
-    if rail.model not in ("ding", "fit", "rigid"):
-        raise InputError(f"[rail] model = {rail.model!r} must be 'ding', 'fit' or 'rigid'.")
+    if rail.model not in ("ding", "fit", "rigid", "safe"):
+        raise InputError(f"[rail] model = {rail.model!r} must be 'ding', 'fit', 'safe' or 'rigid'.")
+    if (rail.model == "safe") != bool(rail.file):
+        raise InputError("[rail] file (a rail.h5 written by femodal rail) goes with model = 'safe'." if rail.file else
+                         "[rail] model = 'safe' needs file = the rail.h5 written by femodal rail.")
+    if rail.file:
+        rail = RailInput(model=rail.model, file=str((base / rail.file).resolve()), cross_terms=rail.cross_terms)
     friction = build_from_table(FrictionInput, data.get("friction", {}), "friction")
     check_friction(friction)
     contacts = []
@@ -276,9 +286,31 @@ def coupled_models(job: SquealJob, basis: ModalBasis):
     else:
         wheel = wheel_rom(basis, f_min_hz=w.f_min_hz, f_max_hz=w.f_max_hz, contacts=contacts, side=w.side,
                           speed_m_s=w.speed_m_s, min_participation=w.min_participation).model
+    if job.rail.model == "safe":
+        rail, notes = safe_rail_at(job, contacts)
+        return contacts, wheel, rail, notes
     rail_model, notes = rail_model_for(job)
     rail = rail_at_contacts(rail_model, contacts) if rail_model is not None else None
     return contacts, wheel, rail, notes
+
+
+def safe_rail_at(job: SquealJob, contacts):
+    """The waveguide rail of ``[rail] file`` at the contacts (femodal.rom.rail_mimo) and notes on its fit."""
+    from ..rail.store import load_rail_result
+    from ..rom.rail_mimo import waveguide_rail_model
+
+    data = load_rail_result(job.rail.file)
+    if data.transfer is None:
+        raise InputError(f"[rail] file '{job.rail.file}' has no mobility matrix between its points (written before femodal "
+                         "stored it): run femodal rail again.")
+    f = np.geomspace(50.0, 6000.0, 200)
+    spin = fit_rail_mobility(f, track_point_mobilities(f)["6"], direction="6").model()
+    model, (fit_x, fit_yz) = waveguide_rail_model(data.f_hz, data.transfer, data.points_m, contacts, job.wheel.side, spin=spin,
+                                                  cross_terms=job.rail.cross_terms)
+    notes = (f"waveguide rail x block: {fit_x.rms_error_db.max():.2f} dB rms (worst entry)",
+             f"waveguide rail y-z block: {fit_yz.rms_error_db.max():.2f} dB rms (worst entry), passivity margin "
+             f"{min(fit_x.passivity, fit_yz.passivity):.2e}")
+    return model, notes
 
 
 def wheel_basis(job: SquealJob, path: str | Path) -> tuple[ModalBasis, list[dict]]:
