@@ -251,19 +251,20 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, w
 
     basis = load_basis(basis_file)
     _, _, rail, notes = coupled_models(job, basis)
-    f = np.array([600.0, 1500.0, 3000.0])  # away from the sharp pad resonance near 270 Hz
+    band = (result.f_hz >= 100.0) & (result.f_hz <= 5000.0)
+    f = result.f_hz[band]
     Y = rail.mobility(f)
     names = list(rail.outputs)
     i = {n: names.index(n) for n in names}
-    T = np.array([np.interp(f, result.f_hz, result.transfer[:, a, b].real) + 1j * np.interp(f, result.f_hz, result.transfer[:, a, b].imag)
-                  for a, b in ((2, 2), (4, 5), (2, 5))])  # rail axes: z z at the centre, y z off centre (mirrored), z z transfer
-    # within 2.5 dB (the two-point fit's bound, tests/test_rom_rail_mimo.py): e2 = -y mirrored, e3 = -z
-    for model, rail_value in ((Y[:, i["tread.3"], i["tread.3"]], T[0]), (Y[:, i["off.2"], i["off.3"]], T[1]),
-                              (Y[:, i["tread.3"], i["off.3"]], T[2])):
-        assert np.all(np.abs(20 * np.log10(np.abs(model) / np.abs(rail_value))) < 2.5)
+    T = result.transfer[band]
+    # rms over 100 Hz - 5 kHz within 2.5 dB (the two-point fit's bound, tests/test_rom_rail_mimo.py);
+    # rail axes: z z at the centre, y z off centre (mirrored: e2 = -y), z z transfer (e3 = -z)
+    for model, rail_value in ((Y[:, i["tread.3"], i["tread.3"]], T[:, 2, 2]), (Y[:, i["off.2"], i["off.3"]], T[:, 4, 5]),
+                              (Y[:, i["tread.3"], i["off.3"]], T[:, 2, 5])):
+        assert np.sqrt(np.mean((20 * np.log10(np.abs(model) / np.abs(rail_value))) ** 2)) < 2.5
     assert np.all(Y[:, i["tread.2"], i["tread.3"]] == 0) and "dB rms" in notes[1]
     plain = load_squeal_job(_safe_job(tmp_path, basis_file, rail_h5, contacts, cross_terms=False))
-    Yd = coupled_models(plain, basis)[2].mobility(f)
+    Yd = coupled_models(plain, basis)[2].mobility(f[::10])
     assert np.all(Yd[:, i["off.2"], i["off.3"]] == 0) and np.all(Yd[:, i["tread.3"], i["off.3"]] == 0)
     result_full = run_squeal(job, basis)
     assert result_full.nyquist is not None and result_full.cea is not None
