@@ -116,10 +116,11 @@ def _waveguide_rail(wheel, sets, c0) -> None:
     job = load_rail_job(Path(__file__).resolve().parents[1] / "examples" / "rail_60e1_pads.toml")
     result = solve_rail(job.spec, job.mesh, job.solve)
     two = [dataclasses.replace(c0, name="tread"), dataclasses.replace(c0, name="off", offset_m=(0.0, -0.0185, 0.0))]
-    (model2, fits2), t_fit, m_fit = _timed(lambda: waveguide_rail_model(result.f_hz, result.transfer, result.points_m, two, "right"))
+    (model2, fits2), t_fit, m_fit = _timed(lambda: waveguide_rail_model(result.f_hz, result.transfer, result.points_m, two, "right",
+                                                                         cut_on_hz=result.cut_on_hz))
     _row("waveguide rail fit, 2 contact points", t_fit, m_fit, t_fit,
          f"{model2.n_modes} modes; worst entry {max(f.rms_error_db.max() for f in fits2):.2f} dB rms, passive")
-    rail, _ = waveguide_rail_model(result.f_hz, result.transfer, result.points_m, [c0], "right")
+    rail, _ = waveguide_rail_model(result.f_hz, result.transfer, result.points_m, [c0], "right", cut_on_hz=result.cut_on_hz)
     (g, _), t_cea, m_cea = _timed(lambda: max_growth_rates(wheel, rail, sets, f_max_hz=6000.0))
     _row(f"CEA with the waveguide rail ({rail.n_modes} coords), 1000 sets", t_cea, m_cea, t_cea,
          f"{np.mean(g > 0) * 100:.0f} % sets unstable")

@@ -11,10 +11,10 @@ symmetric rail the modes are symmetric (no lateral motion at the head centre) or
 vertical motion there): ``masks`` says which shape components of each mode are free, so that the
 lateral-vertical cross term at the centre is exactly zero.
 
-Status: the building block of ``[rail] model = "safe"``, not yet wired into the squeal jobs. On the
-60E1 example (two crown points, 100 Hz - 5 kHz) the x block fits within 0.34 dB rms per entry and
-the (y, z) block within 1.12 dB, except the weak lateral-at-centre / vertical-off-centre cross
-term (1.47 dB); both blocks take 7.7 s. A starting damping of 0.1 is far more robust than 0.3.
+``[rail] model = "safe"`` of the squeal jobs uses it (:func:`waveguide_rail_model`). On the 60E1
+example (two crown points, 100 Hz - 5 kHz, the section's cut-on frequencies among the starting
+poles) the x block fits within 0.34 dB rms per entry and the (y, z) block within 0.8 dB, in about
+6 s. A starting damping of 0.1 is far more robust than 0.3.
 """
 
 from __future__ import annotations
@@ -181,11 +181,14 @@ def rail_points_for(points_y_m: np.ndarray, lateral_m: np.ndarray, tolerance_m: 
     return np.array(index), sign
 
 
-def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=None, seeds_base: int = 8, cross_terms: bool = True):
+def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=None, seeds_base: int = 6, cross_terms: bool = True,
+                         cut_on_hz=()):
     """A passive rail model at the ``contacts`` (outputs ``name.1 .2 .3 .6``, each contact's frame)
     from the waveguide's mobility matrix ``transfer`` (n_f, 3 P, 3 P, rail axes x, y, z of the
     points ``points_y_m``): the x block and the (y, z) block fitted with :func:`fit_rail_matrix`
-    (symmetric/antisymmetric masks when a contact is at the head centre), the spin from ``spin``
+    (symmetric/antisymmetric masks when a contact is at the head centre; the section's cut-on
+    frequencies ``cut_on_hz`` join the starting poles: the sharp cut-on peaks need a pole each), the
+    spin from ``spin``
     (a one-output ModalModel ``"6"``, e.g. the analytical beam's fit, shared by every contact).
 
     The rail's section y points to the field side: e2 of the right wheel's contact frame is +y and
@@ -209,10 +212,12 @@ def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=N
     Yyz = T[:, rows_yz][:, :, rows_yz] * np.outer(signs_yz, signs_yz)[None]
     if cross_terms:
         fit_x = fit_rail_matrix(f_hz, Yx, np.append(default_seeds(f_hz, Yx[:, 0, 0], max(seeds_base // 2, 3)), 20e3))
-        sy, sz = (np.append(default_seeds(f_hz, Yyz[:, k, k], seeds_base), 20e3) for k in (0, 1))
+        cut = np.asarray(cut_on_hz, dtype=float)
+        cut = cut[(cut > 100.0) & (cut < 6000.0)]
+        sy, sz = (np.append(np.union1d(default_seeds(f_hz, Yyz[:, k, k], seeds_base), cut), 20e3) for k in (0, 1))
         # symmetric (vertical-type) modes start from the vertical peaks, antisymmetric from the lateral
         masks = symmetric_masks(len(points) - 1, len(sz), len(sy)) if at_centre else None
-        fit_yz = fit_rail_matrix(f_hz, Yyz, np.concatenate([sz, sy]), masks)
+        fit_yz = fit_rail_matrix(f_hz, Yyz, np.concatenate([sz, sy]), masks, n_fit=120, max_nfev=150)
     else:
         fit_x, fit_yz = (_diagonal_fit(f_hz, Y, seeds_base) for Y in (Yx, Yyz))
     e2 = 1.0 if side == "right" else -1.0

@@ -257,7 +257,8 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, w
     names = list(rail.outputs)
     i = {n: names.index(n) for n in names}
     T = result.transfer[band]
-    # rms over 100 Hz - 5 kHz within 2.5 dB (the two-point fit's bound, tests/test_rom_rail_mimo.py);
+    # rms over 100 Hz - 5 kHz within 2.5 dB on this coarse test rail (1 dB on the example rail,
+    # tests/test_rom_rail_mimo.py);
     # rail axes: z z at the centre, y z off centre (mirrored: e2 = -y), z z transfer (e3 = -z)
     for model, rail_value in ((Y[:, i["tread.3"], i["tread.3"]], T[:, 2, 2]), (Y[:, i["off.2"], i["off.3"]], T[:, 4, 5]),
                               (Y[:, i["tread.3"], i["off.3"]], T[:, 2, 5])):
@@ -271,11 +272,20 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, w
 
 
 def test_waveguide_rail_bad_inputs_exit_2_with_one_line(basis_file, waveguide_rail_file, tmp_path, capsys):
+    import shutil
+
+    import h5py
+
     rail_h5, _ = waveguide_rail_file
+    future = tmp_path / "future.h5"
+    shutil.copy(rail_h5, future)
+    with h5py.File(future, "a") as h:
+        h.attrs["schema_version"] = 99
     cases = [('[rail]\nmodel = "safe"\n', "needs file"),
              (f'[rail]\nmodel = "ding"\nfile = "{rail_h5}"\n', "goes with model = 'safe'"),
              (f'[rail]\nmodel = "safe"\nfile = "{rail_h5}"\n[[contacts]]\nname = "t"\noffset_m = [0.0, -0.01, 0.0]\n', "no rail.h5 response point"),
-             (f'[rail]\nmodel = "safe"\nfile = "{basis_file}"\n', "rail file")]
+             (f'[rail]\nmodel = "safe"\nfile = "{basis_file}"\n', "rail file"),
+             (f'[rail]\nmodel = "safe"\nfile = "{future}"\n', "schema")]
     for k, (text, word) in enumerate(cases):
         job = tmp_path / f"bad{k}.toml"
         job.write_text(f'[wheel]\nbasis = "{basis_file}"\n' + text)

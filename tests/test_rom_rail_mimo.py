@@ -3,17 +3,20 @@
 import numpy as np
 import pytest
 
-from femodal.rail import RailSolve, solve_rail
-from femodal.rail.section import RailSpec
+from femodal.rail import solve_rail
 from femodal.rom.rail_mimo import default_seeds, fit_rail_matrix, matrix_mobility, symmetric_masks
 from femodal.rom.statespace import passivity_margin
-from reference_helpers import COARSE_RAIL_MESH, RAIL_PAD
 
 
 @pytest.fixture(scope="module")
 def rail():
-    spec = RailSpec(pad=RAIL_PAD, response_y_m=(0.0, 0.0185))
-    return solve_rail(spec, COARSE_RAIL_MESH, RailSolve(f_min_hz=40.0, f_max_hz=6000.0, n_frequencies=150))
+    """The shipped 60E1-on-pads example rail (head centre and 18.5 mm off it), about 9 s."""
+    from pathlib import Path
+
+    from femodal.app.rail import load_rail_job
+
+    job = load_rail_job(Path(__file__).resolve().parents[1] / "examples" / "rail_60e1_pads.toml")
+    return solve_rail(job.spec, job.mesh, job.solve)
 
 
 @pytest.fixture(scope="module")
@@ -21,23 +24,25 @@ def fits(rail):
     f, T = rail.f_hz, rail.transfer
     x = T[:, [0, 3]][:, :, [0, 3]]
     yz = T[:, [1, 2, 4, 5]][:, :, [1, 2, 4, 5]]
-    sy, sz = (np.append(default_seeds(f, yz[:, k, k], 8), 20e3) for k in (0, 1))
+    cut = rail.cut_on_hz[(rail.cut_on_hz > 100.0) & (rail.cut_on_hz < 6000.0)]
+    sy, sz = (np.append(np.union1d(default_seeds(f, yz[:, k, k], 6), cut), 20e3) for k in (0, 1))
     return {"x": (x, fit_rail_matrix(f, x, np.append(default_seeds(f, x[:, 0, 0], 4), 20e3))),
-            "yz": (yz, fit_rail_matrix(f, yz, np.concatenate([sz, sy]), symmetric_masks(1, len(sz), len(sy))))}
+            "yz": (yz, fit_rail_matrix(f, yz, np.concatenate([sz, sy]), symmetric_masks(1, len(sz), len(sy)), n_fit=120,
+                                       max_nfev=150))}
 
 
-def test_fit_follows_the_waveguide_matrix(fits, rail):
-    """100 Hz - 5 kHz, rms per entry. One contact position (the head centre, or 18.5 mm off it with
-    its lateral-vertical cross term): within 1 dB. Both positions at once (transfer terms
-    included): within 2.5 dB - the common-pole fit of the 4 x 4 matrix does not reach 1 dB yet."""
+def test_fit_follows_the_waveguide_matrix_within_one_db(fits, rail):
+    """100 Hz - 5 kHz, rms per entry, on the example rail: one contact position (the head centre,
+    or 18.5 mm off it with its lateral-vertical cross term) and both positions at once (the 4 x 4
+    matrix with transfer terms) within 1 dB; the along-rail block too."""
     f, T = rail.f_hz, rail.transfer
     for rows in ([1, 2], [4, 5]):
         Y = T[:, rows][:, :, rows]
         sy, sz = (np.append(default_seeds(f, Y[:, k, k], 8), 20e3) for k in (0, 1))
         masks = symmetric_masks(0, len(sz), len(sy)) if rows[0] == 1 else None
         assert fit_rail_matrix(f, Y, np.concatenate([sz, sy]), masks).rms_error_db.max() < 1.0, rows
-    assert fits["x"][1].rms_error_db.max() < 1.5
-    assert fits["yz"][1].rms_error_db.max() < 2.5
+    assert fits["x"][1].rms_error_db.max() < 1.0
+    assert fits["yz"][1].rms_error_db.max() < 1.0
 
 
 def test_fit_is_passive_and_a_non_passive_one_is_caught(fits):

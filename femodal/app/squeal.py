@@ -306,7 +306,7 @@ def safe_rail_at(job: SquealJob, contacts):
     f = np.geomspace(50.0, 6000.0, 200)
     spin = fit_rail_mobility(f, track_point_mobilities(f)["6"], direction="6").model()
     model, (fit_x, fit_yz) = waveguide_rail_model(data.f_hz, data.transfer, data.points_m, contacts, job.wheel.side, spin=spin,
-                                                  cross_terms=job.rail.cross_terms)
+                                                  cross_terms=job.rail.cross_terms, cut_on_hz=data.cut_on_hz)
     notes = (f"waveguide rail x block: {fit_x.rms_error_db.max():.2f} dB rms (worst entry)",
              f"waveguide rail y-z block: {fit_yz.rms_error_db.max():.2f} dB rms (worst entry), passivity margin "
              f"{min(fit_x.passivity, fit_yz.passivity):.2e}")
