@@ -212,12 +212,7 @@ def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=N
     Yyz = T[:, rows_yz][:, :, rows_yz] * np.outer(signs_yz, signs_yz)[None]
     if cross_terms:
         fit_x = fit_rail_matrix(f_hz, Yx, np.append(default_seeds(f_hz, Yx[:, 0, 0], max(seeds_base // 2, 3)), 20e3))
-        cut = np.asarray(cut_on_hz, dtype=float)
-        cut = cut[(cut > 100.0) & (cut < 6000.0)]
-        sy, sz = (np.append(np.union1d(default_seeds(f_hz, Yyz[:, k, k], seeds_base), cut), 20e3) for k in (0, 1))
-        # symmetric (vertical-type) modes start from the vertical peaks, antisymmetric from the lateral
-        masks = symmetric_masks(len(points) - 1, len(sz), len(sy)) if at_centre else None
-        fit_yz = fit_rail_matrix(f_hz, Yyz, np.concatenate([sz, sy]), masks, n_fit=120, max_nfev=150)
+        fit_yz = _cross_section_fit(f_hz, Yyz, len(points), at_centre, np.asarray(cut_on_hz, dtype=float), seeds_base)
     else:
         fit_x, fit_yz = (_diagonal_fit(f_hz, Y, seeds_base) for Y in (Yx, Yyz))
     e2 = 1.0 if side == "right" else -1.0
@@ -257,3 +252,26 @@ def _diagonal_fit(f_hz, Y, seeds_base: int) -> RailMatrixFit:
     seeds = [np.append(default_seeds(f_hz, Y[:, k, k], seeds_base), 20e3) for k in range(n)]
     masks = np.vstack([np.tile(np.arange(n) == k, (len(s), 1)) for k, s in enumerate(seeds)])
     return fit_rail_matrix(f_hz, diagonal, np.concatenate(seeds), masks)
+
+
+def _cross_section_fit(f_hz, Y, n_points: int, at_centre: bool, cut_on_hz: np.ndarray, seeds_base: int) -> RailMatrixFit:
+    """The (y, z) block from two starts, the more promising first and the other only when the
+    first leaves an entry above 1 dB rms: with the section's cut-on frequencies among the starting
+    poles (best when the head centre is a point: its sharp cut-on peaks need a pole each) and
+    without them (best off centre, where they can trap the fit); the better fit is kept."""
+    cut = cut_on_hz[(cut_on_hz > 100.0) & (cut_on_hz < 6000.0)]
+
+    def start(with_cut: bool) -> RailMatrixFit:
+        extra = cut if with_cut else np.zeros(0)
+        base = seeds_base if with_cut else seeds_base + 2
+        sy, sz = (np.append(np.union1d(default_seeds(f_hz, Y[:, k, k], base), extra), 20e3) for k in (0, 1))
+        # symmetric (vertical-type) modes start from the vertical peaks, antisymmetric from the lateral
+        masks = symmetric_masks(n_points - 1, len(sz), len(sy)) if at_centre else None
+        return fit_rail_matrix(f_hz, Y, np.concatenate([sz, sy]), masks, n_fit=120 if with_cut else 160,
+                               max_nfev=150 if with_cut else 200)
+
+    first = start(at_centre and len(cut) > 0)
+    if first.rms_error_db.max() <= 1.0 or not len(cut):
+        return first
+    second = start(not (at_centre and len(cut) > 0))
+    return min((first, second), key=lambda fit: fit.rms_error_db.max())
