@@ -12,9 +12,9 @@ vertical motion there): ``masks`` says which shape components of each mode are f
 lateral-vertical cross term at the centre is exactly zero.
 
 ``[rail] model = "safe"`` of the squeal jobs uses it (:func:`waveguide_rail_model`). On the 60E1
-example (two crown points, 100 Hz - 5 kHz, the section's cut-on frequencies among the starting
-poles) the x block fits within 0.34 dB rms per entry and the (y, z) block within 0.8 dB, in about
-6 s. A starting damping of 0.1 is far more robust than 0.3.
+example (100 Hz - 5 kHz, rms per entry) one contact position fits within 0.54 dB, two crown points
+at once within 0.88 dB and the x block within 0.34 dB; two points take about 6 s. A starting
+damping of 0.1 is far more robust than 0.3.
 """
 
 from __future__ import annotations
