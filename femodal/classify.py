@@ -151,10 +151,17 @@ def wheel_parts(nodes: np.ndarray, triangles: np.ndarray, contact_point: Sequenc
     as in :func:`rim_nodes`, the hub within the same share of the bore-to-contact distance above
     the bore, the web between."""
     r = nodes[triangles[:, :3], 0].mean(axis=1)
+    hub_top, rim_foot = _part_radii(nodes, contact_point)
+    return {"hub": np.flatnonzero(r <= hub_top), "web": np.flatnonzero((r > hub_top) & (r < rim_foot)),
+            "rim": np.flatnonzero(r >= rim_foot)}
+
+
+def _part_radii(nodes: np.ndarray, contact_point: Sequence[float]) -> tuple[float, float]:
+    """Top of the hub and foot of the rim: ``RIM_DEPTH_SHARE`` of the bore-to-contact distance
+    above the bore and below the contact radius."""
     r_contact, r_bore = contact_point[0], nodes[:, 0].min()
     band = RIM_DEPTH_SHARE * (r_contact - r_bore)
-    return {"hub": np.flatnonzero(r <= r_bore + band), "web": np.flatnonzero((r > r_bore + band) & (r < r_contact - band)),
-            "rim": np.flatnonzero(r >= r_contact - band)}
+    return r_bore + band, r_contact - band
 
 
 def part_energy_shares(parts: dict, vector: np.ndarray, n: int) -> tuple[float, ...]:
@@ -175,8 +182,7 @@ def part_energy_shares(parts: dict, vector: np.ndarray, n: int) -> tuple[float, 
 def rim_nodes(nodes: np.ndarray, contact_point: Sequence[float]) -> np.ndarray:
     """Indices of the nodes (r, z) of the rim: within ``RIM_DEPTH_SHARE`` of the bore-to-contact
     distance below the contact radius, and everything above it (the flange)."""
-    r_contact, r_bore = contact_point[0], nodes[:, 0].min()
-    return np.flatnonzero(nodes[:, 0] >= r_contact - RIM_DEPTH_SHARE * (r_contact - r_bore))
+    return np.flatnonzero(nodes[:, 0] >= _part_radii(nodes, contact_point)[1])
 
 
 def rim_motion(vector: np.ndarray, dofs: Sequence[np.ndarray], coords: np.ndarray, weights: np.ndarray) -> tuple[float, ...]:

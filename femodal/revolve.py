@@ -14,7 +14,18 @@ from .basis import ModalBasis
 from .errors import InputError
 
 __all__ = ["revolved_points", "mode_displacement", "boundary_nodes", "revolved_wedges", "member_list", "revolved_wedge15",
-           "revolved_shape"]
+           "revolved_shape", "min_angles", "default_angles"]
+
+
+def min_angles(n_max: int) -> int:
+    """Fewest angles of a revolved ring that resolve harmonics up to ``n_max``: 2 n_max + 1."""
+    return 2 * int(n_max) + 1
+
+
+def default_angles(n_max: int) -> int:
+    """Default angles of a revolved 3D ring: 2 n_max + 4, a little above :func:`min_angles`
+    (28 for n_max = 12: the example's VTU stays below 30 MB), at least 16."""
+    return max(16, 2 * int(n_max) + 4)
 
 
 def revolved_points(nodes: np.ndarray, theta: np.ndarray) -> np.ndarray:

@@ -12,12 +12,15 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["wedge15_shapes", "wedge15_mass_matrix"]
+__all__ = ["wedge15_shapes", "wedge15_mass_matrix", "TRIANGLE_POINTS", "TRIANGLE_WEIGHTS"]
 
 _A, _B = 0.059715871789770, 0.470142064105115
 _C, _D = 0.797426985353087, 0.101286507323456
-_TRI = np.array([[1 / 3, 1 / 3], [_A, _B], [_B, _A], [_B, _B], [_C, _D], [_D, _C], [_D, _D]])
-_TRI_W = np.array([0.225, *[0.132394152788506] * 3, *[0.125939180544827] * 3]) / 2
+TRIANGLE_POINTS = np.array([[1 / 3, 1 / 3], [_A, _B], [_B, _A], [_B, _B], [_C, _D], [_D, _C], [_D, _D]])
+"""Dunavant's 7-point rule on the reference triangle, exact to degree 5: points (xi, eta)."""
+TRIANGLE_WEIGHTS = np.array([0.225, *[0.132394152788506] * 3, *[0.125939180544827] * 3]) / 2
+"""Its weights, summing to the reference area 1/2."""
+_TRI, _TRI_W = TRIANGLE_POINTS, TRIANGLE_WEIGHTS
 _GAUSS = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
 _GAUSS_W = np.array([5 / 9, 8 / 9, 5 / 9])
 

@@ -29,17 +29,15 @@ import scipy.sparse as sp
 
 from femodal.basis import ModalBasis
 from femodal.errors import InputError
+from femodal.wedge import TRIANGLE_POINTS, TRIANGLE_WEIGHTS
 
-__all__ = ["MASTER_DOFS", "CraigBamptonBody", "craig_bampton", "section_mass_matrix", "rigid_patterns", "section_inertia",
+__all__ = ["MASTER_DOFS", "CraigBamptonBody", "craig_bampton", "require_hub_interface", "section_mass_matrix", "rigid_patterns", "section_inertia",
            "write_op4", "FreeInterfaceBody", "free_interface_body"]
 
 MASTER_DOFS = ("X", "Y", "Z", "RX", "RY", "RZ")
 
-# Dunavant's 7-point rule, exact to degree 5 (P2 x P2 x r is degree 5): (xi, eta, weight on area 1/2)
-_A, _B = 0.059715871789770, 0.470142064105115
-_C, _D = 0.797426985353087, 0.101286507323456
-_Q = np.array([[1 / 3, 1 / 3], [_A, _B], [_B, _A], [_B, _B], [_C, _D], [_D, _C], [_D, _D]])
-_W = np.array([0.225, *[0.132394152788506] * 3, *[0.125939180544827] * 3]) / 2
+# the 7-point rule is exact to degree 5, which P2 x P2 x r is
+_Q, _W = TRIANGLE_POINTS, TRIANGLE_WEIGHTS
 
 
 def _p2_shapes(xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
@@ -48,23 +46,29 @@ def _p2_shapes(xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
     return np.array([l0 * (2 * l0 - 1), l1 * (2 * l1 - 1), l2 * (2 * l2 - 1), 4 * l0 * l1, 4 * l1 * l2, 4 * l0 * l2])
 
 
-def section_mass_matrix(basis: ModalBasis) -> sp.csr_matrix:
-    """Mass matrix per radian of the section, integral of rho N_i N_j r dA, for the stacked
-    components (U_r of every node, then U_theta, then U_z), shape (3 n_nodes, 3 n_nodes), kg."""
+def _section_quadrature(basis: ModalBasis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """At the 7-point rule of every triangle: twice its area (the map's Jacobian), the radius and z
+    of the points (n_e, n_q), and each triangle's density."""
     if basis.element_properties is None:
         raise InputError("the basis has no element densities (written before femodal stored them): solve it again "
                          "with femodal wheel.")
-    tri, nodes = basis.triangles, basis.nodes
-    x = nodes[tri[:, :3]]  # (n_e, 3, 2)
+    x = basis.nodes[basis.triangles[:, :3]]  # (n_e, 3, 2)
     jac = np.abs((x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]))
-    N = _p2_shapes(_Q[:, 0], _Q[:, 1])  # (6, n_q)
     lam = np.array([1 - _Q[:, 0] - _Q[:, 1], _Q[:, 0], _Q[:, 1]])  # (3, n_q) barycentric
-    r_q = np.einsum("ek,kq->eq", x[:, :, 0], lam)  # radius at the points
-    rho = basis.element_properties[:, 2]
+    r, z = (np.einsum("ek,kq->eq", x[:, :, c], lam) for c in (0, 1))
+    return jac, r, z, basis.element_properties[:, 2]
+
+
+def section_mass_matrix(basis: ModalBasis) -> sp.csr_matrix:
+    """Mass matrix per radian of the section, integral of rho N_i N_j r dA, for the stacked
+    components (U_r of every node, then U_theta, then U_z), shape (3 n_nodes, 3 n_nodes), kg."""
+    jac, r_q, _, rho = _section_quadrature(basis)
+    tri, n_nodes = basis.triangles, len(basis.nodes)
+    N = _p2_shapes(_Q[:, 0], _Q[:, 1])  # (6, n_q)
     local = np.einsum("q,eq,iq,jq->eij", _W, r_q, N, N) * (rho * jac)[:, None, None]
     rows = np.repeat(tri, 6, axis=1).ravel()
     cols = np.tile(tri, (1, 6)).ravel()
-    Ms = sp.coo_matrix((local.ravel(), (rows, cols)), shape=(len(nodes), len(nodes))).tocsr()
+    Ms = sp.coo_matrix((local.ravel(), (rows, cols)), shape=(n_nodes, n_nodes)).tocsr()
     return sp.block_diag([Ms, Ms, Ms]).tocsr()
 
 
@@ -87,17 +91,10 @@ def _weight(n: int) -> float:
 def section_inertia(basis: ModalBasis) -> dict:
     """Mass (kg), centre of mass (3,) and inertia tensor about it (3, 3) of the revolved body by
     Pappus: exact integrals of rho r^a z^b over the section's (straight-sided) triangles."""
-    if basis.element_properties is None:
-        raise InputError("the basis has no element densities: solve it again with femodal wheel.")
-    x = basis.nodes[basis.triangles[:, :3]]
-    area = 0.5 * np.abs((x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]))
-    lam = np.array([1 - _Q[:, 0] - _Q[:, 1], _Q[:, 0], _Q[:, 1]])
-    r = np.einsum("ek,kq->eq", x[:, :, 0], lam)
-    z = np.einsum("ek,kq->eq", x[:, :, 1], lam)
-    rho = basis.element_properties[:, 2]
+    jac, r, z, rho = _section_quadrature(basis)
 
     def integral(f):  # 2 pi * sum over triangles of rho * f dA (degree <= 5 exact)
-        return 2 * np.pi * np.sum(rho * 2 * area * np.einsum("q,eq->e", _W, f))
+        return 2 * np.pi * np.sum(rho * jac * np.einsum("q,eq->e", _W, f))
 
     mass = integral(r)
     zc = integral(r * z) / mass
@@ -163,12 +160,17 @@ class CraigBamptonBody:
         return np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi)
 
 
-def craig_bampton(basis: ModalBasis, *, f_max_hz: float | None = None, z_master_m: float | None = None) -> CraigBamptonBody:
-    """The Craig-Bampton body of a clamped basis (hub bore = the interface), modes up to ``f_max_hz``
-    (default all). ``z_master_m`` defaults to the middle of the hub bore."""
+def require_hub_interface(basis: ModalBasis) -> None:
+    """An InputError unless the basis is clamped at a hub bore, the interface of its flexible bodies."""
     if basis.boundary != "clamped" or basis.interface_nodes is None or len(basis.interface_nodes) == 0:
         raise InputError("--interface hub needs a basis clamped at its hub bore (femodal wheel with [solve] boundary = "
                          "'clamped'); this basis is free or has no hub bore.")
+
+
+def craig_bampton(basis: ModalBasis, *, f_max_hz: float | None = None, z_master_m: float | None = None) -> CraigBamptonBody:
+    """The Craig-Bampton body of a clamped basis (hub bore = the interface), modes up to ``f_max_hz``
+    (default all). ``z_master_m`` defaults to the middle of the hub bore."""
+    require_hub_interface(basis)
     nodes = basis.nodes
     zm = float(np.mean(nodes[basis.interface_nodes, 1])) if z_master_m is None else float(z_master_m)
     M = section_mass_matrix(basis)

@@ -23,10 +23,12 @@ import scipy.sparse as sp
 
 from femodal.basis import ModalBasis
 from femodal.errors import InputError
-from femodal.revolve import member_list, revolved_shape, revolved_wedge15
+from femodal.revolve import default_angles, member_list, min_angles, revolved_shape, revolved_wedge15
 from femodal.wedge import wedge15_mass_matrix
 
-__all__ = ["exudyn_body", "write_exudyn_body", "min_angles", "skew_matrix"]
+from .craig_bampton import require_hub_interface
+
+__all__ = ["exudyn_body", "write_exudyn_body", "skew_matrix"]
 
 
 def skew_matrix(v: np.ndarray) -> np.ndarray:
@@ -41,23 +43,16 @@ def skew_matrix(v: np.ndarray) -> np.ndarray:
     return S.reshape(-1, 3) if single else S.reshape(V.shape[0] * 3, -1)
 
 
-def min_angles(basis: ModalBasis) -> int:
-    """Fewest angles of the revolved mesh that resolve the basis's highest harmonic: 2 n_max + 1."""
-    return 2 * int(basis.n_max) + 1
-
-
 def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float | None = None):
     """EXUDYN's ``ObjectFFRFreducedOrderInterface`` of the basis's clamped modes (module docstring);
-    ``n_theta`` defaults to 2 n_max + 4."""
+    ``n_theta`` defaults to :func:`femodal.revolve.default_angles`."""
     from exudyn.FEM import FEMinterface, ObjectFFRFreducedOrderInterface
 
-    if basis.boundary != "clamped" or basis.interface_nodes is None or len(basis.interface_nodes) == 0:
-        raise InputError("--interface hub needs a basis clamped at its hub bore (femodal wheel with [solve] boundary = "
-                         "'clamped'); this basis is free or has no hub bore.")
-    n_theta = 2 * int(basis.n_max) + 4 if n_theta is None else int(n_theta)
-    if n_theta < min_angles(basis):
+    require_hub_interface(basis)
+    n_theta = default_angles(basis.n_max) if n_theta is None else int(n_theta)
+    if n_theta < min_angles(basis.n_max):
         raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
-                         f"{min_angles(basis)} angles.")
+                         f"{min_angles(basis.n_max)} angles.")
     points, cells, corners = revolved_wedge15(basis.nodes, basis.triangles, n_theta)
     scalar, _ = wedge15_mass_matrix(points, cells, np.tile(basis.element_properties[:, 2], n_theta))
     members = [(i, m) for i, m in member_list(basis) if f_max_hz is None or basis.f_hz[i] <= f_max_hz]

@@ -24,7 +24,7 @@ def test_example_vtu_is_compact_and_uff_frfs_are_type_4(basis_file, tmp_path):
     import numpy as np
     import pyuff
 
-    from femodal.app.export import vtu_angles
+    from femodal.revolve import default_angles
     from femodal.basis import load_basis
 
     basis = load_basis(basis_file)
@@ -33,7 +33,7 @@ def test_example_vtu_is_compact_and_uff_frfs_are_type_4(basis_file, tmp_path):
     assert vtu.stat().st_size < 30e6
     mesh = meshio.read(vtu)
     corners = np.unique(basis.triangles[:, :3])
-    assert len(mesh.points) == vtu_angles(basis.n_max) * len(corners) and mesh.points.dtype == np.float32
+    assert len(mesh.points) == default_angles(basis.n_max) * len(corners) and mesh.points.dtype == np.float32
     uff = tmp_path / "wheel.uff"
     assert main(["export", str(basis_file), "--to", "uff", "--out", str(uff)]) == 0
     frfs = [s for s in pyuff.UFF(str(uff)).read_sets() if s["type"] == 58]

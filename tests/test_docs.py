@@ -24,7 +24,7 @@ def anchors(page: Path) -> set[str]:
     """Explicit {#anchor} ids and the toc slugs of a page's headings."""
     found = set()
     for title, explicit in HEADING.findall(page.read_text()):
-        found.add(explicit) if explicit else found.add(re.sub(r"[^a-z0-9 -]", "", title.lower()).strip().replace(" ", "-"))
+        found.add(explicit or re.sub(r"[^a-z0-9 -]", "", title.lower()).strip().replace(" ", "-"))
     return found
 
 

@@ -34,12 +34,13 @@ import numpy as np
 from ..basis import load_basis
 from ..errors import InputError
 from ..mobility import mobility
+from ..revolve import default_angles, min_angles
 from ..rom.exchange import save_state_space, write_uff, write_vtu
 from ..rom.statespace import state_space
 from ..rom.wheel_rom import wheel_rom
 from .common import check_output, positive_int, staged_output, stderr_console
 
-__all__ = ["add_parser", "run", "vtu_angles", "DEFAULT_N_THETA", "MIN_N_THETA"]
+__all__ = ["add_parser", "run", "DEFAULT_N_THETA", "MIN_N_THETA"]
 
 DEFAULT_N_THETA = {"uff": 16}
 MIN_N_THETA = 8
@@ -61,12 +62,6 @@ def _modes_toml(basis, labels, side: str) -> str:
     return "# wheel modes written by femodal export --to toml (nominal contact frame, SI units)\n" + write_modes_table(modes, "tread")
 
 
-def vtu_angles(n_max: int) -> int:
-    """Default angles of the VTU ring: 2 n_max + 4, a little above the 2 n_max + 1 that resolve
-    the highest harmonic (28 for n_max = 12: the example's file stays below 30 MB)."""
-    return max(16, 2 * n_max + 4)
-
-
 def add_parser(subparsers) -> None:
     p = subparsers.add_parser("export", help="write a basis as UFF, VTU, MATLAB or NumPy files",
                               description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -79,7 +74,7 @@ def add_parser(subparsers) -> None:
     p.add_argument("--side", choices=("right", "left"), default="right", help="with --to toml: wheel side [right]")
     p.add_argument("--out", type=Path, required=True, help="output file")
     p.add_argument("--n-theta", type=int, default=None,
-                   help=f"angles of the revolved grid, at least {MIN_N_THETA} [uff: 16; vtu, exudyn: 2 n_max + 4, at least 2 n_max + 1]")
+                   help=f"angles of the revolved grid, at least {MIN_N_THETA} [uff: 16; vtu, bdf, exudyn: 2 n_max + 4, at least 2 n_max + 1]")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -89,32 +84,30 @@ def run(args: argparse.Namespace) -> int:
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
     flexible = args.to in ("bdf", "op4", "exudyn")
     if args.n_theta is not None and args.to in ("mat", "npz", "toml", "op4"):
-        raise InputError(f"--n-theta applies to uff and vtu, not to --to {args.to}.")
+        raise InputError(f"--n-theta applies to uff, vtu, bdf and exudyn, not to --to {args.to}.")
     if (args.interface is not None) != flexible:
-        raise InputError("--interface hub goes with --to bdf or op4 (a flexible body needs its interface); drop it for other "
-                         "formats." if args.interface else f"--to {args.to} needs --interface hub (the hub bore, rigid to the "
-                         "master node).")
+        raise InputError("--interface hub goes with --to bdf, op4 or exudyn (a flexible body needs its interface); drop it for "
+                         "other formats." if args.interface else f"--to {args.to} needs --interface hub (the hub bore, rigid to "
+                         "the master node).")
     check_output(args.out, is_file=True)
     basis = load_basis(args.basis)
     if args.labels:
         missing = [label for label in args.labels if label not in basis.label]
         if missing:
             raise InputError(f"--labels: {missing} not in the basis; its labels are {sorted(set(basis.label))}.")
-    n_theta = args.n_theta or (vtu_angles(basis.n_max) if args.to == "vtu" else DEFAULT_N_THETA.get(args.to))
-    if args.to == "vtu" and n_theta < 2 * basis.n_max + 1:  # a UFF grid is a test grid: coarse on purpose
+    # a 3D ring must resolve the highest harmonic; a UFF grid is a test grid, coarse on purpose
+    revolved = args.to in ("vtu", "bdf", "exudyn")
+    n_theta = args.n_theta or (default_angles(basis.n_max) if revolved else DEFAULT_N_THETA.get(args.to))
+    if revolved and n_theta < min_angles(basis.n_max):
         raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
-                         f"{2 * basis.n_max + 1} angles for the VTU.")
+                         f"{min_angles(basis.n_max)} angles.")
     body = None
-    if args.to in ("exudyn", "bdf"):
-        from ..rom.exudyn_body import min_angles
-
-        if args.n_theta is not None and args.n_theta < min_angles(basis):
-            raise InputError(f"--n-theta {args.n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
-                             f"{min_angles(basis)} angles.")
     if flexible:
-        from ..rom.craig_bampton import craig_bampton
+        from ..rom.craig_bampton import craig_bampton, require_hub_interface
 
-        body = craig_bampton(basis, f_max_hz=args.f_max)  # checks the basis has a clamped hub bore
+        require_hub_interface(basis)
+        if args.to != "exudyn":
+            body = craig_bampton(basis, f_max_hz=args.f_max)
     console = stderr_console()
     with staged_output(args.out, is_file=True) as tmp, console.status(f"writing {args.out.name}"):
         target = tmp / args.out.name
@@ -127,12 +120,9 @@ def run(args: argparse.Namespace) -> int:
         elif args.to == "toml":
             target.write_text(_modes_toml(basis, args.labels, args.side))
         elif args.to == "bdf":
-            from ..rom.nastran import write_nastran_dmig
+            from ..rom.nastran import revolved_geometry, write_nastran_dmig
 
-            from ..rom.nastran import revolved_geometry
-
-            write_nastran_dmig(body, target, title=args.basis.parent.name or "wheel",
-                               geometry=revolved_geometry(basis, args.n_theta or vtu_angles(basis.n_max)))
+            write_nastran_dmig(body, target, title=args.basis.parent.name or "wheel", geometry=revolved_geometry(basis, n_theta))
         elif args.to == "op4":
             from ..rom.craig_bampton import write_op4
 
@@ -140,7 +130,7 @@ def run(args: argparse.Namespace) -> int:
         elif args.to == "exudyn":
             from ..rom.exudyn_body import exudyn_body, write_exudyn_body
 
-            write_exudyn_body(exudyn_body(basis, args.n_theta, args.f_max), target)
+            write_exudyn_body(exudyn_body(basis, n_theta, args.f_max), target)
         else:
             save_state_space(state_space(wheel_rom(basis).model), target)
     console.print(f"wrote {args.out}")
