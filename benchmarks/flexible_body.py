@@ -1,7 +1,7 @@
 """Benchmark: flexible-body export of the example wheel (Craig-Bampton, Nastran and EXUDYN) and a
 3D Craig-Bampton reduction of the same wheel done directly in 3D (the baseline).
 
-Prints one table: wall time, peak memory (resident set of the process that ran the case), size,
+Prints one table: wall time, peak memory (resident set of the fresh process that ran the case), size,
 accuracy, and the ratio against the 3D baseline in the same run. Each case runs in a fresh process.
 
     python3 benchmarks/flexible_body.py [--size3d 0.02] [--f3d 2500] [--no3d]
@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from wheel_basis import _peak_mb, baseline_arguments, benchmark_section, in_fresh_process, solid_3d  # noqa: E402
 
 
-def femodal_body(f_max_hz: float, n_max: int, simplify_m: float, exports: bool) -> dict:
+def femodal_body(f_max_hz: float, n_max: int, simplify_m: float, save_to: str | None = None) -> dict:
     import femodal as fm
     from femodal.rom.craig_bampton import craig_bampton
 
@@ -34,20 +34,22 @@ def femodal_body(f_max_hz: float, n_max: int, simplify_m: float, exports: bool) 
     basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec()), f_max_hz=f_max_hz, n_max=n_max)
     body = craig_bampton(basis)
     out = {"seconds": time.perf_counter() - t0, "members": body.n_modes, "fixed_hz": body.frequencies_hz("fixed"),
-           "basis_hz": np.sort(np.repeat(basis.f_hz, basis.multiplicity))}
-    if exports:
-        from femodal.app.cli import main
-
-        with tempfile.TemporaryDirectory() as tmp:
-            fm.save_basis(basis, Path(tmp) / "basis.h5")
-            for fmt, name in (("bdf", "wheel.bdf"), ("exudyn", "wheel.npz")):
-                t = time.perf_counter()
-                assert main(["export", str(Path(tmp) / "basis.h5"), "--to", fmt, "--interface", "hub", "--out",
-                             str(Path(tmp) / name)]) == 0
-                out[f"{fmt}_seconds"] = time.perf_counter() - t
-                out[f"{fmt}_mb"] = (Path(tmp) / name).stat().st_size / 1e6
-    out["peak_mb"] = _peak_mb()
+           "basis_hz": np.sort(np.repeat(basis.f_hz, basis.multiplicity)), "section_nodes": len(basis.nodes),
+           "peak_mb": _peak_mb()}
+    if save_to:
+        fm.save_basis(basis, save_to)
     return out
+
+
+def export_case(basis_file: str, fmt: str, name: str) -> dict:
+    """``femodal export BASIS --to fmt --interface hub`` (default angles): time, the process's peak
+    memory, and the file's size."""
+    from femodal.app.cli import main
+
+    out = Path(basis_file).parent / name
+    t = time.perf_counter()
+    assert main(["export", basis_file, "--to", fmt, "--interface", "hub", "--out", str(out)]) == 0
+    return {"seconds": time.perf_counter() - t, "peak_mb": _peak_mb(), "mb": out.stat().st_size / 1e6}
 
 
 def exudyn_check(f_max_hz: float) -> dict:
@@ -72,17 +74,29 @@ def main() -> None:
     args = baseline_arguments(__doc__)
     run = in_fresh_process
 
-    full = run(femodal_body, 10000.0, 12, 0.0, True)
+    from femodal.revolve import default_angles
+
+    tmp = tempfile.TemporaryDirectory()
+    example, dense = str(Path(tmp.name) / "basis.h5"), str(Path(tmp.name) / "dense" / "basis.h5")
+    Path(dense).parent.mkdir()
+    full = run(femodal_body, 10000.0, 12, 0.0, example)
+    more = run(femodal_body, 10500.0, 12, 0.0, dense)
+    bdf, exu_file = run(export_case, example, "bdf", "wheel.bdf"), run(export_case, example, "exudyn", "wheel.npz")
+    stream = run(export_case, dense, "exudyn", "wheel.npz")
     exu = run(exudyn_check, 10000.0)
+    nodes = 2 * default_angles(12) * more["section_nodes"]
     rows = [("femodal basis + Craig-Bampton, f < 10 kHz", full["seconds"], full["peak_mb"], f"{full['members']} mode members",
              f"master fixed = clamped basis to {np.abs(full['fixed_hz'] / full['basis_hz'] - 1).max():.1e}"),
-            ("  export --to bdf (DMIG + revolved solid)", full["bdf_seconds"], full["peak_mb"], f"{full['bdf_mb']:.0f} MB", ""),
-            ("  export --to exudyn", full["exudyn_seconds"], full["peak_mb"], f"{full['exudyn_mb']:.0f} MB", ""),
+            ("  export --to bdf (DMIG + revolved solid)", bdf["seconds"], bdf["peak_mb"], f"{bdf['mb']:.0f} MB", ""),
+            ("  export --to exudyn (streamed)", exu_file["seconds"], exu_file["peak_mb"], f"{exu_file['mb']:.0f} MB",
+             f"{2 * default_angles(12) * full['section_nodes']} nodes x {full['members']} shapes"),
+            (f"  export --to exudyn, f < 10.5 kHz", stream["seconds"], stream["peak_mb"], f"{stream['mb']:.0f} MB",
+             f"{nodes} nodes x {more['members']} shapes"),
             ("  EXUDYN example (load, eigenvalues)", exu["seconds"], exu["peak_mb"], "",
              f"first ten frequencies within {100 * exu['worst']:.4f} %")]
     base = None
     if not args.no3d:
-        band = run(femodal_body, args.f3d, 12, args.simplify, False)
+        band = run(femodal_body, args.f3d, 12, args.simplify)
         solid = run(solid_3d, args.size3d, args.f3d, args.simplify)
         ref = band["basis_hz"]
         k = min(len(ref), len(solid["f_hz"]))
@@ -96,6 +110,7 @@ def main() -> None:
     for name, seconds, peak, size, note in rows:
         ratio = f"{base / seconds:.0f}x" if base else ""
         print(f"{name:46s} {seconds:9.2f} {peak:10.0f} {size:>18s} {ratio:>7s}  {note}")
+    tmp.cleanup()
 
 
 if __name__ == "__main__":

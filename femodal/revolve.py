@@ -13,8 +13,8 @@ import numpy as np
 from .basis import ModalBasis
 from .errors import InputError
 
-__all__ = ["revolved_points", "mode_displacement", "boundary_nodes", "revolved_wedges", "member_list", "revolved_wedge15",
-           "revolved_shape", "min_angles", "default_angles"]
+__all__ = ["revolved_points", "mode_displacement", "member_displacements", "boundary_nodes", "revolved_wedges", "member_list",
+           "revolved_wedge15", "revolved_wedge18", "ring_angles", "min_angles", "default_angles"]
 
 
 def min_angles(n_max: int) -> int:
@@ -35,26 +35,34 @@ def revolved_points(nodes: np.ndarray, theta: np.ndarray) -> np.ndarray:
     return np.stack([r * np.cos(t), r * np.sin(t), np.broadcast_to(z, (len(t), len(nodes)))], axis=-1).reshape(-1, 3)
 
 
+def member_displacements(basis: ModalBasis, members: list[tuple[int, str]], theta: float,
+                         nodes: np.ndarray | None = None) -> np.ndarray:
+    """Cartesian displacements (n_nodes, 3, len(members)) of the ``members`` ((mode, ``"S"`` or
+    ``"A"``) pairs) at the section ``nodes`` (indices, default all) turned to the angle ``theta``
+    (rad); kg^-1/2 (mass-normalised). One angle row of the expanded shapes, to stream them."""
+    for i, m in members:
+        if m not in ("S", "A"):
+            raise InputError(f"member '{m}' must be 'S' or 'A'.")
+        if m == "A" and basis.n[i] == 0:
+            raise InputError(f"mode {basis.label[i]} has n = 0 and no A member.")
+    index = np.array([i for i, _ in members], dtype=int)
+    U = basis.shapes[index] if nodes is None else basis.shapes[index][:, nodes]  # (n_members, n_nodes, 3)
+    nt = basis.n[index] * float(theta)
+    anti = np.array([m == "A" for _, m in members])
+    # n = 0: one family (axial-radial with U_theta = 0, or torsional with only U_theta), the same at every angle
+    c = np.where(basis.n[index] == 0, 1.0, np.where(anti, np.sin(nt), np.cos(nt)))
+    s = np.where(basis.n[index] == 0, 1.0, np.where(anti, -np.cos(nt), np.sin(nt)))
+    ur, ut, uz = U[:, :, 0].T * c, U[:, :, 1].T * s, U[:, :, 2].T * c
+    return np.stack([ur * np.cos(theta) - ut * np.sin(theta), ur * np.sin(theta) + ut * np.cos(theta), uz], axis=1)
+
+
 def mode_displacement(basis: ModalBasis, mode: int, theta: np.ndarray, member: str = "S",
                       nodes: np.ndarray | None = None) -> np.ndarray:
     """Cartesian displacement (len(theta) * n_nodes, 3) of one member (``"S"`` or ``"A"``) of
     mode ``mode`` at the section ``nodes`` (indices, default all) revolved to angles ``theta`` (rad);
     kg^-1/2 (mass-normalised), positions in metres."""
-    if member not in ("S", "A"):
-        raise InputError(f"member '{member}' must be 'S' or 'A'.")
-    n = int(basis.n[mode])
-    if member == "A" and n == 0:
-        raise InputError(f"mode {basis.label[mode]} has n = 0 and no A member.")
-    U = basis.shapes[mode] if nodes is None else basis.shapes[mode][nodes]
-    t = np.asarray(theta, dtype=float)[:, None]
-    if n == 0:  # one family at n = 0: axial-radial (U_theta = 0) or torsional (only U_theta)
-        c = s = np.ones_like(t)
-    else:
-        c, s = (np.cos(n * t), np.sin(n * t)) if member == "S" else (np.sin(n * t), -np.cos(n * t))
-    ur, ut, uz = U[None, :, 0] * c, U[None, :, 1] * s, U[None, :, 2] * c
-    ux = ur * np.cos(t) - ut * np.sin(t)
-    uy = ur * np.sin(t) + ut * np.cos(t)
-    return np.stack([ux, uy, uz], axis=-1).reshape(-1, 3)
+    return np.vstack([member_displacements(basis, [(mode, member)], t, nodes)[:, :, 0]
+                      for t in np.atleast_1d(np.asarray(theta, dtype=float))])
 
 
 def member_list(basis: ModalBasis) -> list[tuple[int, str]]:
@@ -84,6 +92,21 @@ def revolved_wedges(triangles: np.ndarray, n_nodes: int, n_theta: int) -> np.nda
     return np.concatenate([lower, upper], axis=-1).reshape(-1, 6)
 
 
+def _oriented(nodes: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """The P2 triangles ordered so that, revolved with increasing angle, the wedges have positive
+    volume: a counter-clockwise triangle in (r, z) would give a negative one."""
+    tri = np.asarray(triangles).copy()
+    x = nodes[tri[:, :3]]
+    ccw = (x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]) > 0
+    tri[ccw] = tri[ccw][:, [0, 2, 1, 5, 4, 3]]  # swap vertices 1, 2 and edges 01 <-> 02 (12 stays)
+    return tri
+
+
+def _closed(n_theta: int) -> None:
+    if n_theta < 3:
+        raise InputError(f"n_theta = {n_theta} must be at least 3 for a closed ring.")
+
+
 def revolved_wedge15(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The section revolved into a closed ring of 15-node wedges (quadratic, Nastran CPENTA15 order).
 
@@ -97,13 +120,8 @@ def revolved_wedge15(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> 
 
     Returns (points (n_points, 3) in metres, cells (n_triangles * n_theta, 15), corners).
     """
-    if n_theta < 3:
-        raise InputError(f"n_theta = {n_theta} must be at least 3 for a closed ring.")
-    tri = np.asarray(triangles).copy()
-    x = nodes[tri[:, :3]]
-    # (r, z) orientation: with theta increasing, a counter-clockwise triangle in (r, z) gives a negative volume
-    ccw = (x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]) > 0
-    tri[ccw] = tri[ccw][:, [0, 2, 1, 5, 4, 3]]  # swap vertices 1, 2 and edges 01 <-> 02 (12 stays)
+    _closed(n_theta)
+    tri = _oriented(nodes, triangles)
     corners = np.unique(tri[:, :3])
     position = np.full(len(nodes), -1)
     position[corners] = np.arange(len(corners))
@@ -120,9 +138,25 @@ def revolved_wedge15(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> 
     return points, np.vstack(cells).astype(np.int64), corners
 
 
-def revolved_shape(basis: ModalBasis, mode: int, member: str, n_theta: int, corners: np.ndarray) -> np.ndarray:
-    """Cartesian displacement (n_points, 3) of one member of a mode on the nodes of
-    :func:`revolved_wedge15` (same numbering), kg^-1/2."""
-    theta = 2 * np.pi * np.arange(n_theta) / n_theta
-    return np.vstack([mode_displacement(basis, mode, theta, member),
-                      mode_displacement(basis, mode, theta + np.pi / n_theta, member, nodes=corners)])
+def ring_angles(n_theta: int) -> np.ndarray:
+    """The 2 n_theta angle rows of :func:`revolved_wedge18`: theta_rho = pi rho / n_theta (even rho:
+    the wedges' faces, odd rho: their middles), rad."""
+    return np.pi * np.arange(2 * int(n_theta)) / int(n_theta)
+
+
+def revolved_wedge18(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> tuple[np.ndarray, np.ndarray]:
+    """The section revolved into a closed ring of ``n_theta`` sectors of 18-node wedges (the tensor
+    product of the P2 triangle and a quadratic line, :func:`femodal.wedge.wedge18_shapes` order).
+
+    Node numbering, row by row: node ``rho * n_nodes + j`` is section node j at the angle
+    theta_rho = pi rho / n_theta, rho = 0 ... 2 n_theta - 1 (:func:`ring_angles`). Wedge (triangle
+    e, sector k) has its bottom face on row 2k, its middle on row 2k + 1 and its top on row
+    2k + 2 (row 0 for the last sector).
+
+    Returns (points (2 n_theta n_nodes, 3) in metres, cells (n_triangles * n_theta, 18)).
+    """
+    _closed(n_theta)
+    tri = _oriented(nodes, triangles)
+    n, rows = len(nodes), 2 * int(n_theta)
+    cells = [np.column_stack([tri + 2 * k * n, tri + (2 * k + 1) * n, tri + ((2 * k + 2) % rows) * n]) for k in range(n_theta)]
+    return revolved_points(nodes, ring_angles(n_theta)), np.vstack(cells).astype(np.int64)

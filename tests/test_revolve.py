@@ -6,10 +6,13 @@ import pytest
 from femodal.errors import InputError
 from femodal.revolve import (
     boundary_nodes,
+    member_displacements,
     member_list,
     mode_displacement,
     revolved_points,
+    revolved_wedge18,
     revolved_wedges,
+    ring_angles,
 )
 
 
@@ -54,3 +57,35 @@ def test_wedges_close_the_ring(example_basis):
     cells = revolved_wedges(example_basis.triangles, len(example_basis.nodes), 4)
     assert cells.shape == (4 * len(example_basis.triangles), 6)
     assert cells.max() < 4 * len(example_basis.nodes)
+
+
+def test_one_angle_row_of_all_members_is_each_modes_displacement(example_basis):
+    """member_displacements (one row, every member: what the EXUDYN export streams) equals
+    mode_displacement column by column, at an angle where every cos / sin is non-trivial."""
+    b = example_basis
+    members = member_list(b)[:25]
+    row = member_displacements(b, members, 0.7)
+    assert row.shape == (len(b.nodes), 3, len(members))
+    for k, (i, m) in enumerate(members):
+        np.testing.assert_array_equal(row[:, :, k], mode_displacement(b, i, [0.7], m))
+
+
+def test_18_node_ring_numbering(example_basis):
+    """Node rho * n_nodes + j is section node j at theta_rho = pi rho / n_theta; wedge (e, k) sits
+    on rows 2k, 2k + 1, 2k + 2 (the last sector closes on row 0)."""
+    b, n_theta = example_basis, 5
+    n = len(b.nodes)
+    points, cells = revolved_wedge18(b.nodes, b.triangles, n_theta)
+    assert points.shape == (2 * n_theta * n, 3) and cells.shape == (n_theta * len(b.triangles), 18)
+    theta = ring_angles(n_theta)
+    np.testing.assert_allclose(theta[1], np.pi / n_theta)
+    rho, j = np.divmod(np.arange(len(points)), n)
+    np.testing.assert_allclose(points[:, 0], b.nodes[j, 0] * np.cos(theta[rho]), atol=1e-15)
+    np.testing.assert_allclose(points[:, 2], b.nodes[j, 1])
+    rows = cells // n
+    last = np.arange(len(cells)) >= (n_theta - 1) * len(b.triangles)
+    np.testing.assert_array_equal(rows[:, 6:12], rows[:, :6] + 1)
+    np.testing.assert_array_equal(rows[~last, 12:], rows[~last, :6] + 2)
+    assert np.all(rows[last, 12:] == 0)
+    with pytest.raises(InputError, match="at least 3"):
+        revolved_wedge18(b.nodes, b.triangles, 2)

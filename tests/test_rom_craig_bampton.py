@@ -212,47 +212,94 @@ def test_exudyn_example_reproduces_the_first_ten_frequencies(tmp_path):
     assert not (tmp_path / "few.npz").exists()
 
 
+def _orthogonality(b, members, Phi, M):
+    """Largest |cos| between expanded shapes (n_members, n_points, 3) under the scalar 3D mass M,
+    for pairs of one (harmonic, member) and for the others; and the largest |modal mass - 1|."""
+    G = sum(Phi[:, :, x] @ (M @ Phi[:, :, x].T) for x in range(3))
+    d = np.sqrt(np.diag(G))
+    C = np.abs(G / np.outer(d, d) - np.eye(len(members)))
+    key = [(int(b.n[i]), m) for i, m in members]
+    same = np.array([[key[a] == key[c] for c in range(len(key))] for a in range(len(key))])
+    return C[same].max(), C[~same].max(), np.abs(d**2 - 1).max()
+
+
 def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally(example_basis):
-    """The expanded shapes on the 15-node wedge ring: at theta = 0 the section's (U_r, U_z) (S) and
-    -U_theta (A); with the 3D consistent mass matrix of the wedges (assembled in 3D, no harmonic
-    weight) modes of different harmonics and the cos / sin members of a pair are orthogonal to
-    1e-12 (the ring's rotational and mirror symmetry), modes of one harmonic and member to the
-    circumferential interpolation error, which falls like (2 pi / n_theta)^3."""
-    from femodal.revolve import member_list, revolved_shape, revolved_wedge15
-    from femodal.wedge import wedge15_mass_matrix
+    """The expanded shapes on the 18-node wedge ring (28 sectors, the default for n_max = 12):
+
+    - at theta = 0 they are the section's (U_r, U_z) (S) and -U_theta (A);
+    - the 3D mass matrix is assembled element by element from the wedges' own geometry (the
+      Jacobian of the revolved 18-node map, no harmonic weight pi or 2 pi), with a 3-point
+      Gauss-Lobatto rule in the angle: it gives the body's mass, centre and inertia to 1e-4 and
+      couples no two angle rows;
+    - under it all modes are mass-orthogonal to 1e-9 (measured 5e-11: the section solve's own
+      orthogonality) and mass-normalised to 1e-4 (measured 5e-6);
+    - under the consistent (Gauss) matrix modes of one harmonic are orthogonal only to the
+      circumferential interpolation error of the quadratic line, about 1e-4, falling like
+      (2 pi / n_theta)^4; other pairs stay orthogonal by the ring's symmetry.
+    """
+    from femodal.revolve import member_displacements, member_list, revolved_wedge18, ring_angles
+    from femodal.wedge import wedge_mass_matrix
 
     b = example_basis.take(np.flatnonzero(example_basis.f_hz < 4000.0))
     members = member_list(b)
-    worst = {}
+    n_sec = len(b.nodes)
+    consistent = {}
     for n_theta in (28, 56):
-        points, cells, corners = revolved_wedge15(b.nodes, b.triangles, n_theta)
-        M, volume = wedge15_mass_matrix(points, cells, np.tile(b.element_properties[:, 2], n_theta))
-        pappus = section_inertia(b)
-        assert np.all(volume > 0) and M.sum() == pytest.approx(pappus["mass_kg"], rel=1e-4)
-        x, y, z = points.T
-        zc = (M @ z).sum() / M.sum()
-        assert zc == pytest.approx(pappus["centre_of_mass_m"][2], abs=1e-4 * 0.46)
-        axial = x @ (M @ x) + y @ (M @ y)
-        transverse = y @ (M @ y) + (z - zc) @ (M @ (z - zc))
-        assert (transverse, transverse, axial) == pytest.approx(tuple(np.diag(pappus["inertia_kg_m2"])), rel=1e-4)
-        Phi = np.array([revolved_shape(b, i, m, n_theta, corners) for i, m in members])
-        i0, member = members[0]
-        n0 = len(b.nodes)
+        points, cells = revolved_wedge18(b.nodes, b.triangles, n_theta)
+        Phi = np.concatenate([member_displacements(b, members, t) for t in ring_angles(n_theta)]).transpose(2, 0, 1)
+        rho = np.tile(b.element_properties[:, 2], n_theta)
         if n_theta == 28:
+            M, volume = wedge_mass_matrix(points, cells, rho, rule="lobatto")
+            pappus = section_inertia(b)
+            assert np.all(volume > 0) and M.sum() == pytest.approx(pappus["mass_kg"], rel=1e-4)
+            x, y, z = points.T
+            zc = (M @ z).sum() / M.sum()
+            assert zc == pytest.approx(pappus["centre_of_mass_m"][2], abs=1e-4 * 0.46)
+            axial = x @ (M @ x) + y @ (M @ y)
+            transverse = y @ (M @ y) + (z - zc) @ (M @ (z - zc))
+            assert (transverse, transverse, axial) == pytest.approx(tuple(np.diag(pappus["inertia_kg_m2"])), rel=1e-4)
+            coo = M.tocoo()
+            assert np.all(coo.row // n_sec == coo.col // n_sec)
             for k, (i, m) in enumerate(members):
                 U = b.shapes[i]
                 expected = np.column_stack([U[:, 0], 0 * U[:, 1], U[:, 2]]) if m == "S" else np.column_stack([0 * U[:, 0], -U[:, 1], 0 * U[:, 2]])
                 if b.n[i] == 0:
                     expected = np.column_stack([U[:, 0], U[:, 1], U[:, 2]])
-                np.testing.assert_allclose(Phi[k, :n0], expected, atol=1e-14)
-        G = sum(Phi[:, :, x] @ (M @ Phi[:, :, x].T) for x in range(3))
-        d = np.sqrt(np.diag(G))
-        C = np.abs(G / np.outer(d, d) - np.eye(len(members)))
-        key = [(int(b.n[i]), m) for i, m in members]
-        same = np.array([[key[a] == key[c] for c in range(len(key))] for a in range(len(key))])
-        assert C[~same].max() < 1e-12
-        worst[n_theta] = C[same].max()
-    assert worst[28] < 2e-3 and worst[28] / worst[56] > 5  # about (56 / 28)^3 = 8
+                np.testing.assert_allclose(Phi[k, :n_sec], expected, atol=1e-14)
+            same, other, normalisation = _orthogonality(b, members, Phi, M)
+            assert same < 1e-9 and other < 1e-12 and normalisation < 1e-4
+        M, _ = wedge_mass_matrix(points, cells, rho, rule="gauss")
+        same, other, _ = _orthogonality(b, members, Phi, M)
+        assert other < 1e-12
+        consistent[n_theta] = same
+    assert 1e-6 < consistent[28] < 1e-3 and consistent[28] / consistent[56] > 12  # (56 / 28)^4 = 16
+
+
+def test_streamed_exudyn_body_file_equals_exudyns_own_construction(tmp_path):
+    """write_exudyn_body streams the ring row by row and forms every floating-frame invariant from
+    one Gram matrix; EXUDYN's own FEMinterface construction of the same ring (dense, three times
+    the mode basis) gives the same arrays to 1e-12 of each one's largest entry."""
+    pytest.importorskip("exudyn")
+    from exudyn.FEM import ObjectFFRFreducedOrderInterface
+
+    from femodal.rom.exudyn_body import exudyn_body, write_exudyn_body
+
+    section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
+    basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec().scaled(2.0)), f_max_hz=2500.0, n_max=4)
+    reference = exudyn_body(basis, n_theta=12).GetDictionary()
+    write_exudyn_body(basis, tmp_path / "w.npz", n_theta=12)
+    loaded = ObjectFFRFreducedOrderInterface()
+    loaded.LoadFromFile(str(tmp_path / "w.npz"))
+    streamed = loaded.GetDictionary()
+    assert set(streamed) == set(reference)
+    for key, value in reference.items():
+        value, got = np.asarray(value), np.asarray(streamed[key])
+        assert got.shape == value.shape, key
+        if value.dtype.kind == "f" and value.size:
+            assert np.abs(got - value).max() <= 1e-12 * np.abs(value).max(), key
+        else:
+            assert repr(got) == repr(value), key
+    assert [f.name for f in tmp_path.iterdir()] == ["w.npz"]
 
 
 def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(example_basis, basis_file, tmp_path):

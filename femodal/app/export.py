@@ -14,8 +14,9 @@
   --to op4   the same three matrices as a binary OP4 file (coordinates: master X, Y, Z, RX, RY, RZ,
              then the fixed-interface modes in the order femodal export --to bdf lists them)
   --to exudyn  an EXUDYN flexible body (.npz, ObjectFFRFreducedOrderInterface.LoadFromFile) with
-             --interface hub: the clamped modes on the revolved 15-node wedge mesh (--n-theta
-             angles, default 2 n_max + 4) and its 3D mass matrix; see examples/exudyn_wheel.py
+             --interface hub: the clamped modes on the revolved 18-node wedge ring (--n-theta
+             sectors, default 2 n_max + 4), its 3D mass matrix and the floating-frame invariants,
+             streamed one angle row at a time; see examples/exudyn_wheel.py
 
 Examples:
   femodal export out/example/basis.h5 --to uff --out out/example/wheel.uff
@@ -128,9 +129,9 @@ def run(args: argparse.Namespace) -> int:
 
             write_op4(body, target)
         elif args.to == "exudyn":
-            from ..rom.exudyn_body import exudyn_body, write_exudyn_body
+            from ..rom.exudyn_body import write_exudyn_body
 
-            write_exudyn_body(exudyn_body(basis, n_theta, args.f_max), target)
+            write_exudyn_body(basis, target, n_theta, args.f_max)
         else:
             save_state_space(state_space(wheel_rom(basis).model), target)
     console.print(f"wrote {args.out}")
