@@ -87,7 +87,7 @@ def main() -> None:
     nodes = 2 * default_angles(12) * more["section_nodes"]
     rows = [("femodal basis + Craig-Bampton, f < 10 kHz", full["seconds"], full["peak_mb"], f"{full['members']} mode members",
              f"master fixed = clamped basis to {np.abs(full['fixed_hz'] / full['basis_hz'] - 1).max():.1e}"),
-            ("  export --to bdf (DMIG + revolved solid)", bdf["seconds"], bdf["peak_mb"], f"{bdf['mb']:.0f} MB", ""),
+            ("  export --to nastran (DMIG + revolved solid)", bdf["seconds"], bdf["peak_mb"], f"{bdf['mb']:.0f} MB", ""),
             ("  export --to exudyn (streamed)", exu_file["seconds"], exu_file["peak_mb"], f"{exu_file['mb']:.0f} MB",
              f"{2 * default_angles(12) * full['section_nodes']} nodes x {full['members']} shapes"),
             (f"  export --to exudyn, f < 10.5 kHz", stream["seconds"], stream["peak_mb"], f"{stream['mb']:.0f} MB",

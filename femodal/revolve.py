@@ -14,7 +14,7 @@ from .basis import ModalBasis
 from .errors import InputError
 
 __all__ = ["revolved_points", "mode_displacement", "member_displacements", "boundary_nodes", "revolved_wedges", "member_list",
-           "revolved_wedge15", "revolved_wedge18", "ring_angles", "min_angles", "default_angles"]
+           "revolved_wedge15", "revolved_wedge18", "ring_angles", "ring_surface", "min_angles", "default_angles"]
 
 
 def min_angles(n_max: int) -> int:
@@ -160,3 +160,19 @@ def revolved_wedge18(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> 
     n, rows = len(nodes), 2 * int(n_theta)
     cells = [np.column_stack([tri + 2 * k * n, tri + (2 * k + 1) * n, tri + ((2 * k + 2) % rows) * n]) for k in range(n_theta)]
     return revolved_points(nodes, ring_angles(n_theta)), np.vstack(cells).astype(np.int64)
+
+
+def ring_surface(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> np.ndarray:
+    """Outer surface of :func:`revolved_wedge18`'s ring as linear triangles (n, 3) of its node
+    numbers, four per section boundary edge and angle row, normals pointing out of the solid."""
+    tri = _oriented(nodes, triangles)
+    edges = np.concatenate([tri[:, [0, 1, 3]], tri[:, [1, 2, 4]], tri[:, [2, 0, 5]]])  # vertex, vertex, midside
+    _, inverse, count = np.unique(np.sort(edges[:, :2], axis=1), axis=0, return_inverse=True, return_counts=True)
+    a, b, m = edges[count[inverse.ravel()] == 1].T
+    n, rows = len(nodes), 2 * int(n_theta)
+    out = []
+    for rho in range(rows):
+        lo, hi = rho * n, ((rho + 1) % rows) * n
+        out += [np.column_stack(t) for t in ((a + lo, m + lo, m + hi), (a + lo, m + hi, a + hi),
+                                             (m + lo, b + lo, m + hi), (m + hi, b + lo, b + hi))]
+    return np.vstack(out)

@@ -4,7 +4,7 @@ The basis's fixed-interface (clamped) modes are expanded onto the revolved 18-no
 (:func:`femodal.revolve.revolved_wedge18`, its node numbering: section node j at angle row rho is
 node rho * n_nodes + j) with the 3D mass matrix assembled on that ring (:mod:`femodal.wedge`,
 Lobatto rule in the angle, so that the expanded modes stay mass-orthogonal). The body carries
-EXUDYN's floating-frame invariants: mass, centre of mass, inertia and the modal coupling terms.
+its outer surface (linear triangles, for EXUDYN's drawing) and EXUDYN's floating-frame invariants: mass, centre of mass, inertia and the modal coupling terms.
 The reduced stiffness is diagonal, omega_k^2 times the modal mass on the 3D mesh, so that the body
 clamped at its frame has the basis's frequencies. The frame sits at the origin of the section
 coordinates on the axle, with Z along the axle; the modes are clamped at the hub bore, so the frame
@@ -34,7 +34,8 @@ import scipy.sparse as sp
 
 from femodal.basis import ModalBasis
 from femodal.errors import InputError
-from femodal.revolve import default_angles, member_displacements, member_list, min_angles, revolved_wedge18, ring_angles
+from femodal.revolve import (default_angles, member_displacements, member_list, min_angles, revolved_wedge18, ring_angles,
+                             ring_surface)
 from femodal.wedge import wedge_mass_matrix
 
 from .craig_bampton import require_hub_interface
@@ -91,7 +92,7 @@ def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float |
     fem.stiffnessMatrix = sp.csr_matrix(fem.massMatrix.shape)
     rows = [member_displacements(basis, members, t) for t in ring_angles(n_theta)]
     fem.modeBasis = {"matrix": np.concatenate(rows).reshape(-1, len(members))}
-    fem.surface = []
+    fem.surface = [{"name": "wheel", "Trigs": ring_surface(basis.nodes, basis.triangles, n_theta)}]
     fem.postProcessingModes = {}
     slow = exudyn.FEM.ComputeSkewMatrix  # loops in Python over every node and mode
     exudyn.FEM.ComputeSkewMatrix = skew_matrix
@@ -171,7 +172,7 @@ def write_exudyn_body(basis: ModalBasis, path: str | Path, n_theta: int | None =
             reduced[np.abs(reduced) < _ROUND * np.abs(reduced).max()] = 0.0
             mass = G[0, 0]
             chi = H[0, 1:4] / mass
-            fields = {"trigList": np.array([]), "postProcessingModes": {}, "massMatrixReduced": reduced,
+            fields = {"trigList": ring_surface(basis.nodes, basis.triangles, n_theta), "postProcessingModes": {}, "massMatrixReduced": reduced,
                       "stiffnessMatrixReduced": np.diag(_omega(basis, members) ** 2 * np.diag(reduced)),
                       "infoList": np.array([m, len(points), 3, 3, 6, 6 + m]), "rigidBodyNodeType": RIGID_BODY_NODE,
                       "xRef": points.ravel(), "inertiaLocal": G[xt, xt], "Mtt": G[phit, phit], "totalMass": mass, "chiU": chi,

@@ -13,6 +13,7 @@ from femodal.revolve import (
     revolved_wedge18,
     revolved_wedges,
     ring_angles,
+    ring_surface,
 )
 
 
@@ -89,3 +90,18 @@ def test_18_node_ring_numbering(example_basis):
     assert np.all(rows[last, 12:] == 0)
     with pytest.raises(InputError, match="at least 3"):
         revolved_wedge18(b.nodes, b.triangles, 2)
+
+
+def test_ring_surface_is_closed_and_faces_out(example_basis):
+    """The EXUDYN body's drawing surface: watertight, consistently wound, outward (positive
+    enclosed volume close to the curved ring's)."""
+    import trimesh
+
+    from femodal.wedge import wedge_mass_matrix
+
+    b = example_basis
+    points, cells = revolved_wedge18(b.nodes, b.triangles, 16)
+    surface = trimesh.Trimesh(points, ring_surface(b.nodes, b.triangles, 16), process=True)
+    assert surface.is_watertight and surface.is_winding_consistent
+    _, volume = wedge_mass_matrix(points, cells, 1.0)
+    assert surface.volume == pytest.approx(volume.sum(), rel=0.02)  # flat facets on a 32-row ring

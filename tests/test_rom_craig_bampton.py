@@ -166,10 +166,13 @@ def test_export_bdf_command_and_its_bad_inputs(basis_file, tmp_path, capsys):
     from femodal.app.cli import main
 
     out = tmp_path / "wheel.bdf"
-    assert main(["export", str(basis_file), "--to", "bdf", "--interface", "hub", "--f-max", "3000", "--out", str(out)]) == 0
+    assert main(["export", str(basis_file), "--to", "nastran", "--interface", "hub", "--f-max", "3000", "--out", str(out)]) == 0
     assert out.read_text().count("SPOINT 10") > 10
+    assert main(["export", str(basis_file), "--to", "bdf", "--interface", "hub", "--f-max", "3000", "--out", str(tmp_path / "b.bdf")]) == 0
+    assert (tmp_path / "b.bdf").read_bytes() == out.read_bytes()  # the same format by either name
     capsys.readouterr()
-    for argv, word in ((["--to", "bdf", "--out", str(tmp_path / "a.bdf")], "--interface hub"),
+    for argv, word in ((["--to", "nastran", "--out", str(tmp_path / "a.bdf")], "--interface hub"),
+                       (["--to", "nastran", "--interface", "hub", "--out", str(tmp_path / "a.nas")], "should end in .bdf"),
                        (["--to", "uff", "--interface", "hub", "--out", str(tmp_path / "a.uff")], "--interface hub goes with"),
                        (["--to", "bdf", "--interface", "hub", "--n-theta", "12", "--out", str(tmp_path / "a.bdf")], "at least 25 angles"),
                        (["--to", "op4", "--interface", "hub", "--n-theta", "32", "--out", str(tmp_path / "a.op4")], "--n-theta")):

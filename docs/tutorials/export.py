@@ -34,7 +34,7 @@ with tempfile.TemporaryDirectory() as tmp:
 
     mat = loadmat(tmp / "wheel.mat")
     print("MAT state space:", {k: v.shape for k, v in mat.items() if k in ("A", "B", "C", "D")})
-    assert main(["export", str(tmp / "basis.h5"), "--to", "bdf", "--interface", "hub", "--out", str(tmp / "wheel.bdf")]) == 0
+    assert main(["export", str(tmp / "basis.h5"), "--to", "nastran", "--interface", "hub", "--out", str(tmp / "wheel.bdf")]) == 0
     from pyyeti.nastran import bulk  # the Craig-Bampton body's DMIG matrices, read back
 
     dmig = bulk.rddmig(str(tmp / "wheel.bdf"))

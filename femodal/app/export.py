@@ -8,11 +8,12 @@
   --to npz   the same as NumPy .npz
   --to toml  the modes as a table ([[wheel.modes]] of a squeal job: frequency, damping, modal mass
              and the contact-point shapes in directions 1 ... 6; --labels picks modes)
-  --to bdf   Nastran bulk data of the Craig-Bampton body with --interface hub: the master GRID at
+  --to nastran (or bdf)
+             Nastran bulk data (.bdf) of the Craig-Bampton body with --interface hub: the master GRID at
              the wheel centre, one SPOINT per fixed-interface mode, DMIG KAAX, MAAX, BAAX, and the
              revolved solid (GRIDs, CPENTA15, MAT1, PSOLID, the hub RBE2; --n-theta angles)
   --to op4   the same three matrices as a binary OP4 file (coordinates: master X, Y, Z, RX, RY, RZ,
-             then the fixed-interface modes in the order femodal export --to bdf lists them)
+             then the fixed-interface modes in the order femodal export --to nastran lists them)
   --to exudyn  an EXUDYN flexible body (.npz, ObjectFFRFreducedOrderInterface.LoadFromFile) with
              --interface hub: the clamped modes on the revolved 18-node wedge ring (--n-theta
              sectors, default 2 n_max + 4), its 3D mass matrix and the floating-frame invariants,
@@ -21,7 +22,7 @@
 Examples:
   femodal export out/example/basis.h5 --to uff --out out/example/wheel.uff
   femodal export out/example/basis.h5 --to vtu --out out/example/wheel.vtu --n-theta 32
-  femodal export out/example/basis.h5 --to bdf --interface hub --out out/example/wheel.bdf
+  femodal export out/example/basis.h5 --to nastran --interface hub --out out/example/wheel.bdf
   femodal export out/example/basis.h5 --to exudyn --interface hub --out out/example/wheel_exudyn.npz
 """
 
@@ -67,10 +68,10 @@ def add_parser(subparsers) -> None:
     p = subparsers.add_parser("export", help="write a basis as UFF, VTU, MATLAB or NumPy files",
                               description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
-    p.add_argument("--to", choices=("uff", "vtu", "mat", "npz", "toml", "bdf", "op4", "exudyn"), required=True, help="output format")
+    p.add_argument("--to", choices=("uff", "vtu", "mat", "npz", "toml", "nastran", "bdf", "op4", "exudyn"), required=True, help="output format")
     p.add_argument("--interface", choices=("hub",), default=None,
-                   help="with --to bdf, op4 or exudyn: the flexible body's interface (the hub bore, rigid to a master node)")
-    p.add_argument("--f-max", type=float, default=None, help="with --to bdf, op4 or exudyn: highest fixed-interface mode kept, Hz [all]")
+                   help="with --to nastran, op4 or exudyn: the flexible body's interface (the hub bore, rigid to a master node)")
+    p.add_argument("--f-max", type=float, default=None, help="with --to nastran, op4 or exudyn: highest fixed-interface mode kept, Hz [all]")
     p.add_argument("--labels", nargs="*", default=None, metavar="LABEL", help="with --to toml: the modes to write [all]")
     p.add_argument("--side", choices=("right", "left"), default="right", help="with --to toml: wheel side [right]")
     p.add_argument("--out", type=Path, required=True, help="output file")
@@ -79,15 +80,16 @@ def add_parser(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    ending = {"exudyn": ".npz"}.get(args.to, f".{args.to}")
+    to = "bdf" if args.to == "nastran" else args.to  # one format, two names
+    ending = {"exudyn": ".npz"}.get(to, f".{to}")
     if args.out.suffix.lower() != ending:
         raise InputError(f"--out {args.out} should end in {ending} for --to {args.to}.")
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
-    flexible = args.to in ("bdf", "op4", "exudyn")
-    if args.n_theta is not None and args.to in ("mat", "npz", "toml", "op4"):
+    flexible = to in ("bdf", "op4", "exudyn")
+    if args.n_theta is not None and to in ("mat", "npz", "toml", "op4"):
         raise InputError(f"--n-theta applies to uff, vtu, bdf and exudyn, not to --to {args.to}.")
     if (args.interface is not None) != flexible:
-        raise InputError("--interface hub goes with --to bdf, op4 or exudyn (a flexible body needs its interface); drop it for "
+        raise InputError("--interface hub goes with --to nastran, op4 or exudyn (a flexible body needs its interface); drop it for "
                          "other formats." if args.interface else f"--to {args.to} needs --interface hub (the hub bore, rigid to "
                          "the master node).")
     check_output(args.out, is_file=True)
@@ -97,8 +99,8 @@ def run(args: argparse.Namespace) -> int:
         if missing:
             raise InputError(f"--labels: {missing} not in the basis; its labels are {sorted(set(basis.label))}.")
     # a 3D ring must resolve the highest harmonic; a UFF grid is a test grid, coarse on purpose
-    revolved = args.to in ("vtu", "bdf", "exudyn")
-    n_theta = args.n_theta or (default_angles(basis.n_max) if revolved else DEFAULT_N_THETA.get(args.to))
+    revolved = to in ("vtu", "bdf", "exudyn")
+    n_theta = args.n_theta or (default_angles(basis.n_max) if revolved else DEFAULT_N_THETA.get(to))
     if revolved and n_theta < min_angles(basis.n_max):
         raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
                          f"{min_angles(basis.n_max)} angles.")
@@ -107,28 +109,28 @@ def run(args: argparse.Namespace) -> int:
         from ..rom.craig_bampton import craig_bampton, require_hub_interface
 
         require_hub_interface(basis)
-        if args.to != "exudyn":
+        if to != "exudyn":
             body = craig_bampton(basis, f_max_hz=args.f_max)
     console = stderr_console()
     with staged_output(args.out, is_file=True) as tmp, console.status(f"writing {args.out.name}"):
         target = tmp / args.out.name
-        if args.to == "uff":
+        if to == "uff":
             f = np.geomspace(20.0, basis.f_max_hz, 400)
             directions = ("1", "2", "3")
             write_uff(basis, target, n_theta=n_theta, frf=(f, mobility(basis, f, directions=(1, 2, 3)), directions))
-        elif args.to == "vtu":
+        elif to == "vtu":
             write_vtu(basis, target, n_theta=n_theta)
-        elif args.to == "toml":
+        elif to == "toml":
             target.write_text(_modes_toml(basis, args.labels, args.side))
-        elif args.to == "bdf":
+        elif to == "bdf":
             from ..rom.nastran import revolved_geometry, write_nastran_dmig
 
             write_nastran_dmig(body, target, title=args.basis.parent.name or "wheel", geometry=revolved_geometry(basis, n_theta))
-        elif args.to == "op4":
+        elif to == "op4":
             from ..rom.craig_bampton import write_op4
 
             write_op4(body, target)
-        elif args.to == "exudyn":
+        elif to == "exudyn":
             from ..rom.exudyn_body import write_exudyn_body
 
             write_exudyn_body(basis, target, n_theta, args.f_max)
