@@ -5,7 +5,7 @@ Commands:
   rail    waveguide model of a rail on pads (dispersion, cut-ons, mobilities)
   contact wheel-rail contact geometry from profiles (contact points, Delta r, conicity)
   rom     wheel and rail reduced-order models (state space, fit reports)
-  export  a wheel basis as UFF, VTU, MATLAB or NumPy files
+  export  a wheel basis as UFF, VTU, MATLAB, NumPy or TOML files, or a flexible body (Nastran, OP4, EXUDYN)
   squeal  squeal stability: unstable frequencies, mechanisms and responsible modes
   view    rerun recording, renders and plots of a wheel basis
   report  an HTML report of a run folder

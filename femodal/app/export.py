@@ -65,7 +65,7 @@ def _modes_toml(basis, labels, side: str) -> str:
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("export", help="write a basis as UFF, VTU, MATLAB or NumPy files",
+    p = subparsers.add_parser("export", help="write a basis as UFF, VTU, MATLAB, NumPy or TOML files, or as a flexible body (Nastran, OP4, EXUDYN)",
                               description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
     p.add_argument("--to", choices=("uff", "vtu", "mat", "npz", "toml", "nastran", "bdf", "op4", "exudyn"), required=True, help="output format")
@@ -76,7 +76,7 @@ def add_parser(subparsers) -> None:
     p.add_argument("--side", choices=("right", "left"), default="right", help="with --to toml: wheel side [right]")
     p.add_argument("--out", type=Path, required=True, help="output file")
     p.add_argument("--n-theta", type=int, default=None,
-                   help=f"angles of the revolved grid, at least {MIN_N_THETA} [uff: 16; vtu, bdf, exudyn: 2 n_max + 4, at least 2 n_max + 1]")
+                   help=f"angles of the revolved grid, at least {MIN_N_THETA} [uff: 16; vtu, nastran, exudyn: 2 n_max + 4, at least 2 n_max + 1]")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -87,7 +87,7 @@ def run(args: argparse.Namespace) -> int:
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
     flexible = to in ("bdf", "op4", "exudyn")
     if args.n_theta is not None and to in ("mat", "npz", "toml", "op4"):
-        raise InputError(f"--n-theta applies to uff, vtu, bdf and exudyn, not to --to {args.to}.")
+        raise InputError(f"--n-theta applies to uff, vtu, nastran and exudyn, not to --to {args.to}.")
     if (args.interface is not None) != flexible:
         raise InputError("--interface hub goes with --to nastran, op4 or exudyn (a flexible body needs its interface); drop it for "
                          "other formats." if args.interface else f"--to {args.to} needs --interface hub (the hub bore, rigid to "
