@@ -83,7 +83,7 @@ def vermeulen_johnson(gamma1, gamma2, contact: CreepContact):
     g_c = np.minimum(Gam, 3.0)
     safe = np.where(Gam > 0, Gam, 1.0)
     ratio = np.where(sat, 1.0 / safe, 1.0 - g_c / 3.0 + g_c**2 / 27.0)
-    dratio = np.where(sat, -1.0 / safe**2, -1.0 / 3.0 + 2.0 * g_c / 27.0)  # d(f / Gamma) / dGamma
+    dratio = np.where(sat, -ratio**2, -1.0 / 3.0 + 2.0 * g_c / 27.0)  # d(f / Gamma) / dGamma: -1 / Gamma^2 when saturated
     mu = -c.mu0 * np.stack([ratio * G1, ratio * G2])
     dG = np.stack([G1, G2]) / safe  # dGamma / dG_i
     k = np.array([k1, k2])
