@@ -30,6 +30,8 @@ HDF5 schema (``schema_version`` 2; every array's unit in its ``unit`` attribute)
     /mesh/triangles        (n_elements, 6)       node indices (scikit-fem P2 order: 3 vertices, 3 edges)
     /mesh/element_properties (n_elements, 3)     (E Pa, nu, rho kg/m^3) of each triangle  (optional)
     /mesh/interface_nodes  (n_bore,)             nodes on the hub bore  (optional)
+    /mesh/node_sets        (n_sets, n_nodes) bool   nodes on each boundary part of the section (hub_bore,
+                                                 tread, flange, faces; optional, attrs names)
     /contact/point         (2,)                  (r, z) in m
     /contact/node          ()                    node index of the contact point
     /contact/psi           (n_modes, 6)          (u_r, u_theta, u_z, beta_r, beta_theta, beta_z) amplitudes,
@@ -103,6 +105,9 @@ class ModalBasis:
         (E, nu, rho) of each triangle, shape (n_elements, 3), Pa, -, kg/m^3; None when not recorded.
     interface_nodes
         Nodes on the hub bore (the interface of a flexible body); None when not recorded.
+    node_set_names, node_sets
+        Names of the section's boundary parts and which nodes lie on each, shape (n_sets,
+        n_nodes), bool: the node sets of the exported flexible bodies; () and None when not recorded.
     evidence_names, label_evidence
         Names and values (shape (n_modes, n_evidence)) of the evidence the labels were decided
         from (:data:`femodal.classify.EVIDENCE`); () and None when not recorded.
@@ -154,6 +159,8 @@ class ModalBasis:
     label_evidence: np.ndarray | None = None
     element_properties: np.ndarray | None = None
     interface_nodes: np.ndarray | None = None
+    node_set_names: tuple[str, ...] = ()
+    node_sets: np.ndarray | None = None
 
     def __post_init__(self):
         k = len(self.f_hz)
@@ -181,6 +188,12 @@ class ModalBasis:
     def nominal_radius_m(self) -> float:
         """Radius of the contact point, m."""
         return float(self.contact_point[0])
+
+    def node_set(self, name: str) -> np.ndarray:
+        """Indices of the section nodes on boundary part ``name`` (``node_set_names``)."""
+        if name not in self.node_set_names:
+            raise InputError(f"node set '{name}' is not in the basis; it has {list(self.node_set_names)}.")
+        return np.flatnonzero(self.node_sets[self.node_set_names.index(name)])
 
     def index(self, label: str) -> int:
         """Position of the mode called ``label``."""
@@ -265,6 +278,9 @@ def save_basis(basis: ModalBasis, path: str | Path) -> None:
             for name in ("element_properties", "interface_nodes"):
                 if getattr(basis, name) is not None:
                     h.create_dataset(f"mesh/{name}", data=getattr(basis, name))
+            if basis.node_sets is not None:
+                ds = h.create_dataset("mesh/node_sets", data=basis.node_sets)
+                ds.attrs["names"] = np.asarray(basis.node_set_names, dtype=h5py.string_dtype())
             if basis.label_evidence is not None:
                 ds = g.create_dataset("label_evidence", data=basis.label_evidence)
                 ds.attrs["evidence_names"] = np.asarray(basis.evidence_names, dtype=h5py.string_dtype())
@@ -303,6 +319,9 @@ def load_basis(path: str | Path) -> ModalBasis:
         for name in ("element_properties", "interface_nodes"):
             if f"mesh/{name}" in h:
                 modes[name] = h[f"mesh/{name}"][()]
+        if "mesh/node_sets" in h:
+            modes["node_sets"] = h["mesh/node_sets"][()]
+            modes["node_set_names"] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in h["mesh/node_sets"].attrs["names"])
         return ModalBasis(
             **modes, nodes=h["mesh/nodes"][()], triangles=h["mesh/triangles"][()],
             contact_point=h["contact/point"][()], contact_node=int(h["contact/node"][()]),

@@ -272,7 +272,10 @@ def solve_modal_basis(
             for row, label in zip(rows, labels)]
     return ModalBasis(
         element_properties=_element_properties(section, section_mesh),
-        interface_nodes=_bore_nodes(ops, section_mesh),
+        interface_nodes=_boundary_nodes(ops, section_mesh),
+        node_set_names=tuple(sorted(section_mesh.boundaries)),
+        node_sets=np.array([np.isin(np.arange(len(section_mesh.nodes)), _boundary_nodes(ops, section_mesh, part))
+                            for part in sorted(section_mesh.boundaries)], dtype=bool).reshape(-1, len(section_mesh.nodes)),
         f_hz=np.array([r.f_hz for r in rows]),
         n=np.array([r.n for r in rows], dtype=np.int64),
         m=np.array([r.cls.m for r in rows], dtype=np.int64),
@@ -313,8 +316,9 @@ def _element_properties(section: Section, section_mesh: SectionMesh) -> np.ndarr
     return props
 
 
-def _bore_nodes(ops: HarmonicOperators, section_mesh: SectionMesh, part: str = "hub_bore") -> np.ndarray:
-    """Indices of the nodes (vertices and edge midpoints) on the hub bore; empty without one."""
+def _boundary_nodes(ops: HarmonicOperators, section_mesh: SectionMesh, part: str = "hub_bore") -> np.ndarray:
+    """Indices of the nodes (vertices and edge midpoints) on a boundary part (the hub bore by
+    default); empty without one."""
     if part not in section_mesh.boundaries:
         return np.zeros(0, dtype=np.int64)
     dofs = np.unique(ops.basis.get_dofs(section_mesh.boundaries[part]).flatten())

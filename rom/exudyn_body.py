@@ -133,6 +133,9 @@ def write_exudyn_body(basis: ModalBasis, path: str | Path, n_theta: int | None =
     """Write the basis's clamped modes as an EXUDYN body file (``.npz``, the layout of EXUDYN's
     ``SaveToFile``; read it with ``ObjectFFRFreducedOrderInterface().LoadFromFile(path)``),
     streamed one angle row at a time (module docstring); written beside the target and renamed.
+    Beside EXUDYN's arrays the file holds ``nodeSet_<part>``: the ring's node numbers on each
+    boundary part of the section (hub_bore, tread, flange, faces), e.g. for
+    ``MarkerSuperElementPosition`` at the tread (``np.load(path)["nodeSet_tread"]``).
 
     Parameters
     ----------
@@ -179,6 +182,9 @@ def write_exudyn_body(basis: ModalBasis, path: str | Path, n_theta: int | None =
                       "chiUtilde": skew_matrix(chi), "mPsiTildePsi": G[psit, psi], "mPsiTildePsiTilde": G[psit, psit],
                       "mPhitTPsi": G[phit, psi], "mPhitTPsiTilde": G[phit, psit], "mXRefTildePsi": G[xt, psi],
                       "mXRefTildePsiTilde": G[xt, psit], "fileVersion": 1, "type": "ObjectFFRFreducedOrderInterface"}
+            rows = np.arange(2 * n_theta)[:, None] * n_sec
+            for name in basis.node_set_names:  # femodal's, beside EXUDYN's keys (LoadFromFile reads only its own)
+                fields[f"nodeSet_{name}"] = (rows + basis.node_set(name)[None]).ravel()
             for key, value in fields.items():
                 _npy(archive, key, value)
         os.replace(staged, path)

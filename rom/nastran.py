@@ -16,8 +16,9 @@ Z along the axle).
 With ``geometry`` the deck also holds the revolved wheel as a solid model: GRID ``GEOMETRY_GRID``
 + i for node i of :func:`femodal.revolve.revolved_wedge15` (its numbering: section node j at angle
 k is node k n_nodes + j, the wedges' circumferential midside nodes after them), CPENTA (15-node)
-elements, one MAT1 and PSOLID per material, and the RBE2 ``RBE2_ID`` that ties every hub-bore node to
-GRID 1. That solid model and the DMIG are two descriptions of one body: a run uses either the
+elements, one MAT1 and PSOLID per material, the RBE2 ``RBE2_ID`` that ties every hub-bore node to
+GRID 1, and one SET1 of GRIDs per boundary part of the section (SID 1, 2, ... in the order the
+header lists: e.g. faces, flange, hub_bore, tread) for the user's loads, markers and output. That solid model and the DMIG are two descriptions of one body: a run uses either the
 solid elements (e.g. for its own reduction or stress recovery) or K2GG/M2GG, not both.
 """
 
@@ -45,13 +46,15 @@ RBE2_ID = 9_000_001
 @dataclass(frozen=True)
 class RevolvedGeometry:
     """The revolved solid: points (n, 3) m, CPENTA15 cells (n_cells, 15) as point indices, each
-    cell's material row, the materials (E Pa, nu, rho kg/m^3) and the hub-bore point indices."""
+    cell's material row, the materials (E Pa, nu, rho kg/m^3), the hub-bore point indices and the
+    point indices of each boundary part of the section (``ModalBasis.node_set_names``)."""
 
     points: np.ndarray
     cells: np.ndarray
     cell_material: np.ndarray
     materials: np.ndarray
     bore_points: np.ndarray
+    node_sets: dict[str, np.ndarray]
 
 
 def revolved_geometry(basis: ModalBasis, n_theta: int) -> RevolvedGeometry:
@@ -61,12 +64,15 @@ def revolved_geometry(basis: ModalBasis, n_theta: int) -> RevolvedGeometry:
     points, cells, corners = revolved_wedge15(basis.nodes, basis.triangles, n_theta)
     materials, which = np.unique(basis.element_properties, axis=0, return_inverse=True)
     n_nodes = len(basis.nodes)
-    bore = np.asarray(basis.interface_nodes)
-    on_bore = np.flatnonzero(np.isin(corners, bore))
-    bore_points = np.concatenate([k * n_nodes + bore for k in range(n_theta)]
-                                 + [n_theta * n_nodes + k * len(corners) + on_bore for k in range(n_theta)])
+
+    def on_ring(section_nodes):  # the ring's points of these section nodes: at every angle, and at the half angles
+        on_corners = np.flatnonzero(np.isin(corners, section_nodes))
+        return np.sort(np.concatenate([k * n_nodes + section_nodes for k in range(n_theta)]
+                                      + [n_theta * n_nodes + k * len(corners) + on_corners for k in range(n_theta)]))
+
+    sets = {name: on_ring(basis.node_set(name)) for name in basis.node_set_names}
     return RevolvedGeometry(points=points, cells=cells, cell_material=np.tile(which.ravel(), n_theta), materials=materials,
-                            bore_points=np.sort(bore_points))
+                            bore_points=on_ring(np.asarray(basis.interface_nodes)), node_sets=sets)
 
 
 def dof_index(body: CraigBamptonBody) -> list[tuple[int, int]]:
@@ -112,3 +118,8 @@ def _write_geometry(f, g: RevolvedGeometry, bulk) -> None:
         f.write(("CPENTA  " + "%8d" * 8 + "\n        " + "%8d" * 8 + "\n        %8d\n")
                 % (e + 1, pid, *nodes))
     bulk.wtrbe2(f, RBE2_ID, MASTER_GRID, 123456, GEOMETRY_GRID + g.bore_points)
+    for sid, (name, points) in enumerate(g.node_sets.items(), start=1):
+        f.write(f"$ SET1 {sid}: {name} ({len(points)} GRIDs)\n")
+        fields = ["SET1", sid, *(GEOMETRY_GRID + points).tolist()]
+        lines = [fields[:9]] + [[""] + fields[i:i + 8] for i in range(9, len(fields), 8)]
+        f.write("".join("".join(f"{v:<8}" if isinstance(v, str) else f"{v:8d}" for v in line).rstrip() + "\n" for line in lines))

@@ -303,6 +303,11 @@ def test_streamed_exudyn_body_file_equals_exudyns_own_construction(tmp_path):
         else:
             assert repr(got) == repr(value), key
     assert [f.name for f in tmp_path.iterdir()] == ["w.npz"]
+    with np.load(tmp_path / "w.npz") as archive:  # femodal's node sets beside EXUDYN's arrays
+        tread = archive["nodeSet_tread"]
+    xyz = np.asarray(streamed["xRef"]).reshape(-1, 3)[tread]
+    rz = np.column_stack([np.hypot(xyz[:, 0], xyz[:, 1]), xyz[:, 2]])
+    np.testing.assert_allclose(rz, np.tile(basis.nodes[basis.node_set("tread")], (24, 1)), atol=1e-15)
 
 
 def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(example_basis, basis_file, tmp_path):
@@ -337,6 +342,15 @@ def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(exampl
     assert mass == pytest.approx(ref["mass_kg"], rel=0.005)
     np.testing.assert_allclose(cg, ref["centre_of_mass_m"], atol=1e-4)
     np.testing.assert_allclose(inertia[:3], np.diag(ref["inertia_kg_m2"]), rtol=0.02)
+    assert example_basis.node_set_names == ("faces", "flange", "hub_bore", "tread")
+    for sid, name in enumerate(example_basis.node_set_names, start=1):  # one SET1 per boundary part
+        section = example_basis.nodes[example_basis.node_set(name)]
+        ids = deck.sets[sid].ids
+        xyz = np.array([deck.nodes[i].xyz for i in ids])
+        rz = np.column_stack([np.hypot(xyz[:, 0], xyz[:, 1]), xyz[:, 2]])
+        assert np.abs(rz[:, None] - section[None]).max(axis=2).min(axis=1).max() < 1e-8  # on the part's nodes (8-character GRID fields)
+        on_corners = np.isin(np.unique(example_basis.triangles[:, :3]), example_basis.node_set(name)).sum()
+        assert len(ids) == n_theta * (len(section) + on_corners)
 
 
 def test_vectorised_skew_matrix_is_exudyns():
