@@ -120,12 +120,7 @@ def assemble_operators(
     K1, K2, M = K0.copy(), K0.copy(), K0.copy()
     parts = {}
     for region, elements in section_mesh.regions.items():
-        material = materials[section_mesh.region_materials[region]]
-        lam, mu = lame_parameters(material)
-        basis = Basis(mesh, element, intorder=4, elements=elements)
-        k0, k1, k2 = harmonic_stiffness_forms(lam, mu)
-        parts[region] = tuple(m.tocsr() for m in (k0.assemble(basis), k1.assemble(basis), k2.assemble(basis),
-                                                    mass_form(material.rho).assemble(basis)))
+        parts[region] = _element_operators(mesh, element, materials[section_mesh.region_materials[region]], elements)
         K0, K1, K2, M = (a + b for a, b in zip((K0, K1, K2, M), parts[region]))
     dofs = tuple(np.asarray(d) for d in full.split_indices())
     if boundary == "clamped":
@@ -158,13 +153,17 @@ def group_operators(section_mesh: SectionMesh, materials: Mapping[str, Material]
             chosen = np.intersect1d(in_region, elements)
             if not len(chosen):
                 continue
-            material = materials[section_mesh.region_materials[region]]
-            lam, mu = lame_parameters(material)
-            basis = Basis(mesh, element, intorder=4, elements=chosen)
-            k0, k1, k2 = harmonic_stiffness_forms(lam, mu)
-            mats = tuple(m.tocsr() for m in (k0.assemble(basis), k1.assemble(basis), k2.assemble(basis),
-                                             mass_form(material.rho).assemble(basis)))
+            mats = _element_operators(mesh, element, materials[section_mesh.region_materials[region]], chosen)
             total = mats if total is None else tuple(a + b for a, b in zip(total, mats))
         if total is not None:
             out[name] = total
     return out
+
+
+def _element_operators(mesh, element, material: Material, elements: np.ndarray) -> tuple[sp.csr_matrix, ...]:
+    """(K0, K1, K2, M) of the ``elements`` of one material, on the whole mesh's DOF numbering."""
+    lam, mu = lame_parameters(material)
+    basis = Basis(mesh, element, intorder=4, elements=elements)
+    k0, k1, k2 = harmonic_stiffness_forms(lam, mu)
+    return tuple(m.tocsr() for m in (k0.assemble(basis), k1.assemble(basis), k2.assemble(basis),
+                                     mass_form(material.rho).assemble(basis)))
