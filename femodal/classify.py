@@ -130,12 +130,18 @@ def stiff_parts_mass(ops: HarmonicOperators, soft: tuple[str, ...]) -> sp.csr_ma
     return sum((M for name, (*_, M) in ops.regions.items() if name not in soft), start=sp.csr_matrix(ops.M.shape)).tocsr()
 
 
+def _energy_shares(operators, vector: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Kinetic and strain energy share of each (K0, K1, K2, M) in ``operators`` for one mode vector
+    of harmonic n (strain shares zero for a rigid-body mode)."""
+    kinetic = np.array([vector @ (M @ vector) for _, _, _, M in operators])
+    strain = np.array([vector @ (K0 @ vector) + n * (vector @ (K1 @ vector)) + n * n * (vector @ (K2 @ vector))
+                       for K0, K1, K2, _ in operators])
+    return kinetic / kinetic.sum(), strain / strain.sum() if strain.sum() > 0 else np.zeros_like(strain)
+
+
 def region_energy_shares(ops: HarmonicOperators, vector: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
     """Kinetic and strain energy share of each region of ``ops.regions`` for one mode vector."""
-    kinetic = np.array([vector @ (M @ vector) for _, _, _, M in ops.regions.values()])
-    strain = np.array([vector @ (K0 @ vector) + n * (vector @ (K1 @ vector)) + n * n * (vector @ (K2 @ vector))
-                       for K0, K1, K2, _ in ops.regions.values()])
-    return kinetic / kinetic.sum(), strain / strain.sum() if strain.sum() > 0 else np.zeros_like(strain)
+    return _energy_shares(ops.regions.values(), vector, n)
 
 
 def contact_region(section: Section) -> str:
@@ -166,17 +172,10 @@ def _part_radii(nodes: np.ndarray, contact_point: Sequence[float]) -> tuple[floa
 
 def part_energy_shares(parts: dict, vector: np.ndarray, n: int) -> tuple[float, ...]:
     """Kinetic shares of hub, web, rim, then their strain shares (zeros for a part not present)."""
-    kinetic, strain = [], []
-    for name in WHEEL_PARTS:
-        if name not in parts:
-            kinetic.append(0.0)
-            strain.append(0.0)
-            continue
-        K0, K1, K2, M = parts[name]
-        kinetic.append(vector @ (M @ vector))
-        strain.append(vector @ (K0 @ vector) + n * (vector @ (K1 @ vector)) + n * n * (vector @ (K2 @ vector)))
-    kinetic, strain = np.array(kinetic), np.array(strain)
-    return (*(kinetic / kinetic.sum()), *(strain / strain.sum() if strain.sum() > 0 else np.zeros(3)))
+    present = [k for k, name in enumerate(WHEEL_PARTS) if name in parts]
+    kinetic, strain = np.zeros(len(WHEEL_PARTS)), np.zeros(len(WHEEL_PARTS))
+    kinetic[present], strain[present] = _energy_shares([parts[WHEEL_PARTS[k]] for k in present], vector, n)
+    return (*kinetic, *strain)
 
 
 def rim_nodes(nodes: np.ndarray, contact_point: Sequence[float]) -> np.ndarray:
@@ -388,10 +387,9 @@ def _record_continuity(out: list[ModeClass], n_of: np.ndarray, mac_with_next) ->
 
 def _rungs_from_continuity(n: int, out: list[ModeClass], mac: np.ndarray, previous_rungs: Sequence[int]) -> list[ModeClass]:
     axial = [i for i, c in enumerate(out) if c.family == "axial"]
-    pairs = assign(mac[axial], min_score=CONTINUITY_MAC)
     if sorted(out[i].m for i in axial) == list(range(len(axial))):
         return out  # the counts are a clean ladder: nothing to settle
-    for a, p in pairs:
+    for a, p in assign(mac[axial], min_score=CONTINUITY_MAC):
         i, rung = axial[a], int(previous_rungs[p])
         if out[i].m != rung:
             out[i] = replace(out[i], m=rung, label=f"({n},{rung})", reason="continuity")
