@@ -26,7 +26,7 @@ from scipy.optimize import least_squares
 
 from femodal.errors import InputError
 
-from .rail_rom import peak_frequencies
+from .rail_rom import modal_factors, peak_frequencies
 from .statespace import passivity_margin
 
 __all__ = ["RailMatrixFit", "fit_rail_matrix", "matrix_mobility", "symmetric_masks", "default_seeds", "rail_points_for",
@@ -35,10 +35,7 @@ __all__ = ["RailMatrixFit", "fit_rail_matrix", "matrix_mobility", "symmetric_mas
 
 def matrix_mobility(f_hz, f_n, zeta, phi) -> np.ndarray:
     """Mobility matrix of the modal sum, shape (n_f, n, n); ``phi`` (K, n) in kg^-1/2."""
-    w = 2 * np.pi * np.asarray(f_hz, dtype=float)[:, None]
-    wn = 2 * np.pi * np.asarray(f_n, dtype=float)[None]
-    b = 1j * w / (wn**2 - w**2 + 2j * np.asarray(zeta)[None] * wn * w)
-    return np.einsum("fk,ki,kj->fij", b, phi, phi)
+    return np.einsum("fk,ki,kj->fij", modal_factors(f_hz, f_n, zeta), phi, phi)
 
 
 @dataclass(frozen=True)
@@ -92,7 +89,7 @@ def fit_rail_matrix(f_hz, Y, seeds_hz, masks=None, band_hz=(100.0, 5000.0), n_fi
     target = Yd[:, ei, ej]
     weight = 1 / np.abs(target)
     w = 2 * np.pi * f
-    phi0 = _initial_shapes(w, Yd, seeds, zeta0, masks, upper, scale)
+    phi0 = _initial_shapes(f, Yd, seeds, zeta0, masks, upper, scale)
     free = masks.ravel()
 
     def parts(p):
@@ -137,10 +134,9 @@ def fit_rail_matrix(f_hz, Y, seeds_hz, masks=None, band_hz=(100.0, 5000.0), n_fi
                          passivity=passivity_margin(matrix_mobility(dense, fn, z, phi)))
 
 
-def _initial_shapes(w, Y, seeds, zeta0, masks, upper, scale) -> np.ndarray:
-    """Rank-1 (masked) parts of the residues of a linear fit with the poles at the seeds."""
-    wn = 2 * np.pi * seeds
-    B = 1j * w[:, None] / (wn[None] ** 2 - w[:, None] ** 2 + 2j * zeta0 * wn[None] * w[:, None])
+def _initial_shapes(f, Y, seeds, zeta0, masks, upper, scale) -> np.ndarray:
+    """Rank-1 (masked) parts of the residues of a linear fit with the poles at the seeds (``f`` Hz)."""
+    B = modal_factors(f, seeds, np.full(len(seeds), zeta0))
     K, n = masks.shape
     R = np.zeros((K, n, n))
     for i, j in upper:

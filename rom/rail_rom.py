@@ -22,7 +22,7 @@ from femodal.errors import InputError
 
 from .statespace import ModalModel, combine, modal_model, passivity_margin, state_space
 
-__all__ = ["RailModes", "RailFit", "DING_TRACK_MODES", "modal_mobility", "fit_rail_mobility", "track_rom",
+__all__ = ["RailModes", "RailFit", "DING_TRACK_MODES", "modal_factors", "modal_mobility", "fit_rail_mobility", "track_rom",
            "fractional_parameters", "peak_frequencies"]
 
 
@@ -51,11 +51,17 @@ DING_TRACK_MODES: Mapping[str, RailModes] = {
 """Ding (2018) Tables 4-3 to 4-6: UIC60, concrete sleepers, soft pad (docs/theory/track.md#equivalent-track)."""
 
 
-def modal_mobility(f_hz, f_n, phi, zeta) -> np.ndarray:
-    """Point mobility of a modal sum (s/kg), shape (n_f,)."""
+def modal_factors(f_hz, f_n, zeta) -> np.ndarray:
+    """Mobility of each mass-normalised mode per unit shape product, i w / (w_k^2 - w^2 + 2 i zeta_k
+    w_k w) (s/kg), shape (n_f, n_modes)."""
     w = 2 * np.pi * np.asarray(f_hz, dtype=float)[:, None]
     wn = 2 * np.pi * np.asarray(f_n, dtype=float)[None]
-    return np.sum(1j * w * np.asarray(phi)[None] ** 2 / (wn**2 - w**2 + 2j * np.asarray(zeta)[None] * w * wn), axis=1)
+    return 1j * w / (wn**2 - w**2 + 2j * np.asarray(zeta)[None] * w * wn)
+
+
+def modal_mobility(f_hz, f_n, phi, zeta) -> np.ndarray:
+    """Point mobility of a modal sum (s/kg), shape (n_f,)."""
+    return modal_factors(f_hz, f_n, zeta) @ np.asarray(phi, dtype=float) ** 2
 
 
 def peak_frequencies(f_hz, Y, max_peaks: int = 4) -> np.ndarray:
