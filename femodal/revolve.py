@@ -65,9 +65,11 @@ def mode_displacement(basis: ModalBasis, mode: int, theta: np.ndarray, member: s
                       for t in np.atleast_1d(np.asarray(theta, dtype=float))])
 
 
-def member_list(basis: ModalBasis) -> list[tuple[int, str]]:
-    """(mode index, member) of every 3D mode: one for n = 0, two for n >= 1."""
-    return [(i, m) for i in range(basis.n_modes) for m in (("S",) if basis.n[i] == 0 else ("S", "A"))]
+def member_list(basis: ModalBasis, f_max_hz: float | None = None) -> list[tuple[int, str]]:
+    """(mode index, member) of every 3D mode (up to ``f_max_hz``, Hz, when given): one for n = 0,
+    two for n >= 1."""
+    return [(i, m) for i in range(basis.n_modes) if f_max_hz is None or basis.f_hz[i] <= f_max_hz
+            for m in (("S",) if basis.n[i] == 0 else ("S", "A"))]
 
 
 def boundary_nodes(triangles: np.ndarray, max_points: int | None = None) -> np.ndarray:

@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["wedge15_shapes", "wedge18_shapes", "wedge_mass_matrix", "TRIANGLE_POINTS", "TRIANGLE_WEIGHTS", "LINE_RULES"]
+__all__ = ["triangle6_shapes", "wedge15_shapes", "wedge18_shapes", "wedge_mass_matrix", "TRIANGLE_POINTS", "TRIANGLE_WEIGHTS", "LINE_RULES"]
 
 _A, _B = 0.059715871789770, 0.470142064105115
 _C, _D = 0.797426985353087, 0.101286507323456
@@ -70,19 +70,24 @@ def wedge15_shapes(xi, eta, zeta) -> tuple[np.ndarray, np.ndarray]:
     return _stack(N, dN, xi.shape)
 
 
+def triangle6_shapes(xi, eta) -> tuple[np.ndarray, np.ndarray]:
+    """The 6-node triangle's shape functions (6, n), vertices then the midsides of 0-1, 1-2, 2-0
+    (scikit-fem's P2 order), and their derivatives d/d(xi, eta) (2, 6, n) at the points."""
+    xi, eta, _, L = _points(xi, eta, 0.0)
+    N = [L[i] * (2 * L[i] - 1) for i in range(3)] + [4 * L[a] * L[b] for a, b in _EDGES]
+    dN = [[_DL[i, c] * (4 * L[i] - 1) for c in range(2)] for i in range(3)]
+    dN += [[4 * (_DL[a, c] * L[b] + L[a] * _DL[b, c]) for c in range(2)] for a, b in _EDGES]
+    return _stack(N, dN, xi.shape)
+
+
 def wedge18_shapes(xi, eta, zeta) -> tuple[np.ndarray, np.ndarray]:
     """Shape functions (18, n) and their derivatives d/d(xi, eta, zeta) (3, 18, n) at the points."""
-    xi, eta, zeta, L = _points(xi, eta, zeta)
-    T = [L[i] * (2 * L[i] - 1) for i in range(3)] + [4 * L[a] * L[b] for a, b in _EDGES]
-    dT = [[_DL[i, c] * (4 * L[i] - 1) for c in range(2)] for i in range(3)]
-    dT += [[4 * (_DL[a, c] * L[b] + L[a] * _DL[b, c]) for c in range(2)] for a, b in _EDGES]
+    xi, eta, zeta, _ = _points(xi, eta, zeta)
+    T, dT = triangle6_shapes(xi, eta)
     line = [(zeta * (zeta - 1) / 2, zeta - 0.5), (1 - zeta**2, -2 * zeta), (zeta * (zeta + 1) / 2, zeta + 0.5)]
-    N, dN = [], []
-    for l, dl in line:
-        for t, dt in zip(T, dT):
-            N.append(t * l)
-            dN.append([dt[0] * l, dt[1] * l, t * dl])
-    return _stack(N, dN, xi.shape)
+    N = np.concatenate([T * l for l, _ in line])
+    dN = np.concatenate([np.concatenate([dT * l, (T * dl)[None]]) for l, dl in line], axis=1)
+    return N, dN
 
 
 def wedge_mass_matrix(points: np.ndarray, cells: np.ndarray, density: np.ndarray, rule: str = "lobatto",

@@ -29,7 +29,8 @@ import scipy.sparse as sp
 
 from femodal.basis import ModalBasis
 from femodal.errors import InputError
-from femodal.wedge import TRIANGLE_POINTS, TRIANGLE_WEIGHTS
+from femodal.revolve import member_list
+from femodal.wedge import TRIANGLE_POINTS, TRIANGLE_WEIGHTS, triangle6_shapes
 
 __all__ = ["MASTER_DOFS", "CraigBamptonBody", "craig_bampton", "require_hub_interface", "section_mass_matrix", "rigid_patterns", "section_inertia",
            "write_op4", "FreeInterfaceBody", "free_interface_body"]
@@ -38,12 +39,6 @@ MASTER_DOFS = ("X", "Y", "Z", "RX", "RY", "RZ")
 
 # the 7-point rule is exact to degree 5, which P2 x P2 x r is
 _Q, _W = TRIANGLE_POINTS, TRIANGLE_WEIGHTS
-
-
-def _p2_shapes(xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
-    """P2 shape functions in scikit-fem's order (3 vertices, then edges 01, 12, 02), shape (6, n_q)."""
-    l0, l1, l2 = 1 - xi - eta, xi, eta
-    return np.array([l0 * (2 * l0 - 1), l1 * (2 * l1 - 1), l2 * (2 * l2 - 1), 4 * l0 * l1, 4 * l1 * l2, 4 * l0 * l2])
 
 
 def _section_quadrature(basis: ModalBasis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -64,7 +59,7 @@ def section_mass_matrix(basis: ModalBasis) -> sp.csr_matrix:
     components (U_r of every node, then U_theta, then U_z), shape (3 n_nodes, 3 n_nodes), kg."""
     jac, r_q, _, rho = _section_quadrature(basis)
     tri, n_nodes = basis.triangles, len(basis.nodes)
-    N = _p2_shapes(_Q[:, 0], _Q[:, 1])  # (6, n_q)
+    N, _ = triangle6_shapes(_Q[:, 0], _Q[:, 1])  # (6, n_q)
     local = np.einsum("q,eq,iq,jq->eij", _W, r_q, N, N) * (rho * jac)[:, None, None]
     rows = np.repeat(tri, 6, axis=1).ravel()
     cols = np.tile(tri, (1, 6)).ravel()
@@ -175,8 +170,7 @@ def craig_bampton(basis: ModalBasis, *, f_max_hz: float | None = None, z_master_
     zm = float(np.mean(nodes[basis.interface_nodes, 1])) if z_master_m is None else float(z_master_m)
     M = section_mass_matrix(basis)
     patterns = rigid_patterns(nodes, zm)
-    keep = [i for i in range(basis.n_modes) if f_max_hz is None or basis.f_hz[i] <= f_max_hz]
-    members = [(i, m) for i in keep for m in (("S",) if basis.n[i] == 0 else ("S", "A"))]
+    members = member_list(basis, f_max_hz)
     Mbb = np.zeros((6, 6))
     for a, da in enumerate(MASTER_DOFS):
         for b, db in enumerate(MASTER_DOFS):

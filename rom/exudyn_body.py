@@ -66,7 +66,7 @@ def _ring(basis: ModalBasis, n_theta: int | None, f_max_hz: float | None):
     if n_theta < min_angles(basis.n_max):
         raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
                          f"{min_angles(basis.n_max)} angles.")
-    members = [(i, m) for i, m in member_list(basis) if f_max_hz is None or basis.f_hz[i] <= f_max_hz]
+    members = member_list(basis, f_max_hz)
     if not members:
         raise InputError(f"--f-max {f_max_hz}: no fixed-interface mode at or below it; raise it.")
     points, cells = revolved_wedge18(basis.nodes, basis.triangles, n_theta)
