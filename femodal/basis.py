@@ -57,7 +57,7 @@ import numpy as np
 
 from .classify import LOW_CONFIDENCE
 from .errors import FileFormatError, InputError
-from .files import atomic_write, open_hdf5, schema_version
+from .files import atomic_write, hdf5_strings, open_hdf5, schema_version
 
 __all__ = ["ModalBasis", "save_basis", "load_basis", "write_modes_json", "SCHEMA_VERSION"]
 
@@ -301,27 +301,27 @@ def load_basis(path: str | Path) -> ModalBasis:
         modes = {}
         for name in _MODE_FIELDS:
             data = h["modes"][name][()]
-            modes[name] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in data) if name in ("family", "label") else data
+            modes[name] = hdf5_strings(data) if name in ("family", "label") else data
         if version == 1:  # (axial, radial, circumferential) -> (radial, circumferential, axial)
             modes["contact_share"] = modes["contact_share"][:, [1, 2, 0]]
         residual = h["contact/residual_flexibility"][()] if "contact/residual_flexibility" in h else None
         if "label_confidence" in h["modes"]:
             modes["label_confidence"] = h["modes/label_confidence"][()]
-            modes["label_reason"] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in h["modes/label_reason"][()])
+            modes["label_reason"] = hdf5_strings(h["modes/label_reason"][()])
         if "region_kinetic_share" in h["modes"]:
-            modes["region_names"] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in h["modes"].attrs["region_names"])
+            modes["region_names"] = hdf5_strings(h["modes"].attrs["region_names"])
             modes["region_kinetic_share"] = h["modes/region_kinetic_share"][()]
             modes["region_strain_share"] = h["modes/region_strain_share"][()]
         if "label_evidence" in h["modes"]:
             ds = h["modes/label_evidence"]
-            modes["evidence_names"] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in ds.attrs["evidence_names"])
+            modes["evidence_names"] = hdf5_strings(ds.attrs["evidence_names"])
             modes["label_evidence"] = ds[()]
         for name in ("element_properties", "interface_nodes"):
             if f"mesh/{name}" in h:
                 modes[name] = h[f"mesh/{name}"][()]
         if "mesh/node_sets" in h:
             modes["node_sets"] = h["mesh/node_sets"][()]
-            modes["node_set_names"] = tuple(s.decode() if isinstance(s, bytes) else str(s) for s in h["mesh/node_sets"].attrs["names"])
+            modes["node_set_names"] = hdf5_strings(h["mesh/node_sets"].attrs["names"])
         return ModalBasis(
             **modes, nodes=h["mesh/nodes"][()], triangles=h["mesh/triangles"][()],
             contact_point=h["contact/point"][()], contact_node=int(h["contact/node"][()]),

@@ -7,7 +7,7 @@ import tempfile
 from pathlib import Path
 from typing import Callable
 
-__all__ = ["atomic_write", "default_permissions", "open_hdf5"]
+__all__ = ["atomic_write", "default_permissions", "open_hdf5", "schema_version", "hdf5_strings"]
 
 
 def default_permissions(path: str | Path, folder: bool = False) -> None:
@@ -59,3 +59,8 @@ def schema_version(h, path: str | Path, what: str, current: int, command: str) -
         raise FileFormatError(f"{what} '{path}': schema_version {version}, this femodal reads 1 and "
                               f"{current}; write it again with {command}.")
     return version
+
+
+def hdf5_strings(values) -> tuple[str, ...]:
+    """A string dataset or attribute read back from HDF5 (bytes or str items) as a tuple of str."""
+    return tuple(v.decode() if isinstance(v, bytes) else str(v) for v in values)

@@ -6,7 +6,7 @@ import dataclasses
 import logging
 import re
 from dataclasses import dataclass
-from typing import Callable, Mapping, NamedTuple
+from typing import Callable, Mapping, NamedTuple, Sequence
 
 import numpy as np
 import scipy.sparse.linalg as sla
@@ -14,15 +14,14 @@ from scipy.spatial import cKDTree
 
 from .assemble import Boundary, HarmonicOperators, assemble_operators, group_operators
 from .basis import ModalBasis
-from .tracking import mac_matrix
-from .classify import (EVIDENCE, classify_mode, wheel_parts, contact_region, family_rule_for, fill_ladder, follow_families_down, radial_midline, rim_motion, rim_nodes,
-                       soft_regions, stiff_parts_mass,
-                       unique_labels)
+from .classify import (EVIDENCE, classify_mode, contact_region, family_rule_for, fill_ladder, follow_families_down, radial_midline,
+                       rim_motion, rim_nodes, soft_regions, stiff_parts_mass, unique_labels, wheel_parts)
 from .contact import DEFAULT_FIT_RADIUS_M, TYPE_I, RotationMethod, cylindrical_to_contact, observation_operator
 from .eigen import solve_harmonic
 from .errors import InputError
 from .geometry import Section
 from .mesh import SectionMesh
+from .tracking import mac_matrix
 
 __all__ = ["solve_modal_basis", "solve_wheel", "SolveOptions", "check_damping", "default_damping", "DEFAULT_DAMPING",
            "type_mask", "MAX_HARMONIC", "FAMILIES", "check_solve_options"]
@@ -146,12 +145,15 @@ def _rim_probe(ops: HarmonicOperators, section: Section, nodes: np.ndarray) -> C
     return lambda vector: rim_motion(vector, dofs, nodes[rim], weights)
 
 
+def _shape_columns(rows: Sequence[_Mode], n_dofs: int) -> np.ndarray:
+    """The rows' shapes as columns (n_dofs, len(rows)), stacked component by component."""
+    return np.array([row.shape.T.ravel() for row in rows]).reshape(len(rows), n_dofs).T
+
+
 def _follow_families(rows: list[_Mode], M_ordered) -> list[_Mode]:
     """:func:`follow_families_down` on the settled rows, with mass-weighted MAC of their shapes."""
     def mac_with_next(here, above):
-        def stack(ids):
-            return np.array([rows[i].shape.T.ravel() for i in ids]).T
-        return mac_matrix(stack(here), stack(above), M_ordered)
+        return mac_matrix(*(_shape_columns([rows[i] for i in ids], M_ordered.shape[0]) for ids in (here, above)), M_ordered)
 
     classes = follow_families_down([row.cls for row in rows], np.array([row.n for row in rows]),
                                    np.array([row.f_hz for row in rows]), mac_with_next)
@@ -250,7 +252,7 @@ def solve_modal_basis(
                 if block.f_hz[j] > 0:
                     harmonic_psi.append(psi)
                     harmonic_f.append(block.f_hz[j])
-        vectors = np.array([row.shape.T.ravel() for row in harmonic]).reshape(len(harmonic), len(order)).T
+        vectors = _shape_columns(harmonic, len(order))
         continuity = mac_matrix(vectors, previous[1], M_ordered) if previous[0] and harmonic else None
         settled = fill_ladder(n, [row.f_hz for row in harmonic], [row.cls for row in harmonic], continuity, previous[0])
         rows += [row._replace(cls=cls) for row, cls in zip(harmonic, settled)]
@@ -273,9 +275,7 @@ def solve_modal_basis(
     return ModalBasis(
         element_properties=_element_properties(section, section_mesh),
         interface_nodes=_boundary_nodes(ops, section_mesh),
-        node_set_names=tuple(sorted(section_mesh.boundaries)),
-        node_sets=np.array([np.isin(np.arange(len(section_mesh.nodes)), _boundary_nodes(ops, section_mesh, part))
-                            for part in sorted(section_mesh.boundaries)], dtype=bool).reshape(-1, len(section_mesh.nodes)),
+        **_node_sets(ops, section_mesh),
         f_hz=np.array([r.f_hz for r in rows]),
         n=np.array([r.n for r in rows], dtype=np.int64),
         m=np.array([r.cls.m for r in rows], dtype=np.int64),
@@ -323,6 +323,15 @@ def _boundary_nodes(ops: HarmonicOperators, section_mesh: SectionMesh, part: str
         return np.zeros(0, dtype=np.int64)
     dofs = np.unique(ops.basis.get_dofs(section_mesh.boundaries[part]).flatten())
     return np.flatnonzero(np.isin(ops.component_dofs[0], dofs)).astype(np.int64)
+
+
+def _node_sets(ops: HarmonicOperators, section_mesh: SectionMesh) -> dict:
+    """``node_set_names`` (the boundary parts, sorted) and ``node_sets`` (n_parts, n_nodes) bool."""
+    names = tuple(sorted(section_mesh.boundaries))
+    sets = np.zeros((len(names), len(section_mesh.nodes)), dtype=bool)
+    for k, part in enumerate(names):
+        sets[k, _boundary_nodes(ops, section_mesh, part)] = True
+    return {"node_set_names": names, "node_sets": sets}
 
 
 def _p2_triangles(ops: HarmonicOperators) -> np.ndarray:

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import FileFormatError
-from ..files import atomic_write, open_hdf5, schema_version
+from ..files import atomic_write, hdf5_strings, open_hdf5, schema_version
 from .branches import Branch
 from .solve import RailResult
 from .waves import decay_rate_db_per_m
@@ -140,7 +140,7 @@ def load_rail_result(path: str | Path) -> RailData:
         branches = tuple(Branch(label=str(g.attrs["label"]), f_hz=g["f_hz"][()], kappa=g["kappa_rad_per_m"][()])
                          for _, g in sorted(h.get("branches", {}).items()))
         return RailData(f_hz=h["f_hz"][()], kappa=h["kappa_rad_per_m"][()], cut_on_hz=h["cut_on_hz"][()],
-                        cut_on_labels=tuple(s.decode() if isinstance(s, bytes) else str(s) for s in h["cut_on_labels"][()]),
+                        cut_on_labels=hdf5_strings(h["cut_on_labels"][()]),
                         points_m=h["points_m"][()], mobility=h["mobility_m_per_s_n"][()],
                         mobility_contact=h["mobility_contact_m_per_s_n"][()],
                         contact_angle_deg=float(h.attrs.get("contact_angle_deg", np.nan)), branches=branches,
