@@ -12,7 +12,7 @@ from femodal.basis import ModalBasis
 
 from .plots import _figure
 
-__all__ = ["mode_atlas_figure", "atlas_layout"]
+__all__ = ["mode_atlas_figure", "atlas_layout", "deformed_section"]
 
 
 def _row_key(basis: ModalBasis, i: int) -> tuple:
@@ -38,6 +38,14 @@ def atlas_layout(basis: ModalBasis, f_max_hz: float | None = None) -> dict[tuple
     return layout
 
 
+def deformed_section(basis: ModalBasis, i: int, scale: float = 0.08) -> tuple[np.ndarray, np.ndarray]:
+    """(z, r) of every node of the section deformed by mode ``i``'s in-plane amplitudes, the largest
+    displacement ``scale`` times the section's size (m)."""
+    U = basis.shapes[i]
+    d = scale * float(np.ptp(basis.nodes, axis=0).max()) / (np.abs(U).max() or 1.0)
+    return basis.nodes[:, 1] + d * U[:, 2], basis.nodes[:, 0] + d * U[:, 0]
+
+
 def mode_atlas_figure(basis: ModalBasis, f_max_hz: float | None = None, title: str = "mode atlas", scale: float = 0.08):
     """The atlas (module docstring) as one figure; ``scale``: largest displacement as a share of
     the section's size."""
@@ -53,8 +61,7 @@ def mode_atlas_figure(basis: ModalBasis, f_max_hz: float | None = None, title: s
         ax = axes[r, cols.index(n)]
         U = basis.shapes[i]
         peak = np.abs(U).max() or 1.0
-        d = scale * size / peak
-        z, rr = basis.nodes[:, 1] + d * U[:, 2], basis.nodes[:, 0] + d * U[:, 0]
+        z, rr = deformed_section(basis, i, scale)
         ax.triplot(basis.nodes[:, 1], basis.nodes[:, 0], tri, color="0.85", lw=0.2, rasterized=True)  # the undeformed mesh
         ax.tripcolor(z, rr, tri, np.abs(U[:, 1]) / peak, cmap="viridis", vmin=0, vmax=1, shading="gouraud", rasterized=True)
         ax.set_aspect("equal")

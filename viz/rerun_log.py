@@ -25,7 +25,7 @@ from femodal.rail import RailWaves
 from femodal.errors import InputError
 from femodal.files import atomic_write
 
-from .atlas import atlas_layout
+from .atlas import atlas_layout, deformed_section
 from .surface import outline_loops, revolved_surface, surface_displacement
 
 __all__ = ["mode_entity", "mode_frames", "colours", "log_wheel_modes", "log_travelling_waves", "log_rail_waves",
@@ -107,6 +107,11 @@ def log_wheel_modes(basis: ModalBasis, rec, *, modes: Sequence[int] | None = Non
     return paths, start
 
 
+def _closed_loops(loops, z: np.ndarray, r: np.ndarray, offset: np.ndarray) -> list[np.ndarray]:
+    """The outline ``loops`` (node index arrays) as closed (z, r) polylines moved by ``offset``."""
+    return [np.vstack([c, c[:1]]) for c in (np.column_stack([z[l], r[l]]) + offset for l in loops)]
+
+
 def log_mode_atlas(basis: ModalBasis, rec, *, f_max_hz: float | None = None, scale: float = 0.08) -> list[str]:
     """Log the mode atlas as static 2D line strips: per mode the undeformed outline (grey) and the
     outline deformed by its in-plane amplitudes (U_z across, U_r up; ``scale`` is the largest
@@ -119,14 +124,11 @@ def log_mode_atlas(basis: ModalBasis, rec, *, f_max_hz: float | None = None, sca
     rmin, zmin = basis.nodes[:, 0].min(), basis.nodes[:, 1].min()
     paths = []
     for (row, n), i in atlas_layout(basis, f_max_hz).items():
-        U = basis.shapes[i]
-        d = scale * size / (np.abs(U).max() or 1.0)
         offset = np.array([n * pitch - zmin, -row * pitch - rmin])
-        still = [np.column_stack([basis.nodes[l, 1], basis.nodes[l, 0]]) + offset for l in loops]
-        moved = [np.column_stack([basis.nodes[l, 1] + d * U[l, 2], basis.nodes[l, 0] + d * U[l, 0]]) + offset for l in loops]
         path = mode_entity(basis.label[i], basis.f_hz[i], root="atlas")
-        rec.log(f"{path}/section", rr.LineStrips2D([np.vstack([c, c[:1]]) for c in still], colors=[[190, 190, 190]]), static=True)
-        rec.log(path, rr.LineStrips2D([np.vstack([c, c[:1]]) for c in moved], colors=[[40, 90, 200]],
+        rec.log(f"{path}/section", rr.LineStrips2D(_closed_loops(loops, basis.nodes[:, 1], basis.nodes[:, 0], offset),
+                                                   colors=[[190, 190, 190]]), static=True)
+        rec.log(path, rr.LineStrips2D(_closed_loops(loops, *deformed_section(basis, i, scale), offset), colors=[[40, 90, 200]],
                                       labels=[f"{basis.label[i]} {basis.f_hz[i]:.0f} Hz"]), static=True)
         paths.append(path)
     return paths
