@@ -27,13 +27,13 @@ from ..files import atomic_write
 from ..mobility import contact_shapes, mobility
 from ..rail import load_rail_result
 from ..rom.exchange import save_state_space
-from .measured import calibrate_with_measured
 from ..rom.rail_rom import RailFit, fit_rail_mobility
 from ..rom.squeal.reduced import equivalent_wheel
 from ..rom.statespace import combine, state_space
 from ..rom.wheel_rom import ContactGeometry, WheelROM, wheel_rom
 from ..track import track_point_mobilities
 from .common import check_output, staged_output, stderr_console
+from .measured import calibrate_with_measured
 
 __all__ = ["wheel_rom_report", "rail_targets", "fit_rail_targets", "write_rom", "rail_model_of", "wheel_rom_for",
            "add_parser", "run"]
