@@ -19,7 +19,7 @@ from unittest import mock
 
 import numpy as np
 
-from femodal.app.contact import example_contact_job, placed_pair
+from femodal.rom.wheelrail import example_contact_job, placed_pair
 from femodal.rom.wheelrail import contact_at, contact_table, equivalent_conicity, flange_onset
 from femodal.rom.wheelrail.sweep import ContactTable
 
@@ -48,11 +48,11 @@ def table_case() -> None:
 
 
 def study_case() -> None:
-    import femodal.app.study.runner as runner
     from femodal.app.study import parse_study, run_study
+    from femodal.rom import SquealScenario
 
     spent = [0.0]
-    resolve = runner.resolve_contacts
+    resolve = SquealScenario.resolved
 
     def timed(job, basis):
         t0 = time.perf_counter()
@@ -66,7 +66,7 @@ def study_case() -> None:
                          "squeal": {"wheel": {"f_min_hz": 400.0, "f_max_hz": 2800.0},
                                     "contact": {"from_profiles": True, "lateral_shift_m": 0.003}},
                          "wear": {"hollow_depth_m": [0.0002 * k for k in range(1, 10)]}})
-    with tempfile.TemporaryDirectory() as out, mock.patch.object(runner, "resolve_contacts", timed):
+    with tempfile.TemporaryDirectory() as out, mock.patch.object(SquealScenario, "resolved", timed):
         t0 = time.perf_counter()
         run_study(study, out, serial=True)
         total = time.perf_counter() - t0

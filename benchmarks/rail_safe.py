@@ -23,7 +23,7 @@ import time
 import numpy as np
 
 from femodal.rail import patch_loads
-from femodal.app.rail import example_rail_job, run_rail_job
+from femodal.rail import example_rail_job
 from femodal.rail import physical_receptance
 from femodal.rail import WaveSet, free_waves, waves_from_pencil
 
@@ -68,7 +68,7 @@ def main() -> None:
     args = parser.parse_args()
     job = example_rail_job()
     t0 = time.perf_counter()
-    result = run_rail_job(job)
+    result = job.run()
     seconds = time.perf_counter() - t0
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     ops = result.model.operators

@@ -27,7 +27,7 @@ import tracemalloc
 import numpy as np
 
 import femodal as fm
-from femodal.rom.contacts import constant_friction
+from femodal.rom.contact.point import constant_friction
 from femodal.rom.rail_rom import track_rom
 from femodal.rom.squeal import (TwoModeModel, WheelMode, complex_eigenvalues, eigenloci, max_growth_rates, nyquist,
                         open_loop, rail_at_contacts)
@@ -109,7 +109,7 @@ def _waveguide_rail(wheel, sets, c0) -> None:
     import dataclasses
     from pathlib import Path
 
-    from femodal.app.rail import load_rail_job
+    from femodal.app.jobs.rail import load_rail_job
     from femodal.rail import solve_rail
     from femodal.rom.rail_mimo import waveguide_rail_model
 
@@ -127,15 +127,15 @@ def _waveguide_rail(wheel, sets, c0) -> None:
 
 
 def _time_domain(basis) -> None:
-    """Item 4: femodal.app.squeal.time_domain as the CLI runs it, then with threadpool limits lifted."""
+    """Item 4: SquealScenario.time_domain as the CLI runs it, then with threadpool limits lifted."""
     from unittest import mock
 
-    from femodal.app.squeal import SquealJob, time_domain
+    from femodal.rom import SquealScenario
 
-    job = SquealJob()
-    (h1, c1), t_one = _wall(lambda: time_domain(job, basis, 0.5))
+    job = SquealScenario()
+    (h1, c1), t_one = _wall(lambda: job.time_domain(basis, 0.5))
     with mock.patch("femodal.rom.squeal.timedomain.threadpool_limits", lambda n: contextlib.nullcontext()):
-        (h2, c2), t_all = _wall(lambda: time_domain(job, basis, 0.5))
+        (h2, c2), t_all = _wall(lambda: job.time_domain(basis, 0.5))
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # tracemalloc would slow the RHS calls 10x
     _row("time domain, README example (0.5 s)", t_one, peak, t_all,
          f"limit cycle {c1.f_hz:.1f} Hz (threaded: {c2.f_hz:.1f} Hz); target < 30 s")

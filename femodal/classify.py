@@ -53,6 +53,7 @@ from shapely.geometry import LineString
 from .assemble import HarmonicOperators
 from .tracking import assign
 from .errors import InputError
+from .labels import ModeLabel, mode_label
 from .geometry import Section, outline_polygon
 
 __all__ = ["ModeClass", "classify_mode", "rim_nodes", "rim_motion", "contact_region", "EVIDENCE", "wheel_parts", "part_energy_shares",
@@ -284,13 +285,13 @@ def classify_mode(
     by_part = part_energy_shares(parts, vector, n) if parts else (np.nan,) * 6
     shares["evidence"] = (float(counted), *rim_fit, *by_part, np.nan)
     if f_hz == 0.0:
-        return ModeClass(family="rigid", m=-1, label="rigid", reason="rigid", **shares)
+        return ModeClass(family="rigid", m=-1, label=mode_label(0, "rigid"), reason="rigid", **shares)
     layer_share = sum(k for name, k in zip(names, kinetic) if name in soft)
     if layer_share >= LAYER_ENERGY_SHARE:
-        return ModeClass(family="layer", m=-1, label=f"({n},layer)", reason="layer", confidence=abs(2 * layer_share - 1), **shares)
+        return ModeClass(family="layer", m=-1, label=mode_label(n, "layer"), reason="layer", confidence=abs(2 * layer_share - 1), **shares)
     centre_share = sum(k for name, k in zip(names, kinetic) if name in centre)
     if centre_share >= CENTRE_ENERGY_SHARE:
-        return ModeClass(family="centre", m=-1, label=f"({n},centre)", reason="centre", confidence=abs(2 * centre_share - 1),
+        return ModeClass(family="centre", m=-1, label=mode_label(n, "centre"), reason="centre", confidence=abs(2 * centre_share - 1),
                          **shares)
     axial_margin = _axial_margin(energy_share[2], rim_fit if rim is not None else None)
     radial_share = _radial_share(energy_share, rim_fit if rim is not None else None, at_contact)
@@ -309,7 +310,7 @@ def classify_mode(
     else:
         family, reason, confidence = "circumferential", "energy", min(axial_margin, in_plane_margin)
     m = counted if family == "axial" else -1
-    label = f"({n},{m})" if family == "axial" else f"({n},{family[0]})"
+    label = mode_label(n, family, m)
     return ModeClass(family=family, m=m, label=label, reason=reason, confidence=float(confidence), **shares)
 
 
@@ -360,7 +361,7 @@ def fill_ladder(n: int, f_hz: Sequence[float], classes: Sequence[ModeClass], con
     for _, i in sorted((f, i) for i, (f, c) in enumerate(zip(f_hz, out)) if c.family == "axial"):
         rung = max(out[i].m, below + 1)
         if out[i].m != rung:
-            out[i] = replace(out[i], m=rung, label=f"({n},{rung})", reason="ladder")
+            out[i] = replace(out[i], m=rung, label=mode_label(n, "axial", rung), reason="ladder")
         below = rung
     return _mark_repeats(f_hz, out)
 
@@ -392,7 +393,7 @@ def _rungs_from_continuity(n: int, out: list[ModeClass], mac: np.ndarray, previo
     for a, p in assign(mac[axial], min_score=CONTINUITY_MAC):
         i, rung = axial[a], int(previous_rungs[p])
         if out[i].m != rung:
-            out[i] = replace(out[i], m=rung, label=f"({n},{rung})", reason="continuity")
+            out[i] = replace(out[i], m=rung, label=mode_label(n, "axial", rung), reason="continuity")
     return out
 
 
@@ -427,7 +428,7 @@ def follow_families_down(classes: Sequence[ModeClass], n_of: np.ndarray, f_hz: n
             if (out[i].family, out[i].m) != (out[j].family, out[j].m) and not _veering(i, here, f_hz):
                 others = np.delete(mac[a], b)
                 margin = float(mac[a, b] - (others.max() if others.size else 0.0))
-                label = f"({n},{out[j].m})" if out[j].family == "axial" else f"({n},{out[j].family[0]})"
+                label = mode_label(n, out[j].family, out[j].m)
                 changed[i] = replace(out[i], family=out[j].family, m=out[j].m, label=label, reason="continuity", confidence=margin)
         trial = [changed.get(i, out[i]) for i in here]
         labels = [c.label for c in trial if c.reason != "repeat"]
@@ -464,7 +465,7 @@ def _fill_missing_rungs(n: int, f_hz: Sequence[float], out: list[ModeClass]) -> 
         if not repeats:
             return out
         pick = max(repeats, key=lambda i: out[i].energy_share[2])
-        out[pick] = replace(out[pick], family="axial", m=k, label=f"({n},{k})", reason="ladder")
+        out[pick] = replace(out[pick], family="axial", m=k, label=mode_label(n, "axial", k), reason="ladder")
 
 
 def unique_labels(labels: list[str]) -> list[str]:
@@ -473,7 +474,7 @@ def unique_labels(labels: list[str]) -> list[str]:
     out = []
     for label in labels:
         seen[label] += 1
-        out.append(label if seen[label] == 1 else f"{label}#{seen[label]}")
+        out.append(label if seen[label] == 1 else str(replace(ModeLabel.parse(label), repeat=seen[label])))
     return out
 
 

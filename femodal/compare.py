@@ -16,6 +16,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .basis import ModalBasis
+from .labels import ModeLabel
 from .tracking import assign, mac_matrix
 
 __all__ = ["ModePairing", "common_points", "interpolate_shapes", "pair_bases", "inherit_labels"]
@@ -115,5 +116,5 @@ def inherit_labels(b: ModalBasis, pairs: list[ModePairing]) -> ModalBasis:
 
     label = list(b.label)
     for p in pairs:
-        label[p.index_b] = p.label_a.split("#")[0]
+        label[p.index_b] = ModeLabel.parse(p.label_a).base()
     return dataclasses.replace(b, label=tuple(unique_labels(label)))

@@ -7,9 +7,38 @@ contact frame's (lateral, normal) axes; :func:`axial_rotation` is that passive r
 
 from __future__ import annotations
 
+from enum import IntEnum
+
 import numpy as np
 
-__all__ = ["axial_rotation", "rotate_in_plane"]
+__all__ = ["Direction", "axial_rotation", "rotate_in_plane"]
+
+
+class Direction(IntEnum):
+    """The six contact directions (docs/theory/conventions.md#directions).
+
+    1, 2, 3 are translations along the contact frame's e1 (longitudinal, rolling), e2 (lateral)
+    and e3 (normal); 4, 5, 6 rotations about them, 6 being spin. The values are the integers
+    the mobility functions, the ROM signal names and the job files use.
+
+    Examples
+    --------
+    >>> from femodal.frames import Direction
+    >>> Direction.NORMAL, int(Direction.SPIN), Direction(2).name
+    (<Direction.NORMAL: 3>, 6, 'LATERAL')
+    """
+
+    LONGITUDINAL = 1
+    LATERAL = 2
+    NORMAL = 3
+    ROLL = 4
+    PITCH = 5
+    SPIN = 6
+
+    @property
+    def code(self) -> str:
+        """The direction as the one-character code of signal names and rail fits (``"3"``)."""
+        return str(int(self))
 
 
 def axial_rotation(angle_deg: float) -> np.ndarray:

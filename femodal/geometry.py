@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
 import shapely
@@ -22,6 +22,7 @@ from .materials import Material, validate_material
 
 __all__ = [
     "scale_section",
+    "hub_bore_part",
     "Region",
     "BoundaryPart",
     "Section",
@@ -225,6 +226,29 @@ def validate_section(section: Section) -> Section:
                 f"boundary; put it on the tread."
             )
     return section
+
+
+def hub_bore_part(regions: Sequence[Region], tol_m: float = 1e-9) -> BoundaryPart | None:
+    """The hub bore of a section given as outlines: its points at the smallest radius.
+
+    Parameters
+    ----------
+    regions : sequence of Region
+        The section's regions, (r, z) outlines in metres.
+    tol_m : float
+        Points within this distance of the smallest radius belong to the bore, m.
+
+    Returns
+    -------
+    BoundaryPart or None
+        Part ``hub_bore`` with the bore's points sorted by z, or None where fewer than two
+        points lie at the smallest radius (no straight bore).
+    """
+    outline = np.vstack([r.outline for r in regions])
+    bore = outline[np.abs(outline[:, 0] - outline[:, 0].min()) < tol_m]
+    if len(bore) < 2:
+        return None
+    return BoundaryPart(name="hub_bore", points=bore[np.argsort(bore[:, 1])])
 
 
 def read_outline_csv(path: str | Path, half_plane: bool = True) -> np.ndarray:

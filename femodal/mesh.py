@@ -51,6 +51,25 @@ class MeshSpec:
     tread_size_m: float = 0.005
     tread_band_m: float = 0.03
 
+    def check(self, where: str = "mesh") -> "MeshSpec":
+        """Check the sizes; returns ``self`` or raises an InputError naming ``[where] field``.
+
+        Parameters
+        ----------
+        where : str
+            The job table the sizes come from, for the message.
+
+        Returns
+        -------
+        MeshSpec
+            ``self``, when every size is a length in metres between 0 and 1.
+        """
+        for key in ("size_m", "tread_size_m", "tread_band_m"):
+            value = getattr(self, key)
+            if not (0 < value < 1):
+                raise InputError(f"[{where}] {key} = {value!r} must be a positive length in metres, below 1 m.")
+        return self
+
     def scaled(self, factor: float) -> "MeshSpec":
         """All sizes multiplied by ``factor`` (for convergence studies)."""
         return MeshSpec(size_m=self.size_m * factor, tread_size_m=self.tread_size_m * factor, tread_band_m=self.tread_band_m)
@@ -81,13 +100,6 @@ class SectionMesh:
     def nodes(self) -> np.ndarray:
         """All node coordinates (vertices and edge midpoints), shape (n_nodes, 2), (r, z) in m."""
         return self.mesh.doflocs.T
-
-
-def _check_spec(spec: MeshSpec) -> None:
-    for key in ("size_m", "tread_size_m", "tread_band_m"):
-        value = getattr(spec, key)
-        if not (0 < value < 1):
-            raise InputError(f"mesh.{key} = {value!r} must be a length in metres between 0 and 1.")
 
 
 def _add_regions(gmsh, section: Section) -> dict[str, list[int]]:
@@ -182,7 +194,7 @@ def mesh_section(section: Section, spec: MeshSpec = MeshSpec(), path: str | Path
     """
     import gmsh
 
-    _check_spec(spec)
+    spec.check()
     own_session = not gmsh.isInitialized()
     if own_session:
         _initialize_gmsh(gmsh)

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import dataclasses
 import logging
-import re
 from dataclasses import dataclass
 from typing import Callable, Mapping, NamedTuple, Sequence
 
@@ -20,6 +19,7 @@ from .contact import DEFAULT_FIT_RADIUS_M, TYPE_I, RotationMethod, cylindrical_t
 from .eigen import solve_harmonic
 from .errors import InputError
 from .geometry import Section
+from .labels import ModeLabel
 from .mesh import SectionMesh
 from .tracking import mac_matrix
 
@@ -33,7 +33,6 @@ MAX_HARMONIC = 50
 wheel squeal lives below n = 12 or so."""
 
 FAMILIES = ("axial", "radial", "circumferential", "layer", "centre", "rigid")
-_LABEL = re.compile(r"^\((\d+),(\d+|r|c|layer|centre)\)(#\d+)?$")
 
 DEFAULT_DAMPING = {"axial": 1e-4, "radial": 1e-4, "circumferential": 1e-4, "layer": 0.05, "centre": 1e-4, "rigid": 0.0}
 """Viscous damping ratios of n >= 2 modes by family: the order of magnitude of measured
@@ -107,7 +106,7 @@ def check_damping(damping: Mapping[str, float], where: str = "damping") -> dict[
     ``"(2,0)"``, ``"(3,r)"``, ``"(4,c)"``; values viscous ratios in [0, 1)."""
     out = {}
     for key, value in damping.items():
-        if key not in FAMILIES and not _LABEL.match(key):
+        if key not in FAMILIES and not ModeLabel.is_label(key):
             raise InputError(f"[{where}] '{key}': not a family ({', '.join(FAMILIES)}) nor a mode label like '(2,0)', "
                              f"'(3,r)' or '(4,c)'.")
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not (0 <= value < 1):

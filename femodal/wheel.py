@@ -22,7 +22,8 @@ from .geometry import BoundaryPart, Region, Section, validate_outline, validate_
 from .materials import STEEL, Material
 from .profiles import read_profile, tread_on_wheel
 
-__all__ = ["hollow_worn", "reprofiled", "tread_curve", "WheelDesign", "EXAMPLE_WHEEL", "build_wheel_section", "profile_path", "SHIPPED_PROFILES"]
+__all__ = ["hollow_worn", "reprofiled", "tread_curve", "WheelDesign", "EXAMPLE_WHEEL", "build_wheel_section", "profile_path", "SHIPPED_PROFILES",
+           "matched_reference_y_m"]
 
 _PROFILE_DIR = Path(__file__).resolve().parent / "meshes" / "profiles"
 SHIPPED_PROFILES = {"S1002": "MBench_S1002_v3.prw", "worn_high_mileage": "worn_high_mileage.prw"}
@@ -88,6 +89,34 @@ class WheelDesign:
 
 EXAMPLE_WHEEL = WheelDesign()
 """The built-in example: a 920 mm solid steel wheel with the S1002 tread."""
+
+
+def matched_reference_y_m(path: str | Path, base: WheelDesign | None = None) -> float:
+    """Tape-circle position of a measured (worn) profile, matched to a base design.
+
+    The tape circle is put at the same distance from the flange tip (the profile's highest
+    point) as in the base design's profile.
+
+    Parameters
+    ----------
+    path : str or Path
+        The measured profile (.prw or .ban).
+    base : WheelDesign, optional
+        The design whose profile and ``profile_reference_y_m`` set the distance (default
+        :class:`WheelDesign`'s S1002).
+
+    Returns
+    -------
+    float
+        ``profile_reference_y_m`` for the measured profile, in its file's frame, m.
+    """
+    base = base or WheelDesign()
+    ref_profile = read_profile(profile_path(base.profile))
+    tip = ref_profile.y_m[np.argmax(ref_profile.z_m)] - base.profile_reference_y_m
+    worn = read_profile(path)
+    worn_tip = worn.y_m[np.argmax(worn.z_m)]
+    inward = np.sign(np.median(worn.y_m) - worn_tip)  # from the flange towards the field side
+    return float(worn_tip + inward * abs(tip))
 
 
 def profile_path(profile: str) -> Path:

@@ -1,16 +1,26 @@
-"""Reduced-order models, contact mechanics and squeal solvers (SI units)."""
+"""Reduced-order models, contact mechanics, wheel-rail geometry, squeal solvers and exchange (SI units).
 
-from .contact import HertzContact, ellipse_coefficients, hertz_contact, tangential_stiffness_factor
-from .creep import CreepContact, huang_creep, huang_falling, kalker_coefficients, polach_friction, vermeulen_johnson, vj_huang_law
-from .contacts import ContactPoint, constant_friction, linearise_law, vj_huang_contact
-from .fastsim import fastsim, fastsim_law
+Subpackages: :mod:`.contact` (Hertz, creep laws, FASTSIM, the linearised contact point),
+:mod:`.wheelrail` (contact geometry from profile pairs, conicity), :mod:`.squeal` (stability
+solvers and :class:`SquealScenario`), :mod:`.exchange` (UFF, VTU, state-space, Nastran, OP4 and
+EXUDYN files).
+"""
+
+from .contact.hertz import HertzContact, ellipse_coefficients, hertz_contact, tangential_stiffness_factor
+from .contact.creep import CreepContact, huang_creep, huang_falling, kalker_coefficients, polach_friction, vermeulen_johnson, vj_huang_law
+from .contact.point import ContactPoint, constant_friction, linearise_law, vj_huang_contact
+from .contact.fastsim import fastsim, fastsim_law
 from .statespace import ModalModel, StateSpace, combine, modal_model, passivity_margin, state_space, to_control
 from .wheel_rom import ContactGeometry, WheelROM, wheel_rom
+from .squeal.scenario import ProfileContactInput, RailInput, SquealResult, SquealScenario, WheelInput
+from .wheelrail.job import ContactGeometryJob, ContactGeometryResult
+from .contact.inputs import ContactInput, FrictionInput
 
 __all__ = [
     "HertzContact", "ellipse_coefficients", "hertz_contact", "tangential_stiffness_factor", "CreepContact",
     "huang_creep", "huang_falling", "kalker_coefficients", "polach_friction", "vermeulen_johnson", "vj_huang_law",
     "ContactPoint", "constant_friction", "linearise_law", "vj_huang_contact", "fastsim", "fastsim_law", "ModalModel",
     "StateSpace", "combine", "modal_model", "passivity_margin", "state_space", "to_control", "ContactGeometry",
-    "WheelROM", "wheel_rom",
+    "WheelROM", "wheel_rom", "SquealScenario", "SquealResult", "WheelInput", "RailInput", "ProfileContactInput",
+    "ContactInput", "FrictionInput", "ContactGeometryJob", "ContactGeometryResult",
 ]

@@ -204,16 +204,14 @@ def craig_bampton(basis: ModalBasis, *, f_max_hz: float | None = None, z_master_
 
 
 def write_op4(body: CraigBamptonBody, path) -> None:
-    """The reduced KAAX, MAAX and BAAX as a binary OP4 file (pyyeti), atomically; coordinates as in
-    :class:`CraigBamptonBody` (master X, Y, Z, RX, RY, RZ, then the modal coordinates)."""
-    from pathlib import Path
+    """Deprecated: use :func:`femodal.rom.exchange.op4.write_op4` (removed in femodal 0.3)."""
+    import warnings
 
-    from pyyeti.nastran import op4
+    from .exchange.op4 import write_op4 as _write  # lazy: exchange imports this module
 
-    from femodal.files import atomic_write
-
-    matrices = {"KAAX": body.stiffness_matrix, "MAAX": body.mass_matrix, "BAAX": body.damping_matrix}
-    atomic_write(Path(path), lambda tmp: op4.write(str(tmp), matrices, binary=True))
+    warnings.warn("femodal.rom.craig_bampton.write_op4 moved to femodal.rom.exchange.op4.write_op4; the old name is "
+                  "removed in femodal 0.3", DeprecationWarning, stacklevel=2)
+    _write(body, path)
 
 
 @dataclass(frozen=True, kw_only=True)

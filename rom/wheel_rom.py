@@ -23,9 +23,10 @@ from femodal.boundary import CHORD_SHARE, boundary_psi
 from femodal.wheel import TREAD_SIMPLIFY_M
 from femodal.contact import Side
 from femodal.errors import InputError
+from femodal.frames import Direction
 from femodal.mobility import contact_frame, direction_indices, rotation_rate, wave_shapes
 
-from .contacts import output_names
+from .contact.point import ContactOutput, output_names
 from .statespace import ContactFrame, ModalModel, ModeId
 
 __all__ = ["ContactGeometry", "WheelROM", "wheel_rom", "NOMINAL"]
@@ -168,7 +169,7 @@ def wheel_rom(
         raise InputError("contact names must be distinct; they prefix the ROM's outputs.")
     members = _member_shapes(basis, contacts, side, idx)
     outputs = tuple(o for c in contacts for o in output_names(c.name, directions))
-    translational = np.array([i for i, o in enumerate(outputs) if o.rsplit(".", 1)[1] in ("1", "2", "3")])
+    translational = np.array([i for i, o in enumerate(outputs) if ContactOutput.parse(o).direction <= Direction.NORMAL])
     rigid = np.array(basis.family) == "rigid"
     band = (basis.f_hz >= f_min_hz) & (basis.f_hz <= f_max) & ~rigid
     part = _participation(members, basis, translational) if len(translational) else np.ones(basis.n_modes)

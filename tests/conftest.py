@@ -9,6 +9,8 @@ import pytest
 
 import femodal as fm
 
+pytest_plugins = ["study_fixtures"]
+
 VALIDATION_FILE = Path(__file__).resolve().parents[1] / "build" / "validation.json"
 _RECORDS: dict[tuple[str, str], dict] = {}
 
@@ -82,21 +84,6 @@ def rail_file(tmp_path_factory):
     return folder / "rail.h5"
 
 
-@pytest.fixture
-def fail_thin_webs(monkeypatch):
-    """A run-time failure of one design (as an eigen-solver failure would be): the basis of the
-    20 mm web cannot be had."""
-    import femodal.app.study.runner as runner
-    from femodal.errors import ConvergenceError
-
-    state_basis = runner.state_basis
-
-    def failing(state, store):
-        if state.params.get("web_thickness_m") == 0.02:
-            raise ConvergenceError("deliberate eigen-solver failure of the thin web")
-        return state_basis(state, store)
-
-    monkeypatch.setattr(runner, "state_basis", failing)
 
 
 
@@ -135,9 +122,9 @@ def coarse():
 @pytest.fixture(scope="session")
 def example_result():
     """The rail example solved (400 frequencies)."""
-    from femodal.app.rail import example_rail_job, run_rail_job
+    from femodal.rail import example_rail_job
 
-    return run_rail_job(example_rail_job())
+    return example_rail_job().run()
 
 
 @pytest.fixture(scope="session")

@@ -35,7 +35,7 @@ K_H = 1.12e9
 
 def ding_contact(mu, angle=-1.5, slope=0.0, **kw):
     """Constant friction at Ding's reference contact (62 kN, 10 m/s), signed mu, angle in degrees."""
-    from femodal.rom.contacts import constant_friction
+    from femodal.rom.contact.point import constant_friction
 
     return constant_friction(mu, k_hertz_n_per_m=K_H, normal_load_n=62e3, speed_m_s=10.0, contact_angle_deg=angle,
                              friction_slope=slope, **kw)

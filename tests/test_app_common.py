@@ -139,7 +139,7 @@ def test_plausibility_warns_on_unusual_wheels():
     """A 4.6 m wheel and a 0.5 m mesh are possible but unusual: one line each, not an error."""
     import dataclasses
 
-    from femodal.app.wheel import example_job, plausibility
+    from femodal.wheel_job import example_job, plausibility
     from femodal.mesh import MeshSpec
     from femodal.wheel import EXAMPLE_WHEEL, build_wheel_section
 

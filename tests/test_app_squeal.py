@@ -64,8 +64,8 @@ def test_contacts_from_profiles_follow_the_wheel_profile(tmp_path):
     import dataclasses
     from pathlib import Path
 
-    from femodal.app.squeal import ProfileContactInput, SquealJob, resolve_contacts, run_squeal
-    from femodal.app.wheel import parse_job, run_wheel
+    from femodal.app.jobs.wheel import parse_job
+    from femodal.rom import ProfileContactInput, SquealScenario
     from femodal.errors import InputError
 
     worn_file = str(Path(__file__).resolve().parents[1] / "meshes" / "profiles" / "worn_high_mileage.prw")
@@ -73,21 +73,19 @@ def test_contacts_from_profiles_follow_the_wheel_profile(tmp_path):
     for name, profile, ref in (("new", "S1002", 0.0), ("worn", worn_file, 0.07)):
         job = parse_job({"wheel": {"profile": profile, "profile_reference_y_m": ref},
                          "mesh": {"size_m": 0.02, "tread_size_m": 0.005}, "solve": {"f_max_hz": 5000.0, "n_max": 6}})
-        folder = tmp_path / name
-        folder.mkdir()
-        bases[name] = (run_wheel(job, folder), profile, ref)
+        bases[name] = (job.run(), profile, ref)
     shift = 0.003
     resolved = {}
     for name, (basis, profile, ref) in bases.items():
-        job = SquealJob(contact=ProfileContactInput(from_profiles=True, profile=profile, profile_reference_y_m=ref,
+        job = SquealScenario(contact=ProfileContactInput(from_profiles=True, profile=profile, profile_reference_y_m=ref,
                                                     lateral_shift_m=shift))
-        resolved[name] = resolve_contacts(job, basis)
+        resolved[name] = job.resolved(basis)
     new, worn = resolved["new"].contacts[0], resolved["worn"].contacts[0]
     assert abs(new.point_rz[1] - worn.point_rz[1]) > 1e-3 or abs(new.contact_angle_deg - worn.contact_angle_deg) > 0.5
     worn_basis = bases["worn"][0]
-    own = run_squeal(resolved["worn"], worn_basis)
+    own = resolved["worn"].run(worn_basis)
     typed = dataclasses.replace(resolved["worn"], contact=ProfileContactInput(), contacts=(dataclasses.replace(new, point_rz=None),))
-    with_new_contact = run_squeal(typed, worn_basis)
+    with_new_contact = typed.run(worn_basis)
     assert own.contacts[0].point_rz == worn.point_rz
     def in_band(result):  # the oscillating roots below 6 kHz, sorted
         s = result.cea.eigenvalues
@@ -95,9 +93,9 @@ def test_contacts_from_profiles_follow_the_wheel_profile(tmp_path):
 
     a, b = in_band(own), in_band(with_new_contact)
     assert len(a) == len(b) and np.abs(a - b).max() > 1e-4 * np.abs(a).max()
-    mismatched = SquealJob(contact=ProfileContactInput(from_profiles=True, profile=worn_file, profile_reference_y_m=0.07))
+    mismatched = SquealScenario(contact=ProfileContactInput(from_profiles=True, profile=worn_file, profile_reference_y_m=0.07))
     with pytest.raises(InputError, match="meshed boundary"):
-        run_squeal(mismatched, bases["new"][0])
+        mismatched.run(bases["new"][0])
 
 
 def test_mode_table_route_equals_the_basis_route_and_the_two_mode_model(basis_file, tmp_path):
@@ -141,11 +139,8 @@ def test_measured_modes_from_a_uff_calibrate_the_squeal_job(basis_file, tmp_path
     falling-friction roots of (2,0) move up with its measured frequency."""
     import pyuff
 
-    from femodal.basis import load_basis
-
     uff = tmp_path / "wheel.uff"
     assert main(["export", str(basis_file), "--to", "uff", "--out", str(uff)]) == 0
-    basis = load_basis(basis_file)
     measured = tmp_path / "measured.uff"
     sets = pyuff.UFF(str(uff)).read_sets()
     keep = []
@@ -196,7 +191,7 @@ def test_inner_wheel_of_a_left_hand_curve_maps_onto_the_right_wheel_frame(basis_
     alpha > 0 and l2 > 0 towards the flange, and a left-hand curve gives gamma2 > 0. Mirrored
     (right wheel, alpha, l2 and gamma2 negated, shapes by mirror rules) it is the same physical
     problem: the same unstable roots."""
-    from femodal.app.squeal import parse_squeal_job, run_squeal
+    from femodal.app.jobs.squeal import parse_squeal_job
     from femodal.basis import load_basis
 
     basis = load_basis(basis_file)
@@ -207,7 +202,7 @@ def test_inner_wheel_of_a_left_hand_curve_maps_onto_the_right_wheel_frame(basis_
             "contacts": [{"name": "contact", "contact_angle_deg": sign * angle, "offset_m": [0.0, sign * offset, 0.0],
                           "creepage": [0.0, sign * 0.025, 0.0]}]})
 
-    left, right = (run_squeal(job(side, sign), basis) for side, sign in (("left", 1.0), ("right", -1.0)))
+    left, right = (job(side, sign).run(basis) for side, sign in (("left", 1.0), ("right", -1.0)))
     roots = [sorted((u.f_hz, u.growth_rate) for u in r.cea.unstable) for r in (left, right)]
     assert roots[0], "the case must be unstable for the check to mean something"
     np.testing.assert_allclose(roots[0], roots[1], rtol=1e-9)
@@ -242,7 +237,7 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, w
     waveguide's, turned to each contact frame: the lateral-vertical term of the off-centre contact
     and the transfer terms between the contacts are there, the centre's lateral-vertical term is
     zero, and cross_terms = false removes them. CEA and Nyquist run on it."""
-    from femodal.app.squeal import coupled_models, load_squeal_job, run_squeal
+    from femodal.app.jobs.squeal import load_squeal_job
 
     rail_h5, result = waveguide_rail_file
     contacts = [("tread", 0.0, 0.0), ("off", -0.0185, 0.0)]
@@ -250,7 +245,7 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, w
     from femodal.basis import load_basis
 
     basis = load_basis(basis_file)
-    _, _, rail, notes = coupled_models(job, basis)
+    _, _, rail, notes = job.coupled_models(basis)
     band = (result.f_hz >= 100.0) & (result.f_hz <= 5000.0)
     f = result.f_hz[band]
     Y = rail.mobility(f)
@@ -265,9 +260,9 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, w
         assert np.sqrt(np.mean((20 * np.log10(np.abs(model) / np.abs(rail_value))) ** 2)) < 2.5
     assert np.all(Y[:, i["tread.2"], i["tread.3"]] == 0) and "dB rms" in notes[1]
     plain = load_squeal_job(_safe_job(tmp_path, basis_file, rail_h5, contacts, cross_terms=False))
-    Yd = coupled_models(plain, basis)[2].mobility(f[::10])
+    Yd = plain.coupled_models(basis)[2].mobility(f[::10])
     assert np.all(Yd[:, i["off.2"], i["off.3"]] == 0) and np.all(Yd[:, i["tread.3"], i["off.3"]] == 0)
-    result_full = run_squeal(job, basis)
+    result_full = job.run(basis)
     assert result_full.nyquist is not None and result_full.cea is not None
 
 

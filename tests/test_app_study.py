@@ -7,7 +7,7 @@ import pytest
 
 from femodal.app.study import Store, collect, parse_study, plan, run_study
 from femodal.errors import InputError
-from femodal.rom.scenario import ContactInput, FrictionInput
+from femodal.rom.contact.inputs import ContactInput, FrictionInput
 from femodal.rom.squeal.occurrence import draw_variants, occurrence, third_octave_bands
 
 COARSE = {"wheel": {"nominal_radius_m": 0.46}, "mesh": {"size_m": 0.02, "tread_size_m": 0.008},

@@ -44,12 +44,14 @@ def test_bad_input_exits_2_with_a_message_and_no_output(tmp_path, capsys, case):
 
 def test_examples_on_disk_are_the_built_in_jobs():
     """`--example` needs no file (examples/ is not installed); the TOML twins must stay identical."""
-    from femodal.app.rail import EXAMPLE_RAIL_CONFIG, example_rail_job, load_rail_job
-    from femodal.app.wheel import EXAMPLE_CONFIG, example_job, load_job
+    from femodal.app.jobs.rail import EXAMPLE_RAIL_CONFIG, load_rail_job
+    from femodal.app.jobs.squeal import load_squeal_job
+    from femodal.app.jobs.wheel import EXAMPLE_CONFIG, load_job
+    from femodal.rail import example_rail_job
+    from femodal.rom import SquealScenario
+    from femodal.wheel_job import example_job
 
     wheel, built_in = load_job(EXAMPLE_CONFIG), example_job()
     assert (wheel.design, wheel.mesh, wheel.solve, dict(wheel.damping)) == (built_in.design, built_in.mesh, built_in.solve, {})
     assert load_rail_job(EXAMPLE_RAIL_CONFIG) == example_rail_job()
-    from femodal.app.squeal import SquealJob, load_squeal_job
-
-    assert load_squeal_job(EXAMPLE_RAIL_CONFIG.parent / "squeal_reference.toml") == SquealJob()
+    assert load_squeal_job(EXAMPLE_RAIL_CONFIG.parent / "squeal_reference.toml") == SquealScenario()

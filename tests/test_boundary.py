@@ -66,7 +66,7 @@ def test_contact_points_from_the_profiles_lie_on_the_meshed_boundary(example_bas
     from femodal.rom.wheelrail import contact_at
     from femodal.rom.wheelrail.loads import fe_point
     from femodal.wheel import TREAD_SIMPLIFY_M
-    from femodal.app.contact import example_contact_job, placed_pair
+    from femodal.rom.wheelrail import example_contact_job, placed_pair
 
     pair = placed_pair(example_contact_job())
     for p in contact_at(pair, shift).closed("right"):

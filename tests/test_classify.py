@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.app.wheel import load_job
+from sample_wheels import resilient_wheel_job, tram_wheel_job
 from femodal.assemble import assemble_operators
 from femodal.classify import LAYER_ENERGY_SHARE, count_nodal_circles, soft_regions, unique_labels
 from femodal.eigen import solve_harmonic
@@ -44,7 +44,7 @@ def test_example_wheel_labels_follow_the_field_convention(example_basis):
 
 @pytest.fixture(scope="module")
 def resilient():
-    job = load_job(EXAMPLES / "resilient_wheel.toml")
+    job = resilient_wheel_job()
     section_mesh = fm.mesh_section(job.section, job.mesh)
     return job.section, section_mesh, fm.solve_modal_basis(job.section, section_mesh, f_max_hz=6000.0, n_max=8)
 
@@ -150,7 +150,6 @@ def test_continuity_in_n_settles_a_miscounted_ladder():
 
 
 def test_every_label_carries_its_margin_and_mixed_modes_are_marked(example_basis, tram):
-    from femodal.app.wheel import low_confidence_note
     from femodal.classify import EVIDENCE, LOW_CONFIDENCE
 
     b = example_basis
@@ -170,7 +169,6 @@ def test_every_label_carries_its_margin_and_mixed_modes_are_marked(example_basis
     low = [row["label"] for row in rows if row["low_confidence"]]
     assert low == [r.label[i] for i in range(r.n_modes) if r.label_confidence[i] < LOW_CONFIDENCE]
     assert "(4,1)" in low and "(2,0)" not in low
-    assert all(label in low_confidence_note(r) for label in low)
 
 
 STEEL = fm.Material(name="steel", E=2.1e11, nu=0.3, rho=7850.0)
@@ -221,15 +219,14 @@ def test_labels_survive_hollow_wear_and_the_shipped_worn_profile(example_basis, 
     above depends on the modes above)."""
     import dataclasses
 
-    from femodal.app.study.config import _matching_reference
     from femodal.compare import pair_bases
-    from femodal.wheel import profile_path
+    from femodal.wheel import matched_reference_y_m, profile_path
 
     base, basis = (fm.EXAMPLE_WHEEL, example_basis) if wheel == "example" else (tram[0].design, tram[1])
     if wear == "hollow 1 mm":
         design = dataclasses.replace(base, hollow_depth_m=0.001)
     else:
-        reference = _matching_reference({}, str(profile_path("worn_high_mileage")))
+        reference = matched_reference_y_m(profile_path("worn_high_mileage"))
         design = dataclasses.replace(base, profile="worn_high_mileage", profile_reference_y_m=reference)
     section = fm.build_wheel_section(design)
     spec = fm.MeshSpec() if wheel == "example" else tram[0].mesh
@@ -265,7 +262,7 @@ def test_rim_fit_recovers_rigid_translations_and_rocking():
 
 @pytest.fixture(scope="module")
 def tram():
-    job = load_job(EXAMPLES / "wheel_680_tram.toml")
+    job = tram_wheel_job()
     return job, fm.solve_modal_basis(job.section, fm.mesh_section(job.section, job.mesh), f_max_hz=10000.0, n_max=12)
 
 
@@ -340,7 +337,7 @@ def test_resilient_wheel_labels_survive_mesh_refinement(resilient):
     below 4.8 kHz (above, the 59 rubber-ring modes crowd within a few hertz of each other and
     their order is mesh-dependent; they are all (n,layer) either way)."""
     section, _, b = resilient
-    job = load_job(EXAMPLES / "resilient_wheel.toml")
+    job = resilient_wheel_job()
     fine = fm.solve_modal_basis(section, fm.mesh_section(section, job.mesh.scaled(0.5)), f_max_hz=4800.0, n_max=8)
     assert [b.label[i] for i in range(b.n_modes) if b.f_hz[i] < 4800.0] == list(fine.label)
 

@@ -1,14 +1,12 @@
 """Pairing modes of two bases (femodal.compare) and femodal compare: a permuted copy pairs as the
 identity, a refined mesh pairs every mode with MAC > 0.95, hollow wear follows the smooth shift."""
 
-import csv
 import dataclasses
 
 import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.app.cli import main
 from femodal.compare import inherit_labels, pair_bases
 
 
@@ -32,27 +30,6 @@ def test_a_refined_mesh_pairs_every_mode_with_mac_above_0_95(example_section, ex
     assert all(paired[i].mac > 0.95 and abs(paired[i].df_percent) < 1.0 for i in below)
 
 
-def test_hollow_wear_pairs_follow_the_smooth_shift(tmp_path):
-    """1 mm of hollow wear moves the low modes by under 3 %; the pairs keep n, the MAC stays high,
-    and femodal compare writes them (with --inherit-labels, B relabelled with A's labels)."""
-    from femodal.app.wheel import parse_job, run_wheel
-
-    folders = {}
-    for name, depth in (("new", 0.0), ("worn", 0.001)):
-        job = parse_job({"wheel": {"hollow_depth_m": depth}, "mesh": {"size_m": 0.02, "tread_size_m": 0.006},
-                         "solve": {"f_max_hz": 4000.0, "n_max": 6}})
-        folders[name] = tmp_path / name
-        folders[name].mkdir()
-        run_wheel(job, folders[name])
-    out = tmp_path / "cmp"
-    assert main(["compare", str(folders["new"]), str(folders["worn"] / "basis.h5"), "--out", str(out), "--quiet",
-                 "--inherit-labels"]) == 0
-    rows = list(csv.DictReader((out / "pairs.csv").open()))
-    low = [r for r in rows if float(r["f_a_hz"]) < 3000.0]
-    assert low and all(abs(float(r["df_percent"])) < 3.0 and float(r["mac"]) > 0.9 for r in low)
-    relabelled = fm.load_basis(out / "basis.h5")
-    for r in rows:
-        assert relabelled.label[int(r["index_b"])].split("#")[0] == r["label_a"].split("#")[0]
 
 
 def test_inherit_labels_keeps_labels_unique(example_basis):

@@ -56,6 +56,28 @@ def test_no_module_imports_a_higher_layer():
     assert not bad, "\n".join(bad)
 
 
+CROSS_CUTTING = ("test_docs.py", "test_layers.py", "test_api_docstrings.py")
+"""Tests of the whole repository (docs, layers, docstrings), which read the application layer too."""
+
+
+def _test_imports(path: Path):
+    tree = ast.parse(path.read_text())
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            yield from (alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            yield node.module
+
+
+def test_core_tests_import_no_application_module():
+    """Tests of femodal, femodal.rom and femodal.viz use the library API alone; only the command
+    tests (test_app_*.py) and their fixtures import femodal.app."""
+    core = [p for p in (ROOT / "tests").glob("*.py")
+            if not p.name.startswith("test_app_") and p.name not in CROSS_CUTTING and p.name != "study_fixtures.py"]
+    bad = [f"{p.name}: {m}" for p in core for m in _test_imports(p) if m.startswith("femodal.app")]
+    assert not bad, bad
+
+
 def test_the_check_catches_a_forbidden_import(tmp_path, monkeypatch):
     """The same walk over a core module that imports the application layer reports it."""
     core = tmp_path / "femodal" / "geometry_x.py"

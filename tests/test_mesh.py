@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.app.wheel import load_job
+from sample_wheels import resilient_wheel_job
 from femodal.errors import InputError
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
@@ -41,7 +41,7 @@ def test_msh_round_trip(example_section, tmp_path):
 
 
 def test_multi_material_mesh_is_conforming():
-    job = load_job(EXAMPLES / "resilient_wheel.toml")
+    job = resilient_wheel_job()
     sm = fm.mesh_section(job.section, job.mesh)
     assert set(sm.regions) == {"tyre", "rubber", "centre"}
     assert "interface" in sm.boundaries and len(sm.boundaries["interface"]) > 0

@@ -1,5 +1,5 @@
 """The Craig-Bampton body of a clamped wheel basis (femodal.rom.craig_bampton) and its Nastran
-bulk data (femodal.rom.nastran): fixed and free master node, rigid-body invariants, the section
+bulk data (femodal.rom.exchange.nastran): fixed and free master node, rigid-body invariants, the section
 mass matrix, convergence, and the deck read back by independent readers."""
 
 import numpy as np
@@ -11,7 +11,7 @@ import femodal as fm
 from femodal.assemble import assemble_operators
 from femodal.geometry import rectangle_section
 from femodal.materials import Material
-from femodal.rom.craig_bampton import MASTER_DOFS, craig_bampton, rigid_patterns, section_inertia, section_mass_matrix
+from femodal.rom.craig_bampton import craig_bampton, rigid_patterns, section_inertia, section_mass_matrix
 
 STEEL = Material(name="steel", E=2.1e11, nu=0.3, rho=7850.0)
 
@@ -122,7 +122,7 @@ def test_nastran_deck_reads_back_with_pyyeti_and_pynastran(body, tmp_path):
     import pandas as pd
     from pyyeti.nastran import bulk
 
-    from femodal.rom.nastran import dof_index, write_nastran_dmig
+    from femodal.rom.exchange.nastran import dof_index, write_nastran_dmig
 
     path = tmp_path / "wheel.bdf"
     write_nastran_dmig(body, path)
@@ -143,76 +143,12 @@ def test_nastran_deck_reads_back_with_pyyeti_and_pynastran(body, tmp_path):
         np.testing.assert_allclose(values, matrix[np.ix_(pick, pick)], rtol=1e-9, atol=1e-12 * np.abs(matrix).max())
 
 
-def test_op4_reads_back_with_pyyeti_and_pynastran(basis_file, body, tmp_path):
-    from pyyeti.nastran import op4
-
-    from femodal.app.cli import main
-
-    path = tmp_path / "wheel.op4"
-    assert main(["export", str(basis_file), "--to", "op4", "--interface", "hub", "--out", str(path)]) == 0
-    back = op4.read(str(path))
-    for name, matrix in (("KAAX", body.stiffness_matrix), ("MAAX", body.mass_matrix), ("BAAX", body.damping_matrix)):
-        np.testing.assert_allclose(back[name.lower()], matrix, rtol=1e-12, atol=1e-14 * np.abs(matrix).max())  # pyyeti lowercases
-    if not hasattr(np, "in1d"):
-        np.in1d = np.isin
-    reader = pytest.importorskip("pyNastran.op4.op4", reason="pyNastran is installed by .ci/run")
-    matrices = {k.upper(): v for k, v in reader.read_op4(str(path)).items()}
-    data = matrices["MAAX"].data
-    np.testing.assert_allclose(np.asarray(data.todense() if hasattr(data, "todense") else data), body.mass_matrix, rtol=1e-12,
-                               atol=1e-14 * body.mass_matrix.max())
 
 
-def test_export_bdf_command_and_its_bad_inputs(basis_file, tmp_path, capsys):
-    from femodal.app.cli import main
-
-    out = tmp_path / "wheel.bdf"
-    assert main(["export", str(basis_file), "--to", "nastran", "--interface", "hub", "--f-max", "3000", "--out", str(out)]) == 0
-    assert out.read_text().count("SPOINT 10") > 10
-    assert main(["export", str(basis_file), "--to", "bdf", "--interface", "hub", "--f-max", "3000", "--out", str(tmp_path / "b.bdf")]) == 0
-    assert (tmp_path / "b.bdf").read_bytes() == out.read_bytes()  # the same format by either name
-    capsys.readouterr()
-    for argv, word in ((["--to", "nastran", "--out", str(tmp_path / "a.bdf")], "--interface hub"),
-                       (["--to", "nastran", "--interface", "hub", "--out", str(tmp_path / "a.nas")], "should end in .bdf"),
-                       (["--to", "uff", "--interface", "hub", "--out", str(tmp_path / "a.uff")], "--interface hub goes with"),
-                       (["--to", "bdf", "--interface", "hub", "--n-theta", "12", "--out", str(tmp_path / "a.bdf")], "at least 25 angles"),
-                       (["--to", "op4", "--interface", "hub", "--n-theta", "32", "--out", str(tmp_path / "a.op4")], "--n-theta")):
-        assert main(["export", str(basis_file), *argv]) == 2
-        err = capsys.readouterr().err
-        assert word in err and len(err.strip().splitlines()) == 1
-    assert not (tmp_path / "a.bdf").exists() and not (tmp_path / "a.uff").exists()
 
 
-def test_a_free_basis_has_no_hub_interface(tmp_path, capsys):
-    from femodal.app.cli import main
-
-    section = rectangle_section(0.1, 0.25, -0.05, 0.05, STEEL)
-    free = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec(size_m=0.03, tread_size_m=0.03)), f_max_hz=3000.0,
-                                n_max=2, boundary="free")
-    fm.save_basis(free, tmp_path / "free.h5")
-    assert main(["export", str(tmp_path / "free.h5"), "--to", "bdf", "--interface", "hub", "--out", str(tmp_path / "w.bdf")]) == 2
-    assert "clamped at its hub bore" in capsys.readouterr().err and not (tmp_path / "w.bdf").exists()
-    assert MASTER_DOFS == ("X", "Y", "Z", "RX", "RY", "RZ")
 
 
-def test_exudyn_example_reproduces_the_first_ten_frequencies(tmp_path):
-    """The shipped EXUDYN example on a coarse wheel: frame held -> the clamped frequencies, frame
-    free -> six rigid modes and the free rigid-hub frequencies, the first ten within 1 %."""
-    pytest.importorskip("exudyn")
-    import runpy
-    from pathlib import Path
-
-    from femodal.app.cli import main
-
-    section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
-    basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec().scaled(1.5)), f_max_hz=3000.0, n_max=8)
-    fm.save_basis(basis, tmp_path / "basis.h5")
-    body = tmp_path / "wheel.npz"
-    assert main(["export", str(tmp_path / "basis.h5"), "--to", "exudyn", "--interface", "hub", "--out", str(body)]) == 0
-    example = runpy.run_path(str(Path(__file__).resolve().parents[1] / "examples" / "exudyn_wheel.py"))
-    assert example["main"](str(body), str(tmp_path / "basis.h5")) < 0.01
-    assert main(["export", str(tmp_path / "basis.h5"), "--to", "exudyn", "--interface", "hub", "--n-theta", "12", "--out",
-                 str(tmp_path / "few.npz")]) == 2  # n_max = 8 needs 17 angles
-    assert not (tmp_path / "few.npz").exists()
 
 
 def _orthogonality(b, members, Phi, M):
@@ -285,7 +221,7 @@ def test_streamed_exudyn_body_file_equals_exudyns_own_construction(tmp_path):
     pytest.importorskip("exudyn")
     from exudyn.FEM import ObjectFFRFreducedOrderInterface
 
-    from femodal.rom.exudyn_body import exudyn_body, write_exudyn_body
+    from femodal.rom.exchange.exudyn import exudyn_body, write_exudyn_body
 
     section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
     basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec().scaled(2.0)), f_max_hz=2500.0, n_max=4)
@@ -310,17 +246,18 @@ def test_streamed_exudyn_body_file_equals_exudyns_own_construction(tmp_path):
     np.testing.assert_allclose(rz, np.tile(basis.nodes[basis.node_set("tread")], (24, 1)), atol=1e-15)
 
 
-def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(example_basis, basis_file, tmp_path):
+def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(example_basis, tmp_path):
     """The deck's revolved solid (GRIDs, CPENTA15, MAT1, PSOLID, hub RBE2) read by pyNastran: node
     and element counts of the documented numbering, positive volumes, and pyNastran's own mass
     properties against Pappus: mass within 0.5 %, inertia within 2 % (pyNastran integrates the
     wedges with straight circumferential edges: at 28 angles the chords lose about
     (2 pi / 28)^2 / 6 of r^2), centre of mass within 0.1 mm."""
-    from femodal.app.cli import main
-    from femodal.rom.nastran import GEOMETRY_GRID, MASTER_GRID, RBE2_ID
+    from femodal.revolve import default_angles
+    from femodal.rom.exchange.nastran import GEOMETRY_GRID, MASTER_GRID, RBE2_ID, revolved_geometry, write_nastran_dmig
 
     out = tmp_path / "wheel.bdf"
-    assert main(["export", str(basis_file), "--to", "bdf", "--interface", "hub", "--out", str(out)]) == 0
+    geometry = revolved_geometry(example_basis, default_angles(example_basis.n_max))
+    write_nastran_dmig(craig_bampton(example_basis), out, geometry=geometry)
     if not hasattr(np, "in1d"):
         np.in1d = np.isin
     reader = pytest.importorskip("pyNastran.bdf.bdf", reason="pyNastran is installed by .ci/run")
@@ -355,7 +292,7 @@ def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(exampl
 
 def test_vectorised_skew_matrix_is_exudyns():
     exudyn = pytest.importorskip("exudyn.rigidBodyUtilities")
-    from femodal.rom.exudyn_body import skew_matrix
+    from femodal.rom.exchange.exudyn import skew_matrix
 
     rng = np.random.default_rng(3)
     for v in (rng.normal(size=15), rng.normal(size=(15, 4))):

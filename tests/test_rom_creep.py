@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from femodal.errors import InputError
-from femodal.rom.creep import (
+from femodal.rom.contact.creep import (
     CreepContact,
     huang_creep,
     kalker_coefficients,
@@ -87,7 +87,7 @@ def test_polach_gradient():
 def test_sliding_law_opposes_the_sliding_direction_and_falls():
     """Pure sliding: |mu| = mu0 along -gamma in the (1, 2) plane, no spin, no semi-axes needed;
     with Huang's factor it falls with the sliding speed (negative slope), zero at no sliding."""
-    from femodal.rom.creep import sliding_law
+    from femodal.rom.contact.creep import sliding_law
 
     law = sliding_law(0.3)
     mu = law(np.array([0.003, -0.004, 0.2]))

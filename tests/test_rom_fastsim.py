@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from femodal.rom.contacts import linearise_law
-from femodal.rom.creep import CreepContact, huang_creep, vermeulen_johnson, vj_huang_law
-from femodal.rom.fastsim import fastsim, fastsim_law
+from femodal.rom.contact.point import linearise_law
+from femodal.rom.contact.creep import CreepContact, huang_creep, vermeulen_johnson, vj_huang_law
+from femodal.rom.contact.fastsim import fastsim, fastsim_law
 
 D1 = CreepContact(a_m=5e-3, b_m=5e-3, G=8.1e10, normal_load_n=62e3, mu0=0.4, C11=4.12, C22=3.699, C23=1.47)
 
@@ -57,7 +57,7 @@ def test_load_sensitivity_of_laws_matches_vj_analytic():
 
 
 def test_polach_creep_force_limits_and_derivatives():
-    from femodal.rom.creep import polach_friction, polach_law
+    from femodal.rom.contact.creep import polach_friction, polach_law
 
     law = polach_law(D1, 10.0, A=0.4, B_s_per_m=0.6, k_A=1.0, k_S=1.0)
     g = 1e-7

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from femodal.rail import solve_rail
+from femodal.rail import example_rail_job
 from femodal.rom.rail_mimo import default_seeds, fit_rail_matrix, matrix_mobility, symmetric_masks
 from femodal.rom.statespace import passivity_margin
 
@@ -11,12 +11,8 @@ from femodal.rom.statespace import passivity_margin
 @pytest.fixture(scope="module")
 def rail():
     """The shipped 60E1-on-pads example rail (head centre and 18.5 mm off it), about 9 s."""
-    from pathlib import Path
 
-    from femodal.app.rail import load_rail_job
-
-    job = load_rail_job(Path(__file__).resolve().parents[1] / "examples" / "rail_60e1_pads.toml")
-    return solve_rail(job.spec, job.mesh, job.solve)
+    return example_rail_job().run()
 
 
 @pytest.fixture(scope="module")

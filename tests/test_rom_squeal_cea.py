@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from reference_helpers import K_H, ding_contact
 
-from femodal.rom.contacts import (
+from femodal.rom.contact.point import (
     ContactPoint,
     tangential_matrices,
 )

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from femodal.rom.contacts import constant_friction
+from femodal.rom.contact.point import constant_friction
 from femodal.rom.squeal import (
     complex_eigenvalues,
     equivalent_wheel,

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from femodal.rom.contacts import vj_huang_contact
-from femodal.rom.creep import CreepContact, vj_huang_law
+from femodal.rom.contact.point import vj_huang_contact
+from femodal.rom.contact.creep import CreepContact, vj_huang_law
 from femodal.rom.squeal import (
     NonlinearContact,
     complex_eigenvalues,

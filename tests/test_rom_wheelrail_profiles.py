@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from femodal.profiles import read_simpack
-from femodal.rom.contact import hertz_contact
+from femodal.rom.contact.hertz import hertz_contact
 from femodal.rom.wheelrail import TrackSetup, place, rail_contact_profile, rail_head_from_outline, wheel_contact_profile
 from femodal.rom.wheelrail.profiles import _resampled, curvature, incline
 from femodal.rom.wheelrail.search import contact_at, gauge_point

@@ -56,7 +56,6 @@ def mode_atlas_figure(basis: ModalBasis, f_max_hz: float | None = None, title: s
     for ax in axes.ravel():
         ax.set_axis_off()
     tri = basis.triangles[:, :3]
-    size = float(np.ptp(basis.nodes, axis=0).max())
     for (r, n), i in layout.items():
         ax = axes[r, cols.index(n)]
         U = basis.shapes[i]

@@ -11,7 +11,11 @@ from pathlib import Path
 import numpy as np
 
 import femodal as fm
-from femodal.app.cli import main
+from femodal.rom import state_space, wheel_rom
+from femodal.rom.craig_bampton import craig_bampton
+from femodal.rom.exchange import save_state_space, write_uff
+from femodal.rom.exchange.nastran import revolved_geometry, write_nastran_dmig
+from femodal.revolve import default_angles
 from femodal.viz.plots import mobility_figure, save_figure
 
 out = Path(os.environ.get("FEMODAL_DOCS_FIGURES", "figures"))
@@ -21,9 +25,11 @@ section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
 basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec().scaled(1.5)), f_max_hz=4000.0, n_max=8)
 with tempfile.TemporaryDirectory() as tmp:
     tmp = Path(tmp)
-    fm.save_basis(basis, tmp / "basis.h5")
-    for fmt in ("uff", "mat", "npz"):
-        assert main(["export", str(tmp / "basis.h5"), "--to", fmt, "--out", str(tmp / f"wheel.{fmt}")]) == 0
+    f = np.geomspace(20.0, basis.f_max_hz, 400)  # the universal file: mode shapes and point mobilities
+    write_uff(basis, tmp / "wheel.uff", frf=(f, fm.mobility(basis, f, directions=(1, 2, 3)), ("1", "2", "3")))
+    model = state_space(wheel_rom(basis).model)  # the wheel ROM as a state space, for MATLAB and NumPy
+    for suffix in ("mat", "npz"):
+        save_state_space(model, tmp / f"wheel.{suffix}")
     import pyuff  # an independent reader of the universal file
 
     sets = pyuff.UFF(str(tmp / "wheel.uff")).read_sets()
@@ -34,7 +40,8 @@ with tempfile.TemporaryDirectory() as tmp:
 
     mat = loadmat(tmp / "wheel.mat")
     print("MAT state space:", {k: v.shape for k, v in mat.items() if k in ("A", "B", "C", "D")})
-    assert main(["export", str(tmp / "basis.h5"), "--to", "nastran", "--interface", "hub", "--out", str(tmp / "wheel.bdf")]) == 0
+    body = craig_bampton(basis)  # the Craig-Bampton body, master node on the axle at the hub
+    write_nastran_dmig(body, tmp / "wheel.bdf", geometry=revolved_geometry(basis, default_angles(basis.n_max)))
     from pyyeti.nastran import bulk  # the Craig-Bampton body's DMIG matrices, read back
 
     dmig = bulk.rddmig(str(tmp / "wheel.bdf"))

@@ -6,9 +6,8 @@ Run: python3 docs/tutorials/wheel_to_squeal.py   (figures into $FEMODAL_DOCS_FIG
 import os
 from pathlib import Path
 
-
 import femodal as fm
-from femodal.app.squeal import parse_squeal_job, run_squeal
+from femodal.rom import SquealScenario, WheelInput
 from femodal.viz.atlas import mode_atlas_figure
 from femodal.viz.plots import nyquist_figure, save_figure, wheel_mobility_figure
 
@@ -25,8 +24,8 @@ save_figure(wheel_mobility_figure(basis), out / "tutorial_wheel_mobility", forma
 
 # 2. Squeal: Ding's reference input set (right wheel, 10 m/s, 62 kN, lateral creepage -0.025,
 #    Huang's falling friction law, the published equivalent track)
-job = parse_squeal_job({"wheel": {"f_min_hz": 200.0, "f_max_hz": 5000.0}})
-result = run_squeal(job, basis)
+scenario = SquealScenario(wheel=WheelInput(f_min_hz=200.0, f_max_hz=5000.0))
+result = scenario.run(basis)
 for u in sorted(result.cea.unstable, key=lambda u: u.f_hz):
     modes = ", ".join(k.label for k in list(u.wheel_participation)[:2])
     print(f"unstable at {u.f_hz:7.1f} Hz, growth {u.growth_rate:6.2f} 1/s, {u.mechanism}: {modes}")

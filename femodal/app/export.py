@@ -35,6 +35,7 @@ import numpy as np
 
 from ..basis import load_basis
 from ..errors import InputError
+from ..frames import Direction
 from ..mobility import mobility
 from ..revolve import default_angles, min_angles
 from ..rom.exchange import save_state_space, write_uff, write_vtu
@@ -53,7 +54,7 @@ def _modes_toml(basis, labels, side: str) -> str:
     """The basis's modes (or ``labels``) as squeal-job mode tables at the nominal contact 'tread'."""
     from ..mobility import contact_shapes
     from ..rom.tabulated import TABLE_DIRECTIONS, TabulatedMode
-    from .modes_table import write_modes_table
+    from .jobs.modes_table import write_modes_table
 
     psi = contact_shapes(basis, side)
     picked = [basis.index(label) for label in labels] if labels else [i for i in range(basis.n_modes)
@@ -116,22 +117,23 @@ def run(args: argparse.Namespace) -> int:
         target = tmp / args.out.name
         if to == "uff":
             f = np.geomspace(20.0, basis.f_max_hz, 400)
-            directions = ("1", "2", "3")
-            write_uff(basis, target, n_theta=n_theta, frf=(f, mobility(basis, f, directions=(1, 2, 3)), directions))
+            directions = (Direction.LONGITUDINAL, Direction.LATERAL, Direction.NORMAL)
+            write_uff(basis, target, n_theta=n_theta,
+                      frf=(f, mobility(basis, f, directions=directions), tuple(d.code for d in directions)))
         elif to == "vtu":
             write_vtu(basis, target, n_theta=n_theta)
         elif to == "toml":
             target.write_text(_modes_toml(basis, args.labels, args.side))
         elif to == "bdf":
-            from ..rom.nastran import revolved_geometry, write_nastran_dmig
+            from ..rom.exchange.nastran import revolved_geometry, write_nastran_dmig
 
             write_nastran_dmig(body, target, title=args.basis.parent.name or "wheel", geometry=revolved_geometry(basis, n_theta))
         elif to == "op4":
-            from ..rom.craig_bampton import write_op4
+            from ..rom.exchange.op4 import write_op4
 
             write_op4(body, target)
         elif to == "exudyn":
-            from ..rom.exudyn_body import write_exudyn_body
+            from ..rom.exchange.exudyn import write_exudyn_body
 
             write_exudyn_body(basis, target, n_theta, args.f_max)
         else:

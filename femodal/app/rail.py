@@ -26,70 +26,17 @@ Examples:
 from __future__ import annotations
 
 import argparse
-import dataclasses
-from dataclasses import dataclass
-from pathlib import Path
 
 from rich.console import Console
 from rich.table import Table
 
 from ..errors import InputError
-from ..mesh import MeshSpec
-from ..rail import (RAIL_FILES, RAIL_MESH, RAIL_STEEL, SHIPPED_RAILS, WAVE_RESIDUAL_TOLERANCE, PadSpec, RailResult,
-                    RailSolve, RailSpec, check_rail_solve, check_rail_spec, propagating_waves, save_rail_result, solve_rail)
+from ..rail import RAIL_FILES, WAVE_RESIDUAL_TOLERANCE, propagating_waves, save_rail_result
+from ..rail.job import example_rail_job
 from .common import add_job_arguments, check_output, job_from_args, positive, progress_bar, staged_output, stderr_console
-from .config import build_from_table, check_keys, material_from_table, number_list, read_toml
-from .wheel import check_mesh
+from .jobs.rail import load_rail_job
 
-__all__ = ["RailJob", "parse_rail_job", "load_rail_job", "example_rail_job", "run_rail_job", "EXAMPLE_RAIL_CONFIG",
-           "add_parser", "run"]
-
-EXAMPLE_RAIL_CONFIG = Path(__file__).resolve().parents[2] / "examples" / "rail_60e1_pads.toml"
-"""The example's TOML twin in a source checkout (not installed; :func:`example_rail_job` is the built-in job)."""
-
-
-@dataclass(frozen=True, kw_only=True)
-class RailJob:
-    """A parsed rail job: the rail and pad, the mesh and the frequency solve."""
-
-    spec: RailSpec = RailSpec()
-    mesh: MeshSpec = RAIL_MESH
-    solve: RailSolve = RailSolve()
-
-
-def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
-    """A :class:`RailJob` from a parsed TOML mapping (paths relative to ``base``), every value checked."""
-    check_keys(data, ["rail", "pad", "mesh", "solve"], "top level")
-    table = dict(data.get("rail", {}))
-    material = material_from_table(table.pop("material"), "rail_steel", "rail.material") if "material" in table else RAIL_STEEL
-    if "outline" in table:
-        if not isinstance(table["outline"], str):
-            raise InputError(f"[rail] outline = {table['outline']!r} must be {sorted(SHIPPED_RAILS)} or a CSV path.")
-        if table["outline"] not in SHIPPED_RAILS:
-            table["outline"] = str((base / table["outline"]).resolve())
-    if "response_y_m" in table:
-        table["response_y_m"] = number_list(table["response_y_m"], None, "[rail] response_y_m")
-    pad = build_from_table(PadSpec, data["pad"], "pad") if "pad" in data else None
-    spec = dataclasses.replace(build_from_table(RailSpec, table, "rail", skip=("material", "pad")), material=material, pad=pad)
-    mesh = check_mesh(build_from_table(MeshSpec, {**dataclasses.asdict(RAIL_MESH), **data.get("mesh", {})}, "mesh"))
-    solve = check_rail_solve(build_from_table(RailSolve, data.get("solve", {}), "solve"))
-    return RailJob(spec=check_rail_spec(spec), mesh=mesh, solve=solve)
-
-
-def example_rail_job() -> RailJob:
-    """The built-in example: 60E1 on 100 MN/m pads every 0.6 m, contact angle 3.5 degrees."""
-    pad = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
-    return RailJob(spec=RailSpec(pad=pad), solve=RailSolve(contact_angle_deg=3.5))
-
-
-def load_rail_job(path: str | Path) -> RailJob:
-    """Read and parse a rail job TOML file."""
-    return parse_rail_job(read_toml(path), base=Path(path).parent)
-
-
-def run_rail_job(job: RailJob, progress=None) -> RailResult:
-    """Solve the job's rail over its frequencies."""
-    return solve_rail(job.spec, job.mesh, job.solve, progress=progress)
+__all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
@@ -111,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
     with staged_output(args.out) as tmp:
         with progress_bar(console) as progress:
             task = progress.add_task("solving frequencies", total=job.solve.n_frequencies)
-            result = run_rail_job(job, progress=lambda i: progress.update(task, advance=1))
+            result = job.run(progress=lambda i: progress.update(task, advance=1))
         save_rail_result(result, tmp)
         files = [args.out / f for f in RAIL_FILES]
         if args.view is not None:

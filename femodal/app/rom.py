@@ -33,7 +33,7 @@ from ..rom.statespace import combine, state_space
 from ..rom.wheel_rom import ContactGeometry, WheelROM, wheel_rom
 from ..track import track_point_mobilities
 from .common import check_output, staged_output, stderr_console
-from .measured import calibrate_with_measured
+from ..rom.exchange.measured import calibrate_with_file
 
 __all__ = ["wheel_rom_report", "rail_targets", "fit_rail_targets", "write_rom", "rail_model_of", "wheel_rom_for",
            "add_parser", "run"]
@@ -146,7 +146,7 @@ def run(args: argparse.Namespace) -> int:
         basis = load_basis(args.basis)
         calibration = []
         if args.ema is not None:
-            basis, calibration = calibrate_with_measured(basis, args.ema)
+            basis, calibration = calibrate_with_file(basis, args.ema)
         f_max = args.f_max if args.f_max is not None else basis.f_max_hz
         rom = wheel_rom_for(basis, args.f_min, f_max, args.side, args.speed, args.contact_angle, args.min_participation)
         report = wheel_rom_report(basis, rom, args.f_min, f_max, args.side, args.contact_angle)

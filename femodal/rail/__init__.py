@@ -5,7 +5,7 @@ Modules, in the order of the computation: :mod:`.section` (outline, pad, section
 :mod:`.operators` (K0, K1, K2, M), :mod:`.waves` (free waves at one frequency),
 :mod:`.reduction` (Ritz-reduced waveguide), :mod:`.branches` (tracking across frequency),
 :mod:`.labels` (wave types, physical receptances), :mod:`.solve` (the rail model over
-frequency), :mod:`.store` (rail.h5 and CSV files).
+frequency), :mod:`.store` (rail.h5 and CSV files), :mod:`.job` (the rail job of ``femodal rail``).
 """
 
 from .branches import Branch, track_branches
@@ -20,6 +20,7 @@ from .section import (RAIL_STEEL, SHIPPED_RAILS, PadSpec, RailSpec, SectionPrope
 from .solve import (RAIL_MESH, WAVE_RESIDUAL_TOLERANCE, RailModel, RailResult, RailSolve, RailWaves, build_rail_model,
                     check_rail_solve,
                     propagating_waves, sample_frequencies, solve_rail)
+from .job import RailJob, example_rail_job
 from .store import RAIL_FILES, RailData, load_rail_result, save_rail_result
 from .waves import (WaveSet, axial_patterns, decay_rate_db_per_m, free_waves, nearest_waves, point_receptance, section_cut_ons,
                     unit_loads, wave_residuals, waves_from_pencil)
@@ -33,5 +34,5 @@ __all__ = [
     "WAVE_RESIDUAL_TOLERANCE", "RailModel", "RailResult", "RailSolve", "RailWaves", "build_rail_model",
     "propagating_waves", "sample_frequencies", "solve_rail", "RAIL_FILES", "RailData", "load_rail_result",
     "save_rail_result", "WaveSet", "decay_rate_db_per_m", "free_waves", "nearest_waves", "point_receptance",
-    "section_cut_ons", "unit_loads", "wave_residuals", "waves_from_pencil",
+    "section_cut_ons", "unit_loads", "wave_residuals", "waves_from_pencil", "RailJob", "example_rail_job",
 ]

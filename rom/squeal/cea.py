@@ -18,7 +18,7 @@ from typing import Callable, Sequence
 import numpy as np
 from scipy.linalg import block_diag
 
-from ..contacts import ContactPoint, output_names, tangential_matrices
+from ..contact.point import ContactPoint, output_names, tangential_matrices
 from ..statespace import ModalModel, first_order_matrix
 from .sources import DIRECTIONS, in_contact_frames, shapes_at
 
@@ -75,13 +75,35 @@ def _framed(wheel: ModalModel, rail: ModalModel | None, contacts):
     return in_contact_frames(wheel, contacts, "wheel"), (None if rail is None else in_contact_frames(rail, contacts, "rail"))
 
 
-def coupled_matrices(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]):
-    """(K, C) of the coupled second-order system in q = [q_wheel; q_rail]."""
+def uncoupled_system(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]):
+    """The bodies side by side, and how each contact sees them (the one home of this assembly).
+
+    Parameters
+    ----------
+    wheel, rail : ModalModel
+        The wheel and the rail (None: rigid) in the contacts' frames.
+    contacts : sequence of ContactPoint
+        The contact points.
+
+    Returns
+    -------
+    K, C : ndarray
+        Block-diagonal modal stiffness (N/m per kg) and damping of q = [q_wheel; q_rail].
+    P : list of ndarray
+        Per contact, the relative motion wheel minus rail in directions (1, 2, 3, 6) per unit
+        q, shape (4, n).
+    """
     nw, nr = wheel.n_modes, (rail.n_modes if rail is not None else 0)
     K = block_diag(wheel.stiffness, rail.stiffness) if rail is not None else wheel.stiffness.copy()
     C = block_diag(wheel.damping, rail.damping) if rail is not None else wheel.damping.copy()
-    for contact in contacts:
-        P = np.hstack([body_shapes(wheel, contact, nw), -body_shapes(rail, contact, nr)])
+    P = [np.hstack([body_shapes(wheel, c, nw), -body_shapes(rail, c, nr)]) for c in contacts]
+    return K, C, P
+
+
+def coupled_matrices(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]):
+    """(K, C) of the coupled second-order system in q = [q_wheel; q_rail]."""
+    K, C, projections = uncoupled_system(wheel, rail, contacts)
+    for contact, P in zip(contacts, projections):
         Kc, Cc = tangential_matrices(contact)
         K = K + P.T @ Kc @ P
         C = C + P.T @ Cc @ P

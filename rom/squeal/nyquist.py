@@ -25,7 +25,7 @@ import numpy as np
 from femodal.errors import InputError
 from femodal.tracking import assign
 
-from ..contacts import ContactPoint
+from ..contact.point import ContactPoint
 from ..statespace import ModalModel, ModeId, first_order_matrix
 from .sources import contact_outputs, in_contact_frames, mobility_at
 

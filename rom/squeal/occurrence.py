@@ -21,7 +21,7 @@ import numpy as np
 
 from femodal.basis import ModalBasis
 
-from ..scenario import ContactInput, FrictionInput, linear_contact
+from ..contact.inputs import ContactInput, FrictionInput, linear_contact
 from ..wheel_rom import wheel_rom
 from .nyquist import nyquist
 from .sources import rail_at_contacts

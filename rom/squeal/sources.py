@@ -15,7 +15,7 @@ import numpy as np
 from femodal.errors import InputError
 from femodal.frames import axial_rotation
 
-from ..contacts import ContactPoint, output_names
+from ..contact.point import ContactPoint, output_names
 from ..statespace import ContactFrame, ModalModel
 
 __all__ = ["DIRECTIONS", "contact_outputs", "rail_rotation", "rail_at_contacts", "in_contact_frames", "AnalyticRail", "mobility_at",

@@ -17,11 +17,11 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from threadpoolctl import threadpool_limits
 
-from femodal.errors import InputError
+from femodal.errors import ConvergenceError, InputError
 
-from ..contacts import ContactPoint
+from ..contact.point import ContactPoint
 from ..statespace import ModalModel
-from .cea import body_shapes
+from .cea import coupled_state_matrix, uncoupled_system
 from .sources import in_contact_frames
 
 __all__ = ["NonlinearContact", "TimeHistory", "LimitCycle", "simulate", "limit_cycle"]
@@ -103,11 +103,7 @@ def simulate(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[Nonl
     nw = wheel.n_modes
     nr = rail.n_modes if rail is not None else 0
     n = nw + nr
-    from scipy.linalg import block_diag
-
-    K = block_diag(wheel.stiffness, rail.stiffness) if rail is not None else wheel.stiffness
-    C = block_diag(wheel.damping, rail.damping) if rail is not None else wheel.damping
-    P = [np.hstack([body_shapes(wheel, nc.contact, nw), -body_shapes(rail, nc.contact, nr)]) for nc in contacts]
+    K, C, P = uncoupled_system(wheel, rail, linear)
     Pw = [Pc[:, :nw] for Pc in P]
     mu0N0 = [np.asarray(nc.law(np.asarray(nc.gamma0, dtype=float), nc.contact.normal_load_n)) * nc.contact.normal_load_n
              for nc in contacts]
@@ -129,14 +125,13 @@ def simulate(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[Nonl
     t_eval = np.arange(0.0, t_end_s, 1.0 / sample_rate_hz)
     # the linearised system's state matrix is the Jacobian about the steady state: the stiff
     # solvers then need no finite-difference Jacobians (one per step of hundreds of RHS calls)
-    from .cea import coupled_state_matrix
-
-    jac = coupled_state_matrix(wheel, rail, [nc.contact for nc in contacts])
+    jac = coupled_state_matrix(wheel, rail, linear)
     with threadpool_limits(1):
         sol = solve_ivp(rhs, (0.0, t_end_s), x0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
                         max_step=1.0 / sample_rate_hz, jac=lambda _t, _x: jac)
     if not sol.success:
-        raise InputError(f"time integration failed: {sol.message}")
+        raise ConvergenceError(f"time integration failed: {sol.message} (try a shorter --time-domain or a "
+                               "smaller initial velocity)")
     v, q = sol.y[:n].T, sol.y[n:].T
     rel_v = np.hstack([v @ Pc.T for Pc in P])
     rel_u = np.hstack([q @ Pc.T for Pc in P])

@@ -23,7 +23,7 @@ from scipy.optimize import brentq
 
 from femodal.errors import InputError
 
-from ..scenario import ContactInput
+from ..contact.inputs import ContactInput
 from .search import SIDES, ContactPointGeometry, PlacedPair, WheelsetContact
 from .sweep import point_hertz
 

@@ -34,65 +34,15 @@ from scipy.optimize import brentq
 from femodal.errors import InputError
 
 from .profiles import ContactProfile, incline
+from .setup import TrackSetup, check_setup
 
-__all__ = ["TrackSetup", "PlacedPair", "ContactPointGeometry", "WheelsetContact", "place", "contact_at", "SIDES",
+__all__ = ["TrackSetup", "check_setup", "PlacedPair", "ContactPointGeometry", "WheelsetContact", "place", "contact_at", "SIDES",
            "FLANGE_ANGLE_DEG"]
 
 SIDES = {"right": 1, "left": -1}
 GRID_M = 1e-4
 FLANGE_ANGLE_DEG = 40.0
 """A contact whose angle from the horizontal exceeds this is on the flange (point 1), else the tread (point 0)."""
-
-
-@dataclass(frozen=True, kw_only=True)
-class TrackSetup:
-    """Track and wheelset dimensions (metres, radians).
-
-    Attributes
-    ----------
-    gauge_m
-        Track gauge between the gauge points (1.435 m).
-    gauge_depth_m
-        Depth of the gauge point below the top of rail (14 mm).
-    inclination_rad
-        Rail inclination towards the track centre (1:40 is atan(1/40); 1:20, 0).
-    flange_back_m
-        Flange-back (back-to-back) distance of the wheelset (1.360 m).
-    tape_offset_m
-        Distance of the tape circle from the back of the flange (70 mm for S1002).
-    radius_right_m, radius_left_m
-        Nominal rolling radii at the tape circles.
-    two_point_gap_m
-        Normal gap below which a second minimum is a second contact point (10 um, rigid tables).
-    merge_gap_m
-        Minima not separated by a gap maximum larger than this are one patch (10 um).
-    """
-
-    gauge_m: float = 1.435
-    gauge_depth_m: float = 0.014
-    inclination_rad: float = float(np.arctan(1 / 40))
-    flange_back_m: float = 1.360
-    tape_offset_m: float = 0.070
-    radius_right_m: float = 0.46
-    radius_left_m: float = 0.46
-    two_point_gap_m: float = 1e-5
-    merge_gap_m: float = 1e-5
-
-    def radius(self, side: str) -> float:
-        return self.radius_right_m if side == "right" else self.radius_left_m
-
-
-def check_setup(t: TrackSetup) -> TrackSetup:
-    """``t`` if plausible, else an InputError naming the field (millimetre slips caught)."""
-    for key, lo, hi in (("gauge_m", 0.9, 1.8), ("flange_back_m", 0.8, 1.7), ("radius_right_m", 0.1, 0.8),
-                        ("radius_left_m", 0.1, 0.8), ("gauge_depth_m", 0.0, 0.03), ("tape_offset_m", 0.02, 0.12)):
-        value = getattr(t, key)
-        if not lo <= value <= hi:
-            hint = " (looks like millimetres; give metres)" if value > 10 * hi else ""
-            raise InputError(f"[track] {key} = {value!r} must lie within {lo}-{hi} m{hint}.")
-    if not 0 <= t.inclination_rad < 0.1:
-        raise InputError(f"[track] inclination = {t.inclination_rad!r} rad: give 1:40, 1:20 or 0.")
-    return t
 
 
 @dataclass(frozen=True)

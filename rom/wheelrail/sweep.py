@@ -9,7 +9,7 @@ import numpy as np
 
 from femodal.errors import InputError
 
-from ..contact import HertzContact, hertz_contact
+from ..contact.hertz import HertzContact, hertz_contact
 from .profiles import curvature
 from .search import ContactPointGeometry, PlacedPair, WheelsetContact, contact_at
 

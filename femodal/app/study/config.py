@@ -31,12 +31,13 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..squeal import SquealJob, parse_squeal_job
-from ...rom.squeal.occurrence import Variation
-
-from ..config import build_from_table, check_keys, read_toml
-from ..wheel import parse_job
 from ...errors import InputError
+from ...rom.squeal.occurrence import Variation
+from ...rom.squeal.scenario import SquealScenario
+from ...wheel import SHIPPED_PROFILES, WheelDesign, matched_reference_y_m
+from ..jobs.tables import build_from_table, check_keys, read_toml
+from ..jobs.squeal import parse_squeal_job
+from ..jobs.wheel import parse_job
 
 __all__ = ["WheelState", "Study", "parse_study", "load_study", "KINDS"]
 
@@ -51,11 +52,11 @@ class WheelState:
     name: str
     params: Mapping[str, Any]
     job_table: Mapping[str, Any]
-    squeal: SquealJob = field(default_factory=SquealJob)
+    squeal: SquealScenario = field(default_factory=SquealScenario)
     scale: float = 1.0
 
     def job(self):
-        """The parsed :class:`~femodal.app.wheel.WheelJob` (section built from the tables)."""
+        """The parsed :class:`~femodal.app.jobs.wheel.WheelJob` (section built from the tables)."""
         return parse_job(self.job_table)
 
 
@@ -67,7 +68,7 @@ class Study:
     kind: str
     name: str
     states: tuple[WheelState, ...]
-    squeal: SquealJob
+    squeal: SquealScenario
     n_variants: int = 0
     variants_per_task: int = 25
     seed: int = 1
@@ -122,8 +123,6 @@ def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str, squeal
         if key == "radius_loss_m":
             loss = float(value)
             wheel = table["wheel"]
-            from ...wheel import WheelDesign
-
             d = WheelDesign()
             wheel["nominal_radius_m"] = float(wheel.get("nominal_radius_m", d.nominal_radius_m)) - loss
             wheel["rim_depth_m"] = float(wheel.get("rim_depth_m", d.rim_depth_m)) - loss
@@ -134,28 +133,17 @@ def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str, squeal
     if squeal.get("contact", {}).get("from_profiles"):  # the contact follows this state's tread
         if "wheel" not in table or scale != 1.0:
             raise InputError("[squeal.contact] from_profiles needs a parametric [base.wheel] and unscaled states.")
-        from ...wheel import WheelDesign
-
         d, wheel = WheelDesign(), table["wheel"]
         squeal["contact"].update({key: wheel.get(key, getattr(d, key)) for key in
                                   ("profile", "profile_reference_y_m", "hollow_depth_m", "hollow_half_width_m")})
     return WheelState(name=name, params=dict(params), job_table=table, squeal=parse_squeal_job(squeal, base=root), scale=scale)
 
 
-def _matching_reference(base: Mapping[str, Any], path: str) -> float:
-    """Tape-circle position of a measured profile: the same distance from the flange tip (the
-    profile's highest point) as in the base wheel's profile."""
-    from ...profiles import read_profile
-    from ...wheel import WheelDesign, profile_path
-
+def _base_design(base: Mapping[str, Any]) -> WheelDesign:
     wheel = base.get("wheel", {})
-    ref_profile = read_profile(profile_path(wheel.get("profile", WheelDesign().profile)))
-    ref_y = float(wheel.get("profile_reference_y_m", 0.0))
-    tip = ref_profile.y_m[np.argmax(ref_profile.z_m)] - ref_y
-    worn = read_profile(path)
-    worn_tip = worn.y_m[np.argmax(worn.z_m)]
-    inward = np.sign(np.median(worn.y_m) - worn_tip)  # from the flange towards the field side
-    return float(worn_tip + inward * abs(tip))
+    d = WheelDesign()
+    return WheelDesign(profile=wheel.get("profile", d.profile),
+                       profile_reference_y_m=float(wheel.get("profile_reference_y_m", d.profile_reference_y_m)))
 
 
 def _states(data: Mapping[str, Any], base: Mapping[str, Any], kind: str, rng: np.random.Generator, root: Path) -> list[WheelState]:
@@ -185,7 +173,7 @@ def _states(data: Mapping[str, Any], base: Mapping[str, Any], kind: str, rng: np
             spec = entry if isinstance(entry, dict) else {"path": entry}
             check_keys(spec, ["path", "reference_y_m"], "wear.profiles")
             path = str((root / spec["path"]).resolve())
-            ref = spec.get("reference_y_m", _matching_reference(base, path))
+            ref = spec.get("reference_y_m", matched_reference_y_m(path, _base_design(base)))
             states.append(_state(base, {"profile": path, "profile_reference_y_m": float(ref)}, f"profile {Path(path).name}", sq, root))
     return states
 
@@ -202,8 +190,6 @@ def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
         raise InputError("[base]: missing; give the base wheel job ([base.wheel] or [base.section], [base.mesh], ...).")
     base = copy.deepcopy(dict(data["base"]))
     if "wheel" in base and "profile" in base["wheel"]:
-        from ...wheel import SHIPPED_PROFILES
-
         if base["wheel"]["profile"] not in SHIPPED_PROFILES:
             base["wheel"]["profile"] = str((root / base["wheel"]["profile"]).resolve())
     parse_job(base)  # validate the base wheel now: a bad key fails before any work

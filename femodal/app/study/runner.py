@@ -20,13 +20,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from ..squeal import rail_model_for, resolve_contacts
-from ...rom.squeal.occurrence import draw_variants, variant_unstable_hz
-
 from ...basis import ModalBasis
 from ...geometry import scale_section
 from ...mesh import mesh_section
 from ...mobility import contact_shapes
+from ...rom.squeal.occurrence import draw_variants, variant_unstable_hz
 from ...solve import solve_wheel
 from .config import Study, WheelState
 from .metrics import coupling_pairs
@@ -84,7 +82,7 @@ def state_basis(state: WheelState, store: Store) -> tuple[ModalBasis, str]:
 
 def _modes_result(study: Study, k: int, store: Store) -> dict:
     basis, key = state_basis(study.states[k], store)
-    sq = resolve_contacts(study.states[k].squeal, basis)
+    sq = study.states[k].squeal.resolved(basis)
     c = sq.contacts[0]
 
     psi = contact_shapes(basis, sq.wheel.side)
@@ -100,8 +98,8 @@ def _modes_result(study: Study, k: int, store: Store) -> dict:
 
 def _variants_result(study: Study, task: Task, store: Store) -> dict:
     basis, _ = state_basis(study.states[task.state], store)
-    sq = resolve_contacts(study.states[task.state].squeal, basis)
-    rail, _ = rail_model_for(sq)
+    sq = study.states[task.state].squeal.resolved(basis)
+    rail, _ = sq.rail_model()
     variants = draw_variants(sq.wheel.speed_m_s, sq.contacts, sq.friction, study.n_variants, study.seed, study.variation)
     unstable = [variant_unstable_hz(basis, v, rail, side=sq.wheel.side, f_min_hz=sq.wheel.f_min_hz, f_max_hz=sq.wheel.f_max_hz)
                 for v in variants[task.start:task.stop]]

@@ -10,8 +10,8 @@ import tomllib
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..errors import InputError
-from ..materials import Material
+from ...errors import InputError
+from ...materials import Material
 
 __all__ = ["check_keys", "build_from_table", "material_from_table", "read_toml", "number_list", "relative_path", "point_list"]
 
@@ -33,7 +33,10 @@ def build_from_table(cls, table: Mapping[str, Any], where: str, skip=()):
     check_keys(table, allowed, where)
     values = {}
     for key, value in table.items():
-        values[key] = _typed(value, _fields(cls)[key].default, f"[{where}] {key}")
+        f = _fields(cls)[key]
+        if f.default is None and "str" in str(f.type) and not isinstance(value, str):
+            raise InputError(f"[{where}] {key} = {value!r} must be a string (a file path).")
+        values[key] = _typed(value, f.default, f"[{where}] {key}")
     return cls(**values)
 
 

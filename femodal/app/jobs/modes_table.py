@@ -20,9 +20,10 @@ import csv
 from pathlib import Path
 from typing import Mapping
 
-from ..errors import InputError
-from ..rom.tabulated import TABLE_DIRECTIONS, TabulatedMode
-from .config import check_keys, number_list
+from ...errors import InputError
+from ...rom.contact.point import ContactOutput
+from ...rom.tabulated import TABLE_DIRECTIONS, TabulatedMode
+from .tables import check_keys, number_list
 
 __all__ = ["parse_modes_table", "read_modes_csv", "write_modes_table"]
 
@@ -61,7 +62,7 @@ def read_modes_csv(path: str | Path) -> tuple[TabulatedMode, ...]:
         raise InputError(f"[wheel] modes_csv '{path}': cannot be read ({exc.strerror}).") from exc
     if not rows:
         raise InputError(f"[wheel] modes_csv '{path}': no rows.")
-    contacts = sorted({c.rsplit(".", 1)[0] for c in rows[0] if "." in c})
+    contacts = sorted({ContactOutput.parse(c).contact for c in rows[0] if "." in c})
     out = []
     for k, r in enumerate(rows):
         def num(key, default=None):
