@@ -58,6 +58,7 @@ nav:
       - Studies and occurrence: theory/studies.md
       - Reference data: theory/data.md
   - Validation: validation.md
+  - Architecture: architecture.md
   - Tutorials:
       - Wheel to squeal: tutorials/wheel_to_squeal.md
       - The rail: tutorials/rail.md

@@ -4,7 +4,9 @@
 two points (``solve_rail``: one reduced model, one small dense eigen solution per frequency).
 
 Baselines, in the same run, timed on every 10th frequency and scaled to 400: the full model's
-shift-invert Arnoldi at every frequency on the kappa^2 form (n unknowns), and on docs/theory/rail-waveguide.md#formulation's companion linearisation (2n unknowns, what femodal did before), both for the
+shift-invert Arnoldi at every frequency on the kappa^2 form (n unknowns), and on
+docs/theory/rail-waveguide.md#formulation's companion linearisation (2n unknowns, what femodal did
+before), both for the
 dispersion alone (the full model gives the mobilities, near field included, only from a dense
 eigen solution: about 75 s a frequency). Accuracy:
 the job's least-decaying waves against that full-model solution, and the largest backward error
@@ -22,10 +24,14 @@ import time
 
 import numpy as np
 
-from femodal.rail import patch_loads
-from femodal.rail import example_rail_job
-from femodal.rail import physical_receptance
-from femodal.rail import WaveSet, free_waves, waves_from_pencil
+from femodal.rail import (
+    WaveSet,
+    example_rail_job,
+    free_waves,
+    patch_loads,
+    physical_receptance,
+    waves_from_pencil,
+)
 
 
 def companion_waves(ops, f_hz: float, n_waves: int) -> np.ndarray:
@@ -37,7 +43,14 @@ def companion_waves(ops, f_hz: float, n_waves: int) -> np.ndarray:
     n = ops.n_dofs
     matvec = lambda z: np.concatenate([-lu.solve(ops.K1 @ z[:n] + ops.K2 @ z[n:]), z[:n]])
     op = sla.LinearOperator((2 * n, 2 * n), matvec=matvec, dtype=complex)
-    nu = sla.eigs(op, k=2 * n_waves + 8, which="LM", v0=np.ones(2 * n, dtype=complex), tol=1e-10, return_eigenvectors=False)
+    nu = sla.eigs(
+        op,
+        k=2 * n_waves + 8,
+        which="LM",
+        v0=np.ones(2 * n, dtype=complex),
+        tol=1e-10,
+        return_eigenvectors=False,
+    )
     kappa = 1.0 / nu
     kappa = kappa[kappa.imag < 0]
     return kappa[np.argsort(np.abs(kappa.imag) + 1e-9 * np.abs(kappa))][:n_waves]
@@ -64,7 +77,11 @@ def dense_mobility_error(result, f_hz: float) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--dense", action="store_true", help="also check the mobilities against all full-model waves")
+    parser.add_argument(
+        "--dense",
+        action="store_true",
+        help="also check the mobilities against all full-model waves",
+    )
     args = parser.parse_args()
     job = example_rail_job()
     t0 = time.perf_counter()
@@ -80,29 +97,55 @@ def main() -> None:
     t0 = time.perf_counter()
     companion = [companion_waves(ops, result.f_hz[i], job.solve.n_waves) for i in subset]
     companion_s = (time.perf_counter() - t0) * len(result.f_hz) / len(subset)
-    forms_agree = max(np.min(np.abs(c - q)) / abs(q) for ws, c in zip(full, companion) for q in ws.kappa[:8])
-    kappa_error = max(np.nanmin(np.abs(result.kappa[i] - q)) / abs(q)
-                      for i, ws in zip(subset, full) for q in ws.kappa[:8])
+    forms_agree = max(
+        np.min(np.abs(c - q)) / abs(q) for ws, c in zip(full, companion) for q in ws.kappa[:8]
+    )
+    kappa_error = max(
+        np.nanmin(np.abs(result.kappa[i] - q)) / abs(q)
+        for i, ws in zip(subset, full)
+        for q in ws.kappa[:8]
+    )
     m = result.model.properties.mass_per_length_kg_m
     s = job.spec.pad.stiffness_per_length
     vertical = result.cut_on_hz[result.cut_on_labels.index("vertical bending")]
     target = np.sqrt(s / m) / (2 * np.pi)
 
     print(f"{'case':44s} {'time [s]':>9s} {'peak [MB]':>10s} {'DOFs':>6s}  accuracy")
-    print(f"{'solve_rail, 400 frequencies':44s} {seconds:9.2f} {peak:10.0f} {ops.n_dofs:6d}  "
-          f"kappa within {kappa_error:.1e} of the full model (8 least-decaying waves, 40 frequencies); "
-          f"largest backward error {result.max_wave_residual:.1e}; "
-          f"reduced basis {result.basis_size} columns, {len(result.enriched_hz)} enrichments")
-    print(f"{'baseline: full-model Arnoldi, kappa^2 form':44s} {baseline:9.2f} {'':>10s} {ops.n_dofs:6d}  "
-          f"dispersion only (40 of 400 frequencies timed, scaled)")
-    print(f"{'baseline: full-model Arnoldi, 2n companion':44s} {companion_s:9.2f} {'':>10s} {2 * ops.n_dofs:6d}  "
-          f"dispersion only; its waves within {forms_agree:.1e} of the kappa^2 form's")
-    print(f"\nspeed-up: {baseline / seconds:.1f}x over the kappa^2 Arnoldi, {companion_s / seconds:.1f}x over the companion "
-          f"Arnoldi (dispersion alone); issue target 15 s")
-    print(f"vertical cut-on {vertical:.1f} Hz vs sqrt(s/m')/2pi {target:.1f} Hz ({100 * (vertical / target - 1):+.2f} %)")
+    print(
+        f"{'solve_rail, 400 frequencies':44s} {seconds:9.2f} {peak:10.0f} {ops.n_dofs:6d}  "
+        f"kappa within {kappa_error:.1e} of the full model (8 least-decaying waves, 40 "
+        f"frequencies); "
+        f"largest backward error {result.max_wave_residual:.1e}; "
+        f"reduced basis {result.basis_size} columns, {len(result.enriched_hz)} enrichments"
+    )
+    print(
+        f"{'baseline: full-model Arnoldi, kappa^2 form':44s} {baseline:9.2f} {'':>10s} "
+        f"{ops.n_dofs:6d}  "
+        f"dispersion only (40 of 400 frequencies timed, scaled)"
+    )
+    print(
+        f"{'baseline: full-model Arnoldi, 2n companion':44s} {companion_s:9.2f} {'':>10s} "
+        f"{2 * ops.n_dofs:6d}  "
+        f"dispersion only; its waves within {forms_agree:.1e} of the kappa^2 form's"
+    )
+    print(
+        f"\nspeed-up: {baseline / seconds:.1f}x over the kappa^2 Arnoldi, "
+        f"{companion_s / seconds:.1f}x over the companion "
+        f"Arnoldi (dispersion alone); issue target 15 s"
+    )
+    print(
+        f"vertical cut-on {vertical:.1f} Hz vs sqrt(s/m')/2pi {target:.1f} Hz "
+        f"({100 * (vertical / target - 1):+.2f} %)"
+    )
     if args.dense:
-        print(f"mobility at 5.5 kHz vs all full-model waves: {100 * dense_mobility_error(result, 5500.0):.3f} % of the largest entry")
-    print("\ncut-ons:", ", ".join(f"{f:.0f} Hz {l}" for f, l in zip(result.cut_on_hz, result.cut_on_labels)))
+        print(
+            f"mobility at 5.5 kHz vs all full-model waves: "
+            f"{100 * dense_mobility_error(result, 5500.0):.3f} % of the largest entry"
+        )
+    print(
+        "\ncut-ons:",
+        ", ".join(f"{f:.0f} Hz {l}" for f, l in zip(result.cut_on_hz, result.cut_on_labels)),
+    )
     print("branches:", ", ".join(f"{b.label} from {b.f_hz[0]:.0f} Hz" for b in result.branches))
 
 

@@ -22,7 +22,10 @@ EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 def main() -> None:
-    print(f"{'study':34s} {'workers':>7s} {'time [s]':>9s} {'per variant [s]':>15s} {'peak [MB]':>9s} {'speed-up':>8s}  result")
+    print(
+        f"{'study':34s} {'workers':>7s} {'time [s]':>9s} {'per variant [s]':>15s} "
+        f"{'peak [MB]':>9s} {'speed-up':>8s}  result"
+    )
     for name in ("study_occurrence.toml", "study_screening.toml"):
         study = load_study(EXAMPLES / name)
         n_var = study.n_variants * len(study.states)
@@ -36,9 +39,12 @@ def main() -> None:
             base = base or seconds
             peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
             best = res.names[res.ranking[0]]
-            print(f"{study.name:34s} {workers:7d} {seconds:9.1f} {seconds / max(n_var, 1):15.3f} {peak:9.0f} "
-                  f"{base / seconds:8.2f}  {len(plan(study))} tasks, {stats.failed} failed; "
-                  f"max occurrence {res.occurrence.max():.0f} %; best: {best}")
+            print(
+                f"{study.name:34s} {workers:7d} {seconds:9.1f} {seconds / max(n_var, 1):15.3f} "
+                f"{peak:9.0f} "
+                f"{base / seconds:8.2f}  {len(plan(study))} tasks, {stats.failed} failed; "
+                f"max occurrence {res.occurrence.max():.0f} %; best: {best}"
+            )
 
 
 if __name__ == "__main__":

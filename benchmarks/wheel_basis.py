@@ -40,12 +40,15 @@ def benchmark_section(simplify_m: float):
     section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
     if simplify_m <= 0:
         return section
-    outline = np.asarray(Polygon(section.regions[0].outline).simplify(simplify_m).exterior.coords)[:-1]
+    outline = np.asarray(Polygon(section.regions[0].outline).simplify(simplify_m).exterior.coords)[
+        :-1
+    ]
     top = np.argmin(np.where(outline[:, 0] > 0.4, np.abs(outline[:, 1]), np.inf))
     region = dataclasses.replace(section.regions[0], outline=outline)
     contact = (float(outline[top, 0]), float(outline[top, 1]))
-    return dataclasses.replace(section, regions=(region,), contact_point=contact, parts=section.parts[2:],
-                               refine_parts=())
+    return dataclasses.replace(
+        section, regions=(region,), contact_point=contact, parts=section.parts[2:], refine_parts=()
+    )
 
 
 def axisymmetric(mesh_factor: float, f_max_hz: float, n_max: int, simplify_m: float = 0.0) -> dict:
@@ -56,8 +59,15 @@ def axisymmetric(mesh_factor: float, f_max_hz: float, n_max: int, simplify_m: fl
     mesh = fm.mesh_section(section, fm.MeshSpec().scaled(mesh_factor))
     basis = fm.solve_modal_basis(section, mesh, f_max_hz=f_max_hz, n_max=n_max)
     seconds = time.perf_counter() - t0
-    return {"seconds": seconds, "peak_mb": _peak_mb(), "dofs": 3 * len(mesh.nodes), "f_hz": basis.f_hz,
-            "n": basis.n, "labels": basis.label, "multiplicity": basis.multiplicity}
+    return {
+        "seconds": seconds,
+        "peak_mb": _peak_mb(),
+        "dofs": 3 * len(mesh.nodes),
+        "f_hz": basis.f_hz,
+        "n": basis.n,
+        "labels": basis.label,
+        "multiplicity": basis.multiplicity,
+    }
 
 
 def solid_3d(size_m: float, f_max_hz: float, simplify_m: float) -> dict:
@@ -107,7 +117,8 @@ def solid_3d(size_m: float, f_max_hz: float, simplify_m: float) -> dict:
     x = basis.doflocs  # every P2 node of the bore lies on the cylinder (curved geometry)
     fixed = np.nonzero(np.abs(np.hypot(x[0], x[2]) - r_bore) < 1e-7)[0]
     Kc, Mc, _, I = condense(K, M, D=fixed)
-    lu = sla.splu(Kc.tocsc(), permc_spec="MMD_AT_PLUS_A")  # symmetric ordering: far less fill than COLAMD
+    # symmetric ordering: far less fill than COLAMD
+    lu = sla.splu(Kc.tocsc(), permc_spec="MMD_AT_PLUS_A")
     op = sla.LinearOperator(Kc.shape, matvec=lu.solve, dtype=float)
     k = 40
     while True:
@@ -117,7 +128,13 @@ def solid_3d(size_m: float, f_max_hz: float, simplify_m: float) -> dict:
             break
         k *= 2
     seconds = time.perf_counter() - t0
-    return {"seconds": seconds, "mesh_seconds": t_mesh, "peak_mb": _peak_mb(), "dofs": len(I), "f_hz": f[f <= f_max_hz]}
+    return {
+        "seconds": seconds,
+        "mesh_seconds": t_mesh,
+        "peak_mb": _peak_mb(),
+        "dofs": len(I),
+        "f_hz": f[f <= f_max_hz],
+    }
 
 
 def expanded(result: dict, f_max_hz: float) -> np.ndarray:
@@ -126,11 +143,23 @@ def expanded(result: dict, f_max_hz: float) -> np.ndarray:
 
 
 def baseline_arguments(description: str) -> argparse.Namespace:
-    """The command line of the benchmarks with the 3D baseline (--size3d, --f3d, --simplify, --no3d)."""
-    parser = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--size3d", type=float, default=0.02, help="3D element size, m [default: %(default)s]")
-    parser.add_argument("--f3d", type=float, default=2500.0, help="3D comparison band, Hz [default: %(default)s]")
-    parser.add_argument("--simplify", type=float, default=5e-4, help="outline simplification for the 3D comparison, m [default: %(default)s]")
+    """The command line of the benchmarks with the 3D baseline (--size3d, --f3d, --simplify,
+    --no3d)."""
+    parser = argparse.ArgumentParser(
+        description=description, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument(
+        "--size3d", type=float, default=0.02, help="3D element size, m [default: %(default)s]"
+    )
+    parser.add_argument(
+        "--f3d", type=float, default=2500.0, help="3D comparison band, Hz [default: %(default)s]"
+    )
+    parser.add_argument(
+        "--simplify",
+        type=float,
+        default=5e-4,
+        help="outline simplification for the 3D comparison, m [default: %(default)s]",
+    )
     parser.add_argument("--no3d", action="store_true", help="skip the 3D model")
     return parser.parse_args()
 
@@ -153,7 +182,13 @@ def main() -> None:
         k = min(len(a), len(b))
         err.append(np.abs(a[:k] / b[:k] - 1))
     conv = 100 * np.concatenate(err).max()
-    rows = [("axisymmetric basis, n=0..12, f<10 kHz", full, f"{full['f_hz'].size} modes; max change vs 2x finer mesh {conv:.3f} %")]
+    rows = [
+        (
+            "axisymmetric basis, n=0..12, f<10 kHz",
+            full,
+            f"{full['f_hz'].size} modes; max change vs 2x finer mesh {conv:.3f} %",
+        )
+    ]
     rows.append(("  same, mesh 2x finer", fine, ""))
     if not args.no3d:
         band = run(axisymmetric, 1.0, args.f3d, 12, args.simplify)
@@ -161,14 +196,25 @@ def main() -> None:
         ref = expanded(band, args.f3d)
         k = min(len(ref), len(solid["f_hz"]))
         dev = 100 * np.abs(solid["f_hz"][:k] / ref[:k] - 1)
-        rows.append((f"axisymmetric, simplified outline, f<{args.f3d:g} Hz", band, f"{len(ref)} 3D modes"))
-        rows.append((f"3D P2 tetrahedra, h={args.size3d:g} m (baseline)", solid,
-                     f"{len(solid['f_hz'])} modes; vs axisymmetric max {dev.max():.2f} %, median {np.median(dev):.2f} %"))
+        rows.append(
+            (f"axisymmetric, simplified outline, f<{args.f3d:g} Hz", band, f"{len(ref)} 3D modes")
+        )
+        rows.append(
+            (
+                f"3D P2 tetrahedra, h={args.size3d:g} m (baseline)",
+                solid,
+                f"{len(solid['f_hz'])} modes; vs axisymmetric max {dev.max():.2f} %, median "
+                f"{np.median(dev):.2f} %",
+            )
+        )
     print(f"{'case':48s} {'time [s]':>9s} {'peak [MB]':>10s} {'DOFs':>9s} {'ratio':>7s}  accuracy")
     base = rows[-1][1]["seconds"] if not args.no3d else None
     for name, res, note in rows:
         ratio = f"{base / res['seconds']:.0f}x" if base else ""
-        print(f"{name:48s} {res['seconds']:9.2f} {res['peak_mb']:10.0f} {res['dofs']:9d} {ratio:>7s}  {note}")
+        print(
+            f"{name:48s} {res['seconds']:9.2f} {res['peak_mb']:10.0f} {res['dofs']:9d} {ratio:>7s} "
+            f" {note}"
+        )
     if not args.no3d:
         print("\n3D vs axisymmetric frequencies [Hz]:")
         for a, b in zip(solid["f_hz"][:k], ref[:k]):

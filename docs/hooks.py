@@ -27,11 +27,28 @@ def _cli_reference() -> str:
     from femodal.app.cli import build_parser
 
     parser = build_parser()
-    lines = ["# Command line", "", "Generated from the argparse parsers at build time (`femodal COMMAND --help`).", "",
-             "## femodal", "", "```text", parser.format_help().rstrip(), "```", ""]
+    lines = [
+        "# Command line",
+        "",
+        "Generated from the argparse parsers at build time (`femodal COMMAND --help`).",
+        "",
+        "## femodal",
+        "",
+        "```text",
+        parser.format_help().rstrip(),
+        "```",
+        "",
+    ]
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
     for name, command in sub.choices.items():
-        lines += [f"## femodal {name} {{#{name}}}", "", "```text", command.format_help().rstrip(), "```", ""]
+        lines += [
+            f"## femodal {name} {{#{name}}}",
+            "",
+            "```text",
+            command.format_help().rstrip(),
+            "```",
+            "",
+        ]
     return "\n".join(lines)
 
 
@@ -56,10 +73,16 @@ def on_pre_build(config, **kwargs):
 
 def validation_table(records: list[dict]) -> str:
     """A markdown table of validation records (quantity, reference, source, tolerance, measured)."""
-    rows = ["| quantity | reference | femodal | deviation | tolerance | source |", "|---|---|---|---|---|---|"]
+    rows = [
+        "| quantity | reference | femodal | deviation | tolerance | source |",
+        "|---|---|---|---|---|---|",
+    ]
     for r in records:
-        rows.append(f"| {r['quantity']} | {r['reference']:.6g} | {r['measured']:.6g} | {r['deviation']} | {r['tolerance']} | "
-                    f"{r['source']} |")
+        rows.append(
+            f"| {r['quantity']} | {r['reference']:.6g} | {r['measured']:.6g} | {r['deviation']} | "
+            f"{r['tolerance']} | "
+            f"{r['source']} |"
+        )
     return "\n".join(rows)
 
 
@@ -67,12 +90,16 @@ def on_page_markdown(markdown, page, config, files):
     if page.file.src_uri != "validation.md":
         return markdown
     if not VALIDATION.exists():
-        raise RuntimeError(f"{VALIDATION} is missing: run the tests first (python3 -m pytest), they write it.")
+        raise RuntimeError(
+            f"{VALIDATION} is missing: run the tests first (python3 -m pytest), they write it."
+        )
     records = json.loads(VALIDATION.read_text())
     cases = set(MARKER.findall(markdown))
     unknown = sorted({r["case"] for r in records} - cases)
     if unknown:
-        raise RuntimeError(f"validation cases {unknown} were measured but have no section in docs/validation.md.")
+        raise RuntimeError(
+            f"validation cases {unknown} were measured but have no section in docs/validation.md."
+        )
 
     def table(m):
         mine = [r for r in records if r["case"] == m.group(1)]

@@ -2,7 +2,8 @@
 recover its frequencies with EXUDYN's own eigenvalue analysis of the assembled system.
 
     femodal wheel --example --out out/example
-    femodal export out/example/basis.h5 --to exudyn --interface hub --out out/example/wheel_exudyn.npz
+    femodal export out/example/basis.h5 --to exudyn --interface hub --out
+    out/example/wheel_exudyn.npz
     python3 examples/exudyn_wheel.py out/example/wheel_exudyn.npz out/example/basis.h5
 
 With its floating frame (the hub) held, the body has the clamped frequencies of the basis; free, six
@@ -29,19 +30,28 @@ def exudyn_frequencies(body_file: str, frame: str = "free") -> np.ndarray:
     body.AddObjectFFRFreducedOrder(mbs, positionRef=[0.0, 0.0, 0.0])
     mbs.Assemble()
     held = {"constrainedCoordinates": list(range(6))} if frame == "fixed" else {}
-    values, _ = mbs.ComputeODE2Eigenvalues(exu.SimulationSettings(), useSparseSolver=False, numberOfEigenvalues=0,
-                                           convert2Frequencies=True, **held)
+    values, _ = mbs.ComputeODE2Eigenvalues(
+        exu.SimulationSettings(),
+        useSparseSolver=False,
+        numberOfEigenvalues=0,
+        convert2Frequencies=True,
+        **held,
+    )
     return np.sort(np.abs(values))
 
 
 def main(body_file: str, basis_file: str, n_compare: int = 10) -> float:
-    """Print EXUDYN's first ``n_compare`` flexible frequencies against femodal's; returns the largest
+    """Print EXUDYN's first ``n_compare`` flexible frequencies against femodal's; returns the
+    largest
     relative difference."""
-    from femodal.basis import load_basis
+    from femodal.basis_files import load_basis
     from femodal.rom.craig_bampton import craig_bampton
 
     basis = load_basis(basis_file)
-    reference = {"fixed": craig_bampton(basis).frequencies_hz("fixed"), "free": craig_bampton(basis).frequencies_hz("free")[6:]}
+    reference = {
+        "fixed": craig_bampton(basis).frequencies_hz("fixed"),
+        "free": craig_bampton(basis).frequencies_hz("free")[6:],
+    }
     worst = 0.0
     for frame in ("fixed", "free"):
         found = exudyn_frequencies(body_file, frame)

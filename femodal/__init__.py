@@ -11,9 +11,18 @@ the only layer that imports all the others.
 
 __version__ = "0.1.0"
 
-from .basis import ModalBasis, load_basis, save_basis, write_modes_json
+from .basis import ModalBasis
+from .basis_files import load_basis, save_basis, write_modes_json
 from .errors import ConvergenceError, FemodalError, FileFormatError, InputError, MeshError
-from .geometry import BoundaryPart, Region, Section, read_outline_csv, section_area, section_mass, validate_outline
+from .geometry import (
+    BoundaryPart,
+    Region,
+    Section,
+    read_outline_csv,
+    section_area,
+    section_mass,
+    validate_outline,
+)
 from .materials import RUBBER, STEEL, Material
 from .mesh import MeshSpec, SectionMesh, mesh_section, read_msh
 from .mobility import contact_shapes, doublet_frequencies, mobility, wave_shapes
@@ -22,10 +31,41 @@ from .solve import SolveOptions, solve_modal_basis, solve_wheel
 from .wheel import EXAMPLE_WHEEL, WheelDesign, build_wheel_section
 
 __all__ = [
-    "ModalBasis", "load_basis", "save_basis", "write_modes_json", "SolveOptions", "solve_wheel",
-    "ConvergenceError", "FemodalError", "FileFormatError", "InputError", "MeshError", "BoundaryPart", "Region",
-    "Section", "read_outline_csv", "section_area", "section_mass", "validate_outline", "RUBBER", "STEEL",
-    "Material", "MeshSpec", "SectionMesh", "mesh_section", "read_msh", "contact_shapes", "doublet_frequencies",
-    "mobility", "wave_shapes", "Profile", "read_profile", "read_prw", "tread_on_wheel",
-    "solve_modal_basis", "EXAMPLE_WHEEL", "WheelDesign", "build_wheel_section",
+    "ModalBasis",
+    "load_basis",
+    "save_basis",
+    "write_modes_json",
+    "SolveOptions",
+    "solve_wheel",
+    "ConvergenceError",
+    "FemodalError",
+    "FileFormatError",
+    "InputError",
+    "MeshError",
+    "BoundaryPart",
+    "Region",
+    "Section",
+    "read_outline_csv",
+    "section_area",
+    "section_mass",
+    "validate_outline",
+    "RUBBER",
+    "STEEL",
+    "Material",
+    "MeshSpec",
+    "SectionMesh",
+    "mesh_section",
+    "read_msh",
+    "contact_shapes",
+    "doublet_frequencies",
+    "mobility",
+    "wave_shapes",
+    "Profile",
+    "read_profile",
+    "read_prw",
+    "tread_on_wheel",
+    "solve_modal_basis",
+    "EXAMPLE_WHEEL",
+    "WheelDesign",
+    "build_wheel_section",
 ]

@@ -15,7 +15,13 @@ from .forms import harmonic_stiffness_forms, mass_form
 from .materials import Material, lame_parameters
 from .mesh import SectionMesh
 
-__all__ = ["HarmonicOperators", "assemble_operators", "harmonic_weight", "Boundary", "group_operators"]
+__all__ = [
+    "HarmonicOperators",
+    "assemble_operators",
+    "harmonic_weight",
+    "Boundary",
+    "group_operators",
+]
 
 Boundary = Literal["clamped", "free"]
 COMPONENTS = ("r", "theta", "z")
@@ -60,7 +66,7 @@ class HarmonicOperators:
     component_dofs: tuple[np.ndarray, np.ndarray, np.ndarray]
     fixed_dofs: np.ndarray
     boundary: str
-    regions: Mapping[str, tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix, sp.csr_matrix]] = field(default_factory=dict)
+    regions: Mapping[str, tuple[sp.csr_matrix, ...]] = field(default_factory=dict)
     """Each region's own (K0, K1, K2, M), for energies by region."""
 
     @cached_property
@@ -74,7 +80,10 @@ class HarmonicOperators:
         mesh = self.basis.mesh
         twin = Basis(MeshTri1(mesh.p, mesh.t), ElementTriP2())
         if not np.allclose(twin.doflocs, mesh.doflocs, atol=1e-12):
-            raise InputError("the mesh has curved (non-straight) quadratic edges; point evaluation needs straight edges.")
+            raise InputError(
+                "the mesh has curved (non-straight) quadratic edges; point evaluation needs "
+                "straight edges."
+            )
         return twin
 
     def stiffness(self, n: int) -> sp.csr_matrix:
@@ -112,7 +121,9 @@ def assemble_operators(
     """
     mesh = section_mesh.mesh
     if float(mesh.p[0].min()) <= 1e-9:
-        raise InputError("section touches the axis r = 0; axis conditions are not implemented: leave a bore.")
+        raise InputError(
+            "section touches the axis r = 0; axis conditions are not implemented: leave a bore."
+        )
     element = ElementVector(ElementTriP2(), 3)
     full = Basis(mesh, element, intorder=4)
     N = full.N
@@ -120,7 +131,9 @@ def assemble_operators(
     K1, K2, M = K0.copy(), K0.copy(), K0.copy()
     parts = {}
     for region, elements in section_mesh.regions.items():
-        parts[region] = _element_operators(mesh, element, materials[section_mesh.region_materials[region]], elements)
+        parts[region] = _element_operators(
+            mesh, element, materials[section_mesh.region_materials[region]], elements
+        )
         K0, K1, K2, M = (a + b for a, b in zip((K0, K1, K2, M), parts[region]))
     dofs = tuple(np.asarray(d) for d in full.split_indices())
     if boundary == "clamped":
@@ -135,13 +148,21 @@ def assemble_operators(
     else:
         raise InputError(f"boundary = '{boundary}' is not known; use 'clamped' or 'free'.")
     return HarmonicOperators(
-        basis=full, K0=K0.tocsr(), K1=K1.tocsr(), K2=K2.tocsr(), M=M.tocsr(),
-        component_dofs=dofs, fixed_dofs=fixed, boundary=boundary, regions=parts,
+        basis=full,
+        K0=K0.tocsr(),
+        K1=K1.tocsr(),
+        K2=K2.tocsr(),
+        M=M.tocsr(),
+        component_dofs=dofs,
+        fixed_dofs=fixed,
+        boundary=boundary,
+        regions=parts,
     )
 
 
-def group_operators(section_mesh: SectionMesh, materials: Mapping[str, Material],
-                    groups: Mapping[str, np.ndarray]) -> dict[str, tuple[sp.csr_matrix, ...]]:
+def group_operators(
+    section_mesh: SectionMesh, materials: Mapping[str, Material], groups: Mapping[str, np.ndarray]
+) -> dict[str, tuple[sp.csr_matrix, ...]]:
     """(K0, K1, K2, M) of each group of elements (name -> element indices), each element with its
     region's material; same DOF numbering as :func:`assemble_operators`."""
     mesh = section_mesh.mesh
@@ -153,17 +174,28 @@ def group_operators(section_mesh: SectionMesh, materials: Mapping[str, Material]
             chosen = np.intersect1d(in_region, elements)
             if not len(chosen):
                 continue
-            mats = _element_operators(mesh, element, materials[section_mesh.region_materials[region]], chosen)
+            mats = _element_operators(
+                mesh, element, materials[section_mesh.region_materials[region]], chosen
+            )
             total = mats if total is None else tuple(a + b for a, b in zip(total, mats))
         if total is not None:
             out[name] = total
     return out
 
 
-def _element_operators(mesh, element, material: Material, elements: np.ndarray) -> tuple[sp.csr_matrix, ...]:
+def _element_operators(
+    mesh, element, material: Material, elements: np.ndarray
+) -> tuple[sp.csr_matrix, ...]:
     """(K0, K1, K2, M) of the ``elements`` of one material, on the whole mesh's DOF numbering."""
     lam, mu = lame_parameters(material)
     basis = Basis(mesh, element, intorder=4, elements=elements)
     k0, k1, k2 = harmonic_stiffness_forms(lam, mu)
-    return tuple(m.tocsr() for m in (k0.assemble(basis), k1.assemble(basis), k2.assemble(basis),
-                                     mass_form(material.rho).assemble(basis)))
+    return tuple(
+        m.tocsr()
+        for m in (
+            k0.assemble(basis),
+            k1.assemble(basis),
+            k2.assemble(basis),
+            mass_form(material.rho).assemble(basis),
+        )
+    )

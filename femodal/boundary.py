@@ -19,7 +19,14 @@ from .basis import ModalBasis
 from .contact import DEFAULT_FIT_RADIUS_M, fit_rows
 from .errors import InputError
 
-__all__ = ["BoundaryPoint", "locate_on_boundary", "boundary_edges", "boundary_psi", "ON_BOUNDARY_M", "CHORD_SHARE"]
+__all__ = [
+    "BoundaryPoint",
+    "locate_on_boundary",
+    "boundary_edges",
+    "boundary_psi",
+    "ON_BOUNDARY_M",
+    "CHORD_SHARE",
+]
 
 ON_BOUNDARY_M = 1e-6
 """A point farther than this (1 um) from every boundary edge is not on the meshed boundary."""
@@ -28,11 +35,13 @@ CHORD_SHARE = 0.25
 sagitta h^2 / 8R = h theta / 8 of an edge of length h turning by theta = h / R to its neighbours:
 allowed up to this share of h theta (twice the sagitta)."""
 
-_EDGES = ((0, 1, 3), (1, 2, 4), (0, 2, 5))  # scikit-fem P2 triangles: vertices 0, 1, 2; midsides 3, 4, 5
+# scikit-fem P2 triangles: vertices 0, 1, 2; midsides 3, 4, 5
+_EDGES = ((0, 1, 3), (1, 2, 4), (0, 2, 5))
 
 
 def boundary_edges(triangles: np.ndarray) -> np.ndarray:
-    """Boundary edges (a, b, midside) of a P2 triangle mesh (edges used by one triangle), shape (n, 3)."""
+    """Boundary edges (a, b, midside) of a P2 triangle mesh (edges used by one triangle), shape (n,
+    3)."""
     edges = np.vstack([triangles[:, list(e)] for e in _EDGES])
     key = np.sort(edges[:, :2], axis=1)
     _, first, count = np.unique(key, axis=0, return_index=True, return_counts=True)
@@ -63,8 +72,9 @@ class BoundaryPoint:
     distance_m: float
 
 
-def locate_on_boundary(basis: ModalBasis, point_rz, tolerance_m: float = ON_BOUNDARY_M,
-                       chord_share: float = 0.0) -> BoundaryPoint:
+def locate_on_boundary(
+    basis: ModalBasis, point_rz, tolerance_m: float = ON_BOUNDARY_M, chord_share: float = 0.0
+) -> BoundaryPoint:
     """The boundary edge nearest to ``point_rz`` = (r, z) in metres; an InputError when it is
     farther than ``tolerance_m`` and than ``chord_share`` times the edge's length times its turning
     angle to the neighbouring edges (a point of the curved profile the mesh was made from:
@@ -76,20 +86,35 @@ def locate_on_boundary(basis: ModalBasis, point_rz, tolerance_m: float = ON_BOUN
     t = np.clip(np.einsum("ij,ij->i", p - a, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)
     dist = np.hypot(*(a + t[:, None] * d - p).T)
     k = int(np.argmin(dist))
-    if dist[k] > max(tolerance_m, chord_share * float(np.hypot(*d[k])) * _turning(edges, basis.nodes, k)):
-        raise InputError(f"point (r, z) = ({p[0]:.6f}, {p[1]:.6f}) m is {1e6 * dist[k]:.1f} um from the meshed boundary "
-                         f"(tolerance {1e6 * tolerance_m:g} um): is the contact profile the one the wheel was meshed with?")
-    return BoundaryPoint(edge=tuple(int(v) for v in edges[k]), t=float(t[k]), distance_m=float(dist[k]))
+    if dist[k] > max(
+        tolerance_m, chord_share * float(np.hypot(*d[k])) * _turning(edges, basis.nodes, k)
+    ):
+        raise InputError(
+            f"point (r, z) = ({p[0]:.6f}, {p[1]:.6f}) m is {1e6 * dist[k]:.1f} um from the meshed "
+            f"boundary "
+            f"(tolerance {1e6 * tolerance_m:g} um): is the contact profile the one "
+            f"the wheel was meshed with?"
+        )
+    return BoundaryPoint(
+        edge=tuple(int(v) for v in edges[k]), t=float(t[k]), distance_m=float(dist[k])
+    )
 
 
-def boundary_psi(basis: ModalBasis, point_rz, fit_radius_m: float = DEFAULT_FIT_RADIUS_M,
-                 tolerance_m: float = ON_BOUNDARY_M, chord_share: float = 0.0) -> np.ndarray:
+def boundary_psi(
+    basis: ModalBasis,
+    point_rz,
+    fit_radius_m: float = DEFAULT_FIT_RADIUS_M,
+    tolerance_m: float = ON_BOUNDARY_M,
+    chord_share: float = 0.0,
+) -> np.ndarray:
     """Cylindrical 6-DOF shapes (u_r, u_theta, u_z, beta_r, beta_theta, beta_z) of every mode at a
     boundary point (projected on its edge), shape (n_modes, 6), as ``basis.contact_psi`` is at the
     contact node; tolerances as in :func:`locate_on_boundary`."""
     if basis.rotation_method != "fit":
-        raise InputError(f"the basis's contact rotations use '{basis.rotation_method}'; boundary points use the "
-                         f"rigid-section fit: solve the basis with rotation_method = 'fit'.")
+        raise InputError(
+            f"the basis's contact rotations use '{basis.rotation_method}'; boundary points use the "
+            f"rigid-section fit: solve the basis with rotation_method = 'fit'."
+        )
     where = locate_on_boundary(basis, point_rz, tolerance_m, chord_share)
     a, b, m = where.edge
     t = where.t

@@ -17,6 +17,7 @@ from scipy.spatial import cKDTree
 
 from .basis import ModalBasis
 from .labels import ModeLabel
+from .ladder import unique_labels
 from .tracking import assign, mac_matrix
 
 __all__ = ["ModePairing", "common_points", "interpolate_shapes", "pair_bases", "inherit_labels"]
@@ -38,6 +39,7 @@ class ModePairing:
 
     @property
     def df_percent(self) -> float:
+        """Frequency change of B against A, percent."""
         return 100.0 * (self.f_b_hz / self.f_a_hz - 1.0)
 
 
@@ -49,7 +51,9 @@ def _locate(basis: ModalBasis, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
     _, candidates = tree.query(points, k=min(12, len(corners)))
     element = np.full(len(points), -1)
     weights = np.zeros((len(points), 3))
-    for p, (point, cand) in enumerate(zip(np.asarray(points, dtype=float), np.atleast_2d(candidates))):
+    for p, (point, cand) in enumerate(
+        zip(np.asarray(points, dtype=float), np.atleast_2d(candidates))
+    ):
         for e in np.atleast_1d(cand):
             a, b, c = xy[e]
             lam = np.linalg.solve(np.column_stack([b - a, c - a]), point - a)
@@ -71,8 +75,11 @@ def interpolate_shapes(basis: ModalBasis, points: np.ndarray) -> np.ndarray:
     return out
 
 
-def common_points(a: ModalBasis, b: ModalBasis, below_radius_m: float | None = None, max_points: int = 300) -> np.ndarray:
-    """Vertex nodes of A inside B's section (below ``below_radius_m`` when given), at most ``max_points``."""
+def common_points(
+    a: ModalBasis, b: ModalBasis, below_radius_m: float | None = None, max_points: int = 300
+) -> np.ndarray:
+    """Vertex nodes of A inside B's section (below ``below_radius_m`` when given), at most
+    ``max_points``."""
     pts = a.nodes[np.unique(a.triangles[:, :3])]
     if below_radius_m is not None:
         pts = pts[pts[:, 0] < below_radius_m]
@@ -87,8 +94,14 @@ def _flat(shapes: np.ndarray) -> np.ndarray:
     return shapes.transpose(1, 2, 0).reshape(-1, shapes.shape[0])
 
 
-def pair_bases(a: ModalBasis, b: ModalBasis, *, points: np.ndarray | None = None, points_b: np.ndarray | None = None,
-               min_mac: float = 0.5) -> list[ModePairing]:
+def pair_bases(
+    a: ModalBasis,
+    b: ModalBasis,
+    *,
+    points: np.ndarray | None = None,
+    points_b: np.ndarray | None = None,
+    min_mac: float = 0.5,
+) -> list[ModePairing]:
     """Pairs of the modes of A and B (module docstring). ``points`` are A's material points
     (default :func:`common_points`); ``points_b`` the same material points in B (a scaled section),
     default the same coordinates."""
@@ -104,16 +117,24 @@ def pair_bases(a: ModalBasis, b: ModalBasis, *, points: np.ndarray | None = None
         for i, j in assign(sub - df):
             if sub[i, j] >= min_mac:
                 ia, ib = int(rows[i]), int(cols[j])
-                out.append(ModePairing(ia, ib, a.label[ia], b.label[ib], int(n), float(a.f_hz[ia]), float(b.f_hz[ib]),
-                                       float(sub[i, j])))
+                out.append(
+                    ModePairing(
+                        ia,
+                        ib,
+                        a.label[ia],
+                        b.label[ib],
+                        int(n),
+                        float(a.f_hz[ia]),
+                        float(b.f_hz[ib]),
+                        float(sub[i, j]),
+                    )
+                )
     return sorted(out, key=lambda p: p.f_a_hz)
 
 
 def inherit_labels(b: ModalBasis, pairs: list[ModePairing]) -> ModalBasis:
     """Basis B with A's labels on its paired modes; unpaired modes keep their own, with a ``#k``
     suffix where a label would repeat."""
-    from .classify import unique_labels
-
     label = list(b.label)
     for p in pairs:
         label[p.index_b] = ModeLabel.parse(p.label_a).base()

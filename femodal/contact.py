@@ -3,7 +3,8 @@
 Amplitude vectors ``psi`` are S-family amplitudes in cylindrical order
 (u_r, u_theta, u_z, beta_r, beta_theta, beta_z): type I entries (u_r, u_z, beta_theta)
 multiply cos(n theta), type II entries (u_theta, beta_r, beta_z) multiply sin(n theta)
-(docs/theory/harmonic-fe.md#formulation). :func:`cylindrical_to_contact` maps them to the contact indices
+(docs/theory/harmonic-fe.md#formulation). :func:`cylindrical_to_contact` maps them to the contact
+indices
 1..6 of docs/theory/conventions.md#directions, and :func:`contact_transform` moves them to an offset
 point and rotates them to a contact angle (docs/theory/mobility.md#contact-point).
 """
@@ -15,9 +16,9 @@ from typing import Literal
 import numpy as np
 from skfem import CellBasis
 
-from .frames import axial_rotation
 from .assemble import HarmonicOperators
 from .errors import InputError
+from .frames import axial_rotation
 
 __all__ = [
     "observation_operator",
@@ -38,9 +39,13 @@ DEFAULT_FIT_RADIUS_M = 0.02
 MIN_FIT_NODES = 12
 
 
-def fit_rows(nodes: np.ndarray, point: np.ndarray, radius_m: float) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
-    """The nodes of the rigid-section fit round ``point`` (r, z), and the least-squares rows (pseudo-
-    inverses) giving (t_r, t_z, beta_theta) from (U_r, U_z) and (t_theta, beta_r, beta_z) from U_theta."""
+def fit_rows(
+    nodes: np.ndarray, point: np.ndarray, radius_m: float
+) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
+    """The nodes of the rigid-section fit round ``point`` (r, z), and the least-squares rows
+    (pseudo-
+    inverses) giving (t_r, t_z, beta_theta) from (U_r, U_z) and (t_theta, beta_r, beta_z) from
+    U_theta."""
     offsets = nodes - np.asarray(point, dtype=float)
     distance = np.hypot(offsets[:, 0], offsets[:, 1])
     near = np.nonzero(distance <= radius_m)[0]
@@ -70,9 +75,9 @@ def _curl_rows(ops: HarmonicOperators, point: np.ndarray, n: int) -> np.ndarray:
     for j in range(local.element_dofs.shape[0]):
         phi = local.basis[j][0]
         value, (d_r, d_z) = np.asarray(phi)[0, 0], phi.grad[:, 0, 0]
-        rows[0, ut[j]] += -0.5 * d_z          # beta_r = -(U_t,z + n U_z / r) / 2
+        rows[0, ut[j]] += -0.5 * d_z  # beta_r = -(U_t,z + n U_z / r) / 2
         rows[0, uz[j]] += -0.5 * n * value / r
-        rows[1, ur[j]] += 0.5 * d_z           # beta_t = (U_r,z - U_z,r) / 2
+        rows[1, ur[j]] += 0.5 * d_z  # beta_t = (U_r,z - U_z,r) / 2
         rows[1, uz[j]] += -0.5 * d_r
         rows[2, ut[j]] += 0.5 * (d_r + value / r)  # beta_z = (U_t,r + U_t / r + n U_r / r) / 2
         rows[2, ur[j]] += 0.5 * n * value / r
@@ -115,7 +120,8 @@ def cylindrical_to_contact(side: Side = "right") -> np.ndarray:
     """Matrix (6, 6) from cylindrical (u_r, u_t, u_z, b_r, b_t, b_z) to contact indices 1..6.
 
     Right wheel: u1 = u_t, u2 = u_z, u3 = u_r, b4 = b_t, b5 = b_z, b6 = b_r; the left wheel
-    flips the signs of u1, u2, b4, b5 (docs/theory/conventions.md#directions, e_z towards the field side).
+    flips the signs of u1, u2, b4, b5 (docs/theory/conventions.md#directions, e_z towards the field
+    side).
     """
     if side not in ("right", "left"):
         raise InputError(f"side = '{side}' is not known; use 'right' or 'left'.")

@@ -52,7 +52,10 @@ def _subproblems(ops: HarmonicOperators, n: int) -> list[tuple[str, np.ndarray]]
         return [("all", free)]
     ur, ut, uz = ops.component_dofs
     in_plane = np.union1d(ur, uz)
-    return [("axial-radial", np.intersect1d(free, in_plane)), ("torsional", np.intersect1d(free, ut))]
+    return [
+        ("axial-radial", np.intersect1d(free, in_plane)),
+        ("torsional", np.intersect1d(free, ut)),
+    ]
 
 
 def _sign_fix(vectors: np.ndarray) -> np.ndarray:
@@ -70,9 +73,13 @@ def _eigs_below(K, M, omega_max: float, shift: float, k0: int):
     op = sla.LinearOperator(K.shape, matvec=lu.solve, dtype=float)
     while True:
         try:
-            vals, vecs = sla.eigsh(K, k=k, M=M, sigma=shift, which="LM", OPinv=op, tol=1e-10, v0=np.ones(ndof))
+            vals, vecs = sla.eigsh(
+                K, k=k, M=M, sigma=shift, which="LM", OPinv=op, tol=1e-10, v0=np.ones(ndof)
+            )
         except sla.ArpackNoConvergence as exc:
-            raise ConvergenceError(f"ARPACK did not converge for {k} modes; lower f_max_hz or coarsen the mesh.") from exc
+            raise ConvergenceError(
+                f"ARPACK did not converge for {k} modes; lower f_max_hz or coarsen the mesh."
+            ) from exc
         order = np.argsort(vals)
         vals, vecs = vals[order], vecs[:, order]
         if vals[-1] > omega_max**2 or k >= ndof - 2:
@@ -81,7 +88,9 @@ def _eigs_below(K, M, omega_max: float, shift: float, k0: int):
         k = min(2 * k, ndof - 2)
 
 
-def solve_harmonic(ops: HarmonicOperators, n: int, f_max_hz: float, k_start: int = 24) -> list[HarmonicModes]:
+def solve_harmonic(
+    ops: HarmonicOperators, n: int, f_max_hz: float, k_start: int = 24
+) -> list[HarmonicModes]:
     """All modes of harmonic ``n`` below ``f_max_hz``.
 
     Parameters

@@ -4,7 +4,16 @@ Every message names the offending field, the value and the fix. The CLI turns a
 :class:`FemodalError` into a one-line message on stderr and exit code 2.
 """
 
-__all__ = ["FemodalError", "InputError", "MeshError", "ConvergenceError", "FileFormatError"]
+import math
+
+__all__ = [
+    "FemodalError",
+    "InputError",
+    "MeshError",
+    "ConvergenceError",
+    "FileFormatError",
+    "require_number",
+]
 
 
 class FemodalError(Exception):
@@ -25,3 +34,23 @@ class ConvergenceError(FemodalError, RuntimeError):
 
 class FileFormatError(FemodalError, ValueError):
     """A file does not follow the format it claims to have."""
+
+
+def require_number(value, name: str) -> float:
+    """``value`` as a float, or an :class:`InputError` naming the field.
+
+    Parameters
+    ----------
+    value : object
+        A value read from a job file or given to a constructor.
+    name : str
+        The field's name in the message, e.g. ``"[pad] thickness_m"``.
+
+    Returns
+    -------
+    float
+        The finite number (booleans are refused); its unit is the field's, SI.
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise InputError(f"{name} = {value!r} must be a number (SI units).")
+    return float(value)

@@ -7,6 +7,8 @@ import tempfile
 from pathlib import Path
 from typing import Callable
 
+from .errors import FileFormatError
+
 __all__ = ["atomic_write", "default_permissions", "open_hdf5", "schema_version", "hdf5_strings"]
 
 
@@ -37,10 +39,9 @@ def atomic_write(path: str | Path, write: Callable[[str], None]) -> None:
 
 
 def open_hdf5(path: str | Path, what: str):
-    """``h5py.File(path, "r")``, or a :class:`~femodal.errors.FileFormatError` naming ``what`` and the path."""
-    import h5py
-
-    from .errors import FileFormatError
+    """``h5py.File(path, "r")``, or a :class:`~femodal.errors.FileFormatError` naming ``what`` and
+    the path."""
+    import h5py  # lazy: h5py loads only when this runs (start-up time)
 
     try:
         return h5py.File(path, "r")
@@ -52,12 +53,12 @@ def schema_version(h, path: str | Path, what: str, current: int, command: str) -
     """The ``schema_version`` attribute of an open file, which must be 1 or ``current``; otherwise
     a :class:`~femodal.errors.FileFormatError` naming ``what``, the path and the command that
     writes it again."""
-    from .errors import FileFormatError
-
     version = int(h.attrs.get("schema_version", -1))
     if version not in (1, current):
-        raise FileFormatError(f"{what} '{path}': schema_version {version}, this femodal reads 1 and "
-                              f"{current}; write it again with {command}.")
+        raise FileFormatError(
+            f"{what} '{path}': schema_version {version}, this femodal reads 1 and "
+            f"{current}; write it again with {command}."
+        )
     return version
 
 

@@ -12,8 +12,14 @@ from __future__ import annotations
 from skfem import BilinearForm
 
 __all__ = [
-    "strain_b0", "strain_b1", "harmonic_stiffness_forms", "mass_form", "waveguide_strain_b0", "waveguide_strain_b1",
-    "waveguide_stiffness_forms", "plane_mass_form",
+    "strain_b0",
+    "strain_b1",
+    "harmonic_stiffness_forms",
+    "mass_form",
+    "waveguide_strain_b0",
+    "waveguide_strain_b1",
+    "waveguide_stiffness_forms",
+    "plane_mass_form",
 ]
 
 
@@ -37,7 +43,9 @@ def _energy(a, b, lam, mu):
     return lam * (a[0] + a[1] + a[2]) * (b[0] + b[1] + b[2]) + normal + shear
 
 
-def harmonic_stiffness_forms(lam: float, mu: float) -> tuple[BilinearForm, BilinearForm, BilinearForm]:
+def harmonic_stiffness_forms(
+    lam: float, mu: float
+) -> tuple[BilinearForm, BilinearForm, BilinearForm]:
     """Forms of K0, K1 and K2 (per radian) for Lamé parameters ``lam``, ``mu`` in Pa."""
 
     @BilinearForm
@@ -48,7 +56,9 @@ def harmonic_stiffness_forms(lam: float, mu: float) -> tuple[BilinearForm, Bilin
     @BilinearForm
     def k1(u, v, w):
         r = w.x[0]
-        cross = _energy(strain_b0(u, r), strain_b1(v, r), lam, mu) + _energy(strain_b1(u, r), strain_b0(v, r), lam, mu)
+        cross = _energy(strain_b0(u, r), strain_b1(v, r), lam, mu) + _energy(
+            strain_b1(u, r), strain_b0(v, r), lam, mu
+        )
         return cross * r
 
     @BilinearForm
@@ -72,7 +82,8 @@ def mass_form(rho: float) -> BilinearForm:
 def waveguide_strain_b0(u):
     """The kappa-independent part of the waveguide strain (e_xx, e_yy, e_zz, g_yz, g_xy, g_xz).
 
-    Unknowns (U~_x, U_y, U_z) with U~_x = i U_x (docs/theory/rail-waveguide.md#formulation, real symmetric form),
+    Unknowns (U~_x, U_y, U_z) with U~_x = i U_x (docs/theory/rail-waveguide.md#formulation, real
+    symmetric form),
     on the (y, z) section; waves exp(i(w t - kappa x)).
     """
     (ux_y, ux_z), (uy_y, uy_z), (uz_y, uz_z) = u.grad
@@ -85,7 +96,9 @@ def waveguide_strain_b1(u):
     return (-ux, 0.0, 0.0, 0.0, uy, uz)
 
 
-def waveguide_stiffness_forms(lam: float, mu: float) -> tuple[BilinearForm, BilinearForm, BilinearForm]:
+def waveguide_stiffness_forms(
+    lam: float, mu: float
+) -> tuple[BilinearForm, BilinearForm, BilinearForm]:
     """Forms of K0, K1 and K2 per unit length of a prismatic waveguide; Lamé parameters in Pa.
 
     A loss factor eta scales the assembled matrices by (1 + i eta) (:mod:`femodal.rail`).
@@ -98,7 +111,8 @@ def waveguide_stiffness_forms(lam: float, mu: float) -> tuple[BilinearForm, Bili
     @BilinearForm
     def k1(u, v, w):
         return _energy(waveguide_strain_b0(u), waveguide_strain_b1(v), lam, mu) + _energy(
-            waveguide_strain_b1(u), waveguide_strain_b0(v), lam, mu)
+            waveguide_strain_b1(u), waveguide_strain_b0(v), lam, mu
+        )
 
     @BilinearForm
     def k2(u, v, w):

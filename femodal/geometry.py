@@ -53,7 +53,7 @@ class Region:
         Closed outline, shape (n_points, 2), columns (r, z) in metres; the first point
         is not repeated at the end.
     material
-        Key into :attr:`Section.materials`.
+        Key into :attr:`Section.materials` (SI material constants: Pa, kg/m^3).
     """
 
     name: str
@@ -63,7 +63,15 @@ class Region:
 
 @dataclass(frozen=True, kw_only=True)
 class BoundaryPart:
-    """A named chain of outer-boundary points, shape (n_points, 2), (r, z) in metres."""
+    """A named chain of outer-boundary points of a section.
+
+    Attributes
+    ----------
+    name : str
+        Part name (``tread``, ``flange``, ``hub_bore``, ...): a tag of the mesh's facets.
+    points : ndarray
+        Shape (n_points, 2), (r, z) in metres, along the outline.
+    """
 
     name: str
     points: np.ndarray
@@ -134,14 +142,18 @@ def validate_outline(points, where: str = "outline", half_plane: bool = True) ->
     Returns
     -------
     numpy.ndarray
-        Shape (n, 2), counter-clockwise in the (r, z) plane, first point not repeated.
+        Shape (n, 2), m, counter-clockwise in the (r, z) plane, first point not repeated.
     """
     try:
         pts = np.asarray(points, dtype=float)
     except (TypeError, ValueError) as exc:
-        raise InputError(f"{where}: points must be numbers, a list of [r, z] pairs in metres.") from exc
+        raise InputError(
+            f"{where}: points must be numbers, a list of [r, z] pairs in metres."
+        ) from exc
     if pts.ndim != 2 or pts.shape[1] != 2:
-        raise InputError(f"{where}: expected a list of [r, z] pairs (shape (n, 2)), got shape {pts.shape}.")
+        raise InputError(
+            f"{where}: expected a list of [r, z] pairs (shape (n, 2)), got shape {pts.shape}."
+        )
     if not np.all(np.isfinite(pts)):
         raise InputError(f"{where}: contains non-finite coordinates (NaN or inf).")
     size = float(np.abs(pts).max()) if pts.size else 0.0
@@ -153,7 +165,8 @@ def validate_outline(points, where: str = "outline", half_plane: bool = True) ->
     if half_plane and np.any(pts[:, 0] < 0):
         i = int(np.argmin(pts[:, 0]))
         raise InputError(
-            f"{where}: point {i} has r = {pts[i, 0]:g} m < 0; the section lies in the half-plane r >= 0 "
+            f"{where}: point {i} has r = {pts[i, 0]:g} m < 0; the section lies in the half-plane r "
+            f">= 0 "
             f"(first column is the radius)."
         )
     keep = np.ones(len(pts), dtype=bool)
@@ -166,21 +179,29 @@ def validate_outline(points, where: str = "outline", half_plane: bool = True) ->
         raise InputError(f"{where}: needs at least 3 distinct points, got {len(pts)}.")
     segment = np.linalg.norm(np.diff(pts, axis=0), axis=1)
     gap = float(np.linalg.norm(pts[-1] - pts[0]))
-    if not explicitly_closed and gap > 5 * float(np.median(segment)) and gap > 1e-3 * float(np.ptp(pts, axis=0).max()):
+    if (
+        not explicitly_closed
+        and gap > 5 * float(np.median(segment))
+        and gap > 1e-3 * float(np.ptp(pts, axis=0).max())
+    ):
         raise InputError(
-            f"{where}: the outline is open: its last point {pts[-1].tolist()} is {gap:.4g} m from its "
-            f"first point {pts[0].tolist()}; give a closed outline (repeat the first point at the end)."
+            f"{where}: the outline is open: its last point {pts[-1].tolist()} is {gap:.4g} m from "
+            f"its "
+            f"first point {pts[0].tolist()}; give a closed outline (repeat the first point at the "
+            f"end)."
         )
     poly = Polygon(pts)
     if not poly.is_valid:
         raise InputError(
-            f"{where}: the outline is self-intersecting or otherwise invalid ({explain_validity(poly)}); "
+            f"{where}: the outline is self-intersecting or otherwise invalid "
+            f"({explain_validity(poly)}); "
             f"fix the point order so that edges do not cross."
         )
     perimeter = poly.length
     if poly.area <= 1e-6 * perimeter**2:
         raise InputError(
-            f"{where}: degenerate region (area {poly.area:.3g} m^2 for a perimeter of {perimeter:.3g} m); "
+            f"{where}: degenerate region (area {poly.area:.3g} m^2 for a perimeter of "
+            f"{perimeter:.3g} m); "
             f"the outline must enclose a finite area."
         )
     if not shapely.is_ccw(poly.exterior):
@@ -197,7 +218,8 @@ def validate_section(section: Section) -> Section:
         raise InputError(f"section: region names must be unique, got {names}.")
     polys = []
     for region in section.regions:
-        closed = np.vstack([region.outline, region.outline[:1]])  # stored outlines are closed implicitly
+        # stored outlines are closed implicitly
+        closed = np.vstack([region.outline, region.outline[:1]])
         validate_outline(closed, where=f"region '{region.name}'", half_plane=section.axisymmetric)
         if region.material not in section.materials:
             raise InputError(
@@ -206,7 +228,9 @@ def validate_section(section: Section) -> Section:
             )
         polys.append(outline_polygon(region.outline))
     for key, material in section.materials.items():
-        validate_material(material, where=f"material '{key}'", massless_allowed=not section.axisymmetric)
+        validate_material(
+            material, where=f"material '{key}'", massless_allowed=not section.axisymmetric
+        )
     for i in range(len(polys)):
         for j in range(i + 1, len(polys)):
             overlap = polys[i].intersection(polys[j]).area
@@ -217,12 +241,15 @@ def validate_section(section: Section) -> Section:
                 )
     union = shapely.union_all([p.buffer(1e-9) for p in polys])
     if union.geom_type != "Polygon":
-        raise InputError(f"section: regions {names} do not form one connected body; make them share boundaries.")
+        raise InputError(
+            f"section: regions {names} do not form one connected body; make them share boundaries."
+        )
     if section.contact_point is not None:
         distance = union.exterior.distance(Point(section.contact_point))
         if distance > 1e-6:
             raise InputError(
-                f"section: contact point {tuple(section.contact_point)} is {distance:.3g} m from the outer "
+                f"section: contact point {tuple(section.contact_point)} is {distance:.3g} m from "
+                f"the outer "
                 f"boundary; put it on the tread."
             )
     return section
@@ -252,9 +279,21 @@ def hub_bore_part(regions: Sequence[Region], tol_m: float = 1e-9) -> BoundaryPar
 
 
 def read_outline_csv(path: str | Path, half_plane: bool = True) -> np.ndarray:
-    """Read an outline from a CSV file with two coordinate columns in metres (a header line is allowed).
+    """Read an outline from a CSV file with two coordinate columns in metres.
 
-    Columns are (r, z) for ``half_plane`` sections, (y, z) otherwise.
+    A header line is allowed; columns are (r, z) for ``half_plane`` sections, (y, z) otherwise.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+    half_plane : bool
+        True for a section of a solid of revolution (r >= 0), False for a prismatic section.
+
+    Returns
+    -------
+    ndarray
+        The checked outline (:func:`validate_outline`), shape (n, 2), m.
     """
     path = Path(path)
     try:
@@ -270,18 +309,42 @@ def read_outline_csv(path: str | Path, half_plane: bool = True) -> np.ndarray:
             rows.append([float(c) for c in cells[:2]])
         except ValueError:
             if rows:
-                raise InputError(f"outline file '{path}', line {number}: '{line}' is not two numbers r, z.") from None
+                raise InputError(
+                    f"outline file '{path}', line {number}: '{line}' is not two numbers r, z."
+                ) from None
             continue  # header
     return validate_outline(rows, where=f"outline file '{path}'", half_plane=half_plane)
 
 
 def section_area(section: Section) -> float:
-    """Cross-section area in m^2."""
+    """Cross-section area of a section.
+
+    Parameters
+    ----------
+    section : Section
+        The section, lengths in m.
+
+    Returns
+    -------
+    float
+        The area of all regions, m^2.
+    """
     return float(sum(outline_polygon(r.outline).area for r in section.regions))
 
 
 def section_mass(section: Section) -> float:
-    """Mass of the solid of revolution, rho * 2 pi * integral of r dA, in kg (Pappus)."""
+    """Mass of the solid of revolution of a section (Pappus): rho 2 pi times the integral of r dA.
+
+    Parameters
+    ----------
+    section : Section
+        The section, lengths in m, densities in kg/m^3.
+
+    Returns
+    -------
+    float
+        The mass, kg.
+    """
     total = 0.0
     for region in section.regions:
         poly = outline_polygon(region.outline)
@@ -298,7 +361,9 @@ def segment_part_names(section: Section, a: np.ndarray, b: np.ndarray, tol: floa
         line = LineString(part.points)
         d = np.maximum(
             shapely.distance(shapely.points(mids), line),
-            np.maximum(shapely.distance(shapely.points(a), line), shapely.distance(shapely.points(b), line)),
+            np.maximum(
+                shapely.distance(shapely.points(a), line), shapely.distance(shapely.points(b), line)
+            ),
         )
         hit = (d < tol) & (d < best)
         names[hit] = part.name
@@ -314,21 +379,29 @@ def rectangle_section(
     The inner edge r = ``r_inner_m`` is the part ``hub_bore`` (clamped by default), the
     outer edge is ``tread`` and the contact point is its middle.
     """
-    outline = np.array([[r_inner_m, z_min_m], [r_outer_m, z_min_m], [r_outer_m, z_max_m], [r_inner_m, z_max_m]])
+    outline = np.array(
+        [[r_inner_m, z_min_m], [r_outer_m, z_min_m], [r_outer_m, z_max_m], [r_inner_m, z_max_m]]
+    )
     outline = validate_outline(np.vstack([outline, outline[:1]]), where="rectangle")
     parts = (
-        BoundaryPart(name="hub_bore", points=np.array([[r_inner_m, z_min_m], [r_inner_m, z_max_m]])),
+        BoundaryPart(
+            name="hub_bore", points=np.array([[r_inner_m, z_min_m], [r_inner_m, z_max_m]])
+        ),
         BoundaryPart(name="tread", points=np.array([[r_outer_m, z_min_m], [r_outer_m, z_max_m]])),
     )
     section = Section(
         regions=(Region(name="section", outline=outline, material=material.name),),
-        materials={material.name: material}, parts=parts,
-        contact_point=(float(r_outer_m), 0.5 * (z_min_m + z_max_m)), refine_parts=(),
+        materials={material.name: material},
+        parts=parts,
+        contact_point=(float(r_outer_m), 0.5 * (z_min_m + z_max_m)),
+        refine_parts=(),
     )
     return validate_section(section)
 
 
-def simplify_outline(outline: np.ndarray, tolerance_m: float, keep: np.ndarray | None = None) -> np.ndarray:
+def simplify_outline(
+    outline: np.ndarray, tolerance_m: float, keep: np.ndarray | None = None
+) -> np.ndarray:
     """Drop outline points that lie within ``tolerance_m`` (m) of the simplified outline.
 
     ``keep`` (shape (k, 2)) are points of the original outline that must remain vertices
@@ -352,5 +425,7 @@ def scale_section(section: Section, factor: float) -> Section:
         raise InputError(f"scale factor {factor} must be positive.")
     regions = tuple(replace(r, outline=np.asarray(r.outline) * factor) for r in section.regions)
     parts = tuple(replace(p, points=np.asarray(p.points) * factor) for p in section.parts)
-    contact = None if section.contact_point is None else tuple(factor * v for v in section.contact_point)
+    contact = (
+        None if section.contact_point is None else tuple(factor * v for v in section.contact_point)
+    )
     return replace(section, regions=regions, parts=parts, contact_point=contact)

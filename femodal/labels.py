@@ -82,7 +82,9 @@ class ModeLabel:
             return cls(n=0, family="rigid", repeat=int(text[6:]) if "#" in text else 1)
         match = _PATTERN.match(text)
         if not match:
-            raise InputError(f"'{text}' is not a mode label like '(2,0)', '(3,r)', '(4,c)' or '(1,layer)'.")
+            raise InputError(
+                f"'{text}' is not a mode label like '(2,0)', '(3,r)', '(4,c)' or '(1,layer)'."
+            )
         n, code, repeat = match.groups()
         if code.isdigit():
             return cls(n=int(n), family="axial", m=int(code), repeat=int(repeat or 1))

@@ -35,10 +35,13 @@ STEEL = Material(name="steel", E=2.1e11, nu=0.3, rho=7850.0)
 """Wheel steel, the values of docs/theory/data.md#wheels-and-tracks."""
 
 RUBBER = Material(name="rubber", E=36e6, nu=0.475, rho=1200.0)
-"""Equivalent rubber ring of a resilient tram wheel (Castellini et al., docs/theory/data.md#wheels-and-tracks)."""
+"""Equivalent rubber ring of a resilient tram wheel (Castellini et al.,
+docs/theory/data.md#wheels-and-tracks)."""
 
 
-def validate_material(material: Material, where: str = "material", massless_allowed: bool = False) -> Material:
+def validate_material(
+    material: Material, where: str = "material", massless_allowed: bool = False
+) -> Material:
     """Check a material's values and units; return it unchanged or raise :class:`InputError`.
 
     ``massless_allowed`` admits rho = 0 (a massless resilient pad of a rail model).

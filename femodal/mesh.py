@@ -35,16 +35,16 @@ INTERFACE_PART = "interface"
 
 @dataclass(frozen=True, kw_only=True)
 class MeshSpec:
-    """Mesh sizes in metres.
+    """Mesh sizes of a section, m.
 
     Attributes
     ----------
     size_m
-        Global element size.
+        Global element size, m.
     tread_size_m
-        Element size on the refined parts (tread and flange).
+        Element size on the refined parts (tread and flange), m.
     tread_band_m
-        Distance from the refined parts over which the size grows to ``size_m``.
+        Distance from the refined parts over which the size grows to ``size_m``, m.
     """
 
     size_m: float = 0.012
@@ -67,12 +67,18 @@ class MeshSpec:
         for key in ("size_m", "tread_size_m", "tread_band_m"):
             value = getattr(self, key)
             if not (0 < value < 1):
-                raise InputError(f"[{where}] {key} = {value!r} must be a positive length in metres, below 1 m.")
+                raise InputError(
+                    f"[{where}] {key} = {value!r} must be a positive length in metres, below 1 m."
+                )
         return self
 
     def scaled(self, factor: float) -> "MeshSpec":
         """All sizes multiplied by ``factor`` (for convergence studies)."""
-        return MeshSpec(size_m=self.size_m * factor, tread_size_m=self.tread_size_m * factor, tread_band_m=self.tread_band_m)
+        return MeshSpec(
+            size_m=self.size_m * factor,
+            tread_size_m=self.tread_size_m * factor,
+            tread_band_m=self.tread_band_m,
+        )
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -82,7 +88,7 @@ class SectionMesh:
     Attributes
     ----------
     mesh
-        scikit-fem ``MeshTri2``; coordinates (r, z) in metres.
+        scikit-fem ``MeshTri2``; coordinates (r, z) in m.
     regions
         Region name -> element indices.
     boundaries
@@ -112,19 +118,27 @@ def _add_regions(gmsh, section: Section) -> dict[str, list[int]]:
     tools = []
     if section.contact_point is not None:
         tools.append((0, gmsh.model.occ.addPoint(*section.contact_point, 0.0)))
-    if section.mirrored:  # cut along y = 0; the right halves are meshed as mirror images of the left
+    # cut along y = 0; the right halves are meshed as mirror images of the left
+    if section.mirrored:
         z = np.concatenate([np.asarray(r.outline)[:, 1] for r in section.regions])
         ends = [gmsh.model.occ.addPoint(0.0, v, 0.0) for v in (z.min() - 1.0, z.max() + 1.0)]
         tools.append((1, gmsh.model.occ.addLine(*ends)))
     if len(surfaces) > 1 or tools:
         _, out_map = gmsh.model.occ.fragment([(2, s) for s in surfaces], tools)
         gmsh.model.occ.synchronize()
-        mapping = {r.name: [tag for dim, tag in out_map[i] if dim == 2] for i, r in enumerate(section.regions)}
+        mapping = {
+            r.name: [tag for dim, tag in out_map[i] if dim == 2]
+            for i, r in enumerate(section.regions)
+        }
     else:
         gmsh.model.occ.synchronize()
         mapping = {section.regions[0].name: surfaces}
     if section.mirrored:
-        loose = [(1, t) for _, t in gmsh.model.getEntities(1) if len(gmsh.model.getAdjacencies(1, t)[0]) == 0]
+        loose = [
+            (1, t)
+            for _, t in gmsh.model.getEntities(1)
+            if len(gmsh.model.getAdjacencies(1, t)[0]) == 0
+        ]
         gmsh.model.occ.remove(loose, recursive=True)
         gmsh.model.occ.synchronize()
         _mirror_surfaces(gmsh, [t for tags in mapping.values() for t in tags])
@@ -176,23 +190,26 @@ def _initialize_gmsh(gmsh) -> None:
             signal.signal(sig, handler)
 
 
-def mesh_section(section: Section, spec: MeshSpec = MeshSpec(), path: str | Path | None = None) -> SectionMesh:
+def mesh_section(
+    section: Section, spec: MeshSpec = MeshSpec(), path: str | Path | None = None
+) -> SectionMesh:
     """Mesh a section with quadratic (6-node) triangles.
 
     Parameters
     ----------
     section
-        A validated section (metres).
+        A validated section (m).
     spec
-        Element sizes in metres.
+        Element sizes, m.
     path
         Where to keep the ``.msh`` file; a temporary file is used (and removed) if None.
 
     Returns
     -------
     SectionMesh
+        Nodes in (r, z), m, with region and boundary-part tags.
     """
-    import gmsh
+    import gmsh  # lazy: gmsh loads only when this runs (start-up time)
 
     spec.check()
     own_session = not gmsh.isInitialized()
@@ -256,16 +273,25 @@ def read_msh(path: str | Path, region_materials: Mapping[str, str] | None = None
     Parameters
     ----------
     path
-        The ``.msh`` file; its x, y coordinates are (r, z) in metres.
+        The ``.msh`` file; its x, y coordinates are (r, z) in m.
     region_materials
         Region name -> material key; defaults to each region being its own material key.
+
+    Returns
+    -------
+    SectionMesh
+        The mesh with its region and boundary-part tags.
     """
     try:
         m = meshio.read(path)
     except Exception as exc:  # meshio raises several types
-        raise FileFormatError(f"mesh file '{path}': cannot be read as a gmsh mesh ({exc}).") from exc
+        raise FileFormatError(
+            f"mesh file '{path}': cannot be read as a gmsh mesh ({exc})."
+        ) from exc
     if "triangle6" not in m.cells_dict:
-        raise FileFormatError(f"mesh file '{path}': holds no 6-node triangles (found {sorted(m.cells_dict)}).")
+        raise FileFormatError(
+            f"mesh file '{path}': holds no 6-node triangles (found {sorted(m.cells_dict)})."
+        )
     names = {int(tag): name for name, (tag, dim) in m.field_data.items()}
     dims = {int(tag): int(dim) for _, (tag, dim) in m.field_data.items()}
     points = np.ascontiguousarray(m.points[:, :2].T)
@@ -293,14 +319,22 @@ def read_msh(path: str | Path, region_materials: Mapping[str, str] | None = None
                 try:
                     idx = np.array([vertex_pair_to_facet[tuple(e)] for e in ends], dtype=np.int64)
                 except KeyError as exc:
-                    raise FileFormatError(f"mesh file '{path}': boundary line of '{name}' matches no facet.") from exc
+                    raise FileFormatError(
+                        f"mesh file '{path}': boundary line of '{name}' matches no facet."
+                    ) from exc
                 facets_by_part.setdefault(name, []).append(idx)
         start[block.type] += len(block.data)
     boundaries = {k: np.unique(np.concatenate(v)) for k, v in facets_by_part.items()}
-    tagged = np.concatenate(list(boundaries.values())) if boundaries else np.array([], dtype=np.int64)
+    tagged = (
+        np.concatenate(list(boundaries.values())) if boundaries else np.array([], dtype=np.int64)
+    )
     rest = np.setdiff1d(mesh.boundary_facets(), tagged)
     if len(rest):
-        boundaries[DEFAULT_PART] = np.union1d(boundaries.get(DEFAULT_PART, np.array([], dtype=np.int64)), rest)
+        boundaries[DEFAULT_PART] = np.union1d(
+            boundaries.get(DEFAULT_PART, np.array([], dtype=np.int64)), rest
+        )
     region_map = {k: np.sort(np.concatenate(v)) for k, v in regions.items()}
     materials = dict(region_materials) if region_materials else {k: k for k in region_map}
-    return SectionMesh(mesh=mesh, regions=region_map, boundaries=boundaries, region_materials=materials)
+    return SectionMesh(
+        mesh=mesh, regions=region_map, boundaries=boundaries, region_materials=materials
+    )

@@ -46,22 +46,59 @@ def contact_frame(side: Side, offset_m, contact_angle_deg: float) -> np.ndarray:
     return contact_transform(offset_m, contact_angle_deg) @ cylindrical_to_contact(side)
 
 
-def contact_shapes(basis: ModalBasis, side: Side = "right", offset_m=(0.0, 0.0, 0.0), contact_angle_deg: float = 0.0,
-                   psi: np.ndarray | None = None) -> np.ndarray:
+def contact_shapes(
+    basis: ModalBasis,
+    side: Side = "right",
+    offset_m=(0.0, 0.0, 0.0),
+    contact_angle_deg: float = 0.0,
+    psi: np.ndarray | None = None,
+) -> np.ndarray:
     """S-family amplitude vectors psi in contact indices 1..6, shape (n_modes, 6).
 
-    ``offset_m`` = (l1, l2, l3) in metres in the nominal contact frame, ``contact_angle_deg``
-    in degrees (docs/theory/mobility.md#contact-point). ``psi``: cylindrical shapes (n_modes, 6) at another point
-    (e.g. :func:`femodal.boundary.boundary_psi` at a contact found from the profiles) in place of
-    the basis's contact-node shapes; the offset is then from that point.
+    Parameters
+    ----------
+    basis : ModalBasis
+        The wheel's basis.
+    side : {"right", "left"}
+        The wheel of the axle the contact frame belongs to.
+    offset_m : tuple of 3 float
+        Offset (l1, l2, l3) in m in the nominal contact frame
+        (docs/theory/mobility.md#contact-point).
+    contact_angle_deg : float
+        Contact angle, degrees.
+    psi : ndarray, optional
+        Cylindrical shapes (n_modes, 6) at another point (e.g.
+        :func:`femodal.boundary.boundary_psi` at a contact found from the profiles) in place of the
+        basis's contact-node shapes; the offset is then from that point.
+
+    Returns
+    -------
+    ndarray
+        Shape (n_modes, 6): translations in kg^-1/2, rotations in kg^-1/2 m^-1.
     """
     base = basis.contact_psi if psi is None else psi
     return base @ contact_frame(side, offset_m, contact_angle_deg).T
 
 
-def wave_shapes(basis: ModalBasis, side: Side = "right", offset_m=(0.0, 0.0, 0.0), contact_angle_deg: float = 0.0,
-                psi: np.ndarray | None = None) -> np.ndarray:
-    """Complex wave shapes a = T (psi_I + i psi_II), shape (n_modes, 6); ``psi`` as in :func:`contact_shapes`."""
+def wave_shapes(
+    basis: ModalBasis,
+    side: Side = "right",
+    offset_m=(0.0, 0.0, 0.0),
+    contact_angle_deg: float = 0.0,
+    psi: np.ndarray | None = None,
+) -> np.ndarray:
+    """Complex wave shapes a = T (psi_I + i psi_II) of the modes at the contact point.
+
+    Parameters
+    ----------
+    basis, side, offset_m, contact_angle_deg, psi
+        As in :func:`contact_shapes` (m, degrees).
+
+    Returns
+    -------
+    ndarray
+        Complex, shape (n_modes, 6), kg^-1/2 (translations) and kg^-1/2 m^-1 (rotations).
+    """
     C = cylindrical_to_contact(side)
     psi = (basis.contact_psi if psi is None else psi) @ C.T
     a = psi * TYPE_I + 1j * psi * TYPE_II
@@ -69,14 +106,34 @@ def wave_shapes(basis: ModalBasis, side: Side = "right", offset_m=(0.0, 0.0, 0.0
 
 
 def rotation_rate(speed_m_s: float, radius_m: float, side: Side = "right") -> float:
-    """Rate Omega (rad/s) at which the contact point travels round the wheel: +V/r0 right, -V/r0 left."""
+    """Rate Omega (rad/s) at which the contact point travels round the wheel: +V/r0 right, -V/r0
+    left."""
     if radius_m <= 0:
         raise InputError(f"radius_m = {radius_m} must be positive (metres).")
     return (1.0 if side == "right" else -1.0) * speed_m_s / radius_m
 
 
-def doublet_frequencies(f_hz, n, speed_m_s: float, radius_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """Doublet frequencies (f - n V / (2 pi r0), f + n V / (2 pi r0)) in Hz; speed m/s, radius m."""
+def doublet_frequencies(
+    f_hz, n, speed_m_s: float, radius_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Doublet frequencies of a rolling wheel, f -+ n V / (2 pi r0).
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Standing-wheel frequencies, Hz.
+    n : array_like
+        Nodal diameters of each mode.
+    speed_m_s : float
+        Rolling speed V, m/s.
+    radius_m : float
+        Rolling radius r0, m.
+
+    Returns
+    -------
+    tuple of ndarray
+        The backward and forward doublet frequencies, Hz.
+    """
     split = np.asarray(n) * speed_m_s / (2 * np.pi * radius_m)
     f = np.asarray(f_hz, dtype=float)
     return f - split, f + split
@@ -86,7 +143,9 @@ def direction_indices(directions: Sequence[int]) -> np.ndarray:
     """Zero-based positions of contact directions 1..6 (checked)."""
     bad = [d for d in directions if d not in (1, 2, 3, 4, 5, 6)]
     if bad:
-        raise InputError(f"directions {bad} are not contact indices; use 1..6 (1, 2, 3 translations, 6 spin).")
+        raise InputError(
+            f"directions {bad} are not contact indices; use 1..6 (1, 2, 3 translations, 6 spin)."
+        )
     return np.asarray(directions) - 1
 
 
@@ -185,7 +244,9 @@ def direct_mobility(
         K, M = ops.stiffness(n)[free][:, free], ops.mass(n)[free][:, free]
         O = observation(n)[:, free]
         for i, w in enumerate(omega):
-            X = sla.splu(((1 + 1j * loss_factor) * K - w**2 * M).tocsc()).solve(np.ascontiguousarray(O.T, dtype=complex))
+            X = sla.splu(((1 + 1j * loss_factor) * K - w**2 * M).tocsc()).solve(
+                np.ascontiguousarray(O.T, dtype=complex)
+            )
             alpha = (O @ X) * type_mask()
             out[i] += 1j * w * (C @ alpha @ C.T)[np.ix_(idx, idx)]
     return out

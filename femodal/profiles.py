@@ -16,7 +16,15 @@ import numpy as np
 
 from .errors import FileFormatError, InputError
 
-__all__ = ["Profile", "read_prw", "read_simpack", "read_ban", "read_ban_points", "read_profile", "tread_on_wheel"]
+__all__ = [
+    "Profile",
+    "read_prw",
+    "read_simpack",
+    "read_ban",
+    "read_ban_points",
+    "read_profile",
+    "tread_on_wheel",
+]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -70,7 +78,9 @@ def read_simpack(path: str | Path) -> Profile:
         raise InputError(f"profile file '{path}': cannot be read ({exc.strerror}).") from exc
     block = re.search(r"point\.begin(.*?)point\.end", text, flags=re.DOTALL)
     if block is None:
-        raise FileFormatError(f"profile file '{path}': no 'point.begin' ... 'point.end' block; is it a SIMPACK file?")
+        raise FileFormatError(
+            f"profile file '{path}': no 'point.begin' ... 'point.end' block; is it a SIMPACK file?"
+        )
     header = text[: block.start()]
     rows = []
     for line in block.group(1).splitlines():
@@ -79,10 +89,14 @@ def read_simpack(path: str | Path) -> Profile:
             continue
         values = re.findall(_NUMBER, line)
         if len(values) < 2:
-            raise FileFormatError(f"profile file '{path}': point line '{line}' has fewer than two numbers.")
+            raise FileFormatError(
+                f"profile file '{path}': point line '{line}' has fewer than two numbers."
+            )
         rows.append((float(values[0]), float(values[1])))
     if len(rows) < 3:
-        raise FileFormatError(f"profile file '{path}': only {len(rows)} points; a profile needs at least 3.")
+        raise FileFormatError(
+            f"profile file '{path}': only {len(rows)} points; a profile needs at least 3."
+        )
     pts = np.asarray(rows)
     d_min = _flag(header, "point.dist.min")
     if d_min > 0:
@@ -114,7 +128,18 @@ def read_simpack(path: str | Path) -> Profile:
 
 
 def read_prw(path: str | Path) -> Profile:
-    """Read a SIMPACK wheel profile (``.prw``): :func:`read_simpack`."""
+    """Read a SIMPACK wheel profile (``.prw``): :func:`read_simpack`.
+
+    Parameters
+    ----------
+    path : str or Path
+        The .prw file.
+
+    Returns
+    -------
+    Profile
+        Lateral y and height z of the profile, m.
+    """
     return read_simpack(path)
 
 
@@ -134,7 +159,9 @@ def read_ban_points(path: str | Path) -> np.ndarray:
         if len(values) >= 2:
             rows.append((float(values[0]), float(values[1])))
     if len(rows) < 3:
-        raise FileFormatError(f"profile file '{path}': only {len(rows)} points; is it a MiniProf .ban file?")
+        raise FileFormatError(
+            f"profile file '{path}': only {len(rows)} points; is it a MiniProf .ban file?"
+        )
     return np.asarray(rows) / 1000.0
 
 
@@ -151,15 +178,30 @@ def read_ban(path: str | Path) -> Profile:
 
 
 def read_profile(path: str | Path) -> Profile:
-    """Read a wheel profile, choosing the reader from the file ending (``.prw``, ``.ban``)."""
+    """Read a wheel profile, choosing the reader from the file ending (``.prw``, ``.ban``).
+
+    Parameters
+    ----------
+    path : str or Path
+        The profile file.
+
+    Returns
+    -------
+    Profile
+        Lateral y and height z of the profile, m, in the file's own frame.
+    """
     suffix = Path(path).suffix.lower()
     readers = {".prw": read_prw, ".prr": read_simpack, ".ban": read_ban}
     if suffix not in readers:
-        raise InputError(f"profile file '{path}': unknown ending '{suffix}'; supported: {sorted(readers)}.")
+        raise InputError(
+            f"profile file '{path}': unknown ending '{suffix}'; supported: {sorted(readers)}."
+        )
     return readers[suffix](path)
 
 
-def tread_on_wheel(profile: Profile, nominal_radius_m: float, reference_y_m: float = 0.0) -> np.ndarray:
+def tread_on_wheel(
+    profile: Profile, nominal_radius_m: float, reference_y_m: float = 0.0
+) -> np.ndarray:
     """Place a profile on a wheel of nominal rolling radius ``nominal_radius_m`` (m).
 
     The profile point at ``y = reference_y_m`` (profile frame, metres; the tape
@@ -167,6 +209,15 @@ def tread_on_wheel(profile: Profile, nominal_radius_m: float, reference_y_m: flo
     position z = 0. The axial coordinate z of the wheel points to the field side
     (docs/theory/conventions.md#directions), so the flange lies at z < 0, whatever the file's own
     y direction: the flange is found as the highest point of the profile.
+
+    Parameters
+    ----------
+    profile : Profile
+        The profile (m).
+    nominal_radius_m : float
+        Rolling radius at the tape circle, m.
+    reference_y_m : float
+        The tape circle's lateral position in the profile's frame, m.
 
     Returns
     -------
@@ -177,13 +228,18 @@ def tread_on_wheel(profile: Profile, nominal_radius_m: float, reference_y_m: flo
     y, z = profile.y_m, profile.z_m
     if not (y.min() <= reference_y_m <= y.max()):
         raise InputError(
-            f"profile '{profile.name}': reference_y_m = {reference_y_m} m lies outside the profile's "
-            f"lateral range {y.min():.4f} .. {y.max():.4f} m; set the wheel's profile_reference_y_m to "
+            f"profile '{profile.name}': reference_y_m = {reference_y_m} m lies outside the "
+            f"profile's "
+            f"lateral range {y.min():.4f} .. {y.max():.4f} m; set the wheel's "
+            f"profile_reference_y_m to "
             f"the tape-circle position in the profile's own frame."
         )
     dy = np.diff(y)
     if not (np.all(dy > 0) or np.all(dy < 0)):
-        raise InputError(f"profile '{profile.name}': y must be strictly monotonic (no undercut or repeated points).")
+        raise InputError(
+            f"profile '{profile.name}': y must be strictly monotonic (no undercut or repeated "
+            f"points)."
+        )
     order = np.argsort(y)
     z_ref = float(np.interp(reference_y_m, y[order], z[order]))
     flange_y = y[np.argmax(z)]

@@ -13,8 +13,20 @@ import numpy as np
 from .basis import ModalBasis
 from .errors import InputError
 
-__all__ = ["revolved_points", "mode_displacement", "member_displacements", "boundary_nodes", "revolved_wedges", "member_list",
-           "revolved_wedge15", "revolved_wedge18", "ring_angles", "ring_surface", "min_angles", "default_angles"]
+__all__ = [
+    "revolved_points",
+    "mode_displacement",
+    "member_displacements",
+    "boundary_nodes",
+    "revolved_wedges",
+    "member_list",
+    "revolved_wedge15",
+    "revolved_wedge18",
+    "ring_angles",
+    "ring_surface",
+    "min_angles",
+    "default_angles",
+]
 
 
 def min_angles(n_max: int) -> int:
@@ -32,11 +44,14 @@ def revolved_points(nodes: np.ndarray, theta: np.ndarray) -> np.ndarray:
     """Points (len(theta) * len(nodes), 3) in metres: every section node (r, z) at every angle."""
     r, z = nodes[:, 0][None], nodes[:, 1][None]
     t = np.asarray(theta, dtype=float)[:, None]
-    return np.stack([r * np.cos(t), r * np.sin(t), np.broadcast_to(z, (len(t), len(nodes)))], axis=-1).reshape(-1, 3)
+    return np.stack(
+        [r * np.cos(t), r * np.sin(t), np.broadcast_to(z, (len(t), len(nodes)))], axis=-1
+    ).reshape(-1, 3)
 
 
-def member_displacements(basis: ModalBasis, members: list[tuple[int, str]], theta: float,
-                         nodes: np.ndarray | None = None) -> np.ndarray:
+def member_displacements(
+    basis: ModalBasis, members: list[tuple[int, str]], theta: float, nodes: np.ndarray | None = None
+) -> np.ndarray:
     """Cartesian displacements (n_nodes, 3, len(members)) of the ``members`` ((mode, ``"S"`` or
     ``"A"``) pairs) at the section ``nodes`` (indices, default all) turned to the angle ``theta``
     (rad); kg^-1/2 (mass-normalised). One angle row of the expanded shapes, to stream them."""
@@ -46,37 +61,58 @@ def member_displacements(basis: ModalBasis, members: list[tuple[int, str]], thet
         if m == "A" and basis.n[i] == 0:
             raise InputError(f"mode {basis.label[i]} has n = 0 and no A member.")
     index = np.array([i for i, _ in members], dtype=int)
-    U = basis.shapes[index] if nodes is None else basis.shapes[index][:, nodes]  # (n_members, n_nodes, 3)
+    # (n_members, n_nodes, 3)
+    U = basis.shapes[index] if nodes is None else basis.shapes[index][:, nodes]
     nt = basis.n[index] * float(theta)
     anti = np.array([m == "A" for _, m in members])
-    # n = 0: one family (axial-radial with U_theta = 0, or torsional with only U_theta), the same at every angle
+    # n = 0: one family (axial-radial with U_theta = 0, or torsional with only U_theta), the same at
+    # every angle
     c = np.where(basis.n[index] == 0, 1.0, np.where(anti, np.sin(nt), np.cos(nt)))
     s = np.where(basis.n[index] == 0, 1.0, np.where(anti, -np.cos(nt), np.sin(nt)))
     ur, ut, uz = U[:, :, 0].T * c, U[:, :, 1].T * s, U[:, :, 2].T * c
-    return np.stack([ur * np.cos(theta) - ut * np.sin(theta), ur * np.sin(theta) + ut * np.cos(theta), uz], axis=1)
+    return np.stack(
+        [ur * np.cos(theta) - ut * np.sin(theta), ur * np.sin(theta) + ut * np.cos(theta), uz],
+        axis=1,
+    )
 
 
-def mode_displacement(basis: ModalBasis, mode: int, theta: np.ndarray, member: str = "S",
-                      nodes: np.ndarray | None = None) -> np.ndarray:
+def mode_displacement(
+    basis: ModalBasis,
+    mode: int,
+    theta: np.ndarray,
+    member: str = "S",
+    nodes: np.ndarray | None = None,
+) -> np.ndarray:
     """Cartesian displacement (len(theta) * n_nodes, 3) of one member (``"S"`` or ``"A"``) of
-    mode ``mode`` at the section ``nodes`` (indices, default all) revolved to angles ``theta`` (rad);
+    mode ``mode`` at the section ``nodes`` (indices, default all) revolved to angles ``theta``
+    (rad);
     kg^-1/2 (mass-normalised), positions in metres."""
-    return np.vstack([member_displacements(basis, [(mode, member)], t, nodes)[:, :, 0]
-                      for t in np.atleast_1d(np.asarray(theta, dtype=float))])
+    return np.vstack(
+        [
+            member_displacements(basis, [(mode, member)], t, nodes)[:, :, 0]
+            for t in np.atleast_1d(np.asarray(theta, dtype=float))
+        ]
+    )
 
 
 def member_list(basis: ModalBasis, f_max_hz: float | None = None) -> list[tuple[int, str]]:
     """(mode index, member) of every 3D mode (up to ``f_max_hz``, Hz, when given): one for n = 0,
     two for n >= 1."""
-    return [(i, m) for i in range(basis.n_modes) if f_max_hz is None or basis.f_hz[i] <= f_max_hz
-            for m in (("S",) if basis.n[i] == 0 else ("S", "A"))]
+    return [
+        (i, m)
+        for i in range(basis.n_modes)
+        if f_max_hz is None or basis.f_hz[i] <= f_max_hz
+        for m in (("S",) if basis.n[i] == 0 else ("S", "A"))
+    ]
 
 
 def boundary_nodes(triangles: np.ndarray, max_points: int | None = None) -> np.ndarray:
     """Vertex nodes on the section's outline (edges used by one triangle), at most ``max_points``
     picked evenly in node order."""
     corners = triangles[:, :3]
-    edges = np.sort(np.concatenate([corners[:, [0, 1]], corners[:, [1, 2]], corners[:, [2, 0]]]), axis=1)
+    edges = np.sort(
+        np.concatenate([corners[:, [0, 1]], corners[:, [1, 2]], corners[:, [2, 0]]]), axis=1
+    )
     uniq, count = np.unique(edges, axis=0, return_counts=True)
     nodes = np.unique(uniq[count == 1])
     if max_points is not None and len(nodes) > max_points:
@@ -99,7 +135,9 @@ def _oriented(nodes: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     volume: a counter-clockwise triangle in (r, z) would give a negative one."""
     tri = np.asarray(triangles).copy()
     x = nodes[tri[:, :3]]
-    ccw = (x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]) > 0
+    ccw = (x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (
+        x[:, 1, 1] - x[:, 0, 1]
+    ) > 0
     tri[ccw] = tri[ccw][:, [0, 2, 1, 5, 4, 3]]  # swap vertices 1, 2 and edges 01 <-> 02 (12 stays)
     return tri
 
@@ -109,8 +147,11 @@ def _closed(n_theta: int) -> None:
         raise InputError(f"n_theta = {n_theta} must be at least 3 for a closed ring.")
 
 
-def revolved_wedge15(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The section revolved into a closed ring of 15-node wedges (quadratic, Nastran CPENTA15 order).
+def revolved_wedge15(
+    nodes: np.ndarray, triangles: np.ndarray, n_theta: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The section revolved into a closed ring of 15-node wedges (quadratic, Nastran CPENTA15
+    order).
 
     Node numbering: node ``k * n_nodes + j`` is section node j at angle theta_k = 2 pi k / n_theta;
     after those, node ``n_theta * n_nodes + k * n_corners + c`` is corner (vertex) node
@@ -146,7 +187,9 @@ def ring_angles(n_theta: int) -> np.ndarray:
     return np.pi * np.arange(2 * int(n_theta)) / int(n_theta)
 
 
-def revolved_wedge18(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> tuple[np.ndarray, np.ndarray]:
+def revolved_wedge18(
+    nodes: np.ndarray, triangles: np.ndarray, n_theta: int
+) -> tuple[np.ndarray, np.ndarray]:
     """The section revolved into a closed ring of ``n_theta`` sectors of 18-node wedges (the tensor
     product of the P2 triangle and a quadratic line, :func:`femodal.wedge.wedge18_shapes` order).
 
@@ -160,7 +203,10 @@ def revolved_wedge18(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> 
     _closed(n_theta)
     tri = _oriented(nodes, triangles)
     n, rows = len(nodes), 2 * int(n_theta)
-    cells = [np.column_stack([tri + 2 * k * n, tri + (2 * k + 1) * n, tri + ((2 * k + 2) % rows) * n]) for k in range(n_theta)]
+    cells = [
+        np.column_stack([tri + 2 * k * n, tri + (2 * k + 1) * n, tri + ((2 * k + 2) % rows) * n])
+        for k in range(n_theta)
+    ]
     return revolved_points(nodes, ring_angles(n_theta)), np.vstack(cells).astype(np.int64)
 
 
@@ -168,13 +214,23 @@ def ring_surface(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> np.n
     """Outer surface of :func:`revolved_wedge18`'s ring as linear triangles (n, 3) of its node
     numbers, four per section boundary edge and angle row, normals pointing out of the solid."""
     tri = _oriented(nodes, triangles)
-    edges = np.concatenate([tri[:, [0, 1, 3]], tri[:, [1, 2, 4]], tri[:, [2, 0, 5]]])  # vertex, vertex, midside
-    _, inverse, count = np.unique(np.sort(edges[:, :2], axis=1), axis=0, return_inverse=True, return_counts=True)
+    # vertex, vertex, midside
+    edges = np.concatenate([tri[:, [0, 1, 3]], tri[:, [1, 2, 4]], tri[:, [2, 0, 5]]])
+    _, inverse, count = np.unique(
+        np.sort(edges[:, :2], axis=1), axis=0, return_inverse=True, return_counts=True
+    )
     a, b, m = edges[count[inverse.ravel()] == 1].T
     n, rows = len(nodes), 2 * int(n_theta)
     out = []
     for rho in range(rows):
         lo, hi = rho * n, ((rho + 1) % rows) * n
-        out += [np.column_stack(t) for t in ((a + lo, m + lo, m + hi), (a + lo, m + hi, a + hi),
-                                             (m + lo, b + lo, m + hi), (m + hi, b + lo, b + hi))]
+        out += [
+            np.column_stack(t)
+            for t in (
+                (a + lo, m + lo, m + hi),
+                (a + lo, m + hi, a + hi),
+                (m + lo, b + lo, m + hi),
+                (m + hi, b + lo, b + hi),
+            )
+        ]
     return np.vstack(out)

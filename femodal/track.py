@@ -13,14 +13,29 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
+from numpy.polynomial import Polynomial as P
 
 from .errors import InputError
+from .rail.waves import decay_rate_db_per_m
 
 __all__ = [
-    "Beam", "Support", "foundation_stiffness", "timoshenko_wavenumbers", "timoshenko_receptance",
-    "timoshenko_transfer_receptance", "rod_receptance", "pinned_pinned_hz", "timoshenko_decay_rate_db_per_m",
-    "multiple_wheel_mobility", "DING_VERTICAL_BEAM", "DING_VERTICAL_SUPPORT", "point_mobility",
-    "DING_LATERAL_BEAM", "DING_LATERAL_SUPPORT", "track_point_mobilities", "lateral_torsional_wavenumbers",
+    "Beam",
+    "Support",
+    "foundation_stiffness",
+    "timoshenko_wavenumbers",
+    "timoshenko_receptance",
+    "timoshenko_transfer_receptance",
+    "rod_receptance",
+    "pinned_pinned_hz",
+    "timoshenko_decay_rate_db_per_m",
+    "multiple_wheel_mobility",
+    "DING_VERTICAL_BEAM",
+    "DING_VERTICAL_SUPPORT",
+    "point_mobility",
+    "DING_LATERAL_BEAM",
+    "DING_LATERAL_SUPPORT",
+    "track_point_mobilities",
+    "lateral_torsional_wavenumbers",
 ]
 
 
@@ -55,17 +70,29 @@ class Support:
 
 DING_VERTICAL_BEAM = Beam()
 """UIC60 vertical data of Ding (2018) Table 4-1 (docs/theory/track.md#equivalent-track)."""
-DING_VERTICAL_SUPPORT = Support(pad_n_per_m2=100e6 / 0.6, pad_loss_factor=0.25, sleeper_mass_kg_per_m=162.0 / 0.6,
-                                ballast_n_per_m2=80e6 / 0.6, ballast_loss_factor=1.0)
+DING_VERTICAL_SUPPORT = Support(
+    pad_n_per_m2=100e6 / 0.6,
+    pad_loss_factor=0.25,
+    sleeper_mass_kg_per_m=162.0 / 0.6,
+    ballast_n_per_m2=80e6 / 0.6,
+    ballast_loss_factor=1.0,
+)
 """Pad 100 MN/m, half sleeper 162 kg, ballast 80 MN/m per support at 0.6 m spacing."""
 
 DING_LATERAL_BEAM = Beam(I_m4=5.123e-6, shear_coefficient=0.7)
 """UIC60 lateral bending (I_zz of EN 13674-1). The vertical shear coefficient 0.4 is not valid
-laterally (docs/theory/track.md#beam-models): 0.7 is the head-plus-foot share of the area, which carries
+laterally (docs/theory/track.md#beam-models): 0.7 is the head-plus-foot share of the area, which
+carries
 the lateral shear."""
-DING_LATERAL_SUPPORT = Support(pad_n_per_m2=13e6 / 0.6, pad_loss_factor=0.25, sleeper_mass_kg_per_m=162.0 / 0.6,
-                               ballast_n_per_m2=60e6 / 0.6, ballast_loss_factor=1.0)
-"""Pad lateral (also longitudinal) 13 MN/m, ballast 60 MN/m per support at 0.6 m (docs/theory/track.md#equivalent-track)."""
+DING_LATERAL_SUPPORT = Support(
+    pad_n_per_m2=13e6 / 0.6,
+    pad_loss_factor=0.25,
+    sleeper_mass_kg_per_m=162.0 / 0.6,
+    ballast_n_per_m2=60e6 / 0.6,
+    ballast_loss_factor=1.0,
+)
+"""Pad lateral (also longitudinal) 13 MN/m, ballast 60 MN/m per support at 0.6 m
+(docs/theory/track.md#equivalent-track)."""
 
 
 def foundation_stiffness(support: Support, omega) -> np.ndarray:
@@ -88,11 +115,19 @@ def _pick(k: np.ndarray) -> np.ndarray:
 def _parts(beam: Beam):
     E = beam.E * (1 + 1j * beam.loss_factor)
     G = E / (2 * (1 + beam.nu))
-    return E, G * beam.shear_coefficient * beam.area_m2, beam.rho * beam.area_m2, beam.rho * beam.I_m4
+    return (
+        E,
+        G * beam.shear_coefficient * beam.area_m2,
+        beam.rho * beam.area_m2,
+        beam.rho * beam.I_m4,
+    )
 
 
-def timoshenko_wavenumbers(beam: Beam, support: Support | None, f_hz) -> tuple[np.ndarray, np.ndarray]:
-    """The two positive-going wavenumbers k1 (propagating branch first), k2 in rad/m; shape (n_f,)."""
+def timoshenko_wavenumbers(
+    beam: Beam, support: Support | None, f_hz
+) -> tuple[np.ndarray, np.ndarray]:
+    """The two positive-going wavenumbers k1 (propagating branch first), k2 in rad/m; shape
+    (n_f,)."""
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
     E, kGA, rA, rI = _parts(beam)
     EI = E * beam.I_m4
@@ -107,7 +142,8 @@ def timoshenko_wavenumbers(beam: Beam, support: Support | None, f_hz) -> tuple[n
 
 
 def _waves(beam: Beam, support: Support | None, f_hz):
-    """kGA, EI, the two wavenumbers and d_j = rho I w^2 - kGA - EI k_j^2 (docs/theory/track.md#beam-models)."""
+    """kGA, EI, the two wavenumbers and d_j = rho I w^2 - kGA - EI k_j^2
+    (docs/theory/track.md#beam-models)."""
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
     E, kGA, _, rI = _parts(beam)
     EI = E * beam.I_m4
@@ -115,8 +151,11 @@ def _waves(beam: Beam, support: Support | None, f_hz):
     return kGA, EI, k1, k2, rI * omega**2 - kGA - EI * k1**2, rI * omega**2 - kGA - EI * k2**2
 
 
-def timoshenko_receptance(beam: Beam, support: Support | None, f_hz) -> tuple[np.ndarray, np.ndarray]:
-    """Point force receptance (m/N) and moment receptance (rad/(N m)) at the load, shape (n_f,) each."""
+def timoshenko_receptance(
+    beam: Beam, support: Support | None, f_hz
+) -> tuple[np.ndarray, np.ndarray]:
+    """Point force receptance (m/N) and moment receptance (rad/(N m)) at the load, shape (n_f,)
+    each."""
     kGA, EI, k1, k2, d1, d2 = _waves(beam, support, f_hz)
     force = 1j / (2 * kGA * EI * (k1**2 - k2**2)) * (d1 / k1 - d2 / k2)
     b1, b2 = 1j * k1 * kGA / d1, 1j * k2 * kGA / d2
@@ -124,8 +163,11 @@ def timoshenko_receptance(beam: Beam, support: Support | None, f_hz) -> tuple[np
     return force, moment
 
 
-def timoshenko_transfer_receptance(beam: Beam, support: Support | None, f_hz, x_m: float) -> np.ndarray:
-    """Deflection at distance x_m (m) per point force at 0, m/N (docs/theory/track.md#beam-models)."""
+def timoshenko_transfer_receptance(
+    beam: Beam, support: Support | None, f_hz, x_m: float
+) -> np.ndarray:
+    """Deflection at distance x_m (m) per point force at 0, m/N
+    (docs/theory/track.md#beam-models)."""
     kGA, EI, k1, k2, d1, d2 = _waves(beam, support, f_hz)
     A1 = -1j * d1 / (2 * kGA * k1 * (d1 - d2))
     A2 = 1j * d2 / (2 * kGA * k2 * (d1 - d2))
@@ -133,7 +175,13 @@ def timoshenko_transfer_receptance(beam: Beam, support: Support | None, f_hz, x_
     return A1 * np.exp(-1j * k1 * x) + A2 * np.exp(-1j * k2 * x)
 
 
-def rod_receptance(stiffness_n: float, mass_per_length: float, support: Support | None, f_hz, loss_factor: float = 0.02) -> np.ndarray:
+def rod_receptance(
+    stiffness_n: float,
+    mass_per_length: float,
+    support: Support | None,
+    f_hz,
+    loss_factor: float = 0.02,
+) -> np.ndarray:
     """Point receptance of a rod on a support: EA (N) and rho A (kg/m) for longitudinal motion,
     or GJ (N m^2) and rho I_p (kg m) for torsion (then rad/(N m)); shape (n_f,)."""
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
@@ -149,9 +197,8 @@ def point_mobility(receptance: np.ndarray, f_hz) -> np.ndarray:
 
 
 def timoshenko_decay_rate_db_per_m(beam: Beam, support: Support | None, f_hz) -> np.ndarray:
-    """Decay rate of the beam's propagating wave, dB/m (:func:`femodal.rail.waves.decay_rate_db_per_m` of k1)."""
-    from .rail.waves import decay_rate_db_per_m
-
+    """Decay rate of the beam's propagating wave, dB/m
+    (:func:`femodal.rail.waves.decay_rate_db_per_m` of k1)."""
     k1, _ = timoshenko_wavenumbers(beam, support, f_hz)
     return decay_rate_db_per_m(k1)
 
@@ -161,18 +208,26 @@ def pinned_pinned_hz(beam: Beam, spacing_m: float) -> float:
     if not spacing_m > 0:
         raise InputError(f"spacing_m = {spacing_m!r} must be a positive length in metres.")
     G = beam.E / (2 * (1 + beam.nu))
-    kGA, rA, rI, EI = beam.shear_coefficient * G * beam.area_m2, beam.rho * beam.area_m2, beam.rho * beam.I_m4, beam.E * beam.I_m4
+    kGA, rA, rI, EI = (
+        beam.shear_coefficient * G * beam.area_m2,
+        beam.rho * beam.area_m2,
+        beam.rho * beam.I_m4,
+        beam.E * beam.I_m4,
+    )
     k = np.pi / spacing_m
     roots = np.roots([rA * rI, -((rI * kGA + rA * EI) * k**2 + rA * kGA), kGA * EI * k**4])
     return float(np.sqrt(np.min(roots.real)) / (2 * np.pi))
 
 
-def multiple_wheel_mobility(Y_point, Y_transfer: Sequence, Y_between, Y_wheel_plus_contact: Sequence) -> np.ndarray:
+def multiple_wheel_mobility(
+    Y_point, Y_transfer: Sequence, Y_between, Y_wheel_plus_contact: Sequence
+) -> np.ndarray:
     """Rail mobility at wheel 0 with other wheels on the rail (Wu & Thompson 2001, exact form).
 
     Y^r_w = Y_F - y^T (D + Y_oo)^-1 y with y_n the transfer mobilities from wheel 0 to wheel n,
     Y_oo (n x n) the rail mobilities between the other wheels (diagonal: point mobility), D the
-    wheel plus contact mobilities. Arrays over frequency, shapes (n_f,), (n, n_f), (n, n, n_f), (n, n_f).
+    wheel plus contact mobilities. Arrays over frequency, shapes (n_f,), (n, n_f), (n, n, n_f), (n,
+    n_f).
     """
     y = np.asarray(Y_transfer, dtype=complex)
     Yoo = np.asarray(Y_between, dtype=complex)
@@ -184,8 +239,11 @@ def multiple_wheel_mobility(Y_point, Y_transfer: Sequence, Y_between, Y_wheel_pl
     return out
 
 
-def track_point_mobilities(f_hz, vertical: tuple[Beam, Support] = (DING_VERTICAL_BEAM, DING_VERTICAL_SUPPORT),
-                           lateral: tuple[Beam, Support] = (DING_LATERAL_BEAM, DING_LATERAL_SUPPORT)) -> dict[str, np.ndarray]:
+def track_point_mobilities(
+    f_hz,
+    vertical: tuple[Beam, Support] = (DING_VERTICAL_BEAM, DING_VERTICAL_SUPPORT),
+    lateral: tuple[Beam, Support] = (DING_LATERAL_BEAM, DING_LATERAL_SUPPORT),
+) -> dict[str, np.ndarray]:
     """The four point mobilities the squeal models need, keyed by direction ``"1", "2", "3", "6"``:
     longitudinal (rod on the lateral/longitudinal support), lateral (Timoshenko force mobility),
     vertical (Timoshenko), spin (moment mobility of lateral bending: rotation about the vertical
@@ -193,14 +251,31 @@ def track_point_mobilities(f_hz, vertical: tuple[Beam, Support] = (DING_VERTICAL
     beam_v, sup_v = vertical
     beam_l, sup_l = lateral
     force_l, moment_l = timoshenko_receptance(beam_l, sup_l, f_hz)
-    rod = rod_receptance(beam_v.E * beam_v.area_m2, beam_v.rho * beam_v.area_m2, sup_l, f_hz, beam_v.loss_factor)
-    return {"1": point_mobility(rod, f_hz), "2": point_mobility(force_l, f_hz),
-            "3": point_mobility(timoshenko_receptance(beam_v, sup_v, f_hz)[0], f_hz), "6": point_mobility(moment_l, f_hz)}
+    rod = rod_receptance(
+        beam_v.E * beam_v.area_m2, beam_v.rho * beam_v.area_m2, sup_l, f_hz, beam_v.loss_factor
+    )
+    return {
+        "1": point_mobility(rod, f_hz),
+        "2": point_mobility(force_l, f_hz),
+        "3": point_mobility(timoshenko_receptance(beam_v, sup_v, f_hz)[0], f_hz),
+        "6": point_mobility(moment_l, f_hz),
+    }
 
 
-def lateral_torsional_wavenumbers(*, E: float, nu: float, rho: float, area_m2: float, I_lateral_m4: float,
-                                  torsion_constant_m4: float, warping_constant_m6: float, polar_centroid_m4: float,
-                                  shear_centre_offset_m: float, f_hz, shear_coefficient: float = 0.6) -> np.ndarray:
+def lateral_torsional_wavenumbers(
+    *,
+    E: float,
+    nu: float,
+    rho: float,
+    area_m2: float,
+    I_lateral_m4: float,
+    torsion_constant_m4: float,
+    warping_constant_m6: float,
+    polar_centroid_m4: float,
+    shear_centre_offset_m: float,
+    f_hz,
+    shear_coefficient: float = 0.6,
+) -> np.ndarray:
     """Free propagating wavenumbers (rad/m) of coupled lateral bending and torsion, shape (n_f, 2).
 
     A Timoshenko beam in lateral bending (deflection v of the shear centre, section rotation psi)
@@ -215,10 +290,13 @@ def lateral_torsional_wavenumbers(*, E: float, nu: float, rho: float, area_m2: f
     misses this coupling. Returns the two real positive roots per frequency, ascending
     (torsion-like first at low frequency); NaN where fewer propagate.
     """
-    from numpy.polynomial import Polynomial as P
-
     G = E / (2 * (1 + nu))
-    kGA, EI, GJ, EG = shear_coefficient * G * area_m2, E * I_lateral_m4, G * torsion_constant_m4, E * warping_constant_m6
+    kGA, EI, GJ, EG = (
+        shear_coefficient * G * area_m2,
+        E * I_lateral_m4,
+        G * torsion_constant_m4,
+        E * warping_constant_m6,
+    )
     e = shear_centre_offset_m
     Is = polar_centroid_m4 + area_m2 * e**2
     k = P([0.0, 1.0])

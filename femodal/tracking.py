@@ -32,7 +32,9 @@ def mac_matrix(A: np.ndarray, B: np.ndarray, weight=None) -> np.ndarray:
     else:
         WA, WB = weight @ A, weight @ B
     cross = np.abs(A.conj().T @ WB) ** 2
-    return cross / np.outer(np.einsum("ij,ij->j", A.conj(), WA).real, np.einsum("ij,ij->j", B.conj(), WB).real)
+    return cross / np.outer(
+        np.einsum("ij,ij->j", A.conj(), WA).real, np.einsum("ij,ij->j", B.conj(), WB).real
+    )
 
 
 def mac(a: np.ndarray, b: np.ndarray) -> float:

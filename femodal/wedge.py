@@ -23,23 +23,38 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["triangle6_shapes", "wedge15_shapes", "wedge18_shapes", "wedge_mass_matrix", "TRIANGLE_POINTS", "TRIANGLE_WEIGHTS", "LINE_RULES"]
+__all__ = [
+    "triangle6_shapes",
+    "wedge15_shapes",
+    "wedge18_shapes",
+    "wedge_mass_matrix",
+    "TRIANGLE_POINTS",
+    "TRIANGLE_WEIGHTS",
+    "LINE_RULES",
+]
 
 _A, _B = 0.059715871789770, 0.470142064105115
 _C, _D = 0.797426985353087, 0.101286507323456
-TRIANGLE_POINTS = np.array([[1 / 3, 1 / 3], [_A, _B], [_B, _A], [_B, _B], [_C, _D], [_D, _C], [_D, _D]])
+TRIANGLE_POINTS = np.array(
+    [[1 / 3, 1 / 3], [_A, _B], [_B, _A], [_B, _B], [_C, _D], [_D, _C], [_D, _D]]
+)
 """Dunavant's 7-point rule on the reference triangle, exact to degree 5: points (xi, eta)."""
 TRIANGLE_WEIGHTS = np.array([0.225, *[0.132394152788506] * 3, *[0.125939180544827] * 3]) / 2
 """Its weights, summing to the reference area 1/2."""
-LINE_RULES = {"gauss": (np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)]), np.array([5 / 9, 8 / 9, 5 / 9])),
-              "lobatto": (np.array([-1.0, 0.0, 1.0]), np.array([1 / 3, 4 / 3, 1 / 3]))}
+LINE_RULES = {
+    "gauss": (np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)]), np.array([5 / 9, 8 / 9, 5 / 9])),
+    "lobatto": (np.array([-1.0, 0.0, 1.0]), np.array([1 / 3, 4 / 3, 1 / 3])),
+}
 """3-point rules on [-1, 1] in zeta: points and weights."""
 _EDGES = ((0, 1), (1, 2), (2, 0))
 _DL = np.array([[-1.0, -1.0], [1.0, 0.0], [0.0, 1.0]])  # dL_i / d(xi, eta)
 
 
 def _stack(N: list, dN: list, shape) -> tuple[np.ndarray, np.ndarray]:
-    return np.array(N), np.array([[np.broadcast_to(d, shape) for d in node] for node in dN]).transpose(1, 0, 2)
+    return (
+        np.array(N),
+        np.array([[np.broadcast_to(d, shape) for d in node] for node in dN]).transpose(1, 0, 2),
+    )
 
 
 def _points(xi, eta, zeta):
@@ -54,13 +69,21 @@ def wedge15_shapes(xi, eta, zeta) -> tuple[np.ndarray, np.ndarray]:
     for s in (-1.0, 1.0):  # corners: bottom, then top
         for i in range(3):
             N.append(0.5 * L[i] * (2 * L[i] - 1) * (1 + s * zeta) - 0.5 * L[i] * (1 - zeta**2))
-            dN.append([_DL[i, a] * (0.5 * (4 * L[i] - 1) * (1 + s * zeta) - 0.5 * (1 - zeta**2)) for a in range(2)]
-                      + [0.5 * L[i] * (2 * L[i] - 1) * s + L[i] * zeta])
+            dN.append(
+                [
+                    _DL[i, a] * (0.5 * (4 * L[i] - 1) * (1 + s * zeta) - 0.5 * (1 - zeta**2))
+                    for a in range(2)
+                ]
+                + [0.5 * L[i] * (2 * L[i] - 1) * s + L[i] * zeta]
+            )
 
     def edge(s):
         for a, b in _EDGES:
             N.append(2 * L[a] * L[b] * (1 + s * zeta))
-            dN.append([2 * (_DL[a, c] * L[b] + L[a] * _DL[b, c]) * (1 + s * zeta) for c in range(2)] + [2 * L[a] * L[b] * s])
+            dN.append(
+                [2 * (_DL[a, c] * L[b] + L[a] * _DL[b, c]) * (1 + s * zeta) for c in range(2)]
+                + [2 * L[a] * L[b] * s]
+            )
 
     edge(-1.0)
     for i in range(3):
@@ -84,14 +107,23 @@ def wedge18_shapes(xi, eta, zeta) -> tuple[np.ndarray, np.ndarray]:
     """Shape functions (18, n) and their derivatives d/d(xi, eta, zeta) (3, 18, n) at the points."""
     xi, eta, zeta, _ = _points(xi, eta, zeta)
     T, dT = triangle6_shapes(xi, eta)
-    line = [(zeta * (zeta - 1) / 2, zeta - 0.5), (1 - zeta**2, -2 * zeta), (zeta * (zeta + 1) / 2, zeta + 0.5)]
+    line = [
+        (zeta * (zeta - 1) / 2, zeta - 0.5),
+        (1 - zeta**2, -2 * zeta),
+        (zeta * (zeta + 1) / 2, zeta + 0.5),
+    ]
     N = np.concatenate([T * l for l, _ in line])
     dN = np.concatenate([np.concatenate([dT * l, (T * dl)[None]]) for l, dl in line], axis=1)
     return N, dN
 
 
-def wedge_mass_matrix(points: np.ndarray, cells: np.ndarray, density: np.ndarray, rule: str = "lobatto",
-                      chunk: int = 4096) -> tuple[sp.csr_matrix, np.ndarray]:
+def wedge_mass_matrix(
+    points: np.ndarray,
+    cells: np.ndarray,
+    density: np.ndarray,
+    rule: str = "lobatto",
+    chunk: int = 4096,
+) -> tuple[sp.csr_matrix, np.ndarray]:
     """Scalar mass matrix rho int N_i N_j dV of 15- or 18-node wedges (``cells.shape[1]``),
     (n_points, n_points) in kg, and each cell's volume (m^3) at the quadrature: the 7-point triangle
     rule times the 3-point ``rule`` in zeta (module docstring). Assembled ``chunk`` cells at a time;
@@ -107,12 +139,17 @@ def wedge_mass_matrix(points: np.ndarray, cells: np.ndarray, density: np.ndarray
     volume = np.empty(len(cells))
     density = np.broadcast_to(np.asarray(density, dtype=float), (len(cells),))
     for start in range(0, len(cells), chunk):
-        c = cells[start:start + chunk]
+        c = cells[start : start + chunk]
         J = np.einsum("anq,cnx->cqax", dN, points[c])  # (n_c, n_q, 3, 3): d x / d (xi, eta, zeta)
         det = np.linalg.det(J)
-        volume[start:start + len(c)] = det @ w
-        local = np.einsum("q,cq,iq,jq->cij", w, det, N, N) * density[start:start + len(c), None, None]
-        part = sp.coo_matrix((local.ravel(), (np.repeat(c, k, axis=1).ravel(), np.tile(c, (1, k)).ravel())), shape=M.shape)
+        volume[start : start + len(c)] = det @ w
+        local = (
+            np.einsum("q,cq,iq,jq->cij", w, det, N, N) * density[start : start + len(c), None, None]
+        )
+        part = sp.coo_matrix(
+            (local.ravel(), (np.repeat(c, k, axis=1).ravel(), np.tile(c, (1, k)).ravel())),
+            shape=M.shape,
+        )
         M = M + part.tocsr()
     M.eliminate_zeros()
     return M, volume

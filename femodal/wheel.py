@@ -22,8 +22,17 @@ from .geometry import BoundaryPart, Region, Section, validate_outline, validate_
 from .materials import STEEL, Material
 from .profiles import read_profile, tread_on_wheel
 
-__all__ = ["hollow_worn", "reprofiled", "tread_curve", "WheelDesign", "EXAMPLE_WHEEL", "build_wheel_section", "profile_path", "SHIPPED_PROFILES",
-           "matched_reference_y_m"]
+__all__ = [
+    "hollow_worn",
+    "reprofiled",
+    "tread_curve",
+    "WheelDesign",
+    "EXAMPLE_WHEEL",
+    "build_wheel_section",
+    "profile_path",
+    "SHIPPED_PROFILES",
+    "matched_reference_y_m",
+]
 
 _PROFILE_DIR = Path(__file__).resolve().parent / "meshes" / "profiles"
 SHIPPED_PROFILES = {"S1002": "MBench_S1002_v3.prw", "worn_high_mileage": "worn_high_mileage.prw"}
@@ -133,33 +142,50 @@ def profile_path(profile: str) -> Path:
 
 
 def _check_design(d: WheelDesign) -> None:
-    signed = {"profile_reference_y_m", "web_offset_m", "web_curvature_m", "hub_offset_m", "hollow_depth_m"}
+    signed = {
+        "profile_reference_y_m",
+        "web_offset_m",
+        "web_curvature_m",
+        "hub_offset_m",
+        "hollow_depth_m",
+    }
     lengths = {k: v for k, v in vars(d).items() if k.endswith("_m") and k not in signed}
     if not 0.0 <= d.hollow_depth_m < 0.5 * d.rim_depth_m:
-        raise InputError(f"wheel.hollow_depth_m = {d.hollow_depth_m!r} must be >= 0 and well inside the rim (metres).")
+        raise InputError(
+            f"wheel.hollow_depth_m = {d.hollow_depth_m!r} must be >= 0 and well inside the rim "
+            f"(metres)."
+        )
     for key, value in lengths.items():
         if not (value > 0):
             raise InputError(f"wheel.{key} = {value!r} must be a positive length in metres.")
         if value > 5:
-            raise InputError(f"wheel.{key} = {value!r} looks like millimetres; femodal uses metres.")
+            raise InputError(
+                f"wheel.{key} = {value!r} looks like millimetres; femodal uses metres."
+            )
     if not d.hub_bore_radius_m < d.hub_outer_radius_m < d.nominal_radius_m - d.rim_depth_m:
         raise InputError(
-            "wheel: need hub_bore_radius_m < hub_outer_radius_m < nominal_radius_m - rim_depth_m, got "
-            f"{d.hub_bore_radius_m} < {d.hub_outer_radius_m} < {d.nominal_radius_m - d.rim_depth_m:.4g}."
+            "wheel: need hub_bore_radius_m < hub_outer_radius_m < nominal_radius_m - rim_depth_m, "
+            "got "
+            f"{d.hub_bore_radius_m} < {d.hub_outer_radius_m} < "
+            f"{d.nominal_radius_m - d.rim_depth_m:.4g}."
         )
     if d.web_thickness_m >= min(d.rim_width_m, d.hub_length_m):
         raise InputError(
-            f"wheel.web_thickness_m = {d.web_thickness_m} must be smaller than the rim width and hub length."
+            f"wheel.web_thickness_m = {d.web_thickness_m} must be smaller than the rim width and "
+            f"hub length."
         )
 
 
 def hollow_worn(curve: np.ndarray, depth_m: float, half_width_m: float) -> np.ndarray:
-    """Tread curve (r, z) with hollow wear: r minus depth cos^2(pi z / (2 w)) for |z| < w, metres."""
+    """Tread curve (r, z) with hollow wear: r minus depth cos^2(pi z / (2 w)) for |z| < w,
+    metres."""
     z = curve[:, 1]
     fine_z = np.union1d(z, np.linspace(-half_width_m, half_width_m, 41))
     fine_z = fine_z[(fine_z >= z.min()) & (fine_z <= z.max())]
     r = np.interp(fine_z, z, curve[:, 0])
-    bell = np.where(np.abs(fine_z) < half_width_m, np.cos(0.5 * np.pi * fine_z / half_width_m) ** 2, 0.0)
+    bell = np.where(
+        np.abs(fine_z) < half_width_m, np.cos(0.5 * np.pi * fine_z / half_width_m) ** 2, 0.0
+    )
     return np.column_stack([r - depth_m * bell, fine_z])
 
 
@@ -167,10 +193,15 @@ def reprofiled(design: WheelDesign, radius_loss_m: float) -> WheelDesign:
     """The wheel after re-profiling (turning) that removes ``radius_loss_m`` (m) of radius: the
     same profile at a smaller rolling radius, the rim thinner by as much, the body unchanged."""
     if not 0.0 <= radius_loss_m < design.rim_depth_m - 0.01:
-        raise InputError(f"radius_loss_m = {radius_loss_m} must be >= 0 and leave at least 10 mm of rim "
-                         f"(rim_depth_m = {design.rim_depth_m}).")
-    return replace(design, nominal_radius_m=design.nominal_radius_m - radius_loss_m,
-                   rim_depth_m=design.rim_depth_m - radius_loss_m)
+        raise InputError(
+            f"radius_loss_m = {radius_loss_m} must be >= 0 and leave at least 10 mm of rim "
+            f"(rim_depth_m = {design.rim_depth_m})."
+        )
+    return replace(
+        design,
+        nominal_radius_m=design.nominal_radius_m - radius_loss_m,
+        rim_depth_m=design.rim_depth_m - radius_loss_m,
+    )
 
 
 def _insert_point(chain: np.ndarray, point: np.ndarray) -> np.ndarray:
@@ -185,8 +216,14 @@ def tread_curve(d: WheelDesign) -> np.ndarray:
     """The design's whole tread and flange curve (r, z), m, ordered by z (flange first), hollow wear
     applied: the curve the section is meshed from (before its 20 um simplification) and the one
     the contact search uses, so that contacts lie on the meshed boundary."""
-    curve = tread_on_wheel(read_profile(profile_path(d.profile)), d.nominal_radius_m, d.profile_reference_y_m)
-    return hollow_worn(curve, d.hollow_depth_m, d.hollow_half_width_m) if d.hollow_depth_m > 0 else curve
+    curve = tread_on_wheel(
+        read_profile(profile_path(d.profile)), d.nominal_radius_m, d.profile_reference_y_m
+    )
+    return (
+        hollow_worn(curve, d.hollow_depth_m, d.hollow_half_width_m)
+        if d.hollow_depth_m > 0
+        else curve
+    )
 
 
 def _tread_chain(d: WheelDesign) -> tuple[np.ndarray, np.ndarray]:
@@ -203,16 +240,22 @@ def _tread_chain(d: WheelDesign) -> tuple[np.ndarray, np.ndarray]:
     simplified = np.asarray(LineString(inside).simplify(TREAD_SIMPLIFY_M).coords)
     contact = np.array([d.nominal_radius_m - d.hollow_depth_m, 0.0])
     if not (simplified[0, 1] < 0.0 < simplified[-1, 1]):
-        raise InputError("wheel: the rim does not cover the profile reference point; widen rim_width_m.")
+        raise InputError(
+            "wheel: the rim does not cover the profile reference point; widen rim_width_m."
+        )
     return _insert_point(simplified, contact), contact
 
 
 def _web_band(d: WheelDesign, z_rim_centre: float) -> Polygon:
     r_rim = d.nominal_radius_m - d.rim_depth_m
     s = np.linspace(0.0, 1.0, 41)
-    r = (d.hub_outer_radius_m - d.web_thickness_m) + s * (r_rim + d.web_thickness_m - d.hub_outer_radius_m + d.web_thickness_m)
+    r = (d.hub_outer_radius_m - d.web_thickness_m) + s * (
+        r_rim + d.web_thickness_m - d.hub_outer_radius_m + d.web_thickness_m
+    )
     z = z_rim_centre + d.web_offset_m * (1 - s) + 4 * d.web_curvature_m * s * (1 - s)
-    return LineString(np.column_stack([r, z])).buffer(d.web_thickness_m / 2, cap_style="flat", quad_segs=16)
+    return LineString(np.column_stack([r, z])).buffer(
+        d.web_thickness_m / 2, cap_style="flat", quad_segs=16
+    )
 
 
 def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
@@ -237,18 +280,34 @@ def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
     r_rim = d.nominal_radius_m - d.rim_depth_m
     r_top = float(tread[:, 0].min()) - 1e-3
     if r_top <= r_rim:
-        raise InputError(f"wheel.rim_depth_m = {d.rim_depth_m} is shallower than the tread profile; increase it.")
+        raise InputError(
+            f"wheel.rim_depth_m = {d.rim_depth_m} is shallower than the tread profile; increase it."
+        )
     rim = box(r_rim, z_fb, r_top, z_fs)
     z_h = z_rc + d.hub_offset_m
-    hub = box(d.hub_bore_radius_m, z_h - d.hub_length_m / 2, d.hub_outer_radius_m, z_h + d.hub_length_m / 2)
+    hub = box(
+        d.hub_bore_radius_m,
+        z_h - d.hub_length_m / 2,
+        d.hub_outer_radius_m,
+        z_h + d.hub_length_m / 2,
+    )
     web = _web_band(d, z_rc)
     body = shapely.union_all([rim, web, hub])
     radius = d.fillet_radius_m
-    # closing: a mitred dilation keeps convex corners exact, the round erosion fillets the concave ones
-    body = body.buffer(radius, join_style="mitre", mitre_limit=100.0).buffer(-radius, join_style="round", quad_segs=12)
+    # closing: a mitred dilation keeps convex corners exact, the round erosion fillets the concave
+    # ones
+    body = body.buffer(radius, join_style="mitre", mitre_limit=100.0).buffer(
+        -radius, join_style="round", quad_segs=12
+    )
     # The closing may grow the hub block axially where the web meets it; cut back to the hub length.
-    body = body.intersection(box(d.hub_bore_radius_m, min(z_fb, z_h - d.hub_length_m / 2), r_top + 1.0,
-                                 max(z_fs, z_h + d.hub_length_m / 2)))
+    body = body.intersection(
+        box(
+            d.hub_bore_radius_m,
+            min(z_fb, z_h - d.hub_length_m / 2),
+            r_top + 1.0,
+            max(z_fs, z_h + d.hub_length_m / 2),
+        )
+    )
     cap = Polygon(np.vstack([tread, [[r_top, z_fs], [r_top, z_fb]]]))
     body = shapely.union_all([body, cap]).simplify(1e-7)
     if body.geom_type != "Polygon" or len(body.interiors):
@@ -263,7 +322,10 @@ def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
     parts = (
         BoundaryPart(name="flange", points=tread[: root + 1]),
         BoundaryPart(name="tread", points=tread[root:]),
-        BoundaryPart(name="hub_bore", points=np.array([[d.hub_bore_radius_m, z_lo], [d.hub_bore_radius_m, z_hi]])),
+        BoundaryPart(
+            name="hub_bore",
+            points=np.array([[d.hub_bore_radius_m, z_lo], [d.hub_bore_radius_m, z_hi]]),
+        ),
     )
     section = Section(
         regions=(Region(name="wheel", outline=outline, material=d.material.name),),

@@ -31,7 +31,8 @@ __all__ = ["WheelJob", "example_job", "plausibility", "PLAUSIBLE_RADIUS_M"]
 log = logging.getLogger(__name__)
 
 PLAUSIBLE_RADIUS_M = (0.15, 0.7)
-"""Rolling radii of railway and tram wheels; outside it a warning (a millimetre slip, or a model)."""
+"""Rolling radii of railway and tram wheels; outside it a warning (a millimetre slip, or a
+model)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -58,8 +59,9 @@ class WheelJob:
     damping: Mapping[str, float] = field(default_factory=dict)
     design: WheelDesign | None = None
 
-
-    def run(self, progress: Callable[[int], None] | None = None, msh_path: str | Path | None = None) -> ModalBasis:
+    def run(
+        self, progress: Callable[[int], None] | None = None, msh_path: str | Path | None = None
+    ) -> ModalBasis:
         """Mesh the section and solve every harmonic.
 
         Parameters
@@ -75,8 +77,14 @@ class WheelJob:
             Every mode below ``solve.f_max_hz``, classified and mass-normalised.
         """
         section_mesh = mesh_section(self.section, self.mesh, path=msh_path)
-        log.info("meshed the section: %d nodes, %d elements", len(section_mesh.nodes), section_mesh.mesh.t.shape[1])
-        return solve_wheel(self.section, section_mesh, self.solve, damping=self.damping, progress=progress)
+        log.info(
+            "meshed the section: %d nodes, %d elements",
+            len(section_mesh.nodes),
+            section_mesh.mesh.t.shape[1],
+        )
+        return solve_wheel(
+            self.section, section_mesh, self.solve, damping=self.damping, progress=progress
+        )
 
 
 def example_job() -> WheelJob:
@@ -108,10 +116,16 @@ def plausibility(job: WheelJob) -> list[str]:
     radius = job.design.nominal_radius_m if job.design is not None else job.section.contact_point[0]
     lo, hi = PLAUSIBLE_RADIUS_M
     if not lo <= radius <= hi:
-        notes.append(f"wheel radius {radius:g} m is outside {lo}-{hi} m (railway and tram wheels); check the units.")
+        notes.append(
+            f"wheel radius {radius:g} m is outside {lo}-{hi} m (railway and tram wheels); check "
+            f"the units."
+        )
     outline = np.vstack([r.outline for r in job.section.regions])
     extent = float(np.ptp(outline, axis=0).max())
     if job.mesh.size_m > 0.1 * extent:
-        notes.append(f"[mesh] size_m = {job.mesh.size_m:g} m is more than a tenth of the section ({extent:.3g} m); "
-                     f"frequencies will be coarse.")
+        notes.append(
+            f"[mesh] size_m = {job.mesh.size_m:g} m is more than a tenth of the section "
+            f"({extent:.3g} m); "
+            f"frequencies will be coarse."
+        )
     return notes

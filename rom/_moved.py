@@ -1,10 +1,10 @@
 """Old module paths of :mod:`femodal.rom` that moved in 0.2: each warns once and re-exports."""
 
-import warnings
+from femodal.deprecation import warn_moved
 
 __all__ = ["moved"]
 
 
 def moved(old: str, new: str) -> None:
     """Warn that module ``old`` is now ``new`` (a DeprecationWarning; the alias goes in 0.3)."""
-    warnings.warn(f"{old} moved to {new}; the old name is removed in femodal 0.3", DeprecationWarning, stacklevel=3)
+    warn_moved(old, new, stacklevel=4)

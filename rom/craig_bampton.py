@@ -2,12 +2,12 @@
 basis with the hub bore as a rigid interface to one 6-DOF master node at the wheel centre.
 
 Coordinates: the master node's (X, Y, Z, RX, RY, RZ) (m, rad; Z along the axle, master point on the
-axle at ``z_master_m``) followed by the modal coordinates of the fixed-interface (clamped) modes, one
-per 3D mode member (S and A for n >= 1). With a single rigid interface the six static constraint
-modes of the Craig-Bampton basis are the wheel's rigid-body motions, and they belong to harmonics
-0 (Z: U = (0, 0, 1); RZ: U = (0, r, 0)) and 1 (X on the S member and Y on the A member:
-U = (1, -1, 0); RY on S: U = (dz, -dz, -r); RX on A: U = (-dz, dz, r), dz = z - z_master): they are
-exact on the section, nothing is computed in 3D. Hence
+axle at ``z_master_m``) followed by the modal coordinates of the fixed-interface (clamped) modes,
+one per 3D mode member (S and A for n >= 1). With a single rigid interface the six static constraint
+modes of the Craig-Bampton basis are the wheel's rigid-body motions, and they belong to harmonics 0
+(Z: U = (0, 0, 1); RZ: U = (0, r, 0)) and 1 (X on the S member and Y on the A member: U = (1, -1,
+0); RY on S: U = (dz, -dz, -r); RX on A: U = (-dz, dz, r), dz = z - z_master): they are exact on the
+section, nothing is computed in 3D. Hence
 
     K = [[0, 0], [0, diag(w_k^2)]],   M = [[M_bb, M_bq], [M_qb, I]],
 
@@ -26,14 +26,26 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.linalg import eigh
 
 from femodal.basis import ModalBasis
+from femodal.deprecation import warn_moved
 from femodal.errors import InputError
 from femodal.revolve import member_list
 from femodal.wedge import TRIANGLE_POINTS, TRIANGLE_WEIGHTS, triangle6_shapes
 
-__all__ = ["MASTER_DOFS", "CraigBamptonBody", "craig_bampton", "require_hub_interface", "section_mass_matrix", "rigid_patterns", "section_inertia",
-           "write_op4", "FreeInterfaceBody", "free_interface_body"]
+__all__ = [
+    "MASTER_DOFS",
+    "CraigBamptonBody",
+    "craig_bampton",
+    "require_hub_interface",
+    "section_mass_matrix",
+    "rigid_patterns",
+    "section_inertia",
+    "write_op4",
+    "FreeInterfaceBody",
+    "free_interface_body",
+]
 
 MASTER_DOFS = ("X", "Y", "Z", "RX", "RY", "RZ")
 
@@ -45,10 +57,16 @@ def _section_quadrature(basis: ModalBasis) -> tuple[np.ndarray, np.ndarray, np.n
     """At the 7-point rule of every triangle: twice its area (the map's Jacobian), the radius and z
     of the points (n_e, n_q), and each triangle's density."""
     if basis.element_properties is None:
-        raise InputError("the basis has no element densities (written before femodal stored them): solve it again "
-                         "with femodal wheel.")
+        raise InputError(
+            "the basis has no element densities (written before femodal stored them): solve it "
+            "again "
+            "with femodal wheel."
+        )
     x = basis.nodes[basis.triangles[:, :3]]  # (n_e, 3, 2)
-    jac = np.abs((x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1]) - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1]))
+    jac = np.abs(
+        (x[:, 1, 0] - x[:, 0, 0]) * (x[:, 2, 1] - x[:, 0, 1])
+        - (x[:, 2, 0] - x[:, 0, 0]) * (x[:, 1, 1] - x[:, 0, 1])
+    )
     lam = np.array([1 - _Q[:, 0] - _Q[:, 1], _Q[:, 0], _Q[:, 1]])  # (3, n_q) barycentric
     r, z = (np.einsum("ek,kq->eq", x[:, :, c], lam) for c in (0, 1))
     return jac, r, z, basis.element_properties[:, 2]
@@ -68,15 +86,22 @@ def section_mass_matrix(basis: ModalBasis) -> sp.csr_matrix:
 
 
 def rigid_patterns(nodes: np.ndarray, z_master_m: float) -> dict[str, tuple[int, str, np.ndarray]]:
-    """Per master DOF: (harmonic, member, stacked section amplitude (3 n_nodes,)) of its rigid motion."""
+    """Per master DOF: (harmonic, member, stacked section amplitude (3 n_nodes,)) of its rigid
+    motion."""
     r, dz = nodes[:, 0], nodes[:, 1] - z_master_m
     one, zero = np.ones_like(r), np.zeros_like(r)
 
     def stack(*u):
         return np.concatenate(u)
 
-    return {"X": (1, "S", stack(one, -one, zero)), "Y": (1, "A", stack(one, -one, zero)), "Z": (0, "S", stack(zero, zero, one)),
-            "RX": (1, "A", stack(-dz, dz, r)), "RY": (1, "S", stack(dz, -dz, -r)), "RZ": (0, "S", stack(zero, r, zero))}
+    return {
+        "X": (1, "S", stack(one, -one, zero)),
+        "Y": (1, "A", stack(one, -one, zero)),
+        "Z": (0, "S", stack(zero, zero, one)),
+        "RX": (1, "A", stack(-dz, dz, r)),
+        "RY": (1, "S", stack(dz, -dz, -r)),
+        "RZ": (0, "S", stack(zero, r, zero)),
+    }
 
 
 def _weight(n: int) -> float:
@@ -95,8 +120,11 @@ def section_inertia(basis: ModalBasis) -> dict:
     zc = integral(r * z) / mass
     axial = integral(r**3)
     transverse = integral(0.5 * r**3 + r * (z - zc) ** 2)
-    return {"mass_kg": mass, "centre_of_mass_m": np.array([0.0, 0.0, zc]),
-            "inertia_kg_m2": np.diag([transverse, transverse, axial])}
+    return {
+        "mass_kg": mass,
+        "centre_of_mass_m": np.array([0.0, 0.0, zc]),
+        "inertia_kg_m2": np.diag([transverse, transverse, axial]),
+    }
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -132,6 +160,7 @@ class CraigBamptonBody:
 
     @property
     def n_modes(self) -> int:
+        """Number of fixed-interface modal coordinates."""
         return len(self.f_hz)
 
     @property
@@ -143,8 +172,6 @@ class CraigBamptonBody:
     def frequencies_hz(self, master: str = "free") -> np.ndarray:
         """Natural frequencies of the reduced body with the master node ``"free"`` (six rigid-body
         zeros first) or ``"fixed"`` (the fixed-interface frequencies)."""
-        from scipy.linalg import eigh
-
         if master == "fixed":
             K, M = self.stiffness_matrix[6:, 6:], self.mass_matrix[6:, 6:]
         elif master == "free":
@@ -156,18 +183,31 @@ class CraigBamptonBody:
 
 
 def require_hub_interface(basis: ModalBasis) -> None:
-    """An InputError unless the basis is clamped at a hub bore, the interface of its flexible bodies."""
-    if basis.boundary != "clamped" or basis.interface_nodes is None or len(basis.interface_nodes) == 0:
-        raise InputError("--interface hub needs a basis clamped at its hub bore (femodal wheel with [solve] boundary = "
-                         "'clamped'); this basis is free or has no hub bore.")
+    """An InputError unless the basis is clamped at a hub bore, the interface of its flexible
+    bodies."""
+    if (
+        basis.boundary != "clamped"
+        or basis.interface_nodes is None
+        or len(basis.interface_nodes) == 0
+    ):
+        raise InputError(
+            "--interface hub needs a basis clamped at its hub bore (femodal wheel with [solve] "
+            "boundary = "
+            "'clamped'); this basis is free or has no hub bore."
+        )
 
 
-def craig_bampton(basis: ModalBasis, *, f_max_hz: float | None = None, z_master_m: float | None = None) -> CraigBamptonBody:
-    """The Craig-Bampton body of a clamped basis (hub bore = the interface), modes up to ``f_max_hz``
+def craig_bampton(
+    basis: ModalBasis, *, f_max_hz: float | None = None, z_master_m: float | None = None
+) -> CraigBamptonBody:
+    """The Craig-Bampton body of a clamped basis (hub bore = the interface), modes up to
+    ``f_max_hz``
     (default all). ``z_master_m`` defaults to the middle of the hub bore."""
     require_hub_interface(basis)
     nodes = basis.nodes
-    zm = float(np.mean(nodes[basis.interface_nodes, 1])) if z_master_m is None else float(z_master_m)
+    zm = (
+        float(np.mean(nodes[basis.interface_nodes, 1])) if z_master_m is None else float(z_master_m)
+    )
     M = section_mass_matrix(basis)
     patterns = rigid_patterns(nodes, zm)
     members = member_list(basis, f_max_hz)
@@ -195,22 +235,30 @@ def craig_bampton(basis: ModalBasis, *, f_max_hz: float | None = None, z_master_
     Kr, Cr = np.zeros((n_all, n_all)), np.zeros((n_all, n_all))
     Kr[6:, 6:], Cr[6:, 6:] = np.diag(w**2), np.diag(2 * zeta * w)
     mass = Mbb[0, 0]
-    com = np.array([0.0, 0.0, zm + Mbb[0, 4] / mass])  # the X-RY static moment is m (z_G - z_master)
+    # the X-RY static moment is m (z_G - z_master)
+    com = np.array([0.0, 0.0, zm + Mbb[0, 4] / mass])
     d = com - np.array([0.0, 0.0, zm])
-    inertia = Mbb[3:, 3:] - mass * (d @ d * np.eye(3) - np.outer(d, d))  # parallel axes, to the centre of mass
-    return CraigBamptonBody(mass_matrix=Mr, stiffness_matrix=Kr, damping_matrix=Cr, f_hz=f, damping_ratio=zeta,
-                            modes=tuple((basis.label[i], m) for i, m in members), master_point_m=np.array([0.0, 0.0, zm]),
-                            mass_kg=float(mass), centre_of_mass_m=com, inertia_kg_m2=inertia)
+    # parallel axes, to the centre of mass
+    inertia = Mbb[3:, 3:] - mass * (d @ d * np.eye(3) - np.outer(d, d))
+    return CraigBamptonBody(
+        mass_matrix=Mr,
+        stiffness_matrix=Kr,
+        damping_matrix=Cr,
+        f_hz=f,
+        damping_ratio=zeta,
+        modes=tuple((basis.label[i], m) for i, m in members),
+        master_point_m=np.array([0.0, 0.0, zm]),
+        mass_kg=float(mass),
+        centre_of_mass_m=com,
+        inertia_kg_m2=inertia,
+    )
 
 
 def write_op4(body: CraigBamptonBody, path) -> None:
     """Deprecated: use :func:`femodal.rom.exchange.op4.write_op4` (removed in femodal 0.3)."""
-    import warnings
-
     from .exchange.op4 import write_op4 as _write  # lazy: exchange imports this module
 
-    warnings.warn("femodal.rom.craig_bampton.write_op4 moved to femodal.rom.exchange.op4.write_op4; the old name is "
-                  "removed in femodal 0.3", DeprecationWarning, stacklevel=2)
+    warn_moved("femodal.rom.craig_bampton.write_op4", "femodal.rom.exchange.op4.write_op4")
     _write(body, path)
 
 
@@ -218,7 +266,8 @@ def write_op4(body: CraigBamptonBody, path) -> None:
 class FreeInterfaceBody:
     """The free-interface form of a body: coordinates (6 rigid-body motions of the master node, the
     kept free flexible modes, 6 residual attachment modes), their mass, stiffness and damping
-    matrices, and ``master`` (6, n): the master node's (X, Y, Z, RX, RY, RZ) from the coordinates."""
+    matrices, and ``master`` (6, n): the master node's (X, Y, Z, RX, RY, RZ) from the
+    coordinates."""
 
     mass_matrix: np.ndarray
     stiffness_matrix: np.ndarray
@@ -229,8 +278,16 @@ class FreeInterfaceBody:
     def receptance(self, f_hz) -> np.ndarray:
         """Master-node receptance (6, 6) per frequency, m/N and rad/(N m), shape (n_f, 6, 6)."""
         w = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
-        return np.array([self.master @ np.linalg.solve(self.stiffness_matrix + 1j * x * self.damping_matrix - x**2 * self.mass_matrix,
-                                                       self.master.T) for x in w])
+        return np.array(
+            [
+                self.master
+                @ np.linalg.solve(
+                    self.stiffness_matrix + 1j * x * self.damping_matrix - x**2 * self.mass_matrix,
+                    self.master.T,
+                )
+                for x in w
+            ]
+        )
 
 
 def free_interface_body(body: CraigBamptonBody, n_free: int) -> FreeInterfaceBody:
@@ -242,20 +299,33 @@ def free_interface_body(body: CraigBamptonBody, n_free: int) -> FreeInterfaceBod
     flexibility at the master node stays exact. All of it lives in the Craig-Bampton subspace: a
     change of coordinates, with the same physics, for codes that want free-interface bodies.
     """
-    from scipy.linalg import eigh
-
     K, M = body.stiffness_matrix, body.mass_matrix
     w2, V = eigh(K, M)
     flexible = V[:, 6:]
     if not 0 < n_free <= flexible.shape[1] - 6:
-        raise InputError(f"n_free = {n_free} must be between 1 and {flexible.shape[1] - 6} (the body's flexible modes, less six).")
+        raise InputError(
+            f"n_free = {n_free} must be between 1 and {flexible.shape[1] - 6} (the body's flexible "
+            f"modes, less six)."
+        )
     lam = w2[6:]
     rigid = np.eye(len(K))[:, :6]  # the master moving, no deformation: exact rigid-body motions
     kept, rest = flexible[:, :n_free], flexible[:, n_free:]
     residual = rest @ (rest[:6].T / lam[n_free:, None])  # G_res e_d for unit master loads d
     T = np.hstack([rigid, kept, residual])
-    zeta = np.interp(np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi), body.f_hz, body.damping_ratio) if body.n_modes else []
+    zeta = (
+        np.interp(
+            np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi), body.f_hz, body.damping_ratio
+        )
+        if body.n_modes
+        else []
+    )
     C = T.T @ body.damping_matrix @ T
-    C[6:6 + n_free, 6:6 + n_free] = np.diag(2 * np.asarray(zeta) * np.sqrt(lam[:n_free]))  # modal damping on the free modes
-    return FreeInterfaceBody(mass_matrix=T.T @ M @ T, stiffness_matrix=T.T @ K @ T, damping_matrix=C, master=T[:6],
-                             free_hz=np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi))
+    # modal damping on the free modes
+    C[6 : 6 + n_free, 6 : 6 + n_free] = np.diag(2 * np.asarray(zeta) * np.sqrt(lam[:n_free]))
+    return FreeInterfaceBody(
+        mass_matrix=T.T @ M @ T,
+        stiffness_matrix=T.T @ K @ T,
+        damping_matrix=C,
+        master=T[:6],
+        free_hz=np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi),
+    )

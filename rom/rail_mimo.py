@@ -22,15 +22,24 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.linalg import block_diag
 from scipy.optimize import least_squares
 
 from femodal.errors import InputError
 
 from .rail_rom import modal_factors, peak_frequencies
-from .statespace import passivity_margin
+from .squeal.sources import contact_outputs, rail_rotation
+from .statespace import ContactFrame, ModalModel, ModeId, passivity_margin
 
-__all__ = ["RailMatrixFit", "fit_rail_matrix", "matrix_mobility", "symmetric_masks", "default_seeds", "rail_points_for",
-           "waveguide_rail_model"]
+__all__ = [
+    "RailMatrixFit",
+    "fit_rail_matrix",
+    "matrix_mobility",
+    "symmetric_masks",
+    "default_seeds",
+    "rail_points_for",
+    "waveguide_rail_model",
+]
 
 
 def matrix_mobility(f_hz, f_n, zeta, phi) -> np.ndarray:
@@ -52,6 +61,7 @@ class RailMatrixFit:
     passivity: float
 
     def mobility(self, f_hz) -> np.ndarray:
+        """The fitted mobility matrix at ``f_hz`` (Hz), m/(s N), shape (n_f, n, n)."""
         return matrix_mobility(f_hz, self.f_hz, self.zeta, self.phi)
 
 
@@ -66,8 +76,16 @@ def symmetric_masks(n_points_off_centre: int, n_symmetric: int, n_antisymmetric:
     return np.array([sym] * n_symmetric + [anti] * n_antisymmetric)
 
 
-def fit_rail_matrix(f_hz, Y, seeds_hz, masks=None, band_hz=(100.0, 5000.0), n_fit: int = 160, zeta0: float = 0.1,
-                    max_nfev: int = 200) -> RailMatrixFit:
+def fit_rail_matrix(
+    f_hz,
+    Y,
+    seeds_hz,
+    masks=None,
+    band_hz=(100.0, 5000.0),
+    n_fit: int = 160,
+    zeta0: float = 0.1,
+    max_nfev: int = 200,
+) -> RailMatrixFit:
     """Fit the modal sum (module docstring) to the mobility matrix ``Y`` (n_f, n, n) sampled at
     ``f_hz``; ``seeds_hz`` are the starting frequencies (each may move by a factor three), ``masks``
     (K, n) the free shape components (default all), ``n_fit`` log-spaced frequencies are fitted."""
@@ -75,8 +93,14 @@ def fit_rail_matrix(f_hz, Y, seeds_hz, masks=None, band_hz=(100.0, 5000.0), n_fi
     if Y_all.ndim != 3 or Y_all.shape[1] != Y_all.shape[2] or len(f_all) != len(Y_all):
         raise InputError("fit_rail_matrix needs Y of shape (n_f, n, n) matching f_hz.")
     f = np.geomspace(max(f_all[0], band_hz[0] / 2), min(f_all[-1], band_hz[1] * 1.2), n_fit)
-    Yd = np.stack([np.interp(f, f_all, Y_all[:, i, j].real) + 1j * np.interp(f, f_all, Y_all[:, i, j].imag)
-                   for i in range(Y_all.shape[1]) for j in range(Y_all.shape[1])], -1).reshape(len(f), *Y_all.shape[1:])
+    Yd = np.stack(
+        [
+            np.interp(f, f_all, Y_all[:, i, j].real) + 1j * np.interp(f, f_all, Y_all[:, i, j].imag)
+            for i in range(Y_all.shape[1])
+            for j in range(Y_all.shape[1])
+        ],
+        -1,
+    ).reshape(len(f), *Y_all.shape[1:])
     n = Yd.shape[1]
     seeds = np.asarray(seeds_hz, dtype=float)
     K = len(seeds)
@@ -84,7 +108,9 @@ def fit_rail_matrix(f_hz, Y, seeds_hz, masks=None, band_hz=(100.0, 5000.0), n_fi
     scale = np.sqrt(np.abs(np.einsum("fii->fi", Yd)))
     scale = scale[:, :, None] * scale[:, None, :]
     upper = [(i, j) for i in range(n) for j in range(i, n)]
-    entries = tuple((i, j) for i, j in upper if (np.abs(Yd[:, i, j]) > 1e-3 * scale[:, i, j]).mean() > 0.5)
+    entries = tuple(
+        (i, j) for i, j in upper if (np.abs(Yd[:, i, j]) > 1e-3 * scale[:, i, j]).mean() > 0.5
+    )
     ei, ej = np.array([e[0] for e in entries]), np.array([e[1] for e in entries])
     target = Yd[:, ei, ej]
     weight = 1 / np.abs(target)
@@ -94,9 +120,9 @@ def fit_rail_matrix(f_hz, Y, seeds_hz, masks=None, band_hz=(100.0, 5000.0), n_fi
 
     def parts(p):
         fn = seeds * np.exp(p[:K])
-        z = np.exp(p[K:2 * K])
+        z = np.exp(p[K : 2 * K])
         phi = np.zeros(K * n)
-        phi[free] = p[2 * K:]
+        phi[free] = p[2 * K :]
         wn = 2 * np.pi * fn
         d = wn[None] ** 2 - w[:, None] ** 2 + 2j * z[None] * wn[None] * w[:, None]
         return fn, z, phi.reshape(K, n), wn, d, 1j * w[:, None] / d
@@ -116,33 +142,63 @@ def fit_rail_matrix(f_hz, Y, seeds_hz, masks=None, band_hz=(100.0, 5000.0), n_fi
         for e, (i, j) in enumerate(zip(ei, ej)):
             J_shape[:, :, i, e] += b * phi[:, j][None]
             J_shape[:, :, j, e] += b * phi[:, i][None]
-        J = np.concatenate([d_lw[:, :, None] * prod[None], d_lz[:, :, None] * prod[None],
-                            J_shape.reshape(len(w), K * n, len(ei))[:, free]], axis=1) * weight[:, None, :]
+        J = (
+            np.concatenate(
+                [
+                    d_lw[:, :, None] * prod[None],
+                    d_lz[:, :, None] * prod[None],
+                    J_shape.reshape(len(w), K * n, len(ei))[:, free],
+                ],
+                axis=1,
+            )
+            * weight[:, None, :]
+        )
         J = np.transpose(J, (0, 2, 1)).reshape(len(w) * len(ei), -1)
         return np.vstack([J.real, J.imag])
 
     p0 = np.concatenate([np.zeros(K), np.full(K, np.log(zeta0)), phi0.ravel()[free]])
-    lo = np.concatenate([np.full(K, -np.log(3)), np.full(K, np.log(1e-3)), np.full(free.sum(), -np.inf)])
-    hi = np.concatenate([np.full(K, np.log(3)), np.full(K, np.log(50.0)), np.full(free.sum(), np.inf)])
-    sol = least_squares(residual, p0, jac=jacobian, bounds=(lo, hi), x_scale="jac", max_nfev=max_nfev, xtol=1e-12)
+    lo = np.concatenate(
+        [np.full(K, -np.log(3)), np.full(K, np.log(1e-3)), np.full(free.sum(), -np.inf)]
+    )
+    hi = np.concatenate(
+        [np.full(K, np.log(3)), np.full(K, np.log(50.0)), np.full(free.sum(), np.inf)]
+    )
+    sol = least_squares(
+        residual, p0, jac=jacobian, bounds=(lo, hi), x_scale="jac", max_nfev=max_nfev, xtol=1e-12
+    )
     fn, z, phi, *_ = parts(sol.x)
     sel = (f_all >= band_hz[0]) & (f_all <= band_hz[1])
     fitted = matrix_mobility(f_all[sel], fn, z, phi)
-    errors = np.array([np.sqrt(np.mean((20 * np.log10(np.abs(fitted[:, i, j] / Y_all[sel][:, i, j]))) ** 2)) for i, j in entries])
+    errors = np.array(
+        [
+            np.sqrt(np.mean((20 * np.log10(np.abs(fitted[:, i, j] / Y_all[sel][:, i, j]))) ** 2))
+            for i, j in entries
+        ]
+    )
     dense = np.geomspace(1.0, 1e5, 2000)
-    return RailMatrixFit(f_hz=fn, zeta=z, phi=phi, entries=entries, rms_error_db=errors, band_hz=tuple(band_hz),
-                         passivity=passivity_margin(matrix_mobility(dense, fn, z, phi)))
+    return RailMatrixFit(
+        f_hz=fn,
+        zeta=z,
+        phi=phi,
+        entries=entries,
+        rms_error_db=errors,
+        band_hz=tuple(band_hz),
+        passivity=passivity_margin(matrix_mobility(dense, fn, z, phi)),
+    )
 
 
 def _initial_shapes(f, Y, seeds, zeta0, masks, upper, scale) -> np.ndarray:
-    """Rank-1 (masked) parts of the residues of a linear fit with the poles at the seeds (``f`` Hz)."""
+    """Rank-1 (masked) parts of the residues of a linear fit with the poles at the seeds (``f``
+    Hz)."""
     B = modal_factors(f, seeds, np.full(len(seeds), zeta0))
     K, n = masks.shape
     R = np.zeros((K, n, n))
     for i, j in upper:
         wt = 1 / np.maximum(np.abs(Y[:, i, j]), 1e-3 * scale[:, i, j])
         A, y = B * wt[:, None], Y[:, i, j] * wt
-        c = np.linalg.lstsq(np.vstack([A.real, A.imag]), np.concatenate([y.real, y.imag]), rcond=None)[0]
+        c = np.linalg.lstsq(
+            np.vstack([A.real, A.imag]), np.concatenate([y.real, y.imag]), rcond=None
+        )[0]
         R[:, i, j] = R[:, j, i] = c
     phi = np.zeros((K, n))
     for k in range(K):
@@ -156,29 +212,48 @@ def _initial_shapes(f, Y, seeds, zeta0, masks, upper, scale) -> np.ndarray:
 
 def default_seeds(f_hz, Y_diagonal: np.ndarray, n_base: int = 8) -> np.ndarray:
     """Starting frequencies: log-spaced over the band plus the peaks of a diagonal entry."""
-    return np.sort(np.concatenate([np.geomspace(100.0, 4000.0, n_base), peak_frequencies(f_hz, Y_diagonal, 4)]))
+    return np.sort(
+        np.concatenate([np.geomspace(100.0, 4000.0, n_base), peak_frequencies(f_hz, Y_diagonal, 4)])
+    )
 
 
-def rail_points_for(points_y_m: np.ndarray, lateral_m: np.ndarray, tolerance_m: float = 5e-4) -> tuple[np.ndarray, float]:
+def rail_points_for(
+    points_y_m: np.ndarray, lateral_m: np.ndarray, tolerance_m: float = 5e-4
+) -> tuple[np.ndarray, float]:
     """Indices of the stored crown points at the contacts' lateral positions on the rail head and
     the mirror sign (+1, or -1 when every position is on the negative side of a symmetric rail)."""
     lateral = np.asarray(lateral_m, dtype=float)
     if np.any(lateral > tolerance_m) and np.any(lateral < -tolerance_m):
-        raise InputError("[rail] model = 'safe': the contacts lie on both sides of the head centre; give points on one side "
-                         "(the rail is mirrored for the other).")
+        raise InputError(
+            "[rail] model = 'safe': the contacts lie on both sides of the head centre; give points "
+            "on one side "
+            "(the rail is mirrored for the other)."
+        )
     sign = -1.0 if np.any(lateral < -tolerance_m) else 1.0
     index = []
     for y in sign * lateral:
         k = int(np.argmin(np.abs(points_y_m - y)))
         if abs(points_y_m[k] - y) > tolerance_m:
-            raise InputError(f"[rail] model = 'safe': no rail.h5 response point at y = {y * 1e3:.1f} mm (it has "
-                             f"{[round(v * 1e3, 1) for v in points_y_m]} mm); add it to [rail] response_y_m of the rail job.")
+            raise InputError(
+                f"[rail] model = 'safe': no rail.h5 response point at y = {y * 1e3:.1f} mm (it has "
+                f"{[round(v * 1e3, 1) for v in points_y_m]} mm); add it to [rail] "
+                f"response_y_m of the rail job."
+            )
         index.append(k)
     return np.array(index), sign
 
 
-def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=None, seeds_base: int = 6, cross_terms: bool = True,
-                         cut_on_hz=()):
+def waveguide_rail_model(
+    f_hz,
+    transfer,
+    points_y_m,
+    contacts,
+    side: str,
+    spin=None,
+    seeds_base: int = 6,
+    cross_terms: bool = True,
+    cut_on_hz=(),
+):
     """A passive rail model at the ``contacts`` (outputs ``name.1 .2 .3 .6``, each contact's frame)
     from the waveguide's mobility matrix ``transfer`` (n_f, 3 P, 3 P, rail axes x, y, z of the
     points ``points_y_m``): the x block and the (y, z) block fitted with :func:`fit_rail_matrix`
@@ -191,13 +266,11 @@ def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=N
     the left's -y; e3 (into the rail) is -z. ``cross_terms=False`` keeps the point mobilities of
     each direction only (no lateral-vertical and no transfer terms), for comparison. Returns (model,
     fits)."""
-    from .squeal.sources import contact_outputs, rail_rotation
-    from .statespace import ContactFrame, ModalModel, ModeId
-
     lateral = np.array([(1.0 if side == "right" else -1.0) * c.offset_m[1] for c in contacts])
     index, mirror = rail_points_for(np.asarray(points_y_m)[:, 0], lateral)
     points = np.unique(index)
-    points = points[np.argsort(np.abs(np.asarray(points_y_m)[points, 0]))]  # the head centre first, if there
+    # the head centre first, if there
+    points = points[np.argsort(np.abs(np.asarray(points_y_m)[points, 0]))]
     at_centre = abs(np.asarray(points_y_m)[points[0], 0]) < 5e-4
     flip = np.array([1.0, mirror, 1.0])  # y of mirrored points
     rows_x = [3 * p for p in points]
@@ -207,8 +280,12 @@ def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=N
     Yx = T[:, rows_x][:, :, rows_x]
     Yyz = T[:, rows_yz][:, :, rows_yz] * np.outer(signs_yz, signs_yz)[None]
     if cross_terms:
-        fit_x = fit_rail_matrix(f_hz, Yx, np.append(default_seeds(f_hz, Yx[:, 0, 0], max(seeds_base // 2, 3)), 20e3))
-        fit_yz = _cross_section_fit(f_hz, Yyz, len(points), at_centre, np.asarray(cut_on_hz, dtype=float), seeds_base)
+        fit_x = fit_rail_matrix(
+            f_hz, Yx, np.append(default_seeds(f_hz, Yx[:, 0, 0], max(seeds_base // 2, 3)), 20e3)
+        )
+        fit_yz = _cross_section_fit(
+            f_hz, Yyz, len(points), at_centre, np.asarray(cut_on_hz, dtype=float), seeds_base
+        )
     else:
         fit_x, fit_yz = (_diagonal_fit(f_hz, Y, seeds_base) for Y in (Yx, Yyz))
     e2 = 1.0 if side == "right" else -1.0
@@ -219,24 +296,29 @@ def waveguide_rail_model(f_hz, transfer, points_y_m, contacts, side: str, spin=N
         local = int(np.flatnonzero(points == p)[0])
         block = np.zeros((4, shapes.shape[1]))
         block[0, :n_x] = fit_x.phi[:, local]
-        block[1, n_x:n_x + n_yz] = e2 * fit_yz.phi[:, 2 * local]
-        block[2, n_x:n_x + n_yz] = -fit_yz.phi[:, 2 * local + 1]
+        block[1, n_x : n_x + n_yz] = e2 * fit_yz.phi[:, 2 * local]
+        block[2, n_x : n_x + n_yz] = -fit_yz.phi[:, 2 * local + 1]
         if spin is not None:
-            block[3, n_x + n_yz:] = spin.shapes[spin.outputs.index("6")]
-        shapes[4 * c_i:4 * c_i + 4] = rail_rotation(contact.contact_angle_deg) @ block
+            block[3, n_x + n_yz :] = spin.shapes[spin.outputs.index("6")]
+        shapes[4 * c_i : 4 * c_i + 4] = rail_rotation(contact.contact_angle_deg) @ block
     f_n = np.concatenate([fit_x.f_hz, fit_yz.f_hz])
     zeta = np.concatenate([fit_x.zeta, fit_yz.zeta])
     w = 2 * np.pi * f_n
     K = np.diag(w**2)
     C = np.diag(2 * zeta * w)
     if spin is not None:
-        from scipy.linalg import block_diag
-
         K, C = block_diag(K, spin.stiffness), block_diag(C, spin.damping)
-    modes = tuple(ModeId(label=f"rail {'x' if k < n_x else 'yz'} {k}: {f:.0f} Hz")
-                  for k, f in enumerate(f_n)) + (tuple(spin.modes) if spin is not None else ())
-    model = ModalModel(stiffness=K, damping=C, shapes=shapes, outputs=contact_outputs(contacts), modes=modes,
-                       frames=tuple(ContactFrame.of(c) for c in contacts))
+    modes = tuple(
+        ModeId(label=f"rail {'x' if k < n_x else 'yz'} {k}: {f:.0f} Hz") for k, f in enumerate(f_n)
+    ) + (tuple(spin.modes) if spin is not None else ())
+    model = ModalModel(
+        stiffness=K,
+        damping=C,
+        shapes=shapes,
+        outputs=contact_outputs(contacts),
+        modes=modes,
+        frames=tuple(ContactFrame.of(c) for c in contacts),
+    )
     return model, (fit_x, fit_yz)
 
 
@@ -250,7 +332,9 @@ def _diagonal_fit(f_hz, Y, seeds_base: int) -> RailMatrixFit:
     return fit_rail_matrix(f_hz, diagonal, np.concatenate(seeds), masks)
 
 
-def _cross_section_fit(f_hz, Y, n_points: int, at_centre: bool, cut_on_hz: np.ndarray, seeds_base: int) -> RailMatrixFit:
+def _cross_section_fit(
+    f_hz, Y, n_points: int, at_centre: bool, cut_on_hz: np.ndarray, seeds_base: int
+) -> RailMatrixFit:
     """The (y, z) block from two starts, the more promising first and the other only when the
     first leaves an entry above 1 dB rms: with the section's cut-on frequencies among the starting
     poles (best when the head centre is a point: its sharp cut-on peaks need a pole each) and
@@ -260,11 +344,21 @@ def _cross_section_fit(f_hz, Y, n_points: int, at_centre: bool, cut_on_hz: np.nd
     def start(with_cut: bool) -> RailMatrixFit:
         extra = cut if with_cut else np.zeros(0)
         base = seeds_base if with_cut else seeds_base + 2
-        sy, sz = (np.append(np.union1d(default_seeds(f_hz, Y[:, k, k], base), extra), 20e3) for k in (0, 1))
-        # symmetric (vertical-type) modes start from the vertical peaks, antisymmetric from the lateral
+        sy, sz = (
+            np.append(np.union1d(default_seeds(f_hz, Y[:, k, k], base), extra), 20e3)
+            for k in (0, 1)
+        )
+        # symmetric (vertical-type) modes start from the vertical peaks, antisymmetric from the
+        # lateral
         masks = symmetric_masks(n_points - 1, len(sz), len(sy)) if at_centre else None
-        return fit_rail_matrix(f_hz, Y, np.concatenate([sz, sy]), masks, n_fit=120 if with_cut else 160,
-                               max_nfev=150 if with_cut else 200)
+        return fit_rail_matrix(
+            f_hz,
+            Y,
+            np.concatenate([sz, sy]),
+            masks,
+            n_fit=120 if with_cut else 160,
+            max_nfev=150 if with_cut else 200,
+        )
 
     first = start(at_centre and len(cut) > 0)
     if first.rms_error_db.max() <= 1.0 or not len(cut):

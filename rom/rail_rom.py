@@ -1,4 +1,5 @@
-"""Rail reduced-order models: equivalent modal track fitted to a rail mobility (docs/theory/track.md#equivalent-track).
+"""Rail reduced-order models: equivalent modal track fitted to a rail mobility
+(docs/theory/track.md#equivalent-track).
 
 Per direction, ``Y(w) = sum_k i w phi_k^2 / (w_k^2 - w^2 + 2 i zeta_k w w_k)`` (mass-normalised
 phi_k, kg^-1/2 or (kg m^2)^-1/2 for spin) plus an over-damped extra mode at ``extra_hz`` that
@@ -22,8 +23,17 @@ from femodal.errors import InputError
 
 from .statespace import ModalModel, combine, modal_model, passivity_margin, state_space
 
-__all__ = ["RailModes", "RailFit", "DING_TRACK_MODES", "modal_factors", "modal_mobility", "fit_rail_mobility", "track_rom",
-           "fractional_parameters", "peak_frequencies"]
+__all__ = [
+    "RailModes",
+    "RailFit",
+    "DING_TRACK_MODES",
+    "modal_factors",
+    "modal_mobility",
+    "fit_rail_mobility",
+    "track_rom",
+    "fractional_parameters",
+    "peak_frequencies",
+]
 
 
 @dataclass(frozen=True)
@@ -44,11 +54,16 @@ class RailModes:
 
 DING_TRACK_MODES: Mapping[str, RailModes] = {
     "3": RailModes((80.0, 300.0, 20e3), (0.03, 0.14, 4.48), (0.26, 0.39, 18.47)),
-    "2": RailModes((60.0, 160.0, 1327.0, 3630.0, 20e3), (0.09, 0.32, 0.18, 0.19, 6.33), (0.12, 1.14, 0.05, 0.03, 12.05)),
+    "2": RailModes(
+        (60.0, 160.0, 1327.0, 3630.0, 20e3),
+        (0.09, 0.32, 0.18, 0.19, 6.33),
+        (0.12, 1.14, 0.05, 0.03, 12.05),
+    ),
     "1": RailModes((90.0, 20e3), (0.03, 5.46), (0.29, 66.11)),
     "6": RailModes((95.0, 20e3), (0.24, 40.0), (0.40, 20.0)),
 }
-"""Ding (2018) Tables 4-3 to 4-6: UIC60, concrete sleepers, soft pad (docs/theory/track.md#equivalent-track)."""
+"""Ding (2018) Tables 4-3 to 4-6: UIC60, concrete sleepers, soft pad
+(docs/theory/track.md#equivalent-track)."""
 
 
 def modal_factors(f_hz, f_n, zeta) -> np.ndarray:
@@ -96,17 +111,37 @@ class RailFit:
 
     def report(self) -> dict:
         """The fit as plain values (JSON)."""
-        return {"direction": self.direction, "f_hz": list(self.modes.f_hz), "phi": list(self.modes.phi),
-                "zeta": list(self.modes.zeta), "n_extra": self.modes.n_extra, "band_hz": list(self.band_hz),
-                "rms_error_db": self.rms_error_db, "max_error_db": self.max_error_db,
-                "rms_phase_error_deg": self.rms_phase_error_deg, "seeds_hz": list(self.seeds_hz),
-                "passive": self.passive, "stable": self.stable, "notes": list(self.notes)}
+        return {
+            "direction": self.direction,
+            "f_hz": list(self.modes.f_hz),
+            "phi": list(self.modes.phi),
+            "zeta": list(self.modes.zeta),
+            "n_extra": self.modes.n_extra,
+            "band_hz": list(self.band_hz),
+            "rms_error_db": self.rms_error_db,
+            "max_error_db": self.max_error_db,
+            "rms_phase_error_deg": self.rms_phase_error_deg,
+            "seeds_hz": list(self.seeds_hz),
+            "passive": self.passive,
+            "stable": self.stable,
+            "notes": list(self.notes),
+        }
 
 
-def fit_rail_mobility(f_hz, Y, *, direction: str, seeds_hz: Sequence[float] | None = None, extra_hz: float = 20e3,
-                      extra: bool = True, free_frequencies: bool = True, max_peaks: int = 4,
-                      band_hz: tuple[float, float] | None = None, target_db: float | None = 1.0,
-                      max_modes: int = 6) -> RailFit:
+def fit_rail_mobility(
+    f_hz,
+    Y,
+    *,
+    direction: str,
+    seeds_hz: Sequence[float] | None = None,
+    extra_hz: float = 20e3,
+    extra: bool = True,
+    free_frequencies: bool = True,
+    max_peaks: int = 4,
+    band_hz: tuple[float, float] | None = None,
+    target_db: float | None = 1.0,
+    max_modes: int = 6,
+) -> RailFit:
     """Fit an equivalent modal model to a rail point mobility ``Y`` (s/kg) sampled at ``f_hz`` (Hz).
 
     ``seeds_hz`` defaults to the peaks of |Y| (and one mode at twice the lowest frequency when
@@ -120,9 +155,21 @@ def fit_rail_mobility(f_hz, Y, *, direction: str, seeds_hz: Sequence[float] | No
         f = np.asarray(f_hz, dtype=float)
         Yf = modal_mobility(f, fit.modes.f_hz, fit.modes.phi, fit.modes.zeta)
         worst = float(f[np.argmax(np.abs(np.log(np.abs(Yf / np.asarray(Y)))))])
-        kept = tuple(fit.modes.f_hz[:len(fit.seeds_hz)])
-        tries = [_fit(f_hz, Y, direction, sorted(kept + (c,)), extra_hz, extra, free_frequencies, max_peaks, band_hz)
-                 for c in (worst, *np.geomspace(2 * f[0], f[-1] / 2, 4))]
+        kept = tuple(fit.modes.f_hz[: len(fit.seeds_hz)])
+        tries = [
+            _fit(
+                f_hz,
+                Y,
+                direction,
+                sorted(kept + (c,)),
+                extra_hz,
+                extra,
+                free_frequencies,
+                max_peaks,
+                band_hz,
+            )
+            for c in (worst, *np.geomspace(2 * f[0], f[-1] / 2, 4))
+        ]
         better = min(tries, key=lambda t: t.rms_error_db)
         if better.rms_error_db >= fit.rms_error_db:
             break
@@ -130,15 +177,21 @@ def fit_rail_mobility(f_hz, Y, *, direction: str, seeds_hz: Sequence[float] | No
     return fit
 
 
-def _fit(f_hz, Y, direction, seeds_hz, extra_hz, extra, free_frequencies, max_peaks, band_hz) -> RailFit:
+def _fit(
+    f_hz, Y, direction, seeds_hz, extra_hz, extra, free_frequencies, max_peaks, band_hz
+) -> RailFit:
     f = np.asarray(f_hz, dtype=float)
     Y = np.asarray(Y, dtype=complex)
     if f.shape != Y.shape or f.ndim != 1 or len(f) < 10:
-        raise InputError("fit_rail_mobility needs matching 1D arrays f_hz and Y with at least 10 samples.")
+        raise InputError(
+            "fit_rail_mobility needs matching 1D arrays f_hz and Y with at least 10 samples."
+        )
     if band_hz is not None:
         keep = (f >= band_hz[0]) & (f <= band_hz[1])
         f, Y = f[keep], Y[keep]
-    seeds = np.asarray(seeds_hz if seeds_hz is not None else peak_frequencies(f, Y, max_peaks), dtype=float)
+    seeds = np.asarray(
+        seeds_hz if seeds_hz is not None else peak_frequencies(f, Y, max_peaks), dtype=float
+    )
     notes = []
     if len(seeds) == 0:
         seeds = np.array([f[0] * 2.0])
@@ -155,9 +208,14 @@ def _fit(f_hz, Y, direction, seeds_hz, extra_hz, extra, free_frequencies, max_pe
     zeta0 = np.concatenate([np.full(n, 0.3), [10.0] * n_extra])
 
     def unpack(p):
-        phi = np.exp(p[:n + n_extra])
-        zeta = np.exp(p[n + n_extra:2 * (n + n_extra)])
-        fn = np.concatenate([seeds * np.exp(p[2 * (n + n_extra):]) if free_frequencies else seeds, [extra_hz] * n_extra])
+        phi = np.exp(p[: n + n_extra])
+        zeta = np.exp(p[n + n_extra : 2 * (n + n_extra)])
+        fn = np.concatenate(
+            [
+                seeds * np.exp(p[2 * (n + n_extra) :]) if free_frequencies else seeds,
+                [extra_hz] * n_extra,
+            ]
+        )
         return fn, phi, zeta
 
     def residual(p):
@@ -166,11 +224,30 @@ def _fit(f_hz, Y, direction, seeds_hz, extra_hz, extra, free_frequencies, max_pe
         return np.concatenate([r.real, r.imag])
 
     p0 = np.concatenate([np.log(phi0), np.log(zeta0), np.zeros(n if free_frequencies else 0)])
-    lo = np.concatenate([np.full(n + n_extra, -30.0), np.log(np.full(n + n_extra, 1e-3)), np.full(n if free_frequencies else 0, -np.log(2))])
-    hi = np.concatenate([np.full(n + n_extra, 30.0), np.log(np.full(n + n_extra, 200.0)), np.full(n if free_frequencies else 0, np.log(2))])
-    sol = least_squares(residual, np.clip(p0, lo + 1e-9, hi - 1e-9), bounds=(lo, hi), x_scale="jac", max_nfev=2000)
+    lo = np.concatenate(
+        [
+            np.full(n + n_extra, -30.0),
+            np.log(np.full(n + n_extra, 1e-3)),
+            np.full(n if free_frequencies else 0, -np.log(2)),
+        ]
+    )
+    hi = np.concatenate(
+        [
+            np.full(n + n_extra, 30.0),
+            np.log(np.full(n + n_extra, 200.0)),
+            np.full(n if free_frequencies else 0, np.log(2)),
+        ]
+    )
+    sol = least_squares(
+        residual, np.clip(p0, lo + 1e-9, hi - 1e-9), bounds=(lo, hi), x_scale="jac", max_nfev=2000
+    )
     fn, phi, zeta = unpack(sol.x)
-    modes = RailModes(tuple(float(x) for x in fn), tuple(float(x) for x in phi), tuple(float(x) for x in zeta), n_extra)
+    modes = RailModes(
+        tuple(float(x) for x in fn),
+        tuple(float(x) for x in phi),
+        tuple(float(x) for x in zeta),
+        n_extra,
+    )
     Yfit = modal_mobility(f, fn, phi, zeta)
     err_db = 20 * np.log10(np.abs(Yfit / Y))
     dphase = np.degrees(np.angle(Yfit / Y))
@@ -181,17 +258,28 @@ def _fit(f_hz, Y, direction, seeds_hz, extra_hz, extra, free_frequencies, max_pe
         notes.append("fitted model is NOT passive")
     if not stable:
         notes.append("fitted model is NOT stable")
-    return RailFit(direction=direction, modes=modes, band_hz=(float(f[0]), float(f[-1])),
-                   rms_error_db=float(np.sqrt(np.mean(err_db**2))), max_error_db=float(np.max(np.abs(err_db))),
-                   rms_phase_error_deg=float(np.sqrt(np.mean(dphase**2))), seeds_hz=tuple(float(s) for s in seeds),
-                   passive=bool(passive), stable=bool(stable), notes=tuple(notes))
+    return RailFit(
+        direction=direction,
+        modes=modes,
+        band_hz=(float(f[0]), float(f[-1])),
+        rms_error_db=float(np.sqrt(np.mean(err_db**2))),
+        max_error_db=float(np.max(np.abs(err_db))),
+        rms_phase_error_deg=float(np.sqrt(np.mean(dphase**2))),
+        seeds_hz=tuple(float(s) for s in seeds),
+        passive=bool(passive),
+        stable=bool(stable),
+        notes=tuple(notes),
+    )
 
 
 def track_rom(modes: Mapping[str, RailModes] = DING_TRACK_MODES) -> ModalModel:
-    """Block-diagonal rail ROM with outputs ``("1", "2", "3", "6")`` (those given) from per-direction modes."""
+    """Block-diagonal rail ROM with outputs ``("1", "2", "3", "6")`` (those given) from
+    per-direction modes."""
     order = [d for d in ("1", "2", "3", "6") if d in modes]
     if not order:
-        raise InputError("track_rom needs modes for at least one of the directions '1', '2', '3', '6'.")
+        raise InputError(
+            "track_rom needs modes for at least one of the directions '1', '2', '3', '6'."
+        )
     return combine([modes[d].model(d) for d in order])
 
 

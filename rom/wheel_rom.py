@@ -1,13 +1,13 @@
-"""Wheel reduced-order model from a femodal modal basis (docs/theory/mobility.md#standing, 10).
+"""Wheel reduced-order model from a femodal modal basis (docs/theory/roms.md#wheel-rom).
 
-Modes are kept by band and by participation at the contact points; each n >= 1 pair gives
-two coordinates, the standing waves seen from the contact point with shapes psi_I and psi_II.
-For a rolling wheel (contact point travelling round the wheel at Omega) the pair's coordinates
-``w = p_I - i p_II`` obey ``(d/dt - i n Omega)^2 w + 2 zeta w_n (d/dt - i n Omega) w + w_n^2 w = Q``,
-i.e. a real 2-DOF system with gyroscopic ``2 n Omega J`` and circulatory ``2 zeta w_n n Omega J``
-terms (J = [[0, 1], [-1, 0]]); its mobility is exactly eq. (4.1) and its poles the doublets
-f -+ n Omega / 2 pi. Truncated modes and the basis's residual flexibility become pseudo-modes
-above the band whose static flexibility equals the residual, so the ROM stays a proper
+Modes are kept by band and by participation at the contact points; each n >= 1 pair gives two
+coordinates, the standing waves seen from the contact point with shapes psi_I and psi_II. For a
+rolling wheel (contact point travelling round the wheel at Omega) the pair's coordinates ``w = p_I -
+i p_II`` obey ``(d/dt - i n Omega)^2 w + 2 zeta w_n (d/dt - i n Omega) w + w_n^2 w = Q``, i.e. a
+real 2-DOF system with gyroscopic ``2 n Omega J`` and circulatory ``2 zeta w_n n Omega J`` terms (J
+= [[0, 1], [-1, 0]]); its mobility is exactly that of docs/theory/mobility.md#rolling and its poles
+the doublets f -+ n Omega / 2 pi. Truncated modes and the basis's residual flexibility become
+pseudo-modes above the band whose static flexibility equals the residual, so the ROM stays a proper
 state-space model.
 """
 
@@ -17,14 +17,15 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
+from scipy.linalg import block_diag
 
 from femodal.basis import ModalBasis
 from femodal.boundary import CHORD_SHARE, boundary_psi
-from femodal.wheel import TREAD_SIMPLIFY_M
 from femodal.contact import Side
 from femodal.errors import InputError
 from femodal.frames import Direction
 from femodal.mobility import contact_frame, direction_indices, rotation_rate, wave_shapes
+from femodal.wheel import TREAD_SIMPLIFY_M
 
 from .contact.point import ContactOutput, output_names
 from .statespace import ContactFrame, ModalModel, ModeId
@@ -36,10 +37,20 @@ _J = np.array([[0.0, 1.0], [-1.0, 0.0]])
 
 @dataclass(frozen=True, kw_only=True)
 class ContactGeometry:
-    """Where a wheel is observed: output prefix, offset (l1, l2, l3) in metres from the nominal
-    contact point (nominal contact frame) and contact angle in degrees (docs/theory/mobility.md#contact-point);
-    or, with ``point_rz``, the shapes at that point (r, z) of the section's boundary
-    (:func:`femodal.boundary.boundary_psi`), the offset then from that point."""
+    """Where a wheel is observed.
+
+    Attributes
+    ----------
+    name : str
+        Output prefix: outputs are ``name.d``.
+    offset_m : tuple of 3 float
+        Offset (l1, l2, l3) from the nominal contact point in the nominal contact frame, m.
+    contact_angle_deg : float
+        Contact angle, degrees (docs/theory/mobility.md#contact-point).
+    point_rz : tuple of 2 float or None
+        With a point (r, z) of the section's boundary (m), the shapes there
+        (:func:`femodal.boundary.boundary_psi`), the offset then from that point.
+    """
 
     name: str = "tread"
     offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -82,10 +93,19 @@ def _pair_blocks(wn: float, zeta: float, nOmega: float) -> tuple[np.ndarray, np.
     return K, C
 
 
-def _member_shapes(basis: ModalBasis, contacts: Sequence[ContactGeometry], side: Side, idx: np.ndarray) -> np.ndarray:
+def _member_shapes(
+    basis: ModalBasis, contacts: Sequence[ContactGeometry], side: Side, idx: np.ndarray
+) -> np.ndarray:
     """Shapes of the type-I and type-II members, shape (n_modes, 2, n_outputs), mass-normalised."""
-    a = np.concatenate([wave_shapes(basis, side, c.offset_m, c.contact_angle_deg, psi=point_shapes(basis, c))[:, idx]
-                        for c in contacts], axis=1)
+    a = np.concatenate(
+        [
+            wave_shapes(basis, side, c.offset_m, c.contact_angle_deg, psi=point_shapes(basis, c))[
+                :, idx
+            ]
+            for c in contacts
+        ],
+        axis=1,
+    )
     a = a / np.sqrt(basis.modal_mass_kg)[:, None]
     single = basis.n == 0
     members = np.stack([a.real, a.imag], axis=1)
@@ -95,10 +115,18 @@ def _member_shapes(basis: ModalBasis, contacts: Sequence[ContactGeometry], side:
 
 
 def point_shapes(basis: ModalBasis, contact) -> np.ndarray | None:
-    """Cylindrical shapes at the contact's own boundary point, or None (the basis's contact node)."""
+    """Cylindrical shapes at the contact's own boundary point, or None (the basis's contact
+    node)."""
     point = getattr(contact, "point_rz", None)
-    # the wheel's tread is simplified to TREAD_SIMPLIFY_M before meshing, and meshed with straight edges
-    return None if point is None else boundary_psi(basis, point, tolerance_m=1.25 * TREAD_SIMPLIFY_M, chord_share=CHORD_SHARE)
+    # the wheel's tread is simplified to TREAD_SIMPLIFY_M before meshing, and meshed with straight
+    # edges
+    return (
+        None
+        if point is None
+        else boundary_psi(
+            basis, point, tolerance_m=1.25 * TREAD_SIMPLIFY_M, chord_share=CHORD_SHARE
+        )
+    )
 
 
 def residual_offset(basis: ModalBasis, contact, side: Side) -> tuple[float, float, float]:
@@ -109,7 +137,8 @@ def residual_offset(basis: ModalBasis, contact, side: Side) -> tuple[float, floa
     if point is None:
         return (l1, l2, l3)
     dr, dz = np.asarray(point, dtype=float) - basis.contact_point
-    sign = 1.0 if side == "right" else -1.0  # u2 = u_z on the right wheel, -u_z on the left; u3 = u_r
+    # u2 = u_z on the right wheel, -u_z on the left; u3 = u_r
+    sign = 1.0 if side == "right" else -1.0
     return (l1, l2 + sign * dz, l3 + dr)
 
 
@@ -160,6 +189,11 @@ def wheel_rom(
         amplification at ``f_max_hz`` is then 1/(1 - 1/16), 6 %).
     pseudo_damping_ratio
         Damping ratio of the pseudo-modes.
+
+    Returns
+    -------
+    WheelROM
+        The modal model (forces in N in, velocities in m/s out) and its fit notes.
     """
     idx = direction_indices(directions)
     f_max = float(basis.f_max_hz if f_max_hz is None else f_max_hz)
@@ -169,15 +203,25 @@ def wheel_rom(
         raise InputError("contact names must be distinct; they prefix the ROM's outputs.")
     members = _member_shapes(basis, contacts, side, idx)
     outputs = tuple(o for c in contacts for o in output_names(c.name, directions))
-    translational = np.array([i for i, o in enumerate(outputs) if ContactOutput.parse(o).direction <= Direction.NORMAL])
+    translational = np.array(
+        [i for i, o in enumerate(outputs) if ContactOutput.parse(o).direction <= Direction.NORMAL]
+    )
     rigid = np.array(basis.family) == "rigid"
     band = (basis.f_hz >= f_min_hz) & (basis.f_hz <= f_max) & ~rigid
-    part = _participation(members, basis, translational) if len(translational) else np.ones(basis.n_modes)
+    part = (
+        _participation(members, basis, translational)
+        if len(translational)
+        else np.ones(basis.n_modes)
+    )
     keep = band & (part >= min_participation * (part[band].max() if np.any(band) else 0.0))
     truncated = ~keep & (basis.f_hz > f_min_hz) & ~rigid
     if not np.any(keep):
-        raise InputError(f"no wheel mode between {f_min_hz:g} and {f_max:g} Hz passes the selection (the basis has "
-                         f"{int(band.sum())} in the band); widen the band or lower min_participation.")
+        raise InputError(
+            f"no wheel mode between {f_min_hz:g} and {f_max:g} Hz passes the selection (the basis "
+            f"has "
+            f"{int(band.sum())} in the band); widen the band or lower "
+            f"min_participation."
+        )
 
     Omega = rotation_rate(speed_m_s, basis.nominal_radius_m, side)
     Ks, Cs, cols, labels = [], [], [], []
@@ -202,7 +246,12 @@ def wheel_rom(
             w2 = (2 * np.pi * basis.f_hz[i]) ** 2
             R += members[i].T @ members[i] / w2
         if basis.residual_flexibility is not None:
-            T = np.vstack([contact_frame(side, residual_offset(basis, c, side), c.contact_angle_deg)[idx] for c in contacts])
+            T = np.vstack(
+                [
+                    contact_frame(side, residual_offset(basis, c, side), c.contact_angle_deg)[idx]
+                    for c in contacts
+                ]
+            )
             R += T @ basis.residual_flexibility @ T.T
         R = 0.5 * (R + R.T)
         lam, V = np.linalg.eigh(R)
@@ -214,9 +263,20 @@ def wheel_rom(
             cols.append((V[:, k] * np.sqrt(lam[k]) * wr)[:, None])
             labels.append(ModeId(f"residual {n_pseudo + 1}"))
             n_pseudo += 1
-    from scipy.linalg import block_diag
 
-    model = ModalModel(stiffness=block_diag(*Ks), damping=block_diag(*Cs), shapes=np.hstack(cols), outputs=outputs,
-                       modes=tuple(labels), frames=tuple(ContactFrame.of(c) for c in contacts))
-    return WheelROM(model=model, basis_modes=tuple(int(i) for i in np.flatnonzero(keep)), residual_flexibility=R,
-                    n_pseudo=n_pseudo, speed_m_s=float(speed_m_s), side=side)
+    model = ModalModel(
+        stiffness=block_diag(*Ks),
+        damping=block_diag(*Cs),
+        shapes=np.hstack(cols),
+        outputs=outputs,
+        modes=tuple(labels),
+        frames=tuple(ContactFrame.of(c) for c in contacts),
+    )
+    return WheelROM(
+        model=model,
+        basis_modes=tuple(int(i) for i in np.flatnonzero(keep)),
+        residual_flexibility=R,
+        n_pseudo=n_pseudo,
+        speed_m_s=float(speed_m_s),
+        side=side,
+    )

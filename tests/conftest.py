@@ -1,7 +1,9 @@
 """Shared fixtures: the example wheel solved once per test session, and files made from it; and
 the validation record (``validation``), from which the docs' validation page is built."""
 
+import fcntl
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -20,28 +22,47 @@ def validation():
     """``validation(case, quantity, reference, measured, tolerance, source)``: record one published
     comparison (case: the section anchor of docs/validation.md); returns the relative deviation.
     ``tolerance`` is relative unless given as a string (e.g. ``"0.02 abs"``)."""
-    def record(case: str, quantity: str, reference: float, measured: float, tolerance, source: str) -> float:
+
+    def record(
+        case: str, quantity: str, reference: float, measured: float, tolerance, source: str
+    ) -> float:
         deviation = float(measured) / float(reference) - 1 if reference else float(measured)
         if isinstance(tolerance, str):
             text, ok = tolerance, None
         else:
             text, ok = f"{100 * tolerance:g} %", abs(deviation) <= tolerance
-        _RECORDS[(case, quantity)] = {"case": case, "quantity": quantity, "reference": float(reference), "measured": float(measured),
-                                      "deviation": f"{100 * deviation:+.2f} %" if reference else f"{deviation:+.3g}",
-                                      "tolerance": text, "within": ok, "source": source}
+        _RECORDS[(case, quantity)] = {
+            "case": case,
+            "quantity": quantity,
+            "reference": float(reference),
+            "measured": float(measured),
+            "deviation": f"{100 * deviation:+.2f} %" if reference else f"{deviation:+.3g}",
+            "tolerance": text,
+            "within": ok,
+            "source": source,
+        }
         return deviation
+
     return record
 
 
 def pytest_sessionfinish(session, exitstatus):
-    """Merge this run's records into build/validation.json (a partial run keeps the others)."""
+    """Merge this run's records into build/validation.json (a partial run keeps the others).
+
+    Each pytest-xdist worker merges its own records; a lock file orders the workers, and the
+    file is replaced atomically."""
     if not _RECORDS:
         return
-    old = json.loads(VALIDATION_FILE.read_text()) if VALIDATION_FILE.exists() else []
-    merged = {(r["case"], r["quantity"]): r for r in old}
-    merged.update(_RECORDS)
     VALIDATION_FILE.parent.mkdir(exist_ok=True)
-    VALIDATION_FILE.write_text(json.dumps(sorted(merged.values(), key=lambda r: (r["case"], r["quantity"])), indent=1))
+    with open(VALIDATION_FILE.with_suffix(".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        old = json.loads(VALIDATION_FILE.read_text()) if VALIDATION_FILE.exists() else []
+        merged = {(r["case"], r["quantity"]): r for r in old}
+        merged.update(_RECORDS)
+        records = sorted(merged.values(), key=lambda r: (r["case"], r["quantity"]))
+        tmp = VALIDATION_FILE.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(records, indent=1))
+        os.replace(tmp, VALIDATION_FILE)
 
 
 @pytest.fixture(scope="session")
@@ -77,23 +98,28 @@ def rail_file(tmp_path_factory):
     Y = np.zeros((1, len(f), 3, 3), dtype=complex)
     for k, d in enumerate("123"):
         Y[0, :, k, k] = T[d]
-    result = RailResult(f_hz=f, kappa=np.full((len(f), 1), np.nan + 0j), branches=[], cut_on_hz=np.zeros(0),
-                        cut_on_labels=[], points_m=np.zeros((1, 2)), mobility=Y, mobility_contact=Y, model=None)
+    result = RailResult(
+        f_hz=f,
+        kappa=np.full((len(f), 1), np.nan + 0j),
+        branches=[],
+        cut_on_hz=np.zeros(0),
+        cut_on_labels=[],
+        points_m=np.zeros((1, 2)),
+        mobility=Y,
+        mobility_contact=Y,
+        model=None,
+    )
     folder = tmp_path_factory.mktemp("rail")
     save_rail_result(result, folder)
     return folder / "rail.h5"
 
 
-
-
-
-
 @pytest.fixture(scope="session")
 def on_pads():
     """60E1 on the example's pads, 20 mm mesh."""
-    from femodal.mesh import MeshSpec
     from reference_helpers import RAIL_PAD
 
+    from femodal.mesh import MeshSpec
     from femodal.rail import RailSpec, build_rail_model
 
     return build_rail_model(RailSpec(pad=RAIL_PAD), MeshSpec(size_m=0.02, tread_size_m=0.02))
@@ -105,18 +131,22 @@ def free_rail():
     from femodal.mesh import MeshSpec
     from femodal.rail import RailSpec, build_rail_model
 
-    return build_rail_model(RailSpec(pad=None, loss_factor=1e-4), MeshSpec(size_m=0.02, tread_size_m=0.02))
+    return build_rail_model(
+        RailSpec(pad=None, loss_factor=1e-4), MeshSpec(size_m=0.02, tread_size_m=0.02)
+    )
 
 
 @pytest.fixture(scope="session")
 def coarse():
     """60E1 on pads on a coarse mesh (dense reference solutions stay affordable)."""
-    from femodal.mesh import MeshSpec
     from reference_helpers import RAIL_PAD
 
+    from femodal.mesh import MeshSpec
     from femodal.rail import RailSpec, build_rail_model
 
-    return build_rail_model(RailSpec(pad=RAIL_PAD), MeshSpec(size_m=0.03, tread_size_m=0.01, tread_band_m=0.02))
+    return build_rail_model(
+        RailSpec(pad=RAIL_PAD), MeshSpec(size_m=0.03, tread_size_m=0.01, tread_band_m=0.02)
+    )
 
 
 @pytest.fixture(scope="session")
@@ -134,4 +164,6 @@ def wheel(example_basis):
 
     from femodal.rom.wheel_rom import wheel_rom
 
-    return wheel_rom(example_basis, f_min_hz=300.0, f_max_hz=6000.0, contacts=[ding_contact(0.3)]).model
+    return wheel_rom(
+        example_basis, f_min_hz=300.0, f_max_hz=6000.0, contacts=[ding_contact(0.3)]
+    ).model

@@ -8,13 +8,21 @@ import scipy.linalg as la
 from femodal.mesh import MeshSpec
 from femodal.rail import PadSpec, WaveSet, waves_from_pencil
 
-RAIL_PAD = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
+RAIL_PAD = PadSpec(
+    stiffness_per_pad_n_per_m=100e6,
+    spacing_m=0.6,
+    thickness_m=0.01,
+    loss_factor=0.25,
+    nu=0.45,
+    rho=0.0,
+)
 """Resilient pads of the test track (100 MN/m per pad every 0.6 m, loss factor 0.25)."""
 COARSE_RAIL_MESH = MeshSpec(size_m=0.03, tread_size_m=0.03)
 
 
 def dense_waves(ops, f_hz: float) -> WaveSet:
-    """Every positive-going wave of the full model: dense eigen solution of the lambda = kappa^2 pencil."""
+    """Every positive-going wave of the full model: dense eigen solution of the lambda = kappa^2
+    pencil."""
     A, B = ops.pencil(2 * np.pi * f_hz)
     lam, W = la.eig(-la.solve(B.toarray(), A.toarray()))
     kappa, U = waves_from_pencil(lam, W, ops.axial_mask, ops.K1, ops.K2, ops.M)
@@ -34,8 +42,16 @@ K_H = 1.12e9
 
 
 def ding_contact(mu, angle=-1.5, slope=0.0, **kw):
-    """Constant friction at Ding's reference contact (62 kN, 10 m/s), signed mu, angle in degrees."""
+    """Constant friction at Ding's reference contact (62 kN, 10 m/s), signed mu, angle in
+    degrees."""
     from femodal.rom.contact.point import constant_friction
 
-    return constant_friction(mu, k_hertz_n_per_m=K_H, normal_load_n=62e3, speed_m_s=10.0, contact_angle_deg=angle,
-                             friction_slope=slope, **kw)
+    return constant_friction(
+        mu,
+        k_hertz_n_per_m=K_H,
+        normal_load_n=62e3,
+        speed_m_s=10.0,
+        contact_angle_deg=angle,
+        friction_slope=slope,
+        **kw,
+    )

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import pytest
 from sample_jobs import COARSE_WHEEL as WHEEL
+from sample_jobs import STUDY_BASE
 
 from femodal.app.cli import main
-from sample_jobs import STUDY_BASE
 
 RAIL = """
 [rail]
@@ -28,14 +28,18 @@ SQUEAL = """
 [wheel]
 basis = "{basis}"
 """
-STUDY = """
+STUDY = (
+    """
 [study]
 kind = "screening"
 n_variants = 0
-""" + STUDY_BASE + """[[sweep]]
+"""
+    + STUDY_BASE
+    + """[[sweep]]
 parameter = "web_thickness_m"
 values = [0.02, 0.025, -0.03, 0.03]
 """
+)
 
 
 def _edit(text: str, old: str, new: str) -> str:
@@ -46,57 +50,234 @@ def _edit(text: str, old: str, new: str) -> str:
 # (id, command template, config text or None, the word the one-line message must name)
 # {cfg}: the config file, {out}: the output folder (with an earlier run's files), {basis}, {rail}.
 CASES = [
-    ("wheel damping label", ["wheel", "{cfg}", "--out", "{out}"], WHEEL + '[damping]\n"(2,x)" = 1e-3\n', "[damping]"),
-    ("wheel damping family", ["wheel", "{cfg}", "--out", "{out}"], WHEEL + "[damping]\naxail = 1e-3\n", "axail"),
-    ("wheel n_max huge", ["wheel", "{cfg}", "--out", "{out}"], _edit(WHEEL, "n_max = 4", "n_max = 100000"), "allow_high_harmonics"),
-    ("wheel n_max not whole", ["wheel", "{cfg}", "--out", "{out}"], _edit(WHEEL, "n_max = 4", "n_max = 2.5"), "n_max"),
-    ("wheel profile not a string", ["wheel", "{cfg}", "--out", "{out}"], _edit(WHEEL, "[mesh]", "profile = 3\n[mesh]"), "profile"),
-    ("wheel profile missing", ["wheel", "{cfg}", "--out", "{out}"], _edit(WHEEL, "[mesh]", 'profile = "nope.prw"\n[mesh]'), "profile"),
-    ("wheel contact point", ["wheel", "{cfg}", "--out", "{out}"],
-     '[section]\noutline = [[0.1, 0.0], [0.46, 0.0], [0.46, 0.1], [0.1, 0.1]]\ncontact_point = [0.46]\n', "contact_point"),
-    ("wheel boundary", ["wheel", "{cfg}", "--out", "{out}"], _edit(WHEEL, "n_max = 4", 'n_max = 4\nboundary = "pinned"'), "boundary"),
+    (
+        "wheel damping label",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        WHEEL + '[damping]\n"(2,x)" = 1e-3\n',
+        "[damping]",
+    ),
+    (
+        "wheel damping family",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        WHEEL + "[damping]\naxail = 1e-3\n",
+        "axail",
+    ),
+    (
+        "wheel n_max huge",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        _edit(WHEEL, "n_max = 4", "n_max = 100000"),
+        "allow_high_harmonics",
+    ),
+    (
+        "wheel n_max not whole",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        _edit(WHEEL, "n_max = 4", "n_max = 2.5"),
+        "n_max",
+    ),
+    (
+        "wheel profile not a string",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        _edit(WHEEL, "[mesh]", "profile = 3\n[mesh]"),
+        "profile",
+    ),
+    (
+        "wheel profile missing",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        _edit(WHEEL, "[mesh]", 'profile = "nope.prw"\n[mesh]'),
+        "profile",
+    ),
+    (
+        "wheel contact point",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        "[section]\noutline = [[0.1, 0.0], [0.46, 0.0], [0.46, 0.1], [0.1, 0.1]]\ncontact_point = "
+        "[0.46]\n",
+        "contact_point",
+    ),
+    (
+        "wheel boundary",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        _edit(WHEEL, "n_max = 4", 'n_max = 4\nboundary = "pinned"'),
+        "boundary",
+    ),
     ("wheel out is a file", ["wheel", "{cfg}", "--out", "{out}/basis.h5"], WHEEL, "--out"),
     ("wheel out under a file", ["wheel", "{cfg}", "--out", "{out}/basis.h5/x"], WHEEL, "--out"),
     ("wheel spawn without view", ["wheel", "{cfg}", "--out", "{out}", "--spawn"], WHEEL, "--spawn"),
-    ("rail pad loss factor", ["rail", "{cfg}", "--out", "{out}"], _edit(RAIL, "spacing_m = 0.6", "spacing_m = 0.6\nloss_factor = -0.1"), "loss_factor"),
-    ("rail loss factor", ["rail", "{cfg}", "--out", "{out}"], _edit(RAIL, 'outline = "60E1"', 'outline = "60E1"\nloss_factor = -1.0'), "loss_factor"),
-    ("rail frequencies", ["rail", "{cfg}", "--out", "{out}"], _edit(RAIL, "n_frequencies = 4", "n_frequencies = 1"), "n_frequencies"),
+    (
+        "rail pad loss factor",
+        ["rail", "{cfg}", "--out", "{out}"],
+        _edit(RAIL, "spacing_m = 0.6", "spacing_m = 0.6\nloss_factor = -0.1"),
+        "loss_factor",
+    ),
+    (
+        "rail loss factor",
+        ["rail", "{cfg}", "--out", "{out}"],
+        _edit(RAIL, 'outline = "60E1"', 'outline = "60E1"\nloss_factor = -1.0'),
+        "loss_factor",
+    ),
+    (
+        "rail frequencies",
+        ["rail", "{cfg}", "--out", "{out}"],
+        _edit(RAIL, "n_frequencies = 4", "n_frequencies = 1"),
+        "n_frequencies",
+    ),
     ("rail view frequency", ["rail", "{cfg}", "--out", "{out}", "--view", "-5"], RAIL, "--view"),
-    ("rom wheel no modes", ["rom", "wheel", "{basis}", "--f-min", "20000", "--f-max", "20001", "--out", "{out}"], None, "no wheel mode"),
-    ("rom wheel band", ["rom", "wheel", "{basis}", "--f-min", "3000", "--f-max", "2000", "--out", "{out}"], None, "--f-min"),
+    (
+        "rom wheel no modes",
+        ["rom", "wheel", "{basis}", "--f-min", "20000", "--f-max", "20001", "--out", "{out}"],
+        None,
+        "no wheel mode",
+    ),
+    (
+        "rom wheel band",
+        ["rom", "wheel", "{basis}", "--f-min", "3000", "--f-max", "2000", "--out", "{out}"],
+        None,
+        "--f-min",
+    ),
     ("rom wheel rail file", ["rom", "wheel", "{rail}", "--out", "{out}"], None, "rail.h5"),
     ("rom rail basis file", ["rom", "rail", "{basis}", "--out", "{out}"], None, "basis.h5"),
-    ("export n-theta 0", ["export", "{basis}", "--to", "uff", "--out", "{out}/wheel.uff", "--n-theta", "0"], None, "--n-theta"),
-    ("export n-theta below n", ["export", "{basis}", "--to", "vtu", "--out", "{out}/wheel.vtu", "--n-theta", "12"], None, "--n-theta"),
-    ("export suffix", ["export", "{basis}", "--to", "vtu", "--out", "{out}/wheel.uff"], None, "--out"),
-    ("export rail file", ["export", "{rail}", "--to", "uff", "--out", "{out}/wheel.uff"], None, "basis.h5"),
-    ("squeal mu0", ["squeal", "{cfg}", "--out", "{out}"], SQUEAL + "[friction]\nmu0 = 1.5\n", "mu0"),
-    ("squeal side", ["squeal", "{cfg}", "--out", "{out}"], SQUEAL + '[wheel.x]\n', "wheel"),
-    ("squeal bad side", ["squeal", "{cfg}", "--out", "{out}"], _edit(SQUEAL, 'basis = "{basis}"', 'basis = "{basis}"\nside = "middle"'), "side"),
-    ("squeal contact shape", ["squeal", "{cfg}", "--out", "{out}"], SQUEAL + "[[contacts]]\noffset_m = [0.0, 0.0]\n", "offset_m"),
-    ("squeal two-mode label", ["squeal", "{cfg}", "--out", "{out}", "--two-mode", "(99,0)", "(2,0)"], SQUEAL, "--two-mode"),
-    ("squeal time domain", ["squeal", "{cfg}", "--out", "{out}", "--time-domain", "-1"], SQUEAL, "--time-domain"),
-    ("squeal table shape", ["squeal", "{cfg}", "--out", "{out}"],
-     '[[wheel.modes]]\nf_hz = 1000.0\ndamping = 0.001\nshapes = { tread = [0.0, 0.1, 0.0] }\n', "shapes.tread"),
-    ("squeal table mass", ["squeal", "{cfg}", "--out", "{out}"],
-     '[[wheel.modes]]\nf_hz = 1000.0\ndamping = 0.001\nmodal_mass_kg = -1.0\nshapes = { tread = [0, 0.1, 0, 0, 0, 0] }\n',
-     "modal_mass_kg"),
-    ("squeal table side", ["squeal", "{cfg}", "--out", "{out}"],
-     '[[wheel.modes]]\nf_hz = 1000.0\ndamping = 0.001\nside = "middle"\nshapes = { tread = [0, 0.1, 0, 0, 0, 0] }\n',
-     "side"),
-    ("squeal rail as basis", ["squeal", "--example", "--basis", "{rail}", "--out", "{out}"], None, "basis.h5"),
+    (
+        "export n-theta 0",
+        ["export", "{basis}", "--to", "uff", "--out", "{out}/wheel.uff", "--n-theta", "0"],
+        None,
+        "--n-theta",
+    ),
+    (
+        "export n-theta below n",
+        ["export", "{basis}", "--to", "vtu", "--out", "{out}/wheel.vtu", "--n-theta", "12"],
+        None,
+        "--n-theta",
+    ),
+    (
+        "export suffix",
+        ["export", "{basis}", "--to", "vtu", "--out", "{out}/wheel.uff"],
+        None,
+        "--out",
+    ),
+    (
+        "export rail file",
+        ["export", "{rail}", "--to", "uff", "--out", "{out}/wheel.uff"],
+        None,
+        "basis.h5",
+    ),
+    (
+        "squeal mu0",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        SQUEAL + "[friction]\nmu0 = 1.5\n",
+        "mu0",
+    ),
+    ("squeal side", ["squeal", "{cfg}", "--out", "{out}"], SQUEAL + "[wheel.x]\n", "wheel"),
+    (
+        "squeal bad side",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        _edit(SQUEAL, 'basis = "{basis}"', 'basis = "{basis}"\nside = "middle"'),
+        "side",
+    ),
+    (
+        "squeal contact shape",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        SQUEAL + "[[contacts]]\noffset_m = [0.0, 0.0]\n",
+        "offset_m",
+    ),
+    (
+        "squeal two-mode label",
+        ["squeal", "{cfg}", "--out", "{out}", "--two-mode", "(99,0)", "(2,0)"],
+        SQUEAL,
+        "--two-mode",
+    ),
+    (
+        "squeal time domain",
+        ["squeal", "{cfg}", "--out", "{out}", "--time-domain", "-1"],
+        SQUEAL,
+        "--time-domain",
+    ),
+    (
+        "squeal table shape",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        "[[wheel.modes]]\nf_hz = 1000.0\ndamping = 0.001\nshapes = { tread = [0.0, 0.1, 0.0] }\n",
+        "shapes.tread",
+    ),
+    (
+        "squeal table mass",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        "[[wheel.modes]]\nf_hz = 1000.0\ndamping = 0.001\nmodal_mass_kg = -1.0\nshapes = { tread = "
+        "[0, 0.1, 0, 0, 0, 0] }\n",
+        "modal_mass_kg",
+    ),
+    (
+        "squeal table side",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        '[[wheel.modes]]\nf_hz = 1000.0\ndamping = 0.001\nside = "middle"\nshapes = { tread = [0, '
+        "0.1, 0, 0, 0, 0] }\n",
+        "side",
+    ),
+    (
+        "squeal rail as basis",
+        ["squeal", "--example", "--basis", "{rail}", "--out", "{out}"],
+        None,
+        "basis.h5",
+    ),
     ("view frames", ["view", "{basis}", "--out", "{out}", "--frames", "0"], None, "--frames"),
-    ("view rolling n = 0", ["view", "{basis}", "--out", "{out}", "--rolling", "(0,0)"], None, "--rolling"),
-    ("view render label", ["view", "{basis}", "--out", "{out}", "--render", "(42,7)"], None, "--render"),
-    ("study bad design", ["study", "{cfg}", "--out", "{out}", "--serial"], STUDY, "web_thickness_m"),
+    (
+        "view rolling n = 0",
+        ["view", "{basis}", "--out", "{out}", "--rolling", "(0,0)"],
+        None,
+        "--rolling",
+    ),
+    (
+        "view render label",
+        ["view", "{basis}", "--out", "{out}", "--render", "(42,7)"],
+        None,
+        "--render",
+    ),
+    (
+        "study bad design",
+        ["study", "{cfg}", "--out", "{out}", "--serial"],
+        STUDY,
+        "web_thickness_m",
+    ),
     ("report not a folder", ["report", "{out}/basis.h5"], None, "dir"),
-    ("contact gauge in mm", ["contact", "{cfg}", "--out", "{out}"], "[track]\ngauge_m = 1435\n", "millimetres"),
-    ("contact radius in mm", ["contact", "{cfg}", "--out", "{out}"], "[wheels]\nnominal_radius_m = 460\n", "radius"),
-    ("contact no overlap", ["contact", "{cfg}", "--out", "{out}"], "[track]\ngauge_m = 1.75\n", "overlap"),
-    ("contact no contact", ["contact", "{cfg}", "--out", "{out}"], "[wheels]\nflange_back_m = 1.2\n", "overlap"),
-    ("contact beyond climb", ["contact", "{cfg}", "--out", "{out}"], "[sweep]\ny_max_m = 0.03\n", "flange climb"),
-    ("contact profile file", ["contact", "{cfg}", "--out", "{out}"], '[wheels]\nprofile = "nope.prw"\n', "profile"),
-    ("contact inclination", ["contact", "{cfg}", "--out", "{out}"], '[track]\ninclination = "1:30"\n', "inclination"),
+    (
+        "contact gauge in mm",
+        ["contact", "{cfg}", "--out", "{out}"],
+        "[track]\ngauge_m = 1435\n",
+        "millimetres",
+    ),
+    (
+        "contact radius in mm",
+        ["contact", "{cfg}", "--out", "{out}"],
+        "[wheels]\nnominal_radius_m = 460\n",
+        "radius",
+    ),
+    (
+        "contact no overlap",
+        ["contact", "{cfg}", "--out", "{out}"],
+        "[track]\ngauge_m = 1.75\n",
+        "overlap",
+    ),
+    (
+        "contact no contact",
+        ["contact", "{cfg}", "--out", "{out}"],
+        "[wheels]\nflange_back_m = 1.2\n",
+        "overlap",
+    ),
+    (
+        "contact beyond climb",
+        ["contact", "{cfg}", "--out", "{out}"],
+        "[sweep]\ny_max_m = 0.03\n",
+        "flange climb",
+    ),
+    (
+        "contact profile file",
+        ["contact", "{cfg}", "--out", "{out}"],
+        '[wheels]\nprofile = "nope.prw"\n',
+        "profile",
+    ),
+    (
+        "contact inclination",
+        ["contact", "{cfg}", "--out", "{out}"],
+        '[track]\ninclination = "1:30"\n',
+        "inclination",
+    ),
     ("usage error", ["export", "{basis}", "--to", "stl", "--out", "{out}/w.stl"], None, "--to"),
 ]
 
@@ -104,7 +285,11 @@ CASES = [
 def _earlier_run(folder: Path) -> dict[str, bytes]:
     """An output folder as an earlier run left it."""
     folder.mkdir(parents=True)
-    files = {"basis.h5": b"earlier basis", "modes.json": b"[]", "figures/nyquist.png": b"earlier figure"}
+    files = {
+        "basis.h5": b"earlier basis",
+        "modes.json": b"[]",
+        "figures/nyquist.png": b"earlier figure",
+    }
     for name, data in files.items():
         (folder / name).parent.mkdir(parents=True, exist_ok=True)
         (folder / name).write_bytes(data)
@@ -116,7 +301,9 @@ def _snapshot(folder: Path) -> dict[str, bytes]:
 
 
 @pytest.mark.parametrize("argv, config, word", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
-def test_bad_input_exits_2_with_one_line_and_leaves_earlier_output(argv, config, word, tmp_path, basis_file, rail_file, capsys):
+def test_bad_input_exits_2_with_one_line_and_leaves_earlier_output(
+    argv, config, word, tmp_path, basis_file, rail_file, capsys
+):
     out = tmp_path / "run"
     _earlier_run(out)
     before = _snapshot(out)
@@ -132,20 +319,24 @@ def test_bad_input_exits_2_with_one_line_and_leaves_earlier_output(argv, config,
     assert code == 2, err
     assert len(err.splitlines()) == 1 and word in err, err
     assert _snapshot(out) == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["run", "job.toml"] if config is not None else ["run"])
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        ["run", "job.toml"] if config is not None else ["run"]
+    )
 
 
 def test_plausibility_warns_on_unusual_wheels():
     """A 4.6 m wheel and a 0.5 m mesh are possible but unusual: one line each, not an error."""
     import dataclasses
 
-    from femodal.wheel_job import example_job, plausibility
     from femodal.mesh import MeshSpec
     from femodal.wheel import EXAMPLE_WHEEL, build_wheel_section
+    from femodal.wheel_job import example_job, plausibility
 
     assert plausibility(example_job()) == []
     big = dataclasses.replace(EXAMPLE_WHEEL, nominal_radius_m=4.6)
-    job = dataclasses.replace(example_job(), section=build_wheel_section(big), design=big, mesh=MeshSpec(size_m=0.5))
+    job = dataclasses.replace(
+        example_job(), section=build_wheel_section(big), design=big, mesh=MeshSpec(size_m=0.5)
+    )
     notes = plausibility(job)
     assert len(notes) == 2 and "4.6 m" in notes[0] and "size_m = 0.5" in notes[1]
 
@@ -158,7 +349,9 @@ def test_warning_is_one_line_and_the_job_runs(tmp_path, capsys):
     assert len(warnings) == 1 and "[mesh] size_m" in warnings[0]
 
 
-def test_internal_error_is_short_and_debug_shows_the_traceback(basis_file, tmp_path, monkeypatch, capsys):
+def test_internal_error_is_short_and_debug_shows_the_traceback(
+    basis_file, tmp_path, monkeypatch, capsys
+):
     import femodal.app.view as view
 
     def broken(*args, **kwargs):
@@ -168,23 +361,37 @@ def test_internal_error_is_short_and_debug_shows_the_traceback(basis_file, tmp_p
     assert main(["view", str(basis_file), "--out", str(tmp_path / "v"), "--rolling", "(2,0)"]) == 1
     err = capsys.readouterr().err
     assert err.strip().splitlines() == [
-        "femodal view: internal error: ZeroDivisionError: deliberately (run with --debug for the traceback)"]
-    assert main(["--debug", "view", str(basis_file), "--out", str(tmp_path / "v"), "--rolling", "(2,0)"]) == 1
+        "femodal view: internal error: ZeroDivisionError: deliberately (run with --debug for the "
+        "traceback)"
+    ]
+    assert (
+        main(
+            ["--debug", "view", str(basis_file), "--out", str(tmp_path / "v"), "--rolling", "(2,0)"]
+        )
+        == 1
+    )
     assert "Traceback" in capsys.readouterr().err
     assert not (tmp_path / "v").exists() and view is not None
 
 
-@pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize(
+    "sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"]
+)
 def test_interrupted_job_leaves_earlier_output_and_no_temporary_folder(tmp_path, sig, code):
     """The rail example runs for several seconds; interrupted mid-solve, it prints one line and
     leaves the earlier folder as it was."""
     out = tmp_path / "run"
     _earlier_run(out)
     before = _snapshot(out)
-    proc = subprocess.Popen([sys.executable, "-m", "femodal.app", "rail", "--example", "--out", str(out), "--quiet"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "femodal.app", "rail", "--example", "--out", str(out), "--quiet"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     deadline = time.time() + 120
-    while not any(p.name.startswith(".run.") for p in tmp_path.iterdir()):  # the staging folder: solving
+    # the staging folder: solving
+    while not any(p.name.startswith(".run.") for p in tmp_path.iterdir()):
         assert proc.poll() is None and time.time() < deadline, proc.communicate()
         time.sleep(0.05)
     time.sleep(1.0)
@@ -211,7 +418,21 @@ def test_console_is_quiet_without_a_terminal(tmp_path):
     """Progress bars only on a terminal: a pipe gets the result lines and nothing else."""
     config = tmp_path / "w.toml"
     config.write_text(WHEEL)
-    done = subprocess.run([sys.executable, "-m", "femodal.app", "wheel", str(config), "--out", str(tmp_path / "o"),
-                           "--quiet"], capture_output=True, text=True, timeout=300, env={**os.environ, "TERM": "dumb"})
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "femodal.app",
+            "wheel",
+            str(config),
+            "--out",
+            str(tmp_path / "o"),
+            "--quiet",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ, "TERM": "dumb"},
+    )
     assert done.returncode == 0, done.stderr
     assert "solving harmonics" not in done.stderr and done.stderr.strip().startswith("wrote")

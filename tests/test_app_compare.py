@@ -15,14 +15,30 @@ def test_hollow_wear_pairs_follow_the_smooth_shift(tmp_path):
     folders = {}
     for name, depth in (("new", 0.0), ("worn", 0.001)):
         design = fm.WheelDesign(hollow_depth_m=depth)
-        job = WheelJob(section=fm.build_wheel_section(design), design=design,
-                       mesh=fm.MeshSpec(size_m=0.02, tread_size_m=0.006), solve=SolveOptions(f_max_hz=4000.0, n_max=6))
+        job = WheelJob(
+            section=fm.build_wheel_section(design),
+            design=design,
+            mesh=fm.MeshSpec(size_m=0.02, tread_size_m=0.006),
+            solve=SolveOptions(f_max_hz=4000.0, n_max=6),
+        )
         folders[name] = tmp_path / name
         folders[name].mkdir()
         fm.save_basis(job.run(), folders[name] / "basis.h5")
     out = tmp_path / "cmp"
-    assert main(["compare", str(folders["new"]), str(folders["worn"] / "basis.h5"), "--out", str(out), "--quiet",
-                 "--inherit-labels"]) == 0
+    assert (
+        main(
+            [
+                "compare",
+                str(folders["new"]),
+                str(folders["worn"] / "basis.h5"),
+                "--out",
+                str(out),
+                "--quiet",
+                "--inherit-labels",
+            ]
+        )
+        == 0
+    )
     rows = list(csv.DictReader((out / "pairs.csv").open()))
     low = [r for r in rows if float(r["f_a_hz"]) < 3000.0]
     assert low and all(abs(float(r["df_percent"])) < 3.0 and float(r["mac"]) > 0.9 for r in low)

@@ -15,9 +15,17 @@ def test_rail_cli_help_and_bad_input(tmp_path, capsys):
     assert "thicknes_m" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
 
+
 def test_rail_job_writes_its_files(tmp_path):
     cfg = tmp_path / "r.toml"
-    cfg.write_text("[pad]\nstiffness_per_pad_n_per_m = 1e8\nspacing_m = 0.6\n[mesh]\nsize_m = 0.03\n"
-                   "[solve]\nf_min_hz = 100.0\nf_max_hz = 2000.0\nn_frequencies = 12\n")
+    cfg.write_text(
+        "[pad]\nstiffness_per_pad_n_per_m = 1e8\nspacing_m = 0.6\n[mesh]\nsize_m = 0.03\n"
+        "[solve]\nf_min_hz = 100.0\nf_max_hz = 2000.0\nn_frequencies = 12\n"
+    )
     assert main(["rail", str(cfg), "--out", str(tmp_path / "out"), "--quiet"]) == 0
-    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["cut_ons.csv", "dispersion.csv", "mobility.csv", "rail.h5"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
+        "cut_ons.csv",
+        "dispersion.csv",
+        "mobility.csv",
+        "rail.h5",
+    ]

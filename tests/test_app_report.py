@@ -15,6 +15,7 @@ def test_wheel_view_flag_and_report(tmp_path):
     page = (out / "report.html").read_text()
     assert "wheel.rrd" in page and "<img" in page
 
+
 def test_report_of_nothing_fails_cleanly(tmp_path, capsys):
     assert main(["report", str(tmp_path)]) == 2
     assert "no femodal results" in capsys.readouterr().err

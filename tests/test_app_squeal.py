@@ -20,6 +20,7 @@ def test_squeal_example_finds_the_falling_friction_doublets(basis_file, tmp_path
         assert min(abs(f / u["f_hz"] - 1) for f in nyq) < 0.01
     assert "unstable frequencies" in capsys.readouterr().out
 
+
 def test_squeal_bad_job(tmp_path, capsys):
     cfg = tmp_path / "bad.toml"
     cfg.write_text("[friction]\nlaw = 'coulomb'\n")
@@ -29,23 +30,51 @@ def test_squeal_bad_job(tmp_path, capsys):
     assert main(["squeal", str(cfg), "--out", str(tmp_path / "o")]) == 2
     assert "semi_axes_m" in capsys.readouterr().err
 
+
 def test_squeal_two_mode_and_time_domain_options(basis_file, tmp_path, capsys):
-    assert main(["squeal", "--example", "--basis", str(basis_file), "--out", str(tmp_path), "--two-mode", "(6,0)", "(3,2)",
-                 "--time-domain", "0.01"]) == 0
+    assert (
+        main(
+            [
+                "squeal",
+                "--example",
+                "--basis",
+                str(basis_file),
+                "--out",
+                str(tmp_path),
+                "--two-mode",
+                "(6,0)",
+                "(3,2)",
+                "--time-domain",
+                "0.01",
+            ]
+        )
+        == 0
+    )
     out = capsys.readouterr().out
-    assert "two-mode (6,0) + (3,2), mu negative: unstable from |mu| = 0.3" in out and "time domain:" in out
+    assert (
+        "two-mode (6,0) + (3,2), mu negative: unstable from |mu| = 0.3" in out
+        and "time domain:" in out
+    )
     for name in ("nyquist.png", "two_mode_map.svg", "time_history.png"):
         assert (tmp_path / "figures" / name).exists(), name
     result = json.loads((tmp_path / "squeal.json").read_text())
     assert result["two_mode"]["critical"]["negative"]["mu"] == pytest.approx(0.344, abs=0.001)
-    assert result["time_domain"]["t_end_s"] == 0.01 and result["time_domain"]["contact_loss_fraction"] == 0.0
+    assert (
+        result["time_domain"]["t_end_s"] == 0.01
+        and result["time_domain"]["contact_loss_fraction"] == 0.0
+    )
+
 
 def test_squeal_with_tread_and_flange_contacts(basis_file, tmp_path):
-    """The shipped two-contact example: both contacts enter the loop; squeal of high-n axial modes."""
+    """The shipped two-contact example: both contacts enter the loop; squeal of high-n axial
+    modes."""
     from pathlib import Path
 
     config = Path(__file__).resolve().parents[1] / "examples" / "squeal_two_contacts.toml"
-    assert main(["squeal", str(config), "--basis", str(basis_file), "--out", str(tmp_path), "--quiet"]) == 0
+    assert (
+        main(["squeal", str(config), "--basis", str(basis_file), "--out", str(tmp_path), "--quiet"])
+        == 0
+    )
     result = json.loads((tmp_path / "squeal.json").read_text())
     assert [c["name"] for c in result["contacts"]] == ["tread", "flange"]
     assert result["cea"]["contacts"] == ["tread", "flange"]
@@ -65,72 +94,144 @@ def test_contacts_from_profiles_follow_the_wheel_profile(tmp_path):
     from pathlib import Path
 
     from femodal.app.jobs.wheel import parse_job
-    from femodal.rom import ProfileContactInput, SquealScenario
     from femodal.errors import InputError
+    from femodal.rom import ProfileContactInput, SquealScenario
 
-    worn_file = str(Path(__file__).resolve().parents[1] / "meshes" / "profiles" / "worn_high_mileage.prw")
+    worn_file = str(
+        Path(__file__).resolve().parents[1] / "meshes" / "profiles" / "worn_high_mileage.prw"
+    )
     bases = {}
     for name, profile, ref in (("new", "S1002", 0.0), ("worn", worn_file, 0.07)):
-        job = parse_job({"wheel": {"profile": profile, "profile_reference_y_m": ref},
-                         "mesh": {"size_m": 0.02, "tread_size_m": 0.005}, "solve": {"f_max_hz": 5000.0, "n_max": 6}})
+        job = parse_job(
+            {
+                "wheel": {"profile": profile, "profile_reference_y_m": ref},
+                "mesh": {"size_m": 0.02, "tread_size_m": 0.005},
+                "solve": {"f_max_hz": 5000.0, "n_max": 6},
+            }
+        )
         bases[name] = (job.run(), profile, ref)
     shift = 0.003
     resolved = {}
     for name, (basis, profile, ref) in bases.items():
-        job = SquealScenario(contact=ProfileContactInput(from_profiles=True, profile=profile, profile_reference_y_m=ref,
-                                                    lateral_shift_m=shift))
+        job = SquealScenario(
+            contact=ProfileContactInput(
+                from_profiles=True,
+                profile=profile,
+                profile_reference_y_m=ref,
+                lateral_shift_m=shift,
+            )
+        )
         resolved[name] = job.resolved(basis)
     new, worn = resolved["new"].contacts[0], resolved["worn"].contacts[0]
-    assert abs(new.point_rz[1] - worn.point_rz[1]) > 1e-3 or abs(new.contact_angle_deg - worn.contact_angle_deg) > 0.5
+    assert (
+        abs(new.point_rz[1] - worn.point_rz[1]) > 1e-3
+        or abs(new.contact_angle_deg - worn.contact_angle_deg) > 0.5
+    )
     worn_basis = bases["worn"][0]
     own = resolved["worn"].run(worn_basis)
-    typed = dataclasses.replace(resolved["worn"], contact=ProfileContactInput(), contacts=(dataclasses.replace(new, point_rz=None),))
+    typed = dataclasses.replace(
+        resolved["worn"],
+        contact=ProfileContactInput(),
+        contacts=(dataclasses.replace(new, point_rz=None),),
+    )
     with_new_contact = typed.run(worn_basis)
     assert own.contacts[0].point_rz == worn.point_rz
+
     def in_band(result):  # the oscillating roots below 6 kHz, sorted
         s = result.cea.eigenvalues
         return np.sort_complex(s[(s.imag > 0) & (s.imag < 2 * np.pi * 6000.0)])
 
     a, b = in_band(own), in_band(with_new_contact)
     assert len(a) == len(b) and np.abs(a - b).max() > 1e-4 * np.abs(a).max()
-    mismatched = SquealScenario(contact=ProfileContactInput(from_profiles=True, profile=worn_file, profile_reference_y_m=0.07))
+    mismatched = SquealScenario(
+        contact=ProfileContactInput(
+            from_profiles=True, profile=worn_file, profile_reference_y_m=0.07
+        )
+    )
     with pytest.raises(InputError, match="meshed boundary"):
         mismatched.run(bases["new"][0])
 
 
 def test_mode_table_route_equals_the_basis_route_and_the_two_mode_model(basis_file, tmp_path):
     """Two modes of the example wheel written as a table by femodal itself: femodal squeal on the
-    table, the same job on the basis, and the Python TwoModeModel give one critical friction (1e-9)."""
-    from femodal.basis import load_basis
+    table, the same job on the basis, and the Python TwoModeModel give one critical friction
+    (1e-9)."""
+    from femodal.basis_files import load_basis
     from femodal.rom.squeal import TwoModeModel, modes_from_basis
 
     table = tmp_path / "modes.toml"
-    assert main(["export", str(basis_file), "--to", "toml", "--labels", "(6,0)", "(3,2)", "--out", str(table)]) == 0
-    head = ("[wheel]\nside = \"right\"\nf_min_hz = 3000.0\nf_max_hz = 4200.0\n[rail]\nmodel = \"rigid\"\n[friction]\n"
-            "law = \"constant\"\n[[contacts]]\nname = \"tread\"\ncontact_angle_deg = -1.5\nk_hertz_n_per_m = 1.12e9\n")
+    assert (
+        main(
+            [
+                "export",
+                str(basis_file),
+                "--to",
+                "toml",
+                "--labels",
+                "(6,0)",
+                "(3,2)",
+                "--out",
+                str(table),
+            ]
+        )
+        == 0
+    )
+    head = (
+        '[wheel]\nside = "right"\nf_min_hz = 3000.0\nf_max_hz = 4200.0\n[rail]\nmodel = '
+        '"rigid"\n[friction]\n'
+        'law = "constant"\n[[contacts]]\nname = "tread"\ncontact_angle_deg = '
+        "-1.5\nk_hertz_n_per_m = 1.12e9\n"
+    )
     (tmp_path / "table.toml").write_text(head + table.read_text().split("\n", 1)[1])
-    (tmp_path / "basis.toml").write_text(head.replace("[wheel]\n", f'[wheel]\nbasis = "{basis_file}"\n'))
+    (tmp_path / "basis.toml").write_text(
+        head.replace("[wheel]\n", f'[wheel]\nbasis = "{basis_file}"\n')
+    )
     results = {}
     for name in ("table", "basis"):
-        assert main(["squeal", str(tmp_path / f"{name}.toml"), "--two-mode", "(6,0)", "(3,2)", "--out",
-                     str(tmp_path / name), "--quiet"]) == 0
-        results[name] = json.loads((tmp_path / name / "squeal.json").read_text())["two_mode"]["critical"]["negative"]
-    python = TwoModeModel(modes_from_basis(load_basis(basis_file), ["(6,0)", "(3,2)"]), 1.12e9).critical_friction(-1.5)
+        assert (
+            main(
+                [
+                    "squeal",
+                    str(tmp_path / f"{name}.toml"),
+                    "--two-mode",
+                    "(6,0)",
+                    "(3,2)",
+                    "--out",
+                    str(tmp_path / name),
+                    "--quiet",
+                ]
+            )
+            == 0
+        )
+        results[name] = json.loads((tmp_path / name / "squeal.json").read_text())["two_mode"][
+            "critical"
+        ]["negative"]
+    python = TwoModeModel(
+        modes_from_basis(load_basis(basis_file), ["(6,0)", "(3,2)"]), 1.12e9
+    ).critical_friction(-1.5)
     assert results["table"]["mu"] == pytest.approx(results["basis"]["mu"], rel=1e-9)
     assert results["table"]["mu"] == pytest.approx(python.mu, rel=1e-9) and python.sign == -1.0
 
 
 def test_a_table_mirrors_to_the_other_side(example_basis):
-    """mirror_side turns the right wheel's table into the left's: the same as the basis's left shapes."""
+    """mirror_side turns the right wheel's table into the left's: the same as the basis's left
+    shapes."""
     from femodal.mobility import contact_shapes
     from femodal.rom.tabulated import TABLE_DIRECTIONS, TabulatedMode, mirror_side
 
     i = example_basis.index("(4,0)")
     psi = {s: contact_shapes(example_basis, s)[i] for s in ("right", "left")}
-    right = TabulatedMode(label="(4,0)", f_hz=1.0, damping=0.0, shapes={"tread": {d: psi["right"][d - 1] for d in TABLE_DIRECTIONS}})
+    right = TabulatedMode(
+        label="(4,0)",
+        f_hz=1.0,
+        damping=0.0,
+        shapes={"tread": {d: psi["right"][d - 1] for d in TABLE_DIRECTIONS}},
+    )
     (left,) = mirror_side([right])
     assert left.side == "left"
-    np.testing.assert_allclose([left.shapes["tread"][d] for d in TABLE_DIRECTIONS], psi["left"], atol=1e-14)
+    np.testing.assert_allclose(
+        [left.shapes["tread"][d] for d in TABLE_DIRECTIONS], psi["left"], atol=1e-14
+    )
 
 
 def test_measured_modes_from_a_uff_calibrate_the_squeal_job(basis_file, tmp_path, capsys):
@@ -151,24 +252,59 @@ def test_measured_modes_from_a_uff_calibrate_the_squeal_job(basis_file, tmp_path
             keep.append(s)
     assert len(keep) == 4  # two members each
     pyuff.UFF(str(measured)).write_sets(keep, mode="overwrite")
-    job = (Path(__file__).resolve().parents[1] / "examples" / "squeal_measured_modes.toml").read_text()
-    (tmp_path / "job.toml").write_text(job.replace('"../out/example/measured.uff"', '"measured.uff"'))
-    assert main(["squeal", str(tmp_path / "job.toml"), "--basis", str(basis_file), "--out", str(tmp_path / "cal")]) == 0
+    job = (
+        Path(__file__).resolve().parents[1] / "examples" / "squeal_measured_modes.toml"
+    ).read_text()
+    (tmp_path / "job.toml").write_text(
+        job.replace('"../out/example/measured.uff"', '"measured.uff"')
+    )
+    assert (
+        main(
+            [
+                "squeal",
+                str(tmp_path / "job.toml"),
+                "--basis",
+                str(basis_file),
+                "--out",
+                str(tmp_path / "cal"),
+            ]
+        )
+        == 0
+    )
     assert "calibrated with" in capsys.readouterr().out
     result = json.loads((tmp_path / "cal" / "squeal.json").read_text())
     labels = sorted(c["label"] for c in result["calibration"])
-    assert labels == ["(2,0)", "(3,0)"] and all(c["mac"] > 0.99 and c["df"] == pytest.approx(0.02, abs=1e-5) for c in result["calibration"])
+    assert labels == ["(2,0)", "(3,0)"] and all(
+        c["mac"] > 0.99 and c["df"] == pytest.approx(0.02, abs=1e-5) for c in result["calibration"]
+    )
     (tmp_path / "plain.toml").write_text(job.replace('ema = "../out/example/measured.uff"\n', ""))
-    assert main(["squeal", str(tmp_path / "plain.toml"), "--basis", str(basis_file), "--out", str(tmp_path / "fe"), "--quiet"]) == 0
+    assert (
+        main(
+            [
+                "squeal",
+                str(tmp_path / "plain.toml"),
+                "--basis",
+                str(basis_file),
+                "--out",
+                str(tmp_path / "fe"),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     plain = json.loads((tmp_path / "fe" / "squeal.json").read_text())
 
     def roots(r, label):
-        return sorted(u["f_hz"] for u in r["cea"]["unstable"] if list(u["wheel_participation"])[0] == label)
+        return sorted(
+            u["f_hz"] for u in r["cea"]["unstable"] if list(u["wheel_participation"])[0] == label
+        )
 
     # the (2,0) doublet's falling-friction roots move up with the measured frequency; the (3,0)
     # roots, five times more damped as measured than the FE default, are gone
     assert len(roots(result, "(2,0)")) == 2
-    np.testing.assert_allclose(np.divide(roots(result, "(2,0)"), roots(plain, "(2,0)")), 1.02, atol=0.002)
+    np.testing.assert_allclose(
+        np.divide(roots(result, "(2,0)"), roots(plain, "(2,0)")), 1.02, atol=0.002
+    )
     assert roots(plain, "(3,0)") and not roots(result, "(3,0)")
 
 
@@ -179,7 +315,9 @@ def test_measured_modes_bad_input_gives_one_line_and_no_output(basis_file, tmp_p
     err = capsys.readouterr().err
     assert "[wheel] ema" in err and "no such file" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "o").exists()
-    job.write_text('[wheel]\nema = "m.csv"\n[[wheel.modes]]\nlabel = "(2,0)"\nf_hz = 300.0\ndamping = 0.001\n')
+    job.write_text(
+        '[wheel]\nema = "m.csv"\n[[wheel.modes]]\nlabel = "(2,0)"\nf_hz = 300.0\ndamping = 0.001\n'
+    )
     assert main(["squeal", str(job), "--out", str(tmp_path / "o")]) == 2
     assert "ema" in capsys.readouterr().err and not (tmp_path / "o").exists()
 
@@ -192,15 +330,25 @@ def test_inner_wheel_of_a_left_hand_curve_maps_onto_the_right_wheel_frame(basis_
     (right wheel, alpha, l2 and gamma2 negated, shapes by mirror rules) it is the same physical
     problem: the same unstable roots."""
     from femodal.app.jobs.squeal import parse_squeal_job
-    from femodal.basis import load_basis
+    from femodal.basis_files import load_basis
 
     basis = load_basis(basis_file)
     angle, offset = (1.5, 0.002) if case.startswith("tread") else (70.0, 0.02)
+
     def job(side, sign):
-        return parse_squeal_job({
-            "wheel": {"side": side, "f_min_hz": 300.0, "f_max_hz": 5000.0},
-            "contacts": [{"name": "contact", "contact_angle_deg": sign * angle, "offset_m": [0.0, sign * offset, 0.0],
-                          "creepage": [0.0, sign * 0.025, 0.0]}]})
+        return parse_squeal_job(
+            {
+                "wheel": {"side": side, "f_min_hz": 300.0, "f_max_hz": 5000.0},
+                "contacts": [
+                    {
+                        "name": "contact",
+                        "contact_angle_deg": sign * angle,
+                        "offset_m": [0.0, sign * offset, 0.0],
+                        "creepage": [0.0, sign * 0.025, 0.0],
+                    }
+                ],
+            }
+        )
 
     left, right = (job(side, sign).run(basis) for side, sign in (("left", 1.0), ("right", -1.0)))
     roots = [sorted((u.f_hz, u.growth_rate) for u in r.cea.unstable) for r in (left, right)]
@@ -210,28 +358,40 @@ def test_inner_wheel_of_a_left_hand_curve_maps_onto_the_right_wheel_frame(basis_
 
 @pytest.fixture(scope="module")
 def waveguide_rail_file(tmp_path_factory):
-    from femodal.rail import RailSolve, save_rail_result, solve_rail
-    from femodal.rail.section import RailSpec
     from reference_helpers import COARSE_RAIL_MESH, RAIL_PAD
 
-    result = solve_rail(RailSpec(pad=RAIL_PAD, response_y_m=(0.0, 0.0185)), COARSE_RAIL_MESH,
-                        RailSolve(f_min_hz=40.0, f_max_hz=6000.0, n_frequencies=150))
+    from femodal.rail import RailSolve, save_rail_result, solve_rail
+    from femodal.rail.section import RailSpec
+
+    result = solve_rail(
+        RailSpec(pad=RAIL_PAD, response_y_m=(0.0, 0.0185)),
+        COARSE_RAIL_MESH,
+        RailSolve(f_min_hz=40.0, f_max_hz=6000.0, n_frequencies=150),
+    )
     folder = tmp_path_factory.mktemp("safe")
     save_rail_result(result, folder)
     return folder / "rail.h5", result
 
 
 def _safe_job(tmp_path, basis_file, rail_h5, contacts, cross_terms=True):
-    text = (f'[wheel]\nbasis = "{basis_file}"\nf_min_hz = 200.0\nf_max_hz = 5000.0\n[rail]\nmodel = "safe"\nfile = "{rail_h5}"\n'
-            f"cross_terms = {'true' if cross_terms else 'false'}\n")
+    text = (
+        f'[wheel]\nbasis = "{basis_file}"\nf_min_hz = 200.0\nf_max_hz = 5000.0\n[rail]\nmodel = '
+        f'"safe"\nfile = "{rail_h5}"\n'
+        f"cross_terms = {'true' if cross_terms else 'false'}\n"
+    )
     for name, offset, angle in contacts:
-        text += f'[[contacts]]\nname = "{name}"\noffset_m = [0.0, {offset}, 0.0]\ncontact_angle_deg = {angle}\n'
+        text += (
+            f'[[contacts]]\nname = "{name}"\noffset_m = [0.0, {offset}, 0.0]\ncontact_angle_deg = '
+            f"{angle}\n"
+        )
     path = tmp_path / f"safe_{len(contacts)}_{cross_terms}.toml"
     path.write_text(text)
     return path
 
 
-def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, waveguide_rail_file, tmp_path):
+def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(
+    basis_file, waveguide_rail_file, tmp_path
+):
     """[rail] model = "safe": the rail at two contacts of one wheel (head centre and 18.5 mm towards
     the flange of the right wheel) from the waveguide's matrix. Its mobility at the contacts is the
     waveguide's, turned to each contact frame: the lateral-vertical term of the off-centre contact
@@ -242,7 +402,7 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, w
     rail_h5, result = waveguide_rail_file
     contacts = [("tread", 0.0, 0.0), ("off", -0.0185, 0.0)]
     job = load_squeal_job(_safe_job(tmp_path, basis_file, rail_h5, contacts))
-    from femodal.basis import load_basis
+    from femodal.basis_files import load_basis
 
     basis = load_basis(basis_file)
     _, _, rail, notes = job.coupled_models(basis)
@@ -255,18 +415,25 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(basis_file, w
     # rms over 100 Hz - 5 kHz within 2.5 dB on this coarse test rail (1 dB on the example rail,
     # tests/test_rom_rail_mimo.py);
     # rail axes: z z at the centre, y z off centre (mirrored: e2 = -y), z z transfer (e3 = -z)
-    for model, rail_value in ((Y[:, i["tread.3"], i["tread.3"]], T[:, 2, 2]), (Y[:, i["off.2"], i["off.3"]], T[:, 4, 5]),
-                              (Y[:, i["tread.3"], i["off.3"]], T[:, 2, 5])):
+    for model, rail_value in (
+        (Y[:, i["tread.3"], i["tread.3"]], T[:, 2, 2]),
+        (Y[:, i["off.2"], i["off.3"]], T[:, 4, 5]),
+        (Y[:, i["tread.3"], i["off.3"]], T[:, 2, 5]),
+    ):
         assert np.sqrt(np.mean((20 * np.log10(np.abs(model) / np.abs(rail_value))) ** 2)) < 2.5
     assert np.all(Y[:, i["tread.2"], i["tread.3"]] == 0) and "dB rms" in notes[1]
     plain = load_squeal_job(_safe_job(tmp_path, basis_file, rail_h5, contacts, cross_terms=False))
     Yd = plain.coupled_models(basis)[2].mobility(f[::10])
-    assert np.all(Yd[:, i["off.2"], i["off.3"]] == 0) and np.all(Yd[:, i["tread.3"], i["off.3"]] == 0)
+    assert np.all(Yd[:, i["off.2"], i["off.3"]] == 0) and np.all(
+        Yd[:, i["tread.3"], i["off.3"]] == 0
+    )
     result_full = job.run(basis)
     assert result_full.nyquist is not None and result_full.cea is not None
 
 
-def test_waveguide_rail_bad_inputs_exit_2_with_one_line(basis_file, waveguide_rail_file, tmp_path, capsys):
+def test_waveguide_rail_bad_inputs_exit_2_with_one_line(
+    basis_file, waveguide_rail_file, tmp_path, capsys
+):
     import shutil
 
     import h5py
@@ -276,11 +443,17 @@ def test_waveguide_rail_bad_inputs_exit_2_with_one_line(basis_file, waveguide_ra
     shutil.copy(rail_h5, future)
     with h5py.File(future, "a") as h:
         h.attrs["schema_version"] = 99
-    cases = [('[rail]\nmodel = "safe"\n', "needs file"),
-             (f'[rail]\nmodel = "ding"\nfile = "{rail_h5}"\n', "goes with model = 'safe'"),
-             (f'[rail]\nmodel = "safe"\nfile = "{rail_h5}"\n[[contacts]]\nname = "t"\noffset_m = [0.0, -0.01, 0.0]\n', "no rail.h5 response point"),
-             (f'[rail]\nmodel = "safe"\nfile = "{basis_file}"\n', "rail file"),
-             (f'[rail]\nmodel = "safe"\nfile = "{future}"\n', "schema")]
+    cases = [
+        ('[rail]\nmodel = "safe"\n', "needs file"),
+        (f'[rail]\nmodel = "ding"\nfile = "{rail_h5}"\n', "goes with model = 'safe'"),
+        (
+            f'[rail]\nmodel = "safe"\nfile = "{rail_h5}"\n[[contacts]]\nname = "t"\noffset_m '
+            f"= [0.0, -0.01, 0.0]\n",
+            "no rail.h5 response point",
+        ),
+        (f'[rail]\nmodel = "safe"\nfile = "{basis_file}"\n', "rail file"),
+        (f'[rail]\nmodel = "safe"\nfile = "{future}"\n', "schema"),
+    ]
     for k, (text, word) in enumerate(cases):
         job = tmp_path / f"bad{k}.toml"
         job.write_text(f'[wheel]\nbasis = "{basis_file}"\n' + text)

@@ -1,4 +1,5 @@
-"""Studies: serial = dask, resumable store, scaling law, smooth wear, measured profiles, occurrence."""
+"""Studies: serial = dask, resumable store, scaling law, smooth wear, measured profiles,
+occurrence."""
 
 from pathlib import Path
 
@@ -10,14 +11,21 @@ from femodal.errors import InputError
 from femodal.rom.contact.inputs import ContactInput, FrictionInput
 from femodal.rom.squeal.occurrence import draw_variants, occurrence, third_octave_bands
 
-COARSE = {"wheel": {"nominal_radius_m": 0.46}, "mesh": {"size_m": 0.02, "tread_size_m": 0.008},
-          "solve": {"f_max_hz": 3000.0, "n_max": 4}}
+COARSE = {
+    "wheel": {"nominal_radius_m": 0.46},
+    "mesh": {"size_m": 0.02, "tread_size_m": 0.008},
+    "solve": {"f_max_hz": 3000.0, "n_max": 4},
+}
 BAND = {"wheel": {"f_min_hz": 400.0, "f_max_hz": 2800.0}}
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def _study(kind="wear", **extra):
-    data = {"study": {"kind": kind, "name": "t", "n_variants": 6, "variants_per_task": 3}, "base": COARSE, "squeal": BAND}
+    data = {
+        "study": {"kind": kind, "name": "t", "n_variants": 6, "variants_per_task": 3},
+        "base": COARSE,
+        "squeal": BAND,
+    }
     data.update(extra)
     return parse_study(data)
 
@@ -48,24 +56,39 @@ def test_interrupted_study_resumes_only_the_missing_tasks(tmp_path):
     a, b = collect(study, tmp_path / "run"), collect(study, tmp_path / "whole")
     np.testing.assert_array_equal(a.occurrence, b.occurrence)
     assert a.mode_rows == b.mode_rows
-    assert len(list((tmp_path / "run" / "cache").glob("*.h5"))) == 3  # one basis per wheel state, reused
+    # one basis per wheel state, reused
+    assert len(list((tmp_path / "run" / "cache").glob("*.h5"))) == 3
 
 
 def test_scaling_the_section_scales_every_frequency(tmp_path):
-    study = parse_study({"study": {"kind": "screening", "n_variants": 0}, "base": COARSE, "squeal": BAND,
-                         "sweep": [{"parameter": "scale", "values": [1.25]}]})
+    study = parse_study(
+        {
+            "study": {"kind": "screening", "n_variants": 0},
+            "base": COARSE,
+            "squeal": BAND,
+            "sweep": [{"parameter": "scale", "values": [1.25]}],
+        }
+    )
     run_study(study, tmp_path, serial=True)
     rows = collect(study, tmp_path).mode_rows
     f0 = np.array([r["f_hz"] for r in rows if r["state"] == 0])
     f1 = np.array([r["f_hz"] for r in rows if r["state"] == 1])
     assert len(f0) == len(f1)
     np.testing.assert_allclose(f1 * 1.25, f0, rtol=1e-3)  # mesher rounding only
-    assert [r["label"] for r in rows if r["state"] == 0] == [r["label"] for r in rows if r["state"] == 1]
+    assert [r["label"] for r in rows if r["state"] == 0] == [
+        r["label"] for r in rows if r["state"] == 1
+    ]
 
 
 def test_frequencies_vary_smoothly_with_hollow_wear_and_are_tracked_by_mac(tmp_path):
-    study = parse_study({"study": {"kind": "wear", "n_variants": 0}, "base": COARSE, "squeal": BAND,
-                         "wear": {"hollow_depth_m": [0.001, 0.002, 0.003, 0.004]}})
+    study = parse_study(
+        {
+            "study": {"kind": "wear", "n_variants": 0},
+            "base": COARSE,
+            "squeal": BAND,
+            "wear": {"hollow_depth_m": [0.001, 0.002, 0.003, 0.004]},
+        }
+    )
     run_study(study, tmp_path, serial=True)
     rows = collect(study, tmp_path).mode_rows
     depth = np.arange(5) * 1e-3
@@ -87,8 +110,14 @@ def test_frequencies_vary_smoothly_with_hollow_wear_and_are_tracked_by_mac(tmp_p
 
 
 def test_measured_worn_profile_loads_and_meshes(tmp_path):
-    study = parse_study({"study": {"kind": "wear", "n_variants": 0}, "base": COARSE, "squeal": BAND,
-                         "wear": {"profiles": [str(ROOT / "meshes" / "profiles" / "worn_high_mileage.prw")]}})
+    study = parse_study(
+        {
+            "study": {"kind": "wear", "n_variants": 0},
+            "base": COARSE,
+            "squeal": BAND,
+            "wear": {"profiles": [str(ROOT / "meshes" / "profiles" / "worn_high_mileage.prw")]},
+        }
+    )
     stats = run_study(study, tmp_path, serial=True)
     assert stats.failed == 0
     names = collect(study, tmp_path).names
@@ -97,13 +126,25 @@ def test_measured_worn_profile_loads_and_meshes(tmp_path):
 
 def test_every_design_is_validated_before_any_task(tmp_path):
     with pytest.raises(InputError, match=r"state 'design 2: web_thickness_m=0.5'.*web_thickness_m"):
-        parse_study({"study": {"kind": "screening", "n_variants": 0}, "base": COARSE, "squeal": BAND,
-                     "sweep": [{"parameter": "web_thickness_m", "values": [0.02, 0.5]}]})
+        parse_study(
+            {
+                "study": {"kind": "screening", "n_variants": 0},
+                "base": COARSE,
+                "squeal": BAND,
+                "sweep": [{"parameter": "web_thickness_m", "values": [0.02, 0.5]}],
+            }
+        )
 
 
 def test_failed_task_is_recorded_and_does_not_stop_the_study(tmp_path, fail_thin_webs):
-    study = parse_study({"study": {"kind": "screening", "n_variants": 0}, "base": COARSE, "squeal": BAND,
-                         "sweep": [{"parameter": "web_thickness_m", "values": [0.02, 0.03]}]})
+    study = parse_study(
+        {
+            "study": {"kind": "screening", "n_variants": 0},
+            "base": COARSE,
+            "squeal": BAND,
+            "sweep": [{"parameter": "web_thickness_m", "values": [0.02, 0.03]}],
+        }
+    )
     stats = run_study(study, tmp_path, serial=True)
     assert stats.failed == 1 and stats.executed == 2
     failures = Store(tmp_path).failures()
@@ -116,7 +157,9 @@ def test_failed_task_is_recorded_and_does_not_stop_the_study(tmp_path, fail_thin
 
 @pytest.fixture(scope="module")
 def coarse_basis(tmp_path_factory):
-    study = parse_study({"study": {"kind": "occurrence", "n_variants": 0}, "base": COARSE, "squeal": BAND})
+    study = parse_study(
+        {"study": {"kind": "occurrence", "n_variants": 0}, "base": COARSE, "squeal": BAND}
+    )
     from femodal.app.study import state_basis
 
     return state_basis(study.states[0], Store(tmp_path_factory.mktemp("cache")))[0]
@@ -133,8 +176,12 @@ def test_occurrence_is_reproducible_and_converges(coarse_basis):
     b = draw_variants(10.0, [ContactInput()], FrictionInput(), 40, seed=3)
     assert [v.to_dict() for v in a[:40]] == [v.to_dict() for v in b]  # prefixes agree: n can grow
     rail = track_rom()
-    unstable = [variant_unstable_hz(coarse_basis, v, rail, f_min_hz=400.0, f_max_hz=2800.0) for v in a]
-    again = [variant_unstable_hz(coarse_basis, v, rail, f_min_hz=400.0, f_max_hz=2800.0) for v in a[:20]]
+    unstable = [
+        variant_unstable_hz(coarse_basis, v, rail, f_min_hz=400.0, f_max_hz=2800.0) for v in a
+    ]
+    again = [
+        variant_unstable_hz(coarse_basis, v, rail, f_min_hz=400.0, f_max_hz=2800.0) for v in a[:20]
+    ]
     assert again == unstable[:20]
     full = occurrence(unstable, bands) / 100
     assert 0 < full.max() < 1  # the scenario squeals in some variants only
@@ -145,8 +192,14 @@ def test_occurrence_is_reproducible_and_converges(coarse_basis):
 
 
 def test_contact_parameter_sweep_reuses_the_wheel_basis(tmp_path):
-    study = parse_study({"study": {"kind": "screening", "n_variants": 0}, "base": COARSE, "squeal": BAND,
-                         "sweep": [{"parameter": "squeal.contacts.0.contact_angle_deg", "values": [-5.0, 5.0]}]})
+    study = parse_study(
+        {
+            "study": {"kind": "screening", "n_variants": 0},
+            "base": COARSE,
+            "squeal": BAND,
+            "sweep": [{"parameter": "squeal.contacts.0.contact_angle_deg", "values": [-5.0, 5.0]}],
+        }
+    )
     assert [s.squeal.contacts[0].contact_angle_deg for s in study.states] == [-1.5, -5.0, 5.0]
     run_study(study, tmp_path, serial=True)
     assert len(list((tmp_path / "cache").glob("*.h5"))) == 1  # three scenarios, one modal basis
@@ -175,13 +228,19 @@ def test_bad_study_files():
 
 
 def test_occurrence_study_counts_variants_per_band(tmp_path):
-    study = parse_study({"study": {"kind": "occurrence", "n_variants": 8, "variants_per_task": 4, "seed": 5},
-                         "base": COARSE, "squeal": BAND})
+    study = parse_study(
+        {
+            "study": {"kind": "occurrence", "n_variants": 8, "variants_per_task": 4, "seed": 5},
+            "base": COARSE,
+            "squeal": BAND,
+        }
+    )
     run_study(study, tmp_path, serial=True)
     res = collect(study, tmp_path)
     assert res.n_variants[0] == 8 and res.occurrence.shape == (1, len(res.bands_hz))
     assert np.all((res.occurrence >= 0) & (res.occurrence <= 100))
-    assert np.all(np.abs(res.occurrence * 8 / 100 - np.round(res.occurrence * 8 / 100)) < 1e-9)  # whole variants
+    # whole variants
+    assert np.all(np.abs(res.occurrence * 8 / 100 - np.round(res.occurrence * 8 / 100)) < 1e-9)
 
 
 def test_wear_study_recomputes_the_contact_for_every_state(tmp_path):
@@ -192,13 +251,21 @@ def test_wear_study_recomputes_the_contact_for_every_state(tmp_path):
     from femodal.app.study import write_results
     from femodal.viz.report import write_report
 
-    study = parse_study({"study": {"kind": "wear", "name": "contact", "n_variants": 0}, "base": COARSE,
-                         "squeal": {**BAND, "contact": {"from_profiles": True, "lateral_shift_m": 0.002}},
-                         "wear": {"hollow_depth_m": [0.002]}})
+    study = parse_study(
+        {
+            "study": {"kind": "wear", "name": "contact", "n_variants": 0},
+            "base": COARSE,
+            "squeal": {**BAND, "contact": {"from_profiles": True, "lateral_shift_m": 0.002}},
+            "wear": {"hollow_depth_m": [0.002]},
+        }
+    )
     run_study(study, tmp_path, serial=True)
     results = collect(study, tmp_path)
     (new,), (worn,) = results.contacts
-    assert new["point_rz"] != worn["point_rz"] and abs(new["contact_angle_deg"] - worn["contact_angle_deg"]) > 0.1
+    assert (
+        new["point_rz"] != worn["point_rz"]
+        and abs(new["contact_angle_deg"] - worn["contact_angle_deg"]) > 0.1
+    )
     write_results(study, results, tmp_path)
     saved = json.loads((tmp_path / "study.json").read_text())["contacts"]
     assert [c["name"] for c in saved] == results.names

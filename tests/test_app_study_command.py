@@ -1,43 +1,56 @@
 """femodal study (femodal.app.study.command): tables, figures, report; partial studies."""
 
-from femodal.app.cli import main
 from sample_jobs import STUDY_BASE
+
+from femodal.app.cli import main
 
 
 def test_study_command_writes_tables_figures_and_report(tmp_path, capsys):
     config = tmp_path / "study.toml"
-    config.write_text("""
+    config.write_text(
+        """
 [study]
 kind = "wear"
 name = "cli wear"
 n_variants = 2
-""" + STUDY_BASE + """[wear]
+"""
+        + STUDY_BASE
+        + """[wear]
 radius_loss_m = [0.02]
-""")
+"""
+    )
     out = tmp_path / "out"
     assert main(["study", str(config), "--out", str(out), "--serial"]) == 0
     for name in ("modes.csv", "occurrence.csv", "ranking.csv", "study.json", "report.html"):
         assert (out / name).exists(), name
     assert (out / "figures" / "frequencies_by_state.png").exists()
     assert "cli wear: ranking" in capsys.readouterr().out
-    assert main(["study", str(config), "--out", str(out), "--serial"]) == 0  # resumes: nothing to do
+    # resumes: nothing to do
+    assert main(["study", str(config), "--out", str(out), "--serial"]) == 0
     assert "0 task(s) run" in capsys.readouterr().err
 
-def test_study_with_a_failing_design_writes_the_others_and_exits_3(tmp_path, fail_thin_webs, capsys):
+
+def test_study_with_a_failing_design_writes_the_others_and_exits_3(
+    tmp_path, fail_thin_webs, capsys
+):
     """One design of four fails at run time: the three good ones are ranked and reported, the
     failed one is listed, and the command exits 3."""
     import json
 
     config = tmp_path / "study.toml"
-    config.write_text("""
+    config.write_text(
+        """
 [study]
 kind = "screening"
 name = "partial"
 n_variants = 0
-""" + STUDY_BASE + """[[sweep]]
+"""
+        + STUDY_BASE
+        + """[[sweep]]
 parameter = "web_thickness_m"
 values = [0.02, 0.03, 0.035]
-""")
+"""
+    )
     out = tmp_path / "out"
     assert main(["study", str(config), "--out", str(out), "--serial"]) == 3
     ranking = (out / "ranking.csv").read_text().splitlines()

@@ -13,22 +13,46 @@ def test_wheel_job_writes_all_outputs(tmp_path, capsys):
     config.write_text(COARSE)
     out = tmp_path / "out"
     assert main(["wheel", str(config), "--out", str(out)]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["basis.h5", "modes.json", "outline.csv", "section.msh"]
+    assert sorted(p.name for p in out.iterdir()) == [
+        "basis.h5",
+        "modes.json",
+        "outline.csv",
+        "section.msh",
+    ]
     rows = json.loads((out / "modes.json").read_text())
     assert any(r["label"] == "(2,0)" for r in rows)
     assert "(3,0)" in capsys.readouterr().out
+
 
 BAD = {
     "unknown key": ("[wheel]\nnominal_radius_m = 0.46\nrim_widht_m = 0.1\n", "rim_widht_m"),
     "poisson": ("[wheel]\n[wheel.material]\nE = 2.1e11\nnu = 0.5\nrho = 7850\n", "Poisson"),
     "millimetres": ("[wheel]\nnominal_radius_m = 460\n", "millimetres"),
-    "open outline": ("[section]\ncontact_point = [0.3, 0.0]\noutline = " + str([[0.1 + 0.02 * i, 0.0] for i in range(11)] + [[0.3, 0.02 * i] for i in range(1, 11)]) + "\n", "open"),
-    "self-intersecting": ("[section]\ncontact_point = [0.2, 0.0]\noutline = [[0.1, 0.0], [0.2, 0.1], [0.2, 0.0], [0.1, 0.1], [0.1, 0.0]]\n", "self-intersecting"),
-    "mm outline": ("[section]\ncontact_point = [300, 0]\noutline = [[100, 0], [300, 0], [300, 50], [100, 50], [100, 0]]\n", "millimetres"),
-    "missing material keys": ("[section]\ncontact_point = [0.3, 0.0]\nmaterial = 'x'\noutline = [[0.1, 0.0], [0.3, 0.0], [0.3, 0.05], [0.1, 0.05]]\n[materials.x]\nE = 2e11\n", "missing"),
+    "open outline": (
+        "[section]\ncontact_point = [0.3, 0.0]\noutline = "
+        + str([[0.1 + 0.02 * i, 0.0] for i in range(11)] + [[0.3, 0.02 * i] for i in range(1, 11)])
+        + "\n",
+        "open",
+    ),
+    "self-intersecting": (
+        "[section]\ncontact_point = [0.2, 0.0]\noutline = [[0.1, 0.0], [0.2, 0.1], [0.2, 0.0], "
+        "[0.1, 0.1], [0.1, 0.0]]\n",
+        "self-intersecting",
+    ),
+    "mm outline": (
+        "[section]\ncontact_point = [300, 0]\noutline = [[100, 0], [300, 0], [300, 50], [100, 50], "
+        "[100, 0]]\n",
+        "millimetres",
+    ),
+    "missing material keys": (
+        "[section]\ncontact_point = [0.3, 0.0]\nmaterial = 'x'\noutline = [[0.1, 0.0], [0.3, 0.0], "
+        "[0.3, 0.05], [0.1, 0.05]]\n[materials.x]\nE = 2e11\n",
+        "missing",
+    ),
     "unknown table": ("[wheel]\n[solver]\nf_max_hz = 1\n", "solver"),
     "bad boundary": ("[wheel]\n[solve]\nboundary = 'pinned'\n", "pinned"),
 }
+
 
 @pytest.mark.parametrize("case", sorted(BAD))
 def test_bad_input_exits_2_with_a_message_and_no_output(tmp_path, capsys, case):
@@ -42,8 +66,10 @@ def test_bad_input_exits_2_with_a_message_and_no_output(tmp_path, capsys, case):
     assert not out.exists() or not any(out.iterdir())
     assert [p.name for p in tmp_path.iterdir()] == ["bad.toml"]  # no temporary leftovers
 
+
 def test_examples_on_disk_are_the_built_in_jobs():
-    """`--example` needs no file (examples/ is not installed); the TOML twins must stay identical."""
+    """`--example` needs no file (examples/ is not installed); the TOML twins must stay
+    identical."""
     from femodal.app.jobs.rail import EXAMPLE_RAIL_CONFIG, load_rail_job
     from femodal.app.jobs.squeal import load_squeal_job
     from femodal.app.jobs.wheel import EXAMPLE_CONFIG, load_job
@@ -52,6 +78,11 @@ def test_examples_on_disk_are_the_built_in_jobs():
     from femodal.wheel_job import example_job
 
     wheel, built_in = load_job(EXAMPLE_CONFIG), example_job()
-    assert (wheel.design, wheel.mesh, wheel.solve, dict(wheel.damping)) == (built_in.design, built_in.mesh, built_in.solve, {})
+    assert (wheel.design, wheel.mesh, wheel.solve, dict(wheel.damping)) == (
+        built_in.design,
+        built_in.mesh,
+        built_in.solve,
+        {},
+    )
     assert load_rail_job(EXAMPLE_RAIL_CONFIG) == example_rail_job()
     assert load_squeal_job(EXAMPLE_RAIL_CONFIG.parent / "squeal_reference.toml") == SquealScenario()

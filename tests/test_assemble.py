@@ -41,7 +41,12 @@ def _field(ops, ur, ut, uz):
 RIGID = {
     "axial translation (n=0)": (0, lambda r, z: 0 * r, lambda r, z: 0 * r, lambda r, z: 1 + 0 * r),
     "rotation about the axis (n=0)": (0, lambda r, z: 0 * r, lambda r, z: r, lambda r, z: 0 * r),
-    "lateral translation (n=1)": (1, lambda r, z: 1 + 0 * r, lambda r, z: -1 + 0 * r, lambda r, z: 0 * r),
+    "lateral translation (n=1)": (
+        1,
+        lambda r, z: 1 + 0 * r,
+        lambda r, z: -1 + 0 * r,
+        lambda r, z: 0 * r,
+    ),
     "rocking (n=1)": (1, lambda r, z: z, lambda r, z: -z, lambda r, z: -r),
 }
 

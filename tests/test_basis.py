@@ -22,8 +22,19 @@ def test_modes_json_has_the_required_keys(example_basis, tmp_path):
     fm.write_modes_json(example_basis, tmp_path / "modes.json")
     rows = json.loads((tmp_path / "modes.json").read_text())
     assert len(rows) == example_basis.n_modes
-    assert {"n", "m", "family", "label", "f_hz", "multiplicity", "modal_mass_kg", "region_energy"} <= set(rows[0])
-    assert rows[0]["region_energy"] == {"wheel": {"kinetic": pytest.approx(1.0), "strain": pytest.approx(1.0)}}
+    assert {
+        "n",
+        "m",
+        "family",
+        "label",
+        "f_hz",
+        "multiplicity",
+        "modal_mass_kg",
+        "region_energy",
+    } <= set(rows[0])
+    assert rows[0]["region_energy"] == {
+        "wheel": {"kinetic": pytest.approx(1.0), "strain": pytest.approx(1.0)}
+    }
 
 
 def test_shapes_are_mass_normalised_in_3d(example_basis, example_section, example_mesh):
@@ -34,7 +45,10 @@ def test_shapes_are_mass_normalised_in_3d(example_basis, example_section, exampl
     (n >= 1) factor is not put in by hand. Tolerance 1e-9: both are exact up to rounding."""
     from skfem import Basis, BilinearForm, ElementTriP2
 
-    rho = {name: example_section.materials[mat].rho for name, mat in example_mesh.region_materials.items()}
+    rho = {
+        name: example_section.materials[mat].rho
+        for name, mat in example_mesh.region_materials.items()
+    }
     mass = 0
     for region, elements in example_mesh.regions.items():
         basis = Basis(example_mesh.mesh, ElementTriP2(), intorder=6, elements=elements)
@@ -46,13 +60,24 @@ def test_shapes_are_mass_normalised_in_3d(example_basis, example_section, exampl
         mass = mass + weighted.assemble(basis)
     theta = 2 * np.pi * np.arange(64) / 64
     one = np.ones_like
-    for i in (example_basis.index("(0,0)"), example_basis.index("(0,c)"), example_basis.index("(3,0)"),
-              example_basis.index("(2,r)"), example_basis.index("(6,1)")):
+    for i in (
+        example_basis.index("(0,0)"),
+        example_basis.index("(0,c)"),
+        example_basis.index("(3,0)"),
+        example_basis.index("(2,r)"),
+        example_basis.index("(6,1)"),
+    ):
         n, U = int(example_basis.n[i]), example_basis.shapes[i]
-        # angular factors of (u_r, u_theta, u_z): uniform at n = 0, cos/sin (S) and sin/cos (A) members above
-        members = [(one, one, one)] if n == 0 else [(np.cos, np.sin, np.cos), (np.sin, np.cos, np.sin)]
+        # angular factors of (u_r, u_theta, u_z): uniform at n = 0, cos/sin (S) and sin/cos (A)
+        # members above
+        members = (
+            [(one, one, one)] if n == 0 else [(np.cos, np.sin, np.cos), (np.sin, np.cos, np.sin)]
+        )
         for trig in members:
-            total = sum(np.sum(f(n * theta) ** 2) * (2 * np.pi / 64) * (U[:, c] @ mass @ U[:, c]) for c, f in enumerate(trig))
+            total = sum(
+                np.sum(f(n * theta) ** 2) * (2 * np.pi / 64) * (U[:, c] @ mass @ U[:, c])
+                for c, f in enumerate(trig)
+            )
             assert total == pytest.approx(1.0, rel=1e-9), (example_basis.label[i], total)
 
 
@@ -74,10 +99,20 @@ def test_a_basis_written_without_region_energies_still_loads(example_basis, tmp_
 
     fm.save_basis(example_basis, tmp_path / "b.h5")
     with h5py.File(tmp_path / "b.h5", "a") as h:  # the layout before region energies were recorded
-        del h["modes/region_kinetic_share"], h["modes/region_strain_share"], h["modes/label_confidence"], h["modes/label_reason"]
+        for name in (
+            "region_kinetic_share",
+            "region_strain_share",
+            "label_confidence",
+            "label_reason",
+        ):
+            del h[f"modes/{name}"]
         del h["modes"].attrs["region_names"]
     back = fm.load_basis(tmp_path / "b.h5")
-    assert back.region_names == () and back.region_kinetic_share is None and back.label_confidence is None
+    assert (
+        back.region_names == ()
+        and back.region_kinetic_share is None
+        and back.label_confidence is None
+    )
     np.testing.assert_array_equal(back.f_hz, example_basis.f_hz)
     rows = back.mode_table()
     assert "region_energy" not in rows[0] and "confidence" not in rows[0]
@@ -88,5 +123,7 @@ def test_take_keeps_every_per_mode_field_together(example_basis):
     taken = example_basis.take(order)
     assert taken.label == tuple(example_basis.label[i] for i in order)
     np.testing.assert_array_equal(taken.shapes, example_basis.shapes[order])
-    np.testing.assert_array_equal(taken.region_strain_share, example_basis.region_strain_share[order])
+    np.testing.assert_array_equal(
+        taken.region_strain_share, example_basis.region_strain_share[order]
+    )
     np.testing.assert_array_equal(taken.contact_psi, example_basis.contact_psi[order])

@@ -17,7 +17,9 @@ def test_at_the_contact_node_the_shapes_are_the_nodal_ones(example_basis):
     np.testing.assert_allclose(psi, b.contact_psi, atol=1e-12 * np.abs(b.contact_psi).max())
     edge = boundary_edges(b.triangles)[10]
     for node in edge:  # translations at any boundary node are its nodal amplitudes
-        np.testing.assert_allclose(boundary_psi(b, b.nodes[node])[:, :3], b.shapes[:, node, :], atol=1e-12)
+        np.testing.assert_allclose(
+            boundary_psi(b, b.nodes[node])[:, :3], b.shapes[:, node, :], atol=1e-12
+        )
 
 
 def test_a_rigid_field_is_exact_between_nodes(example_basis):
@@ -32,7 +34,14 @@ def test_a_rigid_field_is_exact_between_nodes(example_basis):
     for t in (0.13, 0.5, 0.77):
         p = (1 - t) * b.nodes[a] + t * b.nodes[c]
         psi = boundary_psi(rigid, p)[0]
-        expected = [t_r + beta_t * p[1], t_t - beta_r * p[1] + beta_z * p[0], t_z - beta_t * p[0], beta_r, beta_t, beta_z]
+        expected = [
+            t_r + beta_t * p[1],
+            t_t - beta_r * p[1] + beta_z * p[0],
+            t_z - beta_t * p[0],
+            beta_r,
+            beta_t,
+            beta_z,
+        ]
         np.testing.assert_allclose(psi, expected, rtol=1e-9, atol=1e-12)
 
 
@@ -63,12 +72,13 @@ def test_contact_points_from_the_profiles_lie_on_the_meshed_boundary(example_bas
     search on the same file finds points on that mesh's boundary, tread and flange: within the
     tread's 20 um simplification plus the straight edges' chord error."""
     from femodal.boundary import CHORD_SHARE
-    from femodal.rom.wheelrail import contact_at
+    from femodal.rom.wheelrail import contact_at, example_contact_job, placed_pair
     from femodal.rom.wheelrail.loads import fe_point
     from femodal.wheel import TREAD_SIMPLIFY_M
-    from femodal.rom.wheelrail import example_contact_job, placed_pair
 
     pair = placed_pair(example_contact_job())
     for p in contact_at(pair, shift).closed("right"):
-        where = locate_on_boundary(example_basis, fe_point(p), tolerance_m=1.25 * TREAD_SIMPLIFY_M, chord_share=CHORD_SHARE)
+        where = locate_on_boundary(
+            example_basis, fe_point(p), tolerance_m=1.25 * TREAD_SIMPLIFY_M, chord_share=CHORD_SHARE
+        )
         assert where.distance_m < 1e-4

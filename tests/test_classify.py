@@ -3,12 +3,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sample_wheels import resilient_wheel_job, tram_wheel_job
 
 import femodal as fm
-from sample_wheels import resilient_wheel_job, tram_wheel_job
 from femodal.assemble import assemble_operators
-from femodal.classify import LAYER_ENERGY_SHARE, count_nodal_circles, soft_regions, unique_labels
+from femodal.classify import LAYER_ENERGY_SHARE, count_nodal_circles, soft_regions
 from femodal.eigen import solve_harmonic
+from femodal.ladder import unique_labels
 from femodal.solve import DEFAULT_DAMPING, check_damping
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
@@ -22,7 +23,12 @@ def test_nodal_circle_count_ignores_small_amplitudes():
 
 
 def test_labels_are_made_unique_in_order():
-    assert unique_labels(["(2,r)", "(3,0)", "(2,r)", "(2,r)"]) == ["(2,r)", "(3,0)", "(2,r)#2", "(2,r)#3"]
+    assert unique_labels(["(2,r)", "(3,0)", "(2,r)", "(2,r)"]) == [
+        "(2,r)",
+        "(3,0)",
+        "(2,r)#2",
+        "(2,r)#3",
+    ]
 
 
 def test_example_wheel_labels_follow_the_field_convention(example_basis):
@@ -46,7 +52,11 @@ def test_example_wheel_labels_follow_the_field_convention(example_basis):
 def resilient():
     job = resilient_wheel_job()
     section_mesh = fm.mesh_section(job.section, job.mesh)
-    return job.section, section_mesh, fm.solve_modal_basis(job.section, section_mesh, f_max_hz=6000.0, n_max=8)
+    return (
+        job.section,
+        section_mesh,
+        fm.solve_modal_basis(job.section, section_mesh, f_max_hz=6000.0, n_max=8),
+    )
 
 
 def test_region_operators_add_up_to_the_whole_and_give_the_rayleigh_quotient(resilient):
@@ -57,7 +67,9 @@ def test_region_operators_add_up_to_the_whole_and_give_the_rayleigh_quotient(res
         assert abs(parts - whole).max() <= 1e-12 * abs(whole).max()
     block = solve_harmonic(ops, 3, 3000.0)[0]
     vector, omega = block.vectors[:, 0], 2 * np.pi * block.f_hz[0]
-    strain = sum(vector @ ((K0 + 3 * K1 + 9 * K2) @ vector) for K0, K1, K2, _ in ops.regions.values())
+    strain = sum(
+        vector @ ((K0 + 3 * K1 + 9 * K2) @ vector) for K0, K1, K2, _ in ops.regions.values()
+    )
     kinetic = sum(vector @ (M @ vector) for *_, M in ops.regions.values())
     assert strain / kinetic == pytest.approx(omega**2, rel=1e-8)  # K phi = omega^2 M phi
 
@@ -88,45 +100,79 @@ def test_example_wheel_axial_modes_climb_the_nodal_circle_ladder(example_basis):
     runs through web, rim and flange, so the rim node of (n,2) and (n,3) is not missed."""
     b = example_basis
     for n in range(0, 13):
-        axial = sorted((b.f_hz[i], int(b.m[i])) for i in range(b.n_modes) if b.n[i] == n and b.family[i] == "axial")
+        axial = sorted(
+            (b.f_hz[i], int(b.m[i]))
+            for i in range(b.n_modes)
+            if b.n[i] == n and b.family[i] == "axial"
+        )
         assert [m for _, m in axial] == list(range(len(axial))), n
 
 
 def test_example_wheel_labels_are_unique_below_6_khz_and_survive_mesh_refinement(example_section):
     """No repeated label below 6 kHz, and halving the element size changes no label (nor the
     order of the modes): the nodal-circle count and the ladder do not depend on the mesh."""
-    coarse = fm.solve_modal_basis(example_section, fm.mesh_section(example_section, fm.MeshSpec()), f_max_hz=6000.0, n_max=12)
-    fine = fm.solve_modal_basis(example_section, fm.mesh_section(example_section, fm.MeshSpec().scaled(0.5)),
-                                f_max_hz=6000.0, n_max=12)
+    coarse = fm.solve_modal_basis(
+        example_section, fm.mesh_section(example_section, fm.MeshSpec()), f_max_hz=6000.0, n_max=12
+    )
+    fine = fm.solve_modal_basis(
+        example_section,
+        fm.mesh_section(example_section, fm.MeshSpec().scaled(0.5)),
+        f_max_hz=6000.0,
+        n_max=12,
+    )
     assert not [label for label in coarse.label if "#" in label]
     assert coarse.label == fine.label
-    assert "(2,1)" in coarse.label and coarse.family[coarse.index("(2,1)")] == "axial"  # filled from the (2,r) repeat
+    # filled from the (2,r) repeat
+    assert "(2,1)" in coarse.label and coarse.family[coarse.index("(2,1)")] == "axial"
 
 
 def test_a_missing_rung_is_filled_from_the_in_plane_repeat_only():
-    from femodal.classify import ModeClass, fill_ladder
+    from femodal.classify import ModeClass
+    from femodal.ladder import fill_ladder
 
     def cls(family, m, axial):
         label = f"(2,{m})" if family == "axial" else f"(2,{family[0]})"
-        return ModeClass(family=family, m=m, label=label, energy_share=(1 - axial, 0.0, axial), contact_share=(0, 0, 1))
+        return ModeClass(
+            family=family,
+            m=m,
+            label=label,
+            energy_share=(1 - axial, 0.0, axial),
+            contact_share=(0, 0, 1),
+        )
 
     f = [300.0, 1600.0, 2100.0, 3000.0]
-    classes = [cls("axial", 0, 0.9), cls("radial", -1, 0.39), cls("radial", -1, 0.40), cls("axial", 2, 0.6)]
+    classes = [
+        cls("axial", 0, 0.9),
+        cls("radial", -1, 0.39),
+        cls("radial", -1, 0.40),
+        cls("axial", 2, 0.6),
+    ]
     filled = fill_ladder(2, f, classes)
-    assert [c.label for c in filled] == ["(2,0)", "(2,r)", "(2,1)", "(2,2)"] and filled[1] == classes[1]
+    assert [c.label for c in filled] == ["(2,0)", "(2,r)", "(2,1)", "(2,2)"] and filled[
+        1
+    ] == classes[1]
     assert filled[2].reason == "ladder"
     unfilled = fill_ladder(2, f, [classes[0], classes[1], cls("radial", -1, 0.1), classes[3]])
-    assert unfilled[2].family == "radial" and unfilled[2].reason == "repeat"  # a second (2,r), and said so
-    assert unfilled[3].label == "(2,2)"  # a gap nothing can close stays visible, not renumbered away
+    # a second (2,r), and said so
+    assert unfilled[2].family == "radial" and unfilled[2].reason == "repeat"
+    # a gap nothing can close stays visible, not renumbered away
+    assert unfilled[3].label == "(2,2)"
 
 
 def test_the_ladder_is_one_to_one_in_frequency_order():
     """Two axial modes counted with the same m (the hub node of a high-n (n,1) lies below the
     amplitude floor) become consecutive rungs; the count is kept as evidence."""
-    from femodal.classify import ModeClass, fill_ladder
+    from femodal.classify import ModeClass
+    from femodal.ladder import fill_ladder
 
     def axial(m):
-        return ModeClass(family="axial", m=m, label=f"(8,{m})", energy_share=(0.2, 0.0, 0.8), contact_share=(0, 0, 1))
+        return ModeClass(
+            family="axial",
+            m=m,
+            label=f"(8,{m})",
+            energy_share=(0.2, 0.0, 0.8),
+            contact_share=(0, 0, 1),
+        )
 
     out = fill_ladder(8, [8547.0, 7703.0, 9900.0], [axial(0), axial(0), axial(2)])
     assert [c.label for c in out] == ["(8,1)", "(8,0)", "(8,2)"]
@@ -136,17 +182,31 @@ def test_the_ladder_is_one_to_one_in_frequency_order():
 def test_continuity_in_n_settles_a_miscounted_ladder():
     """A gap in the counted rungs ((6,1) with no (6,0)) is closed by the MAC with the axial modes
     of n - 1; a clean count is left alone whatever the MAC says."""
-    from femodal.classify import ModeClass, fill_ladder
+    from femodal.classify import ModeClass
+    from femodal.ladder import fill_ladder
 
     def axial(m):
-        return ModeClass(family="axial", m=m, label=f"(6,{m})", energy_share=(0.2, 0.0, 0.8), contact_share=(0, 0, 1),
-                         evidence=(float(m),) + (0.5,) * 5 + (np.nan,))
+        return ModeClass(
+            family="axial",
+            m=m,
+            label=f"(6,{m})",
+            energy_share=(0.2, 0.0, 0.8),
+            contact_share=(0, 0, 1),
+            evidence=(float(m),) + (0.5,) * 5 + (np.nan,),
+        )
 
-    mac = np.array([[0.65, 0.03], [0.12, 0.59]])  # rows: this harmonic's modes; columns: (5,0), (5,centre-like (5,1))
+    # rows: this harmonic's modes; columns: (5,0), (5,centre-like (5,1))
+    mac = np.array([[0.65, 0.03], [0.12, 0.59]])
     out = fill_ladder(6, [5245.0, 5687.0], [axial(1), axial(2)], mac, previous_rungs=[0, 1])
-    assert [c.label for c in out] == ["(6,0)", "(6,1)"] and {c.reason for c in out} == {"continuity"}
-    clean = fill_ladder(6, [5245.0, 5687.0], [axial(0), axial(1)], mac[:, ::-1], previous_rungs=[0, 1])
-    assert [c.label for c in clean] == ["(6,0)", "(6,1)"] and {c.reason for c in clean} == {"energy"}
+    assert [c.label for c in out] == ["(6,0)", "(6,1)"] and {c.reason for c in out} == {
+        "continuity"
+    }
+    clean = fill_ladder(
+        6, [5245.0, 5687.0], [axial(0), axial(1)], mac[:, ::-1], previous_rungs=[0, 1]
+    )
+    assert [c.label for c in clean] == ["(6,0)", "(6,1)"] and {c.reason for c in clean} == {
+        "energy"
+    }
 
 
 def test_every_label_carries_its_margin_and_mixed_modes_are_marked(example_basis, tram):
@@ -154,14 +214,27 @@ def test_every_label_carries_its_margin_and_mixed_modes_are_marked(example_basis
 
     b = example_basis
     assert np.all((b.label_confidence >= 0) & (b.label_confidence <= 1))
-    assert set(b.label_reason) <= {"energy", "contact", "torsion", "layer", "centre", "continuity", "ladder", "repeat", "rigid"}
-    assert b.label_reason[b.index("(2,1)")] == "continuity"  # the n = 2 pair is mixed; (3,1) and (4,1) settle it
-    assert all(b.label_reason[i] == "repeat" for i in range(b.n_modes) if "#" in b.label[i])  # every duplicate says why
+    assert set(b.label_reason) <= {
+        "energy",
+        "contact",
+        "torsion",
+        "layer",
+        "centre",
+        "continuity",
+        "ladder",
+        "repeat",
+        "rigid",
+    }
+    # the n = 2 pair is mixed; (3,1) and (4,1) settle it
+    assert b.label_reason[b.index("(2,1)")] == "continuity"
+    # every duplicate says why
+    assert all(b.label_reason[i] == "repeat" for i in range(b.n_modes) if "#" in b.label[i])
     # (4,0): energy and rim agree that it is out of plane, so the margin is the mean of theirs
     i, ev = b.index("(4,0)"), dict(zip(EVIDENCE, b.label_evidence[b.index("(4,0)")]))
     rim_out = ev["rim_axial"] + ev["rim_rotation"]
     assert rim_out > 0.5 and b.label_confidence[i] == pytest.approx(
-        0.5 * (abs(2 * b.energy_share[i, 2] - 1) + ev["rim_rigid_share"] * abs(2 * rim_out - 1)))
+        0.5 * (abs(2 * b.energy_share[i, 2] - 1) + ev["rim_rigid_share"] * abs(2 * rim_out - 1))
+    )
     # the tram wheel's (4,1) has barely more axial than radial energy (0.53) while its rim
     # translates radially (0.67): energy and rim disagree, a mixed mode that must be flagged
     r = tram[1]
@@ -178,13 +251,19 @@ def test_thin_ring_gives_the_in_plane_and_out_of_plane_ring_families():
     """A free ring, mean radius R = 0.5 m, square section t = 20 mm (t/R = 0.04). Thin-ring theory
     (Hoppe; Love): in plane w^2 = EI/(rho A R^4) n^2 (n^2-1)^2 / (n^2+1), labelled (n,r); out of
     plane with torsion w^2 = EI/(rho A R^4) n^2 (n^2-1)^2 / (n^2 + EI/GJ), labelled (n,0), with
-    J = 0.1406 t^4 (Saint-Venant, square). Within 1 %: shear and rotary inertia enter as (n t/R)^2."""
+    J = 0.1406 t^4 (Saint-Venant, square). Within 1 %: shear and rotary inertia enter as (n
+    t/R)^2."""
     from femodal.geometry import rectangle_section
 
     R, t = 0.5, 0.02
     section = rectangle_section(R - t / 2, R + t / 2, -t / 2, t / 2, STEEL)
-    b = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec(size_m=0.005, tread_size_m=0.005)),
-                             f_max_hz=400.0, n_max=4, boundary="free")
+    b = fm.solve_modal_basis(
+        section,
+        fm.mesh_section(section, fm.MeshSpec(size_m=0.005, tread_size_m=0.005)),
+        f_max_hz=400.0,
+        n_max=4,
+        boundary="free",
+    )
     EI, GJ = STEEL.E * t**4 / 12, STEEL.E / (2 * (1 + STEEL.nu)) * 0.1406 * t**4
     base = EI / (STEEL.rho * t * t * R**4)
     for n in (2, 3, 4):
@@ -192,7 +271,8 @@ def test_thin_ring_gives_the_in_plane_and_out_of_plane_ring_families():
         out_of_plane = np.sqrt(base * n**2 * (n**2 - 1) ** 2 / (n**2 + EI / GJ)) / (2 * np.pi)
         assert b.f_hz[b.index(f"({n},r)")] == pytest.approx(in_plane, rel=0.01), n
         assert b.f_hz[b.index(f"({n},0)")] == pytest.approx(out_of_plane, rel=0.01), n
-    assert sum(label == "rigid" or label.startswith("rigid#") for label in b.label) == 4  # z, theta, (r,theta) and tilt
+    # z, theta, (r,theta) and tilt
+    assert sum(label == "rigid" or label.startswith("rigid#") for label in b.label) == 4
 
 
 def test_thick_disc_separates_in_plane_from_out_of_plane_modes():
@@ -202,8 +282,13 @@ def test_thick_disc_separates_in_plane_from_out_of_plane_modes():
     from femodal.geometry import rectangle_section
 
     section = rectangle_section(0.05, 0.5, -0.05, 0.05, STEEL)
-    b = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec(size_m=0.02, tread_size_m=0.02)),
-                             f_max_hz=6000.0, n_max=6, boundary="free")
+    b = fm.solve_modal_basis(
+        section,
+        fm.mesh_section(section, fm.MeshSpec(size_m=0.02, tread_size_m=0.02)),
+        f_max_hz=6000.0,
+        n_max=6,
+        boundary="free",
+    )
     elastic = [i for i in range(b.n_modes) if b.family[i] != "rigid"]
     axial = np.array([b.energy_share[i, 2] for i in elastic])
     assert np.all((axial < 0.1) | (axial > 0.85)), axial
@@ -222,20 +307,25 @@ def test_labels_survive_hollow_wear_and_the_shipped_worn_profile(example_basis, 
     from femodal.compare import pair_bases
     from femodal.wheel import matched_reference_y_m, profile_path
 
-    base, basis = (fm.EXAMPLE_WHEEL, example_basis) if wheel == "example" else (tram[0].design, tram[1])
+    base, basis = (
+        (fm.EXAMPLE_WHEEL, example_basis) if wheel == "example" else (tram[0].design, tram[1])
+    )
     if wear == "hollow 1 mm":
         design = dataclasses.replace(base, hollow_depth_m=0.001)
     else:
         reference = matched_reference_y_m(profile_path("worn_high_mileage"))
-        design = dataclasses.replace(base, profile="worn_high_mileage", profile_reference_y_m=reference)
+        design = dataclasses.replace(
+            base, profile="worn_high_mileage", profile_reference_y_m=reference
+        )
     section = fm.build_wheel_section(design)
     spec = fm.MeshSpec() if wheel == "example" else tram[0].mesh
     worn = fm.solve_modal_basis(section, fm.mesh_section(section, spec), f_max_hz=10000.0, n_max=12)
     new = basis.take(np.flatnonzero(basis.f_hz < 6000.0))
     pairs = pair_bases(new, worn.take(np.flatnonzero(worn.f_hz < 6500.0)))
     assert len(pairs) == new.n_modes
-    assert all(abs(p.df_percent) < 5 and p.label_a == p.label_b for p in pairs), \
-        [(p.label_a, p.label_b, p.df_percent) for p in pairs if p.label_a != p.label_b]
+    assert all(abs(p.df_percent) < 5 and p.label_a == p.label_b for p in pairs), [
+        (p.label_a, p.label_b, p.df_percent) for p in pairs if p.label_a != p.label_b
+    ]
 
 
 def test_rim_fit_recovers_rigid_translations_and_rocking():
@@ -252,10 +342,18 @@ def test_rim_fit_recovers_rigid_translations_and_rocking():
         return np.concatenate([u_r, u_t, u_z])
 
     one, zero = np.ones(40), np.zeros(40)
-    assert rim_motion(vector(one, zero, zero), dofs, coords, weights) == pytest.approx((1, 1, 0, 0, 0))
-    assert rim_motion(vector(zero, 2 * one, zero), dofs, coords, weights) == pytest.approx((1, 0, 1, 0, 0))
-    assert rim_motion(vector(zero, zero, one), dofs, coords, weights) == pytest.approx((1, 0, 0, 1, 0))
-    assert rim_motion(vector(-1e-3 * dz, zero, 1e-3 * dr), dofs, coords, weights) == pytest.approx((1, 0, 0, 0, 1))
+    assert rim_motion(vector(one, zero, zero), dofs, coords, weights) == pytest.approx(
+        (1, 1, 0, 0, 0)
+    )
+    assert rim_motion(vector(zero, 2 * one, zero), dofs, coords, weights) == pytest.approx(
+        (1, 0, 1, 0, 0)
+    )
+    assert rim_motion(vector(zero, zero, one), dofs, coords, weights) == pytest.approx(
+        (1, 0, 0, 1, 0)
+    )
+    assert rim_motion(vector(-1e-3 * dz, zero, 1e-3 * dr), dofs, coords, weights) == pytest.approx(
+        (1, 0, 0, 0, 1)
+    )
     bent = rim_motion(vector(zero, zero, np.sin(40 * dr)), dofs, coords, weights)
     assert bent[0] < 0.5  # a deforming rim is not explained by a rigid motion
 
@@ -263,18 +361,28 @@ def test_rim_fit_recovers_rigid_translations_and_rocking():
 @pytest.fixture(scope="module")
 def tram():
     job = tram_wheel_job()
-    return job, fm.solve_modal_basis(job.section, fm.mesh_section(job.section, job.mesh), f_max_hz=10000.0, n_max=12)
+    return (
+        job,
+        fm.solve_modal_basis(
+            job.section, fm.mesh_section(job.section, job.mesh), f_max_hz=10000.0, n_max=12
+        ),
+    )
 
 
 def test_tram_wheel_ladder_is_one_to_one_and_its_low_zero_ring_mode_is_out_of_plane(tram):
     """A 680 mm wheel with a straight thin web, built through [wheel]: the mode near 2.1 kHz that
     moves the tread axially is (0,1), not an in-plane (0,r); at n = 8, 9 the count finds no hub
-    node in (n,1) and the ladder (or continuity) gives the rung; below 6 kHz only flagged repeats."""
+    node in (n,1) and the ladder (or continuity) gives the rung; below 6 kHz only flagged
+    repeats."""
     _, b = tram
     i = int(np.argmin(np.abs(b.f_hz - 2080.0)))
     assert b.label[i] == "(0,1)" and b.contact_share[i, 2] > 0.8
     for n in range(0, 13):
-        axial = sorted((b.f_hz[j], int(b.m[j])) for j in range(b.n_modes) if b.n[j] == n and b.family[j] == "axial")
+        axial = sorted(
+            (b.f_hz[j], int(b.m[j]))
+            for j in range(b.n_modes)
+            if b.n[j] == n and b.family[j] == "axial"
+        )
         assert [m for _, m in axial] == list(range(len(axial))), n
     assert not [label for label in b.label if label.startswith(("(8,0)#", "(9,0)#"))]
     below = [j for j in range(b.n_modes) if b.f_hz[j] < 6000.0]
@@ -284,8 +392,12 @@ def test_tram_wheel_ladder_is_one_to_one_and_its_low_zero_ring_mode_is_out_of_pl
 
 def test_tram_wheel_labels_survive_mesh_refinement_below_6_khz(tram):
     job, _ = tram
-    coarse, fine = (fm.solve_modal_basis(job.section, fm.mesh_section(job.section, spec), f_max_hz=6000.0, n_max=12)
-                    for spec in (job.mesh, job.mesh.scaled(0.5)))
+    coarse, fine = (
+        fm.solve_modal_basis(
+            job.section, fm.mesh_section(job.section, spec), f_max_hz=6000.0, n_max=12
+        )
+        for spec in (job.mesh, job.mesh.scaled(0.5))
+    )
     assert coarse.label == fine.label
 
 
@@ -295,7 +407,8 @@ def test_families_are_continuous_in_n(example_basis, tram):
     (1,c) are mixtures whose MAC with n = 2 is only about 0.75 for any labelling. The tram wheel's
     (n,1) and (n,r) lie within 3 % of each other for n = 4 to 9 and trade character (MAC 0.75 / 0.25
     between neighbouring n): such veering pairs are labelled from their own evidence."""
-    from femodal.classify import EVIDENCE, _veering
+    from femodal.classify import EVIDENCE
+    from femodal.ladder import _veering
 
     column = EVIDENCE.index("continuity_mac")
     for b, enough in ((example_basis, 15), (tram[1], 7)):
@@ -303,10 +416,19 @@ def test_families_are_continuous_in_n(example_basis, tram):
         for j in range(b.n_modes):
             if b.family[j] != "axial" or b.n[j] <= 2 or b.f_hz[j] > 6000.0:
                 continue
-            same_n = [k for k in range(b.n_modes) if b.n[k] == b.n[j] and b.family[k] in ("axial", "radial", "circumferential")]
+            same_n = [
+                k
+                for k in range(b.n_modes)
+                if b.n[k] == b.n[j] and b.family[k] in ("axial", "radial", "circumferential")
+            ]
             if _veering(j, same_n, b.f_hz):
-                continue  # a near-degenerate pair trades character with n: labelled by its own evidence
-            below = [k for k in range(b.n_modes) if b.n[k] == b.n[j] - 1 and b.family[k] == "axial" and b.m[k] == b.m[j]]
+                # a near-degenerate pair trades character with n: labelled by its own evidence
+                continue
+            below = [
+                k
+                for k in range(b.n_modes)
+                if b.n[k] == b.n[j] - 1 and b.family[k] == "axial" and b.m[k] == b.m[j]
+            ]
             if below:
                 assert b.label_evidence[j, column] >= 0.4, b.label[j]
                 checked += 1
@@ -328,7 +450,10 @@ def test_resilient_wheel_centre_modes_and_continuity_across_the_layer(resilient)
     assert sorted(zero) == list(range(7)) and np.all(np.diff([zero[n] for n in range(1, 7)]) > 0)
     one = {int(b.n[i]): b.f_hz[i] for i in range(b.n_modes) if b.label[i] == f"({b.n[i]},1)"}
     assert sorted(one)[:5] == list(range(5)) and np.all(np.diff([one[n] for n in range(5)]) > 0)
-    assert b.label_reason[b.index("(4,1)")] == "continuity" and b.label_reason[b.index("(6,0)")] == "continuity"
+    assert (
+        b.label_reason[b.index("(4,1)")] == "continuity"
+        and b.label_reason[b.index("(6,0)")] == "continuity"
+    )
     assert DEFAULT_DAMPING["centre"] == DEFAULT_DAMPING["axial"]
 
 
@@ -338,7 +463,9 @@ def test_resilient_wheel_labels_survive_mesh_refinement(resilient):
     their order is mesh-dependent; they are all (n,layer) either way)."""
     section, _, b = resilient
     job = resilient_wheel_job()
-    fine = fm.solve_modal_basis(section, fm.mesh_section(section, job.mesh.scaled(0.5)), f_max_hz=4800.0, n_max=8)
+    fine = fm.solve_modal_basis(
+        section, fm.mesh_section(section, job.mesh.scaled(0.5)), f_max_hz=4800.0, n_max=8
+    )
     assert [b.label[i] for i in range(b.n_modes) if b.f_hz[i] < 4800.0] == list(fine.label)
 
 
@@ -359,4 +486,5 @@ def test_energy_by_wheel_part_is_evidence_of_every_label(example_basis):
         assert E[b.index(f"({n},0)"), col["kinetic_rim"]] > 0.6
     for label in ("(2,1)", "(2,r)"):
         assert E[b.index(label), col["strain_web"]] > 0.5
-    assert kinetic[:, 0].max() < 0.1  # some high modes flex the hub itself (5 % of their kinetic energy)
+    # some high modes flex the hub itself (5 % of their kinetic energy)
+    assert kinetic[:, 0].max() < 0.1

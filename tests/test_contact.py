@@ -29,7 +29,8 @@ def test_offset_adds_beta_cross_l(offset, psi):
 
 
 def test_lateral_offset_changes_only_the_normal_component():
-    # docs/theory/mobility.md#contact-point: a lateral offset l2 gives du3 = beta4 l2 and leaves u2 unchanged
+    # docs/theory/mobility.md#contact-point: a lateral offset l2 gives du3 = beta4 l2 and leaves u2
+    # unchanged
     psi = np.array([0.0, 0.0, 0.0, 2.0, 0.0, 0.0])
     moved = contact_transform((0.0, 0.01, 0.0), 0.0) @ psi
     np.testing.assert_allclose(moved[:3], [0.0, 0.0, 0.02])
@@ -48,7 +49,8 @@ def free_ops(example_section, example_mesh):
 
 @pytest.mark.parametrize("method", ["fit", "curl"])
 def test_rotations_of_rigid_rocking(free_ops, example_basis, method):
-    """n = 1 rocking U_r = z, U_t = -z, U_z = -r has beta_t = beta_r = 1, beta_z = 0 (docs/theory/harmonic-fe.md#formulation)."""
+    """N = 1 rocking U_r = z, U_t = -z, U_z = -r has beta_t = beta_r = 1, beta_z = 0
+    (docs/theory/harmonic-fe.md#formulation)."""
     r, z = free_ops.basis.mesh.doflocs
     u = np.zeros(free_ops.basis.N)
     for dofs, f in zip(free_ops.component_dofs, (z, -z, -r)):
@@ -60,8 +62,12 @@ def test_rotations_of_rigid_rocking(free_ops, example_basis, method):
 
 def test_fit_and_curl_agree_on_the_umbrella_mode(example_section, example_mesh):
     """For a mode whose tyre moves almost rigidly, the two rotation definitions agree closely."""
-    b_fit = fm.solve_modal_basis(example_section, example_mesh, f_max_hz=500.0, n_max=2, rotation_method="fit")
-    b_curl = fm.solve_modal_basis(example_section, example_mesh, f_max_hz=500.0, n_max=2, rotation_method="curl")
+    b_fit = fm.solve_modal_basis(
+        example_section, example_mesh, f_max_hz=500.0, n_max=2, rotation_method="fit"
+    )
+    b_curl = fm.solve_modal_basis(
+        example_section, example_mesh, f_max_hz=500.0, n_max=2, rotation_method="curl"
+    )
     i = b_fit.index("(2,0)")
     np.testing.assert_allclose(b_fit.contact_psi[i, :3], b_curl.contact_psi[i, :3])
     assert b_fit.contact_psi[i, 4] == pytest.approx(b_curl.contact_psi[i, 4], rel=0.05)

@@ -16,8 +16,15 @@ HEADING = re.compile(r"^#+\s+(.*?)\s*(?:\{#([a-z0-9-]+)\})?\s*$", re.M)
 
 
 def tracked_files() -> list[Path]:
-    names = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
-    return [ROOT / n for n in names if (ROOT / n).is_file() and Path(n).suffix in (".py", ".md", ".toml", ".yml", ".cfg", ".txt")]
+    names = subprocess.run(
+        ["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout.split()
+    return [
+        ROOT / n
+        for n in names
+        if (ROOT / n).is_file()
+        and Path(n).suffix in (".py", ".md", ".toml", ".yml", ".cfg", ".txt")
+    ]
 
 
 def anchors(page: Path) -> set[str]:
@@ -29,16 +36,27 @@ def anchors(page: Path) -> set[str]:
 
 
 def test_every_cited_docs_anchor_exists():
-    cited = {(page, anchor, path.relative_to(ROOT)) for path in tracked_files() for page, anchor in CITATION.findall(path.read_text())}
+    cited = {
+        (page, anchor, path.relative_to(ROOT))
+        for path in tracked_files()
+        for page, anchor in CITATION.findall(path.read_text())
+    }
     assert len(cited) > 50  # the code and tests cite the theory manual throughout
-    missing = sorted(f"{where}: docs/{page}#{anchor}" for page, anchor, where in cited
-                     if not (DOCS / page).exists() or anchor not in anchors(DOCS / page))
+    missing = sorted(
+        f"{where}: docs/{page}#{anchor}"
+        for page, anchor, where in cited
+        if not (DOCS / page).exists() or anchor not in anchors(DOCS / page)
+    )
     assert not missing, missing
 
 
 def test_nothing_points_outside_the_repository():
     old_manual, outside = "physics" + ".md", "../" + "shared"
-    offenders = [str(p.relative_to(ROOT)) for p in tracked_files() if old_manual in p.read_text() or outside in p.read_text()]
+    offenders = [
+        str(p.relative_to(ROOT))
+        for p in tracked_files()
+        if old_manual in p.read_text() or outside in p.read_text()
+    ]
     assert not offenders, offenders
 
 
@@ -66,3 +84,19 @@ def test_cli_reference_has_every_command():
     text = _cli_reference()
     assert all(f"## femodal {name} {{#{name}}}" in text for name in COMMANDS)
     assert text.count("usage: femodal") == len(COMMANDS) + 1
+
+
+def _python_blocks(page: Path) -> list[str]:
+    return re.findall(r"```python\n(.*?)```", page.read_text(), re.S)
+
+
+@pytest.mark.parametrize("page", ["README.md", "docs/architecture.md"])
+def test_the_python_snippets_of_the_readme_and_the_architecture_page_run(
+    page, tmp_path, monkeypatch
+):
+    """The README tour and the architecture page's example use the library API alone and run."""
+    blocks = _python_blocks(ROOT / page)
+    assert blocks and not any("femodal.app" in b for b in blocks)
+    monkeypatch.chdir(tmp_path)  # the README tour writes basis.h5 into the working folder
+    for block in blocks:
+        exec(compile(block, page, "exec"), {"__name__": "__snippet__"})

@@ -16,7 +16,9 @@ def coarse(example_section):
 def test_free_section_has_exactly_the_six_rigid_body_modes(coarse):
     section, mesh = coarse
     ops = assemble_operators(mesh, section.materials, boundary="free")
-    zero = {n: [int(np.sum(b.f_hz == 0.0)) for b in solve_harmonic(ops, n, 2000.0)] for n in range(4)}
+    zero = {
+        n: [int(np.sum(b.f_hz == 0.0)) for b in solve_harmonic(ops, n, 2000.0)] for n in range(4)
+    }
     # n = 0: axial translation + rotation about the axis; n = 1: lateral translation + rocking
     # (each of these counts twice in 3D); none for n >= 2
     assert zero == {0: [1, 1], 1: [2], 2: [0], 3: [0]}
@@ -33,7 +35,8 @@ def test_clamped_section_has_no_rigid_body_modes(coarse):
 @pytest.mark.parametrize("n", [0, 2, 5])
 @pytest.mark.slow  # dense reference solution: run by .ci/run's second step and `pytest -m slow`
 def test_lanczos_misses_no_mode_below_the_limit(coarse, n):
-    """Same modes as a dense generalised eigen solution of the same matrices (n = 0: both families)."""
+    """Same modes as a dense generalised eigen solution of the same matrices (n = 0: both
+    families)."""
     section, mesh = coarse
     ops = assemble_operators(mesh, section.materials, boundary="clamped")
     f_max = 8000.0

@@ -27,7 +27,15 @@ def test_valid_outline_is_counter_clockwise_without_repeat():
 
 
 def test_open_outline_is_rejected():
-    u_shape = [[0.1, 0.0], [0.11, 0.0], [0.12, 0.0], [0.13, 0.0], [0.13, 0.01], [0.13, 0.02], [0.13, 0.1]]
+    u_shape = [
+        [0.1, 0.0],
+        [0.11, 0.0],
+        [0.12, 0.0],
+        [0.13, 0.0],
+        [0.13, 0.01],
+        [0.13, 0.02],
+        [0.13, 0.1],
+    ]
     with pytest.raises(InputError, match="open"):
         validate_outline(u_shape)
 
@@ -64,15 +72,22 @@ def test_millimetre_coordinates_are_rejected(scale_to_mm):
 def test_overlapping_regions_are_rejected():
     a = validate_outline(SQUARE)
     b = a + [0.05, 0.0]
-    section = Section(regions=(Region(name="a", outline=a, material="steel"), Region(name="b", outline=b, material="steel")),
-                      materials={"steel": STEEL})
+    section = Section(
+        regions=(
+            Region(name="a", outline=a, material="steel"),
+            Region(name="b", outline=b, material="steel"),
+        ),
+        materials={"steel": STEEL},
+    )
     with pytest.raises(InputError, match="overlap"):
         validate_section(section)
 
 
 def test_unknown_material_key_names_the_region():
-    section = Section(regions=(Region(name="tyre", outline=validate_outline(SQUARE), material="unobtainium"),),
-                      materials={"steel": STEEL})
+    section = Section(
+        regions=(Region(name="tyre", outline=validate_outline(SQUARE), material="unobtainium"),),
+        materials={"steel": STEEL},
+    )
     with pytest.raises(InputError, match="tyre.*unobtainium"):
         validate_section(section)
 

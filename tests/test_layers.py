@@ -36,7 +36,11 @@ def _imports(path: Path, module: str):
 
 
 def _modules():
-    for folder, name in ((ROOT / "femodal", "femodal"), (ROOT / "rom", "femodal.rom"), (ROOT / "viz", "femodal.viz")):
+    for folder, name in (
+        (ROOT / "femodal", "femodal"),
+        (ROOT / "rom", "femodal.rom"),
+        (ROOT / "viz", "femodal.viz"),
+    ):
         for path in folder.rglob("*.py"):
             rel = path.relative_to(folder).with_suffix("")
             if path.is_relative_to(ROOT / "femodal") and rel.parts[0] in ("rom", "viz", "meshes"):
@@ -50,14 +54,18 @@ def test_no_module_imports_a_higher_layer():
     for path, module in _modules():
         for line, target in _imports(path, module):
             if target.split(".")[0] in ("rom", "viz", "meshes"):
-                bad.append(f"{path.relative_to(ROOT)}:{line} imports top-level '{target}' (use femodal.{target})")
+                bad.append(
+                    f"{path.relative_to(ROOT)}:{line} imports top-level '{target}' (use "
+                    f"femodal.{target})"
+                )
             elif _layer(target) > _layer(module) >= 0:
                 bad.append(f"{path.relative_to(ROOT)}:{line}: {module} imports {target}")
     assert not bad, "\n".join(bad)
 
 
 CROSS_CUTTING = ("test_docs.py", "test_layers.py", "test_api_docstrings.py")
-"""Tests of the whole repository (docs, layers, docstrings), which read the application layer too."""
+"""Tests of the whole repository (docs, layers, docstrings), which read the application layer
+too."""
 
 
 def _test_imports(path: Path):
@@ -72,8 +80,13 @@ def _test_imports(path: Path):
 def test_core_tests_import_no_application_module():
     """Tests of femodal, femodal.rom and femodal.viz use the library API alone; only the command
     tests (test_app_*.py) and their fixtures import femodal.app."""
-    core = [p for p in (ROOT / "tests").glob("*.py")
-            if not p.name.startswith("test_app_") and p.name not in CROSS_CUTTING and p.name != "study_fixtures.py"]
+    core = [
+        p
+        for p in (ROOT / "tests").glob("*.py")
+        if not p.name.startswith("test_app_")
+        and p.name not in CROSS_CUTTING
+        and p.name != "study_fixtures.py"
+    ]
     bad = [f"{p.name}: {m}" for p in core for m in _test_imports(p) if m.startswith("femodal.app")]
     assert not bad, bad
 
@@ -99,9 +112,15 @@ OUTSIDE = "../" + "shared"  # spelled in two parts so that this file does not ma
 def test_nothing_points_outside_the_repository():
     hits = []
     for path in ROOT.rglob("*"):
-        if ".git" in path.parts or not path.is_file() or path.suffix not in (".py", ".md", ".toml", ".cfg", ".txt", ""):
+        if (
+            ".git" in path.parts
+            or not path.is_file()
+            or path.suffix not in (".py", ".md", ".toml", ".cfg", ".txt", "")
+        ):
             continue
-        if path.is_relative_to(ROOT / "femodal") and any(p in path.parts for p in ("rom", "viz", "meshes")):
+        if path.is_relative_to(ROOT / "femodal") and any(
+            p in path.parts for p in ("rom", "viz", "meshes")
+        ):
             continue
         if OUTSIDE in path.read_text(errors="ignore"):
             hits.append(str(path.relative_to(ROOT)))
@@ -113,12 +132,23 @@ def test_the_wheel_installs_femodal_only(tmp_path):
     femodal/rom, femodal/viz and femodal/meshes and their data) and its dist-info, nothing else."""
     import zipfile
 
-    done = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w",
-                           str(tmp_path), str(ROOT)], capture_output=True, text=True, timeout=600)
+    done = subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert done.returncode == 0, done.stderr[-2000:]
     (wheel,) = tmp_path.glob("femodal-*.whl")
     names = zipfile.ZipFile(wheel).namelist()
-    assert {n.split("/")[0] for n in names if not n.split("/")[0].endswith(".dist-info")} == {"femodal"}
-    for needed in ("femodal/rom/data/kalker_coefficients.csv", "femodal/meshes/rails/60E1.csv",
-                   "femodal/meshes/profiles/MBench_S1002_v3.prw", "femodal/viz/plots.py", "femodal/app/cli.py"):
+    assert {n.split("/")[0] for n in names if not n.split("/")[0].endswith(".dist-info")} == {
+        "femodal"
+    }
+    for needed in (
+        "femodal/rom/data/kalker_coefficients.csv",
+        "femodal/meshes/rails/60E1.csv",
+        "femodal/meshes/profiles/MBench_S1002_v3.prw",
+        "femodal/viz/plots.py",
+        "femodal/app/cli.py",
+    ):
         assert needed in names, needed

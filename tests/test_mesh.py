@@ -2,9 +2,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from sample_wheels import resilient_wheel_job
 
 import femodal as fm
-from sample_wheels import resilient_wheel_job
 from femodal.errors import InputError
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
@@ -15,7 +15,8 @@ def test_example_mesh_is_quadratic_and_tagged(example_mesh):
     assert set(example_mesh.boundaries) == {"hub_bore", "tread", "flange", "faces"}
     boundary = example_mesh.mesh.boundary_facets()
     tagged = np.concatenate(list(example_mesh.boundaries.values()))
-    assert np.array_equal(np.sort(tagged), np.sort(boundary))  # every outer facet in exactly one part
+    # every outer facet in exactly one part
+    assert np.array_equal(np.sort(tagged), np.sort(boundary))
 
 
 def test_tread_is_refined(example_mesh):

@@ -40,7 +40,11 @@ def test_modal_sum_agrees_with_direct_harmonic_solve(example_basis, direct):
         for j in range(4):
             for k in range(4):
                 if abs(direct[i, j, k]) > 1e-3 * abs(direct[i]).max():
-                    assert Y[i, j, k] == pytest.approx(direct[i, j, k], rel=0.02), (F_CHECK[i], j, k)
+                    assert Y[i, j, k] == pytest.approx(direct[i, j, k], rel=0.02), (
+                        F_CHECK[i],
+                        j,
+                        k,
+                    )
 
 
 def test_residual_flexibility_reduces_the_low_frequency_error(example_basis, direct):
@@ -73,14 +77,30 @@ def test_doublets_are_the_poles_of_the_rolling_pair(f, n, speed, radius):
     K, C = (wn**2 - n_omega**2) * np.eye(2), 2 * n_omega * J
     poles = np.sort(np.abs(np.linalg.eigvals(first_order_matrix(C, K)).imag))[::2] / (2 * np.pi)
     lo, hi = doublet_frequencies(f, n, speed, radius)
-    np.testing.assert_allclose(poles, np.sort(np.abs([lo, hi])), rtol=1e-9)  # lo < 0 once n Omega > omega
+    # lo < 0 once n Omega > omega
+    np.testing.assert_allclose(poles, np.sort(np.abs([lo, hi])), rtol=1e-9)
 
 
 def test_published_doublet(validation):
-    # docs/validation.md#rolling-doublets: r0 = 0.42 m, 10 m/s, (4,0) at 1976.2 Hz -> 1961 and 1991 Hz
+    # docs/validation.md#rolling-doublets: r0 = 0.42 m, 10 m/s, (4,0) at 1976.2 Hz -> 1961 and 1991
+    # Hz
     lo, hi = doublet_frequencies(1976.2, 4, 10.0, 0.42)
-    validation("rolling-doublets", "(4,0) backward doublet [Hz]", 1961.0, lo, "0.1 Hz abs", "Thompson (2009), Ding (2018)")
-    validation("rolling-doublets", "(4,0) forward doublet [Hz]", 1991.4, hi, "0.1 Hz abs", "Thompson (2009), Ding (2018)")
+    validation(
+        "rolling-doublets",
+        "(4,0) backward doublet [Hz]",
+        1961.0,
+        lo,
+        "0.1 Hz abs",
+        "Thompson (2009), Ding (2018)",
+    )
+    validation(
+        "rolling-doublets",
+        "(4,0) forward doublet [Hz]",
+        1991.4,
+        hi,
+        "0.1 Hz abs",
+        "Thompson (2009), Ding (2018)",
+    )
     assert lo == pytest.approx(1961.0, abs=0.1) and hi == pytest.approx(1991.4, abs=0.1)
 
 
@@ -102,10 +122,16 @@ def test_rolling_mobility_peaks_at_the_doublets(example_basis):
 def test_rolling_reduces_to_standing_at_zero_speed_and_is_not_reciprocal(example_basis):
     f = np.linspace(200, 3000, 300)
     standing = mobility(example_basis, f)
-    np.testing.assert_allclose(mobility(example_basis, f, speed_m_s=1e-12), standing, rtol=1e-6, atol=1e-9 * np.abs(standing).max())
+    np.testing.assert_allclose(
+        mobility(example_basis, f, speed_m_s=1e-12),
+        standing,
+        rtol=1e-6,
+        atol=1e-9 * np.abs(standing).max(),
+    )
     Yr = mobility(example_basis, f, speed_m_s=15.0)
     Yl = mobility(example_basis, f, speed_m_s=-15.0)
-    # docs/theory/mobility.md#rolling: Y_jk(Omega) = Y_kj(-Omega); cross terms differ from their transpose
+    # docs/theory/mobility.md#rolling: Y_jk(Omega) = Y_kj(-Omega); cross terms differ from their
+    # transpose
     np.testing.assert_allclose(Yr, np.swapaxes(Yl, 1, 2), atol=1e-12 * np.abs(Yr).max())
     assert np.abs(Yr - np.swapaxes(Yr, 1, 2)).max() > 1e-6 * np.abs(Yr).max()
 

@@ -21,7 +21,8 @@ from femodal.rail import (
 def test_reduced_model_on_wave_samples_matches_the_full_model(coarse, f_hz):
     """The rail job's reduced model (waves of four full-model samples, section modes, near-field
     statics of the crown patches): its eight least-decaying waves equal the full model's within 1e-5
-    (the samples are elsewhere in frequency) and pass the residual check (below 3e-3, the job asks 1e-2); the point
+    (the samples are elsewhere in frequency) and pass the residual check (below 3e-3, the job asks
+    1e-2); the point
     and cross receptances from all its waves are within 1 % of all waves of the full model."""
     from femodal.rail import patch_loads
 
@@ -37,7 +38,12 @@ def test_reduced_model_on_wave_samples_matches_the_full_model(coarse, f_hz):
     dense = dense_waves(ops, f_hz)
     for L in patches:
         exact = physical_receptance(ops, dense, L)
-        np.testing.assert_allclose(physical_receptance(ops, all_waves(red, f_hz), L), exact, atol=0.01 * np.abs(exact).max())
+        np.testing.assert_allclose(
+            physical_receptance(ops, all_waves(red, f_hz), L),
+            exact,
+            atol=0.01 * np.abs(exact).max(),
+        )
+
 
 def test_a_reduced_model_without_wave_samples_fails_the_check_until_enriched(coarse):
     """Section modes and statics alone miss the high-frequency wave shapes; the residual check sees
@@ -55,6 +61,7 @@ def test_a_reduced_model_without_wave_samples_fails_the_check_until_enriched(coa
     np.testing.assert_allclose(richer.V.T @ richer.V, np.eye(richer.V.shape[1]), atol=1e-10)
     assert wave_residuals(ops, nearest_waves(all_waves(richer, f_hz), 12)).max() < 1e-4
 
+
 def test_projected_loads_give_the_same_receptance(on_pads):
     """solve_rail projects the loads on the reduced basis instead of expanding every wave shape."""
     from femodal.rail import axial_patterns, patch_loads
@@ -64,5 +71,7 @@ def test_projected_loads_give_the_same_receptance(on_pads):
     red = reduce_waveguide(ops, L, (1000.0, 2000.0))
     for f in (300.0, 2500.0):
         full = physical_receptance(ops, all_waves(red, f), L)
-        fast = physical_receptance(ops, all_waves(red, f, expand=False), red.V.T @ L, axial=axial_patterns(ops, L))
+        fast = physical_receptance(
+            ops, all_waves(red, f, expand=False), red.V.T @ L, axial=axial_patterns(ops, L)
+        )
         np.testing.assert_allclose(fast, full, rtol=1e-9, atol=1e-12 * np.abs(full).max())

@@ -1,14 +1,15 @@
-"""The rail over frequency (femodal.rail.solve): enrichment, and the example's mobility peaks against the published UIC60-on-pads results."""
+"""The rail over frequency (femodal.rail.solve): enrichment, and the example's mobility peaks
+against the published UIC60-on-pads results."""
 
 import numpy as np
 import pytest
+from reference_helpers import COARSE_RAIL_MESH as COARSE
+from reference_helpers import RAIL_PAD as PAD
 
 from femodal.rail import (
     RailSpec,
     free_waves,
 )
-from reference_helpers import COARSE_RAIL_MESH as COARSE
-from reference_helpers import RAIL_PAD as PAD
 
 
 def test_rail_job_enriches_where_the_check_fails(monkeypatch):
@@ -17,13 +18,17 @@ def test_rail_job_enriches_where_the_check_fails(monkeypatch):
     import femodal.rail.solve as rail_solve
 
     monkeypatch.setattr(rail_solve, "WAVE_RESIDUAL_TOLERANCE", 1e-12)
-    result = rail_solve.solve_rail(RailSpec(pad=PAD), COARSE, rail_solve.RailSolve(f_min_hz=200.0, f_max_hz=3000.0,
-                                                                                   n_frequencies=4))
+    result = rail_solve.solve_rail(
+        RailSpec(pad=PAD),
+        COARSE,
+        rail_solve.RailSolve(f_min_hz=200.0, f_max_hz=3000.0, n_frequencies=4),
+    )
     assert len(result.enriched_hz) == 4
     for i, f_hz in enumerate(result.f_hz):
         full = free_waves(result.model.operators, f_hz, 12)
         near = full.kappa[np.abs(full.kappa.imag) < 0.5 * np.abs(full.kappa.real)]
         assert all(np.nanmin(np.abs(result.kappa[i] - q)) < 1e-7 * abs(q) for q in near)
+
 
 def _peaks_hz(result, point, i, j, contact=False):
     from scipy.signal import find_peaks
@@ -32,12 +37,23 @@ def _peaks_hz(result, point, i, j, contact=False):
     found, _ = find_peaks(20 * np.log10(np.abs(Y)), prominence=1.0)
     return result.f_hz[found]
 
-@pytest.mark.parametrize("where, component, published_hz, rel", [
-    ("B", "lateral", 70.0, 0.05), ("B", "lateral", 220.0, 0.10), ("B", "lateral", 1360.0, 0.05), ("B", "lateral", 3910.0, 0.05),
-    ("A", "vertical", 270.0, 0.05), ("A", "vertical", 5400.0, 0.10),
-])
-def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result, where, component, published_hz, rel, validation):
-    """docs/theory/rail-waveguide.md#formulation (Ding 2018, ch. 7, UIC60 on 100 MN/m pads): vertical at the head centre A
+
+@pytest.mark.parametrize(
+    "where, component, published_hz, rel",
+    [
+        ("B", "lateral", 70.0, 0.05),
+        ("B", "lateral", 220.0, 0.10),
+        ("B", "lateral", 1360.0, 0.05),
+        ("B", "lateral", 3910.0, 0.05),
+        ("A", "vertical", 270.0, 0.05),
+        ("A", "vertical", 5400.0, 0.10),
+    ],
+)
+def test_example_mobility_peaks_match_the_published_uic60_on_pads(
+    example_result, where, component, published_hz, rel, validation
+):
+    """docs/theory/rail-waveguide.md#formulation (Ding 2018, ch. 7, UIC60 on 100 MN/m pads):
+    vertical at the head centre A
     peaks at about 270 Hz and 5.4 kHz (foot flapping); lateral at B (18.5 mm off centre, contact
     angle 3.5 degrees) at about 70, 220, 1360 and 3910 Hz. Found: 265, 5159; 70, 205, 1361, 3928 Hz.
     5 % for the rail's own waves, 10 % for the pad rocking peak and foot flapping, which depend on
@@ -45,14 +61,23 @@ def test_example_mobility_peaks_match_the_published_uic60_on_pads(example_result
     point, axis = {"A": 0, "B": 1}[where], {"lateral": 1, "vertical": 2}[component]
     peaks = _peaks_hz(example_result, point, axis, axis, contact=where == "B")
     nearest = float(peaks[np.argmin(np.abs(peaks / published_hz - 1))])
-    validation("rail-waveguide", f"{component} mobility peak at {where} near {published_hz:g} Hz [Hz]", published_hz, nearest, rel,
-               "Ding (2018), ch. 7: UIC60 on 100 MN/m pads")
+    validation(
+        "rail-waveguide",
+        f"{component} mobility peak at {where} near {published_hz:g} Hz [Hz]",
+        published_hz,
+        nearest,
+        rel,
+        "Ding (2018), ch. 7: UIC60 on 100 MN/m pads",
+    )
     assert np.min(np.abs(peaks / published_hz - 1)) < rel, peaks
+
 
 def test_off_centre_point_sees_the_lateral_waves(example_result):
     """At the head centre the vertical-lateral cross mobility vanishes by symmetry (the symmetric
     rail is meshed mirror-symmetrically: below 1e-4 of the vertical point mobility, 5e-6 found) and
-    the vertical mobility shows no web bending; 18.5 mm off centre both appear (docs/theory/rail-waveguide.md#formulation: 'the off-centre vertical mobility also shows lateral cut-ons')."""
+    the vertical mobility shows no web bending; 18.5 mm off centre both appear
+    (docs/theory/rail-waveguide.md#formulation: 'the off-centre vertical mobility also shows lateral
+    cut-ons')."""
     Y = example_result.mobility
     assert np.abs(Y[0, :, 1, 2]).max() < 1e-4 * np.abs(Y[0, :, 2, 2]).max()
     assert np.abs(Y[1, :, 1, 2]).max() > 0.3 * np.abs(Y[1, :, 2, 2]).max()

@@ -20,7 +20,9 @@ from femodal.revolve import (
 def test_points_lie_on_their_circles(example_basis):
     theta = np.linspace(0, 2 * np.pi, 7, endpoint=False)
     p = revolved_points(example_basis.nodes, theta).reshape(7, -1, 3)
-    np.testing.assert_allclose(np.hypot(p[..., 0], p[..., 1]), np.broadcast_to(example_basis.nodes[:, 0], p.shape[:2]))
+    np.testing.assert_allclose(
+        np.hypot(p[..., 0], p[..., 1]), np.broadcast_to(example_basis.nodes[:, 0], p.shape[:2])
+    )
 
 
 def test_displacement_at_theta_zero_is_the_basis_shape(example_basis):

@@ -1,5 +1,6 @@
 """The Craig-Bampton body of a clamped wheel basis (femodal.rom.craig_bampton) and its Nastran
-bulk data (femodal.rom.exchange.nastran): fixed and free master node, rigid-body invariants, the section
+bulk data (femodal.rom.exchange.nastran): fixed and free master node, rigid-body invariants, the
+section
 mass matrix, convergence, and the deck read back by independent readers."""
 
 import numpy as np
@@ -11,7 +12,12 @@ import femodal as fm
 from femodal.assemble import assemble_operators
 from femodal.geometry import rectangle_section
 from femodal.materials import Material
-from femodal.rom.craig_bampton import craig_bampton, rigid_patterns, section_inertia, section_mass_matrix
+from femodal.rom.craig_bampton import (
+    craig_bampton,
+    rigid_patterns,
+    section_inertia,
+    section_mass_matrix,
+)
 
 STEEL = Material(name="steel", E=2.1e11, nu=0.3, rho=7850.0)
 
@@ -22,7 +28,11 @@ def body(example_basis):
 
 
 def test_master_fixed_gives_the_clamped_basis(example_basis, body):
-    members = sorted(f for i, f in enumerate(example_basis.f_hz) for _ in range(1 if example_basis.n[i] == 0 else 2))
+    members = sorted(
+        f
+        for i, f in enumerate(example_basis.f_hz)
+        for _ in range(1 if example_basis.n[i] == 0 else 2)
+    )
     np.testing.assert_allclose(body.frequencies_hz("fixed"), members, rtol=1e-6)
 
 
@@ -42,14 +52,22 @@ def test_rigid_body_invariants_are_pappus_and_the_closed_form_of_a_tube():
     is exact on straight-sided triangles)."""
     a, b, L = 0.1, 0.25, 0.4
     section = rectangle_section(a, b, -0.1, L - 0.1, STEEL)
-    basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec(size_m=0.05, tread_size_m=0.05)), f_max_hz=3000.0,
-                                 n_max=2, boundary="free")
+    basis = fm.solve_modal_basis(
+        section,
+        fm.mesh_section(section, fm.MeshSpec(size_m=0.05, tread_size_m=0.05)),
+        f_max_hz=3000.0,
+        n_max=2,
+        boundary="free",
+    )
     m = STEEL.rho * np.pi * (b**2 - a**2) * L
     inertia = section_inertia(basis)
     assert inertia["mass_kg"] == pytest.approx(m, rel=1e-9)
     assert inertia["centre_of_mass_m"][2] == pytest.approx(L / 2 - 0.1, abs=1e-12)
-    np.testing.assert_allclose(np.diag(inertia["inertia_kg_m2"]), [m * ((a**2 + b**2) / 4 + L**2 / 12)] * 2 + [m * (a**2 + b**2) / 2],
-                               rtol=1e-9)
+    np.testing.assert_allclose(
+        np.diag(inertia["inertia_kg_m2"]),
+        [m * ((a**2 + b**2) / 4 + L**2 / 12)] * 2 + [m * (a**2 + b**2) / 2],
+        rtol=1e-9,
+    )
 
 
 def test_reduced_mass_matrix_carries_the_wheels_mass_centre_and_inertia(example_basis, body):
@@ -58,7 +76,9 @@ def test_reduced_mass_matrix_carries_the_wheels_mass_centre_and_inertia(example_
     ref = section_inertia(example_basis)
     assert body.mass_kg == pytest.approx(ref["mass_kg"], rel=1e-4)
     np.testing.assert_allclose(body.centre_of_mass_m, ref["centre_of_mass_m"], atol=1e-4 * 0.46)
-    np.testing.assert_allclose(body.inertia_kg_m2, ref["inertia_kg_m2"], rtol=1e-4, atol=1e-4 * ref["inertia_kg_m2"].max())
+    np.testing.assert_allclose(
+        body.inertia_kg_m2, ref["inertia_kg_m2"], rtol=1e-4, atol=1e-4 * ref["inertia_kg_m2"].max()
+    )
     Mbb = body.mass_matrix[:6, :6]
     np.testing.assert_allclose(Mbb, Mbb.T, atol=1e-12 * Mbb.max())
     assert np.all(np.linalg.eigvalsh(Mbb) > 0)
@@ -85,30 +105,40 @@ def _rigid_hub_free_reference(section, section_mesh, n_modes=8):
         R = np.column_stack([patterns[d][2][stacked_bore] for d in dofs])
         T = sp.lil_matrix((3 * len(nodes), len(interior) + 2))
         T[interior, np.arange(len(interior))] = 1.0
-        T[stacked_bore, len(interior):] = R
-        P = sp.csr_matrix((np.ones(len(order)), (order, np.arange(len(order)))), shape=(len(order), len(order)))
+        T[stacked_bore, len(interior) :] = R
+        P = sp.csr_matrix(
+            (np.ones(len(order)), (order, np.arange(len(order)))), shape=(len(order), len(order))
+        )
         T = (P @ T.tocsr()).tocsc()
         K, M = T.T @ ops.stiffness(n) @ T, T.T @ ops.mass(n) @ T
         w2 = eigsh(K.tocsc(), k=n_modes + 2, M=M.tocsc(), sigma=-1.0, return_eigenvectors=False)
-        out[n] = np.sort(np.sqrt(np.clip(w2, 0, None)) / (2 * np.pi))[2:]  # drop the two rigid-body modes
+        # drop the two rigid-body modes
+        out[n] = np.sort(np.sqrt(np.clip(w2, 0, None)) / (2 * np.pi))[2:]
     return out
 
 
-def test_master_free_has_six_rigid_modes_and_the_free_rigid_hub_frequencies(example_section, example_mesh, example_basis, body):
+def test_master_free_has_six_rigid_modes_and_the_free_rigid_hub_frequencies(
+    example_section, example_mesh, example_basis, body
+):
     """Six zeros; the flexible frequencies of n = 0 and 1 (n >= 2 do not couple to a rigid hub)
     equal the free wheel with a rigid hub bore within 0.5 % below 3 kHz."""
     free = body.frequencies_hz("free")
     assert np.all(free[:6] < 1e-3) and free[6] > 100.0
     reference = _rigid_hub_free_reference(example_section, example_mesh)
-    clamped = [f for i, f in enumerate(example_basis.f_hz) if example_basis.n[i] >= 2 for _ in range(2)]
+    clamped = [
+        f for i, f in enumerate(example_basis.f_hz) if example_basis.n[i] >= 2 for _ in range(2)
+    ]
     expected = np.sort(np.concatenate([reference[0], reference[1], reference[1], clamped]))
     expected = expected[expected < 3000.0]
-    np.testing.assert_allclose(free[6:6 + len(expected)], expected, rtol=0.005)
+    np.testing.assert_allclose(free[6 : 6 + len(expected)], expected, rtol=0.005)
 
 
-def test_free_frequencies_converge_as_normal_modes_are_added(example_section, example_mesh, example_basis):
+def test_free_frequencies_converge_as_normal_modes_are_added(
+    example_section, example_mesh, example_basis
+):
     reference = _rigid_hub_free_reference(example_section, example_mesh)
-    target = np.sort(np.concatenate([reference[0][:2], reference[1][:2]]))  # the lowest coupled modes
+    # the lowest coupled modes
+    target = np.sort(np.concatenate([reference[0][:2], reference[1][:2]]))
 
     def error(f_max):
         free = craig_bampton(example_basis, f_max_hz=f_max).frequencies_hz("free")[6:]
@@ -128,27 +158,33 @@ def test_nastran_deck_reads_back_with_pyyeti_and_pynastran(body, tmp_path):
     write_nastran_dmig(body, path)
     index = dof_index(body)
     back = bulk.rddmig(str(path))
-    for name, matrix in (("kaax", body.stiffness_matrix), ("maax", body.mass_matrix), ("baax", body.damping_matrix)):
-        frame = back[name].reindex(index=pd.MultiIndex.from_tuples(index), columns=pd.MultiIndex.from_tuples(index), fill_value=0.0)
-        np.testing.assert_allclose(frame.to_numpy(), matrix, rtol=1e-9, atol=1e-12 * np.abs(matrix).max())
+    for name, matrix in (
+        ("kaax", body.stiffness_matrix),
+        ("maax", body.mass_matrix),
+        ("baax", body.damping_matrix),
+    ):
+        frame = back[name].reindex(
+            index=pd.MultiIndex.from_tuples(index),
+            columns=pd.MultiIndex.from_tuples(index),
+            fill_value=0.0,
+        )
+        np.testing.assert_allclose(
+            frame.to_numpy(), matrix, rtol=1e-9, atol=1e-12 * np.abs(matrix).max()
+        )
     if not hasattr(np, "in1d"):  # pyNastran 1.4.1 still calls np.in1d, which NumPy 2.4 removed
         np.in1d = np.isin
-    pynastran = pytest.importorskip("pyNastran.bdf.bdf", reason="pyNastran is installed by .ci/run (it pins numpy < 2)")
+    pynastran = pytest.importorskip(
+        "pyNastran.bdf.bdf", reason="pyNastran is installed by .ci/run (it pins numpy < 2)"
+    )
     deck = pynastran.read_bdf(str(path), debug=None, xref=False, punch=True)
     assert sorted(deck.spoints) == [k for k, c in index if c == 0]
     np.testing.assert_allclose(deck.nodes[1].xyz, body.master_point_m)
     for name, matrix in (("KAAX", body.stiffness_matrix), ("MAAX", body.mass_matrix)):
         values, rows, cols = deck.dmig[name].get_matrix(is_sparse=False)
         pick = [index.index(tuple(rows[k])) for k in range(len(rows))]
-        np.testing.assert_allclose(values, matrix[np.ix_(pick, pick)], rtol=1e-9, atol=1e-12 * np.abs(matrix).max())
-
-
-
-
-
-
-
-
+        np.testing.assert_allclose(
+            values, matrix[np.ix_(pick, pick)], rtol=1e-9, atol=1e-12 * np.abs(matrix).max()
+        )
 
 
 def _orthogonality(b, members, Phi, M):
@@ -163,7 +199,7 @@ def _orthogonality(b, members, Phi, M):
 
 
 def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally(example_basis):
-    """The expanded shapes on the 18-node wedge ring (28 sectors, the default for n_max = 12):
+    """The expanded shapes on the 18-node wedge ring (28 sectors, the default for n_max = 12).
 
     - at theta = 0 they are the section's (U_r, U_z) (S) and -U_theta (A);
     - the 3D mass matrix is assembled element by element from the wedges' own geometry (the
@@ -185,7 +221,9 @@ def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally
     consistent = {}
     for n_theta in (28, 56):
         points, cells = revolved_wedge18(b.nodes, b.triangles, n_theta)
-        Phi = np.concatenate([member_displacements(b, members, t) for t in ring_angles(n_theta)]).transpose(2, 0, 1)
+        Phi = np.concatenate(
+            [member_displacements(b, members, t) for t in ring_angles(n_theta)]
+        ).transpose(2, 0, 1)
         rho = np.tile(b.element_properties[:, 2], n_theta)
         if n_theta == 28:
             M, volume = wedge_mass_matrix(points, cells, rho, rule="lobatto")
@@ -196,12 +234,18 @@ def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally
             assert zc == pytest.approx(pappus["centre_of_mass_m"][2], abs=1e-4 * 0.46)
             axial = x @ (M @ x) + y @ (M @ y)
             transverse = y @ (M @ y) + (z - zc) @ (M @ (z - zc))
-            assert (transverse, transverse, axial) == pytest.approx(tuple(np.diag(pappus["inertia_kg_m2"])), rel=1e-4)
+            assert (transverse, transverse, axial) == pytest.approx(
+                tuple(np.diag(pappus["inertia_kg_m2"])), rel=1e-4
+            )
             coo = M.tocoo()
             assert np.all(coo.row // n_sec == coo.col // n_sec)
             for k, (i, m) in enumerate(members):
                 U = b.shapes[i]
-                expected = np.column_stack([U[:, 0], 0 * U[:, 1], U[:, 2]]) if m == "S" else np.column_stack([0 * U[:, 0], -U[:, 1], 0 * U[:, 2]])
+                expected = (
+                    np.column_stack([U[:, 0], 0 * U[:, 1], U[:, 2]])
+                    if m == "S"
+                    else np.column_stack([0 * U[:, 0], -U[:, 1], 0 * U[:, 2]])
+                )
                 if b.n[i] == 0:
                     expected = np.column_stack([U[:, 0], U[:, 1], U[:, 2]])
                 np.testing.assert_allclose(Phi[k, :n_sec], expected, atol=1e-14)
@@ -224,7 +268,9 @@ def test_streamed_exudyn_body_file_equals_exudyns_own_construction(tmp_path):
     from femodal.rom.exchange.exudyn import exudyn_body, write_exudyn_body
 
     section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
-    basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec().scaled(2.0)), f_max_hz=2500.0, n_max=4)
+    basis = fm.solve_modal_basis(
+        section, fm.mesh_section(section, fm.MeshSpec().scaled(2.0)), f_max_hz=2500.0, n_max=4
+    )
     reference = exudyn_body(basis, n_theta=12).GetDictionary()
     write_exudyn_body(basis, tmp_path / "w.npz", n_theta=12)
     loaded = ObjectFFRFreducedOrderInterface()
@@ -243,7 +289,9 @@ def test_streamed_exudyn_body_file_equals_exudyns_own_construction(tmp_path):
         tread = archive["nodeSet_tread"]
     xyz = np.asarray(streamed["xRef"]).reshape(-1, 3)[tread]
     rz = np.column_stack([np.hypot(xyz[:, 0], xyz[:, 1]), xyz[:, 2]])
-    np.testing.assert_allclose(rz, np.tile(basis.nodes[basis.node_set("tread")], (24, 1)), atol=1e-15)
+    np.testing.assert_allclose(
+        rz, np.tile(basis.nodes[basis.node_set("tread")], (24, 1)), atol=1e-15
+    )
 
 
 def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(example_basis, tmp_path):
@@ -253,7 +301,13 @@ def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(exampl
     wedges with straight circumferential edges: at 28 angles the chords lose about
     (2 pi / 28)^2 / 6 of r^2), centre of mass within 0.1 mm."""
     from femodal.revolve import default_angles
-    from femodal.rom.exchange.nastran import GEOMETRY_GRID, MASTER_GRID, RBE2_ID, revolved_geometry, write_nastran_dmig
+    from femodal.rom.exchange.nastran import (
+        GEOMETRY_GRID,
+        MASTER_GRID,
+        RBE2_ID,
+        revolved_geometry,
+        write_nastran_dmig,
+    )
 
     out = tmp_path / "wheel.bdf"
     geometry = revolved_geometry(example_basis, default_angles(example_basis.n_max))
@@ -268,12 +322,18 @@ def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(exampl
     n_corners = len(np.unique(example_basis.triangles[:, :3]))
     assert len(deck.nodes) == 1 + n_theta * (len(example_basis.nodes) + n_corners)
     assert len(deck.elements) == n_theta * len(example_basis.triangles)
-    assert all(e.type == "CPENTA" and len(e.node_ids) == 15 and e.Volume() > 0 for e in list(deck.elements.values())[::97])
+    assert all(
+        e.type == "CPENTA" and len(e.node_ids) == 15 and e.Volume() > 0
+        for e in list(deck.elements.values())[::97]
+    )
     rbe2 = deck.rigid_elements[RBE2_ID]
-    assert rbe2.gn == MASTER_GRID and len(rbe2.Gmi) == n_theta * (len(example_basis.interface_nodes)
-                                                                  + np.isin(np.unique(example_basis.triangles[:, :3]),
-                                                                            example_basis.interface_nodes).sum())
-    np.testing.assert_allclose(deck.nodes[GEOMETRY_GRID].xyz, [example_basis.nodes[0, 0], 0.0, example_basis.nodes[0, 1]])
+    assert rbe2.gn == MASTER_GRID and len(rbe2.Gmi) == n_theta * (
+        len(example_basis.interface_nodes)
+        + np.isin(np.unique(example_basis.triangles[:, :3]), example_basis.interface_nodes).sum()
+    )
+    np.testing.assert_allclose(
+        deck.nodes[GEOMETRY_GRID].xyz, [example_basis.nodes[0, 0], 0.0, example_basis.nodes[0, 1]]
+    )
     mass, cg, inertia = mass_properties(deck)
     ref = section_inertia(example_basis)
     assert mass == pytest.approx(ref["mass_kg"], rel=0.005)
@@ -285,8 +345,11 @@ def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(exampl
         ids = deck.sets[sid].ids
         xyz = np.array([deck.nodes[i].xyz for i in ids])
         rz = np.column_stack([np.hypot(xyz[:, 0], xyz[:, 1]), xyz[:, 2]])
-        assert np.abs(rz[:, None] - section[None]).max(axis=2).min(axis=1).max() < 1e-8  # on the part's nodes (8-character GRID fields)
-        on_corners = np.isin(np.unique(example_basis.triangles[:, :3]), example_basis.node_set(name)).sum()
+        # on the part's nodes (8-character GRID fields)
+        assert np.abs(rz[:, None] - section[None]).max(axis=2).min(axis=1).max() < 1e-8
+        on_corners = np.isin(
+            np.unique(example_basis.triangles[:, :3]), example_basis.node_set(name)
+        ).sum()
         assert len(ids) == n_theta * (len(section) + on_corners)
 
 
@@ -309,7 +372,9 @@ def test_free_interface_body_keeps_the_free_modes_and_the_static_flexibility(bod
     from femodal.rom.craig_bampton import free_interface_body
 
     fi = free_interface_body(body, 20)
-    f = np.sqrt(np.clip(eigh(fi.stiffness_matrix, fi.mass_matrix, eigvals_only=True), 0, None)) / (2 * np.pi)
+    f = np.sqrt(np.clip(eigh(fi.stiffness_matrix, fi.mass_matrix, eigvals_only=True), 0, None)) / (
+        2 * np.pi
+    )
     free = body.frequencies_hz("free")
     assert np.all(f[:6] < 1e-3)
     np.testing.assert_allclose(f[6:26], free[6:26], rtol=1e-9)
@@ -319,10 +384,14 @@ def test_free_interface_body_keeps_the_free_modes_and_the_static_flexibility(bod
         w = 2 * np.pi * f_hz
         return C @ np.linalg.solve(K - w**2 * M, C.T)
 
-    cb = receptance(body.mass_matrix, body.stiffness_matrix, np.eye(len(body.mass_matrix))[:6], 150.0)
+    cb = receptance(
+        body.mass_matrix, body.stiffness_matrix, np.eye(len(body.mass_matrix))[:6], 150.0
+    )
     with_residual = receptance(fi.mass_matrix, fi.stiffness_matrix, fi.master, 150.0)
     k = 6 + 20  # the same body without its residual attachment modes
-    without = receptance(fi.mass_matrix[:k, :k], fi.stiffness_matrix[:k, :k], fi.master[:, :k], 150.0)
+    without = receptance(
+        fi.mass_matrix[:k, :k], fi.stiffness_matrix[:k, :k], fi.master[:, :k], 150.0
+    )
     scale = np.abs(cb).max()
     assert np.abs(with_residual - cb).max() < 1e-6 * scale
     assert np.abs(without - cb).max() > 100 * np.abs(with_residual - cb).max()

@@ -35,7 +35,9 @@ def test_state_space_round_trip_is_exact(example_basis, tmp_path, ext):
 
 def test_state_space_rejects_unknown_suffix(example_basis, tmp_path):
     with pytest.raises(InputError, match=".npz, .mat"):
-        save_state_space(state_space(wheel_rom(example_basis, f_max_hz=1000.0).model), tmp_path / "x.txt")
+        save_state_space(
+            state_space(wheel_rom(example_basis, f_max_hz=1000.0).model), tmp_path / "x.txt"
+        )
     assert not list(tmp_path.iterdir())
 
 
@@ -49,10 +51,13 @@ def test_uff_round_trip(example_basis, tmp_path):
     m = read_uff_modes(path)
     n_members = int(np.sum(b.multiplicity))
     assert len(m.f_hz) == n_members
-    np.testing.assert_allclose(np.unique(np.round(m.f_hz, 2)), np.unique(np.round(b.f_hz, 2)), rtol=1e-5)
+    np.testing.assert_allclose(
+        np.unique(np.round(m.f_hz, 2)), np.unique(np.round(b.f_hz, 2)), rtol=1e-5
+    )
     nodes, theta, pts = uff_points(b)
     _, shapes = fe_member_shapes(b, nodes, theta)
-    np.testing.assert_allclose(m.shapes, shapes, atol=1e-5 * np.abs(shapes).max())  # the file's 6 digits
+    # the file's 6 digits
+    np.testing.assert_allclose(m.shapes, shapes, atol=1e-5 * np.abs(shapes).max())
     types = [s["type"] for s in pyuff.UFF(str(path)).read_sets()]
     assert types.count(2411) == 1 and types.count(58) == 4
     frf = [s for s in pyuff.UFF(str(path)).read_sets() if s["type"] == 58][1]
@@ -69,7 +74,9 @@ def test_vtu_has_one_field_per_member(example_basis, tmp_path):
     corners = np.unique(example_basis.triangles[:, :3])
     assert mesh.cells[0].type == "wedge" and len(mesh.points) == 12 * len(corners)
     assert mesh.points.dtype == np.float32
-    np.testing.assert_allclose(mesh.points[: len(corners), [0, 2]], example_basis.nodes[corners], atol=1e-7)
+    np.testing.assert_allclose(
+        mesh.points[: len(corners), [0, 2]], example_basis.nodes[corners], atol=1e-7
+    )
 
 
 def test_pairing_recovers_a_perturbed_shuffled_copy(example_basis):
@@ -84,8 +91,12 @@ def test_pairing_recovers_a_perturbed_shuffled_copy(example_basis):
         measured.append(s + 0.05 * np.abs(s).max() * rng.normal(size=s.shape))
     perm = rng.permutation(b.n_modes)
     f = b.f_hz * (1 + rng.uniform(-0.03, 0.03, b.n_modes))
-    ema = MeasuredModes(f_hz=f[perm], damping_ratio=np.full(b.n_modes, 0.01), shapes=np.stack(measured)[perm],
-                        node_nums=np.arange(1, len(pts) + 1))
+    ema = MeasuredModes(
+        f_hz=f[perm],
+        damping_ratio=np.full(b.n_modes, 0.01),
+        shapes=np.stack(measured)[perm],
+        node_nums=np.arange(1, len(pts) + 1),
+    )
     pairs = pair_modes(b, ema)
     assert len(pairs) == b.n_modes
     assert all(perm[p.measured] == p.fe_mode for p in pairs)

@@ -1,13 +1,16 @@
-"""FASTSIM against Kalker's linear theory, full slip and Vermeulen-Johnson (docs/theory/contact.md#creep)."""
+"""FASTSIM against Kalker's linear theory, full slip and Vermeulen-Johnson
+(docs/theory/contact.md#creep)."""
 
 import numpy as np
 import pytest
 
-from femodal.rom.contact.point import linearise_law
 from femodal.rom.contact.creep import CreepContact, huang_creep, vermeulen_johnson, vj_huang_law
 from femodal.rom.contact.fastsim import fastsim, fastsim_law
+from femodal.rom.contact.point import linearise_law
 
-D1 = CreepContact(a_m=5e-3, b_m=5e-3, G=8.1e10, normal_load_n=62e3, mu0=0.4, C11=4.12, C22=3.699, C23=1.47)
+D1 = CreepContact(
+    a_m=5e-3, b_m=5e-3, G=8.1e10, normal_load_n=62e3, mu0=0.4, C11=4.12, C22=3.699, C23=1.47
+)
 
 
 @pytest.mark.parametrize("nx", [30, 120])
@@ -64,10 +67,16 @@ def test_polach_creep_force_limits_and_derivatives():
     mu = law(np.array([0.0, g, 0.0]), D1.normal_load_n)
     assert mu[1] * D1.normal_load_n == pytest.approx(-D1.G * D1.a_m * D1.b_m * D1.C22 * g, rel=1e-4)
     big = law(np.array([0.0, 0.5, 0.0]), D1.normal_load_n)  # full slip: |F| -> mu(w) N
-    assert -big[1] == pytest.approx(float(polach_friction(0.0, 0.5, 10.0, D1.mu0, 0.4, 0.6)[0]), rel=0.02)
+    assert -big[1] == pytest.approx(
+        float(polach_friction(0.0, 0.5, 10.0, D1.mu0, 0.4, 0.6)[0]), rel=0.02
+    )
     dry = polach_law(D1, 10.0)  # k_A = 1, k_S = 0.4: falling branch at large creepage
     mu0, jac, dN = linearise_law(dry, [0.0, -0.05, 0.0], D1.normal_load_n)
     h = 1e-6
-    fd = (dry(np.array([0.0, -0.05 + h, 0.0]), D1.normal_load_n)[1] - dry(np.array([0.0, -0.05 - h, 0.0]), D1.normal_load_n)[1]) / (2 * h)
-    assert jac[1, 1] == pytest.approx(fd, rel=1e-4) and jac[1, 1] > 0  # falling: mu' > 0 in this frame
+    fd = (
+        dry(np.array([0.0, -0.05 + h, 0.0]), D1.normal_load_n)[1]
+        - dry(np.array([0.0, -0.05 - h, 0.0]), D1.normal_load_n)[1]
+    ) / (2 * h)
+    # falling: mu' > 0 in this frame
+    assert jac[1, 1] == pytest.approx(fd, rel=1e-4) and jac[1, 1] > 0
     assert mu0[1] > 0 and np.isfinite(dN[1])

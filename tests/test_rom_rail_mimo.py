@@ -1,4 +1,5 @@
-"""The passive multi-point rail model fitted to the waveguide's mobility matrix (femodal.rom.rail_mimo)."""
+"""The passive multi-point rail model fitted to the waveguide's mobility matrix
+(femodal.rom.rail_mimo)."""
 
 import numpy as np
 import pytest
@@ -11,7 +12,6 @@ from femodal.rom.statespace import passivity_margin
 @pytest.fixture(scope="module")
 def rail():
     """The shipped 60E1-on-pads example rail (head centre and 18.5 mm off it), about 9 s."""
-
     return example_rail_job().run()
 
 
@@ -22,9 +22,20 @@ def fits(rail):
     yz = T[:, [1, 2, 4, 5]][:, :, [1, 2, 4, 5]]
     cut = rail.cut_on_hz[(rail.cut_on_hz > 100.0) & (rail.cut_on_hz < 6000.0)]
     sy, sz = (np.append(np.union1d(default_seeds(f, yz[:, k, k], 6), cut), 20e3) for k in (0, 1))
-    return {"x": (x, fit_rail_matrix(f, x, np.append(default_seeds(f, x[:, 0, 0], 4), 20e3))),
-            "yz": (yz, fit_rail_matrix(f, yz, np.concatenate([sz, sy]), symmetric_masks(1, len(sz), len(sy)), n_fit=120,
-                                       max_nfev=150))}
+    return {
+        "x": (x, fit_rail_matrix(f, x, np.append(default_seeds(f, x[:, 0, 0], 4), 20e3))),
+        "yz": (
+            yz,
+            fit_rail_matrix(
+                f,
+                yz,
+                np.concatenate([sz, sy]),
+                symmetric_masks(1, len(sz), len(sy)),
+                n_fit=120,
+                max_nfev=150,
+            ),
+        ),
+    }
 
 
 def test_fit_follows_the_waveguide_matrix_within_one_db(fits, rail):
@@ -45,7 +56,8 @@ def test_fit_is_passive_and_a_non_passive_one_is_caught(fits):
     Y_model, fit = fits["yz"][1].mobility, fits["yz"][1]
     assert fit.passivity >= 0
     f = np.geomspace(1.0, 1e5, 2000)
-    bad = fit.mobility(f) - 2 * matrix_mobility(f, fit.f_hz[:1], fit.zeta[:1], fit.phi[:1])  # one mode pumps energy in
+    # one mode pumps energy in
+    bad = fit.mobility(f) - 2 * matrix_mobility(f, fit.f_hz[:1], fit.zeta[:1], fit.phi[:1])
     assert passivity_margin(bad) < 0 and passivity_margin(Y_model(f)) >= 0
 
 
@@ -53,8 +65,12 @@ def test_cross_terms_vanish_at_the_head_centre_of_the_symmetric_rail(fits, rail)
     """Symmetric modes have no lateral motion at the centre, antisymmetric ones no vertical motion:
     the model's lateral-vertical term there is zero, as the waveguide's (below 1e-4 of vertical)."""
     Y = fits["yz"][1].mobility(rail.f_hz)
-    assert np.all(Y[:, 0, 1] == 0) and np.abs(rail.transfer[:, 1, 2]).max() < 1e-4 * np.abs(rail.transfer[:, 2, 2]).max()
-    assert np.abs(Y[:, 2, 3]).max() > 0.1 * np.abs(Y[:, 3, 3]).max()  # off centre the coupling is kept
+    assert (
+        np.all(Y[:, 0, 1] == 0)
+        and np.abs(rail.transfer[:, 1, 2]).max() < 1e-4 * np.abs(rail.transfer[:, 2, 2]).max()
+    )
+    # off centre the coupling is kept
+    assert np.abs(Y[:, 2, 3]).max() > 0.1 * np.abs(Y[:, 3, 3]).max()
 
 
 def test_bad_shapes_are_refused():

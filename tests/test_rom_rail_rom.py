@@ -1,4 +1,5 @@
-"""Equivalent modal track fitted to the analytical track mobilities (docs/theory/track.md#equivalent-track)."""
+"""Equivalent modal track fitted to the analytical track mobilities
+(docs/theory/track.md#equivalent-track)."""
 
 import numpy as np
 import pytest
@@ -31,7 +32,8 @@ def test_fit_within_one_db_rms(fits, direction):
 
 
 def test_vertical_fit_recovers_the_two_cut_on_peaks(fits):
-    """The analytical two-layer model peaks at 116 and 307 Hz (docs/theory/track.md#beam-models); the fitted
+    """The analytical two-layer model peaks at 116 and 307 Hz (docs/theory/track.md#beam-models);
+    the fitted
     natural frequencies land within 15 % (viscous modes peak off their natural frequency)."""
     f = np.array(fits["3"].modes.f_hz[:2])
     assert f[0] == pytest.approx(116.0, rel=0.15) and f[1] == pytest.approx(307.0, rel=0.15)
@@ -46,13 +48,20 @@ def test_spin_fit_reports_its_error(fits):
 
 
 def test_published_static_stiffnesses(validation):
-    """docs/theory/track.md#equivalent-track sanity values: 97 MN/m vertical, 6.2 lateral, 210 longitudinal, 3.8 MN m/rad spin."""
+    """docs/theory/track.md#equivalent-track sanity values: 97 MN/m vertical, 6.2 lateral, 210
+    longitudinal, 3.8 MN m/rad spin."""
     expected = {"3": 97e6, "2": 6.2e6, "1": 210e6, "6": 3.8e6}
     for d, k in expected.items():
         m = DING_TRACK_MODES[d]
         flex = sum(p**2 / (2 * np.pi * f) ** 2 for f, p in zip(m.f_hz, m.phi))
-        validation("track-models", f"equivalent track static stiffness, direction {d}", k, 1 / flex, 0.03,
-                   "Ding (2018), Tables 4-3 to 4-6")
+        validation(
+            "track-models",
+            f"equivalent track static stiffness, direction {d}",
+            k,
+            1 / flex,
+            0.03,
+            "Ding (2018), Tables 4-3 to 4-6",
+        )
         assert 1 / flex == pytest.approx(k, rel=0.03)
 
 
@@ -63,7 +72,13 @@ def test_track_rom_is_passive_and_block_diagonal():
     assert passivity_margin(Y) >= 0
     np.testing.assert_allclose(Y[:, 1, 2], 0)
     assert state_space(rom).is_stable()
-    np.testing.assert_allclose(Y[:, 2, 2], modal_mobility(np.geomspace(1, 3e4, 3000), *[DING_TRACK_MODES["3"].__getattribute__(k) for k in ("f_hz", "phi", "zeta")]))
+    np.testing.assert_allclose(
+        Y[:, 2, 2],
+        modal_mobility(
+            np.geomspace(1, 3e4, 3000),
+            *[DING_TRACK_MODES["3"].__getattribute__(k) for k in ("f_hz", "phi", "zeta")],
+        ),
+    )
 
 
 def test_fractional_parameters_round_trip():

@@ -15,7 +15,10 @@ def test_undamped_hoffmann_threshold_is_the_closed_form():
     m = HoffmannModel()
     crit = m.critical_friction()
     assert crit.mu == pytest.approx(abs(m.undamped_critical_mu()), rel=1e-9)
-    s_below, s_above = m.eigenvalues(0.99 * crit.sign * crit.mu), m.eigenvalues(1.01 * crit.sign * crit.mu)
+    s_below, s_above = (
+        m.eigenvalues(0.99 * crit.sign * crit.mu),
+        m.eigenvalues(1.01 * crit.sign * crit.mu),
+    )
     assert np.abs(s_below.real).max() < 1e-9 and s_above.real.max() > 1e-3
 
 
@@ -34,11 +37,16 @@ def test_damping_in_one_direction_lowers_the_threshold_equal_damping_raises_it()
     Both against a direct eigenvalue scan (step 1e-5)."""
     undamped = abs(HoffmannModel().undamped_critical_mu())
     one = [HoffmannModel(c1_n_s_per_m=c).critical_friction().mu for c in (1e-2, 1e-3, 1e-4)]
-    assert all(mu < 0.99 * undamped for mu in one)  # 0.650 against 0.674 for these springs: 3.6 % lower
-    assert abs(one[-1] - one[-2]) < 0.02 * undamped  # a limit below the undamped value, not a jump to it
+    # 0.650 against 0.674 for these springs: 3.6 % lower
+    assert all(mu < 0.99 * undamped for mu in one)
+    # a limit below the undamped value, not a jump to it
+    assert abs(one[-1] - one[-2]) < 0.02 * undamped
     equal = HoffmannModel(c1_n_s_per_m=0.05, c2_n_s_per_m=0.05).critical_friction().mu
     assert equal > undamped
-    for model, mu in ((HoffmannModel(c1_n_s_per_m=1e-2), one[0]), (HoffmannModel(c1_n_s_per_m=0.05, c2_n_s_per_m=0.05), equal)):
+    for model, mu in (
+        (HoffmannModel(c1_n_s_per_m=1e-2), one[0]),
+        (HoffmannModel(c1_n_s_per_m=0.05, c2_n_s_per_m=0.05), equal),
+    ):
         assert min(_scan(model)) == pytest.approx(mu, abs=2e-5)
 
 
@@ -57,7 +65,13 @@ def test_stribeck_stick_slip_agrees_with_an_independent_integration():
     model = MassOnBelt(damping_n_s_per_m=0.5)
     cycle = model.simulate(0.6).last_cycle()
     mu = stribeck(model.mu_static, model.mu_dynamic, model.v_stribeck_m_s)
-    k, c, m, N, vb = model.stiffness_n_per_m, model.damping_n_s_per_m, model.mass_kg, model.normal_load_n, model.belt_speed_m_s
+    k, c, m, N, vb = (
+        model.stiffness_n_per_m,
+        model.damping_n_s_per_m,
+        model.mass_kg,
+        model.normal_load_n,
+        model.belt_speed_m_s,
+    )
 
     def rhs(_t, y):
         vr = vb - y[1]
@@ -112,7 +126,13 @@ def test_mass_on_belt_steady_sliding_threshold_is_the_closed_form_and_grows_into
 
     def amplitude_ratio(v):
         m = replace(base, belt_speed_m_s=v)
-        x0 = m.mu_dynamic * m.normal_load_n / m.stiffness_n_per_m + (m.mu_static - m.mu_dynamic) * np.exp(-v / 0.05) * m.normal_load_n / m.stiffness_n_per_m
+        x0 = (
+            m.mu_dynamic * m.normal_load_n / m.stiffness_n_per_m
+            + (m.mu_static - m.mu_dynamic)
+            * np.exp(-v / 0.05)
+            * m.normal_load_n
+            / m.stiffness_n_per_m
+        )
         h = m.simulate(0.4, sample_hz=5e3, x0=x0 + 1e-5, v0=0.0)
         early, late = h.x[(h.t > 0.0) & (h.t < 0.05)], h.x[h.t > 0.35]
         return np.ptp(late) / np.ptp(early)

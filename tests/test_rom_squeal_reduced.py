@@ -32,7 +32,10 @@ def test_equivalent_wheel_is_normalisation_independent():
 
 def test_spring_rail_is_stable_for_every_mu():
     assert not reduced_is_unstable(WHEEL, rail_element("spring", Y_RAIL, 2000.0), K_H, MU).any()
-    assert all(len(r) == 2 for r in reduced_eigenvalues(WHEEL, rail_element("spring", Y_RAIL, 2000.0), K_H, [0.3]))
+    assert all(
+        len(r) == 2
+        for r in reduced_eigenvalues(WHEEL, rail_element("spring", Y_RAIL, 2000.0), K_H, [0.3])
+    )
 
 
 def test_mass_rail_needs_mu_beyond_tan_theta():
@@ -40,7 +43,7 @@ def test_mass_rail_needs_mu_beyond_tan_theta():
     assert U.any()
     assert not U[np.abs(MU) <= np.tan(THETA)].any()
     # friction must oppose the mode's tilt: mu tan(theta) < -tan(theta)^2
-    assert np.all(MU[U] * np.tan(THETA) < -np.tan(THETA) ** 2)
+    assert np.all(MU[U] * np.tan(THETA) < -(np.tan(THETA) ** 2))
 
 
 def test_damper_rail_is_cubic_and_can_couple():
@@ -57,7 +60,10 @@ def test_fractional_map_matches_the_eigenvalues_at_integer_alpha(kind, alpha):
     Z = fractional_stability_map(WHEEL, K_H, Y_RAIL, 2000.0, [alpha], MU)[0]
     clear = np.abs(sigma) > 0.5  # leave out marginal, undamped roots the grid cannot resolve
     np.testing.assert_array_equal((Z > 0)[clear], (sigma > 0)[clear])
-    np.testing.assert_array_equal(Z[clear & (sigma > 0)], 2 * np.array([np.sum(r.real > 0) // 2 for r in roots])[clear & (sigma > 0)])
+    np.testing.assert_array_equal(
+        Z[clear & (sigma > 0)],
+        2 * np.array([np.sum(r.real > 0) // 2 for r in roots])[clear & (sigma > 0)],
+    )
 
 
 def test_fractional_map_over_alpha_is_monotone_towards_the_spring():
@@ -71,9 +77,13 @@ def test_cea_with_rail_mass_equals_reduced_model():
     rail_model = modal_model([0.0], [0.0], [[0.0], [1 / np.sqrt(rail.mass_kg)]], ("2", "3"))
     for mu in (-0.9, -0.3, 0.4):
         c = constant_friction(mu, k_hertz_n_per_m=K_H, normal_load_n=62e3, speed_m_s=10.0)
-        s = complex_eigenvalues(equivalent_wheel_model(WHEEL), rail_at_contacts(rail_model, [c]), [c]).eigenvalues
+        s = complex_eigenvalues(
+            equivalent_wheel_model(WHEEL), rail_at_contacts(rail_model, [c]), [c]
+        ).eigenvalues
         r = reduced_eigenvalues(WHEEL, rail, K_H, mu)[0]
-        np.testing.assert_allclose(np.sort_complex(s[np.abs(s) > 1.0]), np.sort_complex(r), rtol=1e-7)
+        np.testing.assert_allclose(
+            np.sort_complex(s[np.abs(s) > 1.0]), np.sort_complex(r), rtol=1e-7
+        )
 
 
 def test_reduced_critical_friction_is_the_map_boundary():
@@ -87,4 +97,7 @@ def test_reduced_critical_friction_is_the_map_boundary():
     mu = crit.sign * np.linspace(0.0, 1.5, 15001)
     edge = abs(mu[np.argmax(reduced_stability_map(WHEEL, rail, K_H, mu))])
     assert edge == pytest.approx(crit.mu, abs=1e-4)
-    assert reduced_critical_friction(WHEEL, rail_element("spring", Y_RAIL, 2000.0), K_H, mu_max=1.5) is None
+    assert (
+        reduced_critical_friction(WHEEL, rail_element("spring", Y_RAIL, 2000.0), K_H, mu_max=1.5)
+        is None
+    )

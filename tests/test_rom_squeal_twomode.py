@@ -13,8 +13,14 @@ from femodal.rom.squeal import (
 )
 
 # the (6,0) and (3,2) modes of the example wheel, 3 Hz apart (contact shapes from its basis)
-PAIR = (WheelMode(f_hz=3611.8, lateral=0.1038, vertical=0.0116, roll=-0.8912, damping=1e-4, label="(6,0)"),
-        WheelMode(f_hz=3608.8, lateral=0.0233, vertical=-0.0083, roll=-1.5216, damping=1e-4, label="(3,2)"))
+PAIR = (
+    WheelMode(
+        f_hz=3611.8, lateral=0.1038, vertical=0.0116, roll=-0.8912, damping=1e-4, label="(6,0)"
+    ),
+    WheelMode(
+        f_hz=3608.8, lateral=0.0233, vertical=-0.0083, roll=-1.5216, damping=1e-4, label="(3,2)"
+    ),
+)
 K_H = 1.12e9
 
 
@@ -33,10 +39,12 @@ def _agree(model, **axes):
 @pytest.mark.parametrize("axis", ["offset", "angle", "damping", "slope"])
 def test_routh_hurwitz_agrees_with_eigenvalues_on_every_map_point(model, axis):
     mu = np.linspace(-1.0, 1.0, 201)[:, None]
-    other = {"offset": dict(contact_angle_deg=-1.5, lateral_offset_m=np.linspace(-0.01, 0.01, 81)[None]),
-             "angle": dict(contact_angle_deg=np.linspace(-30, 30, 81)[None]),
-             "damping": dict(contact_angle_deg=-1.5, damping_ratio=np.geomspace(1e-5, 1e-2, 81)[None]),
-             "slope": dict(contact_angle_deg=-1.5, friction_slope=np.linspace(-2, 2, 81)[None])}[axis]
+    other = {
+        "offset": dict(contact_angle_deg=-1.5, lateral_offset_m=np.linspace(-0.01, 0.01, 81)[None]),
+        "angle": dict(contact_angle_deg=np.linspace(-30, 30, 81)[None]),
+        "damping": dict(contact_angle_deg=-1.5, damping_ratio=np.geomspace(1e-5, 1e-2, 81)[None]),
+        "slope": dict(contact_angle_deg=-1.5, friction_slope=np.linspace(-2, 2, 81)[None]),
+    }[axis]
     U, E = _agree(model, mu=mu, **other)
     assert U.shape == (201, 81)
     assert 0 < U.mean() < 1  # the map has both regions
@@ -55,7 +63,10 @@ def test_mode_parallel_to_contact_plane_is_always_stable():
     flat = (PAIR[0], WheelMode(f_hz=3620.0, lateral=0.05, vertical=0.0, roll=0.0, damping=1e-4))
     m = TwoModeModel(flat, K_H)
     assert not m.is_unstable(np.linspace(-2, 2, 2001), 0.0).any()
-    assert m.critical_friction(0.0, mu_max=2.0, mu_sign=-1) is None and m.critical_friction(0.0, mu_max=2.0) is None
+    assert (
+        m.critical_friction(0.0, mu_max=2.0, mu_sign=-1) is None
+        and m.critical_friction(0.0, mu_max=2.0) is None
+    )
 
 
 def test_critical_friction_brackets_the_threshold(model):
@@ -72,9 +83,12 @@ def test_flutter_frequency_lies_between_the_natural_frequencies(model):
 
 
 def test_single_mode_threshold_both_sides():
-    """One mode with falling friction is unstable exactly when its damping is below the friction-induced
+    """One mode with falling friction is unstable exactly when its damping is below the
+    friction-induced
     negative damping (docs/theory/squeal.md#falling-friction)."""
-    mode = WheelMode(f_hz=1102.0, modal_mass=1.0, lateral=1 / np.sqrt(78.0), vertical=0.0, damping=1e-3)
+    mode = WheelMode(
+        f_hz=1102.0, modal_mass=1.0, lateral=1 / np.sqrt(78.0), vertical=0.0, damping=1e-3
+    )
     m = TwoModeModel((mode,), K_H, normal_load_n=42e3, speed_m_s=10.0)
     crit = critical_slope(1102.0, 1e-3, 1 / np.sqrt(78.0), 42e3, 10.0)
     assert not m.is_unstable(0.4, 0.0, friction_slope=crit * 0.99)
@@ -83,10 +97,17 @@ def test_single_mode_threshold_both_sides():
 
 
 def test_ding_single_mode_check_values(validation):
-    """Class 158, 78 kg at 1102 Hz, N0 = 42 kN, V0 = 10 m/s: slope 8.49 -> zeta_min 0.033 (docs/theory/squeal.md#falling-friction)."""
+    """Class 158, 78 kg at 1102 Hz, N0 = 42 kN, V0 = 10 m/s: slope 8.49 -> zeta_min 0.033
+    (docs/theory/squeal.md#falling-friction)."""
     for slope, ref in ((8.49, 0.033), (11.5, 0.045)):
-        validation("squeal-models", f"single-mode minimum damping, slope {slope}", ref, min_damping_ratio(slope, 1102.0, 78.0, 42e3, 10.0),
-                   "5e-4 abs", "Ding (2018), Class 158 wheel mode at 1102 Hz")
+        validation(
+            "squeal-models",
+            f"single-mode minimum damping, slope {slope}",
+            ref,
+            min_damping_ratio(slope, 1102.0, 78.0, 42e3, 10.0),
+            "5e-4 abs",
+            "Ding (2018), Class 158 wheel mode at 1102 Hz",
+        )
     assert min_damping_ratio(8.49, 1102.0, 78.0, 42e3, 10.0) == pytest.approx(0.033, abs=5e-4)
     assert min_damping_ratio(11.5, 1102.0, 78.0, 42e3, 10.0) == pytest.approx(0.045, abs=5e-4)
 
@@ -107,8 +128,10 @@ def test_bad_input():
         WheelMode(f_hz=100.0, lateral=0.1, vertical=0.1, damping=-0.1)
 
 
-UNDAMPED = (WheelMode(f_hz=3611.8, lateral=0.1038, vertical=0.0116, roll=-0.8912, damping=0.0),
-            WheelMode(f_hz=3608.8, lateral=0.0233, vertical=-0.0083, roll=-1.5216, damping=0.0))
+UNDAMPED = (
+    WheelMode(f_hz=3611.8, lateral=0.1038, vertical=0.0116, roll=-0.8912, damping=0.0),
+    WheelMode(f_hz=3608.8, lateral=0.0233, vertical=-0.0083, roll=-1.5216, damping=0.0),
+)
 
 
 def test_undamped_critical_friction_is_the_flutter_onset_not_zero():
@@ -122,7 +145,9 @@ def test_undamped_critical_friction_is_the_flutter_onset_not_zero():
     s = tm.eigenvalues(mu, -1.5, 0.0)
     flutter = np.any(s.real > 1e-7 * np.abs(s), axis=-1)
     assert abs(mu[np.argmax(flutter)]) == pytest.approx(crit.mu, abs=1e-4)
-    assert not tm.is_unstable(-0.5 * crit.mu, -1.5, 0.0) and tm.is_unstable(-1.01 * crit.mu, -1.5, 0.0)
+    assert not tm.is_unstable(-0.5 * crit.mu, -1.5, 0.0) and tm.is_unstable(
+        -1.01 * crit.mu, -1.5, 0.0
+    )
 
 
 def test_critical_friction_searches_both_signs_by_default():

@@ -18,7 +18,13 @@ F = np.array([10.0, 90.0, 300.0, 1000.0, 4000.0])
 
 
 def _two_dof():
-    return modal_model([100.0, 800.0], [0.02, 0.05], [[0.1, 0.3], [0.2, -0.1]], ("a", "b"), modal_mass_kg=[2.0, 0.5])
+    return modal_model(
+        [100.0, 800.0],
+        [0.02, 0.05],
+        [[0.1, 0.3], [0.2, -0.1]],
+        ("a", "b"),
+        modal_mass_kg=[2.0, 0.5],
+    )
 
 
 def test_state_space_response_equals_modal_mobility():
@@ -41,8 +47,13 @@ def test_modal_mass_scaling_and_reciprocity():
 def test_passivity_check_catches_negative_damping():
     good = _two_dof()
     assert passivity_margin(good.mobility(np.geomspace(1, 1e4, 2000))) >= 0
-    bad = ModalModel(stiffness=good.stiffness, damping=-good.damping, shapes=good.shapes, outputs=good.outputs,
-                     modes=good.modes)
+    bad = ModalModel(
+        stiffness=good.stiffness,
+        damping=-good.damping,
+        shapes=good.shapes,
+        outputs=good.outputs,
+        modes=good.modes,
+    )
     assert passivity_margin(bad.mobility(np.geomspace(1, 1e4, 2000))) < 0
     assert not state_space(bad).is_stable()
 
@@ -68,7 +79,9 @@ def test_to_control_keeps_poles_and_names():
     pytest.importorskip("control")
     ss = state_space(_two_dof())
     sys = to_control(ss)
-    np.testing.assert_allclose(np.sort_complex(sys.poles()), np.sort_complex(ss.poles()), rtol=1e-10)
+    np.testing.assert_allclose(
+        np.sort_complex(sys.poles()), np.sort_complex(ss.poles()), rtol=1e-10
+    )
     assert list(sys.input_labels) == list(ss.inputs)
 
 
@@ -76,4 +89,10 @@ def test_bad_input_names_the_field():
     with pytest.raises(InputError, match="modal_mass_kg"):
         modal_model([100.0], [0.01], [[1.0]], ("a",), modal_mass_kg=[0.0])
     with pytest.raises(InputError, match="shapes"):
-        ModalModel(stiffness=np.eye(2), damping=np.eye(2), shapes=np.ones((1, 3)), outputs=("a",), modes=(ModeId("x"), ModeId("y")))
+        ModalModel(
+            stiffness=np.eye(2),
+            damping=np.eye(2),
+            shapes=np.ones((1, 3)),
+            outputs=("a",),
+            modes=(ModeId("x"), ModeId("y")),
+        )

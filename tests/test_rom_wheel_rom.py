@@ -1,4 +1,5 @@
-"""Wheel ROM from the example basis: equal to the modal sum, rolling doublets, residual flexibility."""
+"""Wheel ROM from the example basis: equal to the modal sum, rolling doublets, residual
+flexibility."""
 
 import numpy as np
 import pytest
@@ -19,9 +20,13 @@ def _rel(a, b):
 def test_rom_equals_modal_sum_exactly(example_basis, speed, side):
     """Without residual, the state-space realisation (gyroscopic pairs for rolling) is eq. (4.1)."""
     g = dict(offset_m=(0.002, 0.01, -0.003), contact_angle_deg=-5.0)
-    rom = wheel_rom(example_basis, speed_m_s=speed, side=side, contacts=[ContactGeometry(**g)], residual=False)
+    rom = wheel_rom(
+        example_basis, speed_m_s=speed, side=side, contacts=[ContactGeometry(**g)], residual=False
+    )
     Y = rom.model.mobility(F)
-    assert _rel(Y, mobility(example_basis, F, speed_m_s=speed, side=side, residual=False, **g)) < 1e-9
+    assert (
+        _rel(Y, mobility(example_basis, F, speed_m_s=speed, side=side, residual=False, **g)) < 1e-9
+    )
 
 
 def test_rolling_poles_are_doublets(example_basis):
@@ -44,7 +49,9 @@ def test_residual_matches_full_sum_in_band_and_fixes_low_frequencies(example_bas
     e_with = _rel(with_res.model.mobility(low), full[:1])
     e_without = _rel(without.model.mobility(low), full[:1])
     assert e_with < 0.01 and e_without > 5 * e_with
-    assert with_res.n_pseudo > 0 and np.all(np.linalg.eigvalsh(with_res.residual_flexibility) > -1e-15)
+    assert with_res.n_pseudo > 0 and np.all(
+        np.linalg.eigvalsh(with_res.residual_flexibility) > -1e-15
+    )
 
 
 def test_participation_filter_moves_modes_to_residual(example_basis):
@@ -56,10 +63,20 @@ def test_participation_filter_moves_modes_to_residual(example_basis):
 
 
 def test_several_contacts_share_the_modes(example_basis):
-    rom = wheel_rom(example_basis, contacts=[ContactGeometry(name="tread"),
-                                             ContactGeometry(name="flange", offset_m=(0, 0.03, -0.02), contact_angle_deg=60)])
+    rom = wheel_rom(
+        example_basis,
+        contacts=[
+            ContactGeometry(name="tread"),
+            ContactGeometry(name="flange", offset_m=(0, 0.03, -0.02), contact_angle_deg=60),
+        ],
+    )
     assert rom.model.outputs[:4] == ("tread.1", "tread.2", "tread.3", "tread.6")
     Y = rom.model.mobility([800.0])[0]
     np.testing.assert_allclose(Y, Y.T, rtol=1e-10, atol=1e-16)  # reciprocal between the points
-    one = wheel_rom(example_basis, contacts=[ContactGeometry(name="flange", offset_m=(0, 0.03, -0.02), contact_angle_deg=60)])
-    np.testing.assert_allclose(Y[4:, 4:], one.model.mobility([800.0])[0], rtol=1e-8, atol=1e-9 * np.abs(Y).max())
+    one = wheel_rom(
+        example_basis,
+        contacts=[ContactGeometry(name="flange", offset_m=(0, 0.03, -0.02), contact_angle_deg=60)],
+    )
+    np.testing.assert_allclose(
+        Y[4:, 4:], one.model.mobility([800.0])[0], rtol=1e-8, atol=1e-9 * np.abs(Y).max()
+    )

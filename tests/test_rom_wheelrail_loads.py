@@ -15,10 +15,26 @@ class _Pair:
 def _points(gaps, angles):
     from femodal.rom.wheelrail.search import ContactPointGeometry
 
-    base = ContactPointGeometry(side="right", point=0, y_wheel_m=0.0, y_rail_m=0.0, u_m=0.75, contact_angle_deg=0.0,
-                                wheel_angle_deg=0.0, rail_angle_deg=0.0, alpha_deg=0.0, rolling_radius_m=0.46, gap_m=0.0,
-                                normal_gap_m=0.0, s_wheel_m=0.0, s_rail_m=0.0)
-    return [dataclasses.replace(base, gap_m=g, contact_angle_deg=a, point=int(a > 40)) for g, a in zip(gaps, angles)]
+    base = ContactPointGeometry(
+        side="right",
+        point=0,
+        y_wheel_m=0.0,
+        y_rail_m=0.0,
+        u_m=0.75,
+        contact_angle_deg=0.0,
+        wheel_angle_deg=0.0,
+        rail_angle_deg=0.0,
+        alpha_deg=0.0,
+        rolling_radius_m=0.46,
+        gap_m=0.0,
+        normal_gap_m=0.0,
+        s_wheel_m=0.0,
+        s_rail_m=0.0,
+    )
+    return [
+        dataclasses.replace(base, gap_m=g, contact_angle_deg=a, point=int(a > 40))
+        for g, a in zip(gaps, angles)
+    ]
 
 
 @pytest.fixture
@@ -47,8 +63,9 @@ def test_a_gap_larger_than_the_approach_leaves_the_point_unloaded(hertz_constant
 
 
 def test_flange_takes_load_continuously_as_its_gap_closes(hertz_constant):
-    """sum N_j cos delta_j = Q at every gap; the flange's share grows continuously from 0 as its
-    vertical gap falls below the approach (70 degrees: its normal gap is a third of the vertical)."""
+    """Sum N_j cos delta_j = Q at every gap; the flange's share grows continuously from 0 as its
+    vertical gap falls below the approach (70 degrees: its normal gap is a third of the
+    vertical)."""
     gaps = np.linspace(2e-4, 0.0, 41)
     shares = []
     for g in gaps:

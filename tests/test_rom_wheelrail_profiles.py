@@ -8,9 +8,16 @@ import pytest
 
 from femodal.profiles import read_simpack
 from femodal.rom.contact.hertz import hertz_contact
-from femodal.rom.wheelrail import TrackSetup, place, rail_contact_profile, rail_head_from_outline, wheel_contact_profile
+from femodal.rom.wheelrail import (
+    TrackSetup,
+    place,
+    rail_contact_profile,
+    rail_head_from_outline,
+    wheel_contact_profile,
+)
+from femodal.rom.wheelrail.placement import gauge_point
 from femodal.rom.wheelrail.profiles import _resampled, curvature, incline
-from femodal.rom.wheelrail.search import contact_at, gauge_point
+from femodal.rom.wheelrail.search import contact_at
 from femodal.rom.wheelrail.sweep import point_curvatures, point_hertz
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -21,7 +28,8 @@ def test_s1002_in_the_contact_frame_has_its_flange_at_negative_y():
     w = wheel_contact_profile(read_simpack(PROFILES / "MBench_S1002_v3.prw"))
     tip = w.y_m[np.argmax(w.z_m)]
     assert tip == pytest.approx(-0.0549, abs=2e-4) and w.z_m.max() == pytest.approx(0.028, abs=1e-5)
-    assert np.interp(0.0, w.y_m, w.z_m) == pytest.approx(0.0, abs=1e-7)  # the tape circle at the origin
+    # the tape circle at the origin
+    assert np.interp(0.0, w.y_m, w.z_m) == pytest.approx(0.0, abs=1e-7)
 
 
 def test_canted_rail_file_is_not_inclined_twice():
@@ -30,12 +38,17 @@ def test_canted_rail_file_is_not_inclined_twice():
     point within 0.3 mm."""
     canted = rail_contact_profile(PROFILES / "MBench_UIC60_v3.prr")
     assert canted.inclination_rad == pytest.approx(np.arctan(1 / 40))
-    upright = rail_head_from_outline(np.loadtxt(ROOT / "meshes" / "rails" / "60E1.csv", delimiter=",", skiprows=1))
+    upright = rail_head_from_outline(
+        np.loadtxt(ROOT / "meshes" / "rails" / "60E1.csv", delimiter=",", skiprows=1)
+    )
     once = incline(upright, np.arctan(1 / 40))
     g_canted, g_once = gauge_point(canted, 0.014), gauge_point(once, 0.014)
-    assert (g_canted - canted.y_m[np.argmin(canted.z_m)]) == pytest.approx(g_once - once.y_m[np.argmin(once.z_m)], abs=3e-4)
+    assert (g_canted - canted.y_m[np.argmin(canted.z_m)]) == pytest.approx(
+        g_once - once.y_m[np.argmin(once.z_m)], abs=3e-4
+    )
     twice = incline(canted, np.arctan(1 / 40))
-    assert abs(gauge_point(twice, 0.014) - twice.y_m[np.argmin(twice.z_m)] - (g_once - once.y_m[np.argmin(once.z_m)])) > 5e-4
+    offset_once = g_once - once.y_m[np.argmin(once.z_m)]
+    assert abs(gauge_point(twice, 0.014) - twice.y_m[np.argmin(twice.z_m)] - offset_once) > 5e-4
 
 
 def test_measured_rail_heads_read_with_the_gauge_face_at_negative_y():
@@ -51,8 +64,9 @@ def test_curvature_of_a_circle_is_exact(radius):
     t = np.linspace(-0.5, 0.5, 400) * min(1.0, 0.03 / radius)
     arc = _resampled("rail", radius * np.sin(t), radius * (1 - np.cos(t)), "arc")
     s_mid = arc.s_m[-1] / 2
-    assert -curvature(arc, s_mid, 0.004) == pytest.approx(-1 / radius, rel=1e-4) or \
-        curvature(arc, s_mid, 0.004) == pytest.approx(1 / radius, rel=1e-4)
+    assert -curvature(arc, s_mid, 0.004) == pytest.approx(-1 / radius, rel=1e-4) or curvature(
+        arc, s_mid, 0.004
+    ) == pytest.approx(1 / radius, rel=1e-4)
 
 
 def test_two_circular_profiles_give_their_curvatures_and_the_hertz_closed_form():
@@ -61,18 +75,31 @@ def test_two_circular_profiles_give_their_curvatures_and_the_hertz_closed_form()
     rom.hertz_contact with the radii given directly."""
     R_wt, R_rt = 0.5, 0.3
     yw = np.linspace(-0.05, 0.05, 1001)
-    wheel = _resampled("wheel", yw, R_wt - np.sqrt(R_wt**2 - yw**2), "concave arc")  # lower away from the middle
+    # lower away from the middle
+    wheel = _resampled("wheel", yw, R_wt - np.sqrt(R_wt**2 - yw**2), "concave arc")
     yr = np.linspace(-0.03, 0.03, 601)
     crown_y = np.concatenate([[-0.035, -0.035], yr, [0.035, 0.035]])
     crown_z = np.concatenate([[0.02, 0.0025], R_rt - np.sqrt(R_rt**2 - yr**2), [0.0025, 0.02]])
     rail = _resampled("rail", crown_y, crown_z, "crown")
-    pair = place(TrackSetup(inclination_rad=0.0, tape_offset_m=0.0725), {"right": wheel, "left": wheel},
-                 {"right": rail, "left": rail})
+    pair = place(
+        TrackSetup(inclination_rad=0.0, tape_offset_m=0.0725),
+        {"right": wheel, "left": wheel},
+        {"right": rail, "left": rail},
+    )
     p = contact_at(pair, 0.0, roll=False).main("right")
     k = point_curvatures(pair, p)
     assert k["rail_lateral"] == pytest.approx(1 / R_rt, rel=1e-3)
     assert k["wheel_lateral"] == pytest.approx(-1 / R_wt, rel=1e-3)
-    assert k["wheel_rolling"] == pytest.approx(np.cos(np.radians(p.wheel_angle_deg)) / p.rolling_radius_m, rel=1e-12)
+    assert k["wheel_rolling"] == pytest.approx(
+        np.cos(np.radians(p.wheel_angle_deg)) / p.rolling_radius_m, rel=1e-12
+    )
     h = point_hertz(pair, p, 62e3)
-    ref = hertz_contact(62e3, p.rolling_radius_m / np.cos(np.radians(p.wheel_angle_deg)), R_rt, wheel_transverse_radius_m=-R_wt)
-    assert h.a_m == pytest.approx(ref.a_m, rel=2e-3) and h.normal_stiffness_n_per_m == pytest.approx(ref.normal_stiffness_n_per_m, rel=2e-3)
+    ref = hertz_contact(
+        62e3,
+        p.rolling_radius_m / np.cos(np.radians(p.wheel_angle_deg)),
+        R_rt,
+        wheel_transverse_radius_m=-R_wt,
+    )
+    assert h.a_m == pytest.approx(
+        ref.a_m, rel=2e-3
+    ) and h.normal_stiffness_n_per_m == pytest.approx(ref.normal_stiffness_n_per_m, rel=2e-3)

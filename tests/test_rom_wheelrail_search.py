@@ -6,8 +6,16 @@ import pytest
 
 from femodal.errors import InputError
 from femodal.profiles import read_simpack
-from femodal.rom.wheelrail import (TrackSetup, contact_at, contact_table, equivalent_conicity, flange_onset, place,
-                                   rail_head_from_outline, wheel_contact_profile)
+from femodal.rom.wheelrail import (
+    TrackSetup,
+    contact_at,
+    contact_table,
+    equivalent_conicity,
+    flange_onset,
+    place,
+    rail_head_from_outline,
+    wheel_contact_profile,
+)
 from femodal.rom.wheelrail.profiles import _resampled
 
 LAMBDA, R_CROWN, R0 = 0.05, 0.3, 0.46
@@ -29,7 +37,9 @@ def _cone(step: float = 1e-4):
 
 
 def _pair(step=1e-4):
-    setup = TrackSetup(inclination_rad=0.0, tape_offset_m=0.0725, radius_right_m=R0, radius_left_m=R0)
+    setup = TrackSetup(
+        inclination_rad=0.0, tape_offset_m=0.0725, radius_right_m=R0, radius_left_m=R0
+    )
     w, r = _cone(step), _crown(step)
     return place(setup, {"right": w, "left": w}, {"right": r, "left": r})
 
@@ -60,7 +70,11 @@ def test_cone_on_crown_with_roll_follows_the_first_order_closed_form():
     table = contact_table(pair, y)
     phi_expected = -LAMBDA * y / (b_r - (R_CROWN + R0) * LAMBDA)
     np.testing.assert_allclose(table.roll_rad[y != 0], phi_expected[y != 0], rtol=5e-3)
-    lam = [r["lambda_eq"] for r in equivalent_conicity(y, table.delta_r_m, [0.001]) if r["method"] == "harmonic"][0]
+    lam = [
+        r["lambda_eq"]
+        for r in equivalent_conicity(y, table.delta_r_m, [0.001])
+        if r["method"] == "harmonic"
+    ][0]
     assert lam == pytest.approx(LAMBDA * (b0 + R_CROWN * LAMBDA) / (b0 - R0 * LAMBDA), rel=5e-3)
 
 
@@ -72,7 +86,9 @@ def test_identical_profiles_are_symmetric():
     t = contact_table(pair, y)
     np.testing.assert_allclose(t.delta_r_m, -t.delta_r_m[::-1], atol=1e-9)
     np.testing.assert_allclose(t.roll_rad, -t.roll_rad[::-1], atol=2e-9)
-    np.testing.assert_allclose([c.z_m for c in t.contacts], [c.z_m for c in t.contacts[::-1]], atol=1e-9)
+    np.testing.assert_allclose(
+        [c.z_m for c in t.contacts], [c.z_m for c in t.contacts[::-1]], atol=1e-9
+    )
     np.testing.assert_allclose(t.angle_deg("right"), t.angle_deg("left")[::-1], atol=1e-5)
     assert t.delta_r_m[10] == 0.0 and abs(t.roll_rad[10]) < 1e-12
 
@@ -91,7 +107,9 @@ def _s1002_pair(setup=TrackSetup()):
 
     root = Path(__file__).resolve().parents[1]
     w = wheel_contact_profile(read_simpack(root / "meshes" / "profiles" / "MBench_S1002_v3.prw"))
-    r = rail_head_from_outline(np.loadtxt(root / "meshes" / "rails" / "60E1.csv", delimiter=",", skiprows=1))
+    r = rail_head_from_outline(
+        np.loadtxt(root / "meshes" / "rails" / "60E1.csv", delimiter=",", skiprows=1)
+    )
     return place(setup, {"right": w, "left": w}, {"right": r, "left": r})
 
 
@@ -106,8 +124,14 @@ def test_s1002_on_60e1_flange_contact_onset(s1002_table, validation):
     jumps from tread values (below 5 degrees) to the flange (above 60 degrees), and a two-point
     state (tread + flange) is reported at the onset."""
     right, left = flange_onset(s1002_table, "right"), flange_onset(s1002_table, "left")
-    validation("contact-geometry", "S1002 / 60E1 1:40 flange contact onset [mm]", 6.25, 1e3 * right, "5-7.5 mm",
-               "Manchester benchmark profiles (MBench S1002 / UIC60), Shackleton & Iwnicki (2008)")
+    validation(
+        "contact-geometry",
+        "S1002 / 60E1 1:40 flange contact onset [mm]",
+        6.25,
+        1e3 * right,
+        "5-7.5 mm",
+        "Manchester benchmark profiles (MBench S1002 / UIC60), Shackleton & Iwnicki (2008)",
+    )
     assert right == pytest.approx(-left, abs=1e-12) and 0.005 < right < 0.0075
     k = int(np.searchsorted(s1002_table.y_m, right - 1e-12))
     at, before = s1002_table.contacts[k], s1002_table.contacts[k - 1]
@@ -124,10 +148,13 @@ def test_narrow_gauge_changes_the_onset_by_half_the_change():
     assert wide - nominal == pytest.approx(0.002, abs=1e-4)
 
 
-@pytest.mark.parametrize("setup, word", [
-    (TrackSetup(gauge_m=1435.0), "millimetres"),
-    (TrackSetup(gauge_m=1.7), "overlap"),
-])
+@pytest.mark.parametrize(
+    "setup, word",
+    [
+        (TrackSetup(gauge_m=1435.0), "millimetres"),
+        (TrackSetup(gauge_m=1.7), "overlap"),
+    ],
+)
 def test_bad_track_setups_are_named(setup, word):
     with pytest.raises(InputError, match=word):
         _s1002_pair(setup)
@@ -144,7 +171,11 @@ def test_profiles_that_do_not_overlap_are_refused():
     y = np.linspace(0.06, 0.1, 200)
     off = _resampled("wheel", y, np.zeros_like(y), "off", 0.0, 1e-4)
     with pytest.raises(InputError, match="overlap"):
-        place(TrackSetup(inclination_rad=0.0), {"right": off, "left": off}, {"right": _crown(), "left": _crown()})
+        place(
+            TrackSetup(inclination_rad=0.0),
+            {"right": off, "left": off},
+            {"right": _crown(), "left": _crown()},
+        )
 
 
 def test_yaw_puts_a_steep_cone_contact_on_its_locus():
@@ -158,10 +189,14 @@ def test_yaw_puts_a_steep_cone_contact_on_its_locus():
     R = 0.02
     yr = np.linspace(-0.0199, 0.0199, 800)
     head = _resampled("rail", yr, R - np.sqrt(R**2 - yr**2), "round head", 0.0, 1e-4)
-    # the cone's tape circle over the head's gauge side, where its slope is 70 degrees (y_r = -R sin 70)
+    # the cone's tape circle over the head's gauge side, where its slope is 70 degrees (y_r = -R sin
+    # 70)
     setup = TrackSetup(inclination_rad=0.0)
     b_r = setup.gauge_m / 2 + np.sqrt(R**2 - (R - 0.014) ** 2)
-    setup = TrackSetup(inclination_rad=0.0, tape_offset_m=b_r - R * np.sin(np.radians(70.0)) - setup.flange_back_m / 2)
+    setup = TrackSetup(
+        inclination_rad=0.0,
+        tape_offset_m=b_r - R * np.sin(np.radians(70.0)) - setup.flange_back_m / 2,
+    )
     pair = place(setup, {"right": cone, "left": cone}, {"right": head, "left": head})
     psi = 0.01
     c = contact_at(pair, 0.0, roll=False, yaw_rad=psi)
@@ -186,16 +221,24 @@ def test_two_touching_bumps_are_both_reported():
     touch at once, so both points are closed (normal gap below the threshold) and reported; moved
     0.5 mm sideways, one lifts and is reported as the next candidate with its gap instead."""
     y = np.linspace(-0.03, 0.03, 3001)
-    bump = lambda c: 1e-3 - (y - c) ** 2 / (2 * 0.05)  # noqa: E731  (z_p down: the bumps reach lowest)
+    # noqa: E731  (z_p down: the bumps reach lowest)
+    bump = lambda c: 1e-3 - (y - c) ** 2 / (2 * 0.05)
     wheel = _resampled("wheel", y, np.maximum(bump(-0.01), bump(0.01)), "two bumps", 0.0, 1e-4)
     rails = {"right": _crown(), "left": _crown()}
-    b_r = place(TrackSetup(inclination_rad=0.0), {"right": wheel, "left": wheel}, rails).offsets("right")[1]
-    setup = TrackSetup(inclination_rad=0.0, tape_offset_m=b_r - TrackSetup().flange_back_m / 2)  # bumps astride the crown
+    b_r = place(TrackSetup(inclination_rad=0.0), {"right": wheel, "left": wheel}, rails).offsets(
+        "right"
+    )[1]
+    # bumps astride the crown
+    setup = TrackSetup(inclination_rad=0.0, tape_offset_m=b_r - TrackSetup().flange_back_m / 2)
     pair = place(setup, {"right": wheel, "left": wheel}, rails)
     both = contact_at(pair, 0.0, roll=False)
     closed = both.closed("right")
     assert len(closed) == 2 and all(p.normal_gap_m <= pair.setup.two_point_gap_m for p in closed)
-    a, b = sorted(p.y_wheel_m for p in closed)  # one on each bump, mirrored (off the apex: the crown is curved)
+    # one on each bump, mirrored (off the apex: the crown is curved)
+    a, b = sorted(p.y_wheel_m for p in closed)
     assert a == pytest.approx(-b, abs=2e-4) and 0.008 < b < 0.0101
     shifted = contact_at(pair, 5e-4, roll=False)
-    assert len(shifted.closed("right")) == 1 and shifted.gap_next_m["right"] > pair.setup.two_point_gap_m
+    assert (
+        len(shifted.closed("right")) == 1
+        and shifted.gap_next_m["right"] > pair.setup.two_point_gap_m
+    )

@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from femodal.basis import save_basis, write_modes_json
+from femodal.basis_files import save_basis, write_modes_json
 from femodal.errors import InputError
 
 
@@ -13,8 +13,25 @@ def test_report_gathers_tables_and_figures(example_basis, tmp_path):
 
     save_basis(example_basis, tmp_path / "basis.h5")
     write_modes_json(example_basis, tmp_path / "modes.json")
-    (tmp_path / "squeal.json").write_text(json.dumps({"cea": {"unstable": [{"f_hz": 355.7, "growth_rate_per_s": 2.6, "mechanism": "falling friction", "wheel_participation": {"(2,0)": 1.0}}]},
-                                                      "nyquist": {"unstable": [{"f_hz": 355.7, "loop_gain": 11.6, "responsible_modes": ["(2,0)"]}]}}))
+    (tmp_path / "squeal.json").write_text(
+        json.dumps(
+            {
+                "cea": {
+                    "unstable": [
+                        {
+                            "f_hz": 355.7,
+                            "growth_rate_per_s": 2.6,
+                            "mechanism": "falling friction",
+                            "wheel_participation": {"(2,0)": 1.0},
+                        }
+                    ]
+                },
+                "nyquist": {
+                    "unstable": [{"f_hz": 355.7, "loop_gain": 11.6, "responsible_modes": ["(2,0)"]}]
+                },
+            }
+        )
+    )
     page = write_report(tmp_path).read_text()
     assert "(4,0)" in page and "falling friction" in page and page.count("<img") >= 2
     assert (tmp_path / "figures" / "wheel_mobility.svg").exists()

@@ -19,10 +19,13 @@ from femodal.viz.rerun_log import (
 
 def test_rrd_holds_one_entity_per_mode_with_its_frames(example_basis, tmp_path):
     path = tmp_path / "wheel.rrd"
+
     def log(rec):
         _, start = log_wheel_modes(example_basis, rec, n_frames=4, n_theta=12, max_loop_points=30)
         assert start == 4 * example_basis.n_modes  # the modes follow one another on the timeline
-        log_travelling_waves(example_basis, rec, ["(3,0)"], n_frames=6, n_theta=12, max_loop_points=30, start=start)
+        log_travelling_waves(
+            example_basis, rec, ["(3,0)"], n_frames=6, n_theta=12, max_loop_points=30, start=start
+        )
 
     write_rrd(path, log)
     rows = rrd_entities(path)
@@ -33,8 +36,11 @@ def test_rrd_holds_one_entity_per_mode_with_its_frames(example_basis, tmp_path):
     assert [v for k, v in rows.items() if k.startswith("/wheel/rolling/")] == [6, 6]
     rerun = shutil.which("rerun")
     if rerun:
-        done = subprocess.run([rerun, "rrd", "verify", str(path)], capture_output=True, text=True, timeout=120)
+        done = subprocess.run(
+            [rerun, "rrd", "verify", str(path)], capture_output=True, text=True, timeout=120
+        )
         assert done.returncode == 0, done.stderr
+
 
 def test_rrd_atlas_view_has_one_static_panel_per_atlas_mode(example_basis, tmp_path):
     path = tmp_path / "atlas.rrd"
@@ -42,16 +48,28 @@ def test_rrd_atlas_view_has_one_static_panel_per_atlas_mode(example_basis, tmp_p
     static = rrd_entities(path, static=True)
     panels = {k for k in static if k.startswith("/atlas/") and not k.endswith("/section")}
     shown = atlas_layout(example_basis).values()
-    assert panels == {"/" + mode_entity(example_basis.label[i], example_basis.f_hz[i], root="atlas") for i in shown}
+    assert panels == {
+        "/" + mode_entity(example_basis.label[i], example_basis.f_hz[i], root="atlas")
+        for i in shown
+    }
     assert all(k + "/section" in static for k in panels)  # the undeformed outline beside each
 
 
 def test_rail_waves_recording(tmp_path):
-    pad = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
+    pad = PadSpec(
+        stiffness_per_pad_n_per_m=100e6,
+        spacing_m=0.6,
+        thickness_m=0.01,
+        loss_factor=0.25,
+        nu=0.45,
+        rho=0.0,
+    )
     model = build_rail_model(RailSpec(pad=pad), MeshSpec(size_m=0.02, tread_size_m=0.02))
     path = tmp_path / "rail.rrd"
     waves = propagating_waves(model, 1500.0)
-    assert len(waves.kappa) == len(waves.labels) == waves.shapes.shape[2] and waves.shapes.shape[:2] == (len(waves.outline_yz), 3)
+    assert len(waves.kappa) == len(waves.labels) == waves.shapes.shape[2] and waves.shapes.shape[
+        :2
+    ] == (len(waves.outline_yz), 3)
     write_rrd(path, lambda rec: log_rail_waves(waves, rec, n_frames=3))
     rows = rrd_entities(path)
     assert any("vertical" in k for k in rows) and any("lateral" in k for k in rows)

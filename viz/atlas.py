@@ -25,9 +25,22 @@ def atlas_layout(basis: ModalBasis, f_max_hz: float | None = None) -> dict[tuple
     """Panel position (row, column) of each mode shown: column n, row by family and m (a repeated
     label gets its own row below the first); rigid modes are left out."""
     f_max = basis.f_max_hz if f_max_hz is None else f_max_hz
-    shown = [i for i in range(basis.n_modes) if basis.f_hz[i] <= f_max and basis.family[i] != "rigid"]
-    keys = sorted({(_row_key(basis, i), k) for i in shown for k in range(sum(
-        1 for j in shown if basis.n[j] == basis.n[i] and _row_key(basis, j) == _row_key(basis, i)))})
+    shown = [
+        i for i in range(basis.n_modes) if basis.f_hz[i] <= f_max and basis.family[i] != "rigid"
+    ]
+    keys = sorted(
+        {
+            (_row_key(basis, i), k)
+            for i in shown
+            for k in range(
+                sum(
+                    1
+                    for j in shown
+                    if basis.n[j] == basis.n[i] and _row_key(basis, j) == _row_key(basis, i)
+                )
+            )
+        }
+    )
     rows = {key: r for r, key in enumerate(sorted({k for k in keys}))}
     layout, used = {}, {}
     for i in sorted(shown, key=lambda i: basis.f_hz[i]):
@@ -38,7 +51,9 @@ def atlas_layout(basis: ModalBasis, f_max_hz: float | None = None) -> dict[tuple
     return layout
 
 
-def deformed_section(basis: ModalBasis, i: int, scale: float = 0.08) -> tuple[np.ndarray, np.ndarray]:
+def deformed_section(
+    basis: ModalBasis, i: int, scale: float = 0.08
+) -> tuple[np.ndarray, np.ndarray]:
     """(z, r) of every node of the section deformed by mode ``i``'s in-plane amplitudes, the largest
     displacement ``scale`` times the section's size (m)."""
     U = basis.shapes[i]
@@ -46,13 +61,33 @@ def deformed_section(basis: ModalBasis, i: int, scale: float = 0.08) -> tuple[np
     return basis.nodes[:, 1] + d * U[:, 2], basis.nodes[:, 0] + d * U[:, 0]
 
 
-def mode_atlas_figure(basis: ModalBasis, f_max_hz: float | None = None, title: str = "mode atlas", scale: float = 0.08):
-    """The atlas (module docstring) as one figure; ``scale``: largest displacement as a share of
-    the section's size."""
+def mode_atlas_figure(
+    basis: ModalBasis, f_max_hz: float | None = None, title: str = "mode atlas", scale: float = 0.08
+):
+    """The mode atlas (module docstring) as one figure.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (frequencies in Hz, section in m).
+    f_max_hz : float, optional
+        Show the modes below this frequency, Hz (default all).
+    title : str
+        Figure title.
+    scale : float
+        Largest displacement as a share of the section's size (dimensionless).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel per mode, by family and nodal diameters.
+    """
     layout = atlas_layout(basis, f_max_hz)
     n_rows = 1 + max(r for r, _ in layout)
     cols = sorted({c for _, c in layout})
-    fig, axes = _figure(n_rows, len(cols), size=(1.25 * len(cols) + 0.6, 1.5 * n_rows + 0.6), squeeze=False)
+    fig, axes = _figure(
+        n_rows, len(cols), size=(1.25 * len(cols) + 0.6, 1.5 * n_rows + 0.6), squeeze=False
+    )
     for ax in axes.ravel():
         ax.set_axis_off()
     tri = basis.triangles[:, :3]
@@ -61,11 +96,24 @@ def mode_atlas_figure(basis: ModalBasis, f_max_hz: float | None = None, title: s
         U = basis.shapes[i]
         peak = np.abs(U).max() or 1.0
         z, rr = deformed_section(basis, i, scale)
-        ax.triplot(basis.nodes[:, 1], basis.nodes[:, 0], tri, color="0.85", lw=0.2, rasterized=True)  # the undeformed mesh
-        ax.tripcolor(z, rr, tri, np.abs(U[:, 1]) / peak, cmap="viridis", vmin=0, vmax=1, shading="gouraud", rasterized=True)
+        # the undeformed mesh
+        ax.triplot(basis.nodes[:, 1], basis.nodes[:, 0], tri, color="0.85", lw=0.2, rasterized=True)
+        ax.tripcolor(
+            z,
+            rr,
+            tri,
+            np.abs(U[:, 1]) / peak,
+            cmap="viridis",
+            vmin=0,
+            vmax=1,
+            shading="gouraud",
+            rasterized=True,
+        )
         ax.set_aspect("equal")
         ax.set_title(f"{basis.label[i]}\n{basis.f_hz[i]:.0f} Hz", fontsize=6)
     for c, n in enumerate(cols):
-        axes[0, c].text(0.5, 1.45, f"n = {n}", transform=axes[0, c].transAxes, ha="center", fontsize=8)
+        axes[0, c].text(
+            0.5, 1.45, f"n = {n}", transform=axes[0, c].transAxes, ha="center", fontsize=8
+        )
     fig.suptitle(title, fontsize=9)
     return fig

@@ -14,11 +14,41 @@ from .surface import revolved_surface, surface_displacement
 __all__ = ["render_mode"]
 
 
-def render_mode(basis: ModalBasis, label: str, path: str | Path, *, window_size: tuple[int, int] = (800, 600),
-                n_theta: int = 72, amplitude: float = 0.04) -> Path:
-    """Render mode ``label`` (S member) warped by ``amplitude`` times the wheel radius and coloured
-    by displacement magnitude to a PNG of ``window_size`` pixels; returns the path."""
-    import pyvista as pv
+def render_mode(
+    basis: ModalBasis,
+    label: str,
+    path: str | Path,
+    *,
+    window_size: tuple[int, int] = (800, 600),
+    n_theta: int = 72,
+    amplitude: float = 0.04,
+) -> Path:
+    """Render one mode of a wheel (S member) off screen with pyvista.
+
+    The revolved surface is warped by ``amplitude`` times the wheel radius and coloured by the
+    displacement magnitude.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m).
+    label : str
+        The mode's label, e.g. ``"(3,0)"``.
+    path : str or Path
+        The PNG to write.
+    window_size : tuple of 2 int
+        Picture size, pixels.
+    n_theta : int
+        Angles of the revolved surface.
+    amplitude : float
+        Largest displacement as a share of the wheel radius (dimensionless).
+
+    Returns
+    -------
+    Path
+        The PNG written.
+    """
+    import pyvista as pv  # lazy: pyvista loads only when this runs (start-up time)
 
     i = basis.index(label)
     surface, loops = revolved_surface(basis, n_theta)
@@ -30,14 +60,18 @@ def render_mode(basis: ModalBasis, label: str, path: str | Path, *, window_size:
     mesh = pv.PolyData(X, faces)
     mesh.point_data["|u|"] = np.linalg.norm(U, axis=1)
     plotter = pv.Plotter(off_screen=True, window_size=list(window_size))
-    plotter.add_mesh(mesh, scalars="|u|", cmap="viridis", smooth_shading=True, show_scalar_bar=False)
+    plotter.add_mesh(
+        mesh, scalars="|u|", cmap="viridis", smooth_shading=True, show_scalar_bar=False
+    )
     plotter.add_text(f"{label}  {basis.f_hz[i]:.1f} Hz", font_size=12)
     plotter.view_isometric()
     plotter.camera.zoom(1.5)
     plotter.set_background("white")
     image = plotter.screenshot(None, return_img=True)
     plotter.close()
-    from matplotlib.image import imsave
+    from matplotlib.image import (
+        imsave,  # lazy: matplotlib loads only when this runs (start-up time)
+    )
 
     out = Path(path)
     atomic_write(out, lambda tmp: imsave(tmp, image, format="png"))

@@ -17,46 +17,53 @@ import json
 from pathlib import Path
 from typing import Sequence
 
-
+from femodal.basis_files import load_basis
 from femodal.errors import InputError
 from femodal.files import atomic_write
+from femodal.rail import load_rail_result
+
+from .atlas import mode_atlas_figure
+from .plots import dispersion_figure, save_figure, wheel_mobility_figure
+from .render import render_mode
 
 __all__ = ["write_report", "report_figures"]
 
 
 def _table(headers: Sequence[str], rows: Sequence[Sequence]) -> str:
     head = "".join(f"<th>{html.escape(str(h))}</th>" for h in headers)
-    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>" for r in rows)
+    body = "".join(
+        "<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>" for r in rows
+    )
     return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
-    return f'<figure><img src="data:image/png;base64,{data}" alt="{html.escape(path.stem)}"><figcaption>{html.escape(path.stem)}</figcaption></figure>'
+    return (
+        f'<figure><img src="data:image/png;base64,{data}" '
+        f'alt="{html.escape(path.stem)}"><figcaption>{html.escape(path.stem)}</figcaption></figure>'
+    )
 
 
-def report_figures(run_dir: Path, renders: Sequence[str] = ("(2,0)", "(3,0)", "(4,0)"),
-                   out_dir: Path | None = None) -> list[Path]:
-    """Make the figures of a run folder into ``out_dir/figures`` (default ``run_dir``); returns the PNG paths."""
-    from femodal.rail import load_rail_result
-
-    from .atlas import mode_atlas_figure
-    from .plots import dispersion_figure, save_figure, wheel_mobility_figure
-
+def report_figures(
+    run_dir: Path, renders: Sequence[str] = ("(2,0)", "(3,0)", "(4,0)"), out_dir: Path | None = None
+) -> list[Path]:
+    """Make the figures of a run folder into ``out_dir/figures`` (default ``run_dir``); returns the
+    PNG paths."""
     figs = Path(out_dir or run_dir) / "figures"
     out = []
     if (run_dir / "basis.h5").exists():
-        from femodal.basis import load_basis
-
         basis = load_basis(run_dir / "basis.h5")
         out.append(save_figure(wheel_mobility_figure(basis), figs / "wheel_mobility")[0])
         out.append(save_figure(mode_atlas_figure(basis), figs / "mode_atlas")[0])
         try:
-            from .render import render_mode
-
             for label in renders:
                 if label in basis.label:
-                    out.append(render_mode(basis, label, figs / f"mode {label}.png", window_size=(640, 480)))
+                    out.append(
+                        render_mode(
+                            basis, label, figs / f"mode {label}.png", window_size=(640, 480)
+                        )
+                    )
         except ImportError:  # pyvista is optional for the report
             pass
     if (run_dir / "rail.h5").exists():
@@ -69,78 +76,211 @@ def _sections(run_dir: Path) -> list[str]:
     parts = []
     if (run_dir / "modes.json").exists():
         rows = json.loads((run_dir / "modes.json").read_text())
-        parts.append("<h2>Wheel modes</h2>" + _table(["label", "f [Hz]", "n", "family", "damping"],
-                                                     [[r["label"], f"{r['f_hz']:.1f}", r["n"], r["family"], r["damping_ratio"]] for r in rows]))
+        parts.append(
+            "<h2>Wheel modes</h2>"
+            + _table(
+                ["label", "f [Hz]", "n", "family", "damping"],
+                [
+                    [r["label"], f"{r['f_hz']:.1f}", r["n"], r["family"], r["damping_ratio"]]
+                    for r in rows
+                ],
+            )
+        )
     if (run_dir / "cut_ons.csv").exists():
         rows = list(csv.DictReader((run_dir / "cut_ons.csv").open()))
-        parts.append("<h2>Rail cut-on frequencies</h2>" + _table(["f [Hz]", "wave"], [[r["f_hz"], r["label"]] for r in rows]))
+        parts.append(
+            "<h2>Rail cut-on frequencies</h2>"
+            + _table(["f [Hz]", "wave"], [[r["f_hz"], r["label"]] for r in rows])
+        )
     if (run_dir / "wheel_rom.json").exists():
         r = json.loads((run_dir / "wheel_rom.json").read_text())
-        parts.append(f"<h2>Wheel ROM</h2><p>{len(r['modes'])} modes, {r['n_states']} states, {r['n_pseudo_modes']} residual "
-                     f"pseudo-modes; max error against the modal sum {100 * r['max_relative_error_vs_modal_sum']:.2f} %</p>")
+        parts.append(
+            f"<h2>Wheel ROM</h2><p>{len(r['modes'])} modes, {r['n_states']} states, "
+            f"{r['n_pseudo_modes']} residual "
+            f"pseudo-modes; max error against the modal sum "
+            f"{100 * r['max_relative_error_vs_modal_sum']:.2f} %</p>"
+        )
     if (run_dir / "rail_rom.json").exists():
         fits = json.loads((run_dir / "rail_rom.json").read_text())["fits"]
-        parts.append("<h2>Rail ROM</h2>" + _table(["direction", "f_n [Hz]", "rms [dB]", "max [dB]", "passive", "notes"],
-                                                  [[f["direction"], ", ".join(f"{x:.0f}" for x in f["f_hz"]), f"{f['rms_error_db']:.2f}",
-                                                    f"{f['max_error_db']:.2f}", f["passive"], "; ".join(f["notes"])] for f in fits]))
+        parts.append(
+            "<h2>Rail ROM</h2>"
+            + _table(
+                ["direction", "f_n [Hz]", "rms [dB]", "max [dB]", "passive", "notes"],
+                [
+                    [
+                        f["direction"],
+                        ", ".join(f"{x:.0f}" for x in f["f_hz"]),
+                        f"{f['rms_error_db']:.2f}",
+                        f"{f['max_error_db']:.2f}",
+                        f["passive"],
+                        "; ".join(f["notes"]),
+                    ]
+                    for f in fits
+                ],
+            )
+        )
     if (run_dir / "squeal.json").exists():
         s = json.loads((run_dir / "squeal.json").read_text())
-        rows = [[f"{u['f_hz']:.1f}", f"{u['growth_rate_per_s']:.3g}", u["mechanism"],
-                 ", ".join(f"{k} {100 * v:.0f}%" for k, v in list(u["wheel_participation"].items())[:3])] for u in s["cea"]["unstable"]]
-        nyq = [[f"{u['f_hz']:.1f}", f"{u['loop_gain']:.2f}", ", ".join(u["responsible_modes"])] for u in s["nyquist"]["unstable"]]
-        parts.append("<h2>Squeal: complex eigenvalues</h2>" + (_table(["f [Hz]", "growth [1/s]", "mechanism", "wheel modes"], rows) if rows else "<p>stable</p>"))
-        parts.append("<h2>Squeal: Nyquist crossings</h2>" + (_table(["f [Hz]", "loop gain", "responsible modes"], nyq) if nyq else "<p>no crossing above 1</p>"))
+        rows = [
+            [
+                f"{u['f_hz']:.1f}",
+                f"{u['growth_rate_per_s']:.3g}",
+                u["mechanism"],
+                ", ".join(
+                    f"{k} {100 * v:.0f}%" for k, v in list(u["wheel_participation"].items())[:3]
+                ),
+            ]
+            for u in s["cea"]["unstable"]
+        ]
+        nyq = [
+            [f"{u['f_hz']:.1f}", f"{u['loop_gain']:.2f}", ", ".join(u["responsible_modes"])]
+            for u in s["nyquist"]["unstable"]
+        ]
+        parts.append(
+            "<h2>Squeal: complex eigenvalues</h2>"
+            + (
+                _table(["f [Hz]", "growth [1/s]", "mechanism", "wheel modes"], rows)
+                if rows
+                else "<p>stable</p>"
+            )
+        )
+        parts.append(
+            "<h2>Squeal: Nyquist crossings</h2>"
+            + (
+                _table(["f [Hz]", "loop gain", "responsible modes"], nyq)
+                if nyq
+                else "<p>no crossing above 1</p>"
+            )
+        )
     if (run_dir / "study.json").exists():
         st = json.loads((run_dir / "study.json").read_text())
-        parts.append(f"<h2>Study {html.escape(st['name'])} ({html.escape(st['kind'])}, seed {st['seed']})</h2>"
-                     + _table(["rank", "wheel", "score", "squealing bands / variant", "coupling-prone pairs"],
-                              [[r["rank"], r["name"], f"{r['score']:.3f}", f"{r['squealing_bands_per_variant']:.3f}",
-                                r["coupling_prone_pairs"]] for r in st["ranking"]])
-                     + f"<p>score: {html.escape(st['score'])}</p>")
-        rows = [[c["name"], x["name"], "-" if not x.get("point_rz") else f"{1e3 * x['point_rz'][1]:.2f}",
-                 f"{x['contact_angle_deg']:.2f}", f"{x['normal_load_n'] / 1e3:.1f}", f"{x['k_hertz_n_per_m']:.3g}"]
-                for c in st.get("contacts", []) for x in c["contacts"]]
+        parts.append(
+            f"<h2>Study {html.escape(st['name'])} ({html.escape(st['kind'])}, seed "
+            f"{st['seed']})</h2>"
+            + _table(
+                ["rank", "wheel", "score", "squealing bands / variant", "coupling-prone pairs"],
+                [
+                    [
+                        r["rank"],
+                        r["name"],
+                        f"{r['score']:.3f}",
+                        f"{r['squealing_bands_per_variant']:.3f}",
+                        r["coupling_prone_pairs"],
+                    ]
+                    for r in st["ranking"]
+                ],
+            )
+            + f"<p>score: {html.escape(st['score'])}</p>"
+        )
+        rows = [
+            [
+                c["name"],
+                x["name"],
+                "-" if not x.get("point_rz") else f"{1e3 * x['point_rz'][1]:.2f}",
+                f"{x['contact_angle_deg']:.2f}",
+                f"{x['normal_load_n'] / 1e3:.1f}",
+                f"{x['k_hertz_n_per_m']:.3g}",
+            ]
+            for c in st.get("contacts", [])
+            for x in c["contacts"]
+        ]
         if rows:
-            parts.append("<h2>Contact per state</h2>" + _table(["state", "contact", "z on the wheel [mm]", "contact angle [deg]",
-                                                                "normal load [kN]", "k_H [N/m]"], rows))
+            parts.append(
+                "<h2>Contact per state</h2>"
+                + _table(
+                    [
+                        "state",
+                        "contact",
+                        "z on the wheel [mm]",
+                        "contact angle [deg]",
+                        "normal load [kN]",
+                        "k_H [N/m]",
+                    ],
+                    rows,
+                )
+            )
         if st.get("failed"):
-            parts.append("<h2>Failed tasks (states left out)</h2>"
-                         + _table(["state", "task", "error"], [[f["name"], f["task"], f["error"]] for f in st["failed"]]))
+            parts.append(
+                "<h2>Failed tasks (states left out)</h2>"
+                + _table(
+                    ["state", "task", "error"],
+                    [[f["name"], f["task"], f["error"]] for f in st["failed"]],
+                )
+            )
     if (run_dir / "occurrence.csv").exists():
         rows = list(csv.DictReader((run_dir / "occurrence.csv").open()))
         if rows:
             bands = sorted({float(r["band_hz"]) for r in rows})
             names = list(dict.fromkeys(r["name"] for r in rows))
             value = {(r["name"], float(r["band_hz"])): float(r["occurrence_percent"]) for r in rows}
-            parts.append("<h2>Squeal occurrence [%] per one-third-octave band</h2>"
-                         + _table(["wheel"] + [f"{b:.0f} Hz" for b in bands],
-                                  [[n] + [f"{value[(n, b)]:.0f}" for b in bands] for n in names]))
+            parts.append(
+                "<h2>Squeal occurrence [%] per one-third-octave band</h2>"
+                + _table(
+                    ["wheel"] + [f"{b:.0f} Hz" for b in bands],
+                    [[n] + [f"{value[(n, b)]:.0f}" for b in bands] for n in names],
+                )
+            )
     rrds = sorted(run_dir.glob("*.rrd"))
     if rrds:
-        parts.append("<h2>Recordings</h2><ul>" + "".join(f'<li><a href="{html.escape(p.name)}">{html.escape(p.name)}</a> '
-                                                         f"(open with <code>rerun {html.escape(p.name)}</code>)</li>" for p in rrds) + "</ul>")
+        parts.append(
+            "<h2>Recordings</h2><ul>"
+            + "".join(
+                f'<li><a href="{html.escape(p.name)}">{html.escape(p.name)}</a> '
+                f"(open with <code>rerun "
+                f"{html.escape(p.name)}</code>)</li>"
+                for p in rrds
+            )
+            + "</ul>"
+        )
     return parts
 
 
-def write_report(run_dir: str | Path, title: str | None = None, out_dir: str | Path | None = None) -> Path:
-    """Write ``report.html`` (self-contained) and its figures from the files of ``run_dir`` into
-    ``out_dir`` (default ``run_dir``; the CLI stages them); returns the page's path."""
+def write_report(
+    run_dir: str | Path, title: str | None = None, out_dir: str | Path | None = None
+) -> Path:
+    """Write ``report.html`` (self-contained) and its figures from the files of ``run_dir``.
+
+    Parameters
+    ----------
+    run_dir : str or Path
+        A folder of femodal results (basis.h5, modes.json, rail.h5, squeal.json, ...; SI units).
+    title : str, optional
+        Page title (default: the folder's name).
+    out_dir : str or Path, optional
+        Where to write (default ``run_dir``; the CLI stages it).
+
+    Returns
+    -------
+    Path
+        The page's path.
+    """
     run_dir = Path(run_dir)
     out_dir = Path(out_dir or run_dir)
     if not run_dir.is_dir():
         raise InputError(f"'{run_dir}' is not a folder of femodal results.")
     pictures = report_figures(run_dir, out_dir=out_dir)
     made = {p.name for p in pictures}
-    pictures += sorted(p for p in (run_dir / "figures").glob("*.png") if p.name not in made)  # e.g. squeal's Nyquist
+    # e.g. squeal's Nyquist
+    pictures += sorted(p for p in (run_dir / "figures").glob("*.png") if p.name not in made)
     parts = _sections(run_dir)
     if not parts and not pictures:
-        raise InputError(f"'{run_dir}' holds no femodal results (modes.json, rail.h5, squeal.json, ...).")
-    style = ("body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}table{border-collapse:collapse;"
-             "margin:1em 0}td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}img{max-width:100%}"
-             "figure{display:inline-block;margin:0.5em;max-width:48%}")
-    page = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title or run_dir.name)}</title>"
-            f"<style>{style}</style></head><body><h1>{html.escape(title or f'femodal report: {run_dir.name}')}</h1>"
-            + "".join(parts) + ("<h2>Figures</h2>" + "".join(_img(p) for p in pictures) if pictures else "") + "</body></html>")
+        raise InputError(
+            f"'{run_dir}' holds no femodal results (modes.json, rail.h5, squeal.json, ...)."
+        )
+    style = (
+        "body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}table{border-collapse:collapse;"
+        "margin:1em 0}td,th{border:1px solid #ccc;padding:2px "
+        "8px;text-align:right}img{max-width:100%}"
+        "figure{display:inline-block;margin:0.5em;max-width:48%}"
+    )
+    page = (
+        f"<!DOCTYPE html><html><head><meta charset='utf-8'>"
+        f"<title>{html.escape(title or run_dir.name)}</title><style>{style}</style></head><body>"
+        f"<h1>{html.escape(title or f'femodal report: {run_dir.name}')}</h1>"
+        + "".join(parts)
+        + ("<h2>Figures</h2>" + "".join(_img(p) for p in pictures) if pictures else "")
+        + "</body></html>"
+    )
     out = out_dir / "report.html"
     atomic_write(out, lambda tmp: Path(tmp).write_text(page))
     return out

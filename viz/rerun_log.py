@@ -21,43 +21,61 @@ from typing import Callable, Sequence
 import numpy as np
 
 from femodal.basis import ModalBasis
-from femodal.rail import RailWaves
 from femodal.errors import InputError
 from femodal.files import atomic_write
+from femodal.rail import RailWaves
 
 from .atlas import atlas_layout, deformed_section
 from .surface import outline_loops, revolved_surface, surface_displacement
 
-__all__ = ["mode_entity", "mode_frames", "colours", "log_wheel_modes", "log_travelling_waves", "log_rail_waves",
-           "log_mode_atlas", "write_rrd", "rrd_entities"]
+__all__ = [
+    "mode_entity",
+    "mode_frames",
+    "colours",
+    "log_wheel_modes",
+    "log_travelling_waves",
+    "log_rail_waves",
+    "log_mode_atlas",
+    "write_rrd",
+    "rrd_entities",
+]
 
 
 def mode_entity(label: str, f_hz: float, root: str = "wheel/modes") -> str:
     """Entity path of a mode, e.g. ``wheel/modes/(4,0) 1976 Hz`` (escaped for rerun)."""
-    import rerun as rr
+    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     return f"{root}/{rr.escape_entity_path_part(f'{label} {f_hz:.0f} Hz')}"
 
 
 def mode_frames(X: np.ndarray, U: np.ndarray, n_frames: int, scale: float) -> np.ndarray:
-    """Vertex positions over one period: X + scale cos(2 pi k / n_frames) U, shape (n_frames, n, 3)."""
+    """Vertex positions over one period: X + scale cos(2 pi k / n_frames) U, shape (n_frames, n,
+    3)."""
     phase = np.cos(2 * np.pi * np.arange(n_frames) / n_frames)
     return X[None] + scale * phase[:, None, None] * U[None]
 
 
 def colours(magnitude: np.ndarray) -> np.ndarray:
     """RGBA uint8 colours of a displacement magnitude (viridis, 0 to its maximum)."""
-    from matplotlib import colormaps
+    from matplotlib import colormaps  # lazy: matplotlib loads only when this runs (start-up time)
 
     m = np.asarray(magnitude, dtype=float)
     top = m.max() if m.size and m.max() > 0 else 1.0
     return (colormaps["viridis"](m / top) * 255).astype(np.uint8)
 
 
-def _animate(rec, path: str, start: int, positions: np.ndarray, faces: np.ndarray | None, colors: Sequence[np.ndarray]) -> int:
+def _animate(
+    rec,
+    path: str,
+    start: int,
+    positions: np.ndarray,
+    faces: np.ndarray | None,
+    colors: Sequence[np.ndarray],
+) -> int:
     """Log ``positions`` (n_frames, n, 3) on frames start.. of the ``frame`` timeline (the full mesh
-    on the first frame, then positions and colours), clear the entity after; returns the next frame."""
-    import rerun as rr
+    on the first frame, then positions and colours), clear the entity after; returns the next
+    frame."""
+    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     for k, pos in enumerate(positions):
         rec.set_time("frame", sequence=start + k)
@@ -77,32 +95,60 @@ def _scale(U: np.ndarray, size_m: float, fraction: float) -> float:
     return fraction * size_m / peak if peak > 0 else 0.0
 
 
-def log_wheel_modes(basis: ModalBasis, rec, *, modes: Sequence[int] | None = None, n_frames: int = 12,
-                    n_theta: int = 40, max_loop_points: int = 80, amplitude: float = 0.04, start: int = 0) -> tuple[list[str], int]:
+def log_wheel_modes(
+    basis: ModalBasis,
+    rec,
+    *,
+    modes: Sequence[int] | None = None,
+    n_frames: int = 12,
+    n_theta: int = 40,
+    max_loop_points: int = 80,
+    amplitude: float = 0.04,
+    start: int = 0,
+) -> tuple[list[str], int]:
     """Log the section, the contact point, the mode table and each mode's animated surface.
 
     ``amplitude`` is the largest displacement drawn, as a fraction of the wheel radius; the
     animations start at frame ``start``. Returns the mode entity paths and the next free frame.
     """
-    import rerun as rr
+    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     surface, loops = revolved_surface(basis, n_theta, max_loop_points)
     X = np.asarray(surface.vertices)
     faces = np.asarray(surface.faces, dtype=np.uint32)
     radius = float(basis.nodes[:, 0].max())
-    outline = np.column_stack([basis.nodes[loops[0], 0], np.zeros(len(loops[0])), basis.nodes[loops[0], 1]])
+    outline = np.column_stack(
+        [basis.nodes[loops[0], 0], np.zeros(len(loops[0])), basis.nodes[loops[0], 1]]
+    )
     rec.log("wheel/section", rr.LineStrips3D([np.vstack([outline, outline[:1]])]), static=True)
     r, z = basis.contact_point
-    rec.log("wheel/contact", rr.Points3D([[r, 0.0, z]], radii=[0.006], colors=[[230, 30, 30]]), static=True)
+    rec.log(
+        "wheel/contact",
+        rr.Points3D([[r, 0.0, z]], radii=[0.006], colors=[[230, 30, 30]]),
+        static=True,
+    )
     rows = ["| # | label | f [Hz] | n | family |", "|---|---|---|---|---|"]
-    rows += [f"| {i} | {basis.label[i]} | {basis.f_hz[i]:.1f} | {basis.n[i]} | {basis.family[i]} |" for i in range(basis.n_modes)]
-    rec.log("wheel/mode_table", rr.TextDocument("\n".join(rows), media_type="text/markdown"), static=True)
+    rows += [
+        f"| {i} | {basis.label[i]} | {basis.f_hz[i]:.1f} | {basis.n[i]} | {basis.family[i]} |"
+        for i in range(basis.n_modes)
+    ]
+    rec.log(
+        "wheel/mode_table",
+        rr.TextDocument("\n".join(rows), media_type="text/markdown"),
+        static=True,
+    )
     paths = []
-    for i in (range(basis.n_modes) if modes is None else modes):
+    for i in range(basis.n_modes) if modes is None else modes:
         U = surface_displacement(basis, i, loops, n_theta)
         path = mode_entity(basis.label[i], basis.f_hz[i])
-        start = _animate(rec, path, start, mode_frames(X, U, n_frames, _scale(U, radius, amplitude)), faces,
-                         [colours(np.linalg.norm(U, axis=1))])
+        start = _animate(
+            rec,
+            path,
+            start,
+            mode_frames(X, U, n_frames, _scale(U, radius, amplitude)),
+            faces,
+            [colours(np.linalg.norm(U, axis=1))],
+        )
         paths.append(path)
     return paths, start
 
@@ -112,11 +158,13 @@ def _closed_loops(loops, z: np.ndarray, r: np.ndarray, offset: np.ndarray) -> li
     return [np.vstack([c, c[:1]]) for c in (np.column_stack([z[l], r[l]]) + offset for l in loops)]
 
 
-def log_mode_atlas(basis: ModalBasis, rec, *, f_max_hz: float | None = None, scale: float = 0.08) -> list[str]:
+def log_mode_atlas(
+    basis: ModalBasis, rec, *, f_max_hz: float | None = None, scale: float = 0.08
+) -> list[str]:
     """Log the mode atlas as static 2D line strips: per mode the undeformed outline (grey) and the
     outline deformed by its in-plane amplitudes (U_z across, U_r up; ``scale`` is the largest
     displacement as a share of the section's size), placed at its atlas panel. Returns the paths."""
-    import rerun as rr
+    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     loops = outline_loops(basis.triangles)
     size = float(np.ptp(basis.nodes, axis=0).max())
@@ -126,19 +174,42 @@ def log_mode_atlas(basis: ModalBasis, rec, *, f_max_hz: float | None = None, sca
     for (row, n), i in atlas_layout(basis, f_max_hz).items():
         offset = np.array([n * pitch - zmin, -row * pitch - rmin])
         path = mode_entity(basis.label[i], basis.f_hz[i], root="atlas")
-        rec.log(f"{path}/section", rr.LineStrips2D(_closed_loops(loops, basis.nodes[:, 1], basis.nodes[:, 0], offset),
-                                                   colors=[[190, 190, 190]]), static=True)
-        rec.log(path, rr.LineStrips2D(_closed_loops(loops, *deformed_section(basis, i, scale), offset), colors=[[40, 90, 200]],
-                                      labels=[f"{basis.label[i]} {basis.f_hz[i]:.0f} Hz"]), static=True)
+        rec.log(
+            f"{path}/section",
+            rr.LineStrips2D(
+                _closed_loops(loops, basis.nodes[:, 1], basis.nodes[:, 0], offset),
+                colors=[[190, 190, 190]],
+            ),
+            static=True,
+        )
+        rec.log(
+            path,
+            rr.LineStrips2D(
+                _closed_loops(loops, *deformed_section(basis, i, scale), offset),
+                colors=[[40, 90, 200]],
+                labels=[f"{basis.label[i]} {basis.f_hz[i]:.0f} Hz"],
+            ),
+            static=True,
+        )
         paths.append(path)
     return paths
 
 
-def log_travelling_waves(basis: ModalBasis, rec, labels: Sequence[str], *, n_frames: int = 24, n_theta: int = 40,
-                         max_loop_points: int = 80, amplitude: float = 0.04, start: int = 0) -> tuple[list[str], int]:
-    """The rolling wheel's doublets as travelling waves S cos(phi) +- A sin(phi) (docs/theory/mobility.md#rolling),
+def log_travelling_waves(
+    basis: ModalBasis,
+    rec,
+    labels: Sequence[str],
+    *,
+    n_frames: int = 24,
+    n_theta: int = 40,
+    max_loop_points: int = 80,
+    amplitude: float = 0.04,
+    start: int = 0,
+) -> tuple[list[str], int]:
+    """The rolling wheel's doublets as travelling waves S cos(phi) +- A sin(phi)
+    (docs/theory/mobility.md#rolling),
     from frame ``start``; returns the entity paths and the next free frame."""
-    import rerun as rr
+    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     surface, loops = revolved_surface(basis, n_theta, max_loop_points)
     X = np.asarray(surface.vertices)
@@ -156,17 +227,30 @@ def log_travelling_waves(basis: ModalBasis, rec, labels: Sequence[str], *, n_fra
         for name, sign in (("forward", 1.0), ("backward", -1.0)):
             path = f"wheel/rolling/{rr.escape_entity_path_part(f'{label} {name}')}"
             U = [np.cos(p) * S + sign * np.sin(p) * A for p in phi]
-            start = _animate(rec, path, start, np.array([X + scale * u for u in U]), faces,
-                             [colours(np.linalg.norm(u, axis=1)) for u in U])
+            start = _animate(
+                rec,
+                path,
+                start,
+                np.array([X + scale * u for u in U]),
+                faces,
+                [colours(np.linalg.norm(u, axis=1)) for u in U],
+            )
             paths.append(path)
     return paths, start
 
 
-def log_rail_waves(waves: RailWaves, rec, *, n_wavelengths: float = 3.0, n_frames: int = 12, n_x: int = 60,
-                   amplitude: float = 0.15) -> list[str]:
+def log_rail_waves(
+    waves: RailWaves,
+    rec,
+    *,
+    n_wavelengths: float = 3.0,
+    n_frames: int = 12,
+    n_x: int = 60,
+    amplitude: float = 0.15,
+) -> list[str]:
     """Each wave of ``waves`` (:func:`femodal.rail.propagating_waves`) on a rail segment of a few
     wavelengths: the section outline nodes displaced by Re(U e^{i(phase - kappa x)})."""
-    import rerun as rr
+    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     yz, U, f_hz = waves.outline_yz, waves.shapes, waves.f_hz
     height = float(np.ptp(yz[:, 1]))
@@ -179,8 +263,16 @@ def log_rail_waves(waves: RailWaves, rec, *, n_wavelengths: float = 3.0, n_frame
         for frame in range(n_frames):
             wave = np.exp(1j * (2 * np.pi * frame / n_frames - k * x))  # (n_x,)
             u = np.real(U[None, :, :, j] * wave[:, None, None]) * scale  # (n_x, n_outline, 3)
-            strips = [np.column_stack([np.full(len(yz), xi) + u[i, :, 0], yz[:, 0] + u[i, :, 1], yz[:, 1] + u[i, :, 2]])
-                      for i, xi in enumerate(x[::6])]
+            strips = [
+                np.column_stack(
+                    [
+                        np.full(len(yz), xi) + u[i, :, 0],
+                        yz[:, 0] + u[i, :, 1],
+                        yz[:, 1] + u[i, :, 2],
+                    ]
+                )
+                for i, xi in enumerate(x[::6])
+            ]
             rec.set_time("frame", sequence=start + frame)
             rec.log(path, rr.LineStrips3D([np.vstack([s, s[:1]]) for s in strips]))
         start += n_frames
@@ -193,7 +285,7 @@ def log_rail_waves(waves: RailWaves, rec, *, n_wavelengths: float = 3.0, n_frame
 
 def write_rrd(path: str | Path, log: Callable, application_id: str = "femodal") -> None:
     """Record ``log(rec)`` into ``path`` atomically (a failed recording leaves no file)."""
-    import rerun as rr
+    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     def write(tmp):
         rec = rr.RecordingStream(application_id)
@@ -207,15 +299,18 @@ def write_rrd(path: str | Path, log: Callable, application_id: str = "femodal") 
 
 def rrd_entities(path: str | Path, static: bool = False) -> dict[str, int]:
     """Animation frames per entity path of an ``.rrd`` file: temporal rows (static rows with
-    ``static=True``) that carry vertex positions or line strips (read back with rerun's own reader)."""
-    from rerun.chunk import RrdReader
+    ``static=True``) that carry vertex positions or line strips (read back with rerun's own
+    reader)."""
+    from rerun.chunk import RrdReader  # lazy: rerun loads only when this runs (start-up time)
 
     rows: dict[str, int] = {}
     for chunk in RrdReader(str(path)).stream():
         if chunk.is_static != static:
             continue
         batch = chunk.to_record_batch()
-        cols = [c for c in batch.schema.names if c.endswith("vertex_positions") or c.endswith("strips")]
+        cols = [
+            c for c in batch.schema.names if c.endswith("vertex_positions") or c.endswith("strips")
+        ]
         n = sum(batch.num_rows - batch.column(c).null_count for c in cols)
         if n:
             rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + n

@@ -10,7 +10,8 @@ from femodal.revolve import mode_displacement, revolved_points
 
 __all__ = ["outline_loops", "revolved_surface", "surface_displacement", "pappus_volume"]
 
-_EDGE_MID = {(0, 1): 3, (1, 2): 4, (0, 2): 5}  # scikit-fem P2 triangles: 3 vertices, then edges 01, 12, 02
+# scikit-fem P2 triangles: 3 vertices, then edges 01, 12, 02
+_EDGE_MID = {(0, 1): 3, (1, 2): 4, (0, 2): 5}
 
 
 def outline_loops(triangles: np.ndarray) -> list[np.ndarray]:
@@ -56,9 +57,10 @@ def revolved_surface(basis: ModalBasis, n_theta: int = 64, max_loop_points: int 
     """The watertight surface of the revolved section (one closed ring per boundary loop).
 
     Returns ``(trimesh.Trimesh, loops)``: vertices are ordered loop-major, angle-major within a
-    loop (``angle * len(loop) + point``), so displacements from :func:`surface_displacement` line up.
+    loop (``angle * len(loop) + point``), so displacements from :func:`surface_displacement` line
+    up.
     """
-    import trimesh
+    import trimesh  # lazy: trimesh loads only when this runs (start-up time)
 
     if n_theta < 3:
         raise InputError(f"n_theta = {n_theta} must be at least 3.")
@@ -73,7 +75,12 @@ def revolved_surface(basis: ModalBasis, n_theta: int = 64, max_loop_points: int 
         b = ((k + 1) % n_theta) * m + j
         c = ((k + 1) % n_theta) * m + (j + 1) % m
         d = k * m + (j + 1) % m
-        faces.append(base + np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)]))
+        faces.append(
+            base
+            + np.concatenate(
+                [np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)]
+            )
+        )
         base += n_theta * m
     mesh = trimesh.Trimesh(np.vstack(verts), np.vstack(faces), process=False)
     if mesh.volume < 0:
@@ -81,8 +88,11 @@ def revolved_surface(basis: ModalBasis, n_theta: int = 64, max_loop_points: int 
     return mesh, loops
 
 
-def surface_displacement(basis: ModalBasis, mode: int, loops: list[np.ndarray], n_theta: int, member: str = "S") -> np.ndarray:
-    """Mode-shape displacement at the vertices of :func:`revolved_surface`, shape (n_vertices, 3)."""
+def surface_displacement(
+    basis: ModalBasis, mode: int, loops: list[np.ndarray], n_theta: int, member: str = "S"
+) -> np.ndarray:
+    """Mode-shape displacement at the vertices of :func:`revolved_surface`, shape (n_vertices,
+    3)."""
     theta = 2 * np.pi * np.arange(n_theta) / n_theta
     return np.vstack([mode_displacement(basis, mode, theta, member, loop) for loop in loops])
 

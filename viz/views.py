@@ -2,20 +2,45 @@
 
 from __future__ import annotations
 
+import subprocess
 from pathlib import Path
 from typing import Sequence
 
 from femodal.basis import ModalBasis
 from femodal.rail import RailWaves
 
-from .rerun_log import log_mode_atlas, log_rail_waves, log_travelling_waves, log_wheel_modes, write_rrd
+from .rerun_log import (
+    log_mode_atlas,
+    log_rail_waves,
+    log_travelling_waves,
+    log_wheel_modes,
+    write_rrd,
+)
 
 __all__ = ["view_wheel", "view_rail", "spawn_viewer"]
 
 
-def view_wheel(basis: ModalBasis, out_dir: str | Path, rolling: Sequence[str] = (), n_frames: int = 12) -> Path:
-    """Write ``out_dir/wheel.rrd``: every mode animated, the mode atlas, plus travelling waves for
-    ``rolling`` labels."""
+def view_wheel(
+    basis: ModalBasis, out_dir: str | Path, rolling: Sequence[str] = (), n_frames: int = 12
+) -> Path:
+    """Write ``out_dir/wheel.rrd``: every mode animated, the mode atlas, and travelling waves.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Hz).
+    out_dir : str or Path
+        Folder of the recording.
+    rolling : sequence of str
+        Labels of the modes shown as travelling waves of the rolling wheel.
+    n_frames : int
+        Frames per period of each animated mode.
+
+    Returns
+    -------
+    Path
+        The recording (open it with ``rerun``).
+    """
     path = Path(out_dir) / "wheel.rrd"
 
     def log(rec):
@@ -29,7 +54,20 @@ def view_wheel(basis: ModalBasis, out_dir: str | Path, rolling: Sequence[str] = 
 
 
 def view_rail(waves: RailWaves, out_dir: str | Path) -> Path:
-    """Write ``out_dir/rail.rrd``: the propagating waves of a rail at one frequency."""
+    """Write ``out_dir/rail.rrd``: the propagating waves of a rail at one frequency (Hz).
+
+    Parameters
+    ----------
+    waves : RailWaves
+        The waves of a rail at one frequency (wavenumbers in rad/m, section in m).
+    out_dir : str or Path
+        Folder of the recording.
+
+    Returns
+    -------
+    Path
+        The recording (open it with ``rerun``).
+    """
     path = Path(out_dir) / "rail.rrd"
     write_rrd(path, lambda rec: log_rail_waves(waves, rec))
     return path
@@ -37,6 +75,4 @@ def view_rail(waves: RailWaves, out_dir: str | Path) -> Path:
 
 def spawn_viewer(path: str | Path) -> None:
     """Open a recording in the rerun viewer, when the user has one (never in tests)."""
-    import subprocess
-
     subprocess.Popen(["rerun", str(path)])

@@ -11,23 +11,31 @@ from pathlib import Path
 import numpy as np
 
 import femodal as fm
+from femodal.revolve import default_angles
 from femodal.rom import state_space, wheel_rom
 from femodal.rom.craig_bampton import craig_bampton
 from femodal.rom.exchange import save_state_space, write_uff
 from femodal.rom.exchange.nastran import revolved_geometry, write_nastran_dmig
-from femodal.revolve import default_angles
 from femodal.viz.plots import mobility_figure, save_figure
 
 out = Path(os.environ.get("FEMODAL_DOCS_FIGURES", "figures"))
 out.mkdir(parents=True, exist_ok=True)
 
 section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
-basis = fm.solve_modal_basis(section, fm.mesh_section(section, fm.MeshSpec().scaled(1.5)), f_max_hz=4000.0, n_max=8)
+basis = fm.solve_modal_basis(
+    section, fm.mesh_section(section, fm.MeshSpec().scaled(1.5)), f_max_hz=4000.0, n_max=8
+)
 with tempfile.TemporaryDirectory() as tmp:
     tmp = Path(tmp)
-    f = np.geomspace(20.0, basis.f_max_hz, 400)  # the universal file: mode shapes and point mobilities
-    write_uff(basis, tmp / "wheel.uff", frf=(f, fm.mobility(basis, f, directions=(1, 2, 3)), ("1", "2", "3")))
-    model = state_space(wheel_rom(basis).model)  # the wheel ROM as a state space, for MATLAB and NumPy
+    # the universal file: mode shapes and point mobilities
+    f = np.geomspace(20.0, basis.f_max_hz, 400)
+    write_uff(
+        basis,
+        tmp / "wheel.uff",
+        frf=(f, fm.mobility(basis, f, directions=(1, 2, 3)), ("1", "2", "3")),
+    )
+    # the wheel ROM as a state space, for MATLAB and NumPy
+    model = state_space(wheel_rom(basis).model)
     for suffix in ("mat", "npz"):
         save_state_space(model, tmp / f"wheel.{suffix}")
     import pyuff  # an independent reader of the universal file
@@ -41,12 +49,17 @@ with tempfile.TemporaryDirectory() as tmp:
     mat = loadmat(tmp / "wheel.mat")
     print("MAT state space:", {k: v.shape for k, v in mat.items() if k in ("A", "B", "C", "D")})
     body = craig_bampton(basis)  # the Craig-Bampton body, master node on the axle at the hub
-    write_nastran_dmig(body, tmp / "wheel.bdf", geometry=revolved_geometry(basis, default_angles(basis.n_max)))
+    write_nastran_dmig(
+        body, tmp / "wheel.bdf", geometry=revolved_geometry(basis, default_angles(basis.n_max))
+    )
     from pyyeti.nastran import bulk  # the Craig-Bampton body's DMIG matrices, read back
 
     dmig = bulk.rddmig(str(tmp / "wheel.bdf"))
     print("Nastran DMIG:", {k: v.shape for k, v in dmig.items()})
     vertical = next(s for s in frfs if s["rsp_dir"] == 3 and s["ref_dir"] == 3)
-    fig = mobility_figure(np.real(vertical["x"]), {"Y33 read back from the UFF (dataset 58)": vertical["data"]},
-                          title="example wheel: exported vertical point mobility")
+    fig = mobility_figure(
+        np.real(vertical["x"]),
+        {"Y33 read back from the UFF (dataset 58)": vertical["data"]},
+        title="example wheel: exported vertical point mobility",
+    )
     save_figure(fig, out / "tutorial_export_frf", formats=("png",))

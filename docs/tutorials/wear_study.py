@@ -1,7 +1,8 @@
 """Tutorial: how the wheel's modes move with hollow wear, paired by mode identity (MAC).
 
 Run: python3 docs/tutorials/wear_study.py   (figures into $FEMODAL_DOCS_FIGURES or ./figures)
-The same study with contact geometry and squeal per state, on dask: femodal study examples/study_wear.toml
+The same study with contact geometry and squeal per state, on dask:
+femodal study examples/study_wear.toml
 """
 
 import dataclasses
@@ -21,10 +22,18 @@ spec = fm.MeshSpec().scaled(1.5)
 depths_mm = (0.0, 1.0, 2.0, 3.0)
 bases = []
 for depth in depths_mm:
-    section = fm.build_wheel_section(dataclasses.replace(fm.EXAMPLE_WHEEL, hollow_depth_m=depth * 1e-3))
-    bases.append(fm.solve_modal_basis(section, fm.mesh_section(section, spec), f_max_hz=5000.0, n_max=8))
+    section = fm.build_wheel_section(
+        dataclasses.replace(fm.EXAMPLE_WHEEL, hollow_depth_m=depth * 1e-3)
+    )
+    bases.append(
+        fm.solve_modal_basis(section, fm.mesh_section(section, spec), f_max_hz=5000.0, n_max=8)
+    )
 new = bases[0]
-shown = [label for label in ("(2,0)", "(3,0)", "(4,0)", "(5,0)", "(6,0)", "(2,1)", "(3,r)") if label in new.label]
+shown = [
+    label
+    for label in ("(2,0)", "(3,0)", "(4,0)", "(5,0)", "(6,0)", "(2,1)", "(3,r)")
+    if label in new.label
+]
 shift = {label: [0.0] for label in shown}
 for worn in bases[1:]:
     pairs = {p.label_a: p for p in pair_bases(new, worn)}

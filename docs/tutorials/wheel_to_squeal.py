@@ -14,12 +14,17 @@ from femodal.viz.plots import nyquist_figure, save_figure, wheel_mobility_figure
 out = Path(os.environ.get("FEMODAL_DOCS_FIGURES", "figures"))
 out.mkdir(parents=True, exist_ok=True)
 
-# 1. The wheel: section, mesh (coarser than the default, so that the tutorial runs in seconds), basis
+# 1. The wheel: section, mesh (coarser than the default, so that the tutorial runs in seconds),
+# basis
 section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
 mesh = fm.mesh_section(section, fm.MeshSpec().scaled(1.5))
 basis = fm.solve_modal_basis(section, mesh, f_max_hz=6000.0, n_max=10)
 print(f"{basis.n_modes} modes below 6 kHz; (2,0) at {basis.f_hz[basis.index('(2,0)')]:.0f} Hz")
-save_figure(mode_atlas_figure(basis, title="example wheel: mode atlas"), out / "tutorial_atlas", formats=("png",))
+save_figure(
+    mode_atlas_figure(basis, title="example wheel: mode atlas"),
+    out / "tutorial_atlas",
+    formats=("png",),
+)
 save_figure(wheel_mobility_figure(basis), out / "tutorial_wheel_mobility", formats=("png",))
 
 # 2. Squeal: Ding's reference input set (right wheel, 10 m/s, 62 kN, lateral creepage -0.025,

@@ -5,7 +5,8 @@ Commands:
   rail    waveguide model of a rail on pads (dispersion, cut-ons, mobilities)
   contact wheel-rail contact geometry from profiles (contact points, Delta r, conicity)
   rom     wheel and rail reduced-order models (state space, fit reports)
-  export  a wheel basis as UFF, VTU, MATLAB, NumPy or TOML files, or a flexible body (Nastran, OP4, EXUDYN)
+  export  a wheel basis as UFF, VTU, MATLAB, NumPy or TOML files, or a flexible body
+          (Nastran, OP4, EXUDYN)
   squeal  squeal stability: unstable frequencies, mechanisms and responsible modes
   view    rerun recording, renders and plots of a wheel basis
   report  an HTML report of a run folder
@@ -32,8 +33,18 @@ from .common import Interrupted, raise_interrupted
 
 __all__ = ["main", "build_parser", "EXIT_INPUT", "EXIT_PARTIAL", "EXIT_INTERNAL"]
 
-COMMANDS = {"wheel": wheel, "rail": rail, "contact": contact, "rom": rom, "export": export, "squeal": squeal,
-            "view": view, "report": report, "study": study, "compare": compare}
+COMMANDS = {
+    "wheel": wheel,
+    "rail": rail,
+    "contact": contact,
+    "rom": rom,
+    "export": export,
+    "squeal": squeal,
+    "view": view,
+    "report": report,
+    "study": study,
+    "compare": compare,
+}
 EXIT_INTERNAL, EXIT_INPUT, EXIT_PARTIAL, EXIT_SIGINT = 1, 2, 3, 130
 
 
@@ -45,10 +56,16 @@ class OneLineParser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = OneLineParser(prog="femodal", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = OneLineParser(
+        prog="femodal", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--version", action="version", version=f"femodal {__version__}")
-    parser.add_argument("-v", "--verbose", action="store_true", help="show femodal's log lines (and dask's)")
-    parser.add_argument("--debug", action="store_true", help="show the traceback of an internal error")
+    parser.add_argument(
+        "-v", "--verbose", action="store_true", help="show femodal's log lines (and dask's)"
+    )
+    parser.add_argument(
+        "--debug", action="store_true", help="show the traceback of an internal error"
+    )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for module in COMMANDS.values():
         module.add_parser(sub)
@@ -56,7 +73,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _configure_logging(command: str, verbose: bool) -> None:
-    """femodal's own log lines on stderr (warnings always, INFO with -v); other libraries' stay
+    """Femodal's own log lines on stderr (warnings always, INFO with -v); other libraries' stay
     at their defaults, dask's INFO lines only with -v."""
     handler = logging.StreamHandler(sys.stderr)
     handler.setFormatter(logging.Formatter(f"femodal {command}: %(levelname)s: %(message)s"))
@@ -84,11 +101,15 @@ def main(argv: list[str] | None = None) -> int:
     except Interrupted as exc:
         print(f"femodal {args.command}: interrupted", file=sys.stderr)
         return exc.exit_code
-    except Exception as exc:  # noqa: BLE001 - the last line of defence: a short message, not a traceback
+    # noqa: BLE001 - the last line of defence: a short message, not a traceback
+    except Exception as exc:
         if args.debug:
             traceback.print_exc()
-        print(f"femodal {args.command}: internal error: {type(exc).__name__}: {exc}"
-              + ("" if args.debug else " (run with --debug for the traceback)"), file=sys.stderr)
+        print(
+            f"femodal {args.command}: internal error: {type(exc).__name__}: {exc}"
+            + ("" if args.debug else " (run with --debug for the traceback)"),
+            file=sys.stderr,
+        )
         return EXIT_INTERNAL
     finally:
         signal.signal(signal.SIGTERM, previous)

@@ -23,8 +23,17 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from ..errors import InputError
 from ..files import default_permissions
 
-__all__ = ["job_from_args", "add_job_arguments", "check_output", "staged_output", "progress_bar", "stderr_console", "Interrupted",
-           "positive", "positive_int"]
+__all__ = [
+    "job_from_args",
+    "add_job_arguments",
+    "check_output",
+    "staged_output",
+    "progress_bar",
+    "stderr_console",
+    "Interrupted",
+    "positive",
+    "positive_int",
+]
 
 Job = TypeVar("Job")
 
@@ -42,18 +51,31 @@ def raise_interrupted(signum, frame) -> None:
     raise Interrupted()
 
 
-def job_from_args(args: argparse.Namespace, example: Callable[[], Job], load: Callable[..., Job]) -> tuple[Job, str]:
+def job_from_args(
+    args: argparse.Namespace, example: Callable[[], Job], load: Callable[..., Job]
+) -> tuple[Job, str]:
     """The job of a command and its name: the CONFIG file's or, with --example, the built-in one."""
     if args.example == (args.config is not None):
         raise InputError("give either a CONFIG file or --example (not both).")
-    return (example(), "built-in example") if args.example else (load(args.config), args.config.name)
+    return (
+        (example(), "built-in example") if args.example else (load(args.config), args.config.name)
+    )
 
 
-def add_job_arguments(parser: argparse.ArgumentParser, example: str, out: str, quiet: str = "print no table") -> None:
+def add_job_arguments(
+    parser: argparse.ArgumentParser, example: str, out: str, quiet: str = "print no table"
+) -> None:
     """The arguments every job command takes: CONFIG or --example, --out DIR, --quiet."""
-    parser.add_argument("config", nargs="?", type=Path, help="job file (TOML, SI units); schema above or in the README")
+    parser.add_argument(
+        "config",
+        nargs="?",
+        type=Path,
+        help="job file (TOML, SI units); schema above or in the README",
+    )
     parser.add_argument("--example", action="store_true", help=example)
-    parser.add_argument("--out", type=Path, default=Path(out), help="output folder [default: %(default)s]")
+    parser.add_argument(
+        "--out", type=Path, default=Path(out), help="output folder [default: %(default)s]"
+    )
     parser.add_argument("--quiet", action="store_true", help=quiet)
 
 
@@ -91,9 +113,13 @@ def check_output(path: Path, *, is_file: bool = False, option: str = "--out") ->
         raise InputError(f"{option} {path}: is a file; give a folder (existing or new).")
     base = _nearest_existing(path.parent if is_file or not path.exists() else path)
     if not base.is_dir():
-        raise InputError(f"{option} {path}: '{base}' is a file, not a folder; choose another output path.")
+        raise InputError(
+            f"{option} {path}: '{base}' is a file, not a folder; choose another output path."
+        )
     if not os.access(base, os.W_OK | os.X_OK):
-        raise InputError(f"{option} {path}: folder '{base}' is not writable; choose another output path.")
+        raise InputError(
+            f"{option} {path}: folder '{base}' is not writable; choose another output path."
+        )
     return path
 
 
@@ -154,5 +180,12 @@ def stderr_console() -> Console:
 
 def progress_bar(console: Console) -> Progress:
     """A rich progress bar shown only when ``console`` is a terminal (quiet in pipes and CI)."""
-    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                    console=console, transient=True, disable=not console.is_terminal)
+    return Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=console,
+        transient=True,
+        disable=not console.is_terminal,
+    )

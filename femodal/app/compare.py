@@ -6,7 +6,8 @@ one. Prints each pair with its frequency change, MAC and label A -> label B, and
 DIR/pairs.csv; with --inherit-labels also DIR/basis.h5, basis B labelled with A's labels.
 A and B are basis.h5 files or folders holding one (the output of femodal wheel).
 
-Examples:
+Examples
+--------
   femodal compare out/new out/worn --out out/compare
   femodal compare out/new/basis.h5 out/refined/basis.h5 --out out/mesh --inherit-labels
 """
@@ -21,7 +22,7 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from ..basis import load_basis, save_basis
+from ..basis_files import load_basis, save_basis
 from ..compare import inherit_labels, pair_bases
 from ..errors import InputError
 from .common import check_output, staged_output, stderr_console
@@ -30,13 +31,23 @@ __all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("compare", help="pair the modes of two bases by MAC (designs, wear, meshes)",
-                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = subparsers.add_parser(
+        "compare",
+        help="pair the modes of two bases by MAC (designs, wear, meshes)",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     p.add_argument("a", type=Path, help="reference basis.h5 (or its folder)")
     p.add_argument("b", type=Path, help="basis.h5 to compare (or its folder)")
-    p.add_argument("--out", type=Path, default=Path("out/compare"), help="output folder [default: %(default)s]")
-    p.add_argument("--min-mac", type=float, default=0.5, help="smallest MAC of a pair [default: %(default)s]")
-    p.add_argument("--inherit-labels", action="store_true", help="also write DIR/basis.h5: B with A's labels")
+    p.add_argument(
+        "--out", type=Path, default=Path("out/compare"), help="output folder [default: %(default)s]"
+    )
+    p.add_argument(
+        "--min-mac", type=float, default=0.5, help="smallest MAC of a pair [default: %(default)s]"
+    )
+    p.add_argument(
+        "--inherit-labels", action="store_true", help="also write DIR/basis.h5: B with A's labels"
+    )
     p.add_argument("--quiet", action="store_true", help="print no table")
 
 
@@ -52,12 +63,35 @@ def run(args: argparse.Namespace) -> int:
     console = stderr_console()
     with console.status("pairing modes"):
         pairs = pair_bases(a, b, min_mac=args.min_mac)
-    rows = [{"index_a": p.index_a, "index_b": p.index_b, "label_a": p.label_a, "label_b": p.label_b, "n": p.n,
-             "f_a_hz": f"{p.f_a_hz:.6g}", "f_b_hz": f"{p.f_b_hz:.6g}", "df_percent": f"{p.df_percent:.4g}",
-             "mac": f"{p.mac:.5f}"} for p in pairs]
+    rows = [
+        {
+            "index_a": p.index_a,
+            "index_b": p.index_b,
+            "label_a": p.label_a,
+            "label_b": p.label_b,
+            "n": p.n,
+            "f_a_hz": f"{p.f_a_hz:.6g}",
+            "f_b_hz": f"{p.f_b_hz:.6g}",
+            "df_percent": f"{p.df_percent:.4g}",
+            "mac": f"{p.mac:.5f}",
+        }
+        for p in pairs
+    ]
     buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=["index_a", "index_b", "label_a", "label_b", "n", "f_a_hz", "f_b_hz",
-                                             "df_percent", "mac"])
+    writer = csv.DictWriter(
+        buf,
+        fieldnames=[
+            "index_a",
+            "index_b",
+            "label_a",
+            "label_b",
+            "n",
+            "f_a_hz",
+            "f_b_hz",
+            "df_percent",
+            "mac",
+        ],
+    )
     writer.writeheader()
     writer.writerows(rows)
     with staged_output(args.out) as tmp:
@@ -69,7 +103,17 @@ def run(args: argparse.Namespace) -> int:
         for col in ("label A", "label B", "f A [Hz]", "f B [Hz]", "df [%]", "MAC"):
             table.add_column(col)
         for p in pairs:
-            table.add_row(p.label_a, p.label_b, f"{p.f_a_hz:.1f}", f"{p.f_b_hz:.1f}", f"{p.df_percent:+.2f}", f"{p.mac:.3f}")
+            table.add_row(
+                p.label_a,
+                p.label_b,
+                f"{p.f_a_hz:.1f}",
+                f"{p.f_b_hz:.1f}",
+                f"{p.df_percent:+.2f}",
+                f"{p.mac:.3f}",
+            )
         Console().print(table)
-    console.print(f"wrote {args.out / 'pairs.csv'}" + (f", {args.out / 'basis.h5'}" if args.inherit_labels else ""))
+    console.print(
+        f"wrote {args.out / 'pairs.csv'}"
+        + (f", {args.out / 'basis.h5'}" if args.inherit_labels else "")
+    )
     return 0

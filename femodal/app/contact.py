@@ -17,11 +17,13 @@ Config schema (TOML, SI units; every key optional)::
     [track]    rail ("60E1": the SAFE outline, or a .prr/.ban path; right_rail, left_rail),
                rail_canted ("auto" | "yes" | "no": a .prr that already holds the inclination),
                inclination ("1:40" | "1:20" | "0"), gauge_m (1.435), gauge_depth_m (0.014)
-    [sweep]    y_min_m (-0.01), y_max_m (0.01), n (401), roll (true), yaw_rad (0: + nose to the right),
+    [sweep]    y_min_m (-0.01), y_max_m (0.01), n (401), roll (true), yaw_rad (0: + nose to the
+    right),
                conicity_amplitudes_m (default 1-6 mm, those inside the sweep)
     [contact]  two_point_gap_m (1e-5), normal_load_n (Hertz at the central position; 0: none)
 
-Examples:
+Examples
+--------
   femodal contact --example --out out/contact
   femodal contact my_pair.toml --out out/my_pair
 """
@@ -55,10 +57,16 @@ def _csv(rows: list[dict]) -> str:
 
 
 def write_contact(result: ContactGeometryResult, folder: Path) -> list[str]:
-    """contact.csv, conicity.csv, contact.json and the figures into ``folder``; returns the names."""
+    """contact.csv, conicity.csv, contact.json and the figures into ``folder``; returns the
+    names."""
     # lazy: matplotlib only when a command writes figures (start-up time of femodal --help)
-    from ..viz.contact_plots import conicity_figure, contact_angle_figure, contact_map_figure, delta_r_figure
-    from ..viz.plots import save_figure
+    from ..viz.contact_plots import (
+        conicity_figure,
+        contact_angle_figure,
+        contact_map_figure,
+        delta_r_figure,
+    )
+    from ..viz.plots import save_figure  # lazy: plotting loads only when a command draws
 
     table, pair = result.table, result.pair
     (folder / "contact.csv").write_text(_csv(table.rows()))
@@ -67,13 +75,24 @@ def write_contact(result: ContactGeometryResult, folder: Path) -> list[str]:
     figs = folder / "figures"
     names = ["contact.csv", "conicity.csv", "contact.json"]
     main = {side: [c.main(side) for c in table.contacts] for side in ("right", "left")}
-    out = [delta_r_figure(table.y_m, table.delta_r_m), contact_angle_figure(table.y_m, {s: table.angle_deg(s) for s in main}),
-           conicity_figure(result.conicity)]
+    out = [
+        delta_r_figure(table.y_m, table.delta_r_m),
+        contact_angle_figure(table.y_m, {s: table.angle_deg(s) for s in main}),
+        conicity_figure(result.conicity),
+    ]
     stems = ["delta_r", "contact_angle", "conicity"]
     for side in ("right", "left"):
         w, r = pair.wheel(side), pair.rail(side)
-        out.append(contact_map_figure(np.column_stack([w.y_m, w.z_m]), np.column_stack([r.y_m, r.z_m]), table.y_m,
-                                      [p.y_wheel_m for p in main[side]], [p.y_rail_m for p in main[side]], side))
+        out.append(
+            contact_map_figure(
+                np.column_stack([w.y_m, w.z_m]),
+                np.column_stack([r.y_m, r.z_m]),
+                table.y_m,
+                [p.y_wheel_m for p in main[side]],
+                [p.y_rail_m for p in main[side]],
+                side,
+            )
+        )
         stems.append(f"contact_points_{side}")
     for fig, stem in zip(out, stems):
         names += [f"figures/{p.name}" for p in save_figure(fig, figs / stem)]
@@ -81,8 +100,12 @@ def write_contact(result: ContactGeometryResult, folder: Path) -> list[str]:
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("contact", help="wheel-rail contact geometry and equivalent conicity from profiles",
-                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = subparsers.add_parser(
+        "contact",
+        help="wheel-rail contact geometry and equivalent conicity from profiles",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     add_job_arguments(p, "S1002 on 60E1 at 1:40, 1435/1360, both wheels", "out/contact")
 
 
@@ -99,16 +122,28 @@ def run(args: argparse.Namespace) -> int:
         for col in ("quantity", "right", "left"):
             table.add_column(col)
         onset = result.flange_onset_y_m
-        table.add_row("flange contact from y [mm]", f"{1e3 * onset['right']:.2f}", f"{1e3 * onset['left']:.2f}")
+        table.add_row(
+            "flange contact from y [mm]",
+            f"{1e3 * onset['right']:.2f}",
+            f"{1e3 * onset['left']:.2f}",
+        )
         centre = result.centre()
-        table.add_row("contact angle at y = 0 [deg]", f"{centre.main('right').contact_angle_deg:.2f}",
-                      f"{centre.main('left').contact_angle_deg:.2f}")
-        table.add_row("rolling radius at y = 0 [m]", f"{centre.main('right').rolling_radius_m:.5f}",
-                      f"{centre.main('left').rolling_radius_m:.5f}")
+        table.add_row(
+            "contact angle at y = 0 [deg]",
+            f"{centre.main('right').contact_angle_deg:.2f}",
+            f"{centre.main('left').contact_angle_deg:.2f}",
+        )
+        table.add_row(
+            "rolling radius at y = 0 [m]",
+            f"{centre.main('right').rolling_radius_m:.5f}",
+            f"{centre.main('left').rolling_radius_m:.5f}",
+        )
         Console().print(table)
         lam = result.lambda_eq_3mm
         if lam:
-            Console().print(f"equivalent conicity at 3 mm: {lam.get('harmonic', float('nan')):.3f} (harmonic), "
-                            f"{lam.get('regression', float('nan')):.3f} (regression)")
+            Console().print(
+                f"equivalent conicity at 3 mm: {lam.get('harmonic', float('nan')):.3f} (harmonic), "
+                f"{lam.get('regression', float('nan')):.3f} (regression)"
+            )
     console.print(f"wrote {', '.join(str(args.out / n) for n in names)}")
     return 0

@@ -9,7 +9,8 @@
   --to toml  the modes as a table ([[wheel.modes]] of a squeal job: frequency, damping, modal mass
              and the contact-point shapes in directions 1 ... 6; --labels picks modes)
   --to nastran (or bdf)
-             Nastran bulk data (.bdf) of the Craig-Bampton body with --interface hub: the master GRID at
+             Nastran bulk data (.bdf) of the Craig-Bampton body with --interface hub: the master
+             GRID at
              the wheel centre, one SPOINT per fixed-interface mode, DMIG KAAX, MAAX, BAAX, and the
              revolved solid (GRIDs, CPENTA15, MAT1, PSOLID, the hub RBE2; --n-theta angles)
   --to op4   the same three matrices as a binary OP4 file (coordinates: master X, Y, Z, RX, RY, RZ,
@@ -19,7 +20,8 @@
              sectors, default 2 n_max + 4), its 3D mass matrix and the floating-frame invariants,
              streamed one angle row at a time; see examples/exudyn_wheel.py
 
-Examples:
+Examples
+--------
   femodal export out/example/basis.h5 --to uff --out out/example/wheel.uff
   femodal export out/example/basis.h5 --to vtu --out out/example/wheel.vtu --n-theta 32
   femodal export out/example/basis.h5 --to nastran --interface hub --out out/example/wheel.bdf
@@ -33,15 +35,21 @@ from pathlib import Path
 
 import numpy as np
 
-from ..basis import load_basis
+from ..basis_files import load_basis
 from ..errors import InputError
 from ..frames import Direction
-from ..mobility import mobility
+from ..mobility import contact_shapes, mobility
 from ..revolve import default_angles, min_angles
+from ..rom.craig_bampton import craig_bampton, require_hub_interface
 from ..rom.exchange import save_state_space, write_uff, write_vtu
+from ..rom.exchange.exudyn import write_exudyn_body
+from ..rom.exchange.nastran import revolved_geometry, write_nastran_dmig
+from ..rom.exchange.op4 import write_op4
 from ..rom.statespace import state_space
+from ..rom.tabulated import TABLE_DIRECTIONS, TabulatedMode
 from ..rom.wheel_rom import wheel_rom
 from .common import check_output, positive_int, staged_output, stderr_console
+from .jobs.modes_table import write_modes_table
 
 __all__ = ["add_parser", "run", "DEFAULT_N_THETA", "MIN_N_THETA"]
 
@@ -51,33 +59,77 @@ MIN_N_THETA = 8
 
 
 def _modes_toml(basis, labels, side: str) -> str:
-    """The basis's modes (or ``labels``) as squeal-job mode tables at the nominal contact 'tread'."""
-    from ..mobility import contact_shapes
-    from ..rom.tabulated import TABLE_DIRECTIONS, TabulatedMode
-    from .jobs.modes_table import write_modes_table
-
+    """The basis's modes (or ``labels``) as squeal-job mode tables at the nominal contact
+    'tread'."""
     psi = contact_shapes(basis, side)
-    picked = [basis.index(label) for label in labels] if labels else [i for i in range(basis.n_modes)
-                                                                       if basis.family[i] != "rigid"]
-    modes = [TabulatedMode(label=basis.label[i], f_hz=float(basis.f_hz[i]), damping=float(basis.damping_ratio[i]),
-                           modal_mass_kg=float(basis.modal_mass_kg[i]), side=side,
-                           shapes={"tread": {d: float(psi[i, d - 1]) for d in TABLE_DIRECTIONS}}) for i in picked]
-    return "# wheel modes written by femodal export --to toml (nominal contact frame, SI units)\n" + write_modes_table(modes, "tread")
+    flexible = [i for i in range(basis.n_modes) if basis.family[i] != "rigid"]
+    picked = [basis.index(label) for label in labels] if labels else flexible
+    modes = [
+        TabulatedMode(
+            label=basis.label[i],
+            f_hz=float(basis.f_hz[i]),
+            damping=float(basis.damping_ratio[i]),
+            modal_mass_kg=float(basis.modal_mass_kg[i]),
+            side=side,
+            shapes={"tread": {d: float(psi[i, d - 1]) for d in TABLE_DIRECTIONS}},
+        )
+        for i in picked
+    ]
+    return (
+        "# wheel modes written by femodal export --to toml (nominal contact frame, SI units)\n"
+        + write_modes_table(modes, "tread")
+    )
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("export", help="write a basis as UFF, VTU, MATLAB, NumPy or TOML files, or as a flexible body (Nastran, OP4, EXUDYN)",
-                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = subparsers.add_parser(
+        "export",
+        help="write a basis as UFF, VTU, MATLAB, NumPy or TOML files, or as "
+        "a flexible body (Nastran, OP4, EXUDYN)",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
-    p.add_argument("--to", choices=("uff", "vtu", "mat", "npz", "toml", "nastran", "bdf", "op4", "exudyn"), required=True, help="output format")
-    p.add_argument("--interface", choices=("hub",), default=None,
-                   help="with --to nastran, op4 or exudyn: the flexible body's interface (the hub bore, rigid to a master node)")
-    p.add_argument("--f-max", type=float, default=None, help="with --to nastran, op4 or exudyn: highest fixed-interface mode kept, Hz [all]")
-    p.add_argument("--labels", nargs="*", default=None, metavar="LABEL", help="with --to toml: the modes to write [all]")
-    p.add_argument("--side", choices=("right", "left"), default="right", help="with --to toml: wheel side [right]")
+    p.add_argument(
+        "--to",
+        choices=("uff", "vtu", "mat", "npz", "toml", "nastran", "bdf", "op4", "exudyn"),
+        required=True,
+        help="output format",
+    )
+    p.add_argument(
+        "--interface",
+        choices=("hub",),
+        default=None,
+        help="with --to nastran, op4 or exudyn: the flexible body's interface (the hub "
+        "bore, rigid to a master node)",
+    )
+    p.add_argument(
+        "--f-max",
+        type=float,
+        default=None,
+        help="with --to nastran, op4 or exudyn: highest fixed-interface mode kept, Hz [all]",
+    )
+    p.add_argument(
+        "--labels",
+        nargs="*",
+        default=None,
+        metavar="LABEL",
+        help="with --to toml: the modes to write [all]",
+    )
+    p.add_argument(
+        "--side",
+        choices=("right", "left"),
+        default="right",
+        help="with --to toml: wheel side [right]",
+    )
     p.add_argument("--out", type=Path, required=True, help="output file")
-    p.add_argument("--n-theta", type=int, default=None,
-                   help=f"angles of the revolved grid, at least {MIN_N_THETA} [uff: 16; vtu, nastran, exudyn: 2 n_max + 4, at least 2 n_max + 1]")
+    p.add_argument(
+        "--n-theta",
+        type=int,
+        default=None,
+        help=f"angles of the revolved grid, at least {MIN_N_THETA} [uff: 16; vtu, "
+        f"nastran, exudyn: 2 n_max + 4, at least 2 n_max + 1]",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -88,27 +140,35 @@ def run(args: argparse.Namespace) -> int:
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
     flexible = to in ("bdf", "op4", "exudyn")
     if args.n_theta is not None and to in ("mat", "npz", "toml", "op4"):
-        raise InputError(f"--n-theta applies to uff, vtu, nastran and exudyn, not to --to {args.to}.")
+        raise InputError(
+            f"--n-theta applies to uff, vtu, nastran and exudyn, not to --to {args.to}."
+        )
     if (args.interface is not None) != flexible:
-        raise InputError("--interface hub goes with --to nastran, op4 or exudyn (a flexible body needs its interface); drop it for "
-                         "other formats." if args.interface else f"--to {args.to} needs --interface hub (the hub bore, rigid to "
-                         "the master node).")
+        raise InputError(
+            "--interface hub goes with --to nastran, op4 or exudyn (a flexible body needs its "
+            "interface); drop it for "
+            "other formats."
+            if args.interface
+            else f"--to {args.to} needs --interface hub (the hub bore, rigid to the master node)."
+        )
     check_output(args.out, is_file=True)
     basis = load_basis(args.basis)
     if args.labels:
         missing = [label for label in args.labels if label not in basis.label]
         if missing:
-            raise InputError(f"--labels: {missing} not in the basis; its labels are {sorted(set(basis.label))}.")
+            raise InputError(
+                f"--labels: {missing} not in the basis; its labels are {sorted(set(basis.label))}."
+            )
     # a 3D ring must resolve the highest harmonic; a UFF grid is a test grid, coarse on purpose
     revolved = to in ("vtu", "bdf", "exudyn")
     n_theta = args.n_theta or (default_angles(basis.n_max) if revolved else DEFAULT_N_THETA.get(to))
     if revolved and n_theta < min_angles(basis.n_max):
-        raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
-                         f"{min_angles(basis.n_max)} angles.")
+        raise InputError(
+            f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
+            f"{min_angles(basis.n_max)} angles."
+        )
     body = None
     if flexible:
-        from ..rom.craig_bampton import craig_bampton, require_hub_interface
-
         require_hub_interface(basis)
         if to != "exudyn":
             body = craig_bampton(basis, f_max_hz=args.f_max)
@@ -118,23 +178,30 @@ def run(args: argparse.Namespace) -> int:
         if to == "uff":
             f = np.geomspace(20.0, basis.f_max_hz, 400)
             directions = (Direction.LONGITUDINAL, Direction.LATERAL, Direction.NORMAL)
-            write_uff(basis, target, n_theta=n_theta,
-                      frf=(f, mobility(basis, f, directions=directions), tuple(d.code for d in directions)))
+            write_uff(
+                basis,
+                target,
+                n_theta=n_theta,
+                frf=(
+                    f,
+                    mobility(basis, f, directions=directions),
+                    tuple(d.code for d in directions),
+                ),
+            )
         elif to == "vtu":
             write_vtu(basis, target, n_theta=n_theta)
         elif to == "toml":
             target.write_text(_modes_toml(basis, args.labels, args.side))
         elif to == "bdf":
-            from ..rom.exchange.nastran import revolved_geometry, write_nastran_dmig
-
-            write_nastran_dmig(body, target, title=args.basis.parent.name or "wheel", geometry=revolved_geometry(basis, n_theta))
+            write_nastran_dmig(
+                body,
+                target,
+                title=args.basis.parent.name or "wheel",
+                geometry=revolved_geometry(basis, n_theta),
+            )
         elif to == "op4":
-            from ..rom.exchange.op4 import write_op4
-
             write_op4(body, target)
         elif to == "exudyn":
-            from ..rom.exchange.exudyn import write_exudyn_body
-
             write_exudyn_body(basis, target, n_theta, args.f_max)
         else:
             save_state_space(state_space(wheel_rom(basis).model), target)

@@ -10,14 +10,15 @@ frequencies.
 Config schema (unknown keys are errors)::
 
     [rail]      outline ("60E1" or a CSV path of (y, z) in m), loss_factor,
-                response_y_m (lateral positions on the crown, m), load_half_width_m (force patch, m),
-                [rail.material] E, nu, rho
+                response_y_m (lateral positions on the crown, m), load_half_width_m (force patch,
+                m), [rail.material] E, nu, rho
     [pad]       stiffness_n_per_m2 | (stiffness_per_pad_n_per_m, spacing_m), thickness_m,
                 loss_factor, nu, rho (omit the table for a free rail)
     [mesh]      size_m, tread_size_m (on the crown), tread_band_m
     [solve]     f_min_hz, f_max_hz, n_frequencies, n_waves, max_decay_db_per_m, contact_angle_deg
 
-Examples:
+Examples
+--------
   femodal rail --example --out out/rail
   femodal rail my_rail.toml --out out/my_rail
   femodal rail --example --out out/rail --view 1500
@@ -33,26 +34,48 @@ from rich.table import Table
 from ..errors import InputError
 from ..rail import RAIL_FILES, WAVE_RESIDUAL_TOLERANCE, propagating_waves, save_rail_result
 from ..rail.job import example_rail_job
-from .common import add_job_arguments, check_output, job_from_args, positive, progress_bar, staged_output, stderr_console
+from .common import (
+    add_job_arguments,
+    check_output,
+    job_from_args,
+    positive,
+    progress_bar,
+    staged_output,
+    stderr_console,
+)
 from .jobs.rail import load_rail_job
 
 __all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("rail", help="waveguide model of a rail: dispersion, cut-ons, mobilities",
-                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_job_arguments(p, "run the built-in 60E1-on-pads example", "out/rail", "print no cut-on table")
-    p.add_argument("--view", type=float, default=None, metavar="F_HZ",
-                   help="also write DIR/rail.rrd with the propagating waves at F_HZ animated on a rail segment")
+    p = subparsers.add_parser(
+        "rail",
+        help="waveguide model of a rail: dispersion, cut-ons, mobilities",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_job_arguments(
+        p, "run the built-in 60E1-on-pads example", "out/rail", "print no cut-on table"
+    )
+    p.add_argument(
+        "--view",
+        type=float,
+        default=None,
+        metavar="F_HZ",
+        help="also write DIR/rail.rrd with the propagating waves at F_HZ animated on a "
+        "rail segment",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
     positive("--view", args.view)
     job, name = job_from_args(args, example_rail_job, load_rail_job)
     if args.view is not None and not job.solve.f_min_hz <= args.view <= job.solve.f_max_hz:
-        raise InputError(f"--view {args.view:g}: pick a frequency within the job's {job.solve.f_min_hz:g}-"
-                         f"{job.solve.f_max_hz:g} Hz.")
+        raise InputError(
+            f"--view {args.view:g}: pick a frequency within the job's {job.solve.f_min_hz:g}-"
+            f"{job.solve.f_max_hz:g} Hz."
+        )
     check_output(args.out)
     console = stderr_console()
     with staged_output(args.out) as tmp:
@@ -62,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
         save_rail_result(result, tmp)
         files = [args.out / f for f in RAIL_FILES]
         if args.view is not None:
-            from ..viz.views import view_rail
+            from ..viz.views import view_rail  # lazy: plotting loads only when a command draws
 
             with console.status(f"recording the waves at {args.view:g} Hz"):
                 view_rail(propagating_waves(result.model, args.view), tmp)
@@ -74,8 +97,16 @@ def run(args: argparse.Namespace) -> int:
         for f, label in zip(result.cut_on_hz, result.cut_on_labels):
             table.add_row(f"{f:.1f}", label)
         Console().print(table)
-        enriched = f", basis enriched at {len(result.enriched_hz)} frequencies" if result.enriched_hz else ""
-        console.print(f"solved on a reduced model of {result.basis_size} unknowns{enriched}; largest backward error "
-                      f"of a tracked wave in the full model {result.max_wave_residual:.1e} (limit {WAVE_RESIDUAL_TOLERANCE:.0e})")
+        enriched = (
+            f", basis enriched at {len(result.enriched_hz)} frequencies"
+            if result.enriched_hz
+            else ""
+        )
+        console.print(
+            f"solved on a reduced model of {result.basis_size} unknowns{enriched}; largest "
+            f"backward error "
+            f"of a tracked wave in the full model {result.max_wave_residual:.1e} (limit "
+            f"{WAVE_RESIDUAL_TOLERANCE:.0e})"
+        )
     console.print(f"wrote {', '.join(str(f) for f in files)}")
     return 0

@@ -20,17 +20,24 @@ __all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("report", help="an HTML report of a run folder", description=__doc__,
-                              formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = subparsers.add_parser(
+        "report",
+        help="an HTML report of a run folder",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     p.add_argument("dir", type=Path, help="folder with the results of femodal commands")
     p.add_argument("--title", default=None, help="page title")
 
 
 def run(args: argparse.Namespace) -> int:
     if not args.dir.is_dir():
-        raise InputError(f"dir {args.dir}: not a folder; give a folder written by femodal wheel, rail, rom or squeal.")
+        raise InputError(
+            f"dir {args.dir}: not a folder; give a folder written by femodal wheel, rail, rom or "
+            f"squeal."
+        )
     check_output(args.dir)
-    from ..viz.report import write_report
+    from ..viz.report import write_report  # lazy: plotting loads only when a command draws
 
     console = stderr_console()
     with staged_output(args.dir) as tmp, console.status("writing the report"):

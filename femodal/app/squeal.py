@@ -7,11 +7,14 @@ names them). Writes DIR/squeal.json. The job schema (TOML, SI units) is below; t
 example is Ding's (2018) reference case on the example wheel. The same job from Python:
 femodal.rom.SquealScenario(...).run(basis).
 
-Examples:
+Examples
+--------
   femodal squeal --example --basis out/example/basis.h5 --out out/squeal
   femodal squeal my_case.toml --out out/my_case
 
-Job schema (TOML, every key optional; defaults are Ding's (2018) reference input set, docs/theory/squeal.md#frequency-domain: right wheel, 10 m/s, 62 kN, a = 6.1 mm, b = 4.1 mm, k_H = 1.12e9 N/m, contact angle
+Job schema (TOML, every key optional; defaults are Ding's (2018) reference input set,
+docs/theory/squeal.md#frequency-domain: right wheel, 10 m/s, 62 kN, a = 6.1 mm, b = 4.1 mm, k_H =
+1.12e9 N/m, contact angle
 -1.5 degrees, lateral creepage -0.025 (right-hand curve, leading axle), mu0 = 0.3, Huang
 lambda_f = 0.1, kappa = 0.005, soft-pad track)::
 
@@ -45,42 +48,86 @@ from rich.table import Table
 from ..errors import InputError
 from ..files import atomic_write
 from ..rom.squeal.scenario import SquealResult, SquealScenario
-from .common import add_job_arguments, check_output, job_from_args, positive, progress_bar, staged_output, stderr_console
+from .common import (
+    add_job_arguments,
+    check_output,
+    job_from_args,
+    positive,
+    progress_bar,
+    staged_output,
+    stderr_console,
+)
 from .jobs.squeal import load_squeal_job
 
 __all__ = ["write_squeal_result", "add_parser", "run"]
 
 
-def write_squeal_result(result: SquealResult, path: str | Path, extra: Mapping[str, Any] | None = None) -> None:
+def write_squeal_result(
+    result: SquealResult, path: str | Path, extra: Mapping[str, Any] | None = None
+) -> None:
     """Write the result (and ``extra`` entries, e.g. time-domain results) as JSON, atomically."""
     text = json.dumps({**result.to_dict(), **(extra or {})}, indent=1, default=float)
     atomic_write(Path(path), lambda tmp: Path(tmp).write_text(text))
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("squeal", help="squeal stability: CEA and Nyquist, unstable frequencies and modes",
-                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_job_arguments(p, "run Ding's reference case (docs/theory/squeal.md#frequency-domain)", "out/squeal")
+    p = subparsers.add_parser(
+        "squeal",
+        help="squeal stability: CEA and Nyquist, unstable frequencies and modes",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_job_arguments(
+        p, "run Ding's reference case (docs/theory/squeal.md#frequency-domain)", "out/squeal"
+    )
     p.add_argument("--basis", type=Path, help="wheel basis.h5 (overrides [wheel] basis)")
-    p.add_argument("--time-domain", type=float, default=None, metavar="SECONDS",
-                   help="also integrate the nonlinear model for SECONDS (s): limit-cycle frequency, amplitudes and "
-                        "lateral/normal phase, and a time-history figure")
-    p.add_argument("--two-mode", nargs=2, metavar="LABEL", help="also run the two-mode model of two wheel modes "
-                   "(e.g. '(6,0)' '(3,2)') at the first contact: critical friction and a mu x offset map")
+    p.add_argument(
+        "--time-domain",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        help="also integrate the nonlinear model for SECONDS (s): limit-cycle "
+        "frequency, amplitudes and "
+        "lateral/normal phase, and a time-history figure",
+    )
+    p.add_argument(
+        "--two-mode",
+        nargs=2,
+        metavar="LABEL",
+        help="also run the two-mode model of two wheel modes "
+        "(e.g. '(6,0)' '(3,2)') at the first contact: critical friction and a mu x "
+        "offset map",
+    )
 
 
 def _table(result) -> Table:
     table = Table(title="unstable frequencies")
-    for col in ("f [Hz]", "growth [1/s]", "mechanism", "wheel modes (CEA)", "Nyquist f [Hz]", "loop gain", "responsible"):
+    for col in (
+        "f [Hz]",
+        "growth [1/s]",
+        "mechanism",
+        "wheel modes (CEA)",
+        "Nyquist f [Hz]",
+        "loop gain",
+        "responsible",
+    ):
         table.add_column(col)
     crossings = result.nyquist.unstable
     for u in sorted(result.cea.unstable, key=lambda u: u.f_hz):
         near = min(crossings, key=lambda c: abs(c.f_hz - u.f_hz), default=None)
         match = near is not None and abs(near.f_hz / u.f_hz - 1) < 0.02
-        modes = ", ".join(f"{k.label} {100 * v:.0f}%" for k, v in list(u.wheel_participation.items())[:3])
-        table.add_row(f"{u.f_hz:.1f}", f"{u.growth_rate:.3g}", u.mechanism, modes,
-                      f"{near.f_hz:.1f}" if match else "-", f"{near.loop_gain:.2f}" if match else "-",
-                      ", ".join(m.label for m in near.responsible) if match else "-")
+        modes = ", ".join(
+            f"{k.label} {100 * v:.0f}%" for k, v in list(u.wheel_participation.items())[:3]
+        )
+        table.add_row(
+            f"{u.f_hz:.1f}",
+            f"{u.growth_rate:.3g}",
+            u.mechanism,
+            modes,
+            f"{near.f_hz:.1f}" if match else "-",
+            f"{near.loop_gain:.2f}" if match else "-",
+            ", ".join(m.label for m in near.responsible) if match else "-",
+        )
     return table
 
 
@@ -92,7 +139,10 @@ def run(args: argparse.Namespace) -> int:
     job, name = job_from_args(args, SquealScenario, load_squeal_job)
     basis_path = args.basis or job.wheel.basis
     if not basis_path and not job.wheel_modes:
-        raise InputError("[wheel] basis: give the path of a basis.h5 (femodal wheel writes one), --basis, or a mode table.")
+        raise InputError(
+            "[wheel] basis: give the path of a basis.h5 (femodal wheel writes one), --basis, or a "
+            "mode table."
+        )
     if basis_path and job.wheel_modes:
         raise InputError("--basis and a mode table ([[wheel.modes]] or modes_csv): give one wheel.")
     check_output(args.out)
@@ -101,40 +151,83 @@ def run(args: argparse.Namespace) -> int:
         labels = basis.label if basis is not None else tuple(m.label for m in job.wheel_modes)
         missing = [label for label in args.two_mode if label not in labels]
         if missing:
-            raise InputError(f"--two-mode {' '.join(args.two_mode)}: {missing} not in the wheel's modes; they are "
-                             f"{sorted(set(labels))}.")
+            raise InputError(
+                f"--two-mode {' '.join(args.two_mode)}: {missing} not in the wheel's modes; they "
+                f"are "
+                f"{sorted(set(labels))}."
+            )
     console = stderr_console()
-    extra, lines = ({"calibration": calibration}, [f"calibrated with {len(calibration)} measured modes: " + ", ".join(
-        f"{c['label']} (MAC {c['mac']:.2f}, {100 * c['df']:+.1f} %)" for c in calibration)]) if calibration else ({}, [])
+    extra, lines = (
+        (
+            {"calibration": calibration},
+            [
+                f"calibrated with {len(calibration)} measured modes: "
+                + ", ".join(
+                    f"{c['label']} (MAC {c['mac']:.2f}, {100 * c['df']:+.1f} %)"
+                    for c in calibration
+                )
+            ],
+        )
+        if calibration
+        else ({}, [])
+    )
     with staged_output(args.out) as tmp:
         with console.status(f"{name}: CEA and Nyquist"):
             result = job.run(basis)
         figures = Path("figures")
-        files = [figures / f for f in save_figure(nyquist_figure(result.nyquist), tmp / figures / "nyquist")]
+        files = [
+            figures / f
+            for f in save_figure(nyquist_figure(result.nyquist), tmp / figures / "nyquist")
+        ]
         if args.time_domain:
             with progress_bar(console) as progress:
-                bar = progress.add_task("time domain [ms simulated]", total=round(1e3 * args.time_domain))
-                history, cycle = job.time_domain(basis, args.time_domain,
-                                                 progress=lambda t: progress.update(bar, completed=round(1e3 * t)))
-            files += save_figure(time_history_figure(history, title="wheel contact velocity"), tmp / figures / "time_history")
+                bar = progress.add_task(
+                    "time domain [ms simulated]", total=round(1e3 * args.time_domain)
+                )
+                history, cycle = job.time_domain(
+                    basis,
+                    args.time_domain,
+                    progress=lambda t: progress.update(bar, completed=round(1e3 * t)),
+                )
+            files += save_figure(
+                time_history_figure(history, title="wheel contact velocity"),
+                tmp / figures / "time_history",
+            )
             extra["time_domain"] = {"t_end_s": args.time_domain, **asdict(cycle)}
-            lines.append(f"time domain: {cycle.f_hz:.1f} Hz, lateral {cycle.lateral_amplitude:.3g} m/s, normal "
-                         f"{cycle.normal_amplitude:.3g} m/s, phase {cycle.phase_deg:.0f} deg, growth x{cycle.growth_ratio:.3g}")
+            lines.append(
+                f"time domain: {cycle.f_hz:.1f} Hz, lateral {cycle.lateral_amplitude:.3g} m/s, "
+                f"normal "
+                f"{cycle.normal_amplitude:.3g} m/s, phase {cycle.phase_deg:.0f} deg, "
+                f"growth x{cycle.growth_ratio:.3g}"
+            )
         if args.two_mode:
             study = job.two_mode(basis, args.two_mode)
-            fig = stability_map_figure(study.mu, 1e3 * study.offset_m, study.unstable, "friction coefficient mu",
-                                       "lateral offset [mm]", title=f"two-mode model {' + '.join(args.two_mode)}")
+            fig = stability_map_figure(
+                study.mu,
+                1e3 * study.offset_m,
+                study.unstable,
+                "friction coefficient mu",
+                "lateral offset [mm]",
+                title=f"two-mode model {' + '.join(args.two_mode)}",
+            )
             files += save_figure(fig, tmp / figures / "two_mode_map")
             extra["two_mode"] = {"labels": list(study.labels), "critical": study.critical}
             for sign, crit in study.critical.items():
-                text = "stable up to |mu| = 1" if crit is None else f"unstable from |mu| = {crit['mu']:.3f} at {crit['f_hz']:.1f} Hz"
+                text = (
+                    "stable up to |mu| = 1"
+                    if crit is None
+                    else f"unstable from |mu| = {crit['mu']:.3f} at {crit['f_hz']:.1f} Hz"
+                )
                 lines.append(f"two-mode {' + '.join(args.two_mode)}, mu {sign}: {text}")
         write_squeal_result(result, tmp / "squeal.json", extra)
     if not args.quiet:
         if result.cea.unstable:
             Console().print(_table(result))
         else:
-            Console().print(f"{name}: stable (no unstable root between {job.wheel.f_min_hz} and {job.wheel.f_max_hz} Hz)")
+            Console().print(
+                f"{name}: stable (no unstable root between {job.wheel.f_min_hz} and "
+                f"{job.wheel.f_max_hz} Hz)"
+            )
     for line in lines:
         Console().print(line)
     written = [args.out / "squeal.json"] + [args.out / figures / Path(f).name for f in files]

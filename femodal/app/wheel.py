@@ -4,7 +4,8 @@ Meshes the section (gmsh, quadratic triangles), solves every harmonic n = 0..n_m
 modes below f_max_hz, classifies them ((n,m) axial, (n,r) radial, (n,c) circumferential) and
 writes DIR/basis.h5, DIR/modes.json, DIR/section.msh and DIR/outline.csv.
 
-Examples:
+Examples
+--------
   femodal wheel --example --out out/example
   femodal wheel my_wheel.toml --out out/my_wheel
 """
@@ -20,10 +21,18 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
-from ..basis import ModalBasis, save_basis, write_modes_json
+from ..basis import ModalBasis
+from ..basis_files import save_basis, write_modes_json
 from ..errors import InputError
-from .common import add_job_arguments, check_output, job_from_args, progress_bar, staged_output, stderr_console
 from ..wheel_job import WheelJob, example_job, plausibility
+from .common import (
+    add_job_arguments,
+    check_output,
+    job_from_args,
+    progress_bar,
+    staged_output,
+    stderr_console,
+)
 from .jobs.wheel import load_job
 
 __all__ = ["run_wheel", "mode_table", "low_confidence_note", "OUTPUT_FILES", "add_parser", "run"]
@@ -41,7 +50,9 @@ def _write_outline(job: WheelJob, path: Path) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
-def run_wheel(job: WheelJob, folder: str | Path, progress: Callable[[int], None] | None = None) -> ModalBasis:
+def run_wheel(
+    job: WheelJob, folder: str | Path, progress: Callable[[int], None] | None = None
+) -> ModalBasis:
     """Run ``job`` and write ``basis.h5``, ``modes.json``, ``section.msh`` and ``outline.csv``
     into ``folder`` (the command's staging folder)."""
     folder = Path(folder)
@@ -53,24 +64,53 @@ def run_wheel(job: WheelJob, folder: str | Path, progress: Callable[[int], None]
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("wheel", help="modal basis of a wheel cross-section", description=__doc__,
-                              formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_job_arguments(p, "run the built-in 920 mm S1002 example wheel", "out/wheel", "print no mode table")
-    p.add_argument("--view", action="store_true", help="also write DIR/wheel.rrd (every mode animated)")
+    p = subparsers.add_parser(
+        "wheel",
+        help="modal basis of a wheel cross-section",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_job_arguments(
+        p, "run the built-in 920 mm S1002 example wheel", "out/wheel", "print no mode table"
+    )
+    p.add_argument(
+        "--view", action="store_true", help="also write DIR/wheel.rrd (every mode animated)"
+    )
     p.add_argument("--spawn", action="store_true", help="with --view: open the rerun viewer")
 
 
 def mode_table(basis: ModalBasis, title: str) -> Table:
     """The mode table printed by ``femodal wheel``."""
     table = Table(title=title)
-    for col in ("label", "n", "m", "family", "f [Hz]", "mult.", "radial/circ./axial at contact", "confidence"):
+    for col in (
+        "label",
+        "n",
+        "m",
+        "family",
+        "f [Hz]",
+        "mult.",
+        "radial/circ./axial at contact",
+        "confidence",
+    ):
         table.add_column(col, justify="right" if col in ("n", "m", "f [Hz]", "mult.") else "left")
     for row in basis.mode_table():
         share = row["contact_share"]
-        confidence = "" if "confidence" not in row else f"{row['confidence']:.2f} {row['reason']}" + (" LOW" if row["low_confidence"] else "")
-        table.add_row(row["label"], str(row["n"]), "" if row["m"] < 0 else str(row["m"]), row["family"],
-                      f"{row['f_hz']:.1f}", str(row["multiplicity"]),
-                      f"{share['radial']:.2f} / {share['circumferential']:.2f} / {share['axial']:.2f}", confidence)
+        confidence = (
+            ""
+            if "confidence" not in row
+            else f"{row['confidence']:.2f} {row['reason']}"
+            + (" LOW" if row["low_confidence"] else "")
+        )
+        table.add_row(
+            row["label"],
+            str(row["n"]),
+            "" if row["m"] < 0 else str(row["m"]),
+            row["family"],
+            f"{row['f_hz']:.1f}",
+            str(row["multiplicity"]),
+            f"{share['radial']:.2f} / {share['circumferential']:.2f} / {share['axial']:.2f}",
+            confidence,
+        )
     return table
 
 
@@ -79,8 +119,10 @@ def low_confidence_note(basis: ModalBasis) -> str | None:
     low = [row["label"] for row in basis.mode_table() if row.get("low_confidence")]
     if not low:
         return None
-    return (f"{len(low)} label(s) are low-confidence (mixed modes, marked LOW in the table and "
-            f"low_confidence in modes.json): {', '.join(low)}")
+    return (
+        f"{len(low)} label(s) are low-confidence (mixed modes, marked LOW in the table and "
+        f"low_confidence in modes.json): {', '.join(low)}"
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -97,19 +139,21 @@ def run(args: argparse.Namespace) -> int:
             basis = run_wheel(job, tmp, progress=lambda n: progress.update(task, advance=1))
         files = [args.out / f for f in OUTPUT_FILES]
         if args.view:
-            from ..viz.views import view_wheel
+            from ..viz.views import view_wheel  # lazy: plotting loads only when a command draws
 
             with console.status("recording modes"):
                 view_wheel(basis, tmp)
             files.append(args.out / "wheel.rrd")
     if not args.quiet:
-        Console().print(mode_table(basis, f"{name}: {basis.n_modes} modes below {job.solve.f_max_hz:g} Hz"))
+        Console().print(
+            mode_table(basis, f"{name}: {basis.n_modes} modes below {job.solve.f_max_hz:g} Hz")
+        )
     note = low_confidence_note(basis)
     if note:
         log.warning(note)
     console.print(f"wrote {', '.join(str(f) for f in files)}")
     if args.spawn:
-        from ..viz.views import spawn_viewer
+        from ..viz.views import spawn_viewer  # lazy: plotting loads only when a command draws
 
         spawn_viewer(args.out / "wheel.rrd")
     return 0

@@ -33,6 +33,7 @@ class Branch:
 
     @property
     def decay_db_per_m(self) -> np.ndarray:
+        """Decay rate of the branch at each frequency, dB/m."""
         return decay_rate_db_per_m(self.kappa)
 
 
@@ -48,7 +49,8 @@ def track_branches(
     Waves whose decay is below ``max_decay_db_per_m`` are matched to the branches of the previous
     frequency by a linear assignment on 1 - MAC (so crossing branches keep their identity);
     an unmatched wave starts a branch, a branch without a match ends. ``labels_of(shapes)``
-    labels each branch from its section shape where it first propagates (|Im kappa| < |Re kappa| / 2:
+    labels each branch from its section shape where it first propagates (|Im kappa| < |Re kappa| /
+    2:
     just above its cut-on, not where it is still an evanescent near field, nor far above, where
     wave types mix), or where it decays least if it never does.
     """
@@ -60,7 +62,9 @@ def track_branches(
         shapes = ws.shapes[:, near]
         decay = decay_rate_db_per_m(ws.kappa[near])
         # a propagating wave outranks any evanescent one; among evanescent ones the least decaying
-        rank = np.where(np.abs(ws.kappa[near].imag) < 0.5 * np.abs(ws.kappa[near].real), -np.inf, decay)
+        rank = np.where(
+            np.abs(ws.kappa[near].imag) < 0.5 * np.abs(ws.kappa[near].real), -np.inf, decay
+        )
         matched = set()
         keep = []
         if open_branches and len(near):
@@ -78,10 +82,20 @@ def track_branches(
         open_branches = [open_branches[i] for i in sorted(keep)]
         for c in range(len(near)):
             if c not in matched:
-                open_branches.append({"f": [ws.f_hz], "k": [ws.kappa[near[c]]], "shape": shapes[:, c],
-                                      "rank": rank[c], "label_shape": shapes[:, c]})
+                open_branches.append(
+                    {
+                        "f": [ws.f_hz],
+                        "k": [ws.kappa[near[c]]],
+                        "shape": shapes[:, c],
+                        "rank": rank[c],
+                        "label_shape": shapes[:, c],
+                    }
+                )
     finished += open_branches
     finished = [b for b in finished if len(b["f"]) >= 2]
     finished.sort(key=lambda b: b["f"][0])
     labels = labels_of(np.column_stack([b["label_shape"] for b in finished])) if finished else []
-    return [Branch(label=l, f_hz=np.array(b["f"]), kappa=np.array(b["k"])) for b, l in zip(finished, labels)]
+    return [
+        Branch(label=l, f_hz=np.array(b["f"]), kappa=np.array(b["k"]))
+        for b, l in zip(finished, labels)
+    ]

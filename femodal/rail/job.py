@@ -58,5 +58,12 @@ def example_rail_job() -> RailJob:
     RailJob
         The job of ``femodal rail --example``.
     """
-    pad = PadSpec(stiffness_per_pad_n_per_m=100e6, spacing_m=0.6, thickness_m=0.01, loss_factor=0.25, nu=0.45, rho=0.0)
+    pad = PadSpec(
+        stiffness_per_pad_n_per_m=100e6,
+        spacing_m=0.6,
+        thickness_m=0.01,
+        loss_factor=0.25,
+        nu=0.45,
+        rho=0.0,
+    )
     return RailJob(spec=RailSpec(pad=pad), solve=RailSolve(contact_angle_deg=3.5))

@@ -15,7 +15,6 @@ Arnoldi iteration on A^-1 B (one sparse LU of A per frequency); every wave of a 
 model comes from one small dense eigen solution. The positive-going wave has Im kappa < 0.
 """
 
-
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -62,6 +61,7 @@ class WaveguideOperators:
 
     @property
     def n_dofs(self) -> int:
+        """Number of free degrees of freedom."""
         return len(self.free)
 
     @cached_property
@@ -134,10 +134,20 @@ def assemble_waveguide(
     if fixed_part is not None and fixed_part in section_mesh.boundaries:
         fixed = np.unique(full.get_dofs(section_mesh.boundaries[fixed_part]).flatten())
     elif fixed_part is not None and fixed_part != "pad_base":
-        raise InputError(f"fixed part '{fixed_part}' is not a boundary of the mesh ({sorted(section_mesh.boundaries)}).")
+        raise InputError(
+            f"fixed part '{fixed_part}' is not a boundary of the mesh "
+            f"({sorted(section_mesh.boundaries)})."
+        )
     else:
         fixed = np.array([], dtype=np.int64)
     free = np.setdiff1d(np.arange(N), fixed)
     sub = lambda A: A[free][:, free].tocsr()
-    return WaveguideOperators(basis=full, K0=sub(mats[0]), K1=sub(mats[1]), K2=sub(mats[2]), M=sub(M), free=free,
-                              component_dofs=tuple(np.asarray(d) for d in full.split_indices()))
+    return WaveguideOperators(
+        basis=full,
+        K0=sub(mats[0]),
+        K1=sub(mats[1]),
+        K2=sub(mats[2]),
+        M=sub(M),
+        free=free,
+        component_dofs=tuple(np.asarray(d) for d in full.split_indices()),
+    )

@@ -12,14 +12,21 @@ from functools import cached_property
 from typing import Sequence
 
 import numpy as np
+import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
 from .operators import WaveguideOperators
 from .waves import WaveSet, _least_decaying_first, free_waves, unit_loads, waves_from_pencil
 
-__all__ = ["ReducedWaveguide", "reduce_waveguide", "enrich_waveguide", "all_waves",
-           "NEAR_FIELD_KAPPAS", "POINT_FORCE_KAPPAS"]
+__all__ = [
+    "ReducedWaveguide",
+    "reduce_waveguide",
+    "enrich_waveguide",
+    "all_waves",
+    "NEAR_FIELD_KAPPAS",
+    "POINT_FORCE_KAPPAS",
+]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -55,9 +62,8 @@ class ReducedWaveguide:
 
     @cached_property
     def pencil_blocks(self) -> tuple[np.ndarray, np.ndarray]:
-        """G0 = B^-1 (K0 + K1_pa) and GM = B^-1 M: the eigenvalues of w^2 GM - G0 are lambda = kappa^2."""
-        import scipy.linalg as la
-
+        """G0 = B^-1 (K0 + K1_pa) and GM = B^-1 M: the eigenvalues of w^2 GM - G0 are lambda =
+        kappa^2."""
         a = self.axial_rows
         B = self.K2 + np.where(a[:, None] & ~a[None, :], self.K1, 0.0)
         lower = np.where(~a[:, None] & a[None, :], self.K1, 0.0)
@@ -101,28 +107,41 @@ def _extend(V: np.ndarray, Y: np.ndarray, rtol: float, rows: np.ndarray) -> np.n
     return np.hstack([V, np.linalg.qr(Q)[0]]) if Q.shape[1] else V
 
 
-def _split_basis(ops: WaveguideOperators, leading: np.ndarray, rest: np.ndarray, rtol: float,
-                 leading_rtol: float) -> tuple[np.ndarray, np.ndarray]:
+def _split_basis(
+    ops: WaveguideOperators, leading: np.ndarray, rest: np.ndarray, rtol: float, leading_rtol: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Axial and in-plane bases: ``leading`` columns compressed to ``leading_rtol``, then what
     ``rest`` adds to them, compressed to ``rtol``."""
     empty = np.zeros((ops.n_dofs, 0))
-    blocks = [_extend(_extend(empty, leading, leading_rtol, rows), rest, rtol, rows) for rows in (ops.axial_mask, ~ops.axial_mask)]
+    blocks = [
+        _extend(_extend(empty, leading, leading_rtol, rows), rest, rtol, rows)
+        for rows in (ops.axial_mask, ~ops.axial_mask)
+    ]
     return blocks[0], blocks[1]
 
 
 def _reduced(ops: WaveguideOperators, Va: np.ndarray, Vp: np.ndarray) -> ReducedWaveguide:
     V = np.hstack([Va, Vp])
     red = lambda A: V.T @ (A @ V)
-    return ReducedWaveguide(V=V, n_axial=Va.shape[1], K0=red(ops.K0), K1=red(ops.K1), K2=red(ops.K2), M=red(ops.M))
+    return ReducedWaveguide(
+        V=V, n_axial=Va.shape[1], K0=red(ops.K0), K1=red(ops.K1), K2=red(ops.K2), M=red(ops.M)
+    )
 
 
 def _wave_columns(waves: Sequence[WaveSet]) -> np.ndarray:
     return np.hstack([np.hstack([ws.shapes.real, ws.shapes.imag]) for ws in waves])
 
 
-def reduce_waveguide(ops: WaveguideOperators, loads, sample_hz: Sequence[float], n_waves: int = 16,
-                     n_modes: int = 10, kappas: Sequence[float] = NEAR_FIELD_KAPPAS, rtol: float = 1e-6,
-                     wave_rtol: float = 1e-4) -> ReducedWaveguide:
+def reduce_waveguide(
+    ops: WaveguideOperators,
+    loads,
+    sample_hz: Sequence[float],
+    n_waves: int = 16,
+    n_modes: int = 10,
+    kappas: Sequence[float] = NEAR_FIELD_KAPPAS,
+    rtol: float = 1e-6,
+    wave_rtol: float = 1e-4,
+) -> ReducedWaveguide:
     """Reduced model on the shapes (real and imaginary parts) of the ``n_waves`` full-model waves
     (:func:`free_waves`) at each of the frequencies ``sample_hz`` (Hz), ``n_modes`` section modes
     (kappa = 0) and the static responses to the loads ``loads`` (a load matrix (n_dofs, k) or
@@ -130,37 +149,52 @@ def reduce_waveguide(ops: WaveguideOperators, loads, sample_hz: Sequence[float],
 
     A sample every 1.5 kHz or so keeps the reduced dispersion within about 1e-6 of the full model's
     between them; the static responses carry the near field of the loads, so that the point
-    receptance from all reduced waves agrees with the full model (tests/test_rail.py states how well).
+    receptance from all reduced waves agrees with the full model (tests/test_rail.py states how
+    well).
     """
     waves = [free_waves(ops, f, n_waves) for f in sample_hz]
     K0r, K1r, K2r = ops.K0.real, ops.K1.real, ops.K2.real
     diag = ops.M.diagonal()
     M_reg = (ops.M + sp.diags(np.where(diag == 0, 1e-6 * diag.max(), 0.0))).tocsc()
-    _, modes = sla.eigsh(K0r.tocsc(), k=min(n_modes, ops.n_dofs - 2), M=M_reg, sigma=-1.0, which="LM")
+    _, modes = sla.eigsh(
+        K0r.tocsc(), k=min(n_modes, ops.n_dofs - 2), M=M_reg, sigma=-1.0, which="LM"
+    )
     E = np.asarray(loads, dtype=float)
     E = unit_loads(ops, E.astype(int)) if E.ndim == 1 else E
     shift = (2 * np.pi) ** 2 * M_reg  # keeps K(0) regular for free rails
-    statics = [sla.spsolve((K0r + k * K1r + k * k * K2r + shift).tocsc(), E).reshape(ops.n_dofs, -1) for k in kappas]
+    statics = [
+        sla.spsolve((K0r + k * K1r + k * k * K2r + shift).tocsc(), E).reshape(ops.n_dofs, -1)
+        for k in kappas
+    ]
     leading = _wave_columns(waves) if waves else np.zeros((ops.n_dofs, 0))
     Va, Vp = _split_basis(ops, leading, np.hstack([modes] + statics), rtol, wave_rtol)
     return _reduced(ops, Va, Vp)
 
 
-def enrich_waveguide(ops: WaveguideOperators, red: ReducedWaveguide, f_hz: float, n_waves: int = 16,
-                     rtol: float = 1e-6) -> ReducedWaveguide:
+def enrich_waveguide(
+    ops: WaveguideOperators,
+    red: ReducedWaveguide,
+    f_hz: float,
+    n_waves: int = 16,
+    rtol: float = 1e-6,
+) -> ReducedWaveguide:
     """``red`` with the shapes of the ``n_waves`` full-model waves at ``f_hz`` (Hz) added (what they
     add to its basis, to ``rtol``)."""
     a, shapes = red.n_axial, _wave_columns([free_waves(ops, f_hz, n_waves)])
-    return _reduced(ops, _extend(red.V[:, :a], shapes, rtol, ops.axial_mask), _extend(red.V[:, a:], shapes, rtol, ~ops.axial_mask))
+    return _reduced(
+        ops,
+        _extend(red.V[:, :a], shapes, rtol, ops.axial_mask),
+        _extend(red.V[:, a:], shapes, rtol, ~ops.axial_mask),
+    )
 
 
 def all_waves(red: ReducedWaveguide, f_hz: float, expand: bool = True) -> WaveSet:
     """Every positive-going wave of the reduced model at ``f_hz`` (Hz), shapes on the full free DOFs
     (``expand=False``: in the reduced coordinates, for loads projected with ``red.V.T``)."""
-    import scipy.linalg as la
-
     G0, GM = red.pencil_blocks
     lam, W = la.eig((2 * np.pi * f_hz) ** 2 * GM - G0, check_finite=False)
     kappa, U = waves_from_pencil(lam, W, red.axial_rows, red.K1, red.K2, red.M)
     order = _least_decaying_first(kappa)
-    return WaveSet(f_hz=float(f_hz), kappa=kappa[order], shapes=red.V @ U[:, order] if expand else U[:, order])
+    return WaveSet(
+        f_hz=float(f_hz), kappa=kappa[order], shapes=red.V @ U[:, order] if expand else U[:, order]
+    )

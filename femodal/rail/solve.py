@@ -20,12 +20,38 @@ from .branches import Branch, track_branches
 from .labels import label_shapes, nodal_shapes, physical_receptance
 from .operators import WaveguideOperators, assemble_waveguide
 from .reduction import all_waves, enrich_waveguide, reduce_waveguide
-from .section import (RailSpec, SectionProperties, build_rail_section, calibrate_pad, crown_points,
-                      patch_loads, section_properties)
-from .waves import WaveSet, axial_patterns, decay_rate_db_per_m, free_waves, nearest_waves, section_cut_ons, wave_residuals
+from .section import (
+    RailSpec,
+    SectionProperties,
+    build_rail_section,
+    calibrate_pad,
+    crown_points,
+    patch_loads,
+    section_properties,
+)
+from .waves import (
+    WaveSet,
+    axial_patterns,
+    decay_rate_db_per_m,
+    free_waves,
+    nearest_waves,
+    section_cut_ons,
+    wave_residuals,
+)
 
-__all__ = ["RailSolve", "RailModel", "RailResult", "RailWaves", "RAIL_MESH", "build_rail_model", "solve_rail",
-           "sample_frequencies", "propagating_waves", "WAVE_RESIDUAL_TOLERANCE", "check_rail_solve"]
+__all__ = [
+    "RailSolve",
+    "RailModel",
+    "RailResult",
+    "RailWaves",
+    "RAIL_MESH",
+    "build_rail_model",
+    "solve_rail",
+    "sample_frequencies",
+    "propagating_waves",
+    "WAVE_RESIDUAL_TOLERANCE",
+    "check_rail_solve",
+]
 
 RAIL_MESH = MeshSpec(size_m=0.02, tread_size_m=0.005, tread_band_m=0.02)
 """Default rail mesh: 20 mm elements, 5 mm on the crown."""
@@ -33,7 +59,8 @@ RAIL_MESH = MeshSpec(size_m=0.02, tread_size_m=0.005, tread_band_m=0.02)
 
 @dataclass(frozen=True, kw_only=True)
 class RailSolve:
-    """Frequency range (Hz), number of frequencies and waves, tracking threshold (dB/m), contact angle (deg)."""
+    """Frequency range (Hz), number of frequencies and waves, tracking threshold (dB/m), contact
+    angle (deg)."""
 
     f_min_hz: float = 10.0
     f_max_hz: float = 6000.0
@@ -75,8 +102,8 @@ class RailResult:
     points_m
         Response points (y, z), shape (n_points, 2), m.
     mobility
-        Point mobility in rail axes (x along the rail, y lateral, z up), shape (n_points, n_f, 3, 3),
-        m/(s N); cross terms included.
+        Point mobility in rail axes (x along the rail, y lateral, z up), shape (n_points, n_f, 3,
+        3), m/(s N); cross terms included.
     mobility_contact
         The same rotated by ``contact_angle_deg`` about x (passive rotation of the (y, z) block).
     basis_size
@@ -119,54 +146,78 @@ def build_rail_model(spec: RailSpec, mesh: MeshSpec = RAIL_MESH) -> RailModel:
         materials["pad"] = calibrate_pad(section_mesh, spec.pad, materials["pad"])
         losses["pad"] = spec.pad.loss_factor
         pad_modulus = materials["pad"].E
-    ops = assemble_waveguide(section_mesh, materials, losses, fixed_part="pad_base" if spec.pad else None)
+    ops = assemble_waveguide(
+        section_mesh, materials, losses, fixed_part="pad_base" if spec.pad else None
+    )
     outline = section.regions[0].outline
     points = crown_points(outline, spec.response_y_m)
     distance, nodes = cKDTree(section_mesh.nodes).query(points)
     if np.any(distance > 1e-9):
         raise InputError("response points are not mesh nodes; check rail.response_y_m.")
     elem_nodes = ops.basis.element_dofs[0::3][:, section_mesh.regions["rail"]] // 3
-    return RailModel(spec=spec, section_mesh=section_mesh, operators=ops,
-                     properties=section_properties(section_mesh, spec.material), pad_modulus_pa=pad_modulus,
-                     points_m=points, point_nodes=nodes, rail_nodes=np.unique(elem_nodes), outline=outline)
+    return RailModel(
+        spec=spec,
+        section_mesh=section_mesh,
+        operators=ops,
+        properties=section_properties(section_mesh, spec.material),
+        pad_modulus_pa=pad_modulus,
+        points_m=points,
+        point_nodes=nodes,
+        rail_nodes=np.unique(elem_nodes),
+        outline=outline,
+    )
 
 
 WAVE_RESIDUAL_TOLERANCE = 1e-2
-"""Largest backward error (:func:`~femodal.rail.waves.wave_residuals`) of a reduced-model wave in the
+"""Largest backward error (:func:`~femodal.rail.waves.wave_residuals`) of a reduced-model wave in
+the
 full model before the full model's waves at that frequency join the reduced basis. Eigenvalue
 errors are of its square (complex-symmetric Rayleigh quotient): 1e-2 keeps kappa to about 1e-4."""
 
 SAMPLE_SPACING_HZ = 1500.0
-"""At least one full-model wave sample per this much of the frequency range (four for 10 Hz-6 kHz)."""
+"""At least one full-model wave sample per this much of the frequency range (four for 10 Hz-6
+kHz)."""
 
 
 def check_rail_solve(s: RailSolve, where: str = "solve") -> RailSolve:
     """``s`` if valid, else an InputError naming ``[where] field`` and the fix."""
     if not (0 < s.f_min_hz < s.f_max_hz):
-        raise InputError(f"[{where}] need 0 < f_min_hz < f_max_hz, got {s.f_min_hz} and {s.f_max_hz} Hz.")
+        raise InputError(
+            f"[{where}] need 0 < f_min_hz < f_max_hz, got {s.f_min_hz} and {s.f_max_hz} Hz."
+        )
     if s.n_frequencies < 2:
         raise InputError(f"[{where}] n_frequencies = {s.n_frequencies} must be at least 2.")
     if s.n_waves < 1:
         raise InputError(f"[{where}] n_waves = {s.n_waves} must be at least 1.")
     if not s.max_decay_db_per_m > 0:
-        raise InputError(f"[{where}] max_decay_db_per_m = {s.max_decay_db_per_m!r} must be positive (dB/m).")
+        raise InputError(
+            f"[{where}] max_decay_db_per_m = {s.max_decay_db_per_m!r} must be positive (dB/m)."
+        )
     if not abs(s.contact_angle_deg) < 90:
-        raise InputError(f"[{where}] contact_angle_deg = {s.contact_angle_deg!r} must be within +-90 degrees.")
+        raise InputError(
+            f"[{where}] contact_angle_deg = {s.contact_angle_deg!r} must be within +-90 degrees."
+        )
     return s
 
 
 def sample_frequencies(solve: RailSolve) -> np.ndarray:
-    """Frequencies (Hz) whose full-model waves build the reduced basis: the centres of equal bands."""
+    """Frequencies (Hz) whose full-model waves build the reduced basis: the centres of equal
+    bands."""
     n = max(2, int(np.ceil((solve.f_max_hz - solve.f_min_hz) / SAMPLE_SPACING_HZ)))
     edges = np.linspace(solve.f_min_hz, solve.f_max_hz, n + 1)
     return 0.5 * (edges[:-1] + edges[1:])
 
 
-def solve_rail(spec: RailSpec, mesh: MeshSpec = RAIL_MESH, options: RailSolve = RailSolve(),
-               progress: Callable[[int], None] | None = None) -> RailResult:
+def solve_rail(
+    spec: RailSpec,
+    mesh: MeshSpec = RAIL_MESH,
+    options: RailSolve = RailSolve(),
+    progress: Callable[[int], None] | None = None,
+) -> RailResult:
     """Dispersion over the frequency range, tracked branches, cut-ons and point mobilities.
 
-    Every frequency is solved on one reduced model (:func:`~femodal.rail.reduction.reduce_waveguide`):
+    Every frequency is solved on one reduced model
+    (:func:`~femodal.rail.reduction.reduce_waveguide`):
     its waves give the dispersion and, all of them with their near field, the point mobilities.
     The full model's waves at :func:`sample_frequencies` span the basis; each frequency's tracked
     waves are checked against the full model (:data:`WAVE_RESIDUAL_TOLERANCE`), and where a check
@@ -180,7 +231,9 @@ def solve_rail(spec: RailSpec, mesh: MeshSpec = RAIL_MESH, options: RailSolve = 
     kappa = np.full((len(f), s.n_waves), np.nan + 0j)
     n_points = len(model.point_nodes)
     transfer = np.zeros((len(f), 3 * n_points, 3 * n_points), dtype=complex)
-    patches = [patch_loads(ops, model.section_mesh, y, spec.load_half_width_m) for y, _ in model.points_m]
+    patches = [
+        patch_loads(ops, model.section_mesh, y, spec.load_half_width_m) for y, _ in model.points_m
+    ]
     axial = [axial_patterns(ops, L) for L in patches]
     reduced = reduce_waveguide(ops, np.hstack(patches), sample_frequencies(s), s.n_waves + 4)
     axial_all = np.concatenate(axial)
@@ -206,22 +259,39 @@ def solve_rail(spec: RailSpec, mesh: MeshSpec = RAIL_MESH, options: RailSolve = 
             max_residual = max(max_residual, worst)
             wavesets.append(near)
             kappa[i, : len(near.kappa)] = near.kappa
-            # every point's loads at once, in the reduced coordinates (no shape expansion): the point
+            # every point's loads at once, in the reduced coordinates (no shape expansion): the
+            # point
             # mobilities and the transfer mobilities between the points
-            transfer[i] = 2j * np.pi * fr * physical_receptance(ops, everything, projected, axial=axial_all)
+            transfer[i] = (
+                2j * np.pi * fr * physical_receptance(ops, everything, projected, axial=axial_all)
+            )
             if progress is not None:
                 progress(i)
     labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)
     branches = track_branches(ops, wavesets, labels_of, s.max_decay_db_per_m)
     cut_on, shapes = section_cut_ons(ops, s.f_max_hz)
     cut_labels = labels_of(shapes.astype(complex))
-    mobility = np.stack([transfer[:, 3 * p:3 * p + 3, 3 * p:3 * p + 3] for p in range(n_points)])
+    mobility = np.stack(
+        [transfer[:, 3 * p : 3 * p + 3, 3 * p : 3 * p + 3] for p in range(n_points)]
+    )
     R = axial_rotation(s.contact_angle_deg)
     rotated = np.einsum("ij,pfjk,lk->pfil", R, mobility, R)
-    return RailResult(f_hz=f, kappa=kappa, branches=branches, cut_on_hz=cut_on, cut_on_labels=cut_labels,
-                      points_m=model.points_m, mobility=mobility, mobility_contact=rotated, model=model,
-                      basis_size=reduced.V.shape[1], enriched_hz=tuple(enriched), max_wave_residual=max_residual,
-                      contact_angle_deg=s.contact_angle_deg, transfer=transfer)
+    return RailResult(
+        f_hz=f,
+        kappa=kappa,
+        branches=branches,
+        cut_on_hz=cut_on,
+        cut_on_labels=cut_labels,
+        points_m=model.points_m,
+        mobility=mobility,
+        mobility_contact=rotated,
+        model=model,
+        basis_size=reduced.V.shape[1],
+        enriched_hz=tuple(enriched),
+        max_wave_residual=max_residual,
+        contact_angle_deg=s.contact_angle_deg,
+        transfer=transfer,
+    )
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -257,10 +327,17 @@ def propagating_waves(model: RailModel, f_hz: float, n_waves: int = 8) -> RailWa
     waves = free_waves(ops, f_hz, n_waves=n_waves)
     keep = np.abs(waves.kappa.imag) < 0.1 * np.abs(waves.kappa.real)
     if not np.any(keep):
-        raise InputError(f"no propagating rail wave at {f_hz} Hz; pick a frequency above the first cut-on.")
+        raise InputError(
+            f"no propagating rail wave at {f_hz} Hz; pick a frequency above the first cut-on."
+        )
     kappa, shapes = waves.kappa[keep], waves.shapes[:, keep]
     labels = label_shapes(ops, shapes, model.rail_nodes, model.outline)
     yz = ops.basis.mesh.doflocs.T
     ring = np.array([int(np.argmin(np.hypot(*(yz - p).T))) for p in model.outline])
-    return RailWaves(f_hz=float(f_hz), kappa=kappa, labels=tuple(labels), outline_yz=yz[ring],
-                     shapes=nodal_shapes(ops, shapes)[ring])
+    return RailWaves(
+        f_hz=float(f_hz),
+        kappa=kappa,
+        labels=tuple(labels),
+        outline_yz=yz[ring],
+        shapes=nodal_shapes(ops, shapes)[ring],
+    )

@@ -10,7 +10,8 @@ rail.h5 (attributes ``kind = "femodal rail"``, ``schema_version``; arrays in SI 
     mobility_m_per_s_n (n_points, n_f, 3, 3)          rail axes x, y, z
     mobility_contact_m_per_s_n (n_points, n_f, 3, 3)  rotated by contact_angle_deg about x
     transfer_m_per_s_n (n_f, 3 n_points, 3 n_points)  mobility matrix between all points in one
-                                       cross-section, point-major (x, y, z of point 0, ...); optional
+                                       cross-section, point-major (x, y, z of point 0, ...);
+                                       optional
                                        (files written before it have none; [rail] model = "safe"
                                        needs it)
     branches/NNN  label; f_hz, kappa_rad_per_m        tracked dispersion branches
@@ -38,7 +39,14 @@ __all__ = ["RailData", "save_rail_result", "load_rail_result", "RAIL_SCHEMA_VERS
 RAIL_SCHEMA_VERSION = 2
 RAIL_KIND = "femodal rail"
 RAIL_FILES = ("rail.h5", "dispersion.csv", "cut_ons.csv", "mobility.csv")
-_ARRAYS = ("f_hz", "kappa_rad_per_m", "cut_on_hz", "points_m", "mobility_m_per_s_n", "mobility_contact_m_per_s_n")
+_ARRAYS = (
+    "f_hz",
+    "kappa_rad_per_m",
+    "cut_on_hz",
+    "points_m",
+    "mobility_m_per_s_n",
+    "mobility_contact_m_per_s_n",
+)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -65,18 +73,24 @@ def _csv(path: Path, rows: list[str]) -> None:
 def save_rail_result(result: RailResult, out_dir: str | Path) -> tuple[Path, ...]:
     """Write ``rail.h5``, ``dispersion.csv``, ``cut_ons.csv`` and ``mobility.csv`` into ``out_dir``
     (each atomically); returns their paths."""
-    import h5py
+    import h5py  # lazy: h5py loads only when this runs (start-up time)
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
 
     def h5(tmp):
         with h5py.File(tmp, "w") as h:
-            h.attrs.update({"kind": RAIL_KIND, "schema_version": RAIL_SCHEMA_VERSION,
-                            "axes": "x along the rail, y lateral, z up; waves exp(i(w t - kappa x))",
-                            "contact_angle_deg": result.contact_angle_deg,
-                            "reduced_basis_size": result.basis_size, "max_wave_residual": result.max_wave_residual,
-                            "enriched_hz": np.asarray(result.enriched_hz, dtype=float)})
+            h.attrs.update(
+                {
+                    "kind": RAIL_KIND,
+                    "schema_version": RAIL_SCHEMA_VERSION,
+                    "axes": "x along the rail, y lateral, z up; waves exp(i(w t - kappa x))",
+                    "contact_angle_deg": result.contact_angle_deg,
+                    "reduced_basis_size": result.basis_size,
+                    "max_wave_residual": result.max_wave_residual,
+                    "enriched_hz": np.asarray(result.enriched_hz, dtype=float),
+                }
+            )
             h["f_hz"] = result.f_hz
             h["kappa_rad_per_m"] = result.kappa
             h["decay_db_per_m"] = decay_rate_db_per_m(result.kappa)
@@ -101,20 +115,34 @@ def save_rail_result(result: RailResult, out_dir: str | Path) -> tuple[Path, ...
     def dispersion(tmp):
         rows = ["branch,label,f_hz,kappa_re_rad_per_m,kappa_im_rad_per_m,decay_db_per_m"]
         for i, b in enumerate(result.branches):
-            rows += [f"{i},{b.label},{fr:.6g},{k.real:.6g},{k.imag:.6g},{d:.6g}" for fr, k, d in zip(b.f_hz, b.kappa, b.decay_db_per_m)]
+            rows += [
+                f"{i},{b.label},{fr:.6g},{k.real:.6g},{k.imag:.6g},{d:.6g}"
+                for fr, k, d in zip(b.f_hz, b.kappa, b.decay_db_per_m)
+            ]
         _csv(Path(tmp), rows)
 
     def cut_ons(tmp):
-        _csv(Path(tmp), ["f_hz,label"] + [f"{f:.6g},{l}" for f, l in zip(result.cut_on_hz, result.cut_on_labels)])
+        _csv(
+            Path(tmp),
+            ["f_hz,label"]
+            + [f"{f:.6g},{l}" for f, l in zip(result.cut_on_hz, result.cut_on_labels)],
+        )
 
     def mobility(tmp):
         names = ["x", "y", "z"]
-        header = ["point", "y_m", "z_m", "f_hz"] + [f"Y_{a}{b}_{part}" for a in names for b in names for part in ("re", "im")]
+        header = ["point", "y_m", "z_m", "f_hz"] + [
+            f"Y_{a}{b}_{part}" for a in names for b in names for part in ("re", "im")
+        ]
         rows = [",".join(header)]
         for p, (y, z) in enumerate(result.points_m):
             for i, fr in enumerate(result.f_hz):
                 Y = result.mobility[p, i]
-                rows.append(",".join([str(p), f"{y:.6g}", f"{z:.6g}", f"{fr:.6g}"] + [f"{v:.6e}" for c in Y.ravel() for v in (c.real, c.imag)]))
+                rows.append(
+                    ",".join(
+                        [str(p), f"{y:.6g}", f"{z:.6g}", f"{fr:.6g}"]
+                        + [f"{v:.6e}" for c in Y.ravel() for v in (c.real, c.imag)]
+                    )
+                )
         _csv(Path(tmp), rows)
 
     writers = dict(zip(RAIL_FILES, (h5, dispersion, cut_ons, mobility)))
@@ -126,23 +154,34 @@ def save_rail_result(result: RailResult, out_dir: str | Path) -> tuple[Path, ...
 def load_rail_result(path: str | Path) -> RailData:
     """Read a rail.h5 written by :func:`save_rail_result`; a file of another kind or version is a
     :class:`~femodal.errors.FileFormatError` naming what it is."""
-
     with open_hdf5(path, "rail file") as h:
         kind = h.attrs.get("kind", RAIL_KIND if "mobility_m_per_s_n" in h else "")
         kind = kind.decode() if isinstance(kind, bytes) else str(kind)
         if kind != RAIL_KIND:
             what = "a wheel basis (basis.h5)" if "modes" in h else "not a femodal rail file"
-            raise FileFormatError(f"rail file '{path}': {what}; give the rail.h5 written by femodal rail.")
+            raise FileFormatError(
+                f"rail file '{path}': {what}; give the rail.h5 written by femodal rail."
+            )
         version = schema_version(h, path, "rail file", RAIL_SCHEMA_VERSION, "femodal rail")
         missing = [k for k in _ARRAYS if k not in h]
         if missing:
-            raise FileFormatError(f"rail file '{path}': missing {missing}; write it again with femodal rail.")
-        branches = tuple(Branch(label=str(g.attrs["label"]), f_hz=g["f_hz"][()], kappa=g["kappa_rad_per_m"][()])
-                         for _, g in sorted(h.get("branches", {}).items()))
-        return RailData(f_hz=h["f_hz"][()], kappa=h["kappa_rad_per_m"][()], cut_on_hz=h["cut_on_hz"][()],
-                        cut_on_labels=hdf5_strings(h["cut_on_labels"][()]),
-                        points_m=h["points_m"][()], mobility=h["mobility_m_per_s_n"][()],
-                        mobility_contact=h["mobility_contact_m_per_s_n"][()],
-                        contact_angle_deg=float(h.attrs.get("contact_angle_deg", np.nan)), branches=branches,
-                        schema_version=version,
-                        transfer=h["transfer_m_per_s_n"][()] if "transfer_m_per_s_n" in h else None)
+            raise FileFormatError(
+                f"rail file '{path}': missing {missing}; write it again with femodal rail."
+            )
+        branches = tuple(
+            Branch(label=str(g.attrs["label"]), f_hz=g["f_hz"][()], kappa=g["kappa_rad_per_m"][()])
+            for _, g in sorted(h.get("branches", {}).items())
+        )
+        return RailData(
+            f_hz=h["f_hz"][()],
+            kappa=h["kappa_rad_per_m"][()],
+            cut_on_hz=h["cut_on_hz"][()],
+            cut_on_labels=hdf5_strings(h["cut_on_labels"][()]),
+            points_m=h["points_m"][()],
+            mobility=h["mobility_m_per_s_n"][()],
+            mobility_contact=h["mobility_contact_m_per_s_n"][()],
+            contact_angle_deg=float(h.attrs.get("contact_angle_deg", np.nan)),
+            branches=branches,
+            schema_version=version,
+            transfer=h["transfer_m_per_s_n"][()] if "transfer_m_per_s_n" in h else None,
+        )

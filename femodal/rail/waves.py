@@ -17,8 +17,18 @@ import scipy.sparse.linalg as sla
 from ..errors import ConvergenceError
 from .operators import WaveguideOperators
 
-__all__ = ["WaveSet", "waves_from_pencil", "nearest_waves", "free_waves", "wave_residuals", "decay_rate_db_per_m",
-           "unit_loads", "axial_patterns", "point_receptance", "section_cut_ons"]
+__all__ = [
+    "WaveSet",
+    "waves_from_pencil",
+    "nearest_waves",
+    "free_waves",
+    "wave_residuals",
+    "decay_rate_db_per_m",
+    "unit_loads",
+    "axial_patterns",
+    "point_receptance",
+    "section_cut_ons",
+]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -41,12 +51,17 @@ class WaveSet:
     shapes: np.ndarray
 
 
-def waves_from_pencil(lam: np.ndarray, W: np.ndarray, axial: np.ndarray, K1, K2, M) -> tuple[np.ndarray, np.ndarray]:
+def waves_from_pencil(
+    lam: np.ndarray, W: np.ndarray, axial: np.ndarray, K1, K2, M
+) -> tuple[np.ndarray, np.ndarray]:
     """Positive-going waves from eigenpairs (lambda, w) of the lambda = kappa^2 problem.
 
     kappa = +-sqrt(lambda) with Im kappa < 0; for an undamped propagating wave (real kappa) the sign
-    that gives a positive group velocity U^T (2 kappa K2 + K1) U / (2 w U^T M U) (docs/theory/rail-waveguide.md#formulation). U~_a = w_a / kappa, U_p = w_p; shapes scaled so that U^T (K1 + 2 kappa K2) U = 1 (the residue
-    normalisation). ``axial`` marks the rows of ``W`` that are axial. Returns kappa (k,) and shapes (n, k).
+    that gives a positive group velocity U^T (2 kappa K2 + K1) U / (2 w U^T M U)
+    (docs/theory/rail-waveguide.md#formulation). U~_a = w_a / kappa, U_p = w_p; shapes scaled so
+    that U^T (K1 + 2 kappa K2) U = 1 (the residue
+    normalisation). ``axial`` marks the rows of ``W`` that are axial. Returns kappa (k,) and shapes
+    (n, k).
     """
     kappa = np.sqrt(lam.astype(complex))
     kappa = np.where(kappa.imag > 0, -kappa, kappa)
@@ -74,22 +89,28 @@ def nearest_waves(waves: "WaveSet", n_waves: int) -> "WaveSet":
 
 
 def free_waves(ops: WaveguideOperators, f_hz: float, n_waves: int = 24) -> WaveSet:
-    """The ``n_waves`` least-decaying of the ``n_waves + 4`` positive-going waves of smallest |kappa|
+    """The ``n_waves`` least-decaying of the ``n_waves + 4`` positive-going waves of smallest
+    |kappa|
     at ``f_hz`` (Hz), from the full model."""
     A, B = ops.pencil(2 * np.pi * f_hz)
     lu = sla.splu(A)
     n = ops.n_dofs
     op = sla.LinearOperator((n, n), matvec=lambda v: lu.solve(B @ v), dtype=complex)
     try:  # eigenvalues of A^-1 B are -1 / lambda
-        nu, W = sla.eigs(op, k=min(n_waves + 4, n - 2), which="LM", v0=np.ones(n, dtype=complex), tol=1e-10)
+        nu, W = sla.eigs(
+            op, k=min(n_waves + 4, n - 2), which="LM", v0=np.ones(n, dtype=complex), tol=1e-10
+        )
     except sla.ArpackNoConvergence as exc:
-        raise ConvergenceError(f"free waves at {f_hz} Hz did not converge; try fewer waves.") from exc
+        raise ConvergenceError(
+            f"free waves at {f_hz} Hz did not converge; try fewer waves."
+        ) from exc
     kappa, shapes = waves_from_pencil(-1.0 / nu, W, ops.axial_mask, ops.K1, ops.K2, ops.M)
     return nearest_waves(WaveSet(f_hz=float(f_hz), kappa=kappa, shapes=shapes), n_waves)
 
 
 def wave_residuals(ops: WaveguideOperators, waves: "WaveSet") -> np.ndarray:
-    """Backward error of each wave in the full model, |K(kappa) U| / (|A0 U| + |kappa K1 U| + |kappa^2 K2 U|)
+    """Backward error of each wave in the full model, |K(kappa) U| / (|A0 U| + |kappa K1 U| +
+    |kappa^2 K2 U|)
     with A0 = K0 - w^2 M (2-norms), shape (n_waves,). Shapes on the free DOFs."""
     U, k = waves.shapes, waves.kappa
     A0U = ops.K0 @ U - (2 * np.pi * waves.f_hz) ** 2 * (ops.M @ U)
@@ -115,14 +136,19 @@ def axial_patterns(ops: WaveguideOperators, loads: np.ndarray) -> np.ndarray:
     return np.array([np.all(ops.axial_mask[np.nonzero(col)[0]]) for col in np.asarray(loads).T])
 
 
-def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float = 0.0, axial=None) -> np.ndarray:
+def point_receptance(
+    ops: WaveguideOperators, waves: WaveSet, loads, x_m: float = 0.0, axial=None
+) -> np.ndarray:
     """Receptance matrix between load patterns by wave superposition, m/N.
 
     ``loads`` is a load matrix (n_dofs, k) (columns: unit load patterns, e.g. a traction over a
     contact patch; the response is the same pattern's weighted displacement, so reciprocity holds)
-    or a sequence of free-DOF indices (unit nodal forces). alpha = -i (L^T U) diag(exp(-i kappa |x|))
-    (U^T L) for x > 0 (shapes residue-normalised, docs/theory/rail-waveguide.md#formulation). The negative-going waves are
-    mirror images (kappa -> -kappa, U~_x -> -U~_x), so alpha(-x) = P alpha(x) P with P flipping axial
+    or a sequence of free-DOF indices (unit nodal forces). alpha = -i (L^T U) diag(exp(-i kappa
+    |x|))
+    (U^T L) for x > 0 (shapes residue-normalised, docs/theory/rail-waveguide.md#formulation). The
+    negative-going waves are
+    mirror images (kappa -> -kappa, U~_x -> -U~_x), so alpha(-x) = P alpha(x) P with P flipping
+    axial
     patterns; at x = 0 the mean of both sides is returned (axial-transverse cross terms jump there).
     ``axial`` (one bool per load column) says which patterns are axial; it is found from the loads'
     DOFs when not given (give it for loads projected on a reduced basis with reduced wave shapes).
@@ -145,7 +171,8 @@ def point_receptance(ops: WaveguideOperators, waves: WaveSet, loads, x_m: float 
 
 
 def section_cut_ons(ops: WaveguideOperators, f_max_hz: float) -> tuple[np.ndarray, np.ndarray]:
-    """Cut-on frequencies (Hz) of the waves, the roots of det(K0 - w^2 M) = 0 (kappa = 0), below f_max_hz.
+    """Cut-on frequencies (Hz) of the waves, the roots of det(K0 - w^2 M) = 0 (kappa = 0), below
+    f_max_hz.
 
     Losses are left out (real part of K0). Returns frequencies (n,) and section shapes (n_dofs, n).
     """

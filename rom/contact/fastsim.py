@@ -9,7 +9,7 @@ Forces are those on the rail (opposite in sign to the creepages); mu = F / N.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -39,8 +39,27 @@ def _flexibility(g1, g2, g6, c: CreepContact, C11: float, C22: float, C23: float
     return (L1 * abs(g1) + L2 * abs(g2) + L3 * np.sqrt(a * b) * abs(g6)) / den
 
 
-def fastsim(gamma1: float, gamma2: float, gamma6: float, contact: CreepContact, nx: int = 30, ny: int = 20) -> FastsimForces:
-    """FASTSIM forces for creepages gamma1, gamma2 (dimensionless) and spin gamma6 (1/m)."""
+def fastsim(
+    gamma1: float, gamma2: float, gamma6: float, contact: CreepContact, nx: int = 30, ny: int = 20
+) -> FastsimForces:
+    """FASTSIM forces of a patch (Kalker's simplified theory).
+
+    Parameters
+    ----------
+    gamma1, gamma2 : float
+        Longitudinal and lateral creepage (dimensionless).
+    gamma6 : float
+        Spin creepage, 1/m.
+    contact : CreepContact
+        The patch (m, Pa, N).
+    nx, ny : int
+        Strips and elements per strip of the patch grid.
+
+    Returns
+    -------
+    FastsimForces
+        Forces F1, F2 (N) and the spin moment M6 (N m).
+    """
     c = contact
     if nx < 2 or ny < 1:
         raise InputError("FASTSIM needs nx >= 2 elements per strip and ny >= 1 strips.")
@@ -69,12 +88,30 @@ def fastsim(gamma1: float, gamma2: float, gamma6: float, contact: CreepContact, 
     return FastsimForces(F1=F1, F2=F2, M6=M6)
 
 
-def fastsim_law(contact: CreepContact, nx: int = 30, ny: int = 20, lambda_f: float = 0.0, kappa: float = 0.005):
-    """A creep law ``law(gamma (3,), N) -> mu (mu1, mu2, mu6)`` from FASTSIM, with the patch scaled
-    by Hertz (a, b ~ N^(1/3)) for loads other than ``contact.normal_load_n``; mu6 = M6 / N (m).
-    With ``lambda_f`` > 0 the creep curve is multiplied by Huang's falling factor of the total
-    creepage (docs/theory/contact.md#creep)."""
-    from dataclasses import replace
+def fastsim_law(
+    contact: CreepContact, nx: int = 30, ny: int = 20, lambda_f: float = 0.0, kappa: float = 0.005
+):
+    """A creep law ``law(gamma (3,), N) -> mu (mu1, mu2, mu6)`` from FASTSIM.
+
+    The patch is scaled by Hertz (a, b ~ N^(1/3)) for loads other than ``contact.normal_load_n``;
+    mu6 = M6 / N (m). With ``lambda_f`` > 0 the creep curve is multiplied by Huang's falling factor
+    of the total creepage (docs/theory/contact.md#creep).
+
+    Parameters
+    ----------
+    contact : CreepContact
+        The patch at its reference load (m, Pa, N).
+    nx, ny : int
+        The FASTSIM grid.
+    lambda_f, kappa : float
+        Huang's parameters (dimensionless).
+
+    Returns
+    -------
+    callable
+        ``law(gamma, N)``: creepages (dimensionless, spin in 1/m) and load in N to
+        (mu1, mu2, mu6 in m).
+    """
 
     def law(gamma, normal_load_n):
         s = (normal_load_n / contact.normal_load_n) ** (1.0 / 3.0)

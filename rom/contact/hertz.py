@@ -1,4 +1,5 @@
-"""Hertz normal contact with coefficients from complete elliptic integrals (docs/theory/contact.md#hertz).
+"""Hertz normal contact with coefficients from complete elliptic integrals
+(docs/theory/contact.md#hertz).
 
 SI units: radii in metres (convex positive, concave negative, ``math.inf`` for flat), load in N,
 moduli in Pa. Identical elastic materials for wheel and rail.
@@ -26,7 +27,8 @@ class HertzContact:
     a_m, b_m
         Semi-axes along the rolling (longitudinal) and lateral directions, m.
     sigma1, sigma2, xi
-        Dimensionless Hertz coefficients (a = sigma1 s_H, b = sigma2 s_H, approach = xi s_H^2 / (2 R0)).
+        Dimensionless Hertz coefficients (a = sigma1 s_H, b = sigma2 s_H, approach = xi s_H^2 / (2
+        R0)).
     approach_m
         Normal approach u0, m.
     normal_stiffness_n_per_m
@@ -54,13 +56,26 @@ def _curvature(radius: float) -> float:
 
 
 def ellipse_coefficients(A: float, B: float) -> tuple[float, float, float, float]:
-    """(sigma_along_A, sigma_along_B, xi, g) for curvature coefficients A (rolling) and B (lateral), 1/m.
+    """Hertz's ellipse coefficients for curvature coefficients A (rolling) and B (lateral).
 
     Solves max(A, B) / min(A, B) = (E(m) / (1 - m) - K(m)) / (K(m) - E(m)) for the parameter
     m = e^2 (scipy's convention); the major axis lies along the smaller curvature coefficient.
+
+    Parameters
+    ----------
+    A, B : float
+        Curvature coefficients, 1/m.
+
+    Returns
+    -------
+    tuple of 4 float
+        (sigma_along_A, sigma_along_B, xi, g): the dimensionless semi-axis factors, the
+        approach factor and the axis ratio.
     """
     if not (A > 0 and B > 0):
-        raise InputError(f"curvature coefficients A = {A}, B = {B} must be positive (a convex contact).")
+        raise InputError(
+            f"curvature coefficients A = {A}, B = {B} must be positive (a convex contact)."
+        )
     ratio = max(A, B) / min(A, B)
     if ratio - 1.0 < 1e-12:
         m = 0.0
@@ -76,7 +91,22 @@ def ellipse_coefficients(A: float, B: float) -> tuple[float, float, float, float
 
 
 def tangential_stiffness_factor(nu: float, g_t: float) -> float:
-    """chi = 1 + nu / (1 - nu) (1/4 + atan(g_t) / pi); equals Mindlin's 1 + nu / (2 (1 - nu)) for a circle."""
+    """Chi = 1 + nu / (1 - nu) (1/4 + atan(g_t) / pi) of the tangential contact stiffness.
+
+    Equals Mindlin's 1 + nu / (2 (1 - nu)) for a circle.
+
+    Parameters
+    ----------
+    nu : float
+        Poisson's ratio (dimensionless).
+    g_t : float
+        Axis ratio of the contact ellipse (dimensionless).
+
+    Returns
+    -------
+    float
+        The factor (dimensionless).
+    """
     return 1.0 + nu / (1.0 - nu) * (0.25 + math.atan(g_t) / math.pi)
 
 
@@ -89,10 +119,34 @@ def hertz_contact(
     E: float = 2.1e11,
     nu: float = 0.3,
 ) -> HertzContact:
-    """Hertz contact of wheel and rail (docs/theory/contact.md#hertz)."""
+    """Hertz contact of wheel and rail (docs/theory/contact.md#hertz).
+
+    Parameters
+    ----------
+    normal_load_n : float
+        Normal load N, N.
+    wheel_rolling_radius_m, rail_transverse_radius_m : float
+        Principal radii of curvature, m.
+    wheel_transverse_radius_m, rail_longitudinal_radius_m : float
+        The other principal radii, m (inf: flat; negative: concave).
+    E : float
+        Young's modulus of both bodies, Pa.
+    nu : float
+        Poisson's ratio (dimensionless).
+
+    Returns
+    -------
+    HertzContact
+        Semi-axes a, b (m), approach (m), peak pressure (Pa) and the normal stiffness (N/m).
+    """
     if not normal_load_n > 0:
-        raise InputError(f"normal_load_n = {normal_load_n!r} must be a positive compressive load in N.")
-    for name, r in (("wheel_rolling_radius_m", wheel_rolling_radius_m), ("rail_transverse_radius_m", rail_transverse_radius_m)):
+        raise InputError(
+            f"normal_load_n = {normal_load_n!r} must be a positive compressive load in N."
+        )
+    for name, r in (
+        ("wheel_rolling_radius_m", wheel_rolling_radius_m),
+        ("rail_transverse_radius_m", rail_transverse_radius_m),
+    ):
         if not math.isinf(r) and abs(r) > 50:
             raise InputError(f"{name} = {r} looks like millimetres; give radii in metres.")
     A = 0.5 * (_curvature(wheel_rolling_radius_m) + _curvature(rail_longitudinal_radius_m))
@@ -105,7 +159,13 @@ def hertz_contact(
     u0 = xi / (2 * R0) * s_H**2
     k_H = 1.5 * normal_load_n / u0
     return HertzContact(
-        a_m=a, b_m=b, sigma1=sigma1, sigma2=sigma2, xi=xi, approach_m=u0, normal_stiffness_n_per_m=k_H,
+        a_m=a,
+        b_m=b,
+        sigma1=sigma1,
+        sigma2=sigma2,
+        xi=xi,
+        approach_m=u0,
+        normal_stiffness_n_per_m=k_H,
         longitudinal_stiffness_n_per_m=k_H / tangential_stiffness_factor(nu, a / b),
         lateral_stiffness_n_per_m=k_H / tangential_stiffness_factor(nu, b / a),
         peak_pressure_pa=3 * normal_load_n / (2 * math.pi * a * b),

@@ -2,7 +2,8 @@
 point's geometry, load, Hertz stiffness and steady creepage (SI units), with their checks and
 the linearisation of the chosen creep law into a :class:`~femodal.rom.contact.point.ContactPoint`.
 
-The defaults are Ding's (2018) reference input set (docs/theory/squeal.md#frequency-domain): 62 kN, a = 6.1 mm,
+The defaults are Ding's (2018) reference input set (docs/theory/squeal.md#frequency-domain): 62 kN,
+a = 6.1 mm,
 b = 4.1 mm, k_H = 1.12e9 N/m, contact angle -1.5 degrees, lateral creepage -0.025, mu0 = 0.3,
 Huang lambda_f = 0.1, kappa = 0.005.
 """
@@ -17,13 +18,20 @@ import numpy as np
 from femodal.errors import InputError
 
 from ..wheelrail.setup import WHEEL_LOAD_N
-
-from .point import ContactPoint, linearise_law
 from .creep import CreepContact, kalker_coefficients, polach_law, sliding_law, vj_huang_law
 from .fastsim import fastsim_law
+from .point import ContactPoint, linearise_law
 
-__all__ = ["LAWS", "FrictionInput", "ContactInput", "check_friction", "check_contact", "creep_law", "constant_law",
-           "linear_contact"]
+__all__ = [
+    "LAWS",
+    "FrictionInput",
+    "ContactInput",
+    "check_friction",
+    "check_contact",
+    "creep_law",
+    "constant_law",
+    "linear_contact",
+]
 
 LAWS = ("constant", "sliding", "vj_huang", "fastsim", "polach")
 
@@ -60,7 +68,8 @@ class FrictionInput:
     polach_kS: float = 0.4
 
     def check(self) -> "FrictionInput":
-        """Check every field; returns ``self`` or raises an InputError naming ``[friction] field``."""
+        """Check every field; returns ``self`` or raises an InputError naming ``[friction]
+        field``."""
         return check_friction(self)
 
 
@@ -98,7 +107,8 @@ class ContactInput:
     point_rz: tuple[float, float] | None = None
 
     def check(self) -> "ContactInput":
-        """Check every field; returns ``self`` or raises an InputError naming the contact and field."""
+        """Check every field; returns ``self`` or raises an InputError naming the contact and
+        field."""
         return check_contact(self)
 
 
@@ -112,7 +122,9 @@ def check_friction(f: FrictionInput) -> FrictionInput:
         if not getattr(f, key) >= 0:
             raise InputError(f"[friction] {key} = {getattr(f, key)!r} must be >= 0.")
     if not f.shear_modulus_pa > 1e9:
-        raise InputError(f"[friction] shear_modulus_pa = {f.shear_modulus_pa!r} must be in Pa (steel 8.1e10).")
+        raise InputError(
+            f"[friction] shear_modulus_pa = {f.shear_modulus_pa!r} must be in Pa (steel 8.1e10)."
+        )
     if not 0 <= f.poisson < 0.5:
         raise InputError(f"[friction] poisson = {f.poisson!r} must be in [0, 0.5).")
     return f
@@ -121,16 +133,29 @@ def check_friction(f: FrictionInput) -> FrictionInput:
 def check_contact(c: ContactInput) -> ContactInput:
     """``c`` if valid, else an InputError naming the contact, the field and the fix."""
     if not abs(c.contact_angle_deg) < 90:
-        raise InputError(f"contact '{c.name}': contact_angle_deg = {c.contact_angle_deg!r} must be within +-90 degrees.")
+        raise InputError(
+            f"contact '{c.name}': contact_angle_deg = {c.contact_angle_deg!r} must be within +-90 "
+            f"degrees."
+        )
     if not c.k_hertz_n_per_m > 0:
-        raise InputError(f"contact '{c.name}': k_hertz_n_per_m = {c.k_hertz_n_per_m!r} must be a positive stiffness in N/m.")
+        raise InputError(
+            f"contact '{c.name}': k_hertz_n_per_m = {c.k_hertz_n_per_m!r} must be a positive "
+            f"stiffness in N/m."
+        )
     if max(abs(v) for v in c.offset_m) > 0.1:
-        raise InputError(f"contact '{c.name}': offset_m = {list(c.offset_m)} must be in metres (within 0.1 m).")
+        raise InputError(
+            f"contact '{c.name}': offset_m = {list(c.offset_m)} must be in metres (within 0.1 m)."
+        )
     a, b = c.semi_axes_m
     if not (a > 0 and b > 0) or max(a, b) > 0.05:
-        raise InputError(f"contact '{c.name}': semi_axes_m = {c.semi_axes_m} must be positive lengths in metres (mm-sized).")
+        raise InputError(
+            f"contact '{c.name}': semi_axes_m = {c.semi_axes_m} must be positive lengths in metres "
+            f"(mm-sized)."
+        )
     if not c.normal_load_n > 0:
-        raise InputError(f"contact '{c.name}': normal_load_n = {c.normal_load_n} must be a positive load in N.")
+        raise InputError(
+            f"contact '{c.name}': normal_load_n = {c.normal_load_n} must be a positive load in N."
+        )
     return c
 
 
@@ -143,14 +168,28 @@ def creep_law(c: ContactInput, friction: FrictionInput, speed_m_s: float):
         return sliding_law(friction.mu0, friction.lambda_f, friction.kappa)
     a, b = check_contact(c).semi_axes_m
     C11, C22, C23 = kalker_coefficients(a / b, friction.poisson)
-    creep = CreepContact(a_m=a, b_m=b, G=friction.shear_modulus_pa, normal_load_n=c.normal_load_n, mu0=friction.mu0,
-                         C11=C11, C22=C22, C23=C23)
+    creep = CreepContact(
+        a_m=a,
+        b_m=b,
+        G=friction.shear_modulus_pa,
+        normal_load_n=c.normal_load_n,
+        mu0=friction.mu0,
+        C11=C11,
+        C22=C22,
+        C23=C23,
+    )
     if friction.law == "vj_huang":
         return vj_huang_law(creep, friction.lambda_f, friction.kappa)
     if friction.law == "fastsim":
         return fastsim_law(creep, lambda_f=friction.lambda_f, kappa=friction.kappa)
-    return polach_law(creep, speed_m_s, A=friction.polach_A, B_s_per_m=friction.polach_B_s_per_m,
-                      k_A=friction.polach_kA, k_S=friction.polach_kS)
+    return polach_law(
+        creep,
+        speed_m_s,
+        A=friction.polach_A,
+        B_s_per_m=friction.polach_B_s_per_m,
+        k_A=friction.polach_kA,
+        k_S=friction.polach_kS,
+    )
 
 
 def constant_law(c: ContactInput, friction: FrictionInput):
@@ -161,9 +200,15 @@ def constant_law(c: ContactInput, friction: FrictionInput):
 
 def linear_contact(c: ContactInput, friction: FrictionInput, speed_m_s: float) -> ContactPoint:
     """Linearise the chosen creep law about the contact's steady creepage and load."""
-    geometry = dict(name=c.name, offset_m=c.offset_m, contact_angle_deg=c.contact_angle_deg,
-                    k_hertz_n_per_m=c.k_hertz_n_per_m, normal_load_n=c.normal_load_n, speed_m_s=speed_m_s,
-                    point_rz=c.point_rz)
+    geometry = dict(
+        name=c.name,
+        offset_m=c.offset_m,
+        contact_angle_deg=c.contact_angle_deg,
+        k_hertz_n_per_m=c.k_hertz_n_per_m,
+        normal_load_n=c.normal_load_n,
+        speed_m_s=speed_m_s,
+        point_rz=c.point_rz,
+    )
     law = creep_law(c, friction, speed_m_s)
     if law is None:
         return ContactPoint(mu=constant_law(c, friction)(None, c.normal_load_n), **geometry)

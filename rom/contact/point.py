@@ -3,7 +3,8 @@
 One wheel may touch the rail at several points (tread and flange; flange back on a check
 rail). Each :class:`ContactPoint` carries its own position (offset from the nominal tread
 point, metres, nominal contact frame), contact angle, Hertz stiffness, normal load and the
-steady adhesion coefficients with their derivatives, in the frame of docs/theory/conventions.md#frame:
+steady adhesion coefficients with their derivatives, in the frame of
+docs/theory/conventions.md#frame:
 directions 1 (longitudinal), 2 (lateral), 6 (spin; mu_6 = M_6 / N in metres) and the normal 3.
 The solvers sum over a sequence of these; one contact is the special case of a 1-sequence.
 """
@@ -20,8 +21,16 @@ from femodal.frames import Direction
 
 from .creep import CreepContact, huang_creep, huang_falling, vermeulen_johnson
 
-__all__ = ["ContactOutput", "ContactPoint", "TANGENTIAL", "constant_friction", "linearise_law", "vj_huang_contact",
-           "tangential_matrices", "output_names"]
+__all__ = [
+    "ContactOutput",
+    "ContactPoint",
+    "TANGENTIAL",
+    "constant_friction",
+    "linearise_law",
+    "vj_huang_contact",
+    "tangential_matrices",
+    "output_names",
+]
 
 TANGENTIAL = (1, 2, 6)
 """Creep directions, in the order of ``mu`` and ``dmu_dgamma``."""
@@ -38,7 +47,8 @@ class ContactPoint:
     offset_m
         (l1, l2, l3) from the nominal contact point, metres, nominal contact frame.
     contact_angle_deg
-        Rotation of the contact frame about e1, degrees (docs/theory/mobility.md#contact-point signs).
+        Rotation of the contact frame about e1, degrees (docs/theory/mobility.md#contact-point
+        signs).
     k_hertz_n_per_m
         Linearised normal contact stiffness, N/m.
     normal_load_n
@@ -46,7 +56,8 @@ class ContactPoint:
     speed_m_s
         Rolling speed V0, m/s.
     mu
-        Steady adhesion coefficients (mu_1, mu_2, mu_6), signed (force on the rail over N; mu_6 in m).
+        Steady adhesion coefficients (mu_1, mu_2, mu_6), signed (force on the rail over N; mu_6 in
+        m).
     dmu_dgamma
         d mu_i / d gamma_j for i, j in (1, 2, 6), shape (3, 3) (spin entries in m and 1/m units).
     dmu_dN
@@ -70,13 +81,28 @@ class ContactPoint:
 
     def __post_init__(self):
         if not self.k_hertz_n_per_m > 0:
-            raise InputError(f"contact '{self.name}': k_hertz_n_per_m = {self.k_hertz_n_per_m} must be positive (N/m).")
+            raise InputError(
+                f"contact '{self.name}': k_hertz_n_per_m = {self.k_hertz_n_per_m} must be positive "
+                f"(N/m)."
+            )
         if not self.normal_load_n > 0:
-            raise InputError(f"contact '{self.name}': normal_load_n = {self.normal_load_n} must be positive (N, compressive).")
+            raise InputError(
+                f"contact '{self.name}': normal_load_n = {self.normal_load_n} must be positive (N, "
+                f"compressive)."
+            )
         if not self.speed_m_s > 0:
-            raise InputError(f"contact '{self.name}': speed_m_s = {self.speed_m_s} must be positive (m/s).")
-        if np.shape(self.mu) != (3,) or np.shape(self.dmu_dgamma) != (3, 3) or np.shape(self.dmu_dN) != (3,):
-            raise InputError(f"contact '{self.name}': mu, dmu_dN need shape (3,) and dmu_dgamma (3, 3) for directions 1, 2, 6.")
+            raise InputError(
+                f"contact '{self.name}': speed_m_s = {self.speed_m_s} must be positive (m/s)."
+            )
+        if (
+            np.shape(self.mu) != (3,)
+            or np.shape(self.dmu_dgamma) != (3, 3)
+            or np.shape(self.dmu_dN) != (3,)
+        ):
+            raise InputError(
+                f"contact '{self.name}': mu, dmu_dN need shape (3,) and dmu_dgamma (3, 3) for "
+                f"directions 1, 2, 6."
+            )
 
     @property
     def r(self) -> np.ndarray:
@@ -144,22 +170,78 @@ def output_names(name: str, directions: Sequence[int] = (1, 2, 3, 6)) -> tuple[s
     return tuple(str(ContactOutput(name, Direction(d))) for d in directions)
 
 
-def constant_friction(mu_lateral: float, *, k_hertz_n_per_m: float, normal_load_n: float, speed_m_s: float,
-                      friction_slope: float = 0.0, **geometry) -> ContactPoint:
-    """Saturated lateral friction mu_2 = ``mu_lateral`` (signed) with slope d mu_2 / d gamma_2 =
-    ``friction_slope`` (> 0 on a falling branch), nothing longitudinal or in spin."""
+def constant_friction(
+    mu_lateral: float,
+    *,
+    k_hertz_n_per_m: float,
+    normal_load_n: float,
+    speed_m_s: float,
+    friction_slope: float = 0.0,
+    **geometry,
+) -> ContactPoint:
+    """A contact point with saturated lateral friction and a given friction slope.
+
+    mu_2 = ``mu_lateral`` (signed), d mu_2 / d gamma_2 = ``friction_slope`` (> 0 on a falling
+    branch), nothing longitudinal or in spin.
+
+    Parameters
+    ----------
+    mu_lateral : float
+        Lateral adhesion coefficient (dimensionless, signed).
+    k_hertz_n_per_m : float
+        Hertz normal stiffness, N/m.
+    normal_load_n : float
+        Normal load, N.
+    speed_m_s : float
+        Rolling speed, m/s.
+    friction_slope : float
+        d mu_2 / d gamma_2 (dimensionless).
+    **geometry
+        Further :class:`ContactPoint` fields (name, offset_m in m, contact_angle_deg).
+
+    Returns
+    -------
+    ContactPoint
+        The linearised contact.
+    """
     dmu = np.zeros((3, 3))
     dmu[1, 1] = friction_slope
-    return ContactPoint(k_hertz_n_per_m=k_hertz_n_per_m, normal_load_n=normal_load_n, speed_m_s=speed_m_s,
-                        mu=np.array([0.0, mu_lateral, 0.0]), dmu_dgamma=dmu, **geometry)
+    return ContactPoint(
+        k_hertz_n_per_m=k_hertz_n_per_m,
+        normal_load_n=normal_load_n,
+        speed_m_s=speed_m_s,
+        mu=np.array([0.0, mu_lateral, 0.0]),
+        dmu_dgamma=dmu,
+        **geometry,
+    )
 
 
-def linearise_law(law: Callable[[np.ndarray, float], np.ndarray], gamma0, normal_load_n: float,
-                  rel_step: float = 1e-4) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def linearise_law(
+    law: Callable[[np.ndarray, float], np.ndarray],
+    gamma0,
+    normal_load_n: float,
+    rel_step: float = 1e-4,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Central-difference linearisation of any creep law ``law(gamma (3,), N) -> mu (3,)``.
 
-    Returns (mu, dmu_dgamma (3, 3), dmu_dN (3,)). The step is ``rel_step`` times the largest
-    creepage (at least 1e-7), as docs/theory/contact.md#creep advises for FASTSIM.
+    The step is ``rel_step`` times the largest creepage (at least 1e-7), as
+    docs/theory/contact.md#creep advises for FASTSIM.
+
+    Parameters
+    ----------
+    law : callable
+        The creep law: creepages (dimensionless; spin in 1/m) and load (N) to adhesion coefficients.
+    gamma0 : array_like
+        Steady creepages (3,).
+    normal_load_n : float
+        Steady normal load, N.
+    rel_step : float
+        Relative step of the differences (dimensionless).
+
+    Returns
+    -------
+    tuple of ndarray
+        (mu (3,), dmu_dgamma (3, 3), dmu_dN (3,) in 1/N).
     """
     g0 = np.asarray(gamma0, dtype=float)
     h = max(rel_step * np.max(np.abs(g0[:2])), 1e-7)
@@ -168,24 +250,64 @@ def linearise_law(law: Callable[[np.ndarray, float], np.ndarray], gamma0, normal
     for j in range(3):
         e = np.zeros(3)
         e[j] = h
-        jac[:, j] = (np.asarray(law(g0 + e, normal_load_n)) - np.asarray(law(g0 - e, normal_load_n))) / (2 * h)
+        jac[:, j] = (
+            np.asarray(law(g0 + e, normal_load_n)) - np.asarray(law(g0 - e, normal_load_n))
+        ) / (2 * h)
     dN = rel_step * normal_load_n
-    dmu_dN = (np.asarray(law(g0, normal_load_n + dN)) - np.asarray(law(g0, normal_load_n - dN))) / (2 * dN)
+    dmu_dN = (np.asarray(law(g0, normal_load_n + dN)) - np.asarray(law(g0, normal_load_n - dN))) / (
+        2 * dN
+    )
     return mu, jac, dmu_dN
 
 
-def vj_huang_contact(gamma2: float, creep: CreepContact, *, k_hertz_n_per_m: float, speed_m_s: float,
-                     lambda_f: float = 0.0, kappa: float = 0.005, **geometry) -> ContactPoint:
-    """A contact in pure lateral creepage ``gamma2`` with Vermeulen-Johnson times Huang's falling
-    factor (analytic slope; load sensitivity of the VJ part, docs/theory/contact.md#creep)."""
+def vj_huang_contact(
+    gamma2: float,
+    creep: CreepContact,
+    *,
+    k_hertz_n_per_m: float,
+    speed_m_s: float,
+    lambda_f: float = 0.0,
+    kappa: float = 0.005,
+    **geometry,
+) -> ContactPoint:
+    """A contact in pure lateral creepage with Vermeulen-Johnson times Huang's falling factor.
+
+    Analytic slope; load sensitivity of the VJ part (docs/theory/contact.md#creep).
+
+    Parameters
+    ----------
+    gamma2 : float
+        Steady lateral creepage (dimensionless).
+    creep : CreepContact
+        The patch (m, Pa, N).
+    k_hertz_n_per_m : float
+        Hertz normal stiffness, N/m.
+    speed_m_s : float
+        Rolling speed, m/s.
+    lambda_f, kappa : float
+        Huang's parameters (dimensionless).
+    **geometry
+        Further :class:`ContactPoint` fields (name, offset_m in m, contact_angle_deg).
+
+    Returns
+    -------
+    ContactPoint
+        The linearised contact.
+    """
     mu2, slope = huang_creep(gamma2, creep, lambda_f, kappa)
     _, _, dmu_dN = vermeulen_johnson(0.0, gamma2, creep)
     tau, _ = huang_falling(gamma2, lambda_f, kappa)
     dmu = np.zeros((3, 3))
     dmu[1, 1] = float(slope)
-    return ContactPoint(k_hertz_n_per_m=k_hertz_n_per_m, normal_load_n=creep.normal_load_n, speed_m_s=speed_m_s,
-                        mu=np.array([0.0, float(mu2), 0.0]), dmu_dgamma=dmu,
-                        dmu_dN=np.array([0.0, float(tau * dmu_dN[1]), 0.0]), **geometry)
+    return ContactPoint(
+        k_hertz_n_per_m=k_hertz_n_per_m,
+        normal_load_n=creep.normal_load_n,
+        speed_m_s=speed_m_s,
+        mu=np.array([0.0, float(mu2), 0.0]),
+        dmu_dgamma=dmu,
+        dmu_dN=np.array([0.0, float(tau * dmu_dN[1]), 0.0]),
+        **geometry,
+    )
 
 
 def tangential_matrices(contact: ContactPoint) -> tuple[np.ndarray, np.ndarray]:

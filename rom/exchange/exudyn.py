@@ -4,7 +4,8 @@ The basis's fixed-interface (clamped) modes are expanded onto the revolved 18-no
 (:func:`femodal.revolve.revolved_wedge18`, its node numbering: section node j at angle row rho is
 node rho * n_nodes + j) with the 3D mass matrix assembled on that ring (:mod:`femodal.wedge`,
 Lobatto rule in the angle, so that the expanded modes stay mass-orthogonal). The body carries
-its outer surface (linear triangles, for EXUDYN's drawing) and EXUDYN's floating-frame invariants: mass, centre of mass, inertia and the modal coupling terms.
+its outer surface (linear triangles, for EXUDYN's drawing) and EXUDYN's floating-frame invariants:
+mass, centre of mass, inertia and the modal coupling terms.
 The reduced stiffness is diagonal, omega_k^2 times the modal mass on the 3D mesh, so that the body
 clamped at its frame has the basis's frequencies. The frame sits at the origin of the section
 coordinates on the axle, with Z along the axle; the modes are clamped at the hub bore, so the frame
@@ -34,8 +35,15 @@ import scipy.sparse as sp
 
 from femodal.basis import ModalBasis
 from femodal.errors import InputError
-from femodal.revolve import (default_angles, member_displacements, member_list, min_angles, revolved_wedge18, ring_angles,
-                             ring_surface)
+from femodal.revolve import (
+    default_angles,
+    member_displacements,
+    member_list,
+    min_angles,
+    revolved_wedge18,
+    ring_angles,
+    ring_surface,
+)
 from femodal.wedge import wedge_mass_matrix
 
 from ..craig_bampton import require_hub_interface
@@ -44,18 +52,22 @@ __all__ = ["exudyn_body", "write_exudyn_body", "skew_matrix", "RIGID_BODY_NODE"]
 
 RIGID_BODY_NODE = "NodeType.RotationRxyz"
 """The body's rigid-body node: three Cardan angles (six rigid coordinates)."""
-_ROUND = 1e-13  # EXUDYN's default: reduced-mass entries below this times the largest are set to zero
+# EXUDYN's default: reduced-mass entries below this times the largest are set to zero
+_ROUND = 1e-13
 
 
 def skew_matrix(v: np.ndarray) -> np.ndarray:
-    """EXUDYN's ``ComputeSkewMatrix``, vectorised: for a vector of n points (3 n,) the (3 n, 3) stack
+    """EXUDYN's ``ComputeSkewMatrix``, vectorised: for a vector of n points (3 n,) the (3 n, 3)
+    stack
     of their cross-product matrices; for a matrix (3 n, m) the (3 n, 3 m) one, column by column."""
     v = np.asarray(v, dtype=float)
     single = v.ndim == 1
     V = v.reshape(-1, 3, 1) if single else v.reshape(-1, 3, v.shape[1])  # (n, 3, m)
     x, y, z = V[:, 0], V[:, 1], V[:, 2]
     zero = np.zeros_like(x)
-    S = np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)], 1)  # (n, 3, m, 3)
+    S = np.stack(
+        [np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)], 1
+    )  # (n, 3, m, 3)
     return S.reshape(-1, 3) if single else S.reshape(V.shape[0] * 3, -1)
 
 
@@ -64,13 +76,17 @@ def _ring(basis: ModalBasis, n_theta: int | None, f_max_hz: float | None):
     require_hub_interface(basis)
     n_theta = default_angles(basis.n_max) if n_theta is None else int(n_theta)
     if n_theta < min_angles(basis.n_max):
-        raise InputError(f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
-                         f"{min_angles(basis.n_max)} angles.")
+        raise InputError(
+            f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
+            f"{min_angles(basis.n_max)} angles."
+        )
     members = member_list(basis, f_max_hz)
     if not members:
         raise InputError(f"--f-max {f_max_hz}: no fixed-interface mode at or below it; raise it.")
     points, cells = revolved_wedge18(basis.nodes, basis.triangles, n_theta)
-    scalar, _ = wedge_mass_matrix(points, cells, np.tile(basis.element_properties[:, 2], n_theta), rule="lobatto")
+    scalar, _ = wedge_mass_matrix(
+        points, cells, np.tile(basis.element_properties[:, 2], n_theta), rule="lobatto"
+    )
     return n_theta, members, points, scalar
 
 
@@ -82,13 +98,17 @@ def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float |
     """EXUDYN's ``ObjectFFRFreducedOrderInterface`` of the basis's clamped modes built by EXUDYN's
     own FEM interface (module docstring); ``n_theta`` defaults to
     :func:`femodal.revolve.default_angles`, ``f_max_hz`` (Hz) to every mode."""
-    import exudyn.FEM
-    from exudyn.FEM import FEMinterface, ObjectFFRFreducedOrderInterface
+    import exudyn.FEM  # lazy: EXUDYN loads only when this runs (start-up time)
+    from exudyn.FEM import (  # lazy: EXUDYN loads only when this runs (start-up time)
+        FEMinterface,
+        ObjectFFRFreducedOrderInterface,
+    )
 
     n_theta, members, points, scalar = _ring(basis, n_theta, f_max_hz)
     fem = FEMinterface()
     fem.nodes = {"Position": points}
-    fem.massMatrix = sp.kron(scalar, sp.eye(3)).tocsr()  # EXUDYN's coordinates: x, y, z of node 0, then node 1, ...
+    # EXUDYN's coordinates: x, y, z of node 0, then node 1, ...
+    fem.massMatrix = sp.kron(scalar, sp.eye(3)).tocsr()
     fem.stiffnessMatrix = sp.csr_matrix(fem.massMatrix.shape)
     rows = [member_displacements(basis, members, t) for t in ring_angles(n_theta)]
     fem.modeBasis = {"matrix": np.concatenate(rows).reshape(-1, len(members))}
@@ -100,7 +120,9 @@ def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float |
         body = ObjectFFRFreducedOrderInterface(fem, rigidBodyNodeType=RIGID_BODY_NODE)
     finally:
         exudyn.FEM.ComputeSkewMatrix = slow
-    body.stiffnessMatrixReduced = np.diag(_omega(basis, members) ** 2 * np.diag(body.massMatrixReduced))
+    body.stiffnessMatrixReduced = np.diag(
+        _omega(basis, members) ** 2 * np.diag(body.massMatrixReduced)
+    )
     return body
 
 
@@ -129,7 +151,9 @@ def _npy(archive: zipfile.ZipFile, key: str, value) -> None:
         np.lib.format.write_array(f, np.asanyarray(value), allow_pickle=True)
 
 
-def write_exudyn_body(basis: ModalBasis, path: str | Path, n_theta: int | None = None, f_max_hz: float | None = None) -> None:
+def write_exudyn_body(
+    basis: ModalBasis, path: str | Path, n_theta: int | None = None, f_max_hz: float | None = None
+) -> None:
     """Write the basis's clamped modes as an EXUDYN body file (``.npz``, the layout of EXUDYN's
     ``SaveToFile``; read it with ``ObjectFFRFreducedOrderInterface().LoadFromFile(path)``),
     streamed one angle row at a time (module docstring); written beside the target and renamed.
@@ -155,18 +179,26 @@ def write_exudyn_body(basis: ModalBasis, path: str | Path, n_theta: int | None =
     n_sec, m = len(basis.nodes), len(members)
     coo = scalar.tocoo()
     if np.any(coo.row // n_sec != coo.col // n_sec):
-        raise AssertionError("the ring's mass matrix couples angle rows; the streamed invariants need the Lobatto rule.")
-    H = np.zeros((4 + 3 * m, 4 + 3 * m))  # Gram of the scalar fields [1, x, y, z, Psi_x, Psi_y, Psi_z]
+        raise AssertionError(
+            "the ring's mass matrix couples angle rows; the streamed invariants need the Lobatto "
+            "rule."
+        )
+    # Gram of the scalar fields [1, x, y, z, Psi_x, Psi_y, Psi_z]
+    H = np.zeros((4 + 3 * m, 4 + 3 * m))
     with tempfile.TemporaryDirectory(dir=path.parent, prefix=f".{path.name}.") as tmp:
         staged = Path(tmp) / path.name
         with zipfile.ZipFile(staged, "w", zipfile.ZIP_STORED, allowZip64=True) as archive:
             with archive.open("modeBasis.npy", "w", force_zip64=True) as f:
-                np.lib.format.write_array_header_2_0(f, {"descr": "<f8", "fortran_order": False, "shape": (3 * len(points), m)})
+                np.lib.format.write_array_header_2_0(
+                    f, {"descr": "<f8", "fortran_order": False, "shape": (3 * len(points), m)}
+                )
                 for rho, theta in enumerate(ring_angles(n_theta)):
                     row = slice(rho * n_sec, (rho + 1) * n_sec)
                     shapes = member_displacements(basis, members, theta)  # (n_sec, 3, m)
                     f.write(np.ascontiguousarray(shapes, dtype="<f8").tobytes())
-                    S = np.column_stack([np.ones(n_sec), points[row], shapes[:, 0], shapes[:, 1], shapes[:, 2]])
+                    S = np.column_stack(
+                        [np.ones(n_sec), points[row], shapes[:, 0], shapes[:, 1], shapes[:, 2]]
+                    )
                     H += S.T @ (scalar[row, row] @ S)
             A = _field_coefficients(m)
             G = sum(A[c].T @ H @ A[c] for c in range(3))
@@ -175,15 +207,31 @@ def write_exudyn_body(basis: ModalBasis, path: str | Path, n_theta: int | None =
             reduced[np.abs(reduced) < _ROUND * np.abs(reduced).max()] = 0.0
             mass = G[0, 0]
             chi = H[0, 1:4] / mass
-            fields = {"trigList": ring_surface(basis.nodes, basis.triangles, n_theta), "postProcessingModes": {}, "massMatrixReduced": reduced,
-                      "stiffnessMatrixReduced": np.diag(_omega(basis, members) ** 2 * np.diag(reduced)),
-                      "infoList": np.array([m, len(points), 3, 3, 6, 6 + m]), "rigidBodyNodeType": RIGID_BODY_NODE,
-                      "xRef": points.ravel(), "inertiaLocal": G[xt, xt], "Mtt": G[phit, phit], "totalMass": mass, "chiU": chi,
-                      "chiUtilde": skew_matrix(chi), "mPsiTildePsi": G[psit, psi], "mPsiTildePsiTilde": G[psit, psit],
-                      "mPhitTPsi": G[phit, psi], "mPhitTPsiTilde": G[phit, psit], "mXRefTildePsi": G[xt, psi],
-                      "mXRefTildePsiTilde": G[xt, psit], "fileVersion": 1, "type": "ObjectFFRFreducedOrderInterface"}
+            fields = {
+                "trigList": ring_surface(basis.nodes, basis.triangles, n_theta),
+                "postProcessingModes": {},
+                "massMatrixReduced": reduced,
+                "stiffnessMatrixReduced": np.diag(_omega(basis, members) ** 2 * np.diag(reduced)),
+                "infoList": np.array([m, len(points), 3, 3, 6, 6 + m]),
+                "rigidBodyNodeType": RIGID_BODY_NODE,
+                "xRef": points.ravel(),
+                "inertiaLocal": G[xt, xt],
+                "Mtt": G[phit, phit],
+                "totalMass": mass,
+                "chiU": chi,
+                "chiUtilde": skew_matrix(chi),
+                "mPsiTildePsi": G[psit, psi],
+                "mPsiTildePsiTilde": G[psit, psit],
+                "mPhitTPsi": G[phit, psi],
+                "mPhitTPsiTilde": G[phit, psit],
+                "mXRefTildePsi": G[xt, psi],
+                "mXRefTildePsiTilde": G[xt, psit],
+                "fileVersion": 1,
+                "type": "ObjectFFRFreducedOrderInterface",
+            }
             rows = np.arange(2 * n_theta)[:, None] * n_sec
-            for name in basis.node_set_names:  # femodal's, beside EXUDYN's keys (LoadFromFile reads only its own)
+            # femodal's, beside EXUDYN's keys (LoadFromFile reads only its own)
+            for name in basis.node_set_names:
                 fields[f"nodeSet_{name}"] = (rows + basis.node_set(name)[None]).ravel()
             for key, value in fields.items():
                 _npy(archive, key, value)

@@ -17,8 +17,15 @@ from femodal.tracking import assign
 
 from .uff import fe_member_shapes, uff_points
 
-__all__ = ["MeasuredModes", "read_uff_modes", "read_modes_csv", "ModePair", "pair_modes", "calibrate_basis",
-           "calibrate_with_file"]
+__all__ = [
+    "MeasuredModes",
+    "read_uff_modes",
+    "read_modes_csv",
+    "ModePair",
+    "pair_modes",
+    "calibrate_basis",
+    "calibrate_with_file",
+]
 
 
 @dataclass(frozen=True)
@@ -37,13 +44,24 @@ def read_uff_modes(path: str | Path) -> MeasuredModes:
     """Normal modes (dataset 55, analysis type 2) from a universal file."""
     import pyuff  # lazy: pyuff (and its pandas) only when a universal file is read
 
-    sets = [s for s in pyuff.UFF(str(path)).read_sets() if s.get("type") == 55 and s.get("analysis_type") == 2]
+    sets = [
+        s
+        for s in pyuff.UFF(str(path)).read_sets()
+        if s.get("type") == 55 and s.get("analysis_type") == 2
+    ]
     if not sets:
         raise FileFormatError(f"'{path}': no dataset 55 with normal modes (analysis type 2).")
     node_nums = np.asarray(sets[0]["node_nums"], dtype=int)
-    shapes = np.stack([np.column_stack([np.real(s["r1"]), np.real(s["r2"]), np.real(s["r3"])]) for s in sets])
-    return MeasuredModes(f_hz=np.array([s["freq"] for s in sets]), damping_ratio=np.array([s.get("modal_damp_vis", 0.0) for s in sets]),
-                         labels=tuple(str(s.get("id1", "")) for s in sets), shapes=shapes, node_nums=node_nums)
+    shapes = np.stack(
+        [np.column_stack([np.real(s["r1"]), np.real(s["r2"]), np.real(s["r3"])]) for s in sets]
+    )
+    return MeasuredModes(
+        f_hz=np.array([s["freq"] for s in sets]),
+        damping_ratio=np.array([s.get("modal_damp_vis", 0.0) for s in sets]),
+        labels=tuple(str(s.get("id1", "")) for s in sets),
+        shapes=shapes,
+        node_nums=node_nums,
+    )
 
 
 def read_modes_csv(path: str | Path) -> MeasuredModes:
@@ -52,15 +70,20 @@ def read_modes_csv(path: str | Path) -> MeasuredModes:
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))
     if not rows or "f_hz" not in rows[0]:
-        raise FileFormatError(f"'{path}': needs a header with f_hz and damping_ratio (or damping_percent).")
+        raise FileFormatError(
+            f"'{path}': needs a header with f_hz and damping_ratio (or damping_percent)."
+        )
     if "damping_ratio" in rows[0]:
         zeta = [float(r["damping_ratio"]) for r in rows]
     elif "damping_percent" in rows[0]:
         zeta = [float(r["damping_percent"]) / 100 for r in rows]
     else:
         raise FileFormatError(f"'{path}': missing column damping_ratio (or damping_percent).")
-    return MeasuredModes(f_hz=np.array([float(r["f_hz"]) for r in rows]), damping_ratio=np.array(zeta),
-                         labels=tuple(r.get("label", "") or "" for r in rows))
+    return MeasuredModes(
+        f_hz=np.array([float(r["f_hz"]) for r in rows]),
+        damping_ratio=np.array(zeta),
+        labels=tuple(r.get("label", "") or "" for r in rows),
+    )
 
 
 @dataclass(frozen=True)
@@ -82,8 +105,15 @@ def _subspace_mac(e: np.ndarray, members: np.ndarray) -> float:
     return float(np.sum((Q.T @ e) ** 2) / (e @ e))
 
 
-def pair_modes(basis: ModalBasis, measured: MeasuredModes, *, n_theta: int = 16, max_section_points: int = 40,
-               min_mac: float = 0.8, max_df: float = 0.15) -> list[ModePair]:
+def pair_modes(
+    basis: ModalBasis,
+    measured: MeasuredModes,
+    *,
+    n_theta: int = 16,
+    max_section_points: int = 40,
+    min_mac: float = 0.8,
+    max_df: float = 0.15,
+) -> list[ModePair]:
     """Pair measured modes with FE modes: by MAC on the common UFF points (subspace MAC for
     pairs) and frequency when shapes are given, by label or else frequency when not; a
     one-to-one assignment maximising MAC minus |df|. Pairs below ``min_mac`` or beyond
@@ -95,7 +125,9 @@ def pair_modes(basis: ModalBasis, measured: MeasuredModes, *, n_theta: int = 16,
     if measured.shapes is not None:
         nodes, theta, pts = uff_points(basis, n_theta, max_section_points)
         if measured.node_nums is None or len(measured.node_nums) != len(pts):
-            raise InputError("measured shapes must be at the exported UFF nodes (same node numbers and count).")
+            raise InputError(
+                "measured shapes must be at the exported UFF nodes (same node numbers and count)."
+            )
         members, shapes = fe_member_shapes(basis, nodes, theta)
         order = np.asarray(measured.node_nums) - 1
         for i in range(n_fe):
@@ -103,13 +135,23 @@ def pair_modes(basis: ModalBasis, measured: MeasuredModes, *, n_theta: int = 16,
             for e in range(n_ex):
                 M[i, e] = _subspace_mac(measured.shapes[e], group[:, order])
     elif any(measured.labels):
-        M = np.array([[1.0 if lab == basis.label[i] else 0.0 for lab in measured.labels] for i in range(n_fe)])
-    pairs = [ModePair(i, e, float(M[i, e]), float(df[i, e])) for i, e in assign(M - np.abs(df))
-             if M[i, e] >= min_mac and abs(df[i, e]) <= max_df]
+        M = np.array(
+            [
+                [1.0 if lab == basis.label[i] else 0.0 for lab in measured.labels]
+                for i in range(n_fe)
+            ]
+        )
+    pairs = [
+        ModePair(i, e, float(M[i, e]), float(df[i, e]))
+        for i, e in assign(M - np.abs(df))
+        if M[i, e] >= min_mac and abs(df[i, e]) <= max_df
+    ]
     return sorted(pairs, key=lambda p: p.fe_mode)
 
 
-def calibrate_basis(basis: ModalBasis, measured: MeasuredModes, pairs: Sequence[ModePair]) -> ModalBasis:
+def calibrate_basis(
+    basis: ModalBasis, measured: MeasuredModes, pairs: Sequence[ModePair]
+) -> ModalBasis:
     """The basis with measured frequencies and damping on the paired modes and FE shapes
     everywhere (the practice of calibrated squeal studies), re-sorted by frequency."""
     f = basis.f_hz.astype(float).copy()
@@ -120,20 +162,36 @@ def calibrate_basis(basis: ModalBasis, measured: MeasuredModes, pairs: Sequence[
     return replace(basis, f_hz=f, damping_ratio=z).take(np.argsort(f, kind="stable"))
 
 
-def calibrate_with_file(basis: ModalBasis, path: str | Path, where: str = "--ema") -> tuple[ModalBasis, list[dict]]:
+def calibrate_with_file(
+    basis: ModalBasis, path: str | Path, where: str = "--ema"
+) -> tuple[ModalBasis, list[dict]]:
     """The calibrated basis and one dict per pair (fe_mode, label, measured, mac, df); an
     InputError naming ``where`` if the file cannot be read or no measured mode pairs."""
     path = Path(path)
     if not path.is_file():
-        raise InputError(f"{where} '{path}': no such file; give a UFF (dataset 55) or a CSV of measured modes.")
+        raise InputError(
+            f"{where} '{path}': no such file; give a UFF (dataset 55) or a CSV of measured modes."
+        )
     try:
         measured = read_modes_csv(path) if path.suffix.lower() == ".csv" else read_uff_modes(path)
     except FileFormatError as exc:
         raise InputError(f"{where}: {exc}") from exc
     pairs = pair_modes(basis, measured)
     if not pairs:
-        raise InputError(f"{where} '{path}': none of its {len(measured.f_hz)} modes pairs with a mode of the basis "
-                         "(MAC >= 0.8, |df| <= 15 %); are the shapes at the exported UFF nodes of this basis?")
-    report = [{"fe_mode": p.fe_mode, "label": basis.label[p.fe_mode], "measured": p.measured, "mac": p.mac, "df": p.df}
-              for p in pairs]
+        raise InputError(
+            f"{where} '{path}': none of its {len(measured.f_hz)} modes pairs with a mode of the "
+            f"basis "
+            "(MAC >= 0.8, |df| <= 15 %); are the shapes at the exported UFF nodes of "
+            "this basis?"
+        )
+    report = [
+        {
+            "fe_mode": p.fe_mode,
+            "label": basis.label[p.fe_mode],
+            "measured": p.measured,
+            "mac": p.mac,
+            "df": p.df,
+        }
+        for p in pairs
+    ]
     return calibrate_basis(basis, measured, pairs), report

@@ -18,8 +18,9 @@ With ``geometry`` the deck also holds the revolved wheel as a solid model: GRID 
 k is node k n_nodes + j, the wedges' circumferential midside nodes after them), CPENTA (15-node)
 elements, one MAT1 and PSOLID per material, the RBE2 ``RBE2_ID`` that ties every hub-bore node to
 GRID 1, and one SET1 of GRIDs per boundary part of the section (SID 1, 2, ... in the order the
-header lists: e.g. faces, flange, hub_bore, tread) for the user's loads, markers and output. That solid model and the DMIG are two descriptions of one body: a run uses either the
-solid elements (e.g. for its own reduction or stress recovery) or K2GG/M2GG, not both.
+header lists: e.g. faces, flange, hub_bore, tread) for the user's loads, markers and output.
+That solid model and the DMIG are two descriptions of one body: a run uses either the solid
+elements (e.g. for its own reduction or stress recovery) or K2GG/M2GG, not both.
 """
 
 from __future__ import annotations
@@ -31,11 +32,20 @@ import numpy as np
 
 from femodal.basis import ModalBasis
 from femodal.files import atomic_write
+from femodal.revolve import revolved_wedge15
 
 from ..craig_bampton import CraigBamptonBody
 
-__all__ = ["write_nastran_dmig", "MASTER_GRID", "FIRST_SPOINT", "GEOMETRY_GRID", "RBE2_ID", "dof_index", "RevolvedGeometry",
-           "revolved_geometry"]
+__all__ = [
+    "write_nastran_dmig",
+    "MASTER_GRID",
+    "FIRST_SPOINT",
+    "GEOMETRY_GRID",
+    "RBE2_ID",
+    "dof_index",
+    "RevolvedGeometry",
+    "revolved_geometry",
+]
 
 MASTER_GRID = 1
 FIRST_SPOINT = 1001
@@ -58,45 +68,73 @@ class RevolvedGeometry:
 
 
 def revolved_geometry(basis: ModalBasis, n_theta: int) -> RevolvedGeometry:
-    """The basis's section revolved at ``n_theta`` angles (:func:`femodal.revolve.revolved_wedge15`)."""
-    from femodal.revolve import revolved_wedge15
-
+    """The basis's section revolved at ``n_theta`` angles
+    (:func:`femodal.revolve.revolved_wedge15`)."""
     points, cells, corners = revolved_wedge15(basis.nodes, basis.triangles, n_theta)
     materials, which = np.unique(basis.element_properties, axis=0, return_inverse=True)
     n_nodes = len(basis.nodes)
 
-    def on_ring(section_nodes):  # the ring's points of these section nodes: at every angle, and at the half angles
+    # the ring's points of these section nodes: at every angle, and at the half angles
+    def on_ring(section_nodes):
         on_corners = np.flatnonzero(np.isin(corners, section_nodes))
-        return np.sort(np.concatenate([k * n_nodes + section_nodes for k in range(n_theta)]
-                                      + [n_theta * n_nodes + k * len(corners) + on_corners for k in range(n_theta)]))
+        return np.sort(
+            np.concatenate(
+                [k * n_nodes + section_nodes for k in range(n_theta)]
+                + [n_theta * n_nodes + k * len(corners) + on_corners for k in range(n_theta)]
+            )
+        )
 
     sets = {name: on_ring(basis.node_set(name)) for name in basis.node_set_names}
-    return RevolvedGeometry(points=points, cells=cells, cell_material=np.tile(which.ravel(), n_theta), materials=materials,
-                            bore_points=on_ring(np.asarray(basis.interface_nodes)), node_sets=sets)
+    return RevolvedGeometry(
+        points=points,
+        cells=cells,
+        cell_material=np.tile(which.ravel(), n_theta),
+        materials=materials,
+        bore_points=on_ring(np.asarray(basis.interface_nodes)),
+        node_sets=sets,
+    )
 
 
 def dof_index(body: CraigBamptonBody) -> list[tuple[int, int]]:
     """(grid or SPOINT id, component) of every coordinate of ``body`` (component 0 for SPOINTs)."""
-    return [(MASTER_GRID, c) for c in range(1, 7)] + [(FIRST_SPOINT + k, 0) for k in range(body.n_modes)]
+    return [(MASTER_GRID, c) for c in range(1, 7)] + [
+        (FIRST_SPOINT + k, 0) for k in range(body.n_modes)
+    ]
 
 
-def write_nastran_dmig(body: CraigBamptonBody, path: str | Path, title: str = "femodal wheel",
-                       geometry: RevolvedGeometry | None = None) -> None:
+def write_nastran_dmig(
+    body: CraigBamptonBody,
+    path: str | Path,
+    title: str = "femodal wheel",
+    geometry: RevolvedGeometry | None = None,
+) -> None:
     """Write ``body`` (and the solid ``geometry``) as bulk data (module docstring), atomically."""
-    import pandas as pd
-    from pyyeti.nastran import bulk
+    import pandas as pd  # lazy: pandas loads only when this runs (start-up time)
+    from pyyeti.nastran import bulk  # lazy: pyyeti loads only when this runs (start-up time)
 
     index = pd.MultiIndex.from_tuples(dof_index(body))
-    matrices = {name: pd.DataFrame(np.asarray(value, dtype=float), index=index, columns=index)
-                for name, value in (("KAAX", body.stiffness_matrix), ("MAAX", body.mass_matrix), ("BAAX", body.damping_matrix))}
+    matrices = {
+        name: pd.DataFrame(np.asarray(value, dtype=float), index=index, columns=index)
+        for name, value in (
+            ("KAAX", body.stiffness_matrix),
+            ("MAAX", body.mass_matrix),
+            ("BAAX", body.damping_matrix),
+        )
+    }
 
     def write(tmp):
         with open(tmp, "w") as f:
             f.write(f"$ {title}: Craig-Bampton body written by femodal (SI units: m, kg, s, N)\n")
-            f.write(f"$ master GRID {MASTER_GRID} at z = {body.master_point_m[2]:.9g} m; mass {body.mass_kg:.9g} kg\n")
+            f.write(
+                f"$ master GRID {MASTER_GRID} at z = {body.master_point_m[2]:.9g} m; mass "
+                f"{body.mass_kg:.9g} kg\n"
+            )
             f.write("$ case control: K2GG = KAAX, M2GG = MAAX, B2GG = BAAX\n")
             for k, ((label, member), f_hz) in enumerate(zip(body.modes, body.f_hz)):
-                f.write(f"$ SPOINT {FIRST_SPOINT + k}: {label} {member} {f_hz:.6f} Hz (fixed interface)\n")
+                f.write(
+                    f"$ SPOINT {FIRST_SPOINT + k}: {label} {member} {f_hz:.6f} Hz (fixed "
+                    f"interface)\n"
+                )
             bulk.wtgrids(f, [MASTER_GRID], xyz=np.atleast_2d(body.master_point_m))
             bulk.wtspoints(f, list(range(FIRST_SPOINT, FIRST_SPOINT + body.n_modes)))
             bulk.wtdmig(f, matrices)
@@ -107,19 +145,30 @@ def write_nastran_dmig(body: CraigBamptonBody, path: str | Path, title: str = "f
 
 
 def _write_geometry(f, g: RevolvedGeometry, bulk) -> None:
-    f.write(f"$ solid model: {len(g.points)} GRIDs from {GEOMETRY_GRID}, {len(g.cells)} CPENTA (15 nodes), RBE2 {RBE2_ID} "
-            "from the hub bore to GRID 1\n")
+    f.write(
+        f"$ solid model: {len(g.points)} GRIDs from {GEOMETRY_GRID}, {len(g.cells)} CPENTA (15 "
+        f"nodes), RBE2 {RBE2_ID} "
+        "from the hub bore to GRID 1\n"
+    )
     bulk.wtgrids(f, GEOMETRY_GRID + np.arange(len(g.points)), xyz=g.points)
     for k, (E, nu, rho) in enumerate(g.materials):
         bulk.wtcard8(f, ["MAT1", k + 1, float(E), "", float(nu), float(rho)])
         bulk.wtcard8(f, ["PSOLID", k + 1, k + 1])
     ids = GEOMETRY_GRID + g.cells
     for e, (nodes, pid) in enumerate(zip(ids, g.cell_material + 1)):
-        f.write(("CPENTA  " + "%8d" * 8 + "\n        " + "%8d" * 8 + "\n        %8d\n")
-                % (e + 1, pid, *nodes))
+        f.write(
+            ("CPENTA  " + "%8d" * 8 + "\n        " + "%8d" * 8 + "\n        %8d\n")
+            % (e + 1, pid, *nodes)
+        )
     bulk.wtrbe2(f, RBE2_ID, MASTER_GRID, 123456, GEOMETRY_GRID + g.bore_points)
     for sid, (name, points) in enumerate(g.node_sets.items(), start=1):
         f.write(f"$ SET1 {sid}: {name} ({len(points)} GRIDs)\n")
         fields = ["SET1", sid, *(GEOMETRY_GRID + points).tolist()]
-        lines = [fields[:9]] + [[""] + fields[i:i + 8] for i in range(9, len(fields), 8)]
-        f.write("".join("".join(f"{v:<8}" if isinstance(v, str) else f"{v:8d}" for v in line).rstrip() + "\n" for line in lines))
+        lines = [fields[:9]] + [[""] + fields[i : i + 8] for i in range(9, len(fields), 8)]
+        f.write(
+            "".join(
+                "".join(f"{v:<8}" if isinstance(v, str) else f"{v:8d}" for v in line).rstrip()
+                + "\n"
+                for line in lines
+            )
+        )

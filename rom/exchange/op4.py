@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pyyeti.nastran import op4
-
 from femodal.files import atomic_write
 
 from ..craig_bampton import CraigBamptonBody
@@ -24,5 +22,11 @@ def write_op4(body: CraigBamptonBody, path: str | Path) -> None:
     path : str or Path
         The .op4 file to write. Units: N/m, kg and N s/m (rotations: N m/rad, kg m^2).
     """
-    matrices = {"KAAX": body.stiffness_matrix, "MAAX": body.mass_matrix, "BAAX": body.damping_matrix}
+    from pyyeti.nastran import op4  # lazy: pyyeti loads only when this runs (start-up time)
+
+    matrices = {
+        "KAAX": body.stiffness_matrix,
+        "MAAX": body.mass_matrix,
+        "BAAX": body.damping_matrix,
+    }
     atomic_write(Path(path), lambda tmp: op4.write(str(tmp), matrices, binary=True))

@@ -24,16 +24,26 @@ def _suffix(path: Path, allowed: Sequence[str]) -> str:
 
 
 def save_state_space(ss: StateSpace, path: str | Path) -> None:
-    """Write A, B, C, D and the signal names to ``.npz`` or MATLAB ``.mat`` (scipy.io), atomically."""
+    """Write A, B, C, D and the signal names to ``.npz`` or MATLAB ``.mat`` (scipy.io),
+    atomically."""
     path = Path(path)
     kind = _suffix(path, (".npz", ".mat"))
-    data = {"A": ss.A, "B": ss.B, "C": ss.C, "D": ss.D, "inputs": np.array(ss.inputs, dtype=object),
-            "outputs": np.array(ss.outputs, dtype=object), "states": np.array(ss.states, dtype=object)}
+    data = {
+        "A": ss.A,
+        "B": ss.B,
+        "C": ss.C,
+        "D": ss.D,
+        "inputs": np.array(ss.inputs, dtype=object),
+        "outputs": np.array(ss.outputs, dtype=object),
+        "states": np.array(ss.states, dtype=object),
+    }
 
     def write(tmp):
         if kind == ".npz":
             with open(tmp, "wb") as fh:
-                np.savez(fh, **{k: (v.astype(str) if v.dtype == object else v) for k, v in data.items()})
+                np.savez(
+                    fh, **{k: (v.astype(str) if v.dtype == object else v) for k, v in data.items()}
+                )
         else:
             savemat(tmp, data)
 
@@ -49,7 +59,8 @@ def load_state_space(path: str | Path) -> StateSpace:
         names = {k: tuple(str(x) for x in d[k]) for k in ("inputs", "outputs", "states")}
         return StateSpace(A=d["A"], B=d["B"], C=d["C"], D=d["D"], **names)
     d = loadmat(path)
-    names = {k: tuple(str(np.ravel(x)[0]).strip() if np.size(x) else "" for x in np.ravel(d[k])) for k in ("inputs", "outputs", "states")}
+    names = {
+        k: tuple(str(np.ravel(x)[0]).strip() if np.size(x) else "" for x in np.ravel(d[k]))
+        for k in ("inputs", "outputs", "states")
+    }
     return StateSpace(A=d["A"], B=d["B"], C=d["C"], D=d["D"], **names)
-
-

@@ -21,8 +21,11 @@ from femodal.revolve import boundary_nodes, member_list, mode_displacement, revo
 __all__ = ["uff_points", "fe_member_shapes", "write_uff", "UFF_FRF"]
 
 
-def uff_points(basis: ModalBasis, n_theta: int = 16, max_section_points: int = 40) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(section node indices, angles in rad, 3D points in metres) of the exported measurement grid."""
+def uff_points(
+    basis: ModalBasis, n_theta: int = 16, max_section_points: int = 40
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(section node indices, angles in rad, 3D points in metres) of the exported measurement
+    grid."""
     if n_theta < 1:
         raise InputError(f"n_theta = {n_theta} must be at least 1.")
     nodes = boundary_nodes(basis.triangles, max_section_points)
@@ -30,7 +33,9 @@ def uff_points(basis: ModalBasis, n_theta: int = 16, max_section_points: int = 4
     return nodes, theta, revolved_points(basis.nodes[nodes], theta)
 
 
-def fe_member_shapes(basis: ModalBasis, nodes: np.ndarray, theta: np.ndarray) -> tuple[list[tuple[int, str]], np.ndarray]:
+def fe_member_shapes(
+    basis: ModalBasis, nodes: np.ndarray, theta: np.ndarray
+) -> tuple[list[tuple[int, str]], np.ndarray]:
     """Every 3D mode member's displacement at the grid (section node indices ``nodes``, angles
     ``theta`` in rad), shape (n_members, n_points, 3), kg^-1/2."""
     members = member_list(basis)
@@ -42,8 +47,14 @@ UFF_FRF = 4
 specific data type 18 (frequency, Hz), ordinate 11 (velocity, m/s) over 13 (excitation force, N)."""
 
 
-def write_uff(basis: ModalBasis, path: str | Path, *, n_theta: int = 16, max_section_points: int = 40,
-              frf: tuple[np.ndarray, np.ndarray, Sequence[str]] | None = None) -> None:
+def write_uff(
+    basis: ModalBasis,
+    path: str | Path,
+    *,
+    n_theta: int = 16,
+    max_section_points: int = 40,
+    frf: tuple[np.ndarray, np.ndarray, Sequence[str]] | None = None,
+) -> None:
     """Write nodes (2411), mode shapes (55) and optional FRFs (58) to a universal file, atomically.
 
     ``frf`` = (f_hz (n_f,), Y (n_f, n, n) mobility in m/(s N), names of the n directions); the
@@ -54,32 +65,79 @@ def write_uff(basis: ModalBasis, path: str | Path, *, n_theta: int = 16, max_sec
     nodes, theta, pts = uff_points(basis, n_theta, max_section_points)
     node_nums = np.arange(1, len(pts) + 1)
     members, shapes = fe_member_shapes(basis, nodes, theta)
-    sets = [pyuff.prepare_2411(node_nums=node_nums, def_cs=np.zeros(len(pts), int), disp_cs=np.zeros(len(pts), int),
-                               color=np.ones(len(pts), int), x=pts[:, 0], y=pts[:, 1], z=pts[:, 2])]
+    sets = [
+        pyuff.prepare_2411(
+            node_nums=node_nums,
+            def_cs=np.zeros(len(pts), int),
+            disp_cs=np.zeros(len(pts), int),
+            color=np.ones(len(pts), int),
+            x=pts[:, 0],
+            y=pts[:, 1],
+            z=pts[:, 2],
+        )
+    ]
     for k, (i, member) in enumerate(members):
-        sets.append(pyuff.prepare_55(
-            model_type=1, id1=f"femodal {basis.label[i]} {member}", id2="NONE", id3="NONE", id4="NONE", id5="NONE",
-            analysis_type=2, data_ch=2, spec_data_type=8, data_type=2, n_data_per_node=3,
-            r1=shapes[k, :, 0], r2=shapes[k, :, 1], r3=shapes[k, :, 2], node_nums=node_nums, load_case=1,
-            mode_n=k + 1, freq=float(basis.f_hz[i]), modal_m=float(basis.modal_mass_kg[i]),
-            modal_damp_vis=float(basis.damping_ratio[i]), modal_damp_his=0.0))
+        sets.append(
+            pyuff.prepare_55(
+                model_type=1,
+                id1=f"femodal {basis.label[i]} {member}",
+                id2="NONE",
+                id3="NONE",
+                id4="NONE",
+                id5="NONE",
+                analysis_type=2,
+                data_ch=2,
+                spec_data_type=8,
+                data_type=2,
+                n_data_per_node=3,
+                r1=shapes[k, :, 0],
+                r2=shapes[k, :, 1],
+                r3=shapes[k, :, 2],
+                node_nums=node_nums,
+                load_case=1,
+                mode_n=k + 1,
+                freq=float(basis.f_hz[i]),
+                modal_m=float(basis.modal_mass_kg[i]),
+                modal_damp_vis=float(basis.damping_ratio[i]),
+                modal_damp_his=0.0,
+            )
+        )
     if frf is not None:
         f, Y, names = frf
         for a, ra in enumerate(names):
             for b, rb in enumerate(names):
-                sets.append(pyuff.prepare_58(
-                    id1=f"femodal mobility {ra}/{rb}", id2="NONE", id3="NONE", id4="NONE", id5="NONE",
-                    func_type=UFF_FRF, rsp_node=1, rsp_dir=int(str(ra)[-1]), ref_node=1, ref_dir=int(str(rb)[-1]),
-                    data=np.asarray(Y[:, a, b], dtype=complex), x=np.asarray(f, dtype=float), spec_data_type=11,
-                    abscissa_spec_data_type=18, abscissa_len_unit_exp=0, abscissa_force_unit_exp=0,
-                    abscissa_axis_units_lab="Hz", ordinate_spec_data_type=11, ordinate_len_unit_exp=1,
-                    ordinate_force_unit_exp=0, ordinate_axis_units_lab="m/s", orddenom_spec_data_type=13,
-                    orddenom_len_unit_exp=0, orddenom_force_unit_exp=1, orddenom_axis_units_lab="N"))
+                sets.append(
+                    pyuff.prepare_58(
+                        id1=f"femodal mobility {ra}/{rb}",
+                        id2="NONE",
+                        id3="NONE",
+                        id4="NONE",
+                        id5="NONE",
+                        func_type=UFF_FRF,
+                        rsp_node=1,
+                        rsp_dir=int(str(ra)[-1]),
+                        ref_node=1,
+                        ref_dir=int(str(rb)[-1]),
+                        data=np.asarray(Y[:, a, b], dtype=complex),
+                        x=np.asarray(f, dtype=float),
+                        spec_data_type=11,
+                        abscissa_spec_data_type=18,
+                        abscissa_len_unit_exp=0,
+                        abscissa_force_unit_exp=0,
+                        abscissa_axis_units_lab="Hz",
+                        ordinate_spec_data_type=11,
+                        ordinate_len_unit_exp=1,
+                        ordinate_force_unit_exp=0,
+                        ordinate_axis_units_lab="m/s",
+                        orddenom_spec_data_type=13,
+                        orddenom_len_unit_exp=0,
+                        orddenom_force_unit_exp=1,
+                        orddenom_axis_units_lab="N",
+                    )
+                )
 
     def write(tmp):
         Path(tmp).unlink()  # pyuff appends to existing files
         pyuff.UFF(tmp).write_sets(sets, mode="add")
 
     atomic_write(Path(path), write)
-
-

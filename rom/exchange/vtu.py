@@ -22,7 +22,8 @@ def write_vtu(basis: ModalBasis, path: str | Path, n_theta: int = 28) -> None:
     Wedges join the section's corner triangles at ``n_theta`` angles, so only the corner nodes are
     written (the midside nodes would be unused points); coordinates (m) and shapes are single
     precision and the appended binary data is zlib-compressed: the example basis (132 members)
-    at 28 angles is about 28 MB (shapes hardly compress: 4 bytes per value is the floor). Point k * n_corner + j is corner node j at angle 2 pi k / n_theta.
+    at 28 angles is about 28 MB (shapes hardly compress: 4 bytes per value is the floor). Point k *
+    n_corner + j is corner node j at angle 2 pi k / n_theta.
     """
     if n_theta < 3:
         raise InputError(f"n_theta = {n_theta} must be at least 3 for a closed ring.")
@@ -32,7 +33,14 @@ def write_vtu(basis: ModalBasis, path: str | Path, n_theta: int = 28) -> None:
     renumber[corners] = np.arange(len(corners))
     points = revolved_points(basis.nodes[corners], theta).astype(np.float32)
     cells = revolved_wedges(renumber[basis.triangles[:, :3]], len(corners), n_theta)
-    data = {f"mode{i:03d}_{basis.label[i]}_{m}": mode_displacement(basis, i, theta, m, nodes=corners).astype(np.float32)
-            for i, m in member_list(basis)}
+    data = {
+        f"mode{i:03d}_{basis.label[i]}_{m}": mode_displacement(
+            basis, i, theta, m, nodes=corners
+        ).astype(np.float32)
+        for i, m in member_list(basis)
+    }
     mesh = meshio.Mesh(points, [("wedge", cells)], point_data=data)
-    atomic_write(Path(path), lambda tmp: meshio.write(tmp, mesh, file_format="vtu", binary=True, compression="zlib"))
+    atomic_write(
+        Path(path),
+        lambda tmp: meshio.write(tmp, mesh, file_format="vtu", binary=True, compression="zlib"),
+    )

@@ -7,7 +7,8 @@ the wheel receives -F_c. Summing over the contacts:
 
     q'' + (C + sum P_c^T Cc_c P_c) q' + (K + sum P_c^T Kc_c P_c) q = 0.
 
-With a rigid rail and two wheel modes this is the two-mode model of section 14.
+With a rigid rail and two wheel modes this is the two-mode model of
+docs/theory/squeal.md#two-mode.
 """
 
 from __future__ import annotations
@@ -22,14 +23,21 @@ from ..contact.point import ContactPoint, output_names, tangential_matrices
 from ..statespace import ModalModel, first_order_matrix
 from .sources import DIRECTIONS, in_contact_frames, shapes_at
 
-__all__ = ["Instability", "CEAResult", "body_shapes", "coupled_matrices", "coupled_state_matrix", "complex_eigenvalues",
-           "max_growth_rates"]
+__all__ = [
+    "Instability",
+    "CEAResult",
+    "body_shapes",
+    "coupled_matrices",
+    "coupled_state_matrix",
+    "complex_eigenvalues",
+    "max_growth_rates",
+]
 
 
 @dataclass(frozen=True)
 class Instability:
     """One unstable root: frequency (Hz), growth rate sigma (1/s), equivalent damping ratio
-    -sigma/|s|, wheel-mode participation {ModeId: share}, the rail's share, and the mechanism:
+    -sigma/|s|, wheel-mode participation {ModeId: share}, the rail's share, and the mechanism.
 
     - ``"falling friction"``: the root is stable once the friction slopes are set to zero;
     - ``"mode coupling"``: otherwise, when the wheel alone on a rigid rail (constant friction) is
@@ -55,16 +63,30 @@ class CEAResult:
 
     def to_dict(self) -> dict:
         """Plain values for JSON."""
-        return {"unstable": [{"f_hz": u.f_hz, "growth_rate_per_s": u.growth_rate, "damping_ratio": u.damping_ratio,
-                              "mechanism": u.mechanism,
-                              "wheel_participation": {str(m.label): share for m, share in u.wheel_participation.items()},
-                              "wheel_participation_basis_modes": [m.basis_index for m in u.wheel_participation],
-                              "rail_share": u.rail_share} for u in self.unstable],
-                "contacts": [c.name for c in self.contacts]}
+        return {
+            "unstable": [
+                {
+                    "f_hz": u.f_hz,
+                    "growth_rate_per_s": u.growth_rate,
+                    "damping_ratio": u.damping_ratio,
+                    "mechanism": u.mechanism,
+                    "wheel_participation": {
+                        str(m.label): share for m, share in u.wheel_participation.items()
+                    },
+                    "wheel_participation_basis_modes": [
+                        m.basis_index for m in u.wheel_participation
+                    ],
+                    "rail_share": u.rail_share,
+                }
+                for u in self.unstable
+            ],
+            "contacts": [c.name for c in self.contacts],
+        }
 
 
 def body_shapes(model: ModalModel | None, contact: ContactPoint, n: int) -> np.ndarray:
-    """Shapes (4, n) of a body at a contact in directions (1, 2, 3, 6); zeros for a rigid (None) body."""
+    """Shapes (4, n) of a body at a contact in directions (1, 2, 3, 6); zeros for a rigid (None)
+    body."""
     if model is None:
         return np.zeros((4, n))
     return shapes_at(model, output_names(contact.name, DIRECTIONS))
@@ -72,7 +94,10 @@ def body_shapes(model: ModalModel | None, contact: ContactPoint, n: int) -> np.n
 
 def _framed(wheel: ModalModel, rail: ModalModel | None, contacts):
     """Both bodies in the contacts' frames (checked where they were built for them)."""
-    return in_contact_frames(wheel, contacts, "wheel"), (None if rail is None else in_contact_frames(rail, contacts, "rail"))
+    return (
+        in_contact_frames(wheel, contacts, "wheel"),
+        (None if rail is None else in_contact_frames(rail, contacts, "rail")),
+    )
 
 
 def uncoupled_system(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]):
@@ -110,7 +135,9 @@ def coupled_matrices(wheel: ModalModel, rail: ModalModel | None, contacts: Seque
     return K, C
 
 
-def coupled_state_matrix(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]) -> np.ndarray:
+def coupled_state_matrix(
+    wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]
+) -> np.ndarray:
     """State matrix A for x = [q'; q]."""
     K, C = coupled_matrices(wheel, rail, contacts)
     return first_order_matrix(C, K)
@@ -123,7 +150,9 @@ def _unstable(s: np.ndarray, tolerance: float, f_max_hz: float | None) -> np.nda
     return np.flatnonzero(keep)
 
 
-def _mode_coupling_alone(wheel: ModalModel, constant_contacts, f_hz: float, tolerance: float) -> bool:
+def _mode_coupling_alone(
+    wheel: ModalModel, constant_contacts, f_hz: float, tolerance: float
+) -> bool:
     """Whether the wheel on a rigid rail (constant friction) is unstable within 1 % of ``f_hz``:
     the wheel's modes then couple by themselves."""
     s = np.linalg.eigvals(coupled_state_matrix(wheel, None, constant_contacts))
@@ -131,12 +160,20 @@ def _mode_coupling_alone(wheel: ModalModel, constant_contacts, f_hz: float, tole
     return bool(np.any(np.abs(s.imag / (2 * np.pi * f_hz) - 1) < 0.01))
 
 
-def complex_eigenvalues(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint],
-                        tolerance: float = 1e-9, f_max_hz: float | None = None) -> CEAResult:
+def complex_eigenvalues(
+    wheel: ModalModel,
+    rail: ModalModel | None,
+    contacts: Sequence[ContactPoint],
+    tolerance: float = 1e-9,
+    f_max_hz: float | None = None,
+) -> CEAResult:
     """Eigenvalues of the coupled system; roots with sigma > ``tolerance`` |s| and a positive
     frequency up to ``f_max_hz`` (e.g. the ROM's band, leaving out pseudo-modes) are reported
-    with their modal participation (displacement part of the right eigenvector, docs/theory/squeal.md#cea) and mechanism (re-solved without friction slopes, as section 16 advises).
-    Models without contact frames are rotated to the contacts (:func:`~.sources.in_contact_frames`)."""
+    with their modal participation (displacement part of the right eigenvector,
+    docs/theory/squeal.md#cea) and mechanism (re-solved without friction slopes, as
+    docs/theory/squeal.md#cea advises).
+    Models without contact frames are rotated to the contacts
+    (:func:`~.sources.in_contact_frames`)."""
     wheel, rail = _framed(wheel, rail, contacts)
     A = coupled_state_matrix(wheel, rail, contacts)
     s, V = np.linalg.eig(A)
@@ -160,15 +197,27 @@ def complex_eigenvalues(wheel: ModalModel, rail: ModalModel | None, contacts: Se
             mechanism = "mode coupling"
         else:
             mechanism = "wheel-rail coupling"
-        unstable.append(Instability(f_hz=float(s[k].imag / (2 * np.pi)), growth_rate=float(s[k].real),
-                                    damping_ratio=float(-s[k].real / abs(s[k])), wheel_participation=share,
-                                    rail_share=float(q[nw:].sum()), mechanism=mechanism))
+        unstable.append(
+            Instability(
+                f_hz=float(s[k].imag / (2 * np.pi)),
+                growth_rate=float(s[k].real),
+                damping_ratio=float(-s[k].real / abs(s[k])),
+                wheel_participation=share,
+                rail_share=float(q[nw:].sum()),
+                mechanism=mechanism,
+            )
+        )
     unstable.sort(key=lambda u: -u.growth_rate)
     return CEAResult(eigenvalues=s, unstable=unstable, contacts=tuple(contacts))
 
 
-def max_growth_rates(wheel: ModalModel, rail: ModalModel | None, contact_sets: Sequence[Sequence[ContactPoint]],
-                     f_max_hz: float | None = None, progress: Callable[[int], None] | None = None) -> tuple[np.ndarray, np.ndarray]:
+def max_growth_rates(
+    wheel: ModalModel,
+    rail: ModalModel | None,
+    contact_sets: Sequence[Sequence[ContactPoint]],
+    f_max_hz: float | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """Largest growth rate (1/s) and its frequency (Hz) for each set of contacts (a parameter
     sweep), from eigenvalues only; shape (n_sets,) each. ``progress(i)`` after each set."""
     growth = np.empty(len(contact_sets))

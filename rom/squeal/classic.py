@@ -44,18 +44,37 @@ from femodal.errors import InputError
 
 from .twomode import CriticalFriction, hurwitz_quartic
 
-__all__ = ["HoffmannModel", "MassOnBelt", "StickSlipHistory", "stribeck", "critical_friction_scan",
-           "stick_slip_closed_form", "hoffmann_map", "mass_on_belt_map"]
+__all__ = [
+    "HoffmannModel",
+    "MassOnBelt",
+    "StickSlipHistory",
+    "stribeck",
+    "critical_friction_scan",
+    "stick_slip_closed_form",
+    "hoffmann_map",
+    "mass_on_belt_map",
+]
 
 
-def critical_friction_scan(is_unstable: Callable, frequency: Callable, mu_max: float = 1.0, mu_sign: float | None = None,
-                           n_grid: int = 2001) -> CriticalFriction | None:
+def critical_friction_scan(
+    is_unstable: Callable,
+    frequency: Callable,
+    mu_max: float = 1.0,
+    mu_sign: float | None = None,
+    n_grid: int = 2001,
+) -> CriticalFriction | None:
     """Lowest |mu| <= ``mu_max`` at which ``is_unstable(mu)`` holds (grid, then bisection to
     machine precision), with ``frequency(mu)`` (Hz) of the unstable root; both signs unless
     ``mu_sign`` is given; None when stable."""
     if mu_sign is None:
-        found = [c for c in (critical_friction_scan(is_unstable, frequency, mu_max, s, n_grid) for s in (1.0, -1.0))
-                 if c is not None]
+        found = [
+            c
+            for c in (
+                critical_friction_scan(is_unstable, frequency, mu_max, s, n_grid)
+                for s in (1.0, -1.0)
+            )
+            if c is not None
+        ]
         return min(found, key=lambda c: c.mu) if found else None
     sign = float(np.sign(mu_sign))
     grid = np.linspace(0.0, mu_max, n_grid) * sign
@@ -74,7 +93,9 @@ def _require_positive(model, keys: tuple[str, ...]) -> None:
     """An InputError naming the model's class and the first field of ``keys`` that is not > 0."""
     for key in keys:
         if not getattr(model, key) > 0:
-            raise InputError(f"{type(model).__name__} {key} = {getattr(model, key)!r} must be positive.")
+            raise InputError(
+                f"{type(model).__name__} {key} = {getattr(model, key)!r} must be positive."
+            )
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -144,8 +165,11 @@ class HoffmannModel:
         """Largest real part of the eigenvalues (1/s), broadcast over mu."""
         return self.eigenvalues(mu).real.max(axis=-1)
 
-    def critical_friction(self, mu_max: float = 2.0, mu_sign: float | None = None) -> CriticalFriction | None:
+    def critical_friction(
+        self, mu_max: float = 2.0, mu_sign: float | None = None
+    ) -> CriticalFriction | None:
         """Lowest |mu| at which the model is unstable (both signs by default)."""
+
         def frequency(mu):
             s = self.eigenvalues(mu)
             return abs(s[np.argmax(s.real)].imag) / (2 * np.pi)
@@ -153,7 +177,9 @@ class HoffmannModel:
         return critical_friction_scan(self.is_unstable, frequency, mu_max, mu_sign)
 
 
-def stribeck(mu_static: float, mu_dynamic: float, v_stribeck_m_s: float) -> Callable[[np.ndarray], np.ndarray]:
+def stribeck(
+    mu_static: float, mu_dynamic: float, v_stribeck_m_s: float
+) -> Callable[[np.ndarray], np.ndarray]:
     """The falling law mu(v) = mu_d + (mu_s - mu_d) exp(-|v| / v_s) (v_s = 0: Coulomb mu_d)."""
     if not 0 <= mu_dynamic <= mu_static:
         raise InputError(f"need 0 <= mu_dynamic ({mu_dynamic}) <= mu_static ({mu_static}).")
@@ -172,12 +198,19 @@ class StickSlipHistory:
     stick_intervals: tuple[tuple[float, float], ...]
 
     def last_cycle(self) -> dict:
-        """The last complete stick-slip cycle: stick duration (s), period (s), peak-to-peak x (m)."""
+        """The last complete stick-slip cycle: stick duration (s), period (s), peak-to-peak x
+        (m)."""
         if len(self.stick_intervals) < 3:
-            raise InputError("fewer than three stick phases: integrate longer to reach the limit cycle.")
+            raise InputError(
+                "fewer than three stick phases: integrate longer to reach the limit cycle."
+            )
         (a0, _), (a1, b1) = self.stick_intervals[-3], self.stick_intervals[-2]
         sel = (self.t >= a0) & (self.t <= a1)
-        return {"stick_s": b1 - a1, "period_s": a1 - a0, "x_peak_to_peak_m": float(np.ptp(self.x[sel]))}
+        return {
+            "stick_s": b1 - a1,
+            "period_s": a1 - a0,
+            "x_peak_to_peak_m": float(np.ptp(self.x[sel])),
+        }
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -198,10 +231,14 @@ class MassOnBelt:
         _require_positive(self, ("mass_kg", "stiffness_n_per_m", "normal_load_n", "belt_speed_m_s"))
 
     def friction_slope(self) -> float:
-        """d mu / d v_r of the law at the belt speed (s/m); 0 for Coulomb friction."""
+        """D mu / d v_r of the law at the belt speed (s/m); 0 for Coulomb friction."""
         if self.v_stribeck_m_s == 0:
             return 0.0
-        return float(-(self.mu_static - self.mu_dynamic) / self.v_stribeck_m_s * np.exp(-self.belt_speed_m_s / self.v_stribeck_m_s))
+        return float(
+            -(self.mu_static - self.mu_dynamic)
+            / self.v_stribeck_m_s
+            * np.exp(-self.belt_speed_m_s / self.v_stribeck_m_s)
+        )
 
     def eigenvalues(self) -> np.ndarray:
         """The two eigenvalues (1/s) of steady sliding, linearised (module docstring)."""
@@ -224,17 +261,31 @@ class MassOnBelt:
             return 0.0
         if self.damping_n_s_per_m == 0:
             return float("inf")
-        return float(max(self.v_stribeck_m_s * np.log(drop / (self.v_stribeck_m_s * self.damping_n_s_per_m)), 0.0))
+        return float(
+            max(
+                self.v_stribeck_m_s * np.log(drop / (self.v_stribeck_m_s * self.damping_n_s_per_m)),
+                0.0,
+            )
+        )
 
-    def simulate(self, t_end_s: float, sample_hz: float = 20e3, x0: float = 0.0, v0: float = 0.0) -> StickSlipHistory:
+    def simulate(
+        self, t_end_s: float, sample_hz: float = 20e3, x0: float = 0.0, v0: float = 0.0
+    ) -> StickSlipHistory:
         """Event-driven integration: slip phases with the law, stick phases moving with the belt,
         switching where the relative velocity vanishes (and the static limit holds) and where the
         spring and damper force reaches the static friction limit."""
-        m, k, c, N, vb = self.mass_kg, self.stiffness_n_per_m, self.damping_n_s_per_m, self.normal_load_n, self.belt_speed_m_s
+        m, k, c, N, vb = (
+            self.mass_kg,
+            self.stiffness_n_per_m,
+            self.damping_n_s_per_m,
+            self.normal_load_n,
+            self.belt_speed_m_s,
+        )
         mu = stribeck(self.mu_static, self.mu_dynamic, self.v_stribeck_m_s)
         limit = self.mu_static * N
 
-        def slip(direction):  # the friction direction is fixed for a slip phase: a smooth right-hand side
+        # the friction direction is fixed for a slip phase: a smooth right-hand side
+        def slip(direction):
             return lambda _t, y: [y[1], (direction * mu(vb - y[1]) * N - k * y[0] - c * y[1]) / m]
 
         def sticks(_t, y):
@@ -249,8 +300,16 @@ class MassOnBelt:
             if t[-1] >= t_end_s - 1e-12:
                 break
             if state == "slip":
-                sol = solve_ivp(slip(direction), (t[-1], t_end_s), [x[-1], v[-1]], rtol=1e-10, atol=1e-13, events=sticks,
-                                max_step=1.0 / sample_hz, dense_output=True)
+                sol = solve_ivp(
+                    slip(direction),
+                    (t[-1], t_end_s),
+                    [x[-1], v[-1]],
+                    rtol=1e-10,
+                    atol=1e-13,
+                    events=sticks,
+                    max_step=1.0 / sample_hz,
+                    dense_output=True,
+                )
                 t_stop = sol.t[-1]
                 grid = np.arange(t[-1], t_stop, 1.0 / sample_hz)[1:]
                 if len(grid):
@@ -272,31 +331,44 @@ class MassOnBelt:
                 t_start, x_start = t[-1], x[-1]
                 force = k * x_start + c * vb
                 target = np.sign(force) * limit if force != 0 else limit
-                t_release = t_start + max((target - force) / (k * vb), 0.0)  # k x + c vb reaches +-mu_s N
+                # k x + c vb reaches +-mu_s N
+                t_release = t_start + max((target - force) / (k * vb), 0.0)
                 t_stop = min(t_release, t_end_s)
                 grid = np.arange(t_start, t_stop, 1.0 / sample_hz)[1:]
                 t += list(grid) + [t_stop]
                 x += list(x_start + vb * (grid - t_start)) + [x_start + vb * (t_stop - t_start)]
                 v += [vb] * (len(grid) + 1)
                 intervals.append((t_start, t_stop))
-                direction = float(np.sign(target))  # released: the mass falls behind the belt, friction drives it
-                v[-1] = vb - direction * 1e-12  # just off the belt's speed, so the phase starts in slip
+                # released: the mass falls behind the belt, friction drives it
+                direction = float(np.sign(target))
+                # just off the belt's speed, so the phase starts in slip
+                v[-1] = vb - direction * 1e-12
                 state = "slip"
-        return StickSlipHistory(t=np.array(t), x=np.array(x), v=np.array(v), stick_intervals=tuple(intervals))
+        return StickSlipHistory(
+            t=np.array(t), x=np.array(x), v=np.array(v), stick_intervals=tuple(intervals)
+        )
 
 
 def stick_slip_closed_form(model: MassOnBelt) -> dict:
     """The undamped Coulomb (mu_s, mu_d) limit cycle: stick duration (s), slip duration (s),
     period (s) and peak-to-peak displacement (m) (module docstring)."""
     if model.damping_n_s_per_m != 0 or model.v_stribeck_m_s != 0:
-        raise InputError("the closed form is for the undamped model with constant kinetic friction (v_stribeck = 0).")
+        raise InputError(
+            "the closed form is for the undamped model with constant kinetic friction (v_stribeck "
+            "= 0)."
+        )
     k, N, vb = model.stiffness_n_per_m, model.normal_load_n, model.belt_speed_m_s
     w = np.sqrt(k / model.mass_kg)
     A = (model.mu_static - model.mu_dynamic) * N / k
     R = np.hypot(A, vb / w)
     theta0 = np.arctan2(vb / w, A)
     stick, slip = 2 * A / vb, (np.pi + 2 * theta0) / w
-    return {"stick_s": float(stick), "slip_s": float(slip), "period_s": float(stick + slip), "x_peak_to_peak_m": float(2 * R)}
+    return {
+        "stick_s": float(stick),
+        "slip_s": float(slip),
+        "period_s": float(stick + slip),
+        "x_peak_to_peak_m": float(2 * R),
+    }
 
 
 def hoffmann_map(model: HoffmannModel, mu, field: str, values: Sequence[float]) -> np.ndarray:
@@ -305,7 +377,16 @@ def hoffmann_map(model: HoffmannModel, mu, field: str, values: Sequence[float]) 
     return np.array([replace(model, **{field: float(v)}).growth_rate(mu) for v in values])
 
 
-def mass_on_belt_map(model: MassOnBelt, belt_speeds_m_s: Sequence[float], dampings_n_s_per_m: Sequence[float]) -> np.ndarray:
+def mass_on_belt_map(
+    model: MassOnBelt, belt_speeds_m_s: Sequence[float], dampings_n_s_per_m: Sequence[float]
+) -> np.ndarray:
     """Growth rate (1/s) of steady sliding over damping (rows) x belt speed (columns)."""
-    return np.array([[replace(model, belt_speed_m_s=float(v), damping_n_s_per_m=float(c)).growth_rate()
-                      for v in belt_speeds_m_s] for c in dampings_n_s_per_m])
+    return np.array(
+        [
+            [
+                replace(model, belt_speed_m_s=float(v), damping_n_s_per_m=float(c)).growth_rate()
+                for v in belt_speeds_m_s
+            ]
+            for c in dampings_n_s_per_m
+        ]
+    )

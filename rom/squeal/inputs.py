@@ -16,7 +16,15 @@ from femodal.rail.section import SHIPPED_RAILS
 from femodal.wheel import SHIPPED_PROFILES
 
 from ..wheelrail.job import ContactGeometryJob
-from ..wheelrail.setup import FLANGE_BACK_M, GAUGE_M, INCLINATIONS, TAPE_OFFSET_M, WHEEL_LOAD_N, TrackSetup, check_setup
+from ..wheelrail.setup import (
+    FLANGE_BACK_M,
+    GAUGE_M,
+    INCLINATIONS,
+    TAPE_OFFSET_M,
+    WHEEL_LOAD_N,
+    TrackSetup,
+    check_setup,
+)
 
 __all__ = ["WheelInput", "RailInput", "ProfileContactInput", "RAIL_MODELS", "Side"]
 
@@ -61,11 +69,19 @@ class WheelInput:
         if self.side not in ("right", "left"):
             raise InputError(f"[wheel] side = {self.side!r} must be 'right' or 'left'.")
         if not 0 <= self.f_min_hz < self.f_max_hz:
-            raise InputError(f"[wheel] need 0 <= f_min_hz < f_max_hz, got {self.f_min_hz} and {self.f_max_hz} Hz.")
+            raise InputError(
+                f"[wheel] need 0 <= f_min_hz < f_max_hz, got {self.f_min_hz} and {self.f_max_hz} "
+                f"Hz."
+            )
         if not 0 < self.speed_m_s < 150:
-            raise InputError(f"[wheel] speed_m_s = {self.speed_m_s!r} must be a rolling speed in m/s (0 < V < 150).")
+            raise InputError(
+                f"[wheel] speed_m_s = {self.speed_m_s!r} must be a rolling speed in m/s (0 < V < "
+                f"150)."
+            )
         if not 0 <= self.min_participation < 1:
-            raise InputError(f"[wheel] min_participation = {self.min_participation!r} must be in [0, 1).")
+            raise InputError(
+                f"[wheel] min_participation = {self.min_participation!r} must be in [0, 1)."
+            )
         return self
 
 
@@ -81,7 +97,7 @@ class RailInput:
     file : str or None
         The rail.h5 written by ``femodal rail`` (with ``model = "safe"`` only).
     cross_terms : bool
-        With "safe": keep the cross and transfer mobilities between the contacts.
+        With "safe": keep the cross and transfer mobilities (m/(s N)) between the contacts.
     """
 
     model: Literal["ding", "fit", "safe", "rigid"] = "ding"
@@ -91,10 +107,15 @@ class RailInput:
     def check(self) -> "RailInput":
         """Check every field; returns ``self`` or raises an InputError naming ``[rail] field``."""
         if self.model not in RAIL_MODELS:
-            raise InputError(f"[rail] model = {self.model!r} must be 'ding', 'fit', 'safe' or 'rigid'.")
+            raise InputError(
+                f"[rail] model = {self.model!r} must be 'ding', 'fit', 'safe' or 'rigid'."
+            )
         if (self.model == "safe") != bool(self.file):
-            raise InputError("[rail] file (a rail.h5 written by femodal rail) goes with model = 'safe'." if self.file else
-                             "[rail] model = 'safe' needs file = the rail.h5 written by femodal rail.")
+            raise InputError(
+                "[rail] file (a rail.h5 written by femodal rail) goes with model = 'safe'."
+                if self.file
+                else "[rail] model = 'safe' needs file = the rail.h5 written by femodal rail."
+            )
         return self
 
 
@@ -145,22 +166,36 @@ class ProfileContactInput:
     hollow_half_width_m: float = 0.035
 
     def check(self) -> "ProfileContactInput":
-        """Check every field; returns ``self`` or raises an InputError naming ``[contact] field``."""
+        """Check every field; returns ``self`` or raises an InputError naming ``[contact]
+        field``."""
         if self.inclination not in INCLINATIONS:
-            raise InputError(f"[contact] inclination = {self.inclination!r} must be one of {', '.join(INCLINATIONS)}.")
+            raise InputError(
+                f"[contact] inclination = {self.inclination!r} must be one of "
+                f"{', '.join(INCLINATIONS)}."
+            )
         if self.rail_canted not in ("auto", "yes", "no"):
-            raise InputError(f"[contact] rail_canted = {self.rail_canted!r} must be 'auto', 'yes' or 'no'.")
+            raise InputError(
+                f"[contact] rail_canted = {self.rail_canted!r} must be 'auto', 'yes' or 'no'."
+            )
         if not abs(self.lateral_shift_m) < 0.05:
-            raise InputError(f"[contact] lateral_shift_m = {self.lateral_shift_m!r} must be a shift in metres "
-                             "within +-0.05.")
+            raise InputError(
+                f"[contact] lateral_shift_m = {self.lateral_shift_m!r} must be a shift in metres "
+                "within +-0.05."
+            )
         if not self.normal_load_n > 0:
-            raise InputError(f"[contact] normal_load_n = {self.normal_load_n!r} must be a positive vertical wheel "
-                             "load in N.")
+            raise InputError(
+                f"[contact] normal_load_n = {self.normal_load_n!r} must be a positive vertical "
+                f"wheel "
+                "load in N."
+            )
         for name, shipped in (("profile", SHIPPED_PROFILES), ("rail", SHIPPED_RAILS)):
             value = getattr(self, name)
             if value not in shipped and not Path(value).is_file():
-                raise InputError(f"[contact] {name} = {value!r}: no such file; give a shipped name {sorted(shipped)} "
-                                 "or a profile file.")
+                raise InputError(
+                    f"[contact] {name} = {value!r}: no such file; give a shipped name "
+                    f"{sorted(shipped)} "
+                    "or a profile file."
+                )
         try:
             check_setup(self._setup(TrackSetup().radius_right_m))
         except InputError as exc:
@@ -168,9 +203,14 @@ class ProfileContactInput:
         return self
 
     def _setup(self, radius_m: float) -> TrackSetup:
-        return TrackSetup(gauge_m=self.gauge_m, inclination_rad=INCLINATIONS[self.inclination],
-                          flange_back_m=self.flange_back_m, tape_offset_m=self.tape_offset_m,
-                          radius_right_m=radius_m, radius_left_m=radius_m)
+        return TrackSetup(
+            gauge_m=self.gauge_m,
+            inclination_rad=INCLINATIONS[self.inclination],
+            flange_back_m=self.flange_back_m,
+            tape_offset_m=self.tape_offset_m,
+            radius_right_m=radius_m,
+            radius_left_m=radius_m,
+        )
 
     def geometry_job(self, radius_m: float) -> ContactGeometryJob:
         """The contact-geometry job of both wheels alike at the lateral shift.
@@ -187,6 +227,14 @@ class ProfileContactInput:
         """
         return ContactGeometryJob(
             wheel_profiles={"right": self.profile, "left": self.profile},
-            wheel_references_m={"right": self.profile_reference_y_m, "left": self.profile_reference_y_m},
-            rails={"right": self.rail, "left": self.rail}, rail_canted=self.rail_canted,
-            setup=self._setup(radius_m), y_min_m=self.lateral_shift_m - 1e-4, y_max_m=self.lateral_shift_m + 1e-4, n=3)
+            wheel_references_m={
+                "right": self.profile_reference_y_m,
+                "left": self.profile_reference_y_m,
+            },
+            rails={"right": self.rail, "left": self.rail},
+            rail_canted=self.rail_canted,
+            setup=self._setup(radius_m),
+            y_min_m=self.lateral_shift_m - 1e-4,
+            y_max_m=self.lateral_shift_m + 1e-4,
+            n=3,
+        )

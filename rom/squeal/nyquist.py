@@ -1,18 +1,20 @@
-"""Frequency-domain (Nyquist) squeal model for one or several contact points (docs/theory/squeal.md#frequency-domain).
+"""Frequency-domain (Nyquist) squeal model for one or several contact points
+(docs/theory/squeal.md#frequency-domain).
 
-Generalisation to C contacts (documented here and in docs/theory/squeal.md#nyquist): stack each contact's
-tangential forces F_t = (F1, F2, F6) and normal forces F_n = F3 over the contacts. With the
-total mobility Y = Y^w + Y^r + Y^c between all contact DOFs (wheel and rail cross mobilities
-between the points included; Y^c = i w / k_H on each normal DOF), no normal sliding at any
-contact gives F_n = -Y_nn^-1 Y_nt F_t, so
+Generalisation to C contacts (documented here and in docs/theory/squeal.md#nyquist): stack each
+contact's tangential forces F_t = (F1, F2, F6) and normal forces F_n = F3 over the contacts. With
+the total mobility Y = Y^w + Y^r + Y^c between all contact DOFs (wheel and rail cross mobilities
+between the points included; Y^c = i w / k_H on each normal DOF), no normal sliding at any contact
+gives F_n = -Y_nn^-1 Y_nt F_t, so
 
     V_t = G F_t,   G = Y_tt - Y_tn Y_nn^-1 Y_nt,
     F_t = H1 V_t + R F_n  =>  F_t = Q F_t,   Q = H1 G + H2,   H2 = -R Y_nn^-1 Y_nt,
 
-with H1 = blockdiag(N0_c / V0 d mu_c / d gamma) and R = blockdiag(r_c) (3C x C). For C = 1 this
-is exactly section 9 (c^T = Y_3j / Y_33). The system is unstable when det(I - Q(i w)) encircles
-the origin (generalised Nyquist; the open loop is stable); in practice each eigenlocus q_k that
-crosses the real axis with Re q_k > 1 marks an unstable frequency with loop gain Re q_k.
+with H1 = blockdiag(N0_c / V0 d mu_c / d gamma) and R = blockdiag(r_c) (3C x C). For C = 1 this is
+exactly the one-contact model of docs/theory/squeal.md#frequency-domain (c^T = Y_3j / Y_33). The
+system is unstable when det(I - Q(i w)) encircles the origin (generalised Nyquist; the open loop is
+stable); in practice each eigenlocus q_k that crosses the real axis with Re q_k > 1 marks an
+unstable frequency with loop gain Re q_k.
 """
 
 from __future__ import annotations
@@ -29,19 +31,41 @@ from ..contact.point import ContactPoint
 from ..statespace import ModalModel, ModeId, first_order_matrix
 from .sources import contact_outputs, in_contact_frames, mobility_at
 
-__all__ = ["frequency_grid", "encirclements", "open_loop", "eigenloci", "Crossing", "crossings", "NyquistResult",
-           "nyquist", "responsible_modes", "modal_frequencies_hz"]
+__all__ = [
+    "frequency_grid",
+    "encirclements",
+    "open_loop",
+    "eigenloci",
+    "Crossing",
+    "crossings",
+    "NyquistResult",
+    "nyquist",
+    "responsible_modes",
+    "modal_frequencies_hz",
+]
 
 
-def frequency_grid(f_min_hz: float, f_max_hz: float, poles_hz=(), damping_ratios=(), n_base: int = 2000,
-                   n_pole: int = 41) -> np.ndarray:
+def frequency_grid(
+    f_min_hz: float,
+    f_max_hz: float,
+    poles_hz=(),
+    damping_ratios=(),
+    n_base: int = 2000,
+    n_pole: int = 41,
+) -> np.ndarray:
     """Log-spaced grid refined around lightly damped poles: n_pole points within about
-    +-75 half-bandwidths of each pole (docs/theory/mobility.md#standing asks for <= 1/10 of the bandwidth)."""
+    +-75 half-bandwidths of each pole (docs/theory/mobility.md#standing asks for <= 1/10 of the
+    bandwidth)."""
     if not 0 < f_min_hz < f_max_hz:
-        raise InputError(f"frequency range {f_min_hz}..{f_max_hz} Hz must be positive and increasing.")
+        raise InputError(
+            f"frequency range {f_min_hz}..{f_max_hz} Hz must be positive and increasing."
+        )
     parts = [np.geomspace(f_min_hz, f_max_hz, n_base)]
     u = np.sinh(np.linspace(-5.0, 5.0, n_pole))
-    for f, z in zip(np.atleast_1d(poles_hz), np.broadcast_to(np.atleast_1d(damping_ratios), np.shape(np.atleast_1d(poles_hz)))):
+    for f, z in zip(
+        np.atleast_1d(poles_hz),
+        np.broadcast_to(np.atleast_1d(damping_ratios), np.shape(np.atleast_1d(poles_hz))),
+    ):
         parts.append(f * (1.0 + max(float(z), 1e-6) * u))
     f = np.unique(np.concatenate(parts))
     return f[(f >= f_min_hz) & (f <= f_max_hz)]
@@ -75,8 +99,10 @@ def open_loop(Y: np.ndarray, contacts: Sequence[ContactPoint], f_hz) -> np.ndarr
     H1 = np.zeros((3 * C, 3 * C))
     R = np.zeros((3 * C, C))
     for c, contact in enumerate(contacts):
-        H1[3 * c:3 * c + 3, 3 * c:3 * c + 3] = contact.normal_load_n / contact.speed_m_s * np.asarray(contact.dmu_dgamma)
-        R[3 * c:3 * c + 3, c] = contact.r
+        H1[3 * c : 3 * c + 3, 3 * c : 3 * c + 3] = (
+            contact.normal_load_n / contact.speed_m_s * np.asarray(contact.dmu_dgamma)
+        )
+        R[3 * c : 3 * c + 3, c] = contact.r
     return H1[None] @ G - R[None] @ X
 
 
@@ -125,9 +151,14 @@ def crossings(loci: np.ndarray, f_hz: np.ndarray, floor: float = 1e-9) -> list[C
         idx = np.flatnonzero(big & ((im[:-1] == 0) | (np.sign(im[:-1]) * np.sign(im[1:]) < 0)))
         for i in idx:
             s = im[i] / (im[i] - im[i + 1]) if im[i] != im[i + 1] else 0.0
-            out.append(Crossing(f_hz=float(f_hz[i] + s * (f_hz[i + 1] - f_hz[i])),
-                                loop_gain=float(q[i].real + s * (q[i + 1].real - q[i].real)), locus=k,
-                                upward=bool(im[i + 1] > im[i])))
+            out.append(
+                Crossing(
+                    f_hz=float(f_hz[i] + s * (f_hz[i + 1] - f_hz[i])),
+                    loop_gain=float(q[i].real + s * (q[i + 1].real - q[i].real)),
+                    locus=k,
+                    upward=bool(im[i + 1] > im[i]),
+                )
+            )
     return sorted(out, key=lambda c: c.f_hz)
 
 
@@ -149,16 +180,27 @@ class NyquistResult:
 
     def to_dict(self) -> dict:
         """Plain values for JSON."""
-        return {"unstable": [{"f_hz": c.f_hz, "loop_gain": c.loop_gain, "locus": c.locus,
-                              "responsible_modes": [m.label for m in c.responsible],
-                              "responsible_basis_modes": [m.basis_index for m in c.responsible]} for c in self.unstable],
-                "n_unstable_roots": self.n_unstable_roots, "n_crossings": len(self.crossings),
-                "band_hz": [float(self.f_hz[0]), float(self.f_hz[-1])],
-                "contacts": [c.name for c in self.contacts]}
+        return {
+            "unstable": [
+                {
+                    "f_hz": c.f_hz,
+                    "loop_gain": c.loop_gain,
+                    "locus": c.locus,
+                    "responsible_modes": [m.label for m in c.responsible],
+                    "responsible_basis_modes": [m.basis_index for m in c.responsible],
+                }
+                for c in self.unstable
+            ],
+            "n_unstable_roots": self.n_unstable_roots,
+            "n_crossings": len(self.crossings),
+            "band_hz": [float(self.f_hz[0]), float(self.f_hz[-1])],
+            "contacts": [c.name for c in self.contacts],
+        }
 
 
 def modal_frequencies_hz(model: ModalModel) -> tuple[np.ndarray, np.ndarray]:
-    """Approximate natural frequency (Hz) and damping ratio of each coordinate from the diagonals."""
+    """Approximate natural frequency (Hz) and damping ratio of each coordinate from the
+    diagonals."""
     k = np.clip(np.diag(model.stiffness), 0.0, None)
     wn = np.sqrt(k)
     return wn / (2 * np.pi), np.diag(model.damping) / (2 * np.maximum(wn, 1e-12))
@@ -172,7 +214,15 @@ def _loop(wheel, rail, contacts, f):
     return open_loop(Y, contacts, f)
 
 
-def nyquist(wheel, rail, contacts: Sequence[ContactPoint], f_min_hz: float, f_max_hz: float, *, n_base: int = 2000) -> NyquistResult:
+def nyquist(
+    wheel,
+    rail,
+    contacts: Sequence[ContactPoint],
+    f_min_hz: float,
+    f_max_hz: float,
+    *,
+    n_base: int = 2000,
+) -> NyquistResult:
     """Eigenloci, crossings and unstable-root count of the squeal loop between ``f_min_hz`` and
     ``f_max_hz``; ``wheel`` and ``rail`` are mobility sources (``rail=None``: rigid rail).
 
@@ -193,12 +243,18 @@ def nyquist(wheel, rail, contacts: Sequence[ContactPoint], f_min_hz: float, f_ma
     Q = _loop(wheel, rail, contacts, f)
     loci = eigenloci(Q)
     det = np.linalg.det(np.eye(Q.shape[1])[None] - Q)
-    return NyquistResult(f_hz=f, loci=loci, crossings=crossings(loci, f), n_unstable_roots=encirclements(det),
-                         contacts=contacts)
+    return NyquistResult(
+        f_hz=f,
+        loci=loci,
+        crossings=crossings(loci, f),
+        n_unstable_roots=encirclements(det),
+        contacts=contacts,
+    )
 
 
-def responsible_modes(result: NyquistResult, wheel: ModalModel, rail, window: float = 0.3,
-                      tolerance: float = 0.03) -> NyquistResult:
+def responsible_modes(
+    result: NyquistResult, wheel: ModalModel, rail, window: float = 0.3, tolerance: float = 0.03
+) -> NyquistResult:
     """For each unstable crossing, the wheel modes whose removal removes it (the test of the
     literature): candidates are modes within +-``window`` (relative) of the crossing frequency;
     a mode is responsible when no unstable crossing stays within +-``tolerance`` of it."""
@@ -211,8 +267,14 @@ def responsible_modes(result: NyquistResult, wheel: ModalModel, rail, window: fl
         for mode, cols in groups.items():
             if not np.any(np.abs(fw[cols] / c.f_hz - 1.0) < window):
                 continue
-            local = nyquist(wheel.without(cols), rail, contacts, c.f_hz * (1 - 2 * tolerance), c.f_hz * (1 + 2 * tolerance),
-                            n_base=400)
+            local = nyquist(
+                wheel.without(cols),
+                rail,
+                contacts,
+                c.f_hz * (1 - 2 * tolerance),
+                c.f_hz * (1 + 2 * tolerance),
+                n_base=400,
+            )
             if not any(abs(x.f_hz / c.f_hz - 1) < tolerance for x in local.unstable):
                 found.append(mode)
         return tuple(found)

@@ -8,7 +8,8 @@ default) and analysed with the Nyquist loop; a variant counts once in every one-
 band that holds one of its unstable frequencies; P_b = 100 N_unstable,b / N_total.
 
 Near-zero nominal values (spin creepage, a contact angle close to 0 degrees) hardly vary
-under a relative perturbation (docs/theory/studies.md#occurrence): :class:`Variation` accepts absolute
+under a relative perturbation (docs/theory/studies.md#occurrence): :class:`Variation` accepts
+absolute
 half-ranges for them.
 """
 
@@ -26,8 +27,15 @@ from ..wheel_rom import wheel_rom
 from .nyquist import nyquist
 from .sources import rail_at_contacts
 
-__all__ = ["Variation", "Variant", "third_octave_bands", "draw_variants", "variant_unstable_hz", "occurrence",
-           "band_counts"]
+__all__ = [
+    "Variation",
+    "Variant",
+    "third_octave_bands",
+    "draw_variants",
+    "variant_unstable_hz",
+    "occurrence",
+    "band_counts",
+]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -53,19 +61,32 @@ class Variant:
 
     def to_dict(self) -> dict:
         """Plain values for JSON."""
-        return {"speed_m_s": self.speed_m_s, "contacts": [asdict(c) for c in self.contacts], "friction": asdict(self.friction)}
+        return {
+            "speed_m_s": self.speed_m_s,
+            "contacts": [asdict(c) for c in self.contacts],
+            "friction": asdict(self.friction),
+        }
 
 
 def third_octave_bands(f_min_hz: float = 500.0, f_max_hz: float = 5000.0) -> np.ndarray:
-    """Band centres 1000 10^(k/10) Hz and edges f_c 10^(+-1/20), shape (n, 3): (lower, centre, upper)."""
-    k = np.arange(np.floor(10 * np.log10(f_min_hz / 1000)), np.ceil(10 * np.log10(f_max_hz / 1000)) + 1)
+    """Band centres 1000 10^(k/10) Hz and edges f_c 10^(+-1/20), shape (n, 3): (lower, centre,
+    upper)."""
+    k = np.arange(
+        np.floor(10 * np.log10(f_min_hz / 1000)), np.ceil(10 * np.log10(f_max_hz / 1000)) + 1
+    )
     fc = 1000.0 * 10 ** (k / 10)
     fc = fc[(fc >= f_min_hz * 0.99) & (fc <= f_max_hz * 1.01)]
     return np.column_stack([fc * 10 ** (-1 / 20), fc, fc * 10 ** (1 / 20)])
 
 
-def draw_variants(speed_m_s: float, contacts: Sequence[ContactInput], friction: FrictionInput, n: int, seed: int,
-                  variation: Variation = Variation()) -> list[Variant]:
+def draw_variants(
+    speed_m_s: float,
+    contacts: Sequence[ContactInput],
+    friction: FrictionInput,
+    n: int,
+    seed: int,
+    variation: Variation = Variation(),
+) -> list[Variant]:
     """``n`` variants from ``np.random.default_rng(seed)`` (independent uniform draws; the same
     seed gives the same variants in any order of evaluation)."""
     rng = np.random.default_rng(seed)
@@ -80,27 +101,69 @@ def draw_variants(speed_m_s: float, contacts: Sequence[ContactInput], friction: 
         drawn = []
         for c in contacts:
             g1, g2, g6 = c.creepage
-            g6 = scale(g6) + (rng.uniform(-1, 1) * variation.spin_absolute_per_m if variation.spin_absolute_per_m else 0.0)
-            angle = scale(c.contact_angle_deg) + (rng.uniform(-1, 1) * variation.angle_absolute_deg if variation.angle_absolute_deg else 0.0)
+            g6 = scale(g6) + (
+                rng.uniform(-1, 1) * variation.spin_absolute_per_m
+                if variation.spin_absolute_per_m
+                else 0.0
+            )
+            angle = scale(c.contact_angle_deg) + (
+                rng.uniform(-1, 1) * variation.angle_absolute_deg
+                if variation.angle_absolute_deg
+                else 0.0
+            )
             load = scale(c.normal_load_n)
             hertz = (load / c.normal_load_n) ** (1 / 3)  # a, b and k_H grow as N^(1/3)
-            offset = (c.offset_m[0], c.offset_m[1] + rng.uniform(-variation.lateral_shift_m, variation.lateral_shift_m), c.offset_m[2])
-            drawn.append(replace(c, normal_load_n=load, creepage=(scale(g1), scale(g2), g6), contact_angle_deg=angle,
-                                 offset_m=offset, semi_axes_m=tuple(hertz * a for a in c.semi_axes_m),
-                                 k_hertz_n_per_m=hertz * c.k_hertz_n_per_m))
-        fr = replace(friction, law="polach", mu0=rng.uniform(*variation.mu0), polach_A=rng.uniform(*variation.polach_A),
-                     polach_B_s_per_m=rng.uniform(*variation.polach_B_s_per_m))
+            offset = (
+                c.offset_m[0],
+                c.offset_m[1] + rng.uniform(-variation.lateral_shift_m, variation.lateral_shift_m),
+                c.offset_m[2],
+            )
+            drawn.append(
+                replace(
+                    c,
+                    normal_load_n=load,
+                    creepage=(scale(g1), scale(g2), g6),
+                    contact_angle_deg=angle,
+                    offset_m=offset,
+                    semi_axes_m=tuple(hertz * a for a in c.semi_axes_m),
+                    k_hertz_n_per_m=hertz * c.k_hertz_n_per_m,
+                )
+            )
+        fr = replace(
+            friction,
+            law="polach",
+            mu0=rng.uniform(*variation.mu0),
+            polach_A=rng.uniform(*variation.polach_A),
+            polach_B_s_per_m=rng.uniform(*variation.polach_B_s_per_m),
+        )
         out.append(Variant(speed_m_s=speed, contacts=tuple(drawn), friction=fr))
     return out
 
 
-def variant_unstable_hz(basis: ModalBasis, variant: Variant, rail, *, side: str = "right", f_min_hz: float = 400.0,
-                        f_max_hz: float = 5700.0, n_base: int = 800) -> list[float]:
+def variant_unstable_hz(
+    basis: ModalBasis,
+    variant: Variant,
+    rail,
+    *,
+    side: str = "right",
+    f_min_hz: float = 400.0,
+    f_max_hz: float = 5700.0,
+    n_base: int = 800,
+) -> list[float]:
     """Unstable frequencies (Hz) of one variant: Nyquist crossings with loop gain above one.
-    ``rail`` is a one-point rail model (e.g. :func:`rom.rail_rom.track_rom`), None for a rigid rail."""
-    contacts = tuple(linear_contact(c, variant.friction, variant.speed_m_s) for c in variant.contacts)
-    wheel = wheel_rom(basis, f_min_hz=0.5 * f_min_hz, f_max_hz=min(1.3 * f_max_hz, basis.f_max_hz), contacts=contacts,
-                      side=side, speed_m_s=variant.speed_m_s).model
+    ``rail`` is a one-point rail model (e.g. :func:`rom.rail_rom.track_rom`), None for a rigid
+    rail."""
+    contacts = tuple(
+        linear_contact(c, variant.friction, variant.speed_m_s) for c in variant.contacts
+    )
+    wheel = wheel_rom(
+        basis,
+        f_min_hz=0.5 * f_min_hz,
+        f_max_hz=min(1.3 * f_max_hz, basis.f_max_hz),
+        contacts=contacts,
+        side=side,
+        speed_m_s=variant.speed_m_s,
+    ).model
     rail_model = rail_at_contacts(rail, contacts) if rail is not None else None
     result = nyquist(wheel, rail_model, contacts, f_min_hz, f_max_hz, n_base=n_base)
     return sorted(c.f_hz for c in result.unstable)
@@ -115,7 +178,9 @@ def band_counts(unstable_hz: Sequence[Sequence[float]], bands: np.ndarray) -> np
     return counts
 
 
-def occurrence(unstable_hz: Sequence[Sequence[float]], bands: np.ndarray | None = None) -> np.ndarray:
+def occurrence(
+    unstable_hz: Sequence[Sequence[float]], bands: np.ndarray | None = None
+) -> np.ndarray:
     """P_b = 100 N_unstable,b / N_total per band, percent."""
     bands = third_octave_bands() if bands is None else bands
     return 100.0 * band_counts(unstable_hz, bands) / max(len(unstable_hz), 1)

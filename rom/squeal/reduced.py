@@ -1,5 +1,5 @@
-"""Single-mode falling friction (docs/theory/squeal.md#falling-friction) and the reduced wheel-rail model
-(section 15; Ding 2018 Sec. 7.3), SI units.
+"""Single-mode falling friction (docs/theory/squeal.md#falling-friction) and the reduced wheel-rail
+model (docs/theory/squeal.md#reduced; Ding 2018), SI units.
 
 One wheel mode becomes an equivalent mass-spring-damper along the direction theta =
 atan2(phi_n, phi_t) from the lateral axis; the rail is a mass, a spring or a damper matched to
@@ -17,21 +17,37 @@ import numpy as np
 from femodal.errors import InputError
 
 from ..statespace import ModalModel, ModeId
+from .classic import critical_friction_scan
 from .nyquist import encirclements, frequency_grid
 
-__all__ = ["critical_slope", "min_damping_ratio", "EquivalentWheel", "equivalent_wheel", "RailElement",
-           "rail_element", "reduced_eigenvalues", "reduced_is_unstable", "equivalent_wheel_model",
-           "fractional_mobility", "fractional_stability_map"]
+__all__ = [
+    "critical_slope",
+    "min_damping_ratio",
+    "EquivalentWheel",
+    "equivalent_wheel",
+    "RailElement",
+    "rail_element",
+    "reduced_eigenvalues",
+    "reduced_is_unstable",
+    "equivalent_wheel_model",
+    "fractional_mobility",
+    "fractional_stability_map",
+]
 
 
-def critical_slope(f_hz: float, damping_ratio: float, phi_t: float, normal_load_n: float, speed_m_s: float) -> float:
+def critical_slope(
+    f_hz: float, damping_ratio: float, phi_t: float, normal_load_n: float, speed_m_s: float
+) -> float:
     """Friction slope mu'_crit = 2 zeta w V0 / (N0 phi_t^2) above which one mass-normalised mode
     (tangential shape phi_t, kg^-1/2) is unstable (docs/theory/squeal.md#falling-friction)."""
     return 2 * damping_ratio * 2 * np.pi * f_hz * speed_m_s / (normal_load_n * phi_t**2)
 
 
-def min_damping_ratio(friction_slope: float, f_hz: float, mass_kg: float, normal_load_n: float, speed_m_s: float) -> float:
-    """Damping ratio zeta_min = N0 mu' / (2 m w V0) that stabilises a mass ``mass_kg`` (kg) at ``f_hz``."""
+def min_damping_ratio(
+    friction_slope: float, f_hz: float, mass_kg: float, normal_load_n: float, speed_m_s: float
+) -> float:
+    """Damping ratio zeta_min = N0 mu' / (2 m w V0) that stabilises a mass ``mass_kg`` (kg) at
+    ``f_hz``."""
     return normal_load_n * friction_slope / (2 * mass_kg * 2 * np.pi * f_hz * speed_m_s)
 
 
@@ -46,17 +62,25 @@ class EquivalentWheel:
     theta_rad: float
 
 
-def equivalent_wheel(f_hz: float, modal_mass: float, axial: float, radial: float, damping: float) -> EquivalentWheel:
+def equivalent_wheel(
+    f_hz: float, modal_mass: float, axial: float, radial: float, damping: float
+) -> EquivalentWheel:
     """M_w = m_w / (phi_a^2 + phi_r^2), K_w = (2 pi f)^2 M_w, C_w = 2 zeta sqrt(K_w M_w),
     theta = atan2(phi_r, phi_a); ``axial``/``radial`` are the contact-plane components (m) for
     the modal mass ``modal_mass`` (kg)."""
     norm2 = axial**2 + radial**2
     if not norm2 > 0:
-        raise InputError("equivalent_wheel: the mode does not move the contact point (axial = radial = 0).")
+        raise InputError(
+            "equivalent_wheel: the mode does not move the contact point (axial = radial = 0)."
+        )
     M = modal_mass / norm2
     K = (2 * np.pi * f_hz) ** 2 * M
-    return EquivalentWheel(mass_kg=M, stiffness_n_per_m=K, damping_n_s_per_m=2 * damping * np.sqrt(K * M),
-                           theta_rad=float(np.arctan2(radial, axial)))
+    return EquivalentWheel(
+        mass_kg=M,
+        stiffness_n_per_m=K,
+        damping_n_s_per_m=2 * damping * np.sqrt(K * M),
+        theta_rad=float(np.arctan2(radial, axial)),
+    )
 
 
 @dataclass(frozen=True)
@@ -68,7 +92,9 @@ class RailElement:
     damping_n_s_per_m: float = 0.0
 
 
-def rail_element(kind: Literal["mass", "spring", "damper"], mobility_abs: float, f_hz: float) -> RailElement:
+def rail_element(
+    kind: Literal["mass", "spring", "damper"], mobility_abs: float, f_hz: float
+) -> RailElement:
     """The rail idealisation matched to |Y_r| (s/kg) at ``f_hz`` (docs/theory/squeal.md#reduced)."""
     w = 2 * np.pi * f_hz
     if kind == "mass":
@@ -88,34 +114,59 @@ def _reduced_coefficients(wheel: EquivalentWheel, rail: RailElement, k_hertz: fl
     k21 = -k_hertz * s * np.ones_like(mu)
     k22 = (rail.stiffness_n_per_m + k_hertz) * np.ones_like(mu)
     Mw, Mr, Cw, Cr = wheel.mass_kg, rail.mass_kg, wheel.damping_n_s_per_m, rail.damping_n_s_per_m
-    return [Mw * Mr * np.ones_like(mu), (Mw * Cr + Mr * Cw) * np.ones_like(mu), Mw * k22 + Cw * Cr + Mr * k11,
-            Cw * k22 + Cr * k11, k11 * k22 - k12 * k21]
+    return [
+        Mw * Mr * np.ones_like(mu),
+        (Mw * Cr + Mr * Cw) * np.ones_like(mu),
+        Mw * k22 + Cw * Cr + Mr * k11,
+        Cw * k22 + Cr * k11,
+        k11 * k22 - k12 * k21,
+    ]
 
 
-def reduced_eigenvalues(wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu) -> list[np.ndarray]:
+def reduced_eigenvalues(
+    wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu
+) -> list[np.ndarray]:
     """Roots (1/s) of the reduced model's characteristic polynomial, one array per mu.
 
     The degree is 4 (rail mass), 3 (damper) or 2 (spring), as the leading terms vanish.
     """
-    coeffs = np.stack(np.broadcast_arrays(*_reduced_coefficients(wheel, rail, k_hertz, np.atleast_1d(mu))), axis=-1)
+    coeffs = np.stack(
+        np.broadcast_arrays(*_reduced_coefficients(wheel, rail, k_hertz, np.atleast_1d(mu))),
+        axis=-1,
+    )
     return [np.roots(np.trim_zeros(c / np.abs(c).max(), "f")) for c in coeffs]
 
 
-def reduced_is_unstable(wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu) -> np.ndarray:
+def reduced_is_unstable(
+    wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu
+) -> np.ndarray:
     """True where a root has a positive real part (relative tolerance 1e-9)."""
-    return np.array([bool(np.any(r.real > 1e-9 * np.abs(r))) for r in reduced_eigenvalues(wheel, rail, k_hertz, mu)])
+    return np.array(
+        [
+            bool(np.any(r.real > 1e-9 * np.abs(r)))
+            for r in reduced_eigenvalues(wheel, rail, k_hertz, mu)
+        ]
+    )
 
 
-def reduced_critical_friction(wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu_max: float = 1.0,
-                              mu_sign: float | None = None, n_grid: int = 2001):
+def reduced_critical_friction(
+    wheel: EquivalentWheel,
+    rail: RailElement,
+    k_hertz: float,
+    mu_max: float = 1.0,
+    mu_sign: float | None = None,
+    n_grid: int = 2001,
+):
     """Lowest |mu| <= ``mu_max`` at which the reduced wheel-rail model is unstable, with the
     frequency (Hz) of its unstable root and the sign of mu; both signs unless ``mu_sign``; None
     when stable (the two-mode model's API, :meth:`TwoModeModel.critical_friction`)."""
-    from .classic import critical_friction_scan
 
     def unstable(mu):
-        return reduced_is_unstable(wheel, rail, k_hertz, np.atleast_1d(mu)) if np.ndim(mu) else \
-            bool(reduced_is_unstable(wheel, rail, k_hertz, np.array([mu]))[0])
+        return (
+            reduced_is_unstable(wheel, rail, k_hertz, np.atleast_1d(mu))
+            if np.ndim(mu)
+            else bool(reduced_is_unstable(wheel, rail, k_hertz, np.array([mu]))[0])
+        )
 
     def frequency(mu):
         roots = reduced_eigenvalues(wheel, rail, k_hertz, np.array([mu]))[0]
@@ -124,7 +175,9 @@ def reduced_critical_friction(wheel: EquivalentWheel, rail: RailElement, k_hertz
     return critical_friction_scan(unstable, frequency, mu_max, mu_sign, n_grid)
 
 
-def reduced_stability_map(wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu) -> np.ndarray:
+def reduced_stability_map(
+    wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu
+) -> np.ndarray:
     """Boolean map over friction coefficients ``mu`` (any shape; True: unstable)."""
     mu = np.asarray(mu, dtype=float)
     return reduced_is_unstable(wheel, rail, k_hertz, mu.ravel()).reshape(mu.shape)
@@ -135,25 +188,44 @@ def equivalent_wheel_model(wheel: EquivalentWheel, name: str = "tread") -> Modal
     for the coupled solvers (CEA, Nyquist, time domain)."""
     M, K, C = wheel.mass_kg, wheel.stiffness_n_per_m, wheel.damping_n_s_per_m
     shape = np.array([[np.cos(wheel.theta_rad)], [np.sin(wheel.theta_rad)]]) / np.sqrt(M)
-    return ModalModel(stiffness=np.array([[K / M]]), damping=np.array([[C / M]]), shapes=shape,
-                      outputs=(f"{name}.2", f"{name}.3"), modes=(ModeId("equivalent wheel"),))
+    return ModalModel(
+        stiffness=np.array([[K / M]]),
+        damping=np.array([[C / M]]),
+        shapes=shape,
+        outputs=(f"{name}.2", f"{name}.3"),
+        modes=(ModeId("equivalent wheel"),),
+    )
 
 
 def fractional_mobility(f_hz, Y0: float, f0_hz: float, alpha) -> np.ndarray:
     """Y_r = Y0 (i w / w0)^alpha (s/kg), with (i)^alpha = exp(i pi alpha / 2); broadcasts."""
     f = np.asarray(f_hz, dtype=float)
-    return Y0 * (f / f0_hz) ** np.asarray(alpha, dtype=float) * np.exp(0.5j * np.pi * np.asarray(alpha, dtype=float))
+    return (
+        Y0
+        * (f / f0_hz) ** np.asarray(alpha, dtype=float)
+        * np.exp(0.5j * np.pi * np.asarray(alpha, dtype=float))
+    )
 
 
-def fractional_stability_map(wheel: EquivalentWheel, k_hertz: float, Y0: float, f0_hz: float, alpha, mu,
-                             f_range_hz=(1.0, 1e6)) -> np.ndarray:
+def fractional_stability_map(
+    wheel: EquivalentWheel,
+    k_hertz: float,
+    Y0: float,
+    f0_hz: float,
+    alpha,
+    mu,
+    f_range_hz=(1.0, 1e6),
+) -> np.ndarray:
     """Unstable-root count Z(alpha, mu) of the reduced model on the fractional rail, by the Nyquist
-    criterion on Q = -mu Y32 / Y33 (docs/theory/squeal.md#frequency-domain with Y^r_32 = 0), shape (n_alpha, n_mu)."""
+    criterion on Q = -mu Y32 / Y33 (docs/theory/squeal.md#frequency-domain with Y^r_32 = 0), shape
+    (n_alpha, n_mu)."""
     f_n = np.sqrt(wheel.stiffness_n_per_m / wheel.mass_kg) / (2 * np.pi)
     zeta = wheel.damping_n_s_per_m / (2 * np.sqrt(wheel.stiffness_n_per_m * wheel.mass_kg))
     f = frequency_grid(*f_range_hz, poles_hz=[f_n], damping_ratios=[max(zeta, 1e-5)])
     w = 2 * np.pi * f
-    Yeq = 1j * w / (wheel.stiffness_n_per_m - w**2 * wheel.mass_kg + 1j * w * wheel.damping_n_s_per_m)
+    Yeq = (
+        1j * w / (wheel.stiffness_n_per_m - w**2 * wheel.mass_kg + 1j * w * wheel.damping_n_s_per_m)
+    )
     s, c = np.sin(wheel.theta_rad), np.cos(wheel.theta_rad)
     alpha = np.atleast_1d(alpha)
     mu = np.atleast_1d(mu)

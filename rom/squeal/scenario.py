@@ -19,13 +19,14 @@ Examples
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
 
-from femodal.basis import ModalBasis, load_basis
+from femodal.basis import ModalBasis
+from femodal.basis_files import load_basis
 from femodal.errors import InputError
 from femodal.rail.store import load_rail_result
 from femodal.track import track_point_mobilities
@@ -43,81 +44,23 @@ from ..wheelrail.job import placed_pair
 from ..wheelrail.loads import scenario_contacts
 from ..wheelrail.profiles import wheel_profile_from_tread
 from ..wheelrail.search import contact_at
-from .cea import CEAResult, complex_eigenvalues
+from .cea import complex_eigenvalues
 from .inputs import RAIL_MODELS, ProfileContactInput, RailInput, WheelInput
-from .nyquist import NyquistResult, nyquist, responsible_modes
+from .nyquist import nyquist, responsible_modes
+from .results import SquealResult, TwoModeStudy
 from .sources import rail_at_contacts
 from .timedomain import LimitCycle, NonlinearContact, TimeHistory, limit_cycle, simulate
 from .twomode import TwoModeModel, modes_from_basis
 
-__all__ = ["WheelInput", "RailInput", "ProfileContactInput", "SquealScenario", "SquealResult", "TwoModeStudy",
-           "RAIL_MODELS"]
-
-
-@dataclass(frozen=True)
-class SquealResult:
-    """What a squeal scenario found.
-
-    Attributes
-    ----------
-    scenario : SquealScenario
-        The scenario run, with its contacts resolved (from the profiles where asked).
-    contacts : tuple of ContactPoint
-        The linearised contact points.
-    cea : CEAResult
-        Complex eigenvalues, unstable roots with growth rates (1/s) and mechanisms.
-    nyquist : NyquistResult
-        Open-loop crossings with loop gains and the responsible wheel modes.
-    rail_fit_notes : tuple of str
-        Notes on the rail model's fit (dB rms).
-    """
-
-    scenario: "SquealScenario"
-    contacts: tuple[ContactPoint, ...]
-    cea: CEAResult
-    nyquist: NyquistResult
-    rail_fit_notes: tuple[str, ...] = field(default=())
-
-    @property
-    def job(self) -> "SquealScenario":
-        """The scenario (the name a job file's reader knows it by)."""
-        return self.scenario
-
-    def to_dict(self) -> dict:
-        """Plain values for JSON: the scenario, the contacts and both analyses."""
-        return {"job": asdict(self.scenario),
-                "contacts": [{"name": c.name, "mu": list(map(float, c.mu)), "dmu_dgamma": np.asarray(c.dmu_dgamma).tolist(),
-                              "dmu_dN": list(map(float, c.dmu_dN))} for c in self.contacts],
-                "cea": self.cea.to_dict(), "nyquist": self.nyquist.to_dict(), "rail_fit_notes": list(self.rail_fit_notes)}
-
-
-@dataclass(frozen=True)
-class TwoModeStudy:
-    """The two-mode model of two wheel modes at a contact, over friction and lateral offset.
-
-    Attributes
-    ----------
-    labels : tuple of str
-        The two mode labels.
-    contact_angle_deg : float
-        Contact angle of the contact used, degrees.
-    mu : ndarray
-        Friction coefficients of the map.
-    offset_m : ndarray
-        Lateral contact offsets of the map, m.
-    unstable : ndarray of bool
-        (len(mu), len(offset_m)) stability map.
-    critical : dict
-        For "positive" and "negative" friction: None (stable up to |mu| = 1) or
-        ``{"mu": float, "f_hz": float}``.
-    """
-
-    labels: tuple[str, str]
-    contact_angle_deg: float
-    mu: np.ndarray
-    offset_m: np.ndarray
-    unstable: np.ndarray
-    critical: dict
+__all__ = [
+    "WheelInput",
+    "RailInput",
+    "ProfileContactInput",
+    "SquealScenario",
+    "SquealResult",
+    "TwoModeStudy",
+    "RAIL_MODELS",
+]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -160,13 +103,18 @@ class SquealScenario:
         if self.contact.from_profiles:
             self.contact.check()
         if self.wheel.ema and (self.wheel.modes_csv or self.wheel_modes):
-            raise InputError("[wheel] ema calibrates a basis (its measured modes pair with the basis's modes); "
-                             "a mode table is already the measured wheel: drop ema or give a basis.")
+            raise InputError(
+                "[wheel] ema calibrates a basis (its measured modes pair with the basis's modes); "
+                "a mode table is already the measured wheel: drop ema or give a "
+                "basis."
+            )
         if self.wheel.basis and self.wheel_modes:
             raise InputError("[wheel]: give one of basis, modes_csv or [[wheel.modes]].")
         if self.wheel_modes and self.contact.from_profiles:
-            raise InputError("[contact] from_profiles needs a basis (the contact's point on the FE section), "
-                             "not a mode table.")
+            raise InputError(
+                "[contact] from_profiles needs a basis (the contact's point on the FE section), "
+                "not a mode table."
+            )
         return self
 
     def load_basis(self, path: str | Path | None = None) -> tuple[ModalBasis, list[dict]]:
@@ -184,9 +132,15 @@ class SquealScenario:
         """
         path = path or self.wheel.basis
         if not path:
-            raise InputError("[wheel] basis: give the path of a basis.h5 (femodal wheel writes one).")
+            raise InputError(
+                "[wheel] basis: give the path of a basis.h5 (femodal wheel writes one)."
+            )
         basis = load_basis(path)
-        return calibrate_with_file(basis, self.wheel.ema, "[wheel] ema") if self.wheel.ema else (basis, [])
+        return (
+            calibrate_with_file(basis, self.wheel.ema, "[wheel] ema")
+            if self.wheel.ema
+            else (basis, [])
+        )
 
     def resolved(self, basis: ModalBasis | None) -> "SquealScenario":
         """The scenario with its contacts derived from the profiles when ``contact.from_profiles``.
@@ -208,13 +162,23 @@ class SquealScenario:
         if not self.contact.from_profiles:
             return self
         c = self.contact
-        design = WheelDesign(profile=c.profile, profile_reference_y_m=c.profile_reference_y_m,
-                             nominal_radius_m=basis.nominal_radius_m, hollow_depth_m=c.hollow_depth_m,
-                             hollow_half_width_m=c.hollow_half_width_m)
-        wheel = wheel_profile_from_tread(tread_curve(design), basis.nominal_radius_m, Path(c.profile).name)
-        pair = placed_pair(c.geometry_job(basis.nominal_radius_m).check(), wheels={"right": wheel, "left": wheel})
+        design = WheelDesign(
+            profile=c.profile,
+            profile_reference_y_m=c.profile_reference_y_m,
+            nominal_radius_m=basis.nominal_radius_m,
+            hollow_depth_m=c.hollow_depth_m,
+            hollow_half_width_m=c.hollow_half_width_m,
+        )
+        wheel = wheel_profile_from_tread(
+            tread_curve(design), basis.nominal_radius_m, Path(c.profile).name
+        )
+        pair = placed_pair(
+            c.geometry_job(basis.nominal_radius_m).check(), wheels={"right": wheel, "left": wheel}
+        )
         at = contact_at(pair, c.lateral_shift_m)
-        contacts = scenario_contacts(pair, at, self.wheel.side, c.normal_load_n, template=self.contacts[0])
+        contacts = scenario_contacts(
+            pair, at, self.wheel.side, c.normal_load_n, template=self.contacts[0]
+        )
         return dataclasses.replace(self, contacts=contacts)
 
     def rail_model(self) -> tuple[ModalModel | None, tuple[str, ...]]:
@@ -224,7 +188,9 @@ class SquealScenario:
         if self.rail.model == "ding":
             return track_rom(), ()
         f = np.geomspace(50.0, max(self.wheel.f_max_hz, 5000.0), 400)
-        fits = {d: fit_rail_mobility(f, Y, direction=d) for d, Y in track_point_mobilities(f).items()}
+        fits = {
+            d: fit_rail_mobility(f, Y, direction=d) for d, Y in track_point_mobilities(f).items()
+        }
         notes = tuple(f"direction {d}: {fit.rms_error_db:.2f} dB rms" for d, fit in fits.items())
         return combine([fits[d].model() for d in ("1", "2", "3", "6")]), notes
 
@@ -238,8 +204,15 @@ class SquealScenario:
         if self.wheel_modes:
             wheel = tabulated_model(self.wheel_modes, [c.name for c in contacts], w.side)
         else:
-            wheel = wheel_rom(basis, f_min_hz=w.f_min_hz, f_max_hz=w.f_max_hz, contacts=contacts, side=w.side,
-                              speed_m_s=w.speed_m_s, min_participation=w.min_participation).model
+            wheel = wheel_rom(
+                basis,
+                f_min_hz=w.f_min_hz,
+                f_max_hz=w.f_max_hz,
+                contacts=contacts,
+                side=w.side,
+                speed_m_s=w.speed_m_s,
+                min_participation=w.min_participation,
+            ).model
         if self.rail.model == "safe":
             rail, notes = self._safe_rail(contacts)
             return contacts, wheel, rail, notes
@@ -250,16 +223,29 @@ class SquealScenario:
     def _safe_rail(self, contacts: Sequence[ContactPoint]):
         data = load_rail_result(self.rail.file)
         if data.transfer is None:
-            raise InputError(f"[rail] file '{self.rail.file}' has no mobility matrix between its points (written "
-                             "before femodal stored it): run femodal rail again.")
+            raise InputError(
+                f"[rail] file '{self.rail.file}' has no mobility matrix between its points "
+                f"(written "
+                "before femodal stored it): run femodal rail again."
+            )
         f = np.geomspace(50.0, 6000.0, 200)
         spin = fit_rail_mobility(f, track_point_mobilities(f)["6"], direction="6").model()
-        model, (fit_x, fit_yz) = waveguide_rail_model(data.f_hz, data.transfer, data.points_m, contacts, self.wheel.side,
-                                                      spin=spin, cross_terms=self.rail.cross_terms,
-                                                      cut_on_hz=data.cut_on_hz)
-        notes = (f"waveguide rail x block: {fit_x.rms_error_db.max():.2f} dB rms (worst entry)",
-                 f"waveguide rail y-z block: {fit_yz.rms_error_db.max():.2f} dB rms (worst entry), passivity margin "
-                 f"{min(fit_x.passivity, fit_yz.passivity):.2e}")
+        model, (fit_x, fit_yz) = waveguide_rail_model(
+            data.f_hz,
+            data.transfer,
+            data.points_m,
+            contacts,
+            self.wheel.side,
+            spin=spin,
+            cross_terms=self.rail.cross_terms,
+            cut_on_hz=data.cut_on_hz,
+        )
+        notes = (
+            f"waveguide rail x block: {fit_x.rms_error_db.max():.2f} dB rms (worst entry)",
+            f"waveguide rail y-z block: {fit_yz.rms_error_db.max():.2f} dB rms (worst entry), "
+            f"passivity margin "
+            f"{min(fit_x.passivity, fit_yz.passivity):.2e}",
+        )
         return model, notes
 
     def _basis(self, basis: ModalBasis | None) -> ModalBasis | None:
@@ -287,10 +273,17 @@ class SquealScenario:
         contacts, wheel, rail, notes = scenario.coupled_models(basis)
         cea = complex_eigenvalues(wheel, rail, contacts, f_max_hz=w.f_max_hz)
         nyq = responsible_modes(nyquist(wheel, rail, contacts, w.f_min_hz, w.f_max_hz), wheel, rail)
-        return SquealResult(scenario=scenario, contacts=contacts, cea=cea, nyquist=nyq, rail_fit_notes=notes)
+        return SquealResult(
+            scenario=scenario, contacts=contacts, cea=cea, nyquist=nyq, rail_fit_notes=notes
+        )
 
-    def time_domain(self, basis: ModalBasis | None, t_end_s: float, initial_velocity: float = 1e-4,
-                    progress: Callable[[float], None] | None = None) -> tuple[TimeHistory, LimitCycle]:
+    def time_domain(
+        self,
+        basis: ModalBasis | None,
+        t_end_s: float,
+        initial_velocity: float = 1e-4,
+        progress: Callable[[float], None] | None = None,
+    ) -> tuple[TimeHistory, LimitCycle]:
         """Nonlinear time integration of the scenario (every contact with its law).
 
         Parameters
@@ -312,14 +305,23 @@ class SquealScenario:
         basis = self._basis(basis)
         scenario = self.check().resolved(basis)
         contacts, wheel, rail, _ = scenario.coupled_models(basis)
-        laws = [creep_law(c, scenario.friction, scenario.wheel.speed_m_s) or constant_law(c, scenario.friction)
-                for c in scenario.contacts]
-        nonlinear = [NonlinearContact(cp, law, c.creepage) for cp, law, c in zip(contacts, laws, scenario.contacts)]
-        history = simulate(wheel, rail, nonlinear, t_end_s, initial_velocity=initial_velocity, progress=progress)
+        laws = [
+            creep_law(c, scenario.friction, scenario.wheel.speed_m_s)
+            or constant_law(c, scenario.friction)
+            for c in scenario.contacts
+        ]
+        nonlinear = [
+            NonlinearContact(cp, law, c.creepage)
+            for cp, law, c in zip(contacts, laws, scenario.contacts)
+        ]
+        history = simulate(
+            wheel, rail, nonlinear, t_end_s, initial_velocity=initial_velocity, progress=progress
+        )
         return history, limit_cycle(history, t_end_s / 3)
 
-    def two_mode(self, basis: ModalBasis | None, labels: Sequence[str], n_mu: int = 401,
-                 n_offset: int = 201) -> TwoModeStudy:
+    def two_mode(
+        self, basis: ModalBasis | None, labels: Sequence[str], n_mu: int = 401, n_offset: int = 201
+    ) -> TwoModeStudy:
         """The two-mode model of two labelled modes at the first contact.
 
         Parameters
@@ -337,14 +339,27 @@ class SquealScenario:
             Critical friction for both signs of mu and the stability map.
         """
         c = self.contacts[0]
-        modes = (tabulated_two_mode(self.wheel_modes, labels, c.name, self.wheel.side) if self.wheel_modes
-                 else modes_from_basis(basis, labels, self.wheel.side))
+        modes = (
+            tabulated_two_mode(self.wheel_modes, labels, c.name, self.wheel.side)
+            if self.wheel_modes
+            else modes_from_basis(basis, labels, self.wheel.side)
+        )
         model = TwoModeModel(modes, c.k_hertz_n_per_m)
         mu = np.linspace(-1.0, 1.0, n_mu)
         offset = np.linspace(-0.01, 0.01, n_offset)
         unstable = model.is_unstable(mu[:, None], c.contact_angle_deg, offset[None])
-        crit = {sign: model.critical_friction(c.contact_angle_deg, c.offset_m[1], mu_sign=s)
-                for sign, s in (("positive", 1.0), ("negative", -1.0))}
-        critical = {k: (None if v is None else {"mu": v.mu, "f_hz": v.f_hz}) for k, v in crit.items()}
-        return TwoModeStudy(labels=tuple(labels), contact_angle_deg=c.contact_angle_deg, mu=mu, offset_m=offset,
-                            unstable=unstable, critical=critical)
+        crit = {
+            sign: model.critical_friction(c.contact_angle_deg, c.offset_m[1], mu_sign=s)
+            for sign, s in (("positive", 1.0), ("negative", -1.0))
+        }
+        critical = {
+            k: (None if v is None else {"mu": v.mu, "f_hz": v.f_hz}) for k, v in crit.items()
+        }
+        return TwoModeStudy(
+            labels=tuple(labels),
+            contact_angle_deg=c.contact_angle_deg,
+            mu=mu,
+            offset_m=offset,
+            unstable=unstable,
+            critical=critical,
+        )

@@ -18,8 +18,16 @@ from femodal.frames import axial_rotation
 from ..contact.point import ContactPoint, output_names
 from ..statespace import ContactFrame, ModalModel
 
-__all__ = ["DIRECTIONS", "contact_outputs", "rail_rotation", "rail_at_contacts", "in_contact_frames", "AnalyticRail", "mobility_at",
-           "shapes_at"]
+__all__ = [
+    "DIRECTIONS",
+    "contact_outputs",
+    "rail_rotation",
+    "rail_at_contacts",
+    "in_contact_frames",
+    "AnalyticRail",
+    "mobility_at",
+    "shapes_at",
+]
 
 DIRECTIONS = (1, 2, 3, 6)
 
@@ -53,12 +61,19 @@ def rail_at_contacts(rail: ModalModel, contacts: Sequence[ContactPoint]) -> Moda
             if str(d) in rail.outputs:
                 full[k] = rail.shapes[rail.outputs.index(str(d))]
         rows.append(rail_rotation(c.contact_angle_deg) @ full)
-    return ModalModel(stiffness=rail.stiffness, damping=rail.damping, shapes=np.vstack(rows),
-                      outputs=contact_outputs(contacts), modes=rail.modes,
-                      frames=tuple(ContactFrame.of(c) for c in contacts))
+    return ModalModel(
+        stiffness=rail.stiffness,
+        damping=rail.damping,
+        shapes=np.vstack(rows),
+        outputs=contact_outputs(contacts),
+        modes=rail.modes,
+        frames=tuple(ContactFrame.of(c) for c in contacts),
+    )
 
 
-def in_contact_frames(model: ModalModel, contacts: Sequence[ContactPoint], body: str = "wheel") -> ModalModel:
+def in_contact_frames(
+    model: ModalModel, contacts: Sequence[ContactPoint], body: str = "wheel"
+) -> ModalModel:
     """``model`` with its outputs in each contact's frame.
 
     A model built for the contacts (``frames`` set, by ``wheel_rom`` or :func:`rail_at_contacts`)
@@ -71,38 +86,70 @@ def in_contact_frames(model: ModalModel, contacts: Sequence[ContactPoint], body:
         have = {f.name: f for f in model.frames}
         for c in contacts:
             want, got = ContactFrame.of(c), have.get(c.name)
-            if got is not None and (abs(got.contact_angle_deg - want.contact_angle_deg) > 1e-9 or
-                                    np.any(np.abs(np.subtract(got.offset_m, want.offset_m)) > 1e-12) or
-                                    got.point_rz != want.point_rz):
-                raise InputError(f"contact '{c.name}': the {body} model was built for angle {got.contact_angle_deg:g} deg, "
-                                 f"offset {list(got.offset_m)} m, point {got.point_rz}; the contact has "
-                                 f"{want.contact_angle_deg:g} deg, {list(want.offset_m)} m, {want.point_rz}: rebuild it "
-                                 f"for these contacts.")
+            if got is not None and (
+                abs(got.contact_angle_deg - want.contact_angle_deg) > 1e-9
+                or np.any(np.abs(np.subtract(got.offset_m, want.offset_m)) > 1e-12)
+                or got.point_rz != want.point_rz
+            ):
+                raise InputError(
+                    f"contact '{c.name}': the {body} model was built for angle "
+                    f"{got.contact_angle_deg:g} deg, "
+                    f"offset {list(got.offset_m)} m, point {got.point_rz}; the "
+                    f"contact has "
+                    f"{want.contact_angle_deg:g} deg, {list(want.offset_m)} m, "
+                    f"{want.point_rz}: rebuild it "
+                    f"for these contacts."
+                )
         return model
     shapes = model.shapes.copy()
     for c in contacts:
-        if body == "wheel" and (np.any(np.asarray(c.offset_m) != 0) or getattr(c, "point_rz", None) is not None):
-            raise InputError(f"contact '{c.name}': an offset or boundary point needs the {body}'s shapes there; build the "
-                             f"model with femodal.rom.wheel_rom(..., contacts=...) instead of in the nominal frame.")
+        if body == "wheel" and (
+            np.any(np.asarray(c.offset_m) != 0) or getattr(c, "point_rz", None) is not None
+        ):
+            raise InputError(
+                f"contact '{c.name}': an offset or boundary point needs the {body}'s shapes there; "
+                f"build the "
+                f"model with femodal.rom.wheel_rom(..., contacts=...) instead of in "
+                f"the nominal frame."
+            )
         if c.contact_angle_deg == 0:
             continue
-        rows = {d: model.outputs.index(f"{c.name}.{d}") for d in (1, 2, 3, 5, 6) if f"{c.name}.{d}" in model.outputs}
+        rows = {
+            d: model.outputs.index(f"{c.name}.{d}")
+            for d in (1, 2, 3, 5, 6)
+            if f"{c.name}.{d}" in model.outputs
+        }
         R = axial_rotation(c.contact_angle_deg)
-        block = np.array([shapes[rows[d]] if d in rows else np.zeros(model.n_modes) for d in (1, 2, 3)])
+        block = np.array(
+            [shapes[rows[d]] if d in rows else np.zeros(model.n_modes) for d in (1, 2, 3)]
+        )
         rotated = R @ block
         for k, d in enumerate((1, 2, 3)):
             if d in rows:
                 shapes[rows[d]] = rotated[k]
             elif np.any(rotated[k] != 0):
-                raise InputError(f"contact '{c.name}': the contact angle mixes output {c.name}.{d}, which the {body} "
-                                 f"model lacks; give outputs .2 and .3 together.")
+                raise InputError(
+                    f"contact '{c.name}': the contact angle mixes output {c.name}.{d}, which the "
+                    f"{body} "
+                    f"model lacks; give outputs .2 and .3 together."
+                )
         if 6 in rows:
             if 5 not in rows:
-                raise InputError(f"contact '{c.name}': at a contact angle the spin {c.name}.6 needs {c.name}.5 too.")
+                raise InputError(
+                    f"contact '{c.name}': at a contact angle the spin {c.name}.6 needs {c.name}.5 "
+                    f"too."
+                )
             b5, b6 = shapes[rows[5]].copy(), shapes[rows[6]].copy()
-            shapes[rows[5]], shapes[rows[6]] = R[1, 1] * b5 + R[1, 2] * b6, R[2, 1] * b5 + R[2, 2] * b6
-    return ModalModel(stiffness=model.stiffness, damping=model.damping, shapes=shapes, outputs=model.outputs,
-                      modes=model.modes, frames=tuple(ContactFrame.of(c) for c in contacts))
+            shapes[rows[5]] = R[1, 1] * b5 + R[1, 2] * b6
+            shapes[rows[6]] = R[2, 1] * b5 + R[2, 2] * b6
+    return ModalModel(
+        stiffness=model.stiffness,
+        damping=model.damping,
+        shapes=shapes,
+        outputs=model.outputs,
+        modes=model.modes,
+        frames=tuple(ContactFrame.of(c) for c in contacts),
+    )
 
 
 @dataclass(frozen=True)
@@ -145,7 +192,8 @@ def mobility_at(source, f_hz, names: Sequence[str]) -> np.ndarray:
 
 
 def shapes_at(model: ModalModel, names: Sequence[str]) -> np.ndarray:
-    """Output shapes of ``model`` at ``names``, zero rows for names it lacks, shape (len(names), n)."""
+    """Output shapes of ``model`` at ``names``, zero rows for names it lacks, shape (len(names),
+    n)."""
     out = np.zeros((len(names), model.n_modes))
     for i, n in enumerate(names):
         if n in model.outputs:

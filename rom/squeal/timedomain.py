@@ -1,4 +1,5 @@
-"""Nonlinear time-domain integration of wheel + rail + contacts (docs/theory/squeal.md#time-domain), SI units.
+"""Nonlinear time-domain integration of wheel + rail + contacts (docs/theory/squeal.md#time-domain),
+SI units.
 
 State x = [q'; q] of the wheel and rail modal models. At each contact: compression
 d3 = u3_wheel - u3_rail, normal load N = N0 (1 + d3 / delta0)^(3/2) (Hertz, delta0 = 3 N0 / 2 k_H)
@@ -85,15 +86,25 @@ def _force(nc: NonlinearContact, du: np.ndarray, dv: np.ndarray, mu0N0: np.ndarr
     return F
 
 
-def simulate(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[NonlinearContact], t_end_s: float,
-             *, initial_velocity: float = 1e-4, sample_rate_hz: float = 20e3, method: str = "LSODA",
-             rtol: float = 1e-7, atol: float = 1e-13, progress: Callable[[float], None] | None = None) -> TimeHistory:
+def simulate(
+    wheel: ModalModel,
+    rail: ModalModel | None,
+    contacts: Sequence[NonlinearContact],
+    t_end_s: float,
+    *,
+    initial_velocity: float = 1e-4,
+    sample_rate_hz: float = 20e3,
+    method: str = "LSODA",
+    rtol: float = 1e-7,
+    atol: float = 1e-13,
+    progress: Callable[[float], None] | None = None,
+) -> TimeHistory:
     """Integrate from rest with an initial modal velocity ``initial_velocity`` (same on every wheel
     coordinate, m/s per kg^1/2) and sample at ``sample_rate_hz``.
 
     ``progress(t)`` is called with the simulated time (s) each time it advances by 1 % of
     ``t_end_s``. The integration runs on one BLAS thread: its matrices are small, and threads
-    only contend (on 2 cores, 390 s of CPU against 51 s for the README example).
+    only contend.
     """
     if not t_end_s > 0:
         raise InputError(f"t_end_s = {t_end_s} must be positive (s).")
@@ -105,8 +116,11 @@ def simulate(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[Nonl
     n = nw + nr
     K, C, P = uncoupled_system(wheel, rail, linear)
     Pw = [Pc[:, :nw] for Pc in P]
-    mu0N0 = [np.asarray(nc.law(np.asarray(nc.gamma0, dtype=float), nc.contact.normal_load_n)) * nc.contact.normal_load_n
-             for nc in contacts]
+    mu0N0 = [
+        np.asarray(nc.law(np.asarray(nc.gamma0, dtype=float), nc.contact.normal_load_n))
+        * nc.contact.normal_load_n
+        for nc in contacts
+    ]
 
     reported = [0.0]
 
@@ -127,22 +141,44 @@ def simulate(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[Nonl
     # solvers then need no finite-difference Jacobians (one per step of hundreds of RHS calls)
     jac = coupled_state_matrix(wheel, rail, linear)
     with threadpool_limits(1):
-        sol = solve_ivp(rhs, (0.0, t_end_s), x0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
-                        max_step=1.0 / sample_rate_hz, jac=lambda _t, _x: jac)
+        sol = solve_ivp(
+            rhs,
+            (0.0, t_end_s),
+            x0,
+            method=method,
+            t_eval=t_eval,
+            rtol=rtol,
+            atol=atol,
+            max_step=1.0 / sample_rate_hz,
+            jac=lambda _t, _x: jac,
+        )
     if not sol.success:
-        raise ConvergenceError(f"time integration failed: {sol.message} (try a shorter --time-domain or a "
-                               "smaller initial velocity)")
+        raise ConvergenceError(
+            f"time integration failed: {sol.message} (try a shorter --time-domain or a "
+            "smaller initial velocity)"
+        )
     v, q = sol.y[:n].T, sol.y[n:].T
     rel_v = np.hstack([v @ Pc.T for Pc in P])
     rel_u = np.hstack([q @ Pc.T for Pc in P])
-    normal = np.column_stack([[(_force(nc, u, np.zeros(4), m0)[2] + nc.contact.normal_load_n) for u in q @ Pc.T]
-                              for Pc, nc, m0 in zip(P, contacts, mu0N0)])
-    return TimeHistory(t=sol.t, relative_velocity=rel_v, relative_displacement=rel_u, normal_load=normal,
-                       wheel_velocity=np.hstack([v[:, :nw] @ W.T for W in Pw]),
-                       wheel_displacement=np.hstack([q[:, :nw] @ W.T for W in Pw]))
+    normal = np.column_stack(
+        [
+            [(_force(nc, u, np.zeros(4), m0)[2] + nc.contact.normal_load_n) for u in q @ Pc.T]
+            for Pc, nc, m0 in zip(P, contacts, mu0N0)
+        ]
+    )
+    return TimeHistory(
+        t=sol.t,
+        relative_velocity=rel_v,
+        relative_displacement=rel_u,
+        normal_load=normal,
+        wheel_velocity=np.hstack([v[:, :nw] @ W.T for W in Pw]),
+        wheel_displacement=np.hstack([q[:, :nw] @ W.T for W in Pw]),
+    )
 
 
-def limit_cycle(history: TimeHistory, window_s: float | None = None, contact: int = 0) -> LimitCycle:
+def limit_cycle(
+    history: TimeHistory, window_s: float | None = None, contact: int = 0
+) -> LimitCycle:
     """Dominant frequency, amplitudes and lateral/normal phase over the last ``window_s`` seconds
     (default: the last half) at ``contact``; growth ratio against the first window."""
     t = history.t
@@ -157,16 +193,21 @@ def limit_cycle(history: TimeHistory, window_s: float | None = None, contact: in
     power = np.abs(spec_l) ** 2 + np.abs(spec_n) ** 2
     k = int(np.argmax(power[1:]) + 1)
     if 0 < k < len(power) - 1:
-        a, b, c = np.log(power[k - 1:k + 2] + 1e-300)
+        a, b, c = np.log(power[k - 1 : k + 2] + 1e-300)
         shift = 0.5 * (a - c) / (a - 2 * b + c) if (a - 2 * b + c) != 0 else 0.0
     else:
         shift = 0.0
     f = (k + shift) / (n * dt)
     both = abs(spec_l[k]) > 0 and abs(spec_n[k]) > 1e-9 * abs(spec_l[k])
     phase = np.degrees(np.angle(spec_n[k] / spec_l[k])) if both else float("nan")
-    first = history.relative_velocity[:n, 4 * contact:4 * contact + 4]
-    last = history.relative_velocity[-n:, 4 * contact:4 * contact + 4]
+    first = history.relative_velocity[:n, 4 * contact : 4 * contact + 4]
+    last = history.relative_velocity[-n:, 4 * contact : 4 * contact + 4]
     growth = float(np.sqrt(np.mean(last**2)) / max(np.sqrt(np.mean(first**2)), 1e-300))
-    return LimitCycle(f_hz=float(f), lateral_amplitude=float(np.sqrt(2) * lat.std()), normal_amplitude=float(np.sqrt(2) * nor.std()),
-                      phase_deg=float(phase), growth_ratio=growth,
-                      contact_loss_fraction=float(np.mean(history.normal_load[:, contact] <= 0)))
+    return LimitCycle(
+        f_hz=float(f),
+        lateral_amplitude=float(np.sqrt(2) * lat.std()),
+        normal_amplitude=float(np.sqrt(2) * nor.std()),
+        phase_deg=float(phase),
+        growth_ratio=growth,
+        contact_loss_fraction=float(np.mean(history.normal_load[:, contact] <= 0)),
+    )

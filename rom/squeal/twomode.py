@@ -33,7 +33,8 @@ class WheelMode:
     """One wheel mode at the nominal contact point.
 
     ``lateral``, ``vertical`` (m) and ``roll`` (rad) are the mode-shape components (directions 2,
-    3 and 4 of docs/theory/conventions.md#directions) for the modal mass ``modal_mass`` (kg); ``damping`` is the
+    3 and 4 of docs/theory/conventions.md#directions) for the modal mass ``modal_mass`` (kg);
+    ``damping`` is the
     viscous damping ratio; ``side`` the wheel the components are for (:meth:`on_side` converts).
     """
 
@@ -48,7 +49,8 @@ class WheelMode:
 
     def on_side(self, side: str) -> "WheelMode":
         """The mode seen on wheel ``side``: the lateral and roll components change sign between the
-        right and the left wheel (docs/theory/conventions.md#directions: e_2 points to the field side), vertical not."""
+        right and the left wheel (docs/theory/conventions.md#directions: e_2 points to the field
+        side), vertical not."""
         if side == self.side:
             return self
         if side not in ("right", "left"):
@@ -57,24 +59,41 @@ class WheelMode:
 
     def __post_init__(self):
         if self.side not in ("right", "left"):
-            raise InputError(f"mode {self.label!r}: side = {self.side!r} must be 'right' or 'left'.")
+            raise InputError(
+                f"mode {self.label!r}: side = {self.side!r} must be 'right' or 'left'."
+            )
         if not self.f_hz > 0:
             raise InputError(f"mode {self.label!r}: f_hz = {self.f_hz} must be positive (Hz).")
         if not self.modal_mass > 0:
-            raise InputError(f"mode {self.label!r}: modal_mass = {self.modal_mass} must be positive (kg).")
+            raise InputError(
+                f"mode {self.label!r}: modal_mass = {self.modal_mass} must be positive (kg)."
+            )
         if self.damping < 0:
-            raise InputError(f"mode {self.label!r}: damping = {self.damping} must be a non-negative ratio.")
+            raise InputError(
+                f"mode {self.label!r}: damping = {self.damping} must be a non-negative ratio."
+            )
 
 
-def modes_from_basis(basis: ModalBasis, labels: Sequence[str], side: Side = "right") -> tuple[WheelMode, ...]:
+def modes_from_basis(
+    basis: ModalBasis, labels: Sequence[str], side: Side = "right"
+) -> tuple[WheelMode, ...]:
     """Wheel modes picked by label from a femodal basis (S-family member at the nominal point)."""
     psi = contact_shapes(basis, side)
     out = []
     for label in labels:
         i = basis.index(label)
-        out.append(WheelMode(f_hz=float(basis.f_hz[i]), modal_mass=float(basis.modal_mass_kg[i]), lateral=float(psi[i, 1]),
-                             vertical=float(psi[i, 2]), roll=float(psi[i, 3]), damping=float(basis.damping_ratio[i]),
-                             label=label, side=side))
+        out.append(
+            WheelMode(
+                f_hz=float(basis.f_hz[i]),
+                modal_mass=float(basis.modal_mass_kg[i]),
+                lateral=float(psi[i, 1]),
+                vertical=float(psi[i, 2]),
+                roll=float(psi[i, 3]),
+                damping=float(basis.damping_ratio[i]),
+                label=label,
+                side=side,
+            )
+        )
     return tuple(out)
 
 
@@ -89,7 +108,8 @@ class CriticalFriction:
 
 
 def hurwitz_quartic(a3, a2, a1, a0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Hurwitz determinants (H1, H2, H3, H4) of s^4 + a3 s^3 + a2 s^2 + a1 s + a0; stable iff all > 0."""
+    """Hurwitz determinants (H1, H2, H3, H4) of s^4 + a3 s^3 + a2 s^2 + a1 s + a0; stable iff all >
+    0."""
     H2 = a3 * a2 - a1
     H3 = a1 * H2 - a3**2 * a0
     return np.asarray(a3), np.asarray(H2), np.asarray(H3), np.asarray(a0)
@@ -114,37 +134,61 @@ class TwoModeModel:
             raise InputError("TwoModeModel needs at least one mode.")
         sides = {m.side for m in self.modes}
         if len(sides) > 1:
-            raise InputError(f"TwoModeModel modes are for different wheel sides {sorted(sides)}; convert with WheelMode.on_side.")
+            raise InputError(
+                f"TwoModeModel modes are for different wheel sides {sorted(sides)}; convert with "
+                f"WheelMode.on_side."
+            )
 
-    def contact_plane_shapes(self, contact_angle_deg, lateral_offset_m=0.0) -> tuple[np.ndarray, np.ndarray]:
+    def contact_plane_shapes(
+        self, contact_angle_deg, lateral_offset_m=0.0
+    ) -> tuple[np.ndarray, np.ndarray]:
         """(phi_t, phi_n), mass-normalised, shape (..., n_modes); contact angle in degrees, lateral
         offset in metres (both broadcast)."""
         a = np.asarray(contact_angle_deg, dtype=float)[..., None]
         l2 = np.asarray(lateral_offset_m, dtype=float)[..., None]
         scale = 1.0 / np.sqrt([m.modal_mass for m in self.modes])
         p2 = np.array([m.lateral for m in self.modes]) * scale
-        p3 = (np.array([m.vertical for m in self.modes]) + np.array([m.roll for m in self.modes]) * l2) * scale
+        vertical = np.array([m.vertical for m in self.modes])
+        p3 = (vertical + np.array([m.roll for m in self.modes]) * l2) * scale
         return rotate_in_plane(p2, p3, a)
 
-    def matrices(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
-        """Coupled (K, C), shape (..., n_modes, n_modes), broadcast over all parameters: mu (signed),
+    def matrices(
+        self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None
+    ):
+        """Coupled (K, C), shape (..., n_modes, n_modes), broadcast over all parameters: mu
+        (signed),
         contact angle (degrees), lateral offset (m), friction slope, damping ratio."""
         pt, pn = self.contact_plane_shapes(contact_angle_deg, lateral_offset_m)
         mu = np.asarray(mu, dtype=float)[..., None]
         wn = 2 * np.pi * np.array([m.f_hz for m in self.modes])
-        zeta = np.array([m.damping for m in self.modes]) if damping_ratio is None else np.asarray(damping_ratio, dtype=float)[..., None]
+        zeta = (
+            np.array([m.damping for m in self.modes])
+            if damping_ratio is None
+            else np.asarray(damping_ratio, dtype=float)[..., None]
+        )
         K = np.eye(len(wn)) * wn**2 + self.k_hertz * (mu * pt + pn)[..., :, None] * pn[..., None, :]
         slope = np.asarray(friction_slope, dtype=float)
         C = np.eye(len(wn)) * (2 * zeta * wn)[..., None, :]
         if np.any(slope != 0):
             if self.normal_load_n is None or self.speed_m_s is None:
-                raise InputError("a friction slope needs normal_load_n (N) and speed_m_s (m/s) on the TwoModeModel.")
-            C = C - (self.normal_load_n / self.speed_m_s) * slope[..., None, None] * pt[..., :, None] * pt[..., None, :]
+                raise InputError(
+                    "a friction slope needs normal_load_n (N) and speed_m_s (m/s) on the "
+                    "TwoModeModel."
+                )
+            C = C - (
+                (self.normal_load_n / self.speed_m_s)
+                * slope[..., None, None]
+                * pt[..., :, None]
+                * pt[..., None, :]
+            )
         shape = np.broadcast_shapes(K.shape, C.shape)
         return np.broadcast_to(K, shape), np.broadcast_to(C, shape)
 
-    def eigenvalues(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None) -> np.ndarray:
-        """Eigenvalues s (1/s) of the coupled system, shape (..., 2 n_modes) (parameters as :meth:`matrices`)."""
+    def eigenvalues(
+        self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None
+    ) -> np.ndarray:
+        """Eigenvalues s (1/s) of the coupled system, shape (..., 2 n_modes) (parameters as
+        :meth:`matrices`)."""
         K, C = self.matrices(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
         n = K.shape[-1]
         A = np.zeros(K.shape[:-2] + (2 * n, 2 * n))
@@ -153,15 +197,24 @@ class TwoModeModel:
         A[..., n:, :n] = np.eye(n)
         return np.linalg.eigvals(A)
 
-    def routh_hurwitz(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
+    def routh_hurwitz(
+        self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None
+    ):
         """Hurwitz determinants (H1, H2, H3, H4) of the two-mode characteristic quartic
         (docs/theory/squeal.md#two-mode, general damping matrix); stable iff all are positive."""
-        return hurwitz_quartic(*self._quartic(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio))
+        return hurwitz_quartic(
+            *self._quartic(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
+        )
 
-    def _quartic(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
+    def _quartic(
+        self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None
+    ):
         """Coefficients (a3, a2, a1, a0) of the two-mode characteristic quartic."""
         if len(self.modes) != 2:
-            raise InputError(f"routh_hurwitz is for two modes; this model has {len(self.modes)} (use eigenvalues).")
+            raise InputError(
+                f"routh_hurwitz is for two modes; this model has {len(self.modes)} (use "
+                f"eigenvalues)."
+            )
         K, C = self.matrices(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
         k11, k12, k21, k22 = K[..., 0, 0], K[..., 0, 1], K[..., 1, 0], K[..., 1, 1]
         c11, c12, c21, c22 = C[..., 0, 0], C[..., 0, 1], C[..., 1, 0], C[..., 1, 1]
@@ -171,15 +224,20 @@ class TwoModeModel:
         a0 = k11 * k22 - k12 * k21
         return a3, a2, a1, a0
 
-    def is_unstable(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None) -> np.ndarray:
-        """Boolean stability map (True: unstable); Routh-Hurwitz for two modes, eigenvalues otherwise.
+    def is_unstable(
+        self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None
+    ) -> np.ndarray:
+        """Boolean stability map (True: unstable); Routh-Hurwitz for two modes, eigenvalues
+        otherwise.
 
         Without damping (a3 = a1 = 0) Routh-Hurwitz's H1 = 0 marks only marginal stability: the
         quartic is then s^4 + a2 s^2 + a0, whose roots are imaginary (marginal, not unstable) while
         a2 > 0, a0 > 0 and a2^2 >= 4 a0; it flutters (a root in the right half plane) when they
         coalesce."""
         if len(self.modes) == 2:
-            a3, a2, a1, a0 = self._quartic(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
+            a3, a2, a1, a0 = self._quartic(
+                mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio
+            )
             H = hurwitz_quartic(a3, a2, a1, a0)
             damped_unstable = ~((H[0] > 0) & (H[1] > 0) & (H[2] > 0) & (H[3] > 0))
             undamped = (a3 == 0) & (a1 == 0)
@@ -188,22 +246,40 @@ class TwoModeModel:
         s = self.eigenvalues(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
         return np.any(s.real > 1e-9 * np.abs(s), axis=-1)
 
-    def growth_rate(self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None):
-        """(largest real part of s in 1/s, frequency of that root in Hz), each of the broadcast shape."""
+    def growth_rate(
+        self, mu, contact_angle_deg, lateral_offset_m=0.0, friction_slope=0.0, damping_ratio=None
+    ):
+        """(largest real part of s in 1/s, frequency of that root in Hz), each of the broadcast
+        shape."""
         s = self.eigenvalues(mu, contact_angle_deg, lateral_offset_m, friction_slope, damping_ratio)
         k = np.argmax(s.real + 0 * s.imag, axis=-1)
         top = np.take_along_axis(s, k[..., None], axis=-1)[..., 0]
         return top.real, np.abs(top.imag) / (2 * np.pi)
 
-    def critical_friction(self, contact_angle_deg: float, lateral_offset_m: float = 0.0, friction_slope: float = 0.0,
-                          mu_max: float = 1.0, mu_sign: float | None = None, n_grid: int = 2001) -> CriticalFriction | None:
+    def critical_friction(
+        self,
+        contact_angle_deg: float,
+        lateral_offset_m: float = 0.0,
+        friction_slope: float = 0.0,
+        mu_max: float = 1.0,
+        mu_sign: float | None = None,
+        n_grid: int = 2001,
+    ) -> CriticalFriction | None:
         """Lowest |mu| <= ``mu_max`` at which the system is unstable, or None if it is stable for
         both signs (contact angle in degrees, lateral offset in metres). ``mu_sign`` (+1 or -1)
         searches one sign of mu only; by default both are searched and the result's ``sign`` says
         which one destabilises first."""
         if mu_sign is None:
-            found = [c for c in (self.critical_friction(contact_angle_deg, lateral_offset_m, friction_slope, mu_max, s, n_grid)
-                                 for s in (1.0, -1.0)) if c is not None]
+            found = [
+                c
+                for c in (
+                    self.critical_friction(
+                        contact_angle_deg, lateral_offset_m, friction_slope, mu_max, s, n_grid
+                    )
+                    for s in (1.0, -1.0)
+                )
+                if c is not None
+            ]
             return min(found, key=lambda c: c.mu) if found else None
         sign = float(np.sign(mu_sign))
         if sign == 0:

@@ -34,8 +34,10 @@ def _centre(y, d, amplitude):
     mean = lambda ym: np.interp(ym + amplitude * np.sin(tau), y, d).mean()  # noqa: E731
     lo, hi = y[0] + amplitude, y[-1] - amplitude
     if lo >= hi:
-        raise InputError(f"amplitude {1e3 * amplitude:g} mm: the Delta r table spans only "
-                         f"{1e3 * (y[-1] - y[0]):.1f} mm; tabulate a wider lateral range.")
+        raise InputError(
+            f"amplitude {1e3 * amplitude:g} mm: the Delta r table spans only "
+            f"{1e3 * (y[-1] - y[0]):.1f} mm; tabulate a wider lateral range."
+        )
     if mean(lo) * mean(hi) > 0:
         return None
     return brentq(mean, lo, hi, xtol=1e-12)
@@ -48,7 +50,9 @@ def harmonic_conicity(y_m, delta_r_m, amplitude_m: float) -> float:
     if ym is None:
         return float("nan")
     tau = np.linspace(0.0, 2 * np.pi, _N_TAU, endpoint=False)
-    return float(np.mean(np.interp(ym + amplitude_m * np.sin(tau), y, d) * np.sin(tau)) / amplitude_m)
+    return float(
+        np.mean(np.interp(ym + amplitude_m * np.sin(tau), y, d) * np.sin(tau)) / amplitude_m
+    )
 
 
 def regression_conicity(y_m, delta_r_m, amplitude_m: float) -> float:
@@ -67,6 +71,18 @@ def equivalent_conicity(y_m, delta_r_m, amplitudes_m=AMPLITUDES_M) -> list[dict]
     """Rows ``{amplitude_m, lambda_eq, method}`` for both methods at every amplitude."""
     rows = []
     for a in amplitudes_m:
-        rows.append({"amplitude_m": float(a), "lambda_eq": harmonic_conicity(y_m, delta_r_m, a), "method": "harmonic"})
-        rows.append({"amplitude_m": float(a), "lambda_eq": regression_conicity(y_m, delta_r_m, a), "method": "regression"})
+        rows.append(
+            {
+                "amplitude_m": float(a),
+                "lambda_eq": harmonic_conicity(y_m, delta_r_m, a),
+                "method": "harmonic",
+            }
+        )
+        rows.append(
+            {
+                "amplitude_m": float(a),
+                "lambda_eq": regression_conicity(y_m, delta_r_m, a),
+                "method": "regression",
+            }
+        )
     return rows

@@ -27,7 +27,12 @@ from femodal.rail.section import SHIPPED_RAILS, rail_outline
 from femodal.wheel import profile_path
 
 from .conicity import AMPLITUDES_M, equivalent_conicity
-from .profiles import ContactProfile, rail_contact_profile, rail_head_from_outline, wheel_contact_profile
+from .profiles import (
+    ContactProfile,
+    rail_contact_profile,
+    rail_head_from_outline,
+    wheel_contact_profile,
+)
 from .search import PlacedPair, place
 from .setup import WHEEL_LOAD_N, TrackSetup, check_setup
 from .sweep import ContactTable, contact_table, flange_onset, linear_parameters, point_hertz
@@ -36,8 +41,10 @@ __all__ = ["ContactGeometryJob", "ContactGeometryResult", "placed_pair", "exampl
 
 Side = Literal["right", "left"]
 BOTH = ("right", "left")
-ANGLE_CONVENTION = ("degrees from the vertical in track axes, positive towards the field side; alpha_deg is the "
-                    "signed contact angle of docs/theory/conventions.md#contact-angle (-s delta)")
+ANGLE_CONVENTION = (
+    "degrees from the vertical in track axes, positive towards the field side; alpha_deg is the "
+    "signed contact angle of docs/theory/conventions.md#contact-angle (-s delta)"
+)
 
 
 def _both(value):
@@ -100,22 +107,32 @@ class ContactGeometryJob:
         """
         check_setup(self.setup)
         if self.rail_canted not in ("auto", "yes", "no"):
-            raise InputError(f"[track] rail_canted = {self.rail_canted!r} must be 'auto', 'yes' or 'no'.")
+            raise InputError(
+                f"[track] rail_canted = {self.rail_canted!r} must be 'auto', 'yes' or 'no'."
+            )
         if not -0.05 < self.y_min_m < self.y_max_m < 0.05:
-            raise InputError(f"[sweep] need -0.05 < y_min_m < y_max_m < 0.05 m, got {self.y_min_m} and "
-                             f"{self.y_max_m} (metres).")
+            raise InputError(
+                f"[sweep] need -0.05 < y_min_m < y_max_m < 0.05 m, got {self.y_min_m} and "
+                f"{self.y_max_m} (metres)."
+            )
         if isinstance(self.n, bool) or not isinstance(self.n, int) or not 3 <= self.n <= 20001:
-            raise InputError(f"[sweep] n = {self.n!r} must be a whole number of shifts from 3 to 20001.")
+            raise InputError(
+                f"[sweep] n = {self.n!r} must be a whole number of shifts from 3 to 20001."
+            )
         if not isinstance(self.roll, bool):
             raise InputError(f"[sweep] roll = {self.roll!r} must be true or false.")
         if not abs(self.yaw_rad) < 0.05:
-            raise InputError(f"[sweep] yaw_rad = {self.yaw_rad} must be a small yaw angle in rad (|yaw| < 0.05).")
+            raise InputError(
+                f"[sweep] yaw_rad = {self.yaw_rad} must be a small yaw angle in rad (|yaw| < 0.05)."
+            )
         if not self.normal_load_n >= 0:
             raise InputError(f"[contact] normal_load_n = {self.normal_load_n} must be >= 0 (N).")
         for a in self.conicity_amplitudes_m or ():
             if not 0 < a < min(-self.y_min_m, self.y_max_m):
-                raise InputError(f"[sweep] conicity amplitude {a} m must be positive and inside the sweep "
-                                 f"({self.y_min_m} to {self.y_max_m} m).")
+                raise InputError(
+                    f"[sweep] conicity amplitude {a} m must be positive and inside the sweep "
+                    f"({self.y_min_m} to {self.y_max_m} m)."
+                )
         return self
 
     def amplitudes(self) -> tuple[float, ...]:
@@ -178,9 +195,14 @@ class ContactGeometryResult:
         """Plain values for contact.json: the inputs and every scalar result."""
         job = asdict(self.job)
         setup = job.pop("setup")
-        return {"inputs": {**job, "setup": setup}, "flange_onset_y_m": self.flange_onset_y_m,
-                "lambda_eq_3mm": self.lambda_eq_3mm, "hertz_at_centre": self.hertz_at_centre,
-                "linear_parameters": self.linear_parameters, "contact_angle_convention": ANGLE_CONVENTION}
+        return {
+            "inputs": {**job, "setup": setup},
+            "flange_onset_y_m": self.flange_onset_y_m,
+            "lambda_eq_3mm": self.lambda_eq_3mm,
+            "hertz_at_centre": self.hertz_at_centre,
+            "linear_parameters": self.linear_parameters,
+            "contact_angle_convention": ANGLE_CONVENTION,
+        }
 
 
 def example_contact_job() -> ContactGeometryJob:
@@ -200,7 +222,9 @@ def _rail(name: str, canted: str) -> ContactProfile:
     return rail_contact_profile(name, canted=canted)
 
 
-def placed_pair(job: ContactGeometryJob, wheels: Mapping[Side, ContactProfile] | None = None) -> PlacedPair:
+def placed_pair(
+    job: ContactGeometryJob, wheels: Mapping[Side, ContactProfile] | None = None
+) -> PlacedPair:
     """The job's profiles read and placed on the track.
 
     Parameters
@@ -215,8 +239,12 @@ def placed_pair(job: ContactGeometryJob, wheels: Mapping[Side, ContactProfile] |
     PlacedPair
         Both sides placed on the track (m).
     """
-    wheels = wheels or {side: wheel_contact_profile(read_profile(profile_path(job.wheel_profiles[side])),
-                                                    job.wheel_references_m[side]) for side in BOTH}
+    wheels = wheels or {
+        side: wheel_contact_profile(
+            read_profile(profile_path(job.wheel_profiles[side])), job.wheel_references_m[side]
+        )
+        for side in BOTH
+    }
     rails = {side: _rail(job.rails[side], job.rail_canted) for side in BOTH}
     return place(job.setup, wheels, rails)
 
@@ -246,6 +274,18 @@ def run_contact_geometry(job: ContactGeometryJob) -> ContactGeometryResult:
     if job.normal_load_n > 0:
         for side in BOTH:
             h = point_hertz(pair, centre.main(side), job.normal_load_n)
-            hertz[side] = {"a_m": h.a_m, "b_m": h.b_m, "k_hertz_n_per_m": h.normal_stiffness_n_per_m}
-    return ContactGeometryResult(job=job, pair=pair, table=table, conicity=conicity, flange_onset_y_m=onset,
-                                 lambda_eq_3mm=at3, hertz_at_centre=hertz, linear_parameters=linear_parameters(table))
+            hertz[side] = {
+                "a_m": h.a_m,
+                "b_m": h.b_m,
+                "k_hertz_n_per_m": h.normal_stiffness_n_per_m,
+            }
+    return ContactGeometryResult(
+        job=job,
+        pair=pair,
+        table=table,
+        conicity=conicity,
+        flange_onset_y_m=onset,
+        lambda_eq_3mm=at3,
+        hertz_at_centre=hertz,
+        linear_parameters=linear_parameters(table),
+    )

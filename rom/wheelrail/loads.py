@@ -9,7 +9,8 @@ Hertz constant C_j (N = C d^(3/2)); d_Z solves sum_j N_j cos delta_j = Q, the ve
 The FE point: the wheel section's axial z points to the field side with the tape circle at
 z = 0 and r = r0 (``femodal.profiles.tread_on_wheel``), so a wheel contact at profile position
 (y_p, z_p) is (r, z) = (r0 + z_p, y_p). The contact angle given to the wheel's shapes is the one
-in wheel axes, alpha = -s delta_w (docs/theory/mobility.md#contact-point; roll and rail inclination enter the rail
+in wheel axes, alpha = -s delta_w (docs/theory/mobility.md#contact-point; roll and rail inclination
+enter the rail
 side, which the one-angle contact model here also rotates by it: the difference is the roll, a few
 mrad, and the 1:40 inclination on the rail only).
 """
@@ -30,11 +31,18 @@ from .sweep import point_hertz
 __all__ = ["share_load", "scenario_contacts", "fe_point"]
 
 
-def share_load(pair: PlacedPair, points: list[ContactPointGeometry], wheel_load_n: float,
-               reference_load_n: float = 62e3) -> list[float]:
-    """Normal loads N_j (N) of a side's closed contact points carrying the vertical load ``wheel_load_n``."""
+def share_load(
+    pair: PlacedPair,
+    points: list[ContactPointGeometry],
+    wheel_load_n: float,
+    reference_load_n: float = 62e3,
+) -> list[float]:
+    """Normal loads N_j (N) of a side's closed contact points carrying the vertical load
+    ``wheel_load_n``."""
     if not wheel_load_n > 0:
-        raise InputError(f"normal_load_n = {wheel_load_n!r} must be a positive vertical wheel load in N.")
+        raise InputError(
+            f"normal_load_n = {wheel_load_n!r} must be a positive vertical wheel load in N."
+        )
     consts, cosines, gaps = [], [], []
     for p in points:
         h = point_hertz(pair, p, reference_load_n)
@@ -60,8 +68,13 @@ def fe_point(p: ContactPointGeometry) -> tuple[float, float]:
     return (float(p.rolling_radius_m), float(p.y_wheel_m))
 
 
-def scenario_contacts(pair: PlacedPair, contact: WheelsetContact, side: str, wheel_load_n: float,
-                      template: ContactInput = ContactInput()) -> tuple[ContactInput, ...]:
+def scenario_contacts(
+    pair: PlacedPair,
+    contact: WheelsetContact,
+    side: str,
+    wheel_load_n: float,
+    template: ContactInput = ContactInput(),
+) -> tuple[ContactInput, ...]:
     """The side's closed contact points as squeal contact inputs: named ``tread``/``flange``
     (``flange2``... if more), the wheel-axes contact angle, the load share, Hertz semi-axes and
     stiffness at that load, the FE boundary point; creepage and offset from ``template``."""
@@ -74,9 +87,15 @@ def scenario_contacts(pair: PlacedPair, contact: WheelsetContact, side: str, whe
         base = "flange" if p.point == 1 else "tread"
         names[base] = names.get(base, 0) + 1
         h = point_hertz(pair, p, load)
-        out.append(dataclasses.replace(
-            template, name=base if names[base] == 1 else f"{base}{names[base]}",
-            contact_angle_deg=float(-SIDES[side] * p.wheel_angle_deg), normal_load_n=load,
-            semi_axes_m=(float(h.a_m), float(h.b_m)), k_hertz_n_per_m=float(h.normal_stiffness_n_per_m),
-            point_rz=fe_point(p)))
+        out.append(
+            dataclasses.replace(
+                template,
+                name=base if names[base] == 1 else f"{base}{names[base]}",
+                contact_angle_deg=float(-SIDES[side] * p.wheel_angle_deg),
+                normal_load_n=load,
+                semi_axes_m=(float(h.a_m), float(h.b_m)),
+                k_hertz_n_per_m=float(h.normal_stiffness_n_per_m),
+                point_rz=fe_point(p),
+            )
+        )
     return tuple(out)

@@ -21,15 +21,25 @@ from scipy.interpolate import CubicSpline
 from femodal.errors import InputError
 from femodal.profiles import Profile, read_ban_points, read_simpack
 
-__all__ = ["ContactProfile", "wheel_contact_profile", "wheel_profile_from_tread", "rail_contact_profile", "rail_head_from_outline", "incline",
-           "curvature", "read_rail_ban", "CANTED_WORDS"]
+__all__ = [
+    "ContactProfile",
+    "wheel_contact_profile",
+    "wheel_profile_from_tread",
+    "rail_contact_profile",
+    "rail_head_from_outline",
+    "incline",
+    "curvature",
+    "read_rail_ban",
+    "CANTED_WORDS",
+]
 
 SAMPLE_M = 1e-4
 """Arc-length spacing of the resampled profiles (0.1 mm): linear interpolation between samples of
 the cubic spline is within 0.1 um of it on a 13 mm corner radius."""
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 CANTED_WORDS = ("canted", "inclined")
-"""A rail file whose comment holds one of these is taken as already inclined (not inclined again)."""
+"""A rail file whose comment holds one of these is taken as already inclined (not inclined
+again)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -68,30 +78,46 @@ def _dedupe(y: np.ndarray, z: np.ndarray, tol: float = 1e-7) -> tuple[np.ndarray
     return y[keep], z[keep]
 
 
-def _resampled(body: str, y, z, name: str, inclination_rad: float = 0.0, step: float = SAMPLE_M) -> ContactProfile:
+def _resampled(
+    body: str, y, z, name: str, inclination_rad: float = 0.0, step: float = SAMPLE_M
+) -> ContactProfile:
     y, z = _dedupe(np.asarray(y, dtype=float), np.asarray(z, dtype=float))
     if len(y) < 4:
         raise InputError(f"profile '{name}': fewer than 4 distinct points.")
     if np.ptp(y) > 0.4 or np.abs(z).max() > 0.2:
-        raise InputError(f"profile '{name}': spans {np.ptp(y):.3g} m laterally; it looks like millimetres given as "
-                         f"metres (profiles are converted to metres by their reader).")
+        raise InputError(
+            f"profile '{name}': spans {np.ptp(y):.3g} m laterally; it looks like millimetres given "
+            f"as "
+            f"metres (profiles are converted to metres by their reader)."
+        )
     s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
     n = max(int(np.ceil(s[-1] / step)) + 1, 8)
     t = np.linspace(0.0, s[-1], n)
     zs = CubicSpline(s, z)(t)
     if body == "rail":
         zs = zs - zs.min()  # the top of the head at z_p = 0 on the resampled curve itself
-    return ContactProfile(body=body, y_m=CubicSpline(s, y)(t), z_m=zs, s_m=t, name=name, inclination_rad=inclination_rad)
+    return ContactProfile(
+        body=body,
+        y_m=CubicSpline(s, y)(t),
+        z_m=zs,
+        s_m=t,
+        name=name,
+        inclination_rad=inclination_rad,
+    )
 
 
 def wheel_contact_profile(profile: Profile, reference_y_m: float = 0.0) -> ContactProfile:
     """A wheel profile in the contact frame: origin at the tape circle ``reference_y_m`` (in the
     file's frame, m), y_p towards the field side (the flange, the highest point of the file's z, at
-    negative y_p), z_p down (larger z_p: larger radius), ordered from the flange to the field side."""
+    negative y_p), z_p down (larger z_p: larger radius), ordered from the flange to the field
+    side."""
     y, z = np.asarray(profile.y_m, dtype=float), np.asarray(profile.z_m, dtype=float)
     if not y.min() <= reference_y_m <= y.max():
-        raise InputError(f"wheel profile '{profile.name}': reference_y_m = {reference_y_m} m is outside its lateral "
-                         f"range {y.min():.4f} .. {y.max():.4f} m.")
+        raise InputError(
+            f"wheel profile '{profile.name}': reference_y_m = {reference_y_m} m is outside its "
+            f"lateral "
+            f"range {y.min():.4f} .. {y.max():.4f} m."
+        )
     order = np.argsort(y)
     z0 = float(np.interp(reference_y_m, y[order], z[order]))
     direction = -1.0 if y[np.argmax(z)] > reference_y_m else 1.0
@@ -100,7 +126,9 @@ def wheel_contact_profile(profile: Profile, reference_y_m: float = 0.0) -> Conta
     return _resampled("wheel", yp[order], zp[order], profile.name)
 
 
-def wheel_profile_from_tread(curve_rz: np.ndarray, nominal_radius_m: float, name: str = "tread") -> ContactProfile:
+def wheel_profile_from_tread(
+    curve_rz: np.ndarray, nominal_radius_m: float, name: str = "tread"
+) -> ContactProfile:
     """A wheel profile in the contact frame from the section's tread curve (r, z) (z to the field
     side, tape circle at z = 0, ``femodal.wheel.tread_curve``): y_p = z, z_p = r - r0."""
     curve = np.asarray(curve_rz, dtype=float)
@@ -124,12 +152,18 @@ def _rail(y, z, name: str, canted_rad: float) -> ContactProfile:
     return _resampled("rail", y, z - z[top], name, canted_rad)
 
 
-def rail_contact_profile(path: str | Path, gauge_side: str = "auto", canted: str = "auto",
-                         inclination_rad: float = np.arctan(1 / 40)) -> ContactProfile:
+def rail_contact_profile(
+    path: str | Path,
+    gauge_side: str = "auto",
+    canted: str = "auto",
+    inclination_rad: float = np.arctan(1 / 40),
+) -> ContactProfile:
     """A rail head from a SIMPACK ``.prr`` or MiniProf ``.ban`` file, in the contact frame.
 
-    ``gauge_side`` is the file's y side of the gauge face (``"auto"``: SIMPACK's convention, negative
-    y, and MiniProf's, positive X); the result has it at negative y_p. ``canted`` (``"yes"``, ``"no"`` or
+    ``gauge_side`` is the file's y side of the gauge face (``"auto"``: SIMPACK's convention,
+    negative
+    y, and MiniProf's, positive X); the result has it at negative y_p. ``canted`` (``"yes"``,
+    ``"no"`` or
     ``"auto"``: the comment names it canted or inclined) says whether the points already hold the
     track's inclination ``inclination_rad``, so that a canted file is not inclined twice.
     """
@@ -138,14 +172,20 @@ def rail_contact_profile(path: str | Path, gauge_side: str = "auto", canted: str
     if suffix == ".prr":
         p = read_simpack(path)
         y, z = p.y_m, p.z_m
-        already = any(w in p.comment.lower() for w in CANTED_WORDS) if canted == "auto" else canted == "yes"
+        already = (
+            any(w in p.comment.lower() for w in CANTED_WORDS)
+            if canted == "auto"
+            else canted == "yes"
+        )
     elif suffix == ".ban":
         y, z = read_rail_ban(path)
         already = canted == "yes"
         if gauge_side == "auto":
             gauge_side = "positive"  # MiniProf: the gauge face at +X
     else:
-        raise InputError(f"rail profile '{path}': unknown ending '{suffix}'; give a .prr, .ban or '60E1'.")
+        raise InputError(
+            f"rail profile '{path}': unknown ending '{suffix}'; give a .prr, .ban or '60E1'."
+        )
     if gauge_side not in ("auto", "negative", "positive"):
         raise InputError(f"gauge_side = {gauge_side!r} must be 'auto', 'negative' or 'positive'.")
     if gauge_side == "auto":
@@ -156,12 +196,15 @@ def rail_contact_profile(path: str | Path, gauge_side: str = "auto", canted: str
 
 
 def read_rail_ban(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
-    """MiniProf rail points in file order, metres, with z downwards (the file's Y is up): (X, -Y)."""
+    """MiniProf rail points in file order, metres, with z downwards (the file's Y is up): (X,
+    -Y)."""
     raw = read_ban_points(path)
     return raw[:, 0], -raw[:, 1]
 
 
-def rail_head_from_outline(outline: np.ndarray, name: str = "60E1", depth_m: float = 0.02) -> ContactProfile:
+def rail_head_from_outline(
+    outline: np.ndarray, name: str = "60E1", depth_m: float = 0.02
+) -> ContactProfile:
     """The running surface of a rail outline (y lateral, z up, as in ``meshes/rails``): the upper
     boundary within ``depth_m`` of the top, in the contact frame (z_p = top - z, gauge at -y_p by
     symmetry), upright. The SAFE rail and the contact then use the same rail."""

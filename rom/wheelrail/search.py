@@ -7,7 +7,8 @@ placed by the gauge point (the gauge-side point nearest the track centre within 
 of the top) at u = G/2; wheels by their tape circles at u = B/2 + tape offset.
 
 For a pose (y_ws, z_ws, roll phi) the wheel's meridian in the plane X = 0 is, per side,
-u = s y_ws + (b_w + y_p) cos phi - s rho sin phi, Z = z_ws + s (b_w + y_p) sin phi + rho cos phi with
+u = s y_ws + (b_w + y_p) cos phi - s rho sin phi, Z = z_ws + s (b_w + y_p) sin phi + rho cos phi
+with
 rho = r0 + z_p. The vertical gap g(u) = Z_rail(u) - Z_wheel(u) between the rail's upper and the
 wheel's lower envelope (vertical faces and overhangs drop out) is evaluated on a 0.1 mm grid and
 each local minimum refined by a parabola through its three grid points. The roll and height that
@@ -26,130 +27,32 @@ the wheel (the shapes are taken at theta = 0).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq
 
 from femodal.errors import InputError
 
-from .profiles import ContactProfile, incline
+from .placement import GRID_M, SIDES, PlacedPair, PlacedSide, envelope, place
+from .profiles import ContactProfile
 from .setup import TrackSetup, check_setup
 
-__all__ = ["TrackSetup", "check_setup", "PlacedPair", "ContactPointGeometry", "WheelsetContact", "place", "contact_at", "SIDES",
-           "FLANGE_ANGLE_DEG"]
+__all__ = [
+    "TrackSetup",
+    "check_setup",
+    "PlacedPair",
+    "ContactPointGeometry",
+    "WheelsetContact",
+    "place",
+    "contact_at",
+    "SIDES",
+    "FLANGE_ANGLE_DEG",
+]
 
-SIDES = {"right": 1, "left": -1}
-GRID_M = 1e-4
 FLANGE_ANGLE_DEG = 40.0
-"""A contact whose angle from the horizontal exceeds this is on the flange (point 1), else the tread (point 0)."""
-
-
-@dataclass(frozen=True)
-class _Side:
-    wheel: ContactProfile
-    rail: ContactProfile
-    b_w: float
-    b_r: float
-    r0: float
-    grid: np.ndarray  # lateral grid u over the rail, fixed: the rail's envelope is computed once
-    rail_z: np.ndarray
-    rail_pts: np.ndarray  # (n, 2): y_p, s of the rail point under each grid point
-    wheel_runs: tuple  # index runs of the wheel profile monotonic in y_p (so in u at small roll)
-    steepest_y: float  # y_p of the flank's steepest point (nan: no flange)
-
-
-@dataclass(frozen=True)
-class PlacedPair:
-    """Both sides' profiles placed on the track: wheel and rail (inclined, zeroed at the top) and
-    the lateral offsets b_w (tape circle) and b_r (rail profile origin) along u, metres."""
-
-    setup: TrackSetup
-    sides: dict = field(repr=False)
-
-    def wheel(self, side: str) -> ContactProfile:
-        return self.sides[side].wheel
-
-    def rail(self, side: str) -> ContactProfile:
-        return self.sides[side].rail
-
-    def offsets(self, side: str) -> tuple[float, float]:
-        """(b_w, b_r) of ``side``, m."""
-        return self.sides[side].b_w, self.sides[side].b_r
-
-
-def gauge_point(rail: ContactProfile, depth_m: float) -> float:
-    """Lateral position y_p of the gauge point: the gauge-side (y_p below the top) point nearest the
-    track centre within ``depth_m`` of the top."""
-    top = rail.y_m[np.argmin(rail.z_m)]
-    band = (rail.z_m >= 0) & (rail.z_m <= depth_m) & (rail.y_m < top)
-    if not np.any(band):
-        raise InputError(f"rail profile '{rail.name}': no gauge face within {1e3 * depth_m:g} mm of the top.")
-    return float(rail.y_m[band].min())
-
-
-def _monotonic_runs(y: np.ndarray) -> list[np.ndarray]:
-    step = np.sign(np.diff(y))
-    cuts = np.flatnonzero(step[1:] * step[:-1] < 0) + 1
-    return [idx for idx in np.split(np.arange(len(y)), cuts) if len(idx) > 1]
-
-
-def place(setup: TrackSetup, wheels: dict[str, ContactProfile], rails: dict[str, ContactProfile]) -> PlacedPair:
-    """Incline the rails (by what their files do not already hold), zero them at the top and put
-    their gauge points at u = G/2; put the tape circles at u = B/2 + tape offset."""
-    check_setup(setup)
-    sides = {}
-    for side in ("right", "left"):
-        rail = rails[side]
-        extra = setup.inclination_rad - rail.inclination_rad
-        if extra < -1e-9:
-            raise InputError(f"rail profile '{rail.name}' is canted {rail.inclination_rad:.4f} rad, more than the track's "
-                             f"{setup.inclination_rad:.4f} rad; give an upright profile or a matching inclination.")
-        rail = incline(rail, extra) if abs(extra) > 1e-12 else rail
-        b_r = setup.gauge_m / 2 - gauge_point(rail, setup.gauge_depth_m)
-        wheel = wheels[side]
-        b_w = setup.flange_back_m / 2 + setup.tape_offset_m
-        ur = b_r + rail.y_m
-        grid = np.arange(np.ceil(ur.min() / GRID_M), np.floor(ur.max() / GRID_M) + 1) * GRID_M
-        rail_z, rail_pts = _envelope(ur, rail.z_m, np.column_stack([rail.y_m, rail.s_m]), grid, upper=True)
-        sides[side] = _Side(wheel=wheel, rail=rail, b_w=b_w, b_r=b_r, r0=setup.radius(side), grid=grid, rail_z=rail_z,
-                            rail_pts=rail_pts, wheel_runs=tuple(_monotonic_runs(wheel.y_m)), steepest_y=_steepest(wheel))
-    pair = PlacedPair(setup=setup, sides=sides)
-    for side in ("right", "left"):
-        s = sides[side]
-        lo = max(s.b_w + s.wheel.y_m.min(), s.b_r + s.rail.y_m.min())
-        hi = min(s.b_w + s.wheel.y_m.max(), s.b_r + s.rail.y_m.max())
-        if hi - lo < 0.01:
-            raise InputError(f"{side} wheel and rail profiles overlap laterally by {1e3 * max(hi - lo, 0):.1f} mm only; "
-                             f"check gauge_m = {setup.gauge_m} and flange_back_m = {setup.flange_back_m} (metres).")
-    return pair
-
-
-def _envelope(u: np.ndarray, z: np.ndarray, extra: np.ndarray | None, grid: np.ndarray, upper: bool, runs=None):
-    """Upper (min z, rail seen from above) or lower (max z, wheel seen from below) envelope of a
-    curve on ``grid``; the columns of ``extra`` (n, k) (profile y_p, z_p, s) are carried along
-    from the run that wins at each grid point (None: the envelope only). ``runs``: index runs of
-    the curve monotonic in u, when known."""
-    best = np.full(len(grid), np.inf if upper else -np.inf)
-    carried = None if extra is None else np.full((len(grid), extra.shape[1]), np.nan)
-    for run in runs if runs is not None else _monotonic_runs(u):
-        uu, zz = u[run], z[run]
-        ee = None if extra is None else extra[run]
-        if uu[0] > uu[-1]:
-            uu, zz = uu[::-1], zz[::-1]
-            ee = None if ee is None else ee[::-1]
-        i0, i1 = np.searchsorted(grid, [uu[0], uu[-1]])
-        if i1 <= i0:
-            continue
-        g = grid[i0:i1]
-        zi = np.interp(g, uu, zz)
-        better = zi < best[i0:i1] if upper else zi > best[i0:i1]
-        idx = np.flatnonzero(better) + i0
-        best[idx] = zi[better]
-        if ee is not None:
-            for c in range(ee.shape[1]):
-                carried[idx, c] = np.interp(grid[idx], uu, ee[:, c])
-    return best, carried
+"""A contact whose angle from the horizontal exceeds this is on the flange (point 1), else the tread
+(point 0)."""
 
 
 @dataclass(frozen=True)
@@ -161,7 +64,7 @@ class _Gap:
     rail: np.ndarray  # (n, 2): y_p, s
 
 
-def _wheel_locus(s: _Side, side: str, y_ws: float, z_ws: float, phi: float, psi: float = 0.0):
+def _wheel_locus(s: PlacedSide, side: str, y_ws: float, z_ws: float, phi: float, psi: float = 0.0):
     """The wheel's contact locus in track axes, per profile sample: (u = s Y, Z, x, theta), x the
     lead ahead of the axle plane (rho sin theta, wheelset axes).
 
@@ -189,7 +92,15 @@ def _wheel_locus(s: _Side, side: str, y_ws: float, z_ws: float, phi: float, psi:
     return sign * Y, Z, p1, theta
 
 
-def _side_gap(s: _Side, side: str, y_ws: float, z_ws: float, phi: float, detail: bool = True, psi: float = 0.0) -> _Gap:
+def _side_gap(
+    s: PlacedSide,
+    side: str,
+    y_ws: float,
+    z_ws: float,
+    phi: float,
+    detail: bool = True,
+    psi: float = 0.0,
+) -> _Gap:
     """The vertical gap on the side's fixed grid where wheel and rail overlap; with ``detail`` the
     wheel and rail points under each grid point too (wheel: y_p, z_p, s, X, theta)."""
     uw, zw, xw, theta = _wheel_locus(s, side, y_ws, z_ws, phi, psi)
@@ -197,18 +108,26 @@ def _side_gap(s: _Side, side: str, y_ws: float, z_ws: float, phi: float, detail:
     grid = s.grid[lo:hi]
     extra = np.column_stack([s.wheel.y_m, s.wheel.z_m, s.wheel.s_m, xw, theta]) if detail else None
     runs = s.wheel_runs if abs(phi) < 0.2 and psi == 0.0 else None
-    wheel_z, wheel_pts = _envelope(uw, zw, extra, grid, upper=False, runs=runs)
+    wheel_z, wheel_pts = envelope(uw, zw, extra, grid, upper=False, runs=runs)
     rail_z = s.rail_z[lo:hi]
     ok = np.isfinite(rail_z) & np.isfinite(wheel_z)
     if ok.sum() < 3:
-        raise InputError(f"{side} wheel and rail do not overlap laterally at y = {1e3 * y_ws:.2f} mm; check the "
-                         f"gauge, the flange-back distance and the profiles' units.")
-    return _Gap(grid=grid[ok], gap=(rail_z - wheel_z)[ok], rail_z=rail_z[ok],
-                wheel=wheel_pts[ok] if detail else None, rail=s.rail_pts[lo:hi][ok] if detail else None)
+        raise InputError(
+            f"{side} wheel and rail do not overlap laterally at y = {1e3 * y_ws:.2f} mm; check the "
+            f"gauge, the flange-back distance and the profiles' units."
+        )
+    return _Gap(
+        grid=grid[ok],
+        gap=(rail_z - wheel_z)[ok],
+        rail_z=rail_z[ok],
+        wheel=wheel_pts[ok] if detail else None,
+        rail=s.rail_pts[lo:hi][ok] if detail else None,
+    )
 
 
 def _refine(g: np.ndarray, k: int) -> tuple[float, float]:
-    """Sub-grid position (in grid steps from k) and value of a minimum: the parabola through k-1, k, k+1."""
+    """Sub-grid position (in grid steps from k) and value of a minimum: the parabola through k-1, k,
+    k+1."""
     if k == 0 or k == len(g) - 1:
         return 0.0, float(g[k])
     a, b, c = g[k - 1], g[k], g[k + 1]
@@ -226,7 +145,7 @@ def _minima(gap: _Gap, merge_m: float) -> list[int]:
         k = np.concatenate([[0], k])
     kept: list[int] = []
     for j in k:
-        if kept and g[kept[-1]:j + 1].max() - max(g[kept[-1]], g[j]) < merge_m:
+        if kept and g[kept[-1] : j + 1].max() - max(g[kept[-1]], g[j]) < merge_m:
             if g[j] < g[kept[-1]]:
                 kept[-1] = int(j)
             continue
@@ -308,7 +227,9 @@ class WheelsetContact:
         return self.main("right").rolling_radius_m - self.main("left").rolling_radius_m
 
 
-def _point(pair: PlacedPair, side: str, gap: _Gap, k: int, z_shift: float, phi: float) -> ContactPointGeometry:
+def _point(
+    pair: PlacedPair, side: str, gap: _Gap, k: int, z_shift: float, phi: float
+) -> ContactPointGeometry:
     s = pair.sides[side]
     x, g = _refine(gap.gap, k)
     j = int(np.clip(k + int(np.sign(x)), 0, len(gap.grid) - 1))
@@ -320,12 +241,23 @@ def _point(pair: PlacedPair, side: str, gap: _Gap, k: int, z_shift: float, phi: 
     y_w, y_r, rho = float(wheel[0]), float(rail[0]), s.r0 + float(wheel[1])
     deg = np.degrees
     return ContactPointGeometry(
-        side=side, point=int(deg(delta) > FLANGE_ANGLE_DEG), y_wheel_m=y_w, y_rail_m=y_r,
-        u_m=float(gap.grid[k] + x * GRID_M), contact_angle_deg=float(deg(delta)),
-        wheel_angle_deg=float(deg(delta + sign * phi)), rail_angle_deg=float(deg(delta - s.rail.inclination_rad)),
-        alpha_deg=float(-sign * deg(delta)), rolling_radius_m=rho, gap_m=max(g - z_shift, 0.0),
-        normal_gap_m=max(g - z_shift, 0.0) * float(np.cos(delta)), s_wheel_m=float(wheel[2]), s_rail_m=float(rail[1]),
-        x_m=float(wheel[3]), theta_rad=float(wheel[4]))
+        side=side,
+        point=int(deg(delta) > FLANGE_ANGLE_DEG),
+        y_wheel_m=y_w,
+        y_rail_m=y_r,
+        u_m=float(gap.grid[k] + x * GRID_M),
+        contact_angle_deg=float(deg(delta)),
+        wheel_angle_deg=float(deg(delta + sign * phi)),
+        rail_angle_deg=float(deg(delta - s.rail.inclination_rad)),
+        alpha_deg=float(-sign * deg(delta)),
+        rolling_radius_m=rho,
+        gap_m=max(g - z_shift, 0.0),
+        normal_gap_m=max(g - z_shift, 0.0) * float(np.cos(delta)),
+        s_wheel_m=float(wheel[2]),
+        s_rail_m=float(rail[1]),
+        x_m=float(wheel[3]),
+        theta_rad=float(wheel[4]),
+    )
 
 
 def _tangent_angle(profile: ContactProfile, s_m: float) -> float:
@@ -336,23 +268,38 @@ def _tangent_angle(profile: ContactProfile, s_m: float) -> float:
     return float(np.arctan2(-dz * np.sign(dy), abs(dy)))
 
 
-def _closing(pair: PlacedPair, side: str, y_ws: float, phi: float, z0: float, psi: float = 0.0) -> float:
+def _closing(
+    pair: PlacedPair, side: str, y_ws: float, phi: float, z0: float, psi: float = 0.0
+) -> float:
     gap = _side_gap(pair.sides[side], side, y_ws, z0, phi, detail=False, psi=psi)
     return float(gap.gap.min())
 
 
-def contact_at(pair: PlacedPair, y_ws: float, *, roll: bool = True, roll_bracket_rad: float = 0.05,
-               roll_guess_rad: float | None = None, yaw_rad: float = 0.0) -> WheelsetContact:
+def contact_at(
+    pair: PlacedPair,
+    y_ws: float,
+    *,
+    roll: bool = True,
+    roll_bracket_rad: float = 0.05,
+    roll_guess_rad: float | None = None,
+    yaw_rad: float = 0.0,
+) -> WheelsetContact:
     """Contact of the wheelset at lateral shift ``y_ws`` (m, + right): with the rigid axle's roll
-    (``roll``: both wheels touch) or each wheel closed on its own (roll-free, for closed-form checks).
+    (``roll``: both wheels touch) or each wheel closed on its own (roll-free, for closed-form
+    checks).
     ``roll_guess_rad`` (a neighbouring shift's roll) narrows the first bracket to +-1 mrad round it.
     ``yaw_rad`` (+: nose to the right) puts the contacts on the wheels' contact loci (the rail is
     prismatic along X; its plan curvature, about x_c^2 / 2R, is left out)."""
     if not abs(yaw_rad) < 0.05:
-        raise InputError(f"yaw = {yaw_rad!r} rad: the contact locus is for small yaw, below 0.05 rad.")
+        raise InputError(
+            f"yaw = {yaw_rad!r} rad: the contact locus is for small yaw, below 0.05 rad."
+        )
     z0 = -0.5 * (pair.setup.radius_right_m + pair.setup.radius_left_m)
     if roll:
-        f = lambda phi: _closing(pair, "right", y_ws, phi, z0, yaw_rad) - _closing(pair, "left", y_ws, phi, z0, yaw_rad)  # noqa: E731
+        f = lambda phi: (
+            _closing(pair, "right", y_ws, phi, z0, yaw_rad)
+            - _closing(pair, "left", y_ws, phi, z0, yaw_rad)
+        )  # noqa: E731
         a, b = -roll_bracket_rad, roll_bracket_rad
         if roll_guess_rad is not None:
             lo, hi = roll_guess_rad - 1e-3, roll_guess_rad + 1e-3
@@ -360,8 +307,12 @@ def contact_at(pair: PlacedPair, y_ws: float, *, roll: bool = True, roll_bracket
             if f_lo * f_hi <= 0:
                 a, b = lo, hi
         if (a, b) == (-roll_bracket_rad, roll_bracket_rad) and f(a) * f(b) > 0:
-            raise InputError(f"lateral shift y = {1e3 * y_ws:.2f} mm: no roll within +-{roll_bracket_rad} rad puts both "
-                             f"wheels on their rails (beyond flange climb, or profiles that do not meet).")
+            raise InputError(
+                f"lateral shift y = {1e3 * y_ws:.2f} mm: no roll within +-{roll_bracket_rad} rad "
+                f"puts both "
+                f"wheels on their rails (beyond flange climb, or profiles that do not "
+                f"meet)."
+            )
         phi = brentq(f, a, b, xtol=1e-9)
     else:
         phi = 0.0
@@ -370,7 +321,9 @@ def contact_at(pair: PlacedPair, y_ws: float, *, roll: bool = True, roll_bracket
         gap = _side_gap(pair.sides[side], side, y_ws, z0, phi, psi=yaw_rad)
         minima = _minima(gap, pair.setup.merge_gap_m)
         heights[side] = min(_refine(gap.gap, k)[1] for k in minima)
-        cands = sorted((_point(pair, side, gap, k, heights[side], phi) for k in minima), key=lambda p: p.gap_m)
+        cands = sorted(
+            (_point(pair, side, gap, k, heights[side], phi) for k in minima), key=lambda p: p.gap_m
+        )
         closed = [c for c in cands if c.normal_gap_m <= pair.setup.two_point_gap_m]
         others = [c for c in cands if c.normal_gap_m > pair.setup.two_point_gap_m]
         if not closed:  # the global minimum always closes; numerical guard only
@@ -378,29 +331,28 @@ def contact_at(pair: PlacedPair, y_ws: float, *, roll: bool = True, roll_bracket
         points += closed
         gap_next[side] = others[0].normal_gap_m if others else float("nan")
         _check_climb(pair, side, closed, y_ws)
-    return WheelsetContact(y_m=float(y_ws), z_m=float(z0 + heights["right"]), roll_rad=float(phi), points=tuple(points),
-                           gap_next_m=gap_next)
+    return WheelsetContact(
+        y_m=float(y_ws),
+        z_m=float(z0 + heights["right"]),
+        roll_rad=float(phi),
+        points=tuple(points),
+        gap_next_m=gap_next,
+    )
 
 
-def _steepest(wheel: ContactProfile) -> float:
-    """y_p of the flange flank's steepest point (between the flange tip and the tape circle); NaN
-    for a profile without a flange (no point 10 mm or more below the tape circle's level)."""
-    if wheel.z_m.max() < 0.01:
-        return float("nan")
-    dy, dz = wheel.tangent
-    flank = (wheel.y_m > wheel.y_m[np.argmax(wheel.z_m)]) & (wheel.y_m < 0)
-    if not np.any(flank):
-        return float("nan")  # no flange (a cone or arc test wheel)
-    return float(wheel.y_m[flank][np.argmax(np.abs(dz[flank]) / np.maximum(np.abs(dy[flank]), 1e-12))])
-
-
-def _check_climb(pair: PlacedPair, side: str, closed: list[ContactPointGeometry], y_ws: float) -> None:
+def _check_climb(
+    pair: PlacedPair, side: str, closed: list[ContactPointGeometry], y_ws: float
+) -> None:
     """Past the flange's steepest point the rigid wheelset climbs; once the contact angle there has
     fallen below :data:`FLANGE_ANGLE_DEG` the flange no longer guides: the shift is beyond flange
     climb (an error, not a table row)."""
     steepest = pair.sides[side].steepest_y
     for p in closed:
         if p.y_wheel_m < steepest and p.contact_angle_deg < FLANGE_ANGLE_DEG:
-            raise InputError(f"lateral shift y = {1e3 * y_ws:.2f} mm is beyond flange climb on the {side} wheel (contact "
-                             f"{1e3 * (steepest - p.y_wheel_m):.1f} mm past the steepest flange point at "
-                             f"{p.contact_angle_deg:.0f} degrees); reduce the lateral shift range.")
+            raise InputError(
+                f"lateral shift y = {1e3 * y_ws:.2f} mm is beyond flange climb on the {side} wheel "
+                f"(contact "
+                f"{1e3 * (steepest - p.y_wheel_m):.1f} mm past the steepest flange "
+                f"point at "
+                f"{p.contact_angle_deg:.0f} degrees); reduce the lateral shift range."
+            )

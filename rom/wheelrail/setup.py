@@ -3,7 +3,8 @@ defaults are defined (standard gauge, EN 13715 wheelset; SI units).
 
 The defaults: gauge 1.435 m measured 14 mm below the top of rail, rails inclined 1:40,
 flange-back (back-to-back) distance 1.360 m, tape circle 70 mm from the back of the flange (S1002),
-and the 62 kN vertical wheel load of the reference squeal case (docs/theory/squeal.md#frequency-domain).
+and the 62 kN vertical wheel load of the reference squeal case
+(docs/theory/squeal.md#frequency-domain).
 """
 
 from __future__ import annotations
@@ -14,8 +15,16 @@ import numpy as np
 
 from femodal.errors import InputError
 
-__all__ = ["GAUGE_M", "GAUGE_DEPTH_M", "FLANGE_BACK_M", "TAPE_OFFSET_M", "WHEEL_LOAD_N", "INCLINATIONS",
-           "TrackSetup", "check_setup"]
+__all__ = [
+    "GAUGE_M",
+    "GAUGE_DEPTH_M",
+    "FLANGE_BACK_M",
+    "TAPE_OFFSET_M",
+    "WHEEL_LOAD_N",
+    "INCLINATIONS",
+    "TrackSetup",
+    "check_setup",
+]
 
 GAUGE_M = 1.435
 """Standard track gauge between the gauge points, m."""
@@ -84,8 +93,14 @@ def check_setup(t: TrackSetup) -> TrackSetup:
         ``t`` itself; an :class:`~femodal.errors.InputError` naming the field otherwise
         (millimetre slips are caught).
     """
-    for key, lo, hi in (("gauge_m", 0.9, 1.8), ("flange_back_m", 0.8, 1.7), ("radius_right_m", 0.1, 0.8),
-                        ("radius_left_m", 0.1, 0.8), ("gauge_depth_m", 0.0, 0.03), ("tape_offset_m", 0.02, 0.12)):
+    for key, lo, hi in (
+        ("gauge_m", 0.9, 1.8),
+        ("flange_back_m", 0.8, 1.7),
+        ("radius_right_m", 0.1, 0.8),
+        ("radius_left_m", 0.1, 0.8),
+        ("gauge_depth_m", 0.0, 0.03),
+        ("tape_offset_m", 0.02, 0.12),
+    ):
         value = getattr(t, key)
         if not lo <= value <= hi:
             hint = " (looks like millimetres; give metres)" if value > 10 * hi else ""

@@ -1,5 +1,6 @@
 """The ``femodal contact`` job file: TOML tables to a checked
-:class:`~femodal.rom.wheelrail.ContactGeometryJob` (SI units; schema in ``femodal contact --help``)."""
+:class:`~femodal.rom.wheelrail.ContactGeometryJob` (SI units; schema in ``femodal contact
+--help``)."""
 
 from __future__ import annotations
 
@@ -9,17 +10,42 @@ from typing import Any, Mapping
 from ...errors import InputError
 from ...rail.section import SHIPPED_RAILS
 from ...rom.wheelrail.job import ContactGeometryJob
-from ...rom.wheelrail.setup import FLANGE_BACK_M, GAUGE_DEPTH_M, GAUGE_M, INCLINATIONS, TAPE_OFFSET_M, TrackSetup
+from ...rom.wheelrail.setup import (
+    FLANGE_BACK_M,
+    GAUGE_DEPTH_M,
+    GAUGE_M,
+    INCLINATIONS,
+    TAPE_OFFSET_M,
+    TrackSetup,
+)
 from ...wheel import SHIPPED_PROFILES
 from .tables import check_keys, read_toml
 
 __all__ = ["parse_contact_job", "load_contact_job"]
 
 KEYS = {
-    "wheels": ["profile", "right_profile", "left_profile", "profile_reference_y_m", "right_profile_reference_y_m",
-               "left_profile_reference_y_m", "nominal_radius_m", "right_radius_m", "left_radius_m", "flange_back_m",
-               "tape_offset_m"],
-    "track": ["rail", "right_rail", "left_rail", "rail_canted", "inclination", "gauge_m", "gauge_depth_m"],
+    "wheels": [
+        "profile",
+        "right_profile",
+        "left_profile",
+        "profile_reference_y_m",
+        "right_profile_reference_y_m",
+        "left_profile_reference_y_m",
+        "nominal_radius_m",
+        "right_radius_m",
+        "left_radius_m",
+        "flange_back_m",
+        "tape_offset_m",
+    ],
+    "track": [
+        "rail",
+        "right_rail",
+        "left_rail",
+        "rail_canted",
+        "inclination",
+        "gauge_m",
+        "gauge_depth_m",
+    ],
     "sweep": ["y_min_m", "y_max_m", "n", "roll", "yaw_rad", "conicity_amplitudes_m"],
     "contact": ["two_point_gap_m", "normal_load_n"],
 }
@@ -34,22 +60,29 @@ def _number(table: Mapping, key: str, default: float, where: str) -> float:
 
 def _path(value, base: Path, shipped, name: str) -> str:
     if not isinstance(value, str):
-        raise InputError(f"{name} = {value!r} must be a shipped name {sorted(shipped)} or a file path.")
+        raise InputError(
+            f"{name} = {value!r} must be a shipped name {sorted(shipped)} or a file path."
+        )
     return value if value in shipped else str((base / value).resolve())
 
 
 def _setup(w: Mapping, t: Mapping, c: Mapping) -> TrackSetup:
     inclination = str(t.get("inclination", "1:40"))
     if inclination not in INCLINATIONS:
-        raise InputError(f"[track] inclination = {inclination!r} must be one of {', '.join(INCLINATIONS)}.")
+        raise InputError(
+            f"[track] inclination = {inclination!r} must be one of {', '.join(INCLINATIONS)}."
+        )
     radius = _number(w, "nominal_radius_m", TrackSetup().radius_right_m, "wheels")
     return TrackSetup(
-        gauge_m=_number(t, "gauge_m", GAUGE_M, "track"), gauge_depth_m=_number(t, "gauge_depth_m", GAUGE_DEPTH_M, "track"),
-        inclination_rad=INCLINATIONS[inclination], flange_back_m=_number(w, "flange_back_m", FLANGE_BACK_M, "wheels"),
+        gauge_m=_number(t, "gauge_m", GAUGE_M, "track"),
+        gauge_depth_m=_number(t, "gauge_depth_m", GAUGE_DEPTH_M, "track"),
+        inclination_rad=INCLINATIONS[inclination],
+        flange_back_m=_number(w, "flange_back_m", FLANGE_BACK_M, "wheels"),
         tape_offset_m=_number(w, "tape_offset_m", TAPE_OFFSET_M, "wheels"),
         radius_right_m=_number(w, "right_radius_m", radius, "wheels"),
         radius_left_m=_number(w, "left_radius_m", radius, "wheels"),
-        two_point_gap_m=_number(c, "two_point_gap_m", 1e-5, "contact"))
+        two_point_gap_m=_number(c, "two_point_gap_m", 1e-5, "contact"),
+    )
 
 
 def _amplitudes(s: Mapping) -> tuple[float, ...] | None:
@@ -57,7 +90,9 @@ def _amplitudes(s: Mapping) -> tuple[float, ...] | None:
         return None
     value = s["conicity_amplitudes_m"]
     if not isinstance(value, list) or not value:
-        raise InputError(f"[sweep] conicity_amplitudes_m = {value!r} must be a list of amplitudes in metres.")
+        raise InputError(
+            f"[sweep] conicity_amplitudes_m = {value!r} must be a list of amplitudes in metres."
+        )
     return tuple(_number({"a": a}, "a", 0.0, "sweep conicity_amplitudes_m") for a in value)
 
 
@@ -81,18 +116,36 @@ def parse_contact_job(data: Mapping[str, Any], base: Path = Path(".")) -> Contac
     for name, table in zip(KEYS, (w, t, s, c)):
         check_keys(table, KEYS[name], name)
     both = w.get("profile", "S1002")
-    profiles = {side: _path(w.get(f"{side}_profile", both), base, SHIPPED_PROFILES, f"[wheels] {side}_profile")
-                for side in ("right", "left")}
+    profiles = {
+        side: _path(
+            w.get(f"{side}_profile", both), base, SHIPPED_PROFILES, f"[wheels] {side}_profile"
+        )
+        for side in ("right", "left")
+    }
     ref = _number(w, "profile_reference_y_m", 0.0, "wheels")
-    refs = {side: _number(w, f"{side}_profile_reference_y_m", ref, "wheels") for side in ("right", "left")}
+    refs = {
+        side: _number(w, f"{side}_profile_reference_y_m", ref, "wheels")
+        for side in ("right", "left")
+    }
     rail = t.get("rail", "60E1")
-    rails = {side: _path(t.get(f"{side}_rail", rail), base, SHIPPED_RAILS, f"[track] {side}_rail")
-             for side in ("right", "left")}
+    rails = {
+        side: _path(t.get(f"{side}_rail", rail), base, SHIPPED_RAILS, f"[track] {side}_rail")
+        for side in ("right", "left")
+    }
     job = ContactGeometryJob(
-        wheel_profiles=profiles, wheel_references_m=refs, rails=rails, rail_canted=t.get("rail_canted", "auto"),
-        setup=_setup(w, t, c), y_min_m=_number(s, "y_min_m", -0.01, "sweep"), y_max_m=_number(s, "y_max_m", 0.01, "sweep"),
-        n=s.get("n", 401), roll=s.get("roll", True), yaw_rad=_number(s, "yaw_rad", 0.0, "sweep"),
-        normal_load_n=_number(c, "normal_load_n", 0.0, "contact"), conicity_amplitudes_m=_amplitudes(s))
+        wheel_profiles=profiles,
+        wheel_references_m=refs,
+        rails=rails,
+        rail_canted=t.get("rail_canted", "auto"),
+        setup=_setup(w, t, c),
+        y_min_m=_number(s, "y_min_m", -0.01, "sweep"),
+        y_max_m=_number(s, "y_max_m", 0.01, "sweep"),
+        n=s.get("n", 401),
+        roll=s.get("roll", True),
+        yaw_rad=_number(s, "yaw_rad", 0.0, "sweep"),
+        normal_load_n=_number(c, "normal_load_n", 0.0, "contact"),
+        conicity_amplitudes_m=_amplitudes(s),
+    )
     return job.check()
 
 

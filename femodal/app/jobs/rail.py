@@ -8,32 +8,56 @@ from pathlib import Path
 
 from ...errors import InputError
 from ...mesh import MeshSpec
-from ...rail import RAIL_MESH, RAIL_STEEL, SHIPPED_RAILS, PadSpec, RailSolve, RailSpec, check_rail_solve, check_rail_spec
+from ...rail import (
+    RAIL_MESH,
+    RAIL_STEEL,
+    SHIPPED_RAILS,
+    PadSpec,
+    RailSolve,
+    RailSpec,
+    check_rail_solve,
+    check_rail_spec,
+)
 from ...rail.job import RailJob
 from .tables import build_from_table, check_keys, material_from_table, number_list, read_toml
 
 __all__ = ["parse_rail_job", "load_rail_job", "EXAMPLE_RAIL_CONFIG"]
 
 EXAMPLE_RAIL_CONFIG = Path(__file__).resolve().parents[3] / "examples" / "rail_60e1_pads.toml"
-"""The example's TOML twin in a source checkout (not installed; :func:`femodal.rail.job.example_rail_job` is
+"""The example's TOML twin in a source checkout (not installed;
+:func:`femodal.rail.job.example_rail_job` is
 the built-in job)."""
 
 
 def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
-    """A :class:`RailJob` from a parsed TOML mapping (paths relative to ``base``), every value checked."""
+    """A :class:`RailJob` from a parsed TOML mapping (paths relative to ``base``), every value
+    checked."""
     check_keys(data, ["rail", "pad", "mesh", "solve"], "top level")
     table = dict(data.get("rail", {}))
-    material = material_from_table(table.pop("material"), "rail_steel", "rail.material") if "material" in table else RAIL_STEEL
+    material = (
+        material_from_table(table.pop("material"), "rail_steel", "rail.material")
+        if "material" in table
+        else RAIL_STEEL
+    )
     if "outline" in table:
         if not isinstance(table["outline"], str):
-            raise InputError(f"[rail] outline = {table['outline']!r} must be {sorted(SHIPPED_RAILS)} or a CSV path.")
+            raise InputError(
+                f"[rail] outline = {table['outline']!r} must be {sorted(SHIPPED_RAILS)} or a CSV "
+                f"path."
+            )
         if table["outline"] not in SHIPPED_RAILS:
             table["outline"] = str((base / table["outline"]).resolve())
     if "response_y_m" in table:
         table["response_y_m"] = number_list(table["response_y_m"], None, "[rail] response_y_m")
     pad = build_from_table(PadSpec, data["pad"], "pad") if "pad" in data else None
-    spec = dataclasses.replace(build_from_table(RailSpec, table, "rail", skip=("material", "pad")), material=material, pad=pad)
-    mesh = build_from_table(MeshSpec, {**dataclasses.asdict(RAIL_MESH), **data.get("mesh", {})}, "mesh").check()
+    spec = dataclasses.replace(
+        build_from_table(RailSpec, table, "rail", skip=("material", "pad")),
+        material=material,
+        pad=pad,
+    )
+    mesh = build_from_table(
+        MeshSpec, {**dataclasses.asdict(RAIL_MESH), **data.get("mesh", {})}, "mesh"
+    ).check()
     solve = check_rail_solve(build_from_table(RailSolve, data.get("solve", {}), "solve"))
     return RailJob(spec=check_rail_spec(spec), mesh=mesh, solve=solve)
 

@@ -1,5 +1,6 @@
 """The ``femodal squeal`` job file: TOML tables to a checked
-:class:`~femodal.rom.squeal.scenario.SquealScenario` (SI units; schema in ``femodal squeal --help``)."""
+:class:`~femodal.rom.squeal.scenario.SquealScenario` (SI units; schema in ``femodal squeal
+--help``)."""
 
 from __future__ import annotations
 
@@ -13,8 +14,8 @@ from ...rom.contact.inputs import ContactInput, FrictionInput
 from ...rom.squeal.inputs import ProfileContactInput, RailInput, WheelInput
 from ...rom.squeal.scenario import SquealScenario
 from ...wheel import SHIPPED_PROFILES
-from .tables import build_from_table, check_keys, number_list, read_toml
 from .modes_table import parse_modes_table, read_modes_csv
+from .tables import build_from_table, check_keys, number_list, read_toml
 
 __all__ = ["parse_squeal_job", "load_squeal_job"]
 
@@ -27,12 +28,17 @@ def _resolved(value: str | None, base: Path) -> str | None:
 
 def _wheel(table: Mapping[str, Any], base: Path) -> WheelInput:
     wheel = build_from_table(WheelInput, table, "wheel")
-    return dataclasses.replace(wheel, **{key: _resolved(getattr(wheel, key), base) for key in ("basis", "modes_csv", "ema")})
+    return dataclasses.replace(
+        wheel,
+        **{key: _resolved(getattr(wheel, key), base) for key in ("basis", "modes_csv", "ema")},
+    )
 
 
 def _contacts(tables) -> tuple[ContactInput, ...]:
     if not isinstance(tables, list):
-        raise InputError(f"[[contacts]] = {tables!r} must be an array of tables ([[contacts]] blocks).")
+        raise InputError(
+            f"[[contacts]] = {tables!r} must be an array of tables ([[contacts]] blocks)."
+        )
     contacts = []
     for i, table in enumerate(tables):
         where = f"contacts[{i}]"
@@ -51,8 +57,10 @@ def _profile_contact(table: Mapping[str, Any], base: Path) -> ProfileContactInpu
     if not c.from_profiles:
         return c
     return dataclasses.replace(
-        c, profile=c.profile if c.profile in SHIPPED_PROFILES else str((base / c.profile).resolve()),
-        rail=c.rail if c.rail in SHIPPED_RAILS else str((base / c.rail).resolve())).check()
+        c,
+        profile=c.profile if c.profile in SHIPPED_PROFILES else str((base / c.profile).resolve()),
+        rail=c.rail if c.rail in SHIPPED_RAILS else str((base / c.rail).resolve()),
+    ).check()
 
 
 def parse_squeal_job(data: Mapping[str, Any], base: Path = Path(".")) -> SquealScenario:
@@ -78,15 +86,27 @@ def parse_squeal_job(data: Mapping[str, Any], base: Path = Path(".")) -> SquealS
     if sum(bool(x) for x in (wheel.basis, wheel.modes_csv, tables)) > 1:
         raise InputError("[wheel]: give one of basis, modes_csv or [[wheel.modes]].")
     if wheel.ema and (wheel.modes_csv or tables):
-        raise InputError("[wheel] ema calibrates a basis (its measured modes pair with the basis's modes); "
-                         "a mode table is already the measured wheel: drop ema or give a basis.")
-    wheel_modes = parse_modes_table(tables) if tables else read_modes_csv(wheel.modes_csv) if wheel.modes_csv else ()
+        raise InputError(
+            "[wheel] ema calibrates a basis (its measured modes pair with the basis's modes); "
+            "a mode table is already the measured wheel: drop ema or give a basis."
+        )
+    wheel_modes = (
+        parse_modes_table(tables)
+        if tables
+        else read_modes_csv(wheel.modes_csv)
+        if wheel.modes_csv
+        else ()
+    )
     rail = build_from_table(RailInput, data.get("rail", {}), "rail").check()
     rail = dataclasses.replace(rail, file=_resolved(rail.file, base))
-    scenario = SquealScenario(wheel=wheel.check(), rail=rail,
-                              friction=build_from_table(FrictionInput, data.get("friction", {}), "friction").check(),
-                              contacts=_contacts(data.get("contacts", [{}])),
-                              contact=_profile_contact(data.get("contact", {}), base), wheel_modes=wheel_modes)
+    scenario = SquealScenario(
+        wheel=wheel.check(),
+        rail=rail,
+        friction=build_from_table(FrictionInput, data.get("friction", {}), "friction").check(),
+        contacts=_contacts(data.get("contacts", [{}])),
+        contact=_profile_contact(data.get("contact", {}), base),
+        wheel_modes=wheel_modes,
+    )
     return scenario.check()
 
 

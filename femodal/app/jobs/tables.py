@@ -1,6 +1,8 @@
-"""TOML job files: reading, unknown-key checks and typed fields (the schemas are in each job module).
+"""TOML job files: reading, unknown-key checks and typed fields (the schemas are in each job
+module).
 
-Every number is SI; unknown tables and keys are errors naming the table, the key and the allowed keys.
+Every number is SI; unknown tables and keys are errors naming the table, the key and the allowed
+keys.
 """
 
 from __future__ import annotations
@@ -10,10 +12,20 @@ import tomllib
 from pathlib import Path
 from typing import Any, Mapping
 
+import numpy as np
+
 from ...errors import InputError
 from ...materials import Material
 
-__all__ = ["check_keys", "build_from_table", "material_from_table", "read_toml", "number_list", "relative_path", "point_list"]
+__all__ = [
+    "check_keys",
+    "build_from_table",
+    "material_from_table",
+    "read_toml",
+    "number_list",
+    "relative_path",
+    "point_list",
+]
 
 
 def _fields(cls) -> dict[str, dataclasses.Field]:
@@ -21,14 +33,16 @@ def _fields(cls) -> dict[str, dataclasses.Field]:
 
 
 def check_keys(table: Mapping[str, Any], allowed, where: str) -> None:
-    """Refuse keys of ``table`` not in ``allowed``, naming the table ``where`` and the allowed keys."""
+    """Refuse keys of ``table`` not in ``allowed``, naming the table ``where`` and the allowed
+    keys."""
     unknown = sorted(set(table) - set(allowed))
     if unknown:
         raise InputError(f"[{where}]: unknown key(s) {unknown}; allowed keys: {sorted(allowed)}.")
 
 
 def build_from_table(cls, table: Mapping[str, Any], where: str, skip=()):
-    """A dataclass ``cls`` from a TOML table: unknown keys refused, numbers checked against defaults."""
+    """A dataclass ``cls`` from a TOML table: unknown keys refused, numbers checked against
+    defaults."""
     allowed = [k for k in _fields(cls) if k not in skip]
     check_keys(table, allowed, where)
     values = {}
@@ -82,7 +96,9 @@ def read_toml(path: str | Path) -> dict:
 
 def number_list(value, length: int | None, name: str) -> tuple[float, ...]:
     """A list of numbers (of ``length`` when given) as a tuple of floats, or an InputError."""
-    ok = isinstance(value, (list, tuple)) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+    ok = isinstance(value, (list, tuple)) and all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) for v in value
+    )
     if not ok or (length is not None and len(value) != length):
         size = f"{length} numbers" if length is not None else "numbers"
         raise InputError(f"{name} = {value!r} must be a list of {size} (SI units).")
@@ -98,8 +114,6 @@ def relative_path(value, base: Path, name: str) -> str:
 
 def point_list(value, name: str):
     """A list of [a, b] pairs as an (n, 2) float array, or an InputError naming the field."""
-    import numpy as np
-
     try:
         pts = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as exc:

@@ -10,30 +10,53 @@ from typing import Any, Mapping
 import numpy as np
 
 from ...errors import InputError
-from ...geometry import BoundaryPart, Region, Section, hub_bore_part, read_outline_csv, validate_outline, validate_section
+from ...geometry import (
+    BoundaryPart,
+    Region,
+    Section,
+    hub_bore_part,
+    read_outline_csv,
+    validate_outline,
+    validate_section,
+)
 from ...materials import STEEL, Material
 from ...mesh import MeshSpec
 from ...solve import SolveOptions, check_damping, check_solve_options
 from ...wheel import SHIPPED_PROFILES, WheelDesign, build_wheel_section
 from ...wheel_job import WheelJob
-from .tables import build_from_table, check_keys, material_from_table, number_list, point_list, read_toml
+from .tables import (
+    build_from_table,
+    check_keys,
+    material_from_table,
+    number_list,
+    point_list,
+    read_toml,
+)
 
 __all__ = ["parse_job", "load_job", "EXAMPLE_CONFIG"]
 
 EXAMPLE_CONFIG = Path(__file__).resolve().parents[3] / "examples" / "wheel_920_s1002.toml"
-"""The example's TOML twin in a source checkout (not installed; :func:`femodal.wheel_job.example_job` is the
+"""The example's TOML twin in a source checkout (not installed;
+:func:`femodal.wheel_job.example_job` is the
 built-in job)."""
+
 
 def _outline(table: Mapping[str, Any], base: Path, where: str) -> np.ndarray:
     if ("outline" in table) == ("outline_csv" in table):
-        raise InputError(f"[{where}]: give exactly one of 'outline' (list of [r, z] in metres) or 'outline_csv'.")
+        raise InputError(
+            f"[{where}]: give exactly one of 'outline' (list of [r, z] in metres) or 'outline_csv'."
+        )
     if "outline_csv" in table:
         return read_outline_csv(base / table["outline_csv"])
     return validate_outline(table["outline"], where=f"[{where}] outline")
 
 
 def _section(table: Mapping[str, Any], materials: dict[str, Material], base: Path) -> Section:
-    check_keys(table, ["outline", "outline_csv", "material", "regions", "parts", "contact_point", "refine_parts"], "section")
+    check_keys(
+        table,
+        ["outline", "outline_csv", "material", "regions", "parts", "contact_point", "refine_parts"],
+        "section",
+    )
     if "regions" in table:
         regions = []
         for i, reg in enumerate(table["regions"]):
@@ -41,10 +64,18 @@ def _section(table: Mapping[str, Any], materials: dict[str, Material], base: Pat
             check_keys(reg, ["name", "material", "outline", "outline_csv"], where)
             if "name" not in reg or "material" not in reg:
                 raise InputError(f"[{where}]: needs 'name' and 'material'.")
-            regions.append(Region(name=str(reg["name"]), outline=_outline(reg, base, where), material=str(reg["material"])))
+            regions.append(
+                Region(
+                    name=str(reg["name"]),
+                    outline=_outline(reg, base, where),
+                    material=str(reg["material"]),
+                )
+            )
     else:
         material = str(table.get("material", STEEL.name))
-        regions = [Region(name="section", outline=_outline(table, base, "section"), material=material)]
+        regions = [
+            Region(name="section", outline=_outline(table, base, "section"), material=material)
+        ]
     parts = []
     for i, part in enumerate(table.get("parts", [])):
         check_keys(part, ["name", "points"], f"section.parts[{i}]")
@@ -53,11 +84,15 @@ def _section(table: Mapping[str, Any], materials: dict[str, Material], base: Pat
     if not any(p.name == "hub_bore" for p in parts):
         parts += [bore for bore in [hub_bore_part(regions)] if bore is not None]
     if "contact_point" not in table:
-        raise InputError("[section]: missing 'contact_point' = [r, z] in metres (a point of the tread outline).")
+        raise InputError(
+            "[section]: missing 'contact_point' = [r, z] in metres (a point of the tread outline)."
+        )
     used = {r.material for r in regions}
     mats = {k: v for k, v in materials.items() if k in used}
     section = Section(
-        regions=tuple(regions), materials=mats, parts=tuple(parts),
+        regions=tuple(regions),
+        materials=mats,
+        parts=tuple(parts),
         contact_point=number_list(table["contact_point"], 2, "[section] contact_point"),
         refine_parts=tuple(table.get("refine_parts", ("tread", "flange"))),
     )
@@ -68,21 +103,32 @@ def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
     """Build a :class:`WheelJob` from a parsed TOML mapping; paths are relative to ``base``."""
     check_keys(data, ["wheel", "section", "materials", "mesh", "solve", "damping"], "top level")
     if ("wheel" in data) == ("section" in data):
-        raise InputError("config: give exactly one of [wheel] (parametric wheel) or [section] (outline).")
+        raise InputError(
+            "config: give exactly one of [wheel] (parametric wheel) or [section] (outline)."
+        )
     materials = {STEEL.name: STEEL}
     for key, table in data.get("materials", {}).items():
         materials[key] = material_from_table(table, key, f"materials.{key}")
     design = None
     if "wheel" in data:
         table = dict(data["wheel"])
-        material = material_from_table(table.pop("material"), "wheel", "wheel.material") if "material" in table else STEEL
+        material = (
+            material_from_table(table.pop("material"), "wheel", "wheel.material")
+            if "material" in table
+            else STEEL
+        )
         if "profile" in table:
             if not isinstance(table["profile"], str):
-                raise InputError(f"[wheel] profile = {table['profile']!r} must be a shipped name {sorted(SHIPPED_PROFILES)} "
-                                 f"or a .prw/.ban file path.")
+                raise InputError(
+                    f"[wheel] profile = {table['profile']!r} must be a shipped name "
+                    f"{sorted(SHIPPED_PROFILES)} "
+                    f"or a .prw/.ban file path."
+                )
             if table["profile"] not in SHIPPED_PROFILES:
                 table["profile"] = str((base / table["profile"]).resolve())
-        design = dataclasses.replace(build_from_table(WheelDesign, table, "wheel", skip=("material",)), material=material)
+        design = dataclasses.replace(
+            build_from_table(WheelDesign, table, "wheel", skip=("material",)), material=material
+        )
         section = build_wheel_section(design)
     else:
         section = _section(data["section"], materials, base)

@@ -7,5 +7,23 @@ from .results import StudyResults, collect, write_results
 from .runner import RunStats, Task, execute_task, plan, run_study, state_basis
 from .store import Store, basis_key
 
-__all__ = ["KINDS", "Study", "WheelState", "load_study", "parse_study", "StudyResults", "collect", "write_results",
-           "RunStats", "Task", "execute_task", "plan", "run_study", "state_basis", "Store", "basis_key", "add_parser", "run"]
+__all__ = [
+    "KINDS",
+    "Study",
+    "WheelState",
+    "load_study",
+    "parse_study",
+    "StudyResults",
+    "collect",
+    "write_results",
+    "RunStats",
+    "Task",
+    "execute_task",
+    "plan",
+    "run_study",
+    "state_basis",
+    "Store",
+    "basis_key",
+    "add_parser",
+    "run",
+]

@@ -13,7 +13,8 @@ the states whose tasks all succeeded, the failed ones are listed (study.json, re
 console), and the command exits 3. DIR/tasks/ and DIR/cache/ are the resumable task store
 (written as tasks finish); the tables, figures and report are replaced only when complete.
 
-Examples:
+Examples
+--------
   femodal study examples/study_wear.toml --out out/wear
   femodal study examples/study_occurrence.toml --out out/occurrence --workers 2
   femodal study examples/study_screening.toml --out out/screening --scheduler tcp://10.0.0.5:8786
@@ -28,6 +29,9 @@ from rich.console import Console
 from rich.table import Table
 
 from ..common import check_output, positive_int, progress_bar, staged_output, stderr_console
+from .config import load_study
+from .results import collect, write_results
+from .runner import run_study
 
 __all__ = ["add_parser", "run", "EXIT_PARTIAL"]
 
@@ -36,18 +40,32 @@ EXIT_PARTIAL = 3
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser("study", help="design screening, wear and squeal-occurrence studies (dask)",
-                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("config", type=Path, help="study file (TOML, SI units); see the README for the schema")
-    p.add_argument("--out", type=Path, default=Path("out/study"), help="results folder [default: %(default)s]")
-    p.add_argument("--workers", type=int, default=None, help="local dask worker processes [default: cores, at most 4]")
-    p.add_argument("--scheduler", default=None, metavar="ADDRESS", help="run on an existing dask cluster")
+    p = subparsers.add_parser(
+        "study",
+        help="design screening, wear and squeal-occurrence studies (dask)",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument(
+        "config", type=Path, help="study file (TOML, SI units); see the README for the schema"
+    )
+    p.add_argument(
+        "--out", type=Path, default=Path("out/study"), help="results folder [default: %(default)s]"
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="local dask worker processes [default: cores, at most 4]",
+    )
+    p.add_argument(
+        "--scheduler", default=None, metavar="ADDRESS", help="run on an existing dask cluster"
+    )
     p.add_argument("--serial", action="store_true", help="run in this process, without dask")
 
 
 def run(args: argparse.Namespace) -> int:
-    from ...viz.report import write_report
-    from . import collect, load_study, run_study, write_results
+    from ...viz.report import write_report  # lazy: plotting loads only when a command draws
 
     positive_int("--workers", args.workers)
     study = load_study(args.config)
@@ -55,9 +73,17 @@ def run(args: argparse.Namespace) -> int:
     console = stderr_console()
     with progress_bar(console) as progress:
         bar = progress.add_task(f"{study.name}: tasks", total=None)
-        stats = run_study(study, args.out, workers=args.workers, scheduler=args.scheduler, serial=args.serial,
-                          progress=lambda done, total: progress.update(bar, completed=done, total=total))
-    console.print(f"{stats.executed} task(s) run, {stats.skipped} already done, {stats.failed} failed")
+        stats = run_study(
+            study,
+            args.out,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            serial=args.serial,
+            progress=lambda done, total: progress.update(bar, completed=done, total=total),
+        )
+    console.print(
+        f"{stats.executed} task(s) run, {stats.skipped} already done, {stats.failed} failed"
+    )
     results = collect(study, args.out, partial=True)
     with staged_output(args.out) as tmp:
         write_results(study, results, tmp)
@@ -66,15 +92,25 @@ def run(args: argparse.Namespace) -> int:
     for col in ("rank", "wheel", "score", "squealing bands / variant", "coupling-prone pairs"):
         table.add_column(col)
     for r, k in enumerate(results.ranking):
-        table.add_row(str(r + 1), results.names[k], f"{results.scores[k]:.3f}", f"{results.occurrence[k].sum() / 100:.3f}",
-                      str(len(results.pairs[k])))
+        table.add_row(
+            str(r + 1),
+            results.names[k],
+            f"{results.scores[k]:.3f}",
+            f"{results.occurrence[k].sum() / 100:.3f}",
+            str(len(results.pairs[k])),
+        )
     Console().print(table)
-    console.print(f"wrote {args.out / 'ranking.csv'}, {args.out / 'modes.csv'}, {args.out / 'occurrence.csv'}, "
-                  f"{args.out / 'report.html'}")
+    console.print(
+        f"wrote {args.out / 'ranking.csv'}, {args.out / 'modes.csv'}, "
+        f"{args.out / 'occurrence.csv'}, "
+        f"{args.out / 'report.html'}"
+    )
     if results.failed:
         for failure in results.failed:
             console.print(f"failed: {failure['name']} ({failure['task']}): {failure['error']}")
-        console.print(f"{len({f['state'] for f in results.failed})} of {len(study.states)} states failed; "
-                      f"the others are written (exit {EXIT_PARTIAL})")
+        console.print(
+            f"{len({f['state'] for f in results.failed})} of {len(study.states)} states failed; "
+            f"the others are written (exit {EXIT_PARTIAL})"
+        )
         return EXIT_PARTIAL
     return 0

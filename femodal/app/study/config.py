@@ -16,7 +16,8 @@ Schema (SI units; see the README and ``examples/study_*.toml``)::
     [wear]       radius_loss_m = [...] (re-profiling), hollow_depth_m = [...], profiles = [paths, or
                  tables {path, reference_y_m}; by default the tape circle is put at the base
                  profile's distance from the flange tip]
-    [variation]  overrides of the docs/theory/studies.md#occurrence variation table (rom.squeal.occurrence.Variation)
+    [variation]  overrides of the docs/theory/studies.md#occurrence variation table
+                 (rom.squeal.occurrence.Variation)
 
 Several [[sweep]] tables make a grid (their product) or, with ``samples``, joint random draws.
 """
@@ -35,8 +36,8 @@ from ...errors import InputError
 from ...rom.squeal.occurrence import Variation
 from ...rom.squeal.scenario import SquealScenario
 from ...wheel import SHIPPED_PROFILES, WheelDesign, matched_reference_y_m
-from ..jobs.tables import build_from_table, check_keys, read_toml
 from ..jobs.squeal import parse_squeal_job
+from ..jobs.tables import build_from_table, check_keys, read_toml
 from ..jobs.wheel import parse_job
 
 __all__ = ["WheelState", "Study", "parse_study", "load_study", "KINDS"]
@@ -79,11 +80,15 @@ class Study:
 def _values(sweep: Mapping[str, Any], rng: np.random.Generator, where: str) -> list:
     check_keys(sweep, ["parameter", "values", "range", "n", "samples"], where)
     if "parameter" not in sweep:
-        raise InputError(f"[{where}]: missing 'parameter' (a [wheel] key such as 'web_thickness_m', or 'scale').")
+        raise InputError(
+            f"[{where}]: missing 'parameter' (a [wheel] key such as 'web_thickness_m', or 'scale')."
+        )
     if "values" in sweep:
         return list(sweep["values"])
     if "range" not in sweep or len(sweep["range"]) != 2:
-        raise InputError(f"[{where}]: give 'values' = [...] or 'range' = [lo, hi] with 'n' or 'samples'.")
+        raise InputError(
+            f"[{where}]: give 'values' = [...] or 'range' = [lo, hi] with 'n' or 'samples'."
+        )
     lo, hi = (float(v) for v in sweep["range"])
     if "samples" in sweep:
         return list(rng.uniform(lo, hi, int(sweep["samples"])))
@@ -106,8 +111,13 @@ def _set_dotted(table: dict, path: list[str], value) -> None:
         node[last] = value
 
 
-def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str, squeal_table: Mapping[str, Any],
-           root: Path) -> WheelState:
+def _state(
+    base: Mapping[str, Any],
+    params: Mapping[str, Any],
+    name: str,
+    squeal_table: Mapping[str, Any],
+    root: Path,
+) -> WheelState:
     table = copy.deepcopy(dict(base))
     squeal = copy.deepcopy(dict(squeal_table))
     scale = 1.0
@@ -124,7 +134,9 @@ def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str, squeal
             loss = float(value)
             wheel = table["wheel"]
             d = WheelDesign()
-            wheel["nominal_radius_m"] = float(wheel.get("nominal_radius_m", d.nominal_radius_m)) - loss
+            wheel["nominal_radius_m"] = (
+                float(wheel.get("nominal_radius_m", d.nominal_radius_m)) - loss
+            )
             wheel["rim_depth_m"] = float(wheel.get("rim_depth_m", d.rim_depth_m)) - loss
             if wheel["rim_depth_m"] < 0.01:
                 raise InputError(f"[wear] radius_loss_m = {loss} leaves less than 10 mm of rim.")
@@ -132,21 +144,47 @@ def _state(base: Mapping[str, Any], params: Mapping[str, Any], name: str, squeal
             table["wheel"][key] = value
     if squeal.get("contact", {}).get("from_profiles"):  # the contact follows this state's tread
         if "wheel" not in table or scale != 1.0:
-            raise InputError("[squeal.contact] from_profiles needs a parametric [base.wheel] and unscaled states.")
+            raise InputError(
+                "[squeal.contact] from_profiles needs a parametric [base.wheel] and unscaled "
+                "states."
+            )
         d, wheel = WheelDesign(), table["wheel"]
-        squeal["contact"].update({key: wheel.get(key, getattr(d, key)) for key in
-                                  ("profile", "profile_reference_y_m", "hollow_depth_m", "hollow_half_width_m")})
-    return WheelState(name=name, params=dict(params), job_table=table, squeal=parse_squeal_job(squeal, base=root), scale=scale)
+        squeal["contact"].update(
+            {
+                key: wheel.get(key, getattr(d, key))
+                for key in (
+                    "profile",
+                    "profile_reference_y_m",
+                    "hollow_depth_m",
+                    "hollow_half_width_m",
+                )
+            }
+        )
+    return WheelState(
+        name=name,
+        params=dict(params),
+        job_table=table,
+        squeal=parse_squeal_job(squeal, base=root),
+        scale=scale,
+    )
 
 
 def _base_design(base: Mapping[str, Any]) -> WheelDesign:
     wheel = base.get("wheel", {})
     d = WheelDesign()
-    return WheelDesign(profile=wheel.get("profile", d.profile),
-                       profile_reference_y_m=float(wheel.get("profile_reference_y_m", d.profile_reference_y_m)))
+    return WheelDesign(
+        profile=wheel.get("profile", d.profile),
+        profile_reference_y_m=float(wheel.get("profile_reference_y_m", d.profile_reference_y_m)),
+    )
 
 
-def _states(data: Mapping[str, Any], base: Mapping[str, Any], kind: str, rng: np.random.Generator, root: Path) -> list[WheelState]:
+def _states(
+    data: Mapping[str, Any],
+    base: Mapping[str, Any],
+    kind: str,
+    rng: np.random.Generator,
+    root: Path,
+) -> list[WheelState]:
     sq = data.get("squeal", {})
     states = [_state(base, {}, "reference", sq, root)]
     if kind == "screening":
@@ -158,7 +196,9 @@ def _states(data: Mapping[str, Any], base: Mapping[str, Any], kind: str, rng: np
         combos = zip(*values) if any("samples" in s for s in sweeps) else itertools.product(*values)
         for k, combo in enumerate(combos):
             params = dict(zip(names, combo))
-            label = ", ".join(f"{n}={v:.4g}" if isinstance(v, float) else f"{n}={v}" for n, v in params.items())
+            label = ", ".join(
+                f"{n}={v:.4g}" if isinstance(v, float) else f"{n}={v}" for n, v in params.items()
+            )
             states.append(_state(base, params, f"design {k + 1}: {label}", sq, root))
     elif kind == "wear":
         wear = data.get("wear", {})
@@ -166,15 +206,39 @@ def _states(data: Mapping[str, Any], base: Mapping[str, Any], kind: str, rng: np
         if not wear:
             raise InputError("[wear]: give radius_loss_m, hollow_depth_m or profiles.")
         for loss in wear.get("radius_loss_m", []):
-            states.append(_state(base, {"radius_loss_m": float(loss)}, f"re-profiled -{1e3 * float(loss):.0f} mm", sq, root))
+            states.append(
+                _state(
+                    base,
+                    {"radius_loss_m": float(loss)},
+                    f"re-profiled -{1e3 * float(loss):.0f} mm",
+                    sq,
+                    root,
+                )
+            )
         for depth in wear.get("hollow_depth_m", []):
-            states.append(_state(base, {"hollow_depth_m": float(depth)}, f"hollow {1e3 * float(depth):.1f} mm", sq, root))
+            states.append(
+                _state(
+                    base,
+                    {"hollow_depth_m": float(depth)},
+                    f"hollow {1e3 * float(depth):.1f} mm",
+                    sq,
+                    root,
+                )
+            )
         for entry in wear.get("profiles", []):
             spec = entry if isinstance(entry, dict) else {"path": entry}
             check_keys(spec, ["path", "reference_y_m"], "wear.profiles")
             path = str((root / spec["path"]).resolve())
             ref = spec.get("reference_y_m", matched_reference_y_m(path, _base_design(base)))
-            states.append(_state(base, {"profile": path, "profile_reference_y_m": float(ref)}, f"profile {Path(path).name}", sq, root))
+            states.append(
+                _state(
+                    base,
+                    {"profile": path, "profile_reference_y_m": float(ref)},
+                    f"profile {Path(path).name}",
+                    sq,
+                    root,
+                )
+            )
     return states
 
 
@@ -182,12 +246,19 @@ def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
     """A :class:`Study` from a parsed TOML mapping (paths relative to ``root``)."""
     check_keys(data, ["study", "base", "squeal", "sweep", "wear", "variation"], "top level")
     head = dict(data.get("study", {}))
-    check_keys(head, ["kind", "name", "seed", "n_variants", "variants_per_task", "rank_by_occurrence"], "study")
+    check_keys(
+        head,
+        ["kind", "name", "seed", "n_variants", "variants_per_task", "rank_by_occurrence"],
+        "study",
+    )
     kind = head.get("kind", "occurrence")
     if kind not in KINDS:
         raise InputError(f"[study] kind = {kind!r} must be one of {', '.join(KINDS)}.")
     if "base" not in data:
-        raise InputError("[base]: missing; give the base wheel job ([base.wheel] or [base.section], [base.mesh], ...).")
+        raise InputError(
+            "[base]: missing; give the base wheel job ([base.wheel] or [base.section], "
+            "[base.mesh], ...)."
+        )
     base = copy.deepcopy(dict(data["base"]))
     if "wheel" in base and "profile" in base["wheel"]:
         if base["wheel"]["profile"] not in SHIPPED_PROFILES:
@@ -198,8 +269,11 @@ def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
     n_variants = int(head.get("n_variants", 200 if kind == "occurrence" else 0))
     if n_variants < 0:
         raise InputError(f"[study] n_variants = {n_variants} must be >= 0.")
-    variation = build_from_table(Variation, {k: (tuple(v) if isinstance(v, list) else v) for k, v in data.get("variation", {}).items()},
-                                 "variation")
+    variation = build_from_table(
+        Variation,
+        {k: (tuple(v) if isinstance(v, list) else v) for k, v in data.get("variation", {}).items()},
+        "variation",
+    )
     rng = np.random.default_rng(seed + 7919)  # design samples: a stream apart from the variants'
     states = _states(data, base, kind, rng, root)
     for state in states:  # every design and state now: a bad one fails before any task runs
@@ -207,9 +281,17 @@ def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
             state.job()
         except InputError as exc:
             raise InputError(f"state '{state.name}': {exc}") from exc
-    return Study(kind=kind, name=str(head.get("name", kind)), states=tuple(states), squeal=squeal, n_variants=n_variants,
-                 variants_per_task=int(head.get("variants_per_task", 25)), seed=seed, variation=variation,
-                 rank_by_occurrence=bool(head.get("rank_by_occurrence", True)))
+    return Study(
+        kind=kind,
+        name=str(head.get("name", kind)),
+        states=tuple(states),
+        squeal=squeal,
+        n_variants=n_variants,
+        variants_per_task=int(head.get("variants_per_task", 25)),
+        seed=seed,
+        variation=variation,
+        rank_by_occurrence=bool(head.get("rank_by_occurrence", True)),
+    )
 
 
 def load_study(path: str | Path) -> Study:

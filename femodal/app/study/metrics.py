@@ -8,14 +8,16 @@ from typing import Sequence
 import numpy as np
 
 from ...basis import ModalBasis
-from ...mobility import contact_shapes
 from ...compare import pair_bases
+from ...mobility import contact_shapes
+from ...rom.squeal.twomode import TwoModeModel, modes_from_basis
 
 __all__ = ["sample_points", "track_modes", "coupling_pairs", "propensity_score"]
 
 
 def sample_points(basis: ModalBasis, below_radius_m: float, max_points: int = 300) -> np.ndarray:
-    """Vertex nodes (r, z) of ``basis`` below a radius (inside every worn state), at most ``max_points``."""
+    """Vertex nodes (r, z) of ``basis`` below a radius (inside every worn state), at most
+    ``max_points``."""
     vertices = np.unique(basis.triangles[:, :3])
     pts = basis.nodes[vertices]
     pts = pts[pts[:, 0] < below_radius_m]
@@ -24,7 +26,9 @@ def sample_points(basis: ModalBasis, below_radius_m: float, max_points: int = 30
     return pts
 
 
-def track_modes(bases: Sequence[ModalBasis], points: Sequence[np.ndarray], min_mac: float = 0.5) -> list[np.ndarray]:
+def track_modes(
+    bases: Sequence[ModalBasis], points: Sequence[np.ndarray], min_mac: float = 0.5
+) -> list[np.ndarray]:
     """Track id of every mode of every state: modes of the reference (state 0) keep their index;
     each later state is paired with the previous one by :func:`femodal.compare.pair_bases` at
     corresponding points (``points[k]`` for state k: the same material points, scaled with a scaled
@@ -38,34 +42,54 @@ def track_modes(bases: Sequence[ModalBasis], points: Sequence[np.ndarray], min_m
     return ids
 
 
-def coupling_pairs(basis: ModalBasis, k_hertz: float, contact_angle_deg: float, side: str = "right",
-                   f_tolerance: float = 0.02, f_min_hz: float = 300.0) -> list[dict]:
+def coupling_pairs(
+    basis: ModalBasis,
+    k_hertz: float,
+    contact_angle_deg: float,
+    side: str = "right",
+    f_tolerance: float = 0.02,
+    f_min_hz: float = 300.0,
+) -> list[dict]:
     """Pairs of modes within ``f_tolerance`` (relative) of each other whose contact shapes move
     the contact point in different directions (mode-coupling candidates), with the two-mode
     critical friction (either sign of mu, |mu| <= 1) at the contact angle."""
-    from ...rom.squeal.twomode import TwoModeModel, modes_from_basis
-
     psi = contact_shapes(basis, side)[:, 1:3]
     norm = np.linalg.norm(psi, axis=1)
     keep = np.flatnonzero((basis.f_hz >= f_min_hz) & (norm > 1e-6))
     out = []
     for a_, i in enumerate(keep):
-        for j in keep[a_ + 1:]:
+        for j in keep[a_ + 1 :]:
             if abs(basis.f_hz[j] / basis.f_hz[i] - 1) > f_tolerance:
                 continue
             sine = abs(psi[i, 0] * psi[j, 1] - psi[i, 1] * psi[j, 0]) / (norm[i] * norm[j])
             if sine < 0.1:  # parallel contact shapes cannot couple through the contact
                 continue
-            model = TwoModeModel(modes_from_basis(basis, [basis.label[i], basis.label[j]], side), k_hertz)
-            crit = [c for c in (model.critical_friction(contact_angle_deg, mu_sign=s) for s in (1.0, -1.0)) if c is not None]
+            model = TwoModeModel(
+                modes_from_basis(basis, [basis.label[i], basis.label[j]], side), k_hertz
+            )
+            crit = [
+                c
+                for c in (
+                    model.critical_friction(contact_angle_deg, mu_sign=s) for s in (1.0, -1.0)
+                )
+                if c is not None
+            ]
             best = min(crit, key=lambda c: c.mu) if crit else None
-            out.append({"modes": [basis.label[i], basis.label[j]], "f_hz": [float(basis.f_hz[i]), float(basis.f_hz[j])],
-                        "shape_angle_sine": float(sine), "critical_mu": None if best is None else best.mu,
-                        "flutter_hz": None if best is None else best.f_hz})
+            out.append(
+                {
+                    "modes": [basis.label[i], basis.label[j]],
+                    "f_hz": [float(basis.f_hz[i]), float(basis.f_hz[j])],
+                    "shape_angle_sine": float(sine),
+                    "critical_mu": None if best is None else best.mu,
+                    "flutter_hz": None if best is None else best.f_hz,
+                }
+            )
     return out
 
 
-def propensity_score(occurrence_percent: Sequence[float], pairs: Sequence[dict], mu_limit: float = 0.6) -> float:
+def propensity_score(
+    occurrence_percent: Sequence[float], pairs: Sequence[dict], mu_limit: float = 0.6
+) -> float:
     """Squeal propensity of a wheel: the expected number of squealing one-third-octave bands per
     variant (sum of P_b / 100 over the bands) plus 0.1 for every coupling-prone pair that
     flutters below |mu| = ``mu_limit`` on a rigid rail. Higher is worse."""

@@ -10,10 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ...rom.squeal.occurrence import band_counts, third_octave_bands
-
 from ...errors import InputError
 from ...files import atomic_write
+from ...rom.squeal.occurrence import band_counts, third_octave_bands
 from .config import Study
 from .metrics import propensity_score, sample_points, track_modes
 from .runner import plan
@@ -52,26 +51,54 @@ def collect(study: Study, out_dir: str | Path, *, partial: bool = False) -> Stud
     unfinished = [t.id(study) for t in missing if t.id(study) not in errors]
     if unfinished or (missing and not partial):
         first = (unfinished or [missing[0].id(study)])[0]
-        raise InputError(f"study '{study.name}': {len(missing)} task(s) not finished (e.g. {first}); run it again.")
-    failed = [{"task": t.id(study), "state": t.state, "name": study.states[t.state].name,
-               "error": errors[t.id(study)].splitlines()[0]} for t in missing]
+        raise InputError(
+            f"study '{study.name}': {len(missing)} task(s) not finished (e.g. {first}); run it "
+            f"again."
+        )
+    failed = [
+        {
+            "task": t.id(study),
+            "state": t.state,
+            "name": study.states[t.state].name,
+            "error": errors[t.id(study)].splitlines()[0],
+        }
+        for t in missing
+    ]
     keep = [k for k in range(len(study.states)) if k not in {f["state"] for f in failed}]
     if not keep:
-        raise InputError(f"study '{study.name}': every state failed (see {Path(out_dir) / 'tasks'}/*.failed.json).")
-    modes = {t.state: store.read(t.id(study)) for t in tasks if t.kind == "modes" and t.state in keep}
-    bands = third_octave_bands(max(study.squeal.wheel.f_min_hz, 400.0), min(study.squeal.wheel.f_max_hz, 5700.0))
+        raise InputError(
+            f"study '{study.name}': every state failed (see "
+            f"{Path(out_dir) / 'tasks'}/*.failed.json)."
+        )
+    modes = {
+        t.state: store.read(t.id(study)) for t in tasks if t.kind == "modes" and t.state in keep
+    }
+    bands = third_octave_bands(
+        max(study.squeal.wheel.f_min_hz, 400.0), min(study.squeal.wheel.f_max_hz, 5700.0)
+    )
     contact = {(k, m["index"]): m for k, r in modes.items() for m in r["modes"]}
     unstable: dict[int, list] = {k: [] for k in keep}
-    for t in sorted((t for t in tasks if t.kind == "variants" and t.state in keep), key=lambda t: (t.state, t.start)):
+    for t in sorted(
+        (t for t in tasks if t.kind == "variants" and t.state in keep),
+        key=lambda t: (t.state, t.start),
+    ):
         unstable[t.state] += store.read(t.id(study))["unstable_hz"]
     n_var = np.array([len(unstable[k]) for k in keep])
-    occ = np.array([100.0 * band_counts(unstable[k], bands) / max(len(unstable[k]), 1) for k in keep])
+    occ = np.array(
+        [100.0 * band_counts(unstable[k], bands) / max(len(unstable[k]), 1) for k in keep]
+    )
 
     states = [study.states[k] for k in keep]
     bases = [store.cached_basis(modes[k]["basis_key"]) for k in keep]
     # common material points: inside every state (below the deepest wear), scaled with each state
     unscaled = min(float(b.nodes[:, 0].max()) / s.scale for b, s in zip(bases, states))
-    worn = max([0.0] + [float(s.params.get("radius_loss_m", 0.0)) + float(s.params.get("hollow_depth_m", 0.0)) for s in states])
+    worn = max(
+        [0.0]
+        + [
+            float(s.params.get("radius_loss_m", 0.0)) + float(s.params.get("hollow_depth_m", 0.0))
+            for s in states
+        ]
+    )
     s0 = states[0].scale
     points0 = sample_points(bases[0], below_radius_m=s0 * (unscaled - worn - 0.03))
     tracks = track_modes(bases, [points0 * (s.scale / s0) for s in states])
@@ -81,16 +108,42 @@ def collect(study: Study, out_dir: str | Path, *, partial: bool = False) -> Stud
         for i in range(b.n_modes):
             tid = int(ids[i]) if i < len(ids) else -1
             f_ref = ref.get(tid)
-            rows.append({"state": k, "name": study.states[k].name, "label": b.label[i], "n": int(b.n[i]), "family": b.family[i],
-                         "f_hz": float(b.f_hz[i]), "track": tid, "reference_label": bases[0].label[tid] if tid >= 0 else "",
-                         "shift_percent": float(100 * (b.f_hz[i] / f_ref - 1)) if f_ref else None,
-                         "contact_lateral": contact[(k, i)]["lateral"], "contact_vertical": contact[(k, i)]["vertical"]})
+            rows.append(
+                {
+                    "state": k,
+                    "name": study.states[k].name,
+                    "label": b.label[i],
+                    "n": int(b.n[i]),
+                    "family": b.family[i],
+                    "f_hz": float(b.f_hz[i]),
+                    "track": tid,
+                    "reference_label": bases[0].label[tid] if tid >= 0 else "",
+                    "shift_percent": float(100 * (b.f_hz[i] / f_ref - 1)) if f_ref else None,
+                    "contact_lateral": contact[(k, i)]["lateral"],
+                    "contact_vertical": contact[(k, i)]["vertical"],
+                }
+            )
     pairs = [modes[k]["coupling_pairs"] for k in keep]
-    scores = np.array([propensity_score(occ[j] if study.rank_by_occurrence else [], pairs[j]) for j in range(len(keep))])
+    scores = np.array(
+        [
+            propensity_score(occ[j] if study.rank_by_occurrence else [], pairs[j])
+            for j in range(len(keep))
+        ]
+    )
     ranking = [int(i) for i in np.argsort(scores, kind="stable")]
-    return StudyResults(states=keep, failed=failed, names=[s.name for s in states], mode_rows=rows, bands_hz=bands[:, 1],
-                        occurrence=occ, n_variants=n_var, pairs=pairs, scores=scores, ranking=ranking,
-                        contacts=[modes[k].get("contacts", []) for k in keep])
+    return StudyResults(
+        states=keep,
+        failed=failed,
+        names=[s.name for s in states],
+        mode_rows=rows,
+        bands_hz=bands[:, 1],
+        occurrence=occ,
+        n_variants=n_var,
+        pairs=pairs,
+        scores=scores,
+        ranking=ranking,
+        contacts=[modes[k].get("contacts", []) for k in keep],
+    )
 
 
 def _csv(rows: list[dict]) -> str:
@@ -105,20 +158,52 @@ def _csv(rows: list[dict]) -> str:
 def write_results(study: Study, results: StudyResults, out_dir: str | Path) -> list[Path]:
     """Write ``modes.csv``, ``occurrence.csv``, ``ranking.csv``, ``study.json`` and the figures."""
     out = Path(out_dir)
-    occ_rows = [{"state": s, "name": n, "band_hz": float(b), "occurrence_percent": float(results.occurrence[k, j]),
-                 "n_variants": int(results.n_variants[k])}
-                for k, (s, n) in enumerate(zip(results.states, results.names)) for j, b in enumerate(results.bands_hz)]
-    rank_rows = [{"rank": r + 1, "state": results.states[k], "name": results.names[k], "score": float(results.scores[k]),
-                  "squealing_bands_per_variant": float(results.occurrence[k].sum() / 100),
-                  "coupling_prone_pairs": len(results.pairs[k])} for r, k in enumerate(results.ranking)]
-    files = {"modes.csv": _csv(results.mode_rows), "occurrence.csv": _csv(occ_rows), "ranking.csv": _csv(rank_rows),
-             "study.json": json.dumps({"name": study.name, "kind": study.kind, "seed": study.seed, "states": results.names,
-                                       "ranking": rank_rows, "bands_hz": list(map(float, results.bands_hz)),
-                                       "failed": results.failed,
-                                       "contacts": [{"state": s, "name": n, "contacts": c} for s, n, c in
-                                                    zip(results.states, results.names, results.contacts)],
-                                       "score": "sum of P_b / 100 over the bands + 0.1 per coupling-prone pair with "
-                                                "two-mode critical |mu| <= 0.6"}, indent=1)}
+    occ_rows = [
+        {
+            "state": s,
+            "name": n,
+            "band_hz": float(b),
+            "occurrence_percent": float(results.occurrence[k, j]),
+            "n_variants": int(results.n_variants[k]),
+        }
+        for k, (s, n) in enumerate(zip(results.states, results.names))
+        for j, b in enumerate(results.bands_hz)
+    ]
+    rank_rows = [
+        {
+            "rank": r + 1,
+            "state": results.states[k],
+            "name": results.names[k],
+            "score": float(results.scores[k]),
+            "squealing_bands_per_variant": float(results.occurrence[k].sum() / 100),
+            "coupling_prone_pairs": len(results.pairs[k]),
+        }
+        for r, k in enumerate(results.ranking)
+    ]
+    files = {
+        "modes.csv": _csv(results.mode_rows),
+        "occurrence.csv": _csv(occ_rows),
+        "ranking.csv": _csv(rank_rows),
+        "study.json": json.dumps(
+            {
+                "name": study.name,
+                "kind": study.kind,
+                "seed": study.seed,
+                "states": results.names,
+                "ranking": rank_rows,
+                "bands_hz": list(map(float, results.bands_hz)),
+                "failed": results.failed,
+                "contacts": [
+                    {"state": s, "name": n, "contacts": c}
+                    for s, n, c in zip(results.states, results.names, results.contacts)
+                ],
+                "score": "sum of P_b / 100 over the bands + 0.1 per "
+                "coupling-prone pair with "
+                "two-mode critical |mu| <= 0.6",
+            },
+            indent=1,
+        ),
+    }
     paths = []
     for name, text in files.items():
         atomic_write(out / name, lambda tmp, text=text: Path(tmp).write_text(text))
@@ -128,7 +213,7 @@ def write_results(study: Study, results: StudyResults, out_dir: str | Path) -> l
 
 
 def _figures(study: Study, results: StudyResults, figs: Path) -> list[Path]:
-    from ...viz.plots import _figure, save_figure
+    from ...viz.plots import _figure, save_figure  # lazy: plotting loads only when a command draws
 
     paths = []
     fig, ax = _figure(size=(8.0, 5.0))
@@ -136,11 +221,19 @@ def _figures(study: Study, results: StudyResults, figs: Path) -> list[Path]:
     position = {s: k for k, s in enumerate(results.states)}
     for r in results.mode_rows:
         if r["track"] >= 0 and 300 <= r["f_hz"] <= 6000:
-            tracks.setdefault(r["track"], []).append((position[r["state"]], r["f_hz"], r["reference_label"]))
+            tracks.setdefault(r["track"], []).append(
+                (position[r["state"]], r["f_hz"], r["reference_label"])
+            )
     for pts in tracks.values():
         pts.sort()
         ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, lw=0.8)
-        ax.annotate(pts[0][2], (pts[0][0], pts[0][1]), fontsize=6, xytext=(-18, 0), textcoords="offset points")
+        ax.annotate(
+            pts[0][2],
+            (pts[0][0], pts[0][1]),
+            fontsize=6,
+            xytext=(-18, 0),
+            textcoords="offset points",
+        )
     ax.set_xticks(range(len(results.names)), results.names, rotation=30, ha="right", fontsize=7)
     ax.set_ylabel("natural frequency [Hz]")
     ax.set_title(f"{study.name}: modes tracked across states (MAC)")

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import logging
 import json
+import logging
 import os
 import traceback
 from dataclasses import dataclass
@@ -45,8 +45,18 @@ class Task:
     def id(self, study: Study) -> str:
         """A stable id: kind, state, start and a digest of everything the result depends on."""
         state = study.states[self.state]
-        text = json.dumps([state.job_table, state.scale, dataclasses.asdict(state.squeal), study.seed,
-                           dataclasses.asdict(study.variation), study.n_variants], sort_keys=True, default=str)
+        text = json.dumps(
+            [
+                state.job_table,
+                state.scale,
+                dataclasses.asdict(state.squeal),
+                study.seed,
+                dataclasses.asdict(study.variation),
+                study.n_variants,
+            ],
+            sort_keys=True,
+            default=str,
+        )
         digest = hashlib.sha256(text.encode()).hexdigest()[:10]
         return f"{self.kind}-{self.state:03d}-{self.start:05d}-{digest}"
 
@@ -56,7 +66,10 @@ def plan(study: Study) -> list[Task]:
     tasks = [Task("modes", k) for k in range(len(study.states))]
     step = max(1, study.variants_per_task)
     for k in range(len(study.states)):
-        tasks += [Task("variants", k, i, min(i + step, study.n_variants)) for i in range(0, study.n_variants, step)]
+        tasks += [
+            Task("variants", k, i, min(i + step, study.n_variants))
+            for i in range(0, study.n_variants, step)
+        ]
     return tasks
 
 
@@ -72,9 +85,17 @@ def state_basis(state: WheelState, store: Store) -> tuple[ModalBasis, str]:
         return cached, key
     s = state.scale
     section = scale_section(job.section, s) if s != 1.0 else job.section
-    mesh_spec = dataclasses.replace(job.mesh, **{f.name: getattr(job.mesh, f.name) * s for f in dataclasses.fields(job.mesh)
-                                                 if f.name.endswith("_m")})
-    options = dataclasses.replace(job.solve, f_max_hz=job.solve.f_max_hz / s, fit_radius_m=job.solve.fit_radius_m * s)
+    mesh_spec = dataclasses.replace(
+        job.mesh,
+        **{
+            f.name: getattr(job.mesh, f.name) * s
+            for f in dataclasses.fields(job.mesh)
+            if f.name.endswith("_m")
+        },
+    )
+    options = dataclasses.replace(
+        job.solve, f_max_hz=job.solve.f_max_hz / s, fit_radius_m=job.solve.fit_radius_m * s
+    )
     basis = solve_wheel(section, mesh_section(section, mesh_spec), options, damping=job.damping)
     store.cache_basis(key, basis)
     return basis, key
@@ -86,23 +107,58 @@ def _modes_result(study: Study, k: int, store: Store) -> dict:
     c = sq.contacts[0]
 
     psi = contact_shapes(basis, sq.wheel.side)
-    modes = [{"index": i, "label": basis.label[i], "n": int(basis.n[i]), "family": basis.family[i], "f_hz": float(basis.f_hz[i]),
-              "lateral": float(psi[i, 1]), "vertical": float(psi[i, 2])} for i in range(basis.n_modes)]
+    modes = [
+        {
+            "index": i,
+            "label": basis.label[i],
+            "n": int(basis.n[i]),
+            "family": basis.family[i],
+            "f_hz": float(basis.f_hz[i]),
+            "lateral": float(psi[i, 1]),
+            "vertical": float(psi[i, 2]),
+        }
+        for i in range(basis.n_modes)
+    ]
     pairs = coupling_pairs(basis, c.k_hertz_n_per_m, c.contact_angle_deg, sq.wheel.side)
-    contacts = [{"name": x.name, "contact_angle_deg": x.contact_angle_deg, "normal_load_n": x.normal_load_n,
-                 "k_hertz_n_per_m": x.k_hertz_n_per_m, "point_rz": list(x.point_rz) if x.point_rz else None}
-                for x in sq.contacts]
-    return {"state": k, "name": study.states[k].name, "params": dict(study.states[k].params), "basis_key": key,
-            "modes": modes, "coupling_pairs": pairs, "contacts": contacts}
+    contacts = [
+        {
+            "name": x.name,
+            "contact_angle_deg": x.contact_angle_deg,
+            "normal_load_n": x.normal_load_n,
+            "k_hertz_n_per_m": x.k_hertz_n_per_m,
+            "point_rz": list(x.point_rz) if x.point_rz else None,
+        }
+        for x in sq.contacts
+    ]
+    return {
+        "state": k,
+        "name": study.states[k].name,
+        "params": dict(study.states[k].params),
+        "basis_key": key,
+        "modes": modes,
+        "coupling_pairs": pairs,
+        "contacts": contacts,
+    }
 
 
 def _variants_result(study: Study, task: Task, store: Store) -> dict:
     basis, _ = state_basis(study.states[task.state], store)
     sq = study.states[task.state].squeal.resolved(basis)
     rail, _ = sq.rail_model()
-    variants = draw_variants(sq.wheel.speed_m_s, sq.contacts, sq.friction, study.n_variants, study.seed, study.variation)
-    unstable = [variant_unstable_hz(basis, v, rail, side=sq.wheel.side, f_min_hz=sq.wheel.f_min_hz, f_max_hz=sq.wheel.f_max_hz)
-                for v in variants[task.start:task.stop]]
+    variants = draw_variants(
+        sq.wheel.speed_m_s, sq.contacts, sq.friction, study.n_variants, study.seed, study.variation
+    )
+    unstable = [
+        variant_unstable_hz(
+            basis,
+            v,
+            rail,
+            side=sq.wheel.side,
+            f_min_hz=sq.wheel.f_min_hz,
+            f_max_hz=sq.wheel.f_max_hz,
+        )
+        for v in variants[task.start : task.stop]
+    ]
     return {"state": task.state, "start": task.start, "stop": task.stop, "unstable_hz": unstable}
 
 
@@ -114,7 +170,11 @@ def execute_task(study: Study, task: Task, root: str) -> tuple[str, str]:
     if store.done(task_id):
         return task_id, "skipped"
     try:
-        result = _modes_result(study, task.state, store) if task.kind == "modes" else _variants_result(study, task, store)
+        result = (
+            _modes_result(study, task.state, store)
+            if task.kind == "modes"
+            else _variants_result(study, task, store)
+        )
         store.write(task_id, result)
         return task_id, "done"
     except Exception as exc:  # one bad design must not stop a study of hundreds
@@ -133,19 +193,34 @@ class RunStats:
 
 
 def _client(workers: int | None, scheduler: str | None):
-    from distributed import Client, LocalCluster
+    from distributed import (  # lazy: dask loads only when this runs (start-up time)
+        Client,
+        LocalCluster,
+    )
 
     if scheduler:
         return Client(scheduler), None
     n = workers or max(1, min(os.cpu_count() or 1, 4))
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                           silence_logs=logging.ERROR)
+    cluster = LocalCluster(
+        n_workers=n,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    )
     return Client(cluster), cluster
 
 
-def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, scheduler: str | None = None,
-              serial: bool = False, max_tasks: int | None = None,
-              progress: Callable[[int, int], None] | None = None) -> RunStats:
+def run_study(
+    study: Study,
+    out_dir: str | Path,
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    serial: bool = False,
+    max_tasks: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> RunStats:
     """Run the study's missing tasks into ``out_dir``.
 
     ``serial`` runs in this process; otherwise on a local dask cluster of ``workers``
@@ -155,9 +230,18 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
     """
     store = Store(out_dir)
     tasks = plan(study)
-    store.write_manifest({"name": study.name, "kind": study.kind, "seed": study.seed, "n_variants": study.n_variants,
-                          "states": [{"name": s.name, "params": dict(s.params), "scale": s.scale} for s in study.states],
-                          "tasks": [{"id": t.id(study), **dataclasses.asdict(t)} for t in tasks]})
+    store.write_manifest(
+        {
+            "name": study.name,
+            "kind": study.kind,
+            "seed": study.seed,
+            "n_variants": study.n_variants,
+            "states": [
+                {"name": s.name, "params": dict(s.params), "scale": s.scale} for s in study.states
+            ],
+            "tasks": [{"id": t.id(study), **dataclasses.asdict(t)} for t in tasks],
+        }
+    )
     todo = [t for t in tasks if not store.done(t.id(study))]
     skipped = len(tasks) - len(todo)
     if max_tasks is not None:
@@ -170,7 +254,7 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
             if progress:
                 progress(i + 1, total)
     else:
-        from distributed import as_completed
+        from distributed import as_completed  # lazy: dask loads only when this runs (start-up time)
 
         client, cluster = _client(workers, scheduler)
         try:
@@ -178,7 +262,10 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
             rest = [t for t in todo if t.kind != "modes"]
             finished = 0
             for batch in (modes, rest):  # modes first: they fill the basis cache for the variants
-                futures = [client.submit(execute_task, study, t, str(store.root.resolve()), pure=False) for t in batch]
+                futures = [
+                    client.submit(execute_task, study, t, str(store.root.resolve()), pure=False)
+                    for t in batch
+                ]
                 for future in as_completed(futures):
                     counts[future.result()[1]] += 1
                     finished += 1
@@ -189,4 +276,9 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
             if cluster is not None:
                 cluster.close()
     pending = len(tasks) - skipped - counts["done"] - counts["skipped"]
-    return RunStats(executed=counts["done"], skipped=skipped + counts["skipped"], failed=counts["failed"], pending=pending)
+    return RunStats(
+        executed=counts["done"],
+        skipped=skipped + counts["skipped"],
+        failed=counts["failed"],
+        pending=pending,
+    )

@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ...basis import ModalBasis, load_basis, save_basis
+from ...basis import ModalBasis
+from ...basis_files import load_basis, save_basis
 from ...files import atomic_write
 
 __all__ = ["Store", "basis_key"]
@@ -31,13 +32,29 @@ def basis_key(job, scale: float = 1.0) -> str:
     s = job.section
     for region in s.regions:
         h.update(region.name.encode() + region.material.encode())
-        h.update(np.ascontiguousarray(np.round(np.asarray(region.outline, dtype=float), 12)).tobytes())
+        h.update(
+            np.ascontiguousarray(np.round(np.asarray(region.outline, dtype=float), 12)).tobytes()
+        )
     for part in s.parts:
         h.update(part.name.encode())
         h.update(np.ascontiguousarray(np.round(np.asarray(part.points, dtype=float), 12)).tobytes())
-    h.update(json.dumps({k: asdict(m) for k, m in sorted(s.materials.items())}, sort_keys=True).encode())
-    h.update(json.dumps([s.contact_point, list(s.refine_parts), asdict(job.mesh), asdict(job.solve),
-                         dict(sorted(job.damping.items())), scale], sort_keys=True, default=float).encode())
+    h.update(
+        json.dumps({k: asdict(m) for k, m in sorted(s.materials.items())}, sort_keys=True).encode()
+    )
+    h.update(
+        json.dumps(
+            [
+                s.contact_point,
+                list(s.refine_parts),
+                asdict(job.mesh),
+                asdict(job.solve),
+                dict(sorted(job.damping.items())),
+                scale,
+            ],
+            sort_keys=True,
+            default=float,
+        ).encode()
+    )
     return h.hexdigest()[:24]
 
 
@@ -68,7 +85,9 @@ class Store:
     def fail(self, task_id: str, error: str) -> None:
         """Record a task's error."""
         text = json.dumps({"task": task_id, "error": error})
-        atomic_write(self.root / "tasks" / f"{task_id}.failed.json", lambda tmp: Path(tmp).write_text(text))
+        atomic_write(
+            self.root / "tasks" / f"{task_id}.failed.json", lambda tmp: Path(tmp).write_text(text)
+        )
 
     def read(self, task_id: str) -> dict:
         """A stored task result."""
@@ -76,7 +95,9 @@ class Store:
 
     def failures(self) -> list[dict]:
         """Every recorded failure."""
-        return [json.loads(p.read_text()) for p in sorted((self.root / "tasks").glob("*.failed.json"))]
+        return [
+            json.loads(p.read_text()) for p in sorted((self.root / "tasks").glob("*.failed.json"))
+        ]
 
     def write_manifest(self, manifest: dict) -> None:
         """Write the manifest atomically."""

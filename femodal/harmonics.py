@@ -1,0 +1,243 @@
+"""One harmonic of the wheel: its eigenproblem, each mode's classification and contact shape,
+and the static flexibility its modes leave out (docs/theory/harmonic-fe.md).
+
+The harmonics are independent of each other: :func:`solve_one_harmonic` solves harmonic n from a
+:class:`HarmonicContext` (the operators and everything the classification reads) and nothing
+else, so that they may run in any order or at the same time; the family ladder, which needs
+harmonic n - 1, is settled afterwards in order (:mod:`femodal.solve`).
+"""
+
+from __future__ import annotations
+
+from typing import Callable, NamedTuple
+
+import numpy as np
+import scipy.sparse.linalg as sla
+from scipy.spatial import cKDTree
+
+from .assemble import Boundary, HarmonicOperators, assemble_operators, group_operators
+from .classify import ModeClass, classify_mode, family_rule_for
+from .contact import TYPE_I, RotationMethod, cylindrical_to_contact, observation_operator
+from .eigen import solve_harmonic
+from .errors import InputError
+from .evidence import (
+    contact_region,
+    radial_midline,
+    rim_motion,
+    rim_nodes,
+    soft_regions,
+    stiff_parts_mass,
+    wheel_parts,
+)
+from .geometry import Section
+from .mesh import SectionMesh
+
+__all__ = [
+    "HarmonicContext",
+    "HarmonicModes",
+    "Mode",
+    "harmonic_context",
+    "solve_one_harmonic",
+    "type_mask",
+    "p2_triangles",
+]
+
+
+class Mode(NamedTuple):
+    """One mode of one harmonic: frequency (Hz), harmonic, class, contact shape psi (6,) and the
+    section shape (n_nodes, 3), kg^-1/2."""
+
+    f_hz: float
+    n: int
+    cls: object
+    psi: np.ndarray
+    shape: np.ndarray
+
+
+class HarmonicContext(NamedTuple):
+    """What every harmonic's solve and classification read: operators, the contact node, the
+    classification rule and its probes (built once by :func:`harmonic_context`)."""
+
+    ops: HarmonicOperators
+    node: int
+    probe: Callable
+    rule: str
+    soft: tuple
+    stiff_mass: object
+    centre: tuple
+    rim: Callable
+    parts: dict
+    rotation_method: RotationMethod
+    fit_radius_m: float
+
+
+class HarmonicModes(NamedTuple):
+    """Harmonic n's modes in frequency order and its residual flexibility at the contact (6, 6),
+    m/N (zero for a free wheel)."""
+
+    n: int
+    modes: list
+    residual: np.ndarray
+
+
+def harmonic_context(
+    section: Section,
+    section_mesh: SectionMesh,
+    *,
+    boundary: Boundary,
+    family_rule: str,
+    rotation_method: RotationMethod,
+    fit_radius_m: float,
+) -> HarmonicContext:
+    """Assemble the operators and the classification's probes of a section.
+
+    Parameters
+    ----------
+    section, section_mesh : Section, SectionMesh
+        The section (m) and its mesh.
+    boundary : {"clamped", "free"}
+        Hub bore fixed, or a free wheel.
+    family_rule : {"auto", "energy", "contact"}
+        The family rule of :mod:`femodal.classify`.
+    rotation_method : str
+        How rotations at the contact point are found.
+    fit_radius_m : float
+        Radius of the rotation fit, m.
+
+    Returns
+    -------
+    HarmonicContext
+        Everything :func:`solve_one_harmonic` needs.
+    """
+    ops = assemble_operators(section_mesh, section.materials, boundary=boundary)
+    soft = soft_regions(section)
+    centre = tuple(
+        name for name in ops.regions if name not in soft and name != contact_region(section)
+    )
+    parts = group_operators(
+        section_mesh,
+        section.materials,
+        wheel_parts(section_mesh.nodes, p2_triangles(ops), section.contact_point),
+    )
+    return HarmonicContext(
+        ops=ops,
+        node=_contact_node(section, section_mesh),
+        probe=_midline_probe(ops, section),
+        rule=family_rule_for(section, family_rule),
+        soft=soft,
+        stiff_mass=stiff_parts_mass(ops, soft) if soft else None,
+        centre=centre if soft else (),
+        rim=_rim_probe(ops, section, section_mesh.nodes),
+        parts=parts,
+        rotation_method=rotation_method,
+        fit_radius_m=fit_radius_m,
+    )
+
+
+def solve_one_harmonic(ctx: HarmonicContext, n: int, f_max_hz: float) -> HarmonicModes:
+    """Every mode of harmonic ``n`` below ``f_max_hz`` (Hz), classified, with its contact shape.
+
+    Parameters
+    ----------
+    ctx : HarmonicContext
+        Operators and probes of the section.
+    n : int
+        The harmonic (nodal diameters).
+    f_max_hz : float
+        Frequency limit, Hz.
+
+    Returns
+    -------
+    HarmonicModes
+        The modes (classified on their own; the family ladder is settled later) and the
+        residual flexibility at the contact point, m/N.
+    """
+    ops = ctx.ops
+    O = observation_operator(ops, ctx.node, n, ctx.rotation_method, ctx.fit_radius_m)
+    comps = ops.component_dofs
+    modes = []
+    for block in solve_harmonic(ops, n, f_max_hz):
+        for j in range(len(block.f_hz)):
+            vec = block.vectors[:, j]
+            cls: ModeClass = classify_mode(
+                ops,
+                vec,
+                n,
+                float(block.f_hz[j]),
+                ctx.node,
+                ctx.probe,
+                torsional=block.subfamily == "torsional",
+                rule=ctx.rule,
+                soft=ctx.soft,
+                stiff_mass=ctx.stiff_mass,
+                rim=ctx.rim,
+                centre=ctx.centre,
+                parts=ctx.parts,
+            )
+            modes.append(
+                Mode(
+                    float(block.f_hz[j]), n, cls, O @ vec, np.stack([vec[c] for c in comps], axis=1)
+                )
+            )
+    elastic = [m for m in modes if m.f_hz > 0]
+    residual = np.zeros((6, 6))
+    if ops.boundary == "clamped":
+        psi = np.array([m.psi for m in elastic]).reshape(-1, 6)
+        residual = _residual(ops, n, O, psi, np.array([m.f_hz for m in elastic]))
+    return HarmonicModes(n=n, modes=modes, residual=residual)
+
+
+def type_mask() -> np.ndarray:
+    """Boolean (6, 6) mask of same-type pairs in cylindrical order (u_r, u_t, u_z, b_r, b_t,
+    b_z)."""
+    cyl_type_i = cylindrical_to_contact("right").T @ TYPE_I.astype(float) > 0.5
+    return np.equal.outer(cyl_type_i, cyl_type_i)
+
+
+def _contact_node(section: Section, section_mesh: SectionMesh) -> int:
+    if section.contact_point is None:
+        raise InputError(
+            "section has no contact_point; give [section] contact_point = [r, z] in metres."
+        )
+    distance, node = cKDTree(section_mesh.nodes).query(section.contact_point)
+    if distance > 1e-6:
+        raise InputError(
+            f"the contact point {section.contact_point} is not a mesh node (nearest {distance:.3g} "
+            f"m away)."
+        )
+    return int(node)
+
+
+def _midline_probe(ops: HarmonicOperators, section: Section) -> Callable[[np.ndarray], np.ndarray]:
+    line = radial_midline(section)
+    probes = ops.probe_basis.probes(line.T)
+    uz = ops.component_dofs[2]
+    return lambda vector: probes @ vector[uz]
+
+
+def _rim_probe(
+    ops: HarmonicOperators, section: Section, nodes: np.ndarray
+) -> Callable[[np.ndarray], tuple[float, ...]]:
+    rim = rim_nodes(nodes, section.contact_point)
+    dofs = [d[rim] for d in ops.component_dofs]
+    weights = ops.M.diagonal()[dofs[0]]
+    return lambda vector: rim_motion(vector, dofs, nodes[rim], weights)
+
+
+def _residual(
+    ops: HarmonicOperators, n: int, O: np.ndarray, psi: np.ndarray, f_hz: np.ndarray
+) -> np.ndarray:
+    """Static flexibility of harmonic n at the contact point not captured by its modes (6, 6),
+    m/N."""
+    free = ops.free_dofs
+    K = ops.stiffness(n)[free][:, free].tocsc()
+    X = sla.splu(K).solve(np.ascontiguousarray(O[:, free].T))
+    static = O[:, free] @ X
+    omega2 = (2 * np.pi * f_hz) ** 2
+    modal = (psi.T / omega2) @ psi
+    return (static - modal) * type_mask()
+
+
+def p2_triangles(ops: HarmonicOperators) -> np.ndarray:
+    """Six node indices per element (3 vertices, 3 edge midpoints) in scikit-fem order."""
+    return (ops.basis.element_dofs[0::3] // 3).T.copy()
