@@ -176,6 +176,45 @@ def classify_mode(
     names the stiff regions that do not carry the contact point (resilient wheel centres);
     ``parts`` holds the hub, web and rim operators (:func:`wheel_parts`) for the energy evidence.
     """
+    names = list(ops.regions)
+    shares, energy_share, at_contact = _measurements(
+        ops, vector, n, contact_node, midline_probe, stiff_mass, rim, parts
+    )
+    if f_hz == 0.0:
+        return ModeClass(
+            family="rigid", m=-1, label=mode_label(0, "rigid"), reason="rigid", **shares
+        )
+    kinetic = shares["region_kinetic"] or (1.0,)
+    for family, regions, threshold in (
+        ("layer", soft, LAYER_ENERGY_SHARE),
+        ("centre", centre, CENTRE_ENERGY_SHARE),
+    ):
+        share = sum(k for name, k in zip(names, kinetic) if name in regions)
+        if share >= threshold:
+            return ModeClass(
+                family=family,
+                m=-1,
+                label=mode_label(n, family),
+                reason=family,
+                confidence=abs(2 * share - 1),
+                **shares,
+            )
+    rim_fit = shares["evidence"][1:6] if rim is not None else None
+    family, reason, confidence = _family(n, energy_share, at_contact, rim_fit, torsional, rule)
+    m = int(shares["evidence"][0]) if family == "axial" else -1
+    return ModeClass(
+        family=family,
+        m=m,
+        label=mode_label(n, family, m),
+        reason=reason,
+        confidence=float(confidence),
+        **shares,
+    )
+
+
+def _measurements(ops, vector, n, contact_node, midline_probe, stiff_mass, rim, parts):
+    """What the rules read off a mode: energy and contact shares, energies by region and part,
+    the rim's rigid motion and the counted nodal circles (the evidence)."""
     dofs = ops.component_dofs
     names = list(ops.regions)
     kinetic, strain = region_energy_shares(ops, vector, n) if names else (np.ones(1), np.ones(1))
@@ -184,66 +223,40 @@ def classify_mode(
     energy_share = energy / energy.sum()
     at_contact = np.array([vector[d[contact_node]] for d in dofs])  # (u_r, u_theta, u_z)
     squared = at_contact**2
-    contact_share = squared / squared.sum() if squared.sum() > 0 else np.zeros(3)
-    shares = dict(
-        energy_share=tuple(energy_share),
-        contact_share=tuple(contact_share),
-        region_kinetic=tuple(kinetic) if names else (),
-        region_strain=tuple(strain) if names else (),
-    )
     counted = count_nodal_circles(midline_probe(vector), np.abs(vector).max())
     rim_fit = rim(vector) if rim is not None else (np.nan,) * 5
     by_part = part_energy_shares(parts, vector, n) if parts else (np.nan,) * 6
-    shares["evidence"] = (float(counted), *rim_fit, *by_part, np.nan)
-    if f_hz == 0.0:
-        return ModeClass(
-            family="rigid", m=-1, label=mode_label(0, "rigid"), reason="rigid", **shares
-        )
-    layer_share = sum(k for name, k in zip(names, kinetic) if name in soft)
-    if layer_share >= LAYER_ENERGY_SHARE:
-        return ModeClass(
-            family="layer",
-            m=-1,
-            label=mode_label(n, "layer"),
-            reason="layer",
-            confidence=abs(2 * layer_share - 1),
-            **shares,
-        )
-    centre_share = sum(k for name, k in zip(names, kinetic) if name in centre)
-    if centre_share >= CENTRE_ENERGY_SHARE:
-        return ModeClass(
-            family="centre",
-            m=-1,
-            label=mode_label(n, "centre"),
-            reason="centre",
-            confidence=abs(2 * centre_share - 1),
-            **shares,
-        )
-    axial_margin = _axial_margin(energy_share[2], rim_fit if rim is not None else None)
-    radial_share = _radial_share(energy_share, rim_fit if rim is not None else None, at_contact)
-    u_r, u_t = radial_share, 1 - radial_share
-    in_plane_margin = abs(2 * radial_share - 1)
-    if torsional:
-        family, reason, confidence = "circumferential", "torsion", 1.0
-    elif rule == "contact":
-        top = np.sort(squared)[::-1]
-        family, reason = ("radial", "circumferential", "axial")[int(np.argmax(squared))], "contact"
-        confidence = (top[0] - top[1]) / (top[0] + top[1]) if top[0] > 0 else 0.0
-    elif energy_share[2] >= AXIAL_ENERGY_SHARE:
-        family, reason, confidence = "axial", "energy", axial_margin
-    elif n == 0 or u_r >= u_t:
-        family, reason, confidence = (
-            "radial",
-            "energy",
-            axial_margin if n == 0 else min(axial_margin, in_plane_margin),
-        )
-    else:
-        family, reason, confidence = "circumferential", "energy", min(axial_margin, in_plane_margin)
-    m = counted if family == "axial" else -1
-    label = mode_label(n, family, m)
-    return ModeClass(
-        family=family, m=m, label=label, reason=reason, confidence=float(confidence), **shares
+    shares = dict(
+        energy_share=tuple(energy_share),
+        contact_share=tuple(squared / squared.sum() if squared.sum() > 0 else np.zeros(3)),
+        region_kinetic=tuple(kinetic) if names else (),
+        region_strain=tuple(strain) if names else (),
+        evidence=(float(counted), *rim_fit, *by_part, np.nan),
     )
+    return shares, energy_share, at_contact
+
+
+def _family(n, energy_share, at_contact, rim_fit, torsional, rule):
+    """(family, reason, confidence) of a wheel-body mode by the torsion, contact or energy rule."""
+    axial_margin = _axial_margin(energy_share[2], rim_fit)
+    radial_share = _radial_share(energy_share, rim_fit, at_contact)
+    in_plane_margin = abs(2 * radial_share - 1)
+    squared = at_contact**2
+    if torsional:
+        return "circumferential", "torsion", 1.0
+    if rule == "contact":
+        top = np.sort(squared)[::-1]
+        confidence = (top[0] - top[1]) / (top[0] + top[1]) if top[0] > 0 else 0.0
+        return (
+            ("radial", "circumferential", "axial")[int(np.argmax(squared))],
+            "contact",
+            confidence,
+        )
+    if energy_share[2] >= AXIAL_ENERGY_SHARE:
+        return "axial", "energy", axial_margin
+    if n == 0 or radial_share >= 1 - radial_share:
+        return "radial", "energy", axial_margin if n == 0 else min(axial_margin, in_plane_margin)
+    return "circumferential", "energy", min(axial_margin, in_plane_margin)
 
 
 def _axial_margin(axial_energy: float, rim_fit) -> float:

@@ -9,16 +9,20 @@ named part belong to ``"faces"``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
 import shapely
-from shapely.geometry import LineString, Point, Polygon
-from shapely.validation import explain_validity
+from shapely.geometry import LineString, Point
 
 from .errors import InputError
 from .materials import Material, validate_material
+from .outlines import (
+    outline_polygon,
+    read_outline_csv,
+    simplify_outline,
+    validate_outline,
+)
 
 __all__ = [
     "scale_section",
@@ -38,7 +42,6 @@ __all__ = [
 ]
 
 DEFAULT_PART = "faces"
-MAX_PLAUSIBLE_SIZE_M = 5.0
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -117,98 +120,6 @@ class Section:
         raise InputError(f"boundary part '{name}' does not exist; known parts: {known}.")
 
 
-def outline_polygon(outline: np.ndarray) -> Polygon:
-    """A shapely polygon of an (n, 2) outline in (r, z)."""
-    return Polygon(np.asarray(outline, dtype=float))
-
-
-def validate_outline(points, where: str = "outline", half_plane: bool = True) -> np.ndarray:
-    """Check and normalise a closed outline of (r, z) points in metres.
-
-    The outline may repeat its first point at the end; a small gap between the last
-    and first points (at most five typical segment lengths) is closed, a larger one
-    is an error. Consecutive duplicate points are dropped.
-
-    Parameters
-    ----------
-    points
-        Array-like of shape (n_points, 2), columns (r, z) in metres.
-    where
-        Name of the field, used in error messages.
-    half_plane
-        True for sections of solids of revolution (r >= 0 required); False for prismatic
-        sections in the (y, z) plane (rails).
-
-    Returns
-    -------
-    numpy.ndarray
-        Shape (n, 2), m, counter-clockwise in the (r, z) plane, first point not repeated.
-    """
-    try:
-        pts = np.asarray(points, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise InputError(
-            f"{where}: points must be numbers, a list of [r, z] pairs in metres."
-        ) from exc
-    if pts.ndim != 2 or pts.shape[1] != 2:
-        raise InputError(
-            f"{where}: expected a list of [r, z] pairs (shape (n, 2)), got shape {pts.shape}."
-        )
-    if not np.all(np.isfinite(pts)):
-        raise InputError(f"{where}: contains non-finite coordinates (NaN or inf).")
-    size = float(np.abs(pts).max()) if pts.size else 0.0
-    if size > MAX_PLAUSIBLE_SIZE_M:
-        raise InputError(
-            f"{where}: coordinates up to {size:g} look like millimetres; femodal uses metres "
-            f"(divide by 1000)."
-        )
-    if half_plane and np.any(pts[:, 0] < 0):
-        i = int(np.argmin(pts[:, 0]))
-        raise InputError(
-            f"{where}: point {i} has r = {pts[i, 0]:g} m < 0; the section lies in the half-plane r "
-            f">= 0 "
-            f"(first column is the radius)."
-        )
-    keep = np.ones(len(pts), dtype=bool)
-    keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
-    pts = pts[keep]
-    explicitly_closed = len(pts) >= 2 and np.allclose(pts[0], pts[-1], atol=1e-12)
-    if explicitly_closed:
-        pts = pts[:-1]
-    if len(pts) < 3:
-        raise InputError(f"{where}: needs at least 3 distinct points, got {len(pts)}.")
-    segment = np.linalg.norm(np.diff(pts, axis=0), axis=1)
-    gap = float(np.linalg.norm(pts[-1] - pts[0]))
-    if (
-        not explicitly_closed
-        and gap > 5 * float(np.median(segment))
-        and gap > 1e-3 * float(np.ptp(pts, axis=0).max())
-    ):
-        raise InputError(
-            f"{where}: the outline is open: its last point {pts[-1].tolist()} is {gap:.4g} m from "
-            f"its "
-            f"first point {pts[0].tolist()}; give a closed outline (repeat the first point at the "
-            f"end)."
-        )
-    poly = Polygon(pts)
-    if not poly.is_valid:
-        raise InputError(
-            f"{where}: the outline is self-intersecting or otherwise invalid "
-            f"({explain_validity(poly)}); "
-            f"fix the point order so that edges do not cross."
-        )
-    perimeter = poly.length
-    if poly.area <= 1e-6 * perimeter**2:
-        raise InputError(
-            f"{where}: degenerate region (area {poly.area:.3g} m^2 for a perimeter of "
-            f"{perimeter:.3g} m); "
-            f"the outline must enclose a finite area."
-        )
-    if not shapely.is_ccw(poly.exterior):
-        pts = pts[::-1]
-    return pts
-
-
 def validate_section(section: Section) -> Section:
     """Check a section as a whole; return it unchanged or raise :class:`InputError`."""
     if not section.regions:
@@ -276,44 +187,6 @@ def hub_bore_part(regions: Sequence[Region], tol_m: float = 1e-9) -> BoundaryPar
     if len(bore) < 2:
         return None
     return BoundaryPart(name="hub_bore", points=bore[np.argsort(bore[:, 1])])
-
-
-def read_outline_csv(path: str | Path, half_plane: bool = True) -> np.ndarray:
-    """Read an outline from a CSV file with two coordinate columns in metres.
-
-    A header line is allowed; columns are (r, z) for ``half_plane`` sections, (y, z) otherwise.
-
-    Parameters
-    ----------
-    path : str or Path
-        The CSV file.
-    half_plane : bool
-        True for a section of a solid of revolution (r >= 0), False for a prismatic section.
-
-    Returns
-    -------
-    ndarray
-        The checked outline (:func:`validate_outline`), shape (n, 2), m.
-    """
-    path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise InputError(f"outline file '{path}': cannot be read ({exc.strerror}).") from exc
-    rows = []
-    for number, line in enumerate(text.splitlines(), start=1):
-        cells = [c.strip() for c in line.replace(";", ",").split(",") if c.strip()]
-        if not cells:
-            continue
-        try:
-            rows.append([float(c) for c in cells[:2]])
-        except ValueError:
-            if rows:
-                raise InputError(
-                    f"outline file '{path}', line {number}: '{line}' is not two numbers r, z."
-                ) from None
-            continue  # header
-    return validate_outline(rows, where=f"outline file '{path}'", half_plane=half_plane)
 
 
 def section_area(section: Section) -> float:
@@ -397,25 +270,6 @@ def rectangle_section(
         refine_parts=(),
     )
     return validate_section(section)
-
-
-def simplify_outline(
-    outline: np.ndarray, tolerance_m: float, keep: np.ndarray | None = None
-) -> np.ndarray:
-    """Drop outline points that lie within ``tolerance_m`` (m) of the simplified outline.
-
-    ``keep`` (shape (k, 2)) are points of the original outline that must remain vertices
-    (e.g. where a pad meets the foot); each is put back into the simplified edge nearest to it.
-    """
-    simplified = np.asarray(Polygon(outline).simplify(tolerance_m).exterior.coords)[:-1]
-    for point in np.atleast_2d(keep) if keep is not None else []:
-        if np.min(np.linalg.norm(simplified - point, axis=1)) < 1e-12:
-            continue
-        a, b = simplified, np.roll(simplified, -1, axis=0)
-        d = shapely.distance(shapely.linestrings(np.stack([a, b], axis=1)), Point(point))
-        i = int(np.argmin(d))
-        simplified = np.insert(simplified, i + 1, point, axis=0)
-    return simplified
 
 
 def scale_section(section: Section, factor: float) -> Section:

@@ -275,6 +275,21 @@ def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
     d = design
     _check_design(d)
     tread, contact = _tread_chain(d)
+    z_h = 0.5 * (tread[0, 1] + tread[-1, 1]) + d.hub_offset_m
+    outline = validate_outline(_body(d, tread), where="wheel outline")
+    z_lo, z_hi = z_h - d.hub_length_m / 2, z_h + d.hub_length_m / 2
+    bore = np.array([[d.hub_bore_radius_m, z_lo], [d.hub_bore_radius_m, z_hi]])
+    section = Section(
+        regions=(Region(name="wheel", outline=outline, material=d.material.name),),
+        materials={d.material.name: d.material},
+        parts=(*_tread_parts(d, tread), BoundaryPart(name="hub_bore", points=bore)),
+        contact_point=(float(contact[0]), float(contact[1])),
+    )
+    return validate_section(section)
+
+
+def _body(d: WheelDesign, tread: np.ndarray) -> np.ndarray:
+    """The outline of rim, web and hub joined with fillets and capped by the tread (m)."""
     z_fb, z_fs = tread[0, 1], tread[-1, 1]
     z_rc = 0.5 * (z_fb + z_fs)
     r_rim = d.nominal_radius_m - d.rim_depth_m
@@ -283,7 +298,6 @@ def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
         raise InputError(
             f"wheel.rim_depth_m = {d.rim_depth_m} is shallower than the tread profile; increase it."
         )
-    rim = box(r_rim, z_fb, r_top, z_fs)
     z_h = z_rc + d.hub_offset_m
     hub = box(
         d.hub_bore_radius_m,
@@ -291,15 +305,14 @@ def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
         d.hub_outer_radius_m,
         z_h + d.hub_length_m / 2,
     )
-    web = _web_band(d, z_rc)
-    body = shapely.union_all([rim, web, hub])
+    body = shapely.union_all([box(r_rim, z_fb, r_top, z_fs), _web_band(d, z_rc), hub])
     radius = d.fillet_radius_m
-    # closing: a mitred dilation keeps convex corners exact, the round erosion fillets the concave
-    # ones
+    # closing: a mitred dilation keeps convex corners exact, the round erosion fillets the
+    # concave ones
     body = body.buffer(radius, join_style="mitre", mitre_limit=100.0).buffer(
         -radius, join_style="round", quad_segs=12
     )
-    # The closing may grow the hub block axially where the web meets it; cut back to the hub length.
+    # the closing may grow the hub block axially where the web meets it; cut back to its length
     body = body.intersection(
         box(
             d.hub_bore_radius_m,
@@ -311,26 +324,20 @@ def build_wheel_section(design: WheelDesign = EXAMPLE_WHEEL) -> Section:
     cap = Polygon(np.vstack([tread, [[r_top, z_fs], [r_top, z_fb]]]))
     body = shapely.union_all([body, cap]).simplify(1e-7)
     if body.geom_type != "Polygon" or len(body.interiors):
-        raise InputError("wheel: rim, web and hub do not join into one section; check the offsets.")
-    outline = validate_outline(np.asarray(body.exterior.coords), where="wheel outline")
+        raise InputError(
+            "wheel: rim, web and hub do not join into one section; check web_offset_m, "
+            "hub_offset_m and the thicknesses ([wheel] table)."
+        )
+    return np.asarray(body.exterior.coords)
+
+
+def _tread_parts(d: WheelDesign, tread: np.ndarray) -> tuple[BoundaryPart, BoundaryPart]:
+    """The flange (tip down to ``FLANGE_HEIGHT_SHARE`` of its height) and the tread."""
     height = tread[:, 0] - d.nominal_radius_m
     flange_side = tread[:, 1] < 0
     tip = int(np.argmax(np.where(flange_side, height, -np.inf)))
-    threshold = FLANGE_HEIGHT_SHARE * height[tip]
-    root = tip + int(np.argmax(height[tip:] < threshold))
-    z_lo, z_hi = z_h - d.hub_length_m / 2, z_h + d.hub_length_m / 2
-    parts = (
+    root = tip + int(np.argmax(height[tip:] < FLANGE_HEIGHT_SHARE * height[tip]))
+    return (
         BoundaryPart(name="flange", points=tread[: root + 1]),
         BoundaryPart(name="tread", points=tread[root:]),
-        BoundaryPart(
-            name="hub_bore",
-            points=np.array([[d.hub_bore_radius_m, z_lo], [d.hub_bore_radius_m, z_hi]]),
-        ),
     )
-    section = Section(
-        regions=(Region(name="wheel", outline=outline, material=d.material.name),),
-        materials={d.material.name: d.material},
-        parts=parts,
-        contact_point=(float(contact[0]), float(contact[1])),
-    )
-    return validate_section(section)

@@ -7,24 +7,8 @@ solvers and :class:`SquealScenario`), :mod:`.exchange` (UFF, VTU, state-space, N
 EXUDYN files).
 """
 
-from .contact.creep import (
-    CreepContact,
-    huang_creep,
-    huang_falling,
-    kalker_coefficients,
-    polach_friction,
-    vermeulen_johnson,
-    vj_huang_law,
-)
-from .contact.fastsim import fastsim, fastsim_law
-from .contact.hertz import (
-    HertzContact,
-    ellipse_coefficients,
-    hertz_contact,
-    tangential_stiffness_factor,
-)
-from .contact.inputs import ContactInput, FrictionInput
-from .contact.point import ContactPoint, constant_friction, linearise_law, vj_huang_contact
+from .contact import *  # noqa: F403 - contact mechanics: the names of .contact.__all__
+from .contact import __all__ as _CONTACT
 from .squeal.scenario import (
     ProfileContactInput,
     RailInput,
@@ -45,23 +29,7 @@ from .wheel_rom import ContactGeometry, WheelROM, wheel_rom
 from .wheelrail.job import ContactGeometryJob, ContactGeometryResult
 
 __all__ = [
-    "HertzContact",
-    "ellipse_coefficients",
-    "hertz_contact",
-    "tangential_stiffness_factor",
-    "CreepContact",
-    "huang_creep",
-    "huang_falling",
-    "kalker_coefficients",
-    "polach_friction",
-    "vermeulen_johnson",
-    "vj_huang_law",
-    "ContactPoint",
-    "constant_friction",
-    "linearise_law",
-    "vj_huang_contact",
-    "fastsim",
-    "fastsim_law",
+    *_CONTACT,
     "ModalModel",
     "StateSpace",
     "combine",
@@ -77,8 +45,6 @@ __all__ = [
     "WheelInput",
     "RailInput",
     "ProfileContactInput",
-    "ContactInput",
-    "FrictionInput",
     "ContactGeometryJob",
     "ContactGeometryResult",
 ]

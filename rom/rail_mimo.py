@@ -76,6 +76,85 @@ def symmetric_masks(n_points_off_centre: int, n_symmetric: int, n_antisymmetric:
     return np.array([sym] * n_symmetric + [anti] * n_antisymmetric)
 
 
+def _resampled(f_all, Y_all, band_hz, n_fit):
+    """The matrix at ``n_fit`` log-spaced frequencies around the band (real and imaginary parts
+    interpolated), shape (n_fit, n, n)."""
+    f = np.geomspace(max(f_all[0], band_hz[0] / 2), min(f_all[-1], band_hz[1] * 1.2), n_fit)
+    n = Y_all.shape[1]
+    columns = [
+        np.interp(f, f_all, Y_all[:, i, j].real) + 1j * np.interp(f, f_all, Y_all[:, i, j].imag)
+        for i in range(n)
+        for j in range(n)
+    ]
+    return f, np.stack(columns, -1).reshape(len(f), n, n)
+
+
+def _significant_entries(Yd):
+    """The point-mobility scale, the upper-triangle entries and those that carry signal (above
+    1e-3 of the scale at more than half the frequencies)."""
+    n = Yd.shape[1]
+    scale = np.sqrt(np.abs(np.einsum("fii->fi", Yd)))
+    scale = scale[:, :, None] * scale[:, None, :]
+    upper = [(i, j) for i in range(n) for j in range(i, n)]
+    entries = tuple(
+        (i, j) for i, j in upper if (np.abs(Yd[:, i, j]) > 1e-3 * scale[:, i, j]).mean() > 0.5
+    )
+    return scale, upper, entries
+
+
+class _MatrixFit:
+    """The least-squares problem of :func:`fit_rail_matrix`: log frequencies and dampings of the
+    K modes, then their free shape components; weighted residuals and the analytic Jacobian."""
+
+    def __init__(self, f, target, entries, seeds, masks):
+        self.w, self.seeds, self.free = 2 * np.pi * f, seeds, masks.ravel()
+        self.K, self.n = masks.shape
+        self.ei = np.array([e[0] for e in entries])
+        self.ej = np.array([e[1] for e in entries])
+        self.target, self.weight = target, 1 / np.abs(target)
+
+    def parts(self, p):
+        K, w = self.K, self.w
+        fn = self.seeds * np.exp(p[:K])
+        z = np.exp(p[K : 2 * K])
+        phi = np.zeros(K * self.n)
+        phi[self.free] = p[2 * K :]
+        wn = 2 * np.pi * fn
+        d = wn[None] ** 2 - w[:, None] ** 2 + 2j * z[None] * wn[None] * w[:, None]
+        return fn, z, phi.reshape(K, self.n), wn, d, 1j * w[:, None] / d
+
+    def residual(self, p):
+        *_, phi, _, _, b = self.parts(p)
+        r = self.weight * (b @ (phi[:, self.ei] * phi[:, self.ej]) - self.target)
+        return np.concatenate([r.real.ravel(), r.imag.ravel()])
+
+    def jacobian(self, p):
+        _, z, phi, wn, d, b = self.parts(p)
+        w, ei, ej, K, n = self.w, self.ei, self.ej, self.K, self.n
+        prod = phi[:, ei] * phi[:, ej]
+        common = -1j * w[:, None] / d**2
+        d_lw = common * (2 * wn[None] ** 2 + 2j * z[None] * wn[None] * w[:, None])
+        d_lz = common * (2j * z[None] * wn[None] * w[:, None])
+        J_shape = np.zeros((len(w), K, n, len(ei)), complex)
+        for e, (i, j) in enumerate(zip(ei, ej)):
+            J_shape[:, :, i, e] += b * phi[:, j][None]
+            J_shape[:, :, j, e] += b * phi[:, i][None]
+        blocks = [
+            d_lw[:, :, None] * prod[None],
+            d_lz[:, :, None] * prod[None],
+            J_shape.reshape(len(w), K * n, len(ei))[:, self.free],
+        ]
+        J = np.concatenate(blocks, axis=1) * self.weight[:, None, :]
+        J = np.transpose(J, (0, 2, 1)).reshape(len(w) * len(ei), -1)
+        return np.vstack([J.real, J.imag])
+
+    def bounds(self):
+        K, m = self.K, int(self.free.sum())
+        lo = np.concatenate([np.full(K, -np.log(3)), np.full(K, np.log(1e-3)), np.full(m, -np.inf)])
+        hi = np.concatenate([np.full(K, np.log(3)), np.full(K, np.log(50.0)), np.full(m, np.inf)])
+        return lo, hi
+
+
 def fit_rail_matrix(
     f_hz,
     Y,
@@ -92,81 +171,26 @@ def fit_rail_matrix(
     f_all, Y_all = np.asarray(f_hz, dtype=float), np.asarray(Y, dtype=complex)
     if Y_all.ndim != 3 or Y_all.shape[1] != Y_all.shape[2] or len(f_all) != len(Y_all):
         raise InputError("fit_rail_matrix needs Y of shape (n_f, n, n) matching f_hz.")
-    f = np.geomspace(max(f_all[0], band_hz[0] / 2), min(f_all[-1], band_hz[1] * 1.2), n_fit)
-    Yd = np.stack(
-        [
-            np.interp(f, f_all, Y_all[:, i, j].real) + 1j * np.interp(f, f_all, Y_all[:, i, j].imag)
-            for i in range(Y_all.shape[1])
-            for j in range(Y_all.shape[1])
-        ],
-        -1,
-    ).reshape(len(f), *Y_all.shape[1:])
-    n = Yd.shape[1]
+    f, Yd = _resampled(f_all, Y_all, band_hz, n_fit)
     seeds = np.asarray(seeds_hz, dtype=float)
-    K = len(seeds)
-    masks = np.ones((K, n), bool) if masks is None else np.asarray(masks, bool)
-    scale = np.sqrt(np.abs(np.einsum("fii->fi", Yd)))
-    scale = scale[:, :, None] * scale[:, None, :]
-    upper = [(i, j) for i in range(n) for j in range(i, n)]
-    entries = tuple(
-        (i, j) for i, j in upper if (np.abs(Yd[:, i, j]) > 1e-3 * scale[:, i, j]).mean() > 0.5
+    masks = np.ones((len(seeds), Yd.shape[1]), bool) if masks is None else np.asarray(masks, bool)
+    scale, upper, entries = _significant_entries(Yd)
+    problem = _MatrixFit(
+        f, Yd[:, [e[0] for e in entries], [e[1] for e in entries]], entries, seeds, masks
     )
-    ei, ej = np.array([e[0] for e in entries]), np.array([e[1] for e in entries])
-    target = Yd[:, ei, ej]
-    weight = 1 / np.abs(target)
-    w = 2 * np.pi * f
     phi0 = _initial_shapes(f, Yd, seeds, zeta0, masks, upper, scale)
-    free = masks.ravel()
-
-    def parts(p):
-        fn = seeds * np.exp(p[:K])
-        z = np.exp(p[K : 2 * K])
-        phi = np.zeros(K * n)
-        phi[free] = p[2 * K :]
-        wn = 2 * np.pi * fn
-        d = wn[None] ** 2 - w[:, None] ** 2 + 2j * z[None] * wn[None] * w[:, None]
-        return fn, z, phi.reshape(K, n), wn, d, 1j * w[:, None] / d
-
-    def residual(p):
-        *_, phi, _, _, b = parts(p)
-        r = weight * (b @ (phi[:, ei] * phi[:, ej]) - target)
-        return np.concatenate([r.real.ravel(), r.imag.ravel()])
-
-    def jacobian(p):
-        _, z, phi, wn, d, b = parts(p)
-        prod = phi[:, ei] * phi[:, ej]
-        common = -1j * w[:, None] / d**2
-        d_lw = common * (2 * wn[None] ** 2 + 2j * z[None] * wn[None] * w[:, None])
-        d_lz = common * (2j * z[None] * wn[None] * w[:, None])
-        J_shape = np.zeros((len(w), K, n, len(ei)), complex)
-        for e, (i, j) in enumerate(zip(ei, ej)):
-            J_shape[:, :, i, e] += b * phi[:, j][None]
-            J_shape[:, :, j, e] += b * phi[:, i][None]
-        J = (
-            np.concatenate(
-                [
-                    d_lw[:, :, None] * prod[None],
-                    d_lz[:, :, None] * prod[None],
-                    J_shape.reshape(len(w), K * n, len(ei))[:, free],
-                ],
-                axis=1,
-            )
-            * weight[:, None, :]
-        )
-        J = np.transpose(J, (0, 2, 1)).reshape(len(w) * len(ei), -1)
-        return np.vstack([J.real, J.imag])
-
-    p0 = np.concatenate([np.zeros(K), np.full(K, np.log(zeta0)), phi0.ravel()[free]])
-    lo = np.concatenate(
-        [np.full(K, -np.log(3)), np.full(K, np.log(1e-3)), np.full(free.sum(), -np.inf)]
-    )
-    hi = np.concatenate(
-        [np.full(K, np.log(3)), np.full(K, np.log(50.0)), np.full(free.sum(), np.inf)]
-    )
+    K = len(seeds)
+    p0 = np.concatenate([np.zeros(K), np.full(K, np.log(zeta0)), phi0.ravel()[problem.free]])
     sol = least_squares(
-        residual, p0, jac=jacobian, bounds=(lo, hi), x_scale="jac", max_nfev=max_nfev, xtol=1e-12
+        problem.residual,
+        p0,
+        jac=problem.jacobian,
+        bounds=problem.bounds(),
+        x_scale="jac",
+        max_nfev=max_nfev,
+        xtol=1e-12,
     )
-    fn, z, phi, *_ = parts(sol.x)
+    fn, z, phi, *_ = problem.parts(sol.x)
     sel = (f_all >= band_hz[0]) & (f_all <= band_hz[1])
     fitted = matrix_mobility(f_all[sel], fn, z, phi)
     errors = np.array(

@@ -177,9 +177,7 @@ def fit_rail_mobility(
     return fit
 
 
-def _fit(
-    f_hz, Y, direction, seeds_hz, extra_hz, extra, free_frequencies, max_peaks, band_hz
-) -> RailFit:
+def _target(f_hz, Y, band_hz):
     f = np.asarray(f_hz, dtype=float)
     Y = np.asarray(Y, dtype=complex)
     if f.shape != Y.shape or f.ndim != 1 or len(f) < 10:
@@ -189,6 +187,30 @@ def _fit(
     if band_hz is not None:
         keep = (f >= band_hz[0]) & (f <= band_hz[1])
         f, Y = f[keep], Y[keep]
+    return f, Y
+
+
+def _start(f, Y, seeds, extra_hz, n_extra, free_frequencies):
+    """Starting parameters and bounds: each mode's peak mobility phi^2 / (2 zeta w) matches |Y|
+    at its seed; log shapes, log dampings, then log frequency factors."""
+    n = len(seeds)
+    wk = 2 * np.pi * np.concatenate([seeds, [extra_hz] * n_extra])
+    phi0 = np.sqrt(np.abs(np.interp(seeds, f, np.abs(Y))) * 2 * 0.3 * wk[:n])
+    if n_extra:
+        phi0 = np.concatenate([phi0, [np.sqrt(np.abs(Y[-1]) * 2 * 10.0 * wk[-1])]])
+    zeta0 = np.concatenate([np.full(n, 0.3), [10.0] * n_extra])
+    n_f = n if free_frequencies else 0
+    p0 = np.concatenate([np.log(phi0), np.log(zeta0), np.zeros(n_f)])
+    m = n + n_extra
+    lo = np.concatenate([np.full(m, -30.0), np.log(np.full(m, 1e-3)), np.full(n_f, -np.log(2))])
+    hi = np.concatenate([np.full(m, 30.0), np.log(np.full(m, 200.0)), np.full(n_f, np.log(2))])
+    return p0, lo, hi
+
+
+def _fit(
+    f_hz, Y, direction, seeds_hz, extra_hz, extra, free_frequencies, max_peaks, band_hz
+) -> RailFit:
+    f, Y = _target(f_hz, Y, band_hz)
     seeds = np.asarray(
         seeds_hz if seeds_hz is not None else peak_frequencies(f, Y, max_peaks), dtype=float
     )
@@ -196,48 +218,19 @@ def _fit(
     if len(seeds) == 0:
         seeds = np.array([f[0] * 2.0])
         notes.append("no peak in the target: one mode seeded at twice the lowest frequency")
-    n = len(seeds)
-    n_extra = 1 if extra else 0
-    wk = 2 * np.pi * np.concatenate([seeds, [extra_hz] * n_extra])
-    # start: each mode's peak mobility ~ phi^2 / (2 zeta w) matches |Y| at its seed
-    Yseed = np.abs(np.interp(seeds, f, np.abs(Y)))
-    phi0 = np.sqrt(Yseed * 2 * 0.3 * wk[:n])
-    if extra:
-        Yhigh = np.abs(Y[-1])
-        phi0 = np.concatenate([phi0, [np.sqrt(Yhigh * 2 * 10.0 * wk[-1])]])
-    zeta0 = np.concatenate([np.full(n, 0.3), [10.0] * n_extra])
+    n, n_extra = len(seeds), 1 if extra else 0
 
     def unpack(p):
         phi = np.exp(p[: n + n_extra])
         zeta = np.exp(p[n + n_extra : 2 * (n + n_extra)])
-        fn = np.concatenate(
-            [
-                seeds * np.exp(p[2 * (n + n_extra) :]) if free_frequencies else seeds,
-                [extra_hz] * n_extra,
-            ]
-        )
-        return fn, phi, zeta
+        moved = seeds * np.exp(p[2 * (n + n_extra) :]) if free_frequencies else seeds
+        return np.concatenate([moved, [extra_hz] * n_extra]), phi, zeta
 
     def residual(p):
-        fn, phi, zeta = unpack(p)
-        r = np.log(modal_mobility(f, fn, phi, zeta) / Y)
+        r = np.log(modal_mobility(f, *unpack(p)) / Y)
         return np.concatenate([r.real, r.imag])
 
-    p0 = np.concatenate([np.log(phi0), np.log(zeta0), np.zeros(n if free_frequencies else 0)])
-    lo = np.concatenate(
-        [
-            np.full(n + n_extra, -30.0),
-            np.log(np.full(n + n_extra, 1e-3)),
-            np.full(n if free_frequencies else 0, -np.log(2)),
-        ]
-    )
-    hi = np.concatenate(
-        [
-            np.full(n + n_extra, 30.0),
-            np.log(np.full(n + n_extra, 200.0)),
-            np.full(n if free_frequencies else 0, np.log(2)),
-        ]
-    )
+    p0, lo, hi = _start(f, Y, seeds, extra_hz, n_extra, free_frequencies)
     sol = least_squares(
         residual, np.clip(p0, lo + 1e-9, hi - 1e-9), bounds=(lo, hi), x_scale="jac", max_nfev=2000
     )
@@ -248,6 +241,12 @@ def _fit(
         tuple(float(x) for x in zeta),
         n_extra,
     )
+    return _quality(f, Y, modes, direction, extra_hz, seeds, notes)
+
+
+def _quality(f, Y, modes: RailModes, direction, extra_hz, seeds, notes) -> RailFit:
+    """The fit's errors against the target, its passivity and stability."""
+    fn, phi, zeta = (np.array(x) for x in (modes.f_hz, modes.phi, modes.zeta))
     Yfit = modal_mobility(f, fn, phi, zeta)
     err_db = 20 * np.log10(np.abs(Yfit / Y))
     dphase = np.degrees(np.angle(Yfit / Y))

@@ -150,6 +150,77 @@ def _participation(members: np.ndarray, basis: ModalBasis, translational: np.nda
     return peak / (2 * zeta * wn)
 
 
+def _selection(basis, members, outputs, f_min_hz, f_max, min_participation):
+    """The modes kept (band and participation) and the truncated ones (residual), as masks."""
+    translational = np.array(
+        [i for i, o in enumerate(outputs) if ContactOutput.parse(o).direction <= Direction.NORMAL]
+    )
+    rigid = np.array(basis.family) == "rigid"
+    band = (basis.f_hz >= f_min_hz) & (basis.f_hz <= f_max) & ~rigid
+    part = (
+        _participation(members, basis, translational)
+        if len(translational)
+        else np.ones(basis.n_modes)
+    )
+    keep = band & (part >= min_participation * (part[band].max() if np.any(band) else 0.0))
+    if not np.any(keep):
+        raise InputError(
+            f"no wheel mode between {f_min_hz:g} and {f_max:g} Hz passes the selection (the basis "
+            f"has {int(band.sum())} in the band); widen the band or lower min_participation."
+        )
+    return keep, ~keep & (basis.f_hz > f_min_hz) & ~rigid
+
+
+def _mode_blocks(basis, members, keep, Omega):
+    """Per kept mode its stiffness and damping block, output shapes and ids: one coordinate for
+    n = 0, the pair's two rotating-frame coordinates for n >= 1 (gyroscopic at rate Omega)."""
+    Ks, Cs, cols, labels = [], [], [], []
+    for i in np.flatnonzero(keep):
+        wn, zeta = 2 * np.pi * basis.f_hz[i], basis.damping_ratio[i]
+        if basis.n[i] == 0:
+            Ks.append(np.array([[wn**2]]))
+            Cs.append(np.array([[2 * zeta * wn]]))
+            cols.append(members[i, :1].T)
+            labels.append(ModeId(basis.label[i], int(i)))
+        else:
+            K, C = _pair_blocks(wn, zeta, basis.n[i] * Omega)
+            Ks.append(K)
+            Cs.append(C)
+            cols.append(members[i].T)
+            labels += [ModeId(basis.label[i], int(i), "I"), ModeId(basis.label[i], int(i), "II")]
+    return [Ks, Cs, cols, labels]
+
+
+def _residual_flexibility(basis, members, truncated, contacts, side, idx) -> np.ndarray:
+    """Static flexibility at the outputs of the truncated modes and of the basis's residual, m/N."""
+    R = np.zeros((members.shape[2], members.shape[2]))
+    for i in np.flatnonzero(truncated):
+        R += members[i].T @ members[i] / (2 * np.pi * basis.f_hz[i]) ** 2
+    if basis.residual_flexibility is not None:
+        T = np.vstack(
+            [
+                contact_frame(side, residual_offset(basis, c, side), c.contact_angle_deg)[idx]
+                for c in contacts
+            ]
+        )
+        R += T @ basis.residual_flexibility @ T.T
+    return 0.5 * (R + R.T)
+
+
+def _pseudo_modes(R: np.ndarray, wr: float, zeta: float):
+    """Pseudo-modes at ``wr`` (rad/s) whose static flexibility is ``R``: one per significant
+    eigenvalue."""
+    lam, V = np.linalg.eigh(R)
+    significant = lam > 1e-9 * max(lam.max(), 0.0) if lam.size else np.zeros(0, bool)
+    blocks = [[], [], [], []]
+    for n, k in enumerate(np.flatnonzero(significant)):
+        blocks[0].append(np.array([[wr**2]]))
+        blocks[1].append(np.array([[2 * zeta * wr]]))
+        blocks[2].append((V[:, k] * np.sqrt(lam[k]) * wr)[:, None])
+        blocks[3].append(ModeId(f"residual {n + 1}"))
+    return blocks
+
+
 def wheel_rom(
     basis: ModalBasis,
     *,
@@ -203,67 +274,17 @@ def wheel_rom(
         raise InputError("contact names must be distinct; they prefix the ROM's outputs.")
     members = _member_shapes(basis, contacts, side, idx)
     outputs = tuple(o for c in contacts for o in output_names(c.name, directions))
-    translational = np.array(
-        [i for i, o in enumerate(outputs) if ContactOutput.parse(o).direction <= Direction.NORMAL]
+    keep, truncated = _selection(basis, members, outputs, f_min_hz, f_max, min_participation)
+    blocks = _mode_blocks(
+        basis, members, keep, rotation_rate(speed_m_s, basis.nominal_radius_m, side)
     )
-    rigid = np.array(basis.family) == "rigid"
-    band = (basis.f_hz >= f_min_hz) & (basis.f_hz <= f_max) & ~rigid
-    part = (
-        _participation(members, basis, translational)
-        if len(translational)
-        else np.ones(basis.n_modes)
-    )
-    keep = band & (part >= min_participation * (part[band].max() if np.any(band) else 0.0))
-    truncated = ~keep & (basis.f_hz > f_min_hz) & ~rigid
-    if not np.any(keep):
-        raise InputError(
-            f"no wheel mode between {f_min_hz:g} and {f_max:g} Hz passes the selection (the basis "
-            f"has "
-            f"{int(band.sum())} in the band); widen the band or lower "
-            f"min_participation."
-        )
-
-    Omega = rotation_rate(speed_m_s, basis.nominal_radius_m, side)
-    Ks, Cs, cols, labels = [], [], [], []
-    for i in np.flatnonzero(keep):
-        wn, zeta = 2 * np.pi * basis.f_hz[i], basis.damping_ratio[i]
-        if basis.n[i] == 0:
-            Ks.append(np.array([[wn**2]]))
-            Cs.append(np.array([[2 * zeta * wn]]))
-            cols.append(members[i, :1].T)
-            labels.append(ModeId(basis.label[i], int(i)))
-        else:
-            K, C = _pair_blocks(wn, zeta, basis.n[i] * Omega)
-            Ks.append(K)
-            Cs.append(C)
-            cols.append(members[i].T)
-            labels += [ModeId(basis.label[i], int(i), "I"), ModeId(basis.label[i], int(i), "II")]
-
-    R = np.zeros((len(outputs), len(outputs)))
-    n_pseudo = 0
+    R, n_pseudo = np.zeros((len(outputs), len(outputs))), 0
     if residual:
-        for i in np.flatnonzero(truncated):
-            w2 = (2 * np.pi * basis.f_hz[i]) ** 2
-            R += members[i].T @ members[i] / w2
-        if basis.residual_flexibility is not None:
-            T = np.vstack(
-                [
-                    contact_frame(side, residual_offset(basis, c, side), c.contact_angle_deg)[idx]
-                    for c in contacts
-                ]
-            )
-            R += T @ basis.residual_flexibility @ T.T
-        R = 0.5 * (R + R.T)
-        lam, V = np.linalg.eigh(R)
-        significant = lam > 1e-9 * max(lam.max(), 0.0) if lam.size else np.zeros(0, bool)
+        R = _residual_flexibility(basis, members, truncated, contacts, side, idx)
         wr = 2 * np.pi * (residual_hz if residual_hz is not None else 4.0 * f_max)
-        for k in np.flatnonzero(significant):
-            Ks.append(np.array([[wr**2]]))
-            Cs.append(np.array([[2 * pseudo_damping_ratio * wr]]))
-            cols.append((V[:, k] * np.sqrt(lam[k]) * wr)[:, None])
-            labels.append(ModeId(f"residual {n_pseudo + 1}"))
-            n_pseudo += 1
-
+        pseudo = _pseudo_modes(R, wr, pseudo_damping_ratio)
+        blocks, n_pseudo = [b + p for b, p in zip(blocks, pseudo)], len(pseudo[0])
+    Ks, Cs, cols, labels = blocks
     model = ModalModel(
         stiffness=block_diag(*Ks),
         damping=block_diag(*Cs),

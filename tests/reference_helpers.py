@@ -6,16 +6,9 @@ import numpy as np
 import scipy.linalg as la
 
 from femodal.mesh import MeshSpec
-from femodal.rail import PadSpec, WaveSet, waves_from_pencil
+from femodal.rail import EXAMPLE_PAD, WaveSet, waves_from_pencil
 
-RAIL_PAD = PadSpec(
-    stiffness_per_pad_n_per_m=100e6,
-    spacing_m=0.6,
-    thickness_m=0.01,
-    loss_factor=0.25,
-    nu=0.45,
-    rho=0.0,
-)
+RAIL_PAD = EXAMPLE_PAD
 """Resilient pads of the test track (100 MN/m per pad every 0.6 m, loss factor 0.25)."""
 COARSE_RAIL_MESH = MeshSpec(size_m=0.03, tread_size_m=0.03)
 

@@ -4,7 +4,7 @@ import shutil
 import subprocess
 
 from femodal.mesh import MeshSpec
-from femodal.rail import PadSpec, RailSpec, build_rail_model, propagating_waves
+from femodal.rail import EXAMPLE_PAD, RailSpec, build_rail_model, propagating_waves
 from femodal.viz.atlas import atlas_layout
 from femodal.viz.rerun_log import (
     log_mode_atlas,
@@ -56,14 +56,7 @@ def test_rrd_atlas_view_has_one_static_panel_per_atlas_mode(example_basis, tmp_p
 
 
 def test_rail_waves_recording(tmp_path):
-    pad = PadSpec(
-        stiffness_per_pad_n_per_m=100e6,
-        spacing_m=0.6,
-        thickness_m=0.01,
-        loss_factor=0.25,
-        nu=0.45,
-        rho=0.0,
-    )
+    pad = EXAMPLE_PAD
     model = build_rail_model(RailSpec(pad=pad), MeshSpec(size_m=0.02, tread_size_m=0.02))
     path = tmp_path / "rail.rrd"
     waves = propagating_waves(model, 1500.0)

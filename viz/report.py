@@ -72,166 +72,166 @@ def report_figures(
     return out
 
 
+def _wheel_modes(path: Path) -> list[str]:
+    rows = json.loads(path.read_text())
+    table = [
+        [r["label"], f"{r['f_hz']:.1f}", r["n"], r["family"], r["damping_ratio"]] for r in rows
+    ]
+    return ["<h2>Wheel modes</h2>" + _table(["label", "f [Hz]", "n", "family", "damping"], table)]
+
+
+def _cut_ons(path: Path) -> list[str]:
+    rows = [[r["f_hz"], r["label"]] for r in csv.DictReader(path.open())]
+    return ["<h2>Rail cut-on frequencies</h2>" + _table(["f [Hz]", "wave"], rows)]
+
+
+def _wheel_rom(path: Path) -> list[str]:
+    r = json.loads(path.read_text())
+    return [
+        f"<h2>Wheel ROM</h2><p>{len(r['modes'])} modes, {r['n_states']} states, "
+        f"{r['n_pseudo_modes']} residual pseudo-modes; max error against the modal sum "
+        f"{100 * r['max_relative_error_vs_modal_sum']:.2f} %</p>"
+    ]
+
+
+def _rail_rom(path: Path) -> list[str]:
+    fits = json.loads(path.read_text())["fits"]
+    rows = [
+        [
+            f["direction"],
+            ", ".join(f"{x:.0f}" for x in f["f_hz"]),
+            f"{f['rms_error_db']:.2f}",
+            f"{f['max_error_db']:.2f}",
+            f["passive"],
+            "; ".join(f["notes"]),
+        ]
+        for f in fits
+    ]
+    header = ["direction", "f_n [Hz]", "rms [dB]", "max [dB]", "passive", "notes"]
+    return ["<h2>Rail ROM</h2>" + _table(header, rows)]
+
+
+def _squeal(path: Path) -> list[str]:
+    s = json.loads(path.read_text())
+    rows = [
+        [
+            f"{u['f_hz']:.1f}",
+            f"{u['growth_rate_per_s']:.3g}",
+            u["mechanism"],
+            ", ".join(f"{k} {100 * v:.0f}%" for k, v in list(u["wheel_participation"].items())[:3]),
+        ]
+        for u in s["cea"]["unstable"]
+    ]
+    nyq = [
+        [f"{u['f_hz']:.1f}", f"{u['loop_gain']:.2f}", ", ".join(u["responsible_modes"])]
+        for u in s["nyquist"]["unstable"]
+    ]
+    cea = (
+        _table(["f [Hz]", "growth [1/s]", "mechanism", "wheel modes"], rows)
+        if rows
+        else "<p>stable</p>"
+    )
+    crossings = (
+        _table(["f [Hz]", "loop gain", "responsible modes"], nyq)
+        if nyq
+        else "<p>no crossing above 1</p>"
+    )
+    return [
+        "<h2>Squeal: complex eigenvalues</h2>" + cea,
+        "<h2>Squeal: Nyquist crossings</h2>" + crossings,
+    ]
+
+
+def _study(path: Path) -> list[str]:
+    st = json.loads(path.read_text())
+    ranking = [
+        [
+            r["rank"],
+            r["name"],
+            f"{r['score']:.3f}",
+            f"{r['squealing_bands_per_variant']:.3f}",
+            r["coupling_prone_pairs"],
+        ]
+        for r in st["ranking"]
+    ]
+    header = ["rank", "wheel", "score", "squealing bands / variant", "coupling-prone pairs"]
+    parts = [
+        f"<h2>Study {html.escape(st['name'])} ({html.escape(st['kind'])}, seed {st['seed']})</h2>"
+        + _table(header, ranking)
+        + f"<p>score: {html.escape(st['score'])}</p>"
+    ]
+    rows = [
+        [
+            c["name"],
+            x["name"],
+            "-" if not x.get("point_rz") else f"{1e3 * x['point_rz'][1]:.2f}",
+            f"{x['contact_angle_deg']:.2f}",
+            f"{x['normal_load_n'] / 1e3:.1f}",
+            f"{x['k_hertz_n_per_m']:.3g}",
+        ]
+        for c in st.get("contacts", [])
+        for x in c["contacts"]
+    ]
+    if rows:
+        header = [
+            "state",
+            "contact",
+            "z on the wheel [mm]",
+            "contact angle [deg]",
+            "normal load [kN]",
+            "k_H [N/m]",
+        ]
+        parts.append("<h2>Contact per state</h2>" + _table(header, rows))
+    if st.get("failed"):
+        failed = [[f["name"], f["task"], f["error"]] for f in st["failed"]]
+        parts.append(
+            "<h2>Failed tasks (states left out)</h2>" + _table(["state", "task", "error"], failed)
+        )
+    return parts
+
+
+def _occurrence(path: Path) -> list[str]:
+    rows = list(csv.DictReader(path.open()))
+    if not rows:
+        return []
+    bands = sorted({float(r["band_hz"]) for r in rows})
+    names = list(dict.fromkeys(r["name"] for r in rows))
+    value = {(r["name"], float(r["band_hz"])): float(r["occurrence_percent"]) for r in rows}
+    table = _table(
+        ["wheel"] + [f"{b:.0f} Hz" for b in bands],
+        [[n] + [f"{value[(n, b)]:.0f}" for b in bands] for n in names],
+    )
+    return ["<h2>Squeal occurrence [%] per one-third-octave band</h2>" + table]
+
+
+SECTIONS = (
+    ("modes.json", _wheel_modes),
+    ("cut_ons.csv", _cut_ons),
+    ("wheel_rom.json", _wheel_rom),
+    ("rail_rom.json", _rail_rom),
+    ("squeal.json", _squeal),
+    ("study.json", _study),
+    ("occurrence.csv", _occurrence),
+)
+"""The report's sections in page order: the file each is read from and the function that writes
+its HTML."""
+
+
 def _sections(run_dir: Path) -> list[str]:
-    parts = []
-    if (run_dir / "modes.json").exists():
-        rows = json.loads((run_dir / "modes.json").read_text())
-        parts.append(
-            "<h2>Wheel modes</h2>"
-            + _table(
-                ["label", "f [Hz]", "n", "family", "damping"],
-                [
-                    [r["label"], f"{r['f_hz']:.1f}", r["n"], r["family"], r["damping_ratio"]]
-                    for r in rows
-                ],
-            )
-        )
-    if (run_dir / "cut_ons.csv").exists():
-        rows = list(csv.DictReader((run_dir / "cut_ons.csv").open()))
-        parts.append(
-            "<h2>Rail cut-on frequencies</h2>"
-            + _table(["f [Hz]", "wave"], [[r["f_hz"], r["label"]] for r in rows])
-        )
-    if (run_dir / "wheel_rom.json").exists():
-        r = json.loads((run_dir / "wheel_rom.json").read_text())
-        parts.append(
-            f"<h2>Wheel ROM</h2><p>{len(r['modes'])} modes, {r['n_states']} states, "
-            f"{r['n_pseudo_modes']} residual "
-            f"pseudo-modes; max error against the modal sum "
-            f"{100 * r['max_relative_error_vs_modal_sum']:.2f} %</p>"
-        )
-    if (run_dir / "rail_rom.json").exists():
-        fits = json.loads((run_dir / "rail_rom.json").read_text())["fits"]
-        parts.append(
-            "<h2>Rail ROM</h2>"
-            + _table(
-                ["direction", "f_n [Hz]", "rms [dB]", "max [dB]", "passive", "notes"],
-                [
-                    [
-                        f["direction"],
-                        ", ".join(f"{x:.0f}" for x in f["f_hz"]),
-                        f"{f['rms_error_db']:.2f}",
-                        f"{f['max_error_db']:.2f}",
-                        f["passive"],
-                        "; ".join(f["notes"]),
-                    ]
-                    for f in fits
-                ],
-            )
-        )
-    if (run_dir / "squeal.json").exists():
-        s = json.loads((run_dir / "squeal.json").read_text())
-        rows = [
-            [
-                f"{u['f_hz']:.1f}",
-                f"{u['growth_rate_per_s']:.3g}",
-                u["mechanism"],
-                ", ".join(
-                    f"{k} {100 * v:.0f}%" for k, v in list(u["wheel_participation"].items())[:3]
-                ),
-            ]
-            for u in s["cea"]["unstable"]
-        ]
-        nyq = [
-            [f"{u['f_hz']:.1f}", f"{u['loop_gain']:.2f}", ", ".join(u["responsible_modes"])]
-            for u in s["nyquist"]["unstable"]
-        ]
-        parts.append(
-            "<h2>Squeal: complex eigenvalues</h2>"
-            + (
-                _table(["f [Hz]", "growth [1/s]", "mechanism", "wheel modes"], rows)
-                if rows
-                else "<p>stable</p>"
-            )
-        )
-        parts.append(
-            "<h2>Squeal: Nyquist crossings</h2>"
-            + (
-                _table(["f [Hz]", "loop gain", "responsible modes"], nyq)
-                if nyq
-                else "<p>no crossing above 1</p>"
-            )
-        )
-    if (run_dir / "study.json").exists():
-        st = json.loads((run_dir / "study.json").read_text())
-        parts.append(
-            f"<h2>Study {html.escape(st['name'])} ({html.escape(st['kind'])}, seed "
-            f"{st['seed']})</h2>"
-            + _table(
-                ["rank", "wheel", "score", "squealing bands / variant", "coupling-prone pairs"],
-                [
-                    [
-                        r["rank"],
-                        r["name"],
-                        f"{r['score']:.3f}",
-                        f"{r['squealing_bands_per_variant']:.3f}",
-                        r["coupling_prone_pairs"],
-                    ]
-                    for r in st["ranking"]
-                ],
-            )
-            + f"<p>score: {html.escape(st['score'])}</p>"
-        )
-        rows = [
-            [
-                c["name"],
-                x["name"],
-                "-" if not x.get("point_rz") else f"{1e3 * x['point_rz'][1]:.2f}",
-                f"{x['contact_angle_deg']:.2f}",
-                f"{x['normal_load_n'] / 1e3:.1f}",
-                f"{x['k_hertz_n_per_m']:.3g}",
-            ]
-            for c in st.get("contacts", [])
-            for x in c["contacts"]
-        ]
-        if rows:
-            parts.append(
-                "<h2>Contact per state</h2>"
-                + _table(
-                    [
-                        "state",
-                        "contact",
-                        "z on the wheel [mm]",
-                        "contact angle [deg]",
-                        "normal load [kN]",
-                        "k_H [N/m]",
-                    ],
-                    rows,
-                )
-            )
-        if st.get("failed"):
-            parts.append(
-                "<h2>Failed tasks (states left out)</h2>"
-                + _table(
-                    ["state", "task", "error"],
-                    [[f["name"], f["task"], f["error"]] for f in st["failed"]],
-                )
-            )
-    if (run_dir / "occurrence.csv").exists():
-        rows = list(csv.DictReader((run_dir / "occurrence.csv").open()))
-        if rows:
-            bands = sorted({float(r["band_hz"]) for r in rows})
-            names = list(dict.fromkeys(r["name"] for r in rows))
-            value = {(r["name"], float(r["band_hz"])): float(r["occurrence_percent"]) for r in rows}
-            parts.append(
-                "<h2>Squeal occurrence [%] per one-third-octave band</h2>"
-                + _table(
-                    ["wheel"] + [f"{b:.0f} Hz" for b in bands],
-                    [[n] + [f"{value[(n, b)]:.0f}" for b in bands] for n in names],
-                )
-            )
+    parts = [
+        part
+        for name, make in SECTIONS
+        if (run_dir / name).exists()
+        for part in make(run_dir / name)
+    ]
     rrds = sorted(run_dir.glob("*.rrd"))
     if rrds:
-        parts.append(
-            "<h2>Recordings</h2><ul>"
-            + "".join(
-                f'<li><a href="{html.escape(p.name)}">{html.escape(p.name)}</a> '
-                f"(open with <code>rerun "
-                f"{html.escape(p.name)}</code>)</li>"
-                for p in rrds
-            )
-            + "</ul>"
+        links = "".join(
+            f'<li><a href="{html.escape(p.name)}">{html.escape(p.name)}</a> '
+            f"(open with <code>rerun {html.escape(p.name)}</code>)</li>"
+            for p in rrds
         )
+        parts.append(f"<h2>Recordings</h2><ul>{links}</ul>")
     return parts
 
 

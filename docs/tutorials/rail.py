@@ -9,20 +9,13 @@ from pathlib import Path
 import numpy as np
 
 from femodal.mesh import MeshSpec
-from femodal.rail import PadSpec, RailSolve, RailSpec, solve_rail
+from femodal.rail import EXAMPLE_PAD, RailSolve, RailSpec, solve_rail
 from femodal.viz.plots import dispersion_figure, mobility_figure, save_figure
 
 out = Path(os.environ.get("FEMODAL_DOCS_FIGURES", "figures"))
 out.mkdir(parents=True, exist_ok=True)
 
-pad = PadSpec(
-    stiffness_per_pad_n_per_m=100e6,
-    spacing_m=0.6,
-    thickness_m=0.01,
-    loss_factor=0.25,
-    nu=0.45,
-    rho=0.0,
-)
+pad = EXAMPLE_PAD
 spec = RailSpec(pad=pad, response_y_m=(0.0, 0.0185))
 result = solve_rail(
     spec,

@@ -24,6 +24,7 @@ from ..errors import InputError
 from ..files import default_permissions
 
 __all__ = [
+    "add_command",
     "job_from_args",
     "add_job_arguments",
     "check_output",
@@ -59,6 +60,13 @@ def job_from_args(
         raise InputError("give either a CONFIG file or --example (not both).")
     return (
         (example(), "built-in example") if args.example else (load(args.config), args.config.name)
+    )
+
+
+def add_command(subparsers, name: str, help_text: str, doc: str | None) -> argparse.ArgumentParser:
+    """The parser of command ``name``: its one-line help and its module docstring as description."""
+    return subparsers.add_parser(
+        name, help=help_text, description=doc, formatter_class=argparse.RawDescriptionHelpFormatter
     )
 
 

@@ -25,17 +25,14 @@ from rich.table import Table
 from ..basis_files import load_basis, save_basis
 from ..compare import inherit_labels, pair_bases
 from ..errors import InputError
-from .common import check_output, staged_output, stderr_console
+from .common import add_command, check_output, staged_output, stderr_console
 
 __all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
-        "compare",
-        help="pair the modes of two bases by MAC (designs, wear, meshes)",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    p = add_command(
+        subparsers, "compare", "pair the modes of two bases by MAC (designs, wear, meshes)", __doc__
     )
     p.add_argument("a", type=Path, help="reference basis.h5 (or its folder)")
     p.add_argument("b", type=Path, help="basis.h5 to compare (or its folder)")
@@ -55,7 +52,32 @@ def _basis_path(path: Path) -> Path:
     return path / "basis.h5" if path.is_dir() else path
 
 
+COLUMNS = ("index_a", "index_b", "label_a", "label_b", "n", "f_a_hz", "f_b_hz", "df_percent", "mac")
+
+
+def _pairs_csv(pairs) -> str:
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(COLUMNS))
+    writer.writeheader()
+    for p in pairs:
+        writer.writerow(
+            {
+                "index_a": p.index_a,
+                "index_b": p.index_b,
+                "label_a": p.label_a,
+                "label_b": p.label_b,
+                "n": p.n,
+                "f_a_hz": f"{p.f_a_hz:.6g}",
+                "f_b_hz": f"{p.f_b_hz:.6g}",
+                "df_percent": f"{p.df_percent:.4g}",
+                "mac": f"{p.mac:.5f}",
+            }
+        )
+    return buf.getvalue()
+
+
 def run(args: argparse.Namespace) -> int:
+    """Run ``femodal compare``: pair the modes of A and B, write pairs.csv (and B relabelled)."""
     if not 0 < args.min_mac <= 1:
         raise InputError(f"--min-mac {args.min_mac:g} must be in (0, 1].")
     check_output(args.out)
@@ -63,39 +85,8 @@ def run(args: argparse.Namespace) -> int:
     console = stderr_console()
     with console.status("pairing modes"):
         pairs = pair_bases(a, b, min_mac=args.min_mac)
-    rows = [
-        {
-            "index_a": p.index_a,
-            "index_b": p.index_b,
-            "label_a": p.label_a,
-            "label_b": p.label_b,
-            "n": p.n,
-            "f_a_hz": f"{p.f_a_hz:.6g}",
-            "f_b_hz": f"{p.f_b_hz:.6g}",
-            "df_percent": f"{p.df_percent:.4g}",
-            "mac": f"{p.mac:.5f}",
-        }
-        for p in pairs
-    ]
-    buf = io.StringIO()
-    writer = csv.DictWriter(
-        buf,
-        fieldnames=[
-            "index_a",
-            "index_b",
-            "label_a",
-            "label_b",
-            "n",
-            "f_a_hz",
-            "f_b_hz",
-            "df_percent",
-            "mac",
-        ],
-    )
-    writer.writeheader()
-    writer.writerows(rows)
     with staged_output(args.out) as tmp:
-        (tmp / "pairs.csv").write_text(buf.getvalue())
+        (tmp / "pairs.csv").write_text(_pairs_csv(pairs))
         if args.inherit_labels:
             save_basis(inherit_labels(b, pairs), tmp / "basis.h5")
     if not args.quiet:
@@ -112,8 +103,6 @@ def run(args: argparse.Namespace) -> int:
                 f"{p.mac:.3f}",
             )
         Console().print(table)
-    console.print(
-        f"wrote {args.out / 'pairs.csv'}"
-        + (f", {args.out / 'basis.h5'}" if args.inherit_labels else "")
-    )
+    written = [args.out / "pairs.csv"] + ([args.out / "basis.h5"] if args.inherit_labels else [])
+    console.print(f"wrote {', '.join(str(w) for w in written)}")
     return 0

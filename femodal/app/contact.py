@@ -41,7 +41,14 @@ from rich.console import Console
 from rich.table import Table
 
 from ..rom.wheelrail.job import ContactGeometryResult, example_contact_job
-from .common import add_job_arguments, check_output, job_from_args, staged_output, stderr_console
+from .common import (
+    add_command,
+    add_job_arguments,
+    check_output,
+    job_from_args,
+    staged_output,
+    stderr_console,
+)
 from .jobs.contact import load_contact_job
 
 __all__ = ["write_contact", "add_parser", "run"]
@@ -100,11 +107,11 @@ def write_contact(result: ContactGeometryResult, folder: Path) -> list[str]:
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
+    p = add_command(
+        subparsers,
         "contact",
-        help="wheel-rail contact geometry and equivalent conicity from profiles",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        "wheel-rail contact geometry and equivalent conicity from profiles",
+        __doc__,
     )
     add_job_arguments(p, "S1002 on 60E1 at 1:40, 1435/1360, both wheels", "out/contact")
 

@@ -48,8 +48,11 @@ from ..rom.exchange.op4 import write_op4
 from ..rom.statespace import state_space
 from ..rom.tabulated import TABLE_DIRECTIONS, TabulatedMode
 from ..rom.wheel_rom import wheel_rom
-from .common import check_output, positive_int, staged_output, stderr_console
+from .common import add_command, check_output, positive_int, staged_output, stderr_console
 from .jobs.modes_table import write_modes_table
+
+FLEXIBLE = ("bdf", "op4", "exudyn")
+"""Formats that are a flexible body (Craig-Bampton or EXUDYN): they need ``--interface hub``."""
 
 __all__ = ["add_parser", "run", "DEFAULT_N_THETA", "MIN_N_THETA"]
 
@@ -82,12 +85,12 @@ def _modes_toml(basis, labels, side: str) -> str:
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
+    p = add_command(
+        subparsers,
         "export",
-        help="write a basis as UFF, VTU, MATLAB, NumPy or TOML files, or as "
+        "write a basis as UFF, VTU, MATLAB, NumPy or TOML files, or as "
         "a flexible body (Nastran, OP4, EXUDYN)",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        __doc__,
     )
     p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
     p.add_argument(
@@ -132,25 +135,66 @@ def add_parser(subparsers) -> None:
     )
 
 
-def run(args: argparse.Namespace) -> int:
-    to = "bdf" if args.to == "nastran" else args.to  # one format, two names
+def _check_options(args: argparse.Namespace, to: str) -> None:
     ending = {"exudyn": ".npz"}.get(to, f".{to}")
     if args.out.suffix.lower() != ending:
         raise InputError(f"--out {args.out} should end in {ending} for --to {args.to}.")
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
-    flexible = to in ("bdf", "op4", "exudyn")
     if args.n_theta is not None and to in ("mat", "npz", "toml", "op4"):
         raise InputError(
             f"--n-theta applies to uff, vtu, nastran and exudyn, not to --to {args.to}."
         )
-    if (args.interface is not None) != flexible:
+    if (args.interface is not None) != (to in FLEXIBLE):
         raise InputError(
             "--interface hub goes with --to nastran, op4 or exudyn (a flexible body needs its "
-            "interface); drop it for "
-            "other formats."
+            "interface); drop it for other formats."
             if args.interface
             else f"--to {args.to} needs --interface hub (the hub bore, rigid to the master node)."
         )
+
+
+def _angles(args: argparse.Namespace, to: str, basis) -> int | None:
+    """The angles of the revolved ring or the UFF grid (a ring must resolve the highest
+    harmonic; a UFF grid is a test grid, coarse on purpose)."""
+    revolved = to in ("vtu", "bdf", "exudyn")
+    n_theta = args.n_theta or (default_angles(basis.n_max) if revolved else DEFAULT_N_THETA.get(to))
+    if revolved and n_theta < min_angles(basis.n_max):
+        raise InputError(
+            f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
+            f"{min_angles(basis.n_max)} angles."
+        )
+    return n_theta
+
+
+def _write(to: str, target: Path, basis, body, n_theta, args: argparse.Namespace) -> None:
+    if to == "uff":
+        f = np.geomspace(20.0, basis.f_max_hz, 400)
+        directions = (Direction.LONGITUDINAL, Direction.LATERAL, Direction.NORMAL)
+        frf = (f, mobility(basis, f, directions=directions), tuple(d.code for d in directions))
+        write_uff(basis, target, n_theta=n_theta, frf=frf)
+    elif to == "vtu":
+        write_vtu(basis, target, n_theta=n_theta)
+    elif to == "toml":
+        target.write_text(_modes_toml(basis, args.labels, args.side))
+    elif to == "bdf":
+        write_nastran_dmig(
+            body,
+            target,
+            title=args.basis.parent.name or "wheel",
+            geometry=revolved_geometry(basis, n_theta),
+        )
+    elif to == "op4":
+        write_op4(body, target)
+    elif to == "exudyn":
+        write_exudyn_body(basis, target, n_theta, args.f_max)
+    else:
+        save_state_space(state_space(wheel_rom(basis).model), target)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``femodal export``: every option checked before the basis is read and a file written."""
+    to = "bdf" if args.to == "nastran" else args.to  # one format, two names
+    _check_options(args, to)
     check_output(args.out, is_file=True)
     basis = load_basis(args.basis)
     if args.labels:
@@ -159,51 +203,14 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(
                 f"--labels: {missing} not in the basis; its labels are {sorted(set(basis.label))}."
             )
-    # a 3D ring must resolve the highest harmonic; a UFF grid is a test grid, coarse on purpose
-    revolved = to in ("vtu", "bdf", "exudyn")
-    n_theta = args.n_theta or (default_angles(basis.n_max) if revolved else DEFAULT_N_THETA.get(to))
-    if revolved and n_theta < min_angles(basis.n_max):
-        raise InputError(
-            f"--n-theta {n_theta}: the basis has harmonics up to n = {basis.n_max}; give at least "
-            f"{min_angles(basis.n_max)} angles."
-        )
+    n_theta = _angles(args, to, basis)
     body = None
-    if flexible:
+    if to in FLEXIBLE:
         require_hub_interface(basis)
         if to != "exudyn":
             body = craig_bampton(basis, f_max_hz=args.f_max)
     console = stderr_console()
     with staged_output(args.out, is_file=True) as tmp, console.status(f"writing {args.out.name}"):
-        target = tmp / args.out.name
-        if to == "uff":
-            f = np.geomspace(20.0, basis.f_max_hz, 400)
-            directions = (Direction.LONGITUDINAL, Direction.LATERAL, Direction.NORMAL)
-            write_uff(
-                basis,
-                target,
-                n_theta=n_theta,
-                frf=(
-                    f,
-                    mobility(basis, f, directions=directions),
-                    tuple(d.code for d in directions),
-                ),
-            )
-        elif to == "vtu":
-            write_vtu(basis, target, n_theta=n_theta)
-        elif to == "toml":
-            target.write_text(_modes_toml(basis, args.labels, args.side))
-        elif to == "bdf":
-            write_nastran_dmig(
-                body,
-                target,
-                title=args.basis.parent.name or "wheel",
-                geometry=revolved_geometry(basis, n_theta),
-            )
-        elif to == "op4":
-            write_op4(body, target)
-        elif to == "exudyn":
-            write_exudyn_body(basis, target, n_theta, args.f_max)
-        else:
-            save_state_space(state_space(wheel_rom(basis).model), target)
+        _write(to, tmp / args.out.name, basis, body, n_theta, args)
     console.print(f"wrote {args.out}")
     return 0

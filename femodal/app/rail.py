@@ -35,6 +35,7 @@ from ..errors import InputError
 from ..rail import RAIL_FILES, WAVE_RESIDUAL_TOLERANCE, propagating_waves, save_rail_result
 from ..rail.job import example_rail_job
 from .common import (
+    add_command,
     add_job_arguments,
     check_output,
     job_from_args,
@@ -49,11 +50,8 @@ __all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
-        "rail",
-        help="waveguide model of a rail: dispersion, cut-ons, mobilities",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    p = add_command(
+        subparsers, "rail", "waveguide model of a rail: dispersion, cut-ons, mobilities", __doc__
     )
     add_job_arguments(
         p, "run the built-in 60E1-on-pads example", "out/rail", "print no cut-on table"

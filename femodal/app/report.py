@@ -14,18 +14,13 @@ import argparse
 from pathlib import Path
 
 from ..errors import InputError
-from .common import check_output, staged_output, stderr_console
+from .common import add_command, check_output, staged_output, stderr_console
 
 __all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
-        "report",
-        help="an HTML report of a run folder",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
+    p = add_command(subparsers, "report", "an HTML report of a run folder", __doc__)
     p.add_argument("dir", type=Path, help="folder with the results of femodal commands")
     p.add_argument("--title", default=None, help="page title")
 

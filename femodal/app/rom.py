@@ -34,7 +34,7 @@ from ..rom.squeal.reduced import equivalent_wheel
 from ..rom.statespace import combine, state_space
 from ..rom.wheel_rom import ContactGeometry, WheelROM, wheel_rom
 from ..track import track_point_mobilities
-from .common import check_output, staged_output, stderr_console
+from .common import add_command, check_output, staged_output, stderr_console
 
 __all__ = [
     "wheel_rom_report",
@@ -157,61 +157,71 @@ def wheel_rom_for(
     )
 
 
+OUT = (
+    "--out",
+    dict(type=Path, default=Path("out/rom"), help="output folder [default: %(default)s]"),
+)
+WHEEL_OPTIONS = (
+    ("basis", dict(type=Path, help="basis.h5 written by femodal wheel")),
+    ("--f-min", dict(type=float, default=0.0, help="lowest kept mode, Hz [default: %(default)s]")),
+    (
+        "--f-max",
+        dict(type=float, default=None, help="highest kept mode, Hz [default: the basis's limit]"),
+    ),
+    (
+        "--side",
+        dict(choices=("right", "left"), default="right", help="wheel side [default: %(default)s]"),
+    ),
+    (
+        "--speed",
+        dict(
+            type=float, default=0.0, help="rolling speed in m/s (doublets) [default: %(default)s]"
+        ),
+    ),
+    (
+        "--contact-angle",
+        dict(type=float, default=0.0, help="contact angle, degrees [default: %(default)s]"),
+    ),
+    (
+        "--min-participation",
+        dict(
+            type=float,
+            default=0.0,
+            help="keep modes whose peak contact mobility is at least this fraction of the largest",
+        ),
+    ),
+    (
+        "--ema",
+        dict(
+            type=Path,
+            default=None,
+            help="measured modes (UFF 55 at the exported nodes, or CSV "
+            "f_hz,damping_ratio[,label]): paired modes use the measured frequency and damping "
+            "with FE shapes",
+        ),
+    ),
+    OUT,
+)
+RAIL_OPTIONS = (
+    (
+        "rail",
+        dict(
+            nargs="?", type=Path, help="rail.h5 written by femodal rail (default: analytical track)"
+        ),
+    ),
+    ("--f-min", dict(type=float, default=50.0, help="fit band start, Hz [default: %(default)s]")),
+    ("--f-max", dict(type=float, default=5000.0, help="fit band end, Hz [default: %(default)s]")),
+    OUT,
+)
+
+
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
-        "rom",
-        help="wheel and rail reduced-order models (state space, fit reports)",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    p = add_command(
+        subparsers, "rom", "wheel and rail reduced-order models (state space, fit reports)", __doc__
     )
     sub = p.add_subparsers(dest="rom_kind", required=True, metavar="KIND")
     w = sub.add_parser(
         "wheel", help="wheel ROM from a modal basis", description="Wheel ROM at the contact point."
-    )
-    w.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
-    w.add_argument(
-        "--f-min", type=float, default=0.0, help="lowest kept mode, Hz [default: %(default)s]"
-    )
-    w.add_argument(
-        "--f-max",
-        type=float,
-        default=None,
-        help="highest kept mode, Hz [default: the basis's limit]",
-    )
-    w.add_argument(
-        "--side",
-        choices=("right", "left"),
-        default="right",
-        help="wheel side [default: %(default)s]",
-    )
-    w.add_argument(
-        "--speed",
-        type=float,
-        default=0.0,
-        help="rolling speed in m/s (doublets) [default: %(default)s]",
-    )
-    w.add_argument(
-        "--contact-angle",
-        type=float,
-        default=0.0,
-        help="contact angle, degrees [default: %(default)s]",
-    )
-    w.add_argument(
-        "--min-participation",
-        type=float,
-        default=0.0,
-        help="keep modes whose peak contact mobility is at least this fraction of the largest",
-    )
-    w.add_argument(
-        "--ema",
-        type=Path,
-        default=None,
-        help="measured modes (UFF 55 at the exported nodes, or CSV "
-        "f_hz,damping_ratio[,label]): paired "
-        "modes use the measured frequency and damping with FE shapes",
-    )
-    w.add_argument(
-        "--out", type=Path, default=Path("out/rom"), help="output folder [default: %(default)s]"
     )
     r = sub.add_parser(
         "rail",
@@ -219,21 +229,9 @@ def add_parser(subparsers) -> None:
         description="Equivalent modal track (docs/theory/track.md#equivalent-track) "
         "fitted per direction.",
     )
-    r.add_argument(
-        "rail",
-        nargs="?",
-        type=Path,
-        help="rail.h5 written by femodal rail (default: analytical track)",
-    )
-    r.add_argument(
-        "--f-min", type=float, default=50.0, help="fit band start, Hz [default: %(default)s]"
-    )
-    r.add_argument(
-        "--f-max", type=float, default=5000.0, help="fit band end, Hz [default: %(default)s]"
-    )
-    r.add_argument(
-        "--out", type=Path, default=Path("out/rom"), help="output folder [default: %(default)s]"
-    )
+    for parser, options in ((w, WHEEL_OPTIONS), (r, RAIL_OPTIONS)):
+        for flag, kwargs in options:
+            parser.add_argument(flag, **kwargs)
 
 
 def _check_band(args: argparse.Namespace) -> None:
@@ -243,67 +241,63 @@ def _check_band(args: argparse.Namespace) -> None:
         )
 
 
+def _wheel(args: argparse.Namespace, console: Console) -> list[Path]:
+    if not 0 <= args.min_participation < 1:
+        raise InputError(f"--min-participation {args.min_participation:g} must be in [0, 1).")
+    if not abs(args.contact_angle) < 90:
+        raise InputError(f"--contact-angle {args.contact_angle:g} must be within +-90 degrees.")
+    basis = load_basis(args.basis)
+    calibration = []
+    if args.ema is not None:
+        basis, calibration = calibrate_with_file(basis, args.ema)
+    f_max = args.f_max if args.f_max is not None else basis.f_max_hz
+    rom = wheel_rom_for(
+        basis, args.f_min, f_max, args.side, args.speed, args.contact_angle, args.min_participation
+    )
+    report = wheel_rom_report(basis, rom, args.f_min, f_max, args.side, args.contact_angle)
+    report["calibration"] = calibration
+    with staged_output(args.out) as tmp:
+        write_rom(rom.model, report, tmp, "wheel_rom")
+    console.print(
+        f"wheel ROM: {len(rom.basis_modes)} modes ({report['n_states']} states, {rom.n_pseudo} "
+        f"residual pseudo-modes); max error against the modal sum "
+        f"{100 * report['max_relative_error_vs_modal_sum']:.2f} %"
+    )
+    return [args.out / f"wheel_rom{s}" for s in (".npz", ".mat", ".json")]
+
+
+def _rail(args: argparse.Namespace, console: Console) -> list[Path]:
+    f = np.geomspace(max(args.f_min, 1.0), args.f_max, 400)
+    targets = rail_targets(args.rail, f)
+    with stderr_console().status("fitting the rail mobilities"):
+        fits = fit_rail_targets(targets, f)
+    source = (
+        str(args.rail) if args.rail else "analytical track (docs/theory/track.md#equivalent-track)"
+    )
+    report = {"source": source, "fits": [fit.report() for fit in fits.values()]}
+    with staged_output(args.out) as tmp:
+        write_rom(rail_model_of(fits), report, tmp, "rail_rom")
+    table = Table(title="rail ROM fit")
+    for col in ("direction", "f_n [Hz]", "zeta", "rms [dB]", "max [dB]", "passive", "notes"):
+        table.add_column(col)
+    for d, fit in fits.items():
+        table.add_row(
+            d,
+            ", ".join(f"{x:.0f}" for x in fit.modes.f_hz),
+            ", ".join(f"{x:.2f}" for x in fit.modes.zeta),
+            f"{fit.rms_error_db:.2f}",
+            f"{fit.max_error_db:.2f}",
+            "yes" if fit.passive and fit.stable else "NO",
+            "; ".join(fit.notes),
+        )
+    console.print(table)
+    return [args.out / f"rail_rom{s}" for s in (".npz", ".mat", ".json")]
+
+
 def run(args: argparse.Namespace) -> int:
+    """Run ``femodal rom wheel`` or ``femodal rom rail``."""
     _check_band(args)
     check_output(args.out)
-    console = Console()
-    if args.rom_kind == "wheel":
-        if not 0 <= args.min_participation < 1:
-            raise InputError(f"--min-participation {args.min_participation:g} must be in [0, 1).")
-        if not abs(args.contact_angle) < 90:
-            raise InputError(f"--contact-angle {args.contact_angle:g} must be within +-90 degrees.")
-        basis = load_basis(args.basis)
-        calibration = []
-        if args.ema is not None:
-            basis, calibration = calibrate_with_file(basis, args.ema)
-        f_max = args.f_max if args.f_max is not None else basis.f_max_hz
-        rom = wheel_rom_for(
-            basis,
-            args.f_min,
-            f_max,
-            args.side,
-            args.speed,
-            args.contact_angle,
-            args.min_participation,
-        )
-        report = wheel_rom_report(basis, rom, args.f_min, f_max, args.side, args.contact_angle)
-        report["calibration"] = calibration
-        with staged_output(args.out) as tmp:
-            write_rom(rom.model, report, tmp, "wheel_rom")
-        paths = [args.out / f"wheel_rom{s}" for s in (".npz", ".mat", ".json")]
-        console.print(
-            f"wheel ROM: {len(rom.basis_modes)} modes ({report['n_states']} states, {rom.n_pseudo} "
-            f"residual "
-            f"pseudo-modes); max error against the modal sum "
-            f"{100 * report['max_relative_error_vs_modal_sum']:.2f} %"
-        )
-    else:
-        f = np.geomspace(max(args.f_min, 1.0), args.f_max, 400)
-        targets = rail_targets(args.rail, f)
-        with stderr_console().status("fitting the rail mobilities"):
-            fits = fit_rail_targets(targets, f)
-        report = {
-            "source": str(args.rail)
-            if args.rail
-            else "analytical track (docs/theory/track.md#equivalent-track)",
-            "fits": [fit.report() for fit in fits.values()],
-        }
-        with staged_output(args.out) as tmp:
-            write_rom(rail_model_of(fits), report, tmp, "rail_rom")
-        paths = [args.out / f"rail_rom{s}" for s in (".npz", ".mat", ".json")]
-        table = Table(title="rail ROM fit")
-        for col in ("direction", "f_n [Hz]", "zeta", "rms [dB]", "max [dB]", "passive", "notes"):
-            table.add_column(col)
-        for d, fit in fits.items():
-            table.add_row(
-                d,
-                ", ".join(f"{x:.0f}" for x in fit.modes.f_hz),
-                ", ".join(f"{x:.2f}" for x in fit.modes.zeta),
-                f"{fit.rms_error_db:.2f}",
-                f"{fit.max_error_db:.2f}",
-                "yes" if fit.passive and fit.stable else "NO",
-                "; ".join(fit.notes),
-            )
-        console.print(table)
+    paths = (_wheel if args.rom_kind == "wheel" else _rail)(args, Console())
     stderr_console().print(f"wrote {', '.join(str(p) for p in paths)}")
     return 0

@@ -49,6 +49,7 @@ from ..errors import InputError
 from ..files import atomic_write
 from ..rom.squeal.scenario import SquealResult, SquealScenario
 from .common import (
+    add_command,
     add_job_arguments,
     check_output,
     job_from_args,
@@ -71,11 +72,11 @@ def write_squeal_result(
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
+    p = add_command(
+        subparsers,
         "squeal",
-        help="squeal stability: CEA and Nyquist, unstable frequencies and modes",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        "squeal stability: CEA and Nyquist, unstable frequencies and modes",
+        __doc__,
     )
     add_job_arguments(
         p, "run Ding's reference case (docs/theory/squeal.md#frequency-domain)", "out/squeal"
@@ -131,12 +132,9 @@ def _table(result) -> Table:
     return table
 
 
-def run(args: argparse.Namespace) -> int:
-    # lazy: matplotlib only when the command runs (start-up time of femodal --help)
-    from ..viz.plots import nyquist_figure, save_figure, stability_map_figure, time_history_figure
-
-    positive("--time-domain", args.time_domain)
-    job, name = job_from_args(args, SquealScenario, load_squeal_job)
+def _wheel(args: argparse.Namespace, job: SquealScenario):
+    """The job's basis (calibrated when asked) and the calibration pairs, checked against the
+    command line."""
     basis_path = args.basis or job.wheel.basis
     if not basis_path and not job.wheel_modes:
         raise InputError(
@@ -153,72 +151,81 @@ def run(args: argparse.Namespace) -> int:
         if missing:
             raise InputError(
                 f"--two-mode {' '.join(args.two_mode)}: {missing} not in the wheel's modes; they "
-                f"are "
-                f"{sorted(set(labels))}."
+                f"are {sorted(set(labels))}."
             )
-    console = stderr_console()
-    extra, lines = (
-        (
-            {"calibration": calibration},
-            [
-                f"calibrated with {len(calibration)} measured modes: "
-                + ", ".join(
-                    f"{c['label']} (MAC {c['mac']:.2f}, {100 * c['df']:+.1f} %)"
-                    for c in calibration
-                )
-            ],
+    return basis, calibration
+
+
+def _time_domain(job, basis, t_end_s: float, console, folder: Path, extra: dict, lines: list):
+    """Integrate, draw the history and record the limit cycle; returns the figure files."""
+    from ..viz.plots import save_figure, time_history_figure  # lazy: plotting loads only here
+
+    with progress_bar(console) as progress:
+        bar = progress.add_task("time domain [ms simulated]", total=round(1e3 * t_end_s))
+        history, cycle = job.time_domain(
+            basis, t_end_s, progress=lambda t: progress.update(bar, completed=round(1e3 * t))
         )
-        if calibration
-        else ({}, [])
+    extra["time_domain"] = {"t_end_s": t_end_s, **asdict(cycle)}
+    lines.append(
+        f"time domain: {cycle.f_hz:.1f} Hz, lateral {cycle.lateral_amplitude:.3g} m/s, normal "
+        f"{cycle.normal_amplitude:.3g} m/s, phase {cycle.phase_deg:.0f} deg, "
+        f"growth x{cycle.growth_ratio:.3g}"
     )
+    figure = time_history_figure(history, title="wheel contact velocity")
+    return save_figure(figure, folder / "time_history")
+
+
+def _two_mode(job, basis, labels, folder: Path, extra: dict, lines: list):
+    """The two-mode map and critical friction of two modes; returns the figure files."""
+    from ..viz.plots import save_figure, stability_map_figure  # lazy: plotting loads only here
+
+    study = job.two_mode(basis, labels)
+    title = f"two-mode model {' + '.join(labels)}"
+    fig = stability_map_figure(
+        study.mu,
+        1e3 * study.offset_m,
+        study.unstable,
+        "friction coefficient mu",
+        "lateral offset [mm]",
+        title=title,
+    )
+    extra["two_mode"] = {"labels": list(study.labels), "critical": study.critical}
+    for sign, crit in study.critical.items():
+        text = (
+            "stable up to |mu| = 1"
+            if crit is None
+            else f"unstable from |mu| = {crit['mu']:.3f} at {crit['f_hz']:.1f} Hz"
+        )
+        lines.append(f"two-mode {' + '.join(labels)}, mu {sign}: {text}")
+    return save_figure(fig, folder / "two_mode_map")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``femodal squeal``: validate, compute, write into a staging folder, print."""
+    from ..viz.plots import nyquist_figure, save_figure  # lazy: plotting loads only when run
+
+    positive("--time-domain", args.time_domain)
+    job, name = job_from_args(args, SquealScenario, load_squeal_job)
+    basis, calibration = _wheel(args, job)
+    console = stderr_console()
+    extra, lines = {}, []
+    if calibration:
+        extra["calibration"] = calibration
+        pairs = ", ".join(
+            f"{c['label']} (MAC {c['mac']:.2f}, {100 * c['df']:+.1f} %)" for c in calibration
+        )
+        lines.append(f"calibrated with {len(calibration)} measured modes: {pairs}")
+    figures = Path("figures")
     with staged_output(args.out) as tmp:
         with console.status(f"{name}: CEA and Nyquist"):
             result = job.run(basis)
-        figures = Path("figures")
-        files = [
-            figures / f
-            for f in save_figure(nyquist_figure(result.nyquist), tmp / figures / "nyquist")
-        ]
+        files = save_figure(nyquist_figure(result.nyquist), tmp / figures / "nyquist")
         if args.time_domain:
-            with progress_bar(console) as progress:
-                bar = progress.add_task(
-                    "time domain [ms simulated]", total=round(1e3 * args.time_domain)
-                )
-                history, cycle = job.time_domain(
-                    basis,
-                    args.time_domain,
-                    progress=lambda t: progress.update(bar, completed=round(1e3 * t)),
-                )
-            files += save_figure(
-                time_history_figure(history, title="wheel contact velocity"),
-                tmp / figures / "time_history",
-            )
-            extra["time_domain"] = {"t_end_s": args.time_domain, **asdict(cycle)}
-            lines.append(
-                f"time domain: {cycle.f_hz:.1f} Hz, lateral {cycle.lateral_amplitude:.3g} m/s, "
-                f"normal "
-                f"{cycle.normal_amplitude:.3g} m/s, phase {cycle.phase_deg:.0f} deg, "
-                f"growth x{cycle.growth_ratio:.3g}"
+            files += _time_domain(
+                job, basis, args.time_domain, console, tmp / figures, extra, lines
             )
         if args.two_mode:
-            study = job.two_mode(basis, args.two_mode)
-            fig = stability_map_figure(
-                study.mu,
-                1e3 * study.offset_m,
-                study.unstable,
-                "friction coefficient mu",
-                "lateral offset [mm]",
-                title=f"two-mode model {' + '.join(args.two_mode)}",
-            )
-            files += save_figure(fig, tmp / figures / "two_mode_map")
-            extra["two_mode"] = {"labels": list(study.labels), "critical": study.critical}
-            for sign, crit in study.critical.items():
-                text = (
-                    "stable up to |mu| = 1"
-                    if crit is None
-                    else f"unstable from |mu| = {crit['mu']:.3f} at {crit['f_hz']:.1f} Hz"
-                )
-                lines.append(f"two-mode {' + '.join(args.two_mode)}, mu {sign}: {text}")
+            files += _two_mode(job, basis, args.two_mode, tmp / figures, extra, lines)
         write_squeal_result(result, tmp / "squeal.json", extra)
     if not args.quiet:
         if result.cea.unstable:

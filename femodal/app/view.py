@@ -20,17 +20,21 @@ from pathlib import Path
 
 from ..basis_files import load_basis
 from ..errors import InputError
-from .common import check_output, positive_int, progress_bar, staged_output, stderr_console
+from .common import (
+    add_command,
+    check_output,
+    positive_int,
+    progress_bar,
+    staged_output,
+    stderr_console,
+)
 
 __all__ = ["add_parser", "run"]
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
-        "view",
-        help="rerun recording, renders and plots of a wheel basis",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    p = add_command(
+        subparsers, "view", "rerun recording, renders and plots of a wheel basis", __doc__
     )
     p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
     p.add_argument(

@@ -26,6 +26,7 @@ from ..basis_files import save_basis, write_modes_json
 from ..errors import InputError
 from ..wheel_job import WheelJob, example_job, plausibility
 from .common import (
+    add_command,
     add_job_arguments,
     check_output,
     job_from_args,
@@ -64,12 +65,7 @@ def run_wheel(
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
-        "wheel",
-        help="modal basis of a wheel cross-section",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
+    p = add_command(subparsers, "wheel", "modal basis of a wheel cross-section", __doc__)
     add_job_arguments(
         p, "run the built-in 920 mm S1002 example wheel", "out/wheel", "print no mode table"
     )

@@ -9,7 +9,7 @@ frequency), :mod:`.store` (rail.h5 and CSV files), :mod:`.job` (the rail job of 
 """
 
 from .branches import Branch, track_branches
-from .job import RailJob, example_rail_job
+from .job import EXAMPLE_PAD, RailJob, example_rail_job
 from .labels import label_shapes, nodal_shapes, physical_receptance
 from .operators import WaveguideOperators, assemble_waveguide
 from .reduction import (
@@ -122,4 +122,5 @@ __all__ = [
     "waves_from_pencil",
     "RailJob",
     "example_rail_job",
+    "EXAMPLE_PAD",
 ]

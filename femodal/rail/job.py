@@ -13,7 +13,18 @@ from ..mesh import MeshSpec
 from .section import PadSpec, RailSpec
 from .solve import RAIL_MESH, RailResult, RailSolve, solve_rail
 
-__all__ = ["RailJob", "example_rail_job"]
+__all__ = ["RailJob", "example_rail_job", "EXAMPLE_PAD"]
+
+EXAMPLE_PAD = PadSpec(
+    stiffness_per_pad_n_per_m=100e6,
+    spacing_m=0.6,
+    thickness_m=0.01,
+    loss_factor=0.25,
+    nu=0.45,
+    rho=0.0,
+)
+"""Resilient pads of the example track: 100 MN/m per pad every 0.6 m, 10 mm thick, loss factor
+0.25, massless (docs/theory/rail-waveguide.md#formulation)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -58,12 +69,4 @@ def example_rail_job() -> RailJob:
     RailJob
         The job of ``femodal rail --example``.
     """
-    pad = PadSpec(
-        stiffness_per_pad_n_per_m=100e6,
-        spacing_m=0.6,
-        thickness_m=0.01,
-        loss_factor=0.25,
-        nu=0.45,
-        rho=0.0,
-    )
-    return RailJob(spec=RailSpec(pad=pad), solve=RailSolve(contact_angle_deg=3.5))
+    return RailJob(spec=RailSpec(pad=EXAMPLE_PAD), solve=RailSolve(contact_angle_deg=3.5))

@@ -208,6 +208,44 @@ def sample_frequencies(solve: RailSolve) -> np.ndarray:
     return 0.5 * (edges[:-1] + edges[1:])
 
 
+def _sweep(ops, reduced, loads, axial_all, n_points, f, s: RailSolve, progress):
+    """Every frequency on the reduced model, enriched where a tracked wave fails the full-model
+    check: the nearest waves, their wavenumbers, the transfer mobilities between the points."""
+    wavesets, enriched, max_residual = [], [], 0.0
+    kappa = np.full((len(f), s.n_waves), np.nan + 0j)
+    n = 3 * n_points
+    transfer = np.zeros((len(f), n, n), dtype=complex)
+    projected = reduced.V.T @ loads
+
+    def solve_at(fr):
+        everything = all_waves(reduced, fr, expand=False)
+        near = nearest_waves(everything, s.n_waves)
+        near = WaveSet(f_hz=near.f_hz, kappa=near.kappa, shapes=reduced.V @ near.shapes)
+        tracked = decay_rate_db_per_m(near.kappa) <= s.max_decay_db_per_m
+        worst = float(np.max(wave_residuals(ops, near)[tracked], initial=0.0))
+        return everything, near, worst
+
+    with threadpool_limits(1):  # small dense eigen solutions run fastest on one BLAS thread
+        for i, fr in enumerate(f):
+            everything, near, worst = solve_at(fr)
+            if worst > WAVE_RESIDUAL_TOLERANCE:
+                reduced = enrich_waveguide(ops, reduced, fr, s.n_waves + 4)
+                projected = reduced.V.T @ loads
+                enriched.append(float(fr))
+                everything, near, worst = solve_at(fr)
+            max_residual = max(max_residual, worst)
+            wavesets.append(near)
+            kappa[i, : len(near.kappa)] = near.kappa
+            # every point's loads at once, in the reduced coordinates (no shape expansion): the
+            # point mobilities and the transfer mobilities between the points
+            transfer[i] = (
+                2j * np.pi * fr * physical_receptance(ops, everything, projected, axial=axial_all)
+            )
+            if progress is not None:
+                progress(i)
+    return wavesets, kappa, transfer, reduced, enriched, max_residual
+
+
 def solve_rail(
     spec: RailSpec,
     mesh: MeshSpec = RAIL_MESH,
@@ -227,46 +265,14 @@ def solve_rail(
     model = build_rail_model(spec, mesh)
     ops = model.operators
     f = np.linspace(s.f_min_hz, s.f_max_hz, s.n_frequencies)
-    wavesets = []
-    kappa = np.full((len(f), s.n_waves), np.nan + 0j)
-    n_points = len(model.point_nodes)
-    transfer = np.zeros((len(f), 3 * n_points, 3 * n_points), dtype=complex)
     patches = [
         patch_loads(ops, model.section_mesh, y, spec.load_half_width_m) for y, _ in model.points_m
     ]
-    axial = [axial_patterns(ops, L) for L in patches]
+    axial_all = np.concatenate([axial_patterns(ops, L) for L in patches])
     reduced = reduce_waveguide(ops, np.hstack(patches), sample_frequencies(s), s.n_waves + 4)
-    axial_all = np.concatenate(axial)
-    projected = reduced.V.T @ np.hstack(patches)
-    enriched, max_residual = [], 0.0
-
-    def solve_at(fr):
-        everything = all_waves(reduced, fr, expand=False)
-        near = nearest_waves(everything, s.n_waves)
-        near = WaveSet(f_hz=near.f_hz, kappa=near.kappa, shapes=reduced.V @ near.shapes)
-        tracked = decay_rate_db_per_m(near.kappa) <= s.max_decay_db_per_m
-        worst = float(np.max(wave_residuals(ops, near)[tracked], initial=0.0))
-        return everything, near, worst
-
-    with threadpool_limits(1):  # small dense eigen solutions run fastest on one BLAS thread
-        for i, fr in enumerate(f):
-            everything, near, worst = solve_at(fr)
-            if worst > WAVE_RESIDUAL_TOLERANCE:
-                reduced = enrich_waveguide(ops, reduced, fr, s.n_waves + 4)
-                projected = reduced.V.T @ np.hstack(patches)
-                enriched.append(float(fr))
-                everything, near, worst = solve_at(fr)
-            max_residual = max(max_residual, worst)
-            wavesets.append(near)
-            kappa[i, : len(near.kappa)] = near.kappa
-            # every point's loads at once, in the reduced coordinates (no shape expansion): the
-            # point
-            # mobilities and the transfer mobilities between the points
-            transfer[i] = (
-                2j * np.pi * fr * physical_receptance(ops, everything, projected, axial=axial_all)
-            )
-            if progress is not None:
-                progress(i)
+    n_points = len(model.point_nodes)
+    sweep = _sweep(ops, reduced, np.hstack(patches), axial_all, n_points, f, s, progress)
+    wavesets, kappa, transfer, reduced, enriched, max_residual = sweep
     labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)
     branches = track_branches(ops, wavesets, labels_of, s.max_decay_db_per_m)
     cut_on, shapes = section_cut_ons(ops, s.f_max_hz)

@@ -70,82 +70,97 @@ def _csv(path: Path, rows: list[str]) -> None:
     path.write_text("\n".join(rows) + "\n")
 
 
-def save_rail_result(result: RailResult, out_dir: str | Path) -> tuple[Path, ...]:
-    """Write ``rail.h5``, ``dispersion.csv``, ``cut_ons.csv`` and ``mobility.csv`` into ``out_dir``
-    (each atomically); returns their paths."""
+def _write_h5(result: RailResult, tmp) -> None:
     import h5py  # lazy: h5py loads only when this runs (start-up time)
 
+    with h5py.File(tmp, "w") as h:
+        h.attrs.update(
+            {
+                "kind": RAIL_KIND,
+                "schema_version": RAIL_SCHEMA_VERSION,
+                "axes": "x along the rail, y lateral, z up; waves exp(i(w t - kappa x))",
+                "contact_angle_deg": result.contact_angle_deg,
+                "reduced_basis_size": result.basis_size,
+                "max_wave_residual": result.max_wave_residual,
+                "enriched_hz": np.asarray(result.enriched_hz, dtype=float),
+            }
+        )
+        h["f_hz"] = result.f_hz
+        h["kappa_rad_per_m"] = result.kappa
+        h["decay_db_per_m"] = decay_rate_db_per_m(result.kappa)
+        h["cut_on_hz"] = result.cut_on_hz
+        h["cut_on_labels"] = np.asarray(result.cut_on_labels, dtype=h5py.string_dtype())
+        h["points_m"] = result.points_m
+        h["mobility_m_per_s_n"] = result.mobility
+        h["mobility_contact_m_per_s_n"] = result.mobility_contact
+        if result.transfer is not None:
+            h["transfer_m_per_s_n"] = result.transfer
+        for i, b in enumerate(result.branches):
+            g = h.create_group(f"branches/{i:03d}")
+            g.attrs["label"] = b.label
+            g["f_hz"], g["kappa_rad_per_m"] = b.f_hz, b.kappa
+        if result.model is None:  # a result assembled from elsewhere (e.g. measured mobilities)
+            return
+        props = dataclasses.asdict(result.model.properties)
+        h.create_group("section").attrs.update({k: np.asarray(v) for k, v in props.items()})
+        if result.model.pad_modulus_pa is not None:
+            h["section"].attrs["pad_modulus_pa"] = result.model.pad_modulus_pa
+
+
+def _dispersion_rows(result: RailResult) -> list[str]:
+    rows = ["branch,label,f_hz,kappa_re_rad_per_m,kappa_im_rad_per_m,decay_db_per_m"]
+    for i, b in enumerate(result.branches):
+        rows += [
+            f"{i},{b.label},{fr:.6g},{k.real:.6g},{k.imag:.6g},{d:.6g}"
+            for fr, k, d in zip(b.f_hz, b.kappa, b.decay_db_per_m)
+        ]
+    return rows
+
+
+def _mobility_rows(result: RailResult) -> list[str]:
+    names = ["x", "y", "z"]
+    header = ["point", "y_m", "z_m", "f_hz"] + [
+        f"Y_{a}{b}_{part}" for a in names for b in names for part in ("re", "im")
+    ]
+    rows = [",".join(header)]
+    for p, (y, z) in enumerate(result.points_m):
+        for i, fr in enumerate(result.f_hz):
+            values = [f"{v:.6e}" for c in result.mobility[p, i].ravel() for v in (c.real, c.imag)]
+            rows.append(",".join([str(p), f"{y:.6g}", f"{z:.6g}", f"{fr:.6g}"] + values))
+    return rows
+
+
+def save_rail_result(result: RailResult, out_dir: str | Path) -> tuple[Path, ...]:
+    """Write ``rail.h5``, ``dispersion.csv``, ``cut_ons.csv`` and ``mobility.csv`` into ``out_dir``.
+
+    Parameters
+    ----------
+    result : RailResult
+        The solved rail (Hz, rad/m, m/(s N)).
+    out_dir : str or Path
+        The folder; each file is written atomically.
+
+    Returns
+    -------
+    tuple of Path
+        The files written.
+    """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-
-    def h5(tmp):
-        with h5py.File(tmp, "w") as h:
-            h.attrs.update(
-                {
-                    "kind": RAIL_KIND,
-                    "schema_version": RAIL_SCHEMA_VERSION,
-                    "axes": "x along the rail, y lateral, z up; waves exp(i(w t - kappa x))",
-                    "contact_angle_deg": result.contact_angle_deg,
-                    "reduced_basis_size": result.basis_size,
-                    "max_wave_residual": result.max_wave_residual,
-                    "enriched_hz": np.asarray(result.enriched_hz, dtype=float),
-                }
-            )
-            h["f_hz"] = result.f_hz
-            h["kappa_rad_per_m"] = result.kappa
-            h["decay_db_per_m"] = decay_rate_db_per_m(result.kappa)
-            h["cut_on_hz"] = result.cut_on_hz
-            h["cut_on_labels"] = np.asarray(result.cut_on_labels, dtype=h5py.string_dtype())
-            h["points_m"] = result.points_m
-            h["mobility_m_per_s_n"] = result.mobility
-            h["mobility_contact_m_per_s_n"] = result.mobility_contact
-            if result.transfer is not None:
-                h["transfer_m_per_s_n"] = result.transfer
-            for i, b in enumerate(result.branches):
-                g = h.create_group(f"branches/{i:03d}")
-                g.attrs["label"] = b.label
-                g["f_hz"], g["kappa_rad_per_m"] = b.f_hz, b.kappa
-            if result.model is None:  # a result assembled from elsewhere (e.g. measured mobilities)
-                return
-            props = dataclasses.asdict(result.model.properties)
-            h.create_group("section").attrs.update({k: np.asarray(v) for k, v in props.items()})
-            if result.model.pad_modulus_pa is not None:
-                h["section"].attrs["pad_modulus_pa"] = result.model.pad_modulus_pa
-
-    def dispersion(tmp):
-        rows = ["branch,label,f_hz,kappa_re_rad_per_m,kappa_im_rad_per_m,decay_db_per_m"]
-        for i, b in enumerate(result.branches):
-            rows += [
-                f"{i},{b.label},{fr:.6g},{k.real:.6g},{k.imag:.6g},{d:.6g}"
-                for fr, k, d in zip(b.f_hz, b.kappa, b.decay_db_per_m)
-            ]
-        _csv(Path(tmp), rows)
-
-    def cut_ons(tmp):
-        _csv(
-            Path(tmp),
-            ["f_hz,label"]
-            + [f"{f:.6g},{l}" for f, l in zip(result.cut_on_hz, result.cut_on_labels)],
+    cut_ons = ["f_hz,label"] + [
+        f"{f:.6g},{l}" for f, l in zip(result.cut_on_hz, result.cut_on_labels)
+    ]
+    writers = dict(
+        zip(
+            RAIL_FILES,
+            (
+                lambda tmp: _write_h5(result, tmp),
+                lambda tmp: _csv(Path(tmp), _dispersion_rows(result)),
+                lambda tmp: _csv(Path(tmp), cut_ons),
+                lambda tmp: _csv(Path(tmp), _mobility_rows(result)),
+            ),
         )
-
-    def mobility(tmp):
-        names = ["x", "y", "z"]
-        header = ["point", "y_m", "z_m", "f_hz"] + [
-            f"Y_{a}{b}_{part}" for a in names for b in names for part in ("re", "im")
-        ]
-        rows = [",".join(header)]
-        for p, (y, z) in enumerate(result.points_m):
-            for i, fr in enumerate(result.f_hz):
-                Y = result.mobility[p, i]
-                rows.append(
-                    ",".join(
-                        [str(p), f"{y:.6g}", f"{z:.6g}", f"{fr:.6g}"]
-                        + [f"{v:.6e}" for c in Y.ravel() for v in (c.real, c.imag)]
-                    )
-                )
-        _csv(Path(tmp), rows)
-
-    writers = dict(zip(RAIL_FILES, (h5, dispersion, cut_ons, mobility)))
+    )
     for name, writer in writers.items():
         atomic_write(out / name, writer)
     return tuple(out / n for n in writers)

@@ -199,7 +199,22 @@ def constant_law(c: ContactInput, friction: FrictionInput):
 
 
 def linear_contact(c: ContactInput, friction: FrictionInput, speed_m_s: float) -> ContactPoint:
-    """Linearise the chosen creep law about the contact's steady creepage and load."""
+    """Linearise the chosen creep law about the contact's steady creepage and load.
+
+    Parameters
+    ----------
+    c : ContactInput
+        The contact: geometry (m, degrees), load (N), Hertz stiffness (N/m), steady creepage.
+    friction : FrictionInput
+        The friction law and its parameters.
+    speed_m_s : float
+        Rolling speed, m/s.
+
+    Returns
+    -------
+    ContactPoint
+        Adhesion coefficients, their slopes in the creepages and in the load (1/N).
+    """
     geometry = dict(
         name=c.name,
         offset_m=c.offset_m,

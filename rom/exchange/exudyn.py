@@ -176,63 +176,77 @@ def write_exudyn_body(
     if path.suffix != ".npz":
         raise InputError(f"--out {path}: an EXUDYN body file ends in .npz.")
     n_theta, members, points, scalar = _ring(basis, n_theta, f_max_hz)
-    n_sec, m = len(basis.nodes), len(members)
+    n_sec = len(basis.nodes)
     coo = scalar.tocoo()
     if np.any(coo.row // n_sec != coo.col // n_sec):
         raise AssertionError(
             "the ring's mass matrix couples angle rows; the streamed invariants need the Lobatto "
             "rule."
         )
-    # Gram of the scalar fields [1, x, y, z, Psi_x, Psi_y, Psi_z]
-    H = np.zeros((4 + 3 * m, 4 + 3 * m))
     with tempfile.TemporaryDirectory(dir=path.parent, prefix=f".{path.name}.") as tmp:
         staged = Path(tmp) / path.name
         with zipfile.ZipFile(staged, "w", zipfile.ZIP_STORED, allowZip64=True) as archive:
-            with archive.open("modeBasis.npy", "w", force_zip64=True) as f:
-                np.lib.format.write_array_header_2_0(
-                    f, {"descr": "<f8", "fortran_order": False, "shape": (3 * len(points), m)}
-                )
-                for rho, theta in enumerate(ring_angles(n_theta)):
-                    row = slice(rho * n_sec, (rho + 1) * n_sec)
-                    shapes = member_displacements(basis, members, theta)  # (n_sec, 3, m)
-                    f.write(np.ascontiguousarray(shapes, dtype="<f8").tobytes())
-                    S = np.column_stack(
-                        [np.ones(n_sec), points[row], shapes[:, 0], shapes[:, 1], shapes[:, 2]]
-                    )
-                    H += S.T @ (scalar[row, row] @ S)
-            A = _field_coefficients(m)
-            G = sum(A[c].T @ H @ A[c] for c in range(3))
-            phit, xt, psi, psit = slice(0, 3), slice(3, 6), slice(6, 6 + m), slice(6 + m, 6 + 4 * m)
-            reduced = G[psi, psi].copy()
-            reduced[np.abs(reduced) < _ROUND * np.abs(reduced).max()] = 0.0
-            mass = G[0, 0]
-            chi = H[0, 1:4] / mass
-            fields = {
-                "trigList": ring_surface(basis.nodes, basis.triangles, n_theta),
-                "postProcessingModes": {},
-                "massMatrixReduced": reduced,
-                "stiffnessMatrixReduced": np.diag(_omega(basis, members) ** 2 * np.diag(reduced)),
-                "infoList": np.array([m, len(points), 3, 3, 6, 6 + m]),
-                "rigidBodyNodeType": RIGID_BODY_NODE,
-                "xRef": points.ravel(),
-                "inertiaLocal": G[xt, xt],
-                "Mtt": G[phit, phit],
-                "totalMass": mass,
-                "chiU": chi,
-                "chiUtilde": skew_matrix(chi),
-                "mPsiTildePsi": G[psit, psi],
-                "mPsiTildePsiTilde": G[psit, psit],
-                "mPhitTPsi": G[phit, psi],
-                "mPhitTPsiTilde": G[phit, psit],
-                "mXRefTildePsi": G[xt, psi],
-                "mXRefTildePsiTilde": G[xt, psit],
-                "fileVersion": 1,
-                "type": "ObjectFFRFreducedOrderInterface",
-            }
-            rows = np.arange(2 * n_theta)[:, None] * n_sec
-            # femodal's, beside EXUDYN's keys (LoadFromFile reads only its own)
-            for name in basis.node_set_names:
-                fields[f"nodeSet_{name}"] = (rows + basis.node_set(name)[None]).ravel()
+            H = _stream_modes(archive, basis, members, points, scalar, n_theta)
+            fields = _invariants(basis, members, points, H, n_theta)
             for key, value in fields.items():
                 _npy(archive, key, value)
         os.replace(staged, path)
+
+
+def _stream_modes(archive, basis, members, points, scalar, n_theta) -> np.ndarray:
+    """Write ``modeBasis.npy`` one angle row at a time and return the Gram matrix H of the
+    scalar fields [1, x, y, z, Psi_x, Psi_y, Psi_z] accumulated over the rows."""
+    n_sec, m = len(basis.nodes), len(members)
+    H = np.zeros((4 + 3 * m, 4 + 3 * m))
+    with archive.open("modeBasis.npy", "w", force_zip64=True) as f:
+        np.lib.format.write_array_header_2_0(
+            f, {"descr": "<f8", "fortran_order": False, "shape": (3 * len(points), m)}
+        )
+        for rho, theta in enumerate(ring_angles(n_theta)):
+            row = slice(rho * n_sec, (rho + 1) * n_sec)
+            shapes = member_displacements(basis, members, theta)  # (n_sec, 3, m)
+            f.write(np.ascontiguousarray(shapes, dtype="<f8").tobytes())
+            S = np.column_stack(
+                [np.ones(n_sec), points[row], shapes[:, 0], shapes[:, 1], shapes[:, 2]]
+            )
+            H += S.T @ (scalar[row, row] @ S)
+    return H
+
+
+def _invariants(basis, members, points, H, n_theta) -> dict:
+    """EXUDYN's floating-frame invariants (blocks of one Gram matrix), the reduced matrices and
+    femodal's node sets (beside EXUDYN's keys: LoadFromFile reads only its own)."""
+    m, n_sec = len(members), len(basis.nodes)
+    A = _field_coefficients(m)
+    G = sum(A[c].T @ H @ A[c] for c in range(3))
+    phit, xt, psi, psit = slice(0, 3), slice(3, 6), slice(6, 6 + m), slice(6 + m, 6 + 4 * m)
+    reduced = G[psi, psi].copy()
+    reduced[np.abs(reduced) < _ROUND * np.abs(reduced).max()] = 0.0
+    mass = G[0, 0]
+    chi = H[0, 1:4] / mass
+    fields = {
+        "trigList": ring_surface(basis.nodes, basis.triangles, n_theta),
+        "postProcessingModes": {},
+        "massMatrixReduced": reduced,
+        "stiffnessMatrixReduced": np.diag(_omega(basis, members) ** 2 * np.diag(reduced)),
+        "infoList": np.array([m, len(points), 3, 3, 6, 6 + m]),
+        "rigidBodyNodeType": RIGID_BODY_NODE,
+        "xRef": points.ravel(),
+        "inertiaLocal": G[xt, xt],
+        "Mtt": G[phit, phit],
+        "totalMass": mass,
+        "chiU": chi,
+        "chiUtilde": skew_matrix(chi),
+        "mPsiTildePsi": G[psit, psi],
+        "mPsiTildePsiTilde": G[psit, psit],
+        "mPhitTPsi": G[phit, psi],
+        "mPhitTPsiTilde": G[phit, psit],
+        "mXRefTildePsi": G[xt, psi],
+        "mXRefTildePsiTilde": G[xt, psit],
+        "fileVersion": 1,
+        "type": "ObjectFFRFreducedOrderInterface",
+    }
+    rows = np.arange(2 * n_theta)[:, None] * n_sec
+    for name in basis.node_set_names:
+        fields[f"nodeSet_{name}"] = (rows + basis.node_set(name)[None]).ravel()
+    return fields

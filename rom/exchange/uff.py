@@ -47,6 +47,39 @@ UFF_FRF = 4
 specific data type 18 (frequency, Hz), ordinate 11 (velocity, m/s) over 13 (excitation force, N)."""
 
 
+_IDS = dict(id2="NONE", id3="NONE", id4="NONE", id5="NONE")
+_MODE_FIELDS = dict(
+    model_type=1,
+    analysis_type=2,
+    data_ch=2,
+    spec_data_type=8,
+    data_type=2,
+    n_data_per_node=3,
+    load_case=1,
+    modal_damp_his=0.0,
+)
+"""Dataset 55: a normal mode (analysis type 2) of displacements (3 per node)."""
+_FRF_FIELDS = dict(
+    func_type=UFF_FRF,
+    rsp_node=1,
+    ref_node=1,
+    spec_data_type=11,
+    abscissa_spec_data_type=18,
+    abscissa_len_unit_exp=0,
+    abscissa_force_unit_exp=0,
+    abscissa_axis_units_lab="Hz",
+    ordinate_spec_data_type=11,
+    ordinate_len_unit_exp=1,
+    ordinate_force_unit_exp=0,
+    ordinate_axis_units_lab="m/s",
+    orddenom_spec_data_type=13,
+    orddenom_len_unit_exp=0,
+    orddenom_force_unit_exp=1,
+    orddenom_axis_units_lab="N",
+)
+"""Dataset 58: a mobility, velocity (m/s) over force (N) against frequency (Hz)."""
+
+
 def write_uff(
     basis: ModalBasis,
     path: str | Path,
@@ -65,12 +98,13 @@ def write_uff(
     nodes, theta, pts = uff_points(basis, n_theta, max_section_points)
     node_nums = np.arange(1, len(pts) + 1)
     members, shapes = fe_member_shapes(basis, nodes, theta)
+    zeros, ones = np.zeros(len(pts), int), np.ones(len(pts), int)
     sets = [
         pyuff.prepare_2411(
             node_nums=node_nums,
-            def_cs=np.zeros(len(pts), int),
-            disp_cs=np.zeros(len(pts), int),
-            color=np.ones(len(pts), int),
+            def_cs=zeros,
+            disp_cs=zeros,
+            color=ones,
             x=pts[:, 0],
             y=pts[:, 1],
             z=pts[:, 2],
@@ -79,27 +113,17 @@ def write_uff(
     for k, (i, member) in enumerate(members):
         sets.append(
             pyuff.prepare_55(
-                model_type=1,
                 id1=f"femodal {basis.label[i]} {member}",
-                id2="NONE",
-                id3="NONE",
-                id4="NONE",
-                id5="NONE",
-                analysis_type=2,
-                data_ch=2,
-                spec_data_type=8,
-                data_type=2,
-                n_data_per_node=3,
+                **_IDS,
+                **_MODE_FIELDS,
                 r1=shapes[k, :, 0],
                 r2=shapes[k, :, 1],
                 r3=shapes[k, :, 2],
                 node_nums=node_nums,
-                load_case=1,
                 mode_n=k + 1,
                 freq=float(basis.f_hz[i]),
                 modal_m=float(basis.modal_mass_kg[i]),
                 modal_damp_vis=float(basis.damping_ratio[i]),
-                modal_damp_his=0.0,
             )
         )
     if frf is not None:
@@ -109,30 +133,12 @@ def write_uff(
                 sets.append(
                     pyuff.prepare_58(
                         id1=f"femodal mobility {ra}/{rb}",
-                        id2="NONE",
-                        id3="NONE",
-                        id4="NONE",
-                        id5="NONE",
-                        func_type=UFF_FRF,
-                        rsp_node=1,
+                        **_IDS,
+                        **_FRF_FIELDS,
                         rsp_dir=int(str(ra)[-1]),
-                        ref_node=1,
                         ref_dir=int(str(rb)[-1]),
                         data=np.asarray(Y[:, a, b], dtype=complex),
                         x=np.asarray(f, dtype=float),
-                        spec_data_type=11,
-                        abscissa_spec_data_type=18,
-                        abscissa_len_unit_exp=0,
-                        abscissa_force_unit_exp=0,
-                        abscissa_axis_units_lab="Hz",
-                        ordinate_spec_data_type=11,
-                        ordinate_len_unit_exp=1,
-                        ordinate_force_unit_exp=0,
-                        ordinate_axis_units_lab="m/s",
-                        orddenom_spec_data_type=13,
-                        orddenom_len_unit_exp=0,
-                        orddenom_force_unit_exp=1,
-                        orddenom_axis_units_lab="N",
                     )
                 )
 

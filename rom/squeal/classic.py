@@ -274,6 +274,26 @@ class MassOnBelt:
         """Event-driven integration: slip phases with the law, stick phases moving with the belt,
         switching where the relative velocity vanishes (and the static limit holds) and where the
         spring and damper force reaches the static friction limit."""
+        t, x, v = [0.0], [x0], [v0]
+        intervals = []
+        direction = 1.0 if self.belt_speed_m_s - v0 >= 0 else -1.0
+        state = "slip"
+        for _ in range(100000):
+            if t[-1] >= t_end_s - 1e-12:
+                break
+            if state == "slip":
+                direction, state = self._slip(t, x, v, direction, t_end_s, sample_hz)
+                if state is None:
+                    break
+            else:
+                direction, state = self._stick(t, x, v, intervals, t_end_s, sample_hz), "slip"
+        return StickSlipHistory(
+            t=np.array(t), x=np.array(x), v=np.array(v), stick_intervals=tuple(intervals)
+        )
+
+    def _slip(self, t, x, v, direction, t_end_s, sample_hz):
+        """One slip phase (the friction direction is fixed: a smooth right-hand side), appended
+        to the samples; returns the next direction and state ("stick", "slip" or None: done)."""
         m, k, c, N, vb = (
             self.mass_kg,
             self.stiffness_n_per_m,
@@ -282,71 +302,57 @@ class MassOnBelt:
             self.belt_speed_m_s,
         )
         mu = stribeck(self.mu_static, self.mu_dynamic, self.v_stribeck_m_s)
-        limit = self.mu_static * N
-
-        # the friction direction is fixed for a slip phase: a smooth right-hand side
-        def slip(direction):
-            return lambda _t, y: [y[1], (direction * mu(vb - y[1]) * N - k * y[0] - c * y[1]) / m]
 
         def sticks(_t, y):
             return vb - y[1]
 
         sticks.terminal = True
-        t, x, v = [0.0], [x0], [v0]
-        intervals = []
-        direction = 1.0 if vb - v0 >= 0 else -1.0
-        state = "slip"
-        for _ in range(100000):
-            if t[-1] >= t_end_s - 1e-12:
-                break
-            if state == "slip":
-                sol = solve_ivp(
-                    slip(direction),
-                    (t[-1], t_end_s),
-                    [x[-1], v[-1]],
-                    rtol=1e-10,
-                    atol=1e-13,
-                    events=sticks,
-                    max_step=1.0 / sample_hz,
-                    dense_output=True,
-                )
-                t_stop = sol.t[-1]
-                grid = np.arange(t[-1], t_stop, 1.0 / sample_hz)[1:]
-                if len(grid):
-                    t += list(grid)
-                    x += list(sol.sol(grid)[0])
-                    v += list(sol.sol(grid)[1])
-                if sol.status != 1:
-                    break
-                x_e = float(sol.y_events[0][0][0])
-                t.append(t_stop)
-                x.append(x_e)
-                v.append(vb)
-                if abs(k * x_e + c * vb) <= limit:
-                    state = "stick"
-                else:  # the spring holds more than static friction: slip on in the other direction
-                    direction = -direction
-                    v[-1] = vb - direction * 1e-12
-            else:
-                t_start, x_start = t[-1], x[-1]
-                force = k * x_start + c * vb
-                target = np.sign(force) * limit if force != 0 else limit
-                # k x + c vb reaches +-mu_s N
-                t_release = t_start + max((target - force) / (k * vb), 0.0)
-                t_stop = min(t_release, t_end_s)
-                grid = np.arange(t_start, t_stop, 1.0 / sample_hz)[1:]
-                t += list(grid) + [t_stop]
-                x += list(x_start + vb * (grid - t_start)) + [x_start + vb * (t_stop - t_start)]
-                v += [vb] * (len(grid) + 1)
-                intervals.append((t_start, t_stop))
-                # released: the mass falls behind the belt, friction drives it
-                direction = float(np.sign(target))
-                # just off the belt's speed, so the phase starts in slip
-                v[-1] = vb - direction * 1e-12
-                state = "slip"
-        return StickSlipHistory(
-            t=np.array(t), x=np.array(x), v=np.array(v), stick_intervals=tuple(intervals)
+        sol = solve_ivp(
+            lambda _t, y: [y[1], (direction * mu(vb - y[1]) * N - k * y[0] - c * y[1]) / m],
+            (t[-1], t_end_s),
+            [x[-1], v[-1]],
+            rtol=1e-10,
+            atol=1e-13,
+            events=sticks,
+            max_step=1.0 / sample_hz,
+            dense_output=True,
         )
+        t_stop = sol.t[-1]
+        grid = np.arange(t[-1], t_stop, 1.0 / sample_hz)[1:]
+        if len(grid):
+            t += list(grid)
+            x += list(sol.sol(grid)[0])
+            v += list(sol.sol(grid)[1])
+        if sol.status != 1:
+            return direction, None
+        x_e = float(sol.y_events[0][0][0])
+        t.append(t_stop)
+        x.append(x_e)
+        v.append(vb)
+        if abs(k * x_e + c * vb) <= self.mu_static * N:
+            return direction, "stick"
+        v[-1] = vb + direction * 1e-12  # the spring holds more than static friction: slip back
+        return -direction, "slip"
+
+    def _stick(self, t, x, v, intervals, t_end_s, sample_hz) -> float:
+        """One stick phase (moving with the belt until k x + c vb reaches +-mu_s N), appended to
+        the samples; returns the direction of the slip that follows."""
+        k, c, vb = self.stiffness_n_per_m, self.damping_n_s_per_m, self.belt_speed_m_s
+        limit = self.mu_static * self.normal_load_n
+        t_start, x_start = t[-1], x[-1]
+        force = k * x_start + c * vb
+        target = np.sign(force) * limit if force != 0 else limit
+        t_stop = min(t_start + max((target - force) / (k * vb), 0.0), t_end_s)
+        grid = np.arange(t_start, t_stop, 1.0 / sample_hz)[1:]
+        t += list(grid) + [t_stop]
+        x += list(x_start + vb * (grid - t_start)) + [x_start + vb * (t_stop - t_start)]
+        v += [vb] * (len(grid) + 1)
+        intervals.append((t_start, t_stop))
+        # released: the mass falls behind the belt, friction drives it; just off the belt's
+        # speed, so the phase starts in slip
+        direction = float(np.sign(target))
+        v[-1] = vb - direction * 1e-12
+        return direction
 
 
 def stick_slip_closed_form(model: MassOnBelt) -> dict:

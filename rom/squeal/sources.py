@@ -71,6 +71,52 @@ def rail_at_contacts(rail: ModalModel, contacts: Sequence[ContactPoint]) -> Moda
     )
 
 
+def _check_frames(model: ModalModel, contacts: Sequence[ContactPoint], body: str) -> None:
+    """A model built for contacts must have been built for these (angle, offset, point)."""
+    have = {f.name: f for f in model.frames}
+    for c in contacts:
+        want, got = ContactFrame.of(c), have.get(c.name)
+        if got is not None and (
+            abs(got.contact_angle_deg - want.contact_angle_deg) > 1e-9
+            or np.any(np.abs(np.subtract(got.offset_m, want.offset_m)) > 1e-12)
+            or got.point_rz != want.point_rz
+        ):
+            raise InputError(
+                f"contact '{c.name}': the {body} model was built for angle "
+                f"{got.contact_angle_deg:g} deg, offset {list(got.offset_m)} m, point "
+                f"{got.point_rz}; the contact has {want.contact_angle_deg:g} deg, "
+                f"{list(want.offset_m)} m, {want.point_rz}: rebuild it for these contacts."
+            )
+
+
+def _rotate_to(shapes: np.ndarray, model: ModalModel, c: ContactPoint, body: str) -> None:
+    """Turn the nominal-frame outputs of contact ``c`` in ``shapes`` to its angle, in place."""
+    rows = {
+        d: model.outputs.index(f"{c.name}.{d}")
+        for d in (1, 2, 3, 5, 6)
+        if f"{c.name}.{d}" in model.outputs
+    }
+    R = axial_rotation(c.contact_angle_deg)
+    block = np.array([shapes[rows[d]] if d in rows else np.zeros(model.n_modes) for d in (1, 2, 3)])
+    rotated = R @ block
+    for k, d in enumerate((1, 2, 3)):
+        if d in rows:
+            shapes[rows[d]] = rotated[k]
+        elif np.any(rotated[k] != 0):
+            raise InputError(
+                f"contact '{c.name}': the contact angle mixes output {c.name}.{d}, which the "
+                f"{body} model lacks; give outputs .2 and .3 together."
+            )
+    if 6 in rows:
+        if 5 not in rows:
+            raise InputError(
+                f"contact '{c.name}': at a contact angle the spin {c.name}.6 needs {c.name}.5 too."
+            )
+        b5, b6 = shapes[rows[5]].copy(), shapes[rows[6]].copy()
+        shapes[rows[5]] = R[1, 1] * b5 + R[1, 2] * b6
+        shapes[rows[6]] = R[2, 1] * b5 + R[2, 2] * b6
+
+
 def in_contact_frames(
     model: ModalModel, contacts: Sequence[ContactPoint], body: str = "wheel"
 ) -> ModalModel:
@@ -83,23 +129,7 @@ def in_contact_frames(
     offset or boundary point needs the shapes there, which such a model does not hold: an error.
     """
     if model.frames is not None:
-        have = {f.name: f for f in model.frames}
-        for c in contacts:
-            want, got = ContactFrame.of(c), have.get(c.name)
-            if got is not None and (
-                abs(got.contact_angle_deg - want.contact_angle_deg) > 1e-9
-                or np.any(np.abs(np.subtract(got.offset_m, want.offset_m)) > 1e-12)
-                or got.point_rz != want.point_rz
-            ):
-                raise InputError(
-                    f"contact '{c.name}': the {body} model was built for angle "
-                    f"{got.contact_angle_deg:g} deg, "
-                    f"offset {list(got.offset_m)} m, point {got.point_rz}; the "
-                    f"contact has "
-                    f"{want.contact_angle_deg:g} deg, {list(want.offset_m)} m, "
-                    f"{want.point_rz}: rebuild it "
-                    f"for these contacts."
-                )
+        _check_frames(model, contacts, body)
         return model
     shapes = model.shapes.copy()
     for c in contacts:
@@ -108,40 +138,11 @@ def in_contact_frames(
         ):
             raise InputError(
                 f"contact '{c.name}': an offset or boundary point needs the {body}'s shapes there; "
-                f"build the "
-                f"model with femodal.rom.wheel_rom(..., contacts=...) instead of in "
-                f"the nominal frame."
+                "build the model with femodal.rom.wheel_rom(..., contacts=...) instead of in the "
+                "nominal frame."
             )
-        if c.contact_angle_deg == 0:
-            continue
-        rows = {
-            d: model.outputs.index(f"{c.name}.{d}")
-            for d in (1, 2, 3, 5, 6)
-            if f"{c.name}.{d}" in model.outputs
-        }
-        R = axial_rotation(c.contact_angle_deg)
-        block = np.array(
-            [shapes[rows[d]] if d in rows else np.zeros(model.n_modes) for d in (1, 2, 3)]
-        )
-        rotated = R @ block
-        for k, d in enumerate((1, 2, 3)):
-            if d in rows:
-                shapes[rows[d]] = rotated[k]
-            elif np.any(rotated[k] != 0):
-                raise InputError(
-                    f"contact '{c.name}': the contact angle mixes output {c.name}.{d}, which the "
-                    f"{body} "
-                    f"model lacks; give outputs .2 and .3 together."
-                )
-        if 6 in rows:
-            if 5 not in rows:
-                raise InputError(
-                    f"contact '{c.name}': at a contact angle the spin {c.name}.6 needs {c.name}.5 "
-                    f"too."
-                )
-            b5, b6 = shapes[rows[5]].copy(), shapes[rows[6]].copy()
-            shapes[rows[5]] = R[1, 1] * b5 + R[1, 2] * b6
-            shapes[rows[6]] = R[2, 1] * b5 + R[2, 2] * b6
+        if c.contact_angle_deg != 0:
+            _rotate_to(shapes, model, c, body)
     return ModalModel(
         stiffness=model.stiffness,
         damping=model.damping,

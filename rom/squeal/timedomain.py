@@ -115,25 +115,13 @@ def simulate(
     nr = rail.n_modes if rail is not None else 0
     n = nw + nr
     K, C, P = uncoupled_system(wheel, rail, linear)
-    Pw = [Pc[:, :nw] for Pc in P]
     mu0N0 = [
         np.asarray(nc.law(np.asarray(nc.gamma0, dtype=float), nc.contact.normal_load_n))
         * nc.contact.normal_load_n
         for nc in contacts
     ]
 
-    reported = [0.0]
-
-    def rhs(t, x):
-        if progress is not None and t - reported[0] >= 0.01 * t_end_s:
-            reported[0] = t
-            progress(t)
-        v, q = x[:n], x[n:]
-        acc = -C @ v - K @ q
-        for Pc, nc, m0 in zip(P, contacts, mu0N0):
-            acc -= Pc.T @ _force(nc, Pc @ q, Pc @ v, m0)
-        return np.concatenate([acc, v])
-
+    rhs = _right_hand_side(K, C, P, contacts, mu0N0, t_end_s, progress)
     x0 = np.zeros(2 * n)
     x0[:nw] = initial_velocity
     t_eval = np.arange(0.0, t_end_s, 1.0 / sample_rate_hz)
@@ -157,9 +145,32 @@ def simulate(
             f"time integration failed: {sol.message} (try a shorter --time-domain or a "
             "smaller initial velocity)"
         )
+    return _history(sol, n, nw, P, contacts, mu0N0)
+
+
+def _right_hand_side(K, C, P, contacts, mu0N0, t_end_s, progress):
+    """d/dt [v; q] of the coupled system with the contacts' nonlinear forces; calls
+    ``progress(t)`` each time the simulated time advances by 1 % of ``t_end_s``."""
+    n = K.shape[0]
+    reported = [0.0]
+
+    def rhs(t, x):
+        if progress is not None and t - reported[0] >= 0.01 * t_end_s:
+            reported[0] = t
+            progress(t)
+        v, q = x[:n], x[n:]
+        acc = -C @ v - K @ q
+        for Pc, nc, m0 in zip(P, contacts, mu0N0):
+            acc -= Pc.T @ _force(nc, Pc @ q, Pc @ v, m0)
+        return np.concatenate([acc, v])
+
+    return rhs
+
+
+def _history(sol, n, nw, P, contacts, mu0N0) -> TimeHistory:
+    """The sampled solution as relative motions, normal loads and wheel motions per contact."""
     v, q = sol.y[:n].T, sol.y[n:].T
-    rel_v = np.hstack([v @ Pc.T for Pc in P])
-    rel_u = np.hstack([q @ Pc.T for Pc in P])
+    Pw = [Pc[:, :nw] for Pc in P]
     normal = np.column_stack(
         [
             [(_force(nc, u, np.zeros(4), m0)[2] + nc.contact.normal_load_n) for u in q @ Pc.T]
@@ -168,8 +179,8 @@ def simulate(
     )
     return TimeHistory(
         t=sol.t,
-        relative_velocity=rel_v,
-        relative_displacement=rel_u,
+        relative_velocity=np.hstack([v @ Pc.T for Pc in P]),
+        relative_displacement=np.hstack([q @ Pc.T for Pc in P]),
         normal_load=normal,
         wheel_velocity=np.hstack([v[:, :nw] @ W.T for W in Pw]),
         wheel_displacement=np.hstack([q[:, :nw] @ W.T for W in Pw]),

@@ -19,7 +19,7 @@ from ...rom.wheelrail.setup import (
     TrackSetup,
 )
 from ...wheel import SHIPPED_PROFILES
-from .tables import check_keys, read_toml
+from .tables import check_keys, load_job_file, shipped_or_path
 
 __all__ = ["parse_contact_job", "load_contact_job"]
 
@@ -56,14 +56,6 @@ def _number(table: Mapping, key: str, default: float, where: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise InputError(f"[{where}] {key} = {value!r} must be a number (SI units).")
     return float(value)
-
-
-def _path(value, base: Path, shipped, name: str) -> str:
-    if not isinstance(value, str):
-        raise InputError(
-            f"{name} = {value!r} must be a shipped name {sorted(shipped)} or a file path."
-        )
-    return value if value in shipped else str((base / value).resolve())
 
 
 def _setup(w: Mapping, t: Mapping, c: Mapping) -> TrackSetup:
@@ -117,8 +109,8 @@ def parse_contact_job(data: Mapping[str, Any], base: Path = Path(".")) -> Contac
         check_keys(table, KEYS[name], name)
     both = w.get("profile", "S1002")
     profiles = {
-        side: _path(
-            w.get(f"{side}_profile", both), base, SHIPPED_PROFILES, f"[wheels] {side}_profile"
+        side: shipped_or_path(
+            w.get(f"{side}_profile", both), SHIPPED_PROFILES, base, f"[wheels] {side}_profile"
         )
         for side in ("right", "left")
     }
@@ -129,7 +121,9 @@ def parse_contact_job(data: Mapping[str, Any], base: Path = Path(".")) -> Contac
     }
     rail = t.get("rail", "60E1")
     rails = {
-        side: _path(t.get(f"{side}_rail", rail), base, SHIPPED_RAILS, f"[track] {side}_rail")
+        side: shipped_or_path(
+            t.get(f"{side}_rail", rail), SHIPPED_RAILS, base, f"[track] {side}_rail"
+        )
         for side in ("right", "left")
     }
     job = ContactGeometryJob(
@@ -150,16 +144,5 @@ def parse_contact_job(data: Mapping[str, Any], base: Path = Path(".")) -> Contac
 
 
 def load_contact_job(path: str | Path) -> ContactGeometryJob:
-    """Read and parse a contact job TOML file (paths relative to the file).
-
-    Parameters
-    ----------
-    path : str or Path
-        The job file.
-
-    Returns
-    -------
-    ContactGeometryJob
-        The checked job.
-    """
-    return parse_contact_job(read_toml(path), base=Path(path).parent)
+    """Read and parse a contact job TOML file (paths relative to the file)."""
+    return load_job_file(parse_contact_job, path)

@@ -6,7 +6,6 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from ...errors import InputError
 from ...mesh import MeshSpec
 from ...rail import (
     RAIL_MESH,
@@ -19,7 +18,14 @@ from ...rail import (
     check_rail_spec,
 )
 from ...rail.job import RailJob
-from .tables import build_from_table, check_keys, material_from_table, number_list, read_toml
+from .tables import (
+    build_from_table,
+    check_keys,
+    load_job_file,
+    material_from_table,
+    number_list,
+    shipped_or_path,
+)
 
 __all__ = ["parse_rail_job", "load_rail_job", "EXAMPLE_RAIL_CONFIG"]
 
@@ -40,13 +46,7 @@ def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
         else RAIL_STEEL
     )
     if "outline" in table:
-        if not isinstance(table["outline"], str):
-            raise InputError(
-                f"[rail] outline = {table['outline']!r} must be {sorted(SHIPPED_RAILS)} or a CSV "
-                f"path."
-            )
-        if table["outline"] not in SHIPPED_RAILS:
-            table["outline"] = str((base / table["outline"]).resolve())
+        table["outline"] = shipped_or_path(table["outline"], SHIPPED_RAILS, base, "[rail] outline")
     if "response_y_m" in table:
         table["response_y_m"] = number_list(table["response_y_m"], None, "[rail] response_y_m")
     pad = build_from_table(PadSpec, data["pad"], "pad") if "pad" in data else None
@@ -63,5 +63,5 @@ def parse_rail_job(data, base: Path = Path(".")) -> RailJob:
 
 
 def load_rail_job(path: str | Path) -> RailJob:
-    """Read and parse a rail job TOML file."""
-    return parse_rail_job(read_toml(path), base=Path(path).parent)
+    """Read and parse a rail job TOML file (paths relative to the file)."""
+    return load_job_file(parse_rail_job, path)

@@ -15,7 +15,7 @@ from ...rom.squeal.inputs import ProfileContactInput, RailInput, WheelInput
 from ...rom.squeal.scenario import SquealScenario
 from ...wheel import SHIPPED_PROFILES
 from .modes_table import parse_modes_table, read_modes_csv
-from .tables import build_from_table, check_keys, number_list, read_toml
+from .tables import build_from_table, check_keys, load_job_file, number_list, shipped_or_path
 
 __all__ = ["parse_squeal_job", "load_squeal_job"]
 
@@ -58,8 +58,8 @@ def _profile_contact(table: Mapping[str, Any], base: Path) -> ProfileContactInpu
         return c
     return dataclasses.replace(
         c,
-        profile=c.profile if c.profile in SHIPPED_PROFILES else str((base / c.profile).resolve()),
-        rail=c.rail if c.rail in SHIPPED_RAILS else str((base / c.rail).resolve()),
+        profile=shipped_or_path(c.profile, SHIPPED_PROFILES, base, "[contact] profile"),
+        rail=shipped_or_path(c.rail, SHIPPED_RAILS, base, "[contact] rail"),
     ).check()
 
 
@@ -111,16 +111,5 @@ def parse_squeal_job(data: Mapping[str, Any], base: Path = Path(".")) -> SquealS
 
 
 def load_squeal_job(path: str | Path) -> SquealScenario:
-    """Read and parse a squeal job TOML file (paths relative to the file).
-
-    Parameters
-    ----------
-    path : str or Path
-        The job file.
-
-    Returns
-    -------
-    SquealScenario
-        The checked scenario.
-    """
-    return parse_squeal_job(read_toml(path), base=Path(path).parent)
+    """Read and parse a squeal job TOML file (paths relative to the file)."""
+    return load_job_file(parse_squeal_job, path)

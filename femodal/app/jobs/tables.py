@@ -50,11 +50,11 @@ def build_from_table(cls, table: Mapping[str, Any], where: str, skip=()):
         f = _fields(cls)[key]
         if f.default is None and "str" in str(f.type) and not isinstance(value, str):
             raise InputError(f"[{where}] {key} = {value!r} must be a string (a file path).")
-        values[key] = _typed(value, f.default, f"[{where}] {key}")
+        values[key] = typed_value(value, f.default, f"[{where}] {key}")
     return cls(**values)
 
 
-def _typed(value, default, name: str):
+def typed_value(value, default, name: str):
     """``value`` converted to the type of the field's ``default`` (bool, int, float, str), or an
     InputError naming the field."""
     if isinstance(default, bool):
@@ -79,8 +79,24 @@ def material_from_table(table: Mapping[str, Any], name: str, where: str) -> Mate
     missing = [k for k in ("E", "nu", "rho") if k not in table]
     if missing:
         raise InputError(f"[{where}]: missing key(s) {missing} (E in Pa, nu, rho in kg/m^3).")
-    values = {k: _typed(table[k], 1.0, f"[{where}] {k}") for k in ("E", "nu", "rho")}
+    values = {k: typed_value(table[k], 1.0, f"[{where}] {k}") for k in ("E", "nu", "rho")}
     return Material(name=str(table.get("name", name)), **values)
+
+
+def shipped_or_path(value, shipped, base: Path, name: str) -> str:
+    """A shipped name (a key of ``shipped``) as it is, or a file path resolved against ``base``;
+    an InputError naming ``name`` for anything else."""
+    if not isinstance(value, str):
+        raise InputError(
+            f"{name} = {value!r} must be a shipped name {sorted(shipped)} or a file path."
+        )
+    return value if value in shipped else str((base / value).resolve())
+
+
+def load_job_file(parse, path: str | Path):
+    """Read the TOML job file ``path`` and parse it with ``parse(data, base=folder)``: relative
+    paths inside it are relative to the file."""
+    return parse(read_toml(path), base=Path(path).parent)
 
 
 def read_toml(path: str | Path) -> dict:

@@ -27,10 +27,11 @@ from ...wheel_job import WheelJob
 from .tables import (
     build_from_table,
     check_keys,
+    load_job_file,
     material_from_table,
     number_list,
     point_list,
-    read_toml,
+    shipped_or_path,
 )
 
 __all__ = ["parse_job", "load_job", "EXAMPLE_CONFIG"]
@@ -118,14 +119,9 @@ def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
             else STEEL
         )
         if "profile" in table:
-            if not isinstance(table["profile"], str):
-                raise InputError(
-                    f"[wheel] profile = {table['profile']!r} must be a shipped name "
-                    f"{sorted(SHIPPED_PROFILES)} "
-                    f"or a .prw/.ban file path."
-                )
-            if table["profile"] not in SHIPPED_PROFILES:
-                table["profile"] = str((base / table["profile"]).resolve())
+            table["profile"] = shipped_or_path(
+                table["profile"], SHIPPED_PROFILES, base, "[wheel] profile"
+            )
         design = dataclasses.replace(
             build_from_table(WheelDesign, table, "wheel", skip=("material",)), material=material
         )
@@ -139,5 +135,5 @@ def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
 
 
 def load_job(path: str | Path) -> WheelJob:
-    """Read and parse a wheel job TOML file."""
-    return parse_job(read_toml(path), base=Path(path).parent)
+    """Read and parse a wheel job TOML file (paths relative to the file)."""
+    return load_job_file(parse_job, path)

@@ -28,7 +28,14 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from ..common import check_output, positive_int, progress_bar, staged_output, stderr_console
+from ..common import (
+    add_command,
+    check_output,
+    positive_int,
+    progress_bar,
+    staged_output,
+    stderr_console,
+)
 from .config import load_study
 from .results import collect, write_results
 from .runner import run_study
@@ -40,11 +47,8 @@ EXIT_PARTIAL = 3
 
 
 def add_parser(subparsers) -> None:
-    p = subparsers.add_parser(
-        "study",
-        help="design screening, wear and squeal-occurrence studies (dask)",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    p = add_command(
+        subparsers, "study", "design screening, wear and squeal-occurrence studies (dask)", __doc__
     )
     p.add_argument(
         "config", type=Path, help="study file (TOML, SI units); see the README for the schema"

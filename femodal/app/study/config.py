@@ -24,7 +24,7 @@ Several [[sweep]] tables make a grid (their product) or, with ``samples``, joint
 
 from __future__ import annotations
 
-import copy
+import dataclasses
 import itertools
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,9 +35,10 @@ import numpy as np
 from ...errors import InputError
 from ...rom.squeal.occurrence import Variation
 from ...rom.squeal.scenario import SquealScenario
-from ...wheel import SHIPPED_PROFILES, WheelDesign, matched_reference_y_m
+from ...wheel import WheelDesign, build_wheel_section, matched_reference_y_m, reprofiled
+from ...wheel_job import WheelJob
 from ..jobs.squeal import parse_squeal_job
-from ..jobs.tables import build_from_table, check_keys, read_toml
+from ..jobs.tables import build_from_table, check_keys, read_toml, typed_value
 from ..jobs.wheel import parse_job
 
 __all__ = ["WheelState", "Study", "parse_study", "load_study", "KINDS"]
@@ -47,18 +48,19 @@ KINDS = ("screening", "wear", "occurrence")
 
 @dataclass(frozen=True)
 class WheelState:
-    """One wheel state to analyse: a name, the parameters that define it, its wheel-job tables,
-    its squeal scenario (the study's, or swept ``squeal.*`` parameters) and a scale factor."""
+    """One wheel state to analyse: a name, the parameters that define it, its wheel job (the
+    base job with the state's design), its squeal scenario (the study's, or with swept
+    ``squeal.*`` parameters) and a scale factor."""
 
     name: str
     params: Mapping[str, Any]
-    job_table: Mapping[str, Any]
+    wheel: WheelJob
     squeal: SquealScenario = field(default_factory=SquealScenario)
     scale: float = 1.0
 
-    def job(self):
-        """The parsed :class:`~femodal.app.jobs.wheel.WheelJob` (section built from the tables)."""
-        return parse_job(self.job_table)
+    def job(self) -> WheelJob:
+        """The state's :class:`~femodal.wheel_job.WheelJob`."""
+        return self.wheel
 
 
 @dataclass(frozen=True)
@@ -95,98 +97,94 @@ def _values(sweep: Mapping[str, Any], rng: np.random.Generator, where: str) -> l
     return list(np.linspace(lo, hi, int(sweep.get("n", 5))))
 
 
-def _set_dotted(table: dict, path: list[str], value) -> None:
-    """table[a][b][0][c] = value for path "a.b.0.c" (list indices as numbers)."""
-    node = table
-    for i, part in enumerate(path[:-1]):
-        key = int(part) if part.isdigit() else part
-        if isinstance(node, list):
-            node = node[key]
-        else:
-            node = node.setdefault(key, [{}] if path[i + 1].isdigit() else {})
-    last = path[-1]
-    if isinstance(node, list):
-        node[int(last)] = value
-    else:
-        node[last] = value
+def _override(obj, path: list[str], value, where: str):
+    """``obj`` with the field at ``path`` (field names, tuple indexes) set to ``value``, checked
+    against the type of the value it replaces (frozen objects: a changed copy)."""
+    head, rest = path[0], path[1:]
+    if isinstance(obj, tuple):
+        if not head.isdigit() or int(head) >= len(obj):
+            raise InputError(f"{where}: '{head}' is not an index of the {len(obj)} entries there.")
+        items = list(obj)
+        items[int(head)] = _override(obj[int(head)], rest, value, where) if rest else value
+        return tuple(items)
+    names = [f.name for f in dataclasses.fields(obj)] if dataclasses.is_dataclass(obj) else []
+    if head not in names:
+        raise InputError(f"{where}: '{head}' is not a field here; the fields are {names}.")
+    current = getattr(obj, head)
+    new = _override(current, rest, value, where) if rest else typed_value(value, current, where)
+    return dataclasses.replace(obj, **{head: new})
+
+
+def _design(design: WheelDesign, params: Mapping[str, Any]) -> WheelDesign:
+    """The base design with the state's wheel parameters (re-profiling: :func:`reprofiled`)."""
+    for key, value in params.items():
+        if key == "radius_loss_m":
+            try:
+                design = reprofiled(design, float(value))
+            except InputError as exc:
+                raise InputError(f"[wear] {exc}") from None
+        elif key != "scale" and not key.startswith("squeal."):
+            design = _override(design, [key], value, f"sweep/wear parameter {key}")
+    return design
 
 
 def _state(
-    base: Mapping[str, Any],
-    params: Mapping[str, Any],
-    name: str,
-    squeal_table: Mapping[str, Any],
-    root: Path,
+    base: WheelJob, params: Mapping[str, Any], name: str, squeal: SquealScenario
 ) -> WheelState:
-    table = copy.deepcopy(dict(base))
-    squeal = copy.deepcopy(dict(squeal_table))
-    scale = 1.0
+    """One state, built now (a bad one fails before any task runs, naming the state)."""
+    try:
+        return _built_state(base, params, name, squeal)
+    except InputError as exc:
+        raise InputError(f"state '{name}': {exc}") from None
+
+
+def _built_state(
+    base: WheelJob, params: Mapping[str, Any], name: str, squeal: SquealScenario
+) -> WheelState:
+    """The base job and scenario with the state's parameters (the wheel's through its design,
+    ``squeal.*`` ones on the scenario: same wheel, same cached basis)."""
+    scale = float(params.get("scale", 1.0))
     for key, value in params.items():
-        if key == "scale":
-            scale = float(value)
-            continue
-        if key.startswith("squeal."):  # a contact/friction parameter: same wheel, same cached basis
-            _set_dotted(squeal, key.split(".")[1:], value)
-            continue
-        if "wheel" not in table:
-            raise InputError(f"sweep/wear parameter '{key}' needs a parametric [base.wheel] table.")
-        if key == "radius_loss_m":
-            loss = float(value)
-            wheel = table["wheel"]
-            d = WheelDesign()
-            wheel["nominal_radius_m"] = (
-                float(wheel.get("nominal_radius_m", d.nominal_radius_m)) - loss
+        if key.startswith("squeal."):
+            squeal = _override(squeal, key.split(".")[1:], value, f"sweep parameter {key}")
+    wheel_keys = [k for k in params if k != "scale" and not k.startswith("squeal.")]
+    wheel = base
+    if wheel_keys:
+        if base.design is None:
+            raise InputError(
+                f"sweep/wear parameter '{wheel_keys[0]}' needs a parametric [base.wheel] table."
             )
-            wheel["rim_depth_m"] = float(wheel.get("rim_depth_m", d.rim_depth_m)) - loss
-            if wheel["rim_depth_m"] < 0.01:
-                raise InputError(f"[wear] radius_loss_m = {loss} leaves less than 10 mm of rim.")
-        else:
-            table["wheel"][key] = value
-    if squeal.get("contact", {}).get("from_profiles"):  # the contact follows this state's tread
-        if "wheel" not in table or scale != 1.0:
+        design = _design(base.design, params)
+        wheel = dataclasses.replace(base, design=design, section=build_wheel_section(design))
+    if squeal.contact.from_profiles:  # the contact follows this state's tread
+        if wheel.design is None or scale != 1.0:
             raise InputError(
                 "[squeal.contact] from_profiles needs a parametric [base.wheel] and unscaled "
                 "states."
             )
-        d, wheel = WheelDesign(), table["wheel"]
-        squeal["contact"].update(
-            {
-                key: wheel.get(key, getattr(d, key))
-                for key in (
-                    "profile",
-                    "profile_reference_y_m",
-                    "hollow_depth_m",
-                    "hollow_half_width_m",
-                )
-            }
+        d = wheel.design
+        contact = dataclasses.replace(
+            squeal.contact,
+            profile=d.profile,
+            profile_reference_y_m=d.profile_reference_y_m,
+            hollow_depth_m=d.hollow_depth_m,
+            hollow_half_width_m=d.hollow_half_width_m,
         )
+        squeal = dataclasses.replace(squeal, contact=contact)
     return WheelState(
-        name=name,
-        params=dict(params),
-        job_table=table,
-        squeal=parse_squeal_job(squeal, base=root),
-        scale=scale,
-    )
-
-
-def _base_design(base: Mapping[str, Any]) -> WheelDesign:
-    wheel = base.get("wheel", {})
-    d = WheelDesign()
-    return WheelDesign(
-        profile=wheel.get("profile", d.profile),
-        profile_reference_y_m=float(wheel.get("profile_reference_y_m", d.profile_reference_y_m)),
+        name=name, params=dict(params), wheel=wheel, squeal=squeal.check(), scale=scale
     )
 
 
 def _states(
     data: Mapping[str, Any],
-    base: Mapping[str, Any],
+    base: WheelJob,
+    sq: SquealScenario,
     kind: str,
     rng: np.random.Generator,
     root: Path,
 ) -> list[WheelState]:
-    sq = data.get("squeal", {})
-    states = [_state(base, {}, "reference", sq, root)]
+    states = [_state(base, {}, "reference", sq)]
     if kind == "screening":
         sweeps = data.get("sweep", [])
         if not sweeps:
@@ -199,7 +197,7 @@ def _states(
             label = ", ".join(
                 f"{n}={v:.4g}" if isinstance(v, float) else f"{n}={v}" for n, v in params.items()
             )
-            states.append(_state(base, params, f"design {k + 1}: {label}", sq, root))
+            states.append(_state(base, params, f"design {k + 1}: {label}", sq))
     elif kind == "wear":
         wear = data.get("wear", {})
         check_keys(wear, ["radius_loss_m", "hollow_depth_m", "profiles"], "wear")
@@ -212,7 +210,6 @@ def _states(
                     {"radius_loss_m": float(loss)},
                     f"re-profiled -{1e3 * float(loss):.0f} mm",
                     sq,
-                    root,
                 )
             )
         for depth in wear.get("hollow_depth_m", []):
@@ -222,21 +219,21 @@ def _states(
                     {"hollow_depth_m": float(depth)},
                     f"hollow {1e3 * float(depth):.1f} mm",
                     sq,
-                    root,
                 )
             )
         for entry in wear.get("profiles", []):
             spec = entry if isinstance(entry, dict) else {"path": entry}
             check_keys(spec, ["path", "reference_y_m"], "wear.profiles")
             path = str((root / spec["path"]).resolve())
-            ref = spec.get("reference_y_m", matched_reference_y_m(path, _base_design(base)))
+            ref = spec.get(
+                "reference_y_m", matched_reference_y_m(path, base.design or WheelDesign())
+            )
             states.append(
                 _state(
                     base,
                     {"profile": path, "profile_reference_y_m": float(ref)},
                     f"profile {Path(path).name}",
                     sq,
-                    root,
                 )
             )
     return states
@@ -259,11 +256,7 @@ def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
             "[base]: missing; give the base wheel job ([base.wheel] or [base.section], "
             "[base.mesh], ...)."
         )
-    base = copy.deepcopy(dict(data["base"]))
-    if "wheel" in base and "profile" in base["wheel"]:
-        if base["wheel"]["profile"] not in SHIPPED_PROFILES:
-            base["wheel"]["profile"] = str((root / base["wheel"]["profile"]).resolve())
-    parse_job(base)  # validate the base wheel now: a bad key fails before any work
+    base = parse_job(data["base"], base=root)
     squeal = parse_squeal_job(data.get("squeal", {}), base=root)
     seed = int(head.get("seed", 1))
     n_variants = int(head.get("n_variants", 200 if kind == "occurrence" else 0))
@@ -275,12 +268,7 @@ def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
         "variation",
     )
     rng = np.random.default_rng(seed + 7919)  # design samples: a stream apart from the variants'
-    states = _states(data, base, kind, rng, root)
-    for state in states:  # every design and state now: a bad one fails before any task runs
-        try:
-            state.job()
-        except InputError as exc:
-            raise InputError(f"state '{state.name}': {exc}") from exc
+    states = _states(data, base, squeal, kind, rng, root)  # every state built: bad ones fail now
     return Study(
         kind=kind,
         name=str(head.get("name", kind)),

@@ -46,6 +46,49 @@ def collect(study: Study, out_dir: str | Path, *, partial: bool = False) -> Stud
     ``partial``, when the states with a failed task are left out (and listed)."""
     store = Store(out_dir)
     tasks = plan(study)
+    keep, failed = _finished_states(study, tasks, store, out_dir, partial)
+    modes = {
+        t.state: store.read(t.id(study)) for t in tasks if t.kind == "modes" and t.state in keep
+    }
+    bands = third_octave_bands(
+        max(study.squeal.wheel.f_min_hz, 400.0), min(study.squeal.wheel.f_max_hz, 5700.0)
+    )
+    unstable: dict[int, list] = {k: [] for k in keep}
+    for t in sorted(
+        (t for t in tasks if t.kind == "variants" and t.state in keep),
+        key=lambda t: (t.state, t.start),
+    ):
+        unstable[t.state] += store.read(t.id(study))["unstable_hz"]
+    n_var = np.array([len(unstable[k]) for k in keep])
+    occ = np.array(
+        [100.0 * band_counts(unstable[k], bands) / max(len(unstable[k]), 1) for k in keep]
+    )
+    states = [study.states[k] for k in keep]
+    bases = [store.cached_basis(modes[k]["basis_key"]) for k in keep]
+    pairs = [modes[k]["coupling_pairs"] for k in keep]
+    scores = np.array(
+        [
+            propensity_score(occ[j] if study.rank_by_occurrence else [], pairs[j])
+            for j in range(len(keep))
+        ]
+    )
+    return StudyResults(
+        states=keep,
+        failed=failed,
+        names=[s.name for s in states],
+        mode_rows=_mode_rows(study, keep, states, bases, modes),
+        bands_hz=bands[:, 1],
+        occurrence=occ,
+        n_variants=n_var,
+        pairs=pairs,
+        scores=scores,
+        ranking=[int(i) for i in np.argsort(scores, kind="stable")],
+        contacts=[modes[k].get("contacts", []) for k in keep],
+    )
+
+
+def _finished_states(study, tasks, store, out_dir, partial):
+    """The states whose tasks all finished and the failed tasks (refused unless ``partial``)."""
     errors = {f["task"]: f["error"] for f in store.failures()}
     missing = [t for t in tasks if not store.done(t.id(study))]
     unfinished = [t.id(study) for t in missing if t.id(study) not in errors]
@@ -70,27 +113,13 @@ def collect(study: Study, out_dir: str | Path, *, partial: bool = False) -> Stud
             f"study '{study.name}': every state failed (see "
             f"{Path(out_dir) / 'tasks'}/*.failed.json)."
         )
-    modes = {
-        t.state: store.read(t.id(study)) for t in tasks if t.kind == "modes" and t.state in keep
-    }
-    bands = third_octave_bands(
-        max(study.squeal.wheel.f_min_hz, 400.0), min(study.squeal.wheel.f_max_hz, 5700.0)
-    )
-    contact = {(k, m["index"]): m for k, r in modes.items() for m in r["modes"]}
-    unstable: dict[int, list] = {k: [] for k in keep}
-    for t in sorted(
-        (t for t in tasks if t.kind == "variants" and t.state in keep),
-        key=lambda t: (t.state, t.start),
-    ):
-        unstable[t.state] += store.read(t.id(study))["unstable_hz"]
-    n_var = np.array([len(unstable[k]) for k in keep])
-    occ = np.array(
-        [100.0 * band_counts(unstable[k], bands) / max(len(unstable[k]), 1) for k in keep]
-    )
+    return keep, failed
 
-    states = [study.states[k] for k in keep]
-    bases = [store.cached_basis(modes[k]["basis_key"]) for k in keep]
-    # common material points: inside every state (below the deepest wear), scaled with each state
+
+def _mode_rows(study, keep, states, bases, modes) -> list[dict]:
+    """One row per mode and state, tracked to the reference state's modes by MAC on common
+    material points (inside every state: below the deepest wear, scaled with each state)."""
+    contact = {(k, m["index"]): m for k, r in modes.items() for m in r["modes"]}
     unscaled = min(float(b.nodes[:, 0].max()) / s.scale for b, s in zip(bases, states))
     worn = max(
         [0.0]
@@ -123,27 +152,7 @@ def collect(study: Study, out_dir: str | Path, *, partial: bool = False) -> Stud
                     "contact_vertical": contact[(k, i)]["vertical"],
                 }
             )
-    pairs = [modes[k]["coupling_pairs"] for k in keep]
-    scores = np.array(
-        [
-            propensity_score(occ[j] if study.rank_by_occurrence else [], pairs[j])
-            for j in range(len(keep))
-        ]
-    )
-    ranking = [int(i) for i in np.argsort(scores, kind="stable")]
-    return StudyResults(
-        states=keep,
-        failed=failed,
-        names=[s.name for s in states],
-        mode_rows=rows,
-        bands_hz=bands[:, 1],
-        occurrence=occ,
-        n_variants=n_var,
-        pairs=pairs,
-        scores=scores,
-        ranking=ranking,
-        contacts=[modes[k].get("contacts", []) for k in keep],
-    )
+    return rows
 
 
 def _csv(rows: list[dict]) -> str:

@@ -47,7 +47,7 @@ class Task:
         state = study.states[self.state]
         text = json.dumps(
             [
-                state.job_table,
+                basis_key(state.wheel, state.scale),
                 state.scale,
                 dataclasses.asdict(state.squeal),
                 study.seed,
