@@ -9,7 +9,7 @@ Its file, basis.h5, and the modes.json summary: :mod:`femodal.basis_files`.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
-from typing import Sequence
+from typing import Literal, Sequence
 
 import numpy as np
 
@@ -121,7 +121,7 @@ class ModalBasis:
     boundary: str
     f_max_hz: float
     n_max: int
-    rotation_method: str = "fit"
+    rotation_method: Literal["fit", "curl"] = "fit"
     label_confidence: np.ndarray | None = None
     label_reason: tuple[str, ...] = ()
     region_names: tuple[str, ...] = ()

@@ -168,6 +168,16 @@ def load_basis(path: str | Path) -> ModalBasis:
         Frequencies in Hz, mass-normalised shapes in kg^-1/2, lengths in m; a
         :class:`~femodal.errors.FileFormatError` for a file of another kind or schema.
     """
+    try:
+        return _read_basis(path)
+    except KeyError as exc:
+        raise FileFormatError(
+            f"basis file '{path}': a dataset is missing ({exc}); the file is damaged or truncated: "
+            "write it again with femodal wheel."
+        ) from None
+
+
+def _read_basis(path: str | Path) -> ModalBasis:
     with open_hdf5(path, "basis file") as h:
         if "modes" not in h:
             what = (

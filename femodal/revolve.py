@@ -36,7 +36,7 @@ def min_angles(n_max: int) -> int:
 
 def default_angles(n_max: int) -> int:
     """Default angles of a revolved 3D ring: 2 n_max + 4, a little above :func:`min_angles`
-    (28 for n_max = 12: the example's VTU stays below 30 MB), at least 16."""
+    (28 for n_max = 12), at least 16."""
     return max(16, 2 * int(n_max) + 4)
 
 

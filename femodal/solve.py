@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import dataclasses
 import logging
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
-from typing import Callable, Mapping, Sequence
+from typing import Callable, Literal, Mapping, Sequence
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from .assemble import Boundary, HarmonicOperators
 from .basis import ModalBasis
@@ -39,6 +42,8 @@ __all__ = [
     "MAX_HARMONIC",
     "FAMILIES",
     "check_solve_options",
+    "solve_harmonics",
+    "default_workers",
 ]
 
 log = logging.getLogger(__name__)
@@ -95,10 +100,10 @@ class SolveOptions:
 
     f_max_hz: float = 10000.0
     n_max: int = 12
-    boundary: str = "clamped"
-    rotation_method: str = "fit"
+    boundary: Boundary = "clamped"
+    rotation_method: RotationMethod = "fit"
     fit_radius_m: float = DEFAULT_FIT_RADIUS_M
-    family_rule: str = "auto"
+    family_rule: Literal["auto", "energy", "contact"] = "auto"
     allow_high_harmonics: bool = False
 
 
@@ -186,6 +191,7 @@ def solve_wheel(
     *,
     damping: Mapping[str, float] | None = None,
     progress: Callable[[int], None] | None = None,
+    workers: int | None = None,
 ) -> ModalBasis:
     """:func:`solve_modal_basis` with its options as one :class:`SolveOptions` (checked first).
 
@@ -199,6 +205,8 @@ def solve_wheel(
         Damping ratio overrides (dimensionless) by mode label or family.
     progress : callable, optional
         Called with each harmonic once it is solved.
+    workers : int, optional
+        Harmonics solved at the same time (threads); the result does not depend on it.
 
     Returns
     -------
@@ -207,7 +215,9 @@ def solve_wheel(
     """
     fields = dataclasses.asdict(check_solve_options(options))
     fields.pop("allow_high_harmonics")
-    return solve_modal_basis(section, section_mesh, **fields, damping=damping, progress=progress)
+    return solve_modal_basis(
+        section, section_mesh, **fields, damping=damping, progress=progress, workers=workers
+    )
 
 
 def solve_modal_basis(
@@ -222,6 +232,7 @@ def solve_modal_basis(
     damping: Mapping[str, float] | None = None,
     family_rule: str = "auto",
     progress: Callable[[int], None] | None = None,
+    workers: int | None = None,
 ) -> ModalBasis:
     """Every mode of harmonics 0..n_max below ``f_max_hz``, classified and mass-normalised.
 
@@ -242,7 +253,10 @@ def solve_modal_basis(
     family_rule : {"auto", "energy", "contact"}
         The family rule (see :mod:`femodal.classify`).
     progress : callable, optional
-        Called with each harmonic once it is solved.
+        Called with each harmonic once it is solved (in n order).
+    workers : int, optional
+        Harmonics solved at the same time (threads); default :func:`default_workers`. The
+        result is the same, bit for bit, for any number.
 
     Returns
     -------
@@ -261,12 +275,7 @@ def solve_modal_basis(
         rotation_method=rotation_method,
         fit_radius_m=fit_radius_m,
     )
-    harmonics = []
-    for n in range(n_max + 1):
-        harmonics.append(solve_one_harmonic(ctx, n, f_max_hz))
-        log.info("harmonic n = %d: %d modes below %g Hz", n, len(harmonics[-1].modes), f_max_hz)
-        if progress is not None:
-            progress(n)
+    harmonics = solve_harmonics(ctx, n_max, f_max_hz, workers=workers, progress=progress)
     M_ordered = _ordered_mass(ctx.ops)
     rows = _follow_families(_settle_ladders(harmonics, M_ordered), M_ordered)
     rows.sort(key=lambda row: (row.f_hz, row.n))
@@ -285,6 +294,71 @@ def solve_modal_basis(
         n_max=n_max,
         rotation_method=rotation_method,
     )
+
+
+def default_workers() -> int:
+    """The cores this process may use, or 1 inside a dask worker (the study runs one task per
+    thread; more would oversubscribe the cores)."""
+    try:
+        from distributed import get_worker  # lazy: dask loads only inside a study
+
+        get_worker()
+        return 1
+    except (ImportError, ValueError):
+        return max(
+            1,
+            len(os.sched_getaffinity(0))
+            if hasattr(os, "sched_getaffinity")
+            else os.cpu_count() or 1,
+        )
+
+
+def solve_harmonics(
+    ctx,
+    n_max: int,
+    f_max_hz: float,
+    *,
+    workers: int | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> list[HarmonicModes]:
+    """Harmonics 0..n_max, each on its own (:func:`~femodal.harmonics.solve_one_harmonic`),
+    ``workers`` at a time in threads (the sparse factorisation and ARPACK release the GIL).
+
+    Every harmonic runs on one BLAS thread whatever ``workers`` is, so that the result does not
+    depend on it: the small dense products are faster so too (measured in
+    benchmarks/wheel_basis.py).
+
+    Parameters
+    ----------
+    ctx : HarmonicContext
+        Operators and probes of the section.
+    n_max : int
+        Highest harmonic.
+    f_max_hz : float
+        Frequency limit, Hz.
+    workers : int, optional
+        Threads; default :func:`default_workers`.
+    progress : callable, optional
+        Called with each harmonic as it completes, in n order.
+
+    Returns
+    -------
+    list of HarmonicModes
+        Harmonic n at index n.
+    """
+    workers = default_workers() if workers is None else int(workers)
+    if workers < 1:
+        raise InputError(f"workers = {workers} must be at least 1.")
+    done = []
+    with threadpool_limits(1), ThreadPoolExecutor(max_workers=min(workers, n_max + 1)) as pool:
+        for n, harmonic in enumerate(
+            pool.map(lambda k: solve_one_harmonic(ctx, k, f_max_hz), range(n_max + 1))
+        ):
+            log.info("harmonic n = %d: %d modes below %g Hz", n, len(harmonic.modes), f_max_hz)
+            done.append(harmonic)
+            if progress is not None:
+                progress(n)
+    return done
 
 
 def _ordered_mass(ops):

@@ -246,11 +246,17 @@ def _tread_chain(d: WheelDesign) -> tuple[np.ndarray, np.ndarray]:
     return _insert_point(simplified, contact), contact
 
 
+WEB_ROOT_CLEARANCE_M = 0.012
+"""The web reaches into the rim by one web thickness, but stops this far below the rim's outer
+radius (a re-profiled, thin rim would otherwise let the web through the tread)."""
+
+
 def _web_band(d: WheelDesign, z_rim_centre: float) -> Polygon:
     r_rim = d.nominal_radius_m - d.rim_depth_m
+    reach = min(d.web_thickness_m, d.rim_depth_m - WEB_ROOT_CLEARANCE_M)
     s = np.linspace(0.0, 1.0, 41)
     r = (d.hub_outer_radius_m - d.web_thickness_m) + s * (
-        r_rim + d.web_thickness_m - d.hub_outer_radius_m + d.web_thickness_m
+        r_rim + reach - d.hub_outer_radius_m + d.web_thickness_m
     )
     z = z_rim_centre + d.web_offset_m * (1 - s) + 4 * d.web_curvature_m * s * (1 - s)
     return LineString(np.column_stack([r, z])).buffer(

@@ -60,7 +60,10 @@ class WheelJob:
     design: WheelDesign | None = None
 
     def run(
-        self, progress: Callable[[int], None] | None = None, msh_path: str | Path | None = None
+        self,
+        progress: Callable[[int], None] | None = None,
+        msh_path: str | Path | None = None,
+        workers: int | None = None,
     ) -> ModalBasis:
         """Mesh the section and solve every harmonic.
 
@@ -70,6 +73,10 @@ class WheelJob:
             Called with each harmonic n as it is solved.
         msh_path : str or Path, optional
             Also write the gmsh mesh there.
+        workers : int, optional
+            Harmonics solved at the same time (threads); the result does not depend on it.
+        workers : int, optional
+            Harmonics solved at the same time (threads); the result does not depend on it.
 
         Returns
         -------
@@ -83,7 +90,12 @@ class WheelJob:
             section_mesh.mesh.t.shape[1],
         )
         return solve_wheel(
-            self.section, section_mesh, self.solve, damping=self.damping, progress=progress
+            self.section,
+            section_mesh,
+            self.solve,
+            damping=self.damping,
+            progress=progress,
+            workers=workers,
         )
 
 

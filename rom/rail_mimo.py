@@ -11,9 +11,8 @@ symmetric rail the modes are symmetric (no lateral motion at the head centre) or
 vertical motion there): ``masks`` says which shape components of each mode are free, so that the
 lateral-vertical cross term at the centre is exactly zero.
 
-``[rail] model = "safe"`` of the squeal jobs uses it (:func:`waveguide_rail_model`). On the 60E1
-example (100 Hz - 5 kHz, rms per entry) one contact position fits within 0.54 dB, two crown points
-at once within 0.88 dB and the x block within 0.34 dB; two points take about 6 s. A starting
+``[rail] model = "safe"`` of the squeal jobs uses it (:func:`waveguide_rail_model`); the fit's
+accuracy on the example rail is in docs/theory/rail-waveguide.md#in-the-loop. A starting
 damping of 0.1 is far more robust than 0.3.
 """
 

@@ -51,6 +51,82 @@ def _edit(text: str, old: str, new: str) -> str:
 # {cfg}: the config file, {out}: the output folder (with an earlier run's files), {basis}, {rail}.
 CASES = [
     (
+        "rom negative speed",
+        ["rom", "wheel", "{basis}", "--speed", "-10", "--out", "{out}"],
+        None,
+        "--speed",
+    ),
+    (
+        "squeal same two modes",
+        ["squeal", "{cfg}", "--out", "{out}", "--two-mode", "(2,0)", "(2,0)"],
+        SQUEAL,
+        "--two-mode",
+    ),
+    (
+        "squeal creepage",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        SQUEAL + "[[contacts]]\ncreepage = [0.0, -2.5, 0.0]\n",
+        "creepage",
+    ),
+    (
+        "squeal contacts not an array",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        SQUEAL + "[contacts]\nname = 'x'\n",
+        "[[contacts]]",
+    ),
+    (
+        "export f-max nan",
+        [
+            "export",
+            "{basis}",
+            "--to",
+            "nastran",
+            "--interface",
+            "hub",
+            "--f-max",
+            "nan",
+            "--out",
+            "{out}/w.bdf",
+        ],
+        None,
+        "--f-max",
+    ),
+    (
+        "export f-max below every mode",
+        [
+            "export",
+            "{basis}",
+            "--to",
+            "nastran",
+            "--interface",
+            "hub",
+            "--f-max",
+            "1",
+            "--out",
+            "{out}/w.bdf",
+        ],
+        None,
+        "--f-max",
+    ),
+    (
+        "study too many variants",
+        ["study", "{cfg}", "--out", "{out}"],
+        STUDY.replace("n_variants = 0", "n_variants = 100000000"),
+        "n_variants",
+    ),
+    (
+        "study no variants per task",
+        ["study", "{cfg}", "--out", "{out}"],
+        STUDY.replace("n_variants = 0", "n_variants = 2\nvariants_per_task = 0"),
+        "variants_per_task",
+    ),
+    (
+        "wheel binary job file",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        "\udcff\udcfe binary",
+        "not a text file",
+    ),
+    (
         "wheel damping label",
         ["wheel", "{cfg}", "--out", "{out}"],
         WHEEL + '[damping]\n"(2,x)" = 1e-3\n',
@@ -309,7 +385,9 @@ def test_bad_input_exits_2_with_one_line_and_leaves_earlier_output(
     before = _snapshot(out)
     cfg = tmp_path / "job.toml"
     if config is not None:
-        cfg.write_text(config.replace("{basis}", str(basis_file)))
+        cfg.write_bytes(
+            config.replace("{basis}", str(basis_file)).encode("utf-8", "surrogateescape")
+        )
     args = [a.format(cfg=cfg, out=out, basis=basis_file, rail=rail_file) for a in argv]
     try:
         code = main(args)

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from femodal.app.study import Store, collect, parse_study, plan, run_study
+from femodal.app.study import Store, collect, load_study, parse_study, plan, run_study
 from femodal.errors import InputError
 from femodal.rom.contact.inputs import ContactInput, FrictionInput
 from femodal.rom.squeal.occurrence import draw_variants, occurrence, third_octave_bands
@@ -270,3 +270,15 @@ def test_wear_study_recomputes_the_contact_for_every_state(tmp_path):
     saved = json.loads((tmp_path / "study.json").read_text())["contacts"]
     assert [c["name"] for c in saved] == results.names
     assert "Contact per state" in write_report(tmp_path).read_text()
+
+
+def test_the_readme_wear_study_builds_every_state():
+    """examples/study_wear.toml (the README's worn-profile study): re-profiling down to 50 mm keeps
+    the contact point on the tread (the web stays inside the thinner rim)."""
+    study = load_study(ROOT / "examples" / "study_wear.toml")
+    names = [s.name for s in study.states]
+    assert "re-profiled -50 mm" in names and len(names) == 10
+    for state in study.states:
+        if "re-profiled" in state.name:
+            point = state.wheel.section.contact_point
+            assert point[0] == pytest.approx(state.wheel.design.nominal_radius_m)

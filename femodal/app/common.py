@@ -9,6 +9,7 @@ that cannot be written before any work is done. Progress bars show on a terminal
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import shutil
 import signal
@@ -88,9 +89,9 @@ def add_job_arguments(
 
 
 def positive(name: str, value: float | None) -> float | None:
-    """``value`` if it is None or > 0, else an InputError naming option ``name``."""
-    if value is not None and not value > 0:
-        raise InputError(f"{name} = {value!r} must be positive.")
+    """``value`` if it is None or a finite number > 0, else an InputError naming option ``name``."""
+    if value is not None and not (value > 0 and math.isfinite(value)):
+        raise InputError(f"{name} = {value!r} must be a positive finite number.")
     return value
 
 

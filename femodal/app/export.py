@@ -48,7 +48,7 @@ from ..rom.exchange.op4 import write_op4
 from ..rom.statespace import state_space
 from ..rom.tabulated import TABLE_DIRECTIONS, TabulatedMode
 from ..rom.wheel_rom import wheel_rom
-from .common import add_command, check_output, positive_int, staged_output, stderr_console
+from .common import add_command, check_output, positive, positive_int, staged_output, stderr_console
 from .jobs.modes_table import write_modes_table
 
 FLEXIBLE = ("bdf", "op4", "exudyn")
@@ -140,6 +140,7 @@ def _check_options(args: argparse.Namespace, to: str) -> None:
     if args.out.suffix.lower() != ending:
         raise InputError(f"--out {args.out} should end in {ending} for --to {args.to}.")
     positive_int("--n-theta", args.n_theta, MIN_N_THETA)
+    positive("--f-max", args.f_max)
     if args.n_theta is not None and to in ("mat", "npz", "toml", "op4"):
         raise InputError(
             f"--n-theta applies to uff, vtu, nastran and exudyn, not to --to {args.to}."
@@ -204,6 +205,12 @@ def run(args: argparse.Namespace) -> int:
                 f"--labels: {missing} not in the basis; its labels are {sorted(set(basis.label))}."
             )
     n_theta = _angles(args, to, basis)
+    elastic = basis.f_hz[np.array(basis.family) != "rigid"]
+    if args.f_max is not None and to in FLEXIBLE and not np.any(elastic <= args.f_max):
+        raise InputError(
+            f"--f-max {args.f_max:g}: no mode of the basis lies below it (the lowest is "
+            f"{elastic.min():.1f} Hz); raise it or leave it out."
+        )
     body = None
     if to in FLEXIBLE:
         require_hub_interface(basis)

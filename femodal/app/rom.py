@@ -244,6 +244,8 @@ def _check_band(args: argparse.Namespace) -> None:
 def _wheel(args: argparse.Namespace, console: Console) -> list[Path]:
     if not 0 <= args.min_participation < 1:
         raise InputError(f"--min-participation {args.min_participation:g} must be in [0, 1).")
+    if not 0 <= args.speed < 150:
+        raise InputError(f"--speed {args.speed:g} must be a rolling speed in m/s (0 <= V < 150).")
     if not abs(args.contact_angle) < 90:
         raise InputError(f"--contact-angle {args.contact_angle:g} must be within +-90 degrees.")
     basis = load_basis(args.basis)

@@ -145,6 +145,8 @@ def _wheel(args: argparse.Namespace, job: SquealScenario):
         raise InputError("--basis and a mode table ([[wheel.modes]] or modes_csv): give one wheel.")
     check_output(args.out)
     basis, calibration = job.load_basis(basis_path) if basis_path else (None, [])
+    if args.two_mode and args.two_mode[0] == args.two_mode[1]:
+        raise InputError(f"--two-mode {' '.join(args.two_mode)}: give two different modes.")
     if args.two_mode:
         labels = basis.label if basis is not None else tuple(m.label for m in job.wheel_modes)
         missing = [label for label in args.two_mode if label not in labels]

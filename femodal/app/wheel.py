@@ -30,6 +30,7 @@ from .common import (
     add_job_arguments,
     check_output,
     job_from_args,
+    positive_int,
     progress_bar,
     staged_output,
     stderr_console,
@@ -52,12 +53,15 @@ def _write_outline(job: WheelJob, path: Path) -> None:
 
 
 def run_wheel(
-    job: WheelJob, folder: str | Path, progress: Callable[[int], None] | None = None
+    job: WheelJob,
+    folder: str | Path,
+    progress: Callable[[int], None] | None = None,
+    workers: int | None = None,
 ) -> ModalBasis:
     """Run ``job`` and write ``basis.h5``, ``modes.json``, ``section.msh`` and ``outline.csv``
     into ``folder`` (the command's staging folder)."""
     folder = Path(folder)
-    basis = job.run(progress=progress, msh_path=folder / "section.msh")
+    basis = job.run(progress=progress, msh_path=folder / "section.msh", workers=workers)
     save_basis(basis, folder / "basis.h5")
     write_modes_json(basis, folder / "modes.json")
     _write_outline(job, folder / "outline.csv")
@@ -73,6 +77,13 @@ def add_parser(subparsers) -> None:
         "--view", action="store_true", help="also write DIR/wheel.rrd (every mode animated)"
     )
     p.add_argument("--spawn", action="store_true", help="with --view: open the rerun viewer")
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="harmonics solved at the same time (threads; the result is the same for any number) "
+        "[default: the cores available]",
+    )
 
 
 def mode_table(basis: ModalBasis, title: str) -> Table:
@@ -124,6 +135,7 @@ def low_confidence_note(basis: ModalBasis) -> str | None:
 def run(args: argparse.Namespace) -> int:
     if args.spawn and not args.view:
         raise InputError("--spawn needs --view (it opens the recording --view writes).")
+    positive_int("--workers", args.workers)
     job, name = job_from_args(args, example_job, load_job)
     check_output(args.out)
     for note in plausibility(job):
@@ -132,7 +144,9 @@ def run(args: argparse.Namespace) -> int:
     with staged_output(args.out) as tmp:
         with progress_bar(console) as progress:
             task = progress.add_task("solving harmonics", total=job.solve.n_max + 1)
-            basis = run_wheel(job, tmp, progress=lambda n: progress.update(task, advance=1))
+            basis = run_wheel(
+                job, tmp, progress=lambda n: progress.update(task, advance=1), workers=args.workers
+            )
         files = [args.out / f for f in OUTPUT_FILES]
         if args.view:
             from ..viz.views import view_wheel  # lazy: plotting loads only when a command draws

@@ -152,6 +152,11 @@ def check_contact(c: ContactInput) -> ContactInput:
             f"contact '{c.name}': semi_axes_m = {c.semi_axes_m} must be positive lengths in metres "
             f"(mm-sized)."
         )
+    if not (abs(c.creepage[0]) < 1 and abs(c.creepage[1]) < 1 and abs(c.creepage[2]) < 100):
+        raise InputError(
+            f"contact '{c.name}': creepage = {list(c.creepage)} must be slip ratios |gamma| < 1 "
+            "(longitudinal, lateral) and a spin below 100 1/m."
+        )
     if not c.normal_load_n > 0:
         raise InputError(
             f"contact '{c.name}': normal_load_n = {c.normal_load_n} must be a positive load in N."

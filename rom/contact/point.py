@@ -117,7 +117,7 @@ class ContactPoint:
 class ContactOutput(NamedTuple):
     """One signal of a contact point: the contact's name and a direction (``"tread.3"``).
 
-    Parameters
+    Attributes
     ----------
     contact : str
         The contact point's name.

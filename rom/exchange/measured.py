@@ -74,16 +74,34 @@ def read_modes_csv(path: str | Path) -> MeasuredModes:
             f"'{path}': needs a header with f_hz and damping_ratio (or damping_percent)."
         )
     if "damping_ratio" in rows[0]:
-        zeta = [float(r["damping_ratio"]) for r in rows]
+        zeta = [_cell(r, "damping_ratio", path, k) for k, r in enumerate(rows)]
     elif "damping_percent" in rows[0]:
-        zeta = [float(r["damping_percent"]) / 100 for r in rows]
+        zeta = [_cell(r, "damping_percent", path, k) / 100 for k, r in enumerate(rows)]
     else:
         raise FileFormatError(f"'{path}': missing column damping_ratio (or damping_percent).")
+    f_hz = np.array([_cell(r, "f_hz", path, k) for k, r in enumerate(rows)])
+    bad = [k for k, z in enumerate(zeta) if not 0 <= z < 1]
+    if bad:
+        raise FileFormatError(
+            f"'{path}', row {bad[0] + 1}: damping ratio {zeta[bad[0]]} must be in "
+            "[0, 1) (damping_percent: 0 to 100)."
+        )
+    if np.any(f_hz <= 0):
+        raise FileFormatError(f"'{path}': f_hz must be positive frequencies in Hz.")
     return MeasuredModes(
-        f_hz=np.array([float(r["f_hz"]) for r in rows]),
+        f_hz=f_hz,
         damping_ratio=np.array(zeta),
         labels=tuple(r.get("label", "") or "" for r in rows),
     )
+
+
+def _cell(row: dict, column: str, path, k: int) -> float:
+    try:
+        return float(row[column])
+    except (TypeError, ValueError):
+        raise FileFormatError(
+            f"'{path}', row {k + 1}: {column} = {row[column]!r} is not a number."
+        ) from None
 
 
 @dataclass(frozen=True)

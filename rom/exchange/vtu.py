@@ -21,9 +21,8 @@ def write_vtu(basis: ModalBasis, path: str | Path, n_theta: int = 28) -> None:
 
     Wedges join the section's corner triangles at ``n_theta`` angles, so only the corner nodes are
     written (the midside nodes would be unused points); coordinates (m) and shapes are single
-    precision and the appended binary data is zlib-compressed: the example basis (132 members)
-    at 28 angles is about 28 MB (shapes hardly compress: 4 bytes per value is the floor). Point k *
-    n_corner + j is corner node j at angle 2 pi k / n_theta.
+    precision and the appended binary data is zlib-compressed (shapes hardly compress: 4 bytes per
+    value is the floor). Point k * n_corner + j is corner node j at angle 2 pi k / n_theta.
     """
     if n_theta < 3:
         raise InputError(f"n_theta = {n_theta} must be at least 3 for a closed ring.")

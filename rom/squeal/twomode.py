@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Literal, Sequence
 
 import numpy as np
 
@@ -45,7 +45,7 @@ class WheelMode:
     roll: float = 0.0
     damping: float
     label: str = ""
-    side: str = "right"
+    side: Literal["right", "left"] = "right"
 
     def on_side(self, side: str) -> "WheelMode":
         """The mode seen on wheel ``side``: the lateral and roll components change sign between the

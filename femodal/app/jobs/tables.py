@@ -106,6 +106,10 @@ def read_toml(path: str | Path) -> dict:
         return tomllib.loads(path.read_text())
     except OSError as exc:
         raise InputError(f"config file '{path}': cannot be read ({exc.strerror}).") from exc
+    except UnicodeDecodeError:
+        raise InputError(
+            f"config file '{path}': not a text file; give a TOML job file (UTF-8 text)."
+        ) from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"config file '{path}': not valid TOML ({exc}).") from exc
 

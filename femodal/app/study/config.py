@@ -44,6 +44,8 @@ from ..jobs.wheel import parse_job
 __all__ = ["WheelState", "Study", "parse_study", "load_study", "KINDS"]
 
 KINDS = ("screening", "wear", "occurrence")
+MAX_VARIANTS = 100_000
+"""Most squeal variants per state (each is a Nyquist analysis)."""
 
 
 @dataclass(frozen=True)
@@ -260,8 +262,20 @@ def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
     squeal = parse_squeal_job(data.get("squeal", {}), base=root)
     seed = int(head.get("seed", 1))
     n_variants = int(head.get("n_variants", 200 if kind == "occurrence" else 0))
-    if n_variants < 0:
-        raise InputError(f"[study] n_variants = {n_variants} must be >= 0.")
+    if not 0 <= n_variants <= MAX_VARIANTS:
+        raise InputError(
+            f"[study] n_variants = {n_variants} must be from 0 to {MAX_VARIANTS} (a few hundred "
+            "give the occurrence within a few per cent)."
+        )
+    variants_per_task = head.get("variants_per_task", 25)
+    if (
+        isinstance(variants_per_task, bool)
+        or not isinstance(variants_per_task, int)
+        or variants_per_task < 1
+    ):
+        raise InputError(
+            f"[study] variants_per_task = {variants_per_task!r} must be a whole number >= 1."
+        )
     variation = build_from_table(
         Variation,
         {k: (tuple(v) if isinstance(v, list) else v) for k, v in data.get("variation", {}).items()},
@@ -275,7 +289,7 @@ def parse_study(data: Mapping[str, Any], root: Path = Path(".")) -> Study:
         states=tuple(states),
         squeal=squeal,
         n_variants=n_variants,
-        variants_per_task=int(head.get("variants_per_task", 25)),
+        variants_per_task=variants_per_task,
         seed=seed,
         variation=variation,
         rank_by_occurrence=bool(head.get("rank_by_occurrence", True)),
