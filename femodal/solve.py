@@ -4,15 +4,12 @@ from __future__ import annotations
 
 import dataclasses
 import logging
-import os
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Callable, Literal, Mapping, Sequence
 
 import numpy as np
-from threadpoolctl import threadpool_limits
 
-from .assemble import Boundary, HarmonicOperators
+from .assemble import Boundary
 from .basis import ModalBasis
 from .classify import EVIDENCE
 from .contact import DEFAULT_FIT_RADIUS_M, RotationMethod
@@ -21,9 +18,13 @@ from .geometry import Section
 from .harmonics import (
     HarmonicModes,
     Mode,
+    boundary_nodes,
+    default_workers,
+    element_properties,
     harmonic_context,
+    node_sets,
     p2_triangles,
-    solve_one_harmonic,
+    solve_harmonics,
     type_mask,
 )
 from .labels import ModeLabel
@@ -296,71 +297,6 @@ def solve_modal_basis(
     )
 
 
-def default_workers() -> int:
-    """The cores this process may use, or 1 inside a dask worker (the study runs one task per
-    thread; more would oversubscribe the cores)."""
-    try:
-        from distributed import get_worker  # lazy: dask loads only inside a study
-
-        get_worker()
-        return 1
-    except (ImportError, ValueError):
-        return max(
-            1,
-            len(os.sched_getaffinity(0))
-            if hasattr(os, "sched_getaffinity")
-            else os.cpu_count() or 1,
-        )
-
-
-def solve_harmonics(
-    ctx,
-    n_max: int,
-    f_max_hz: float,
-    *,
-    workers: int | None = None,
-    progress: Callable[[int], None] | None = None,
-) -> list[HarmonicModes]:
-    """Harmonics 0..n_max, each on its own (:func:`~femodal.harmonics.solve_one_harmonic`),
-    ``workers`` at a time in threads (the sparse factorisation and ARPACK release the GIL).
-
-    Every harmonic runs on one BLAS thread whatever ``workers`` is, so that the result does not
-    depend on it: the small dense products are faster so too (measured in
-    benchmarks/wheel_basis.py).
-
-    Parameters
-    ----------
-    ctx : HarmonicContext
-        Operators and probes of the section.
-    n_max : int
-        Highest harmonic.
-    f_max_hz : float
-        Frequency limit, Hz.
-    workers : int, optional
-        Threads; default :func:`default_workers`.
-    progress : callable, optional
-        Called with each harmonic as it completes, in n order.
-
-    Returns
-    -------
-    list of HarmonicModes
-        Harmonic n at index n.
-    """
-    workers = default_workers() if workers is None else int(workers)
-    if workers < 1:
-        raise InputError(f"workers = {workers} must be at least 1.")
-    done = []
-    with threadpool_limits(1), ThreadPoolExecutor(max_workers=min(workers, n_max + 1)) as pool:
-        for n, harmonic in enumerate(
-            pool.map(lambda k: solve_one_harmonic(ctx, k, f_max_hz), range(n_max + 1))
-        ):
-            log.info("harmonic n = %d: %d modes below %g Hz", n, len(harmonic.modes), f_max_hz)
-            done.append(harmonic)
-            if progress is not None:
-                progress(n)
-    return done
-
-
 def _ordered_mass(ops):
     """The mass matrix with the dofs stacked component by component, as the shapes are."""
     order = np.concatenate(ops.component_dofs)
@@ -407,9 +343,9 @@ def _basis(section, section_mesh, ctx, rows, labels, zeta, **fields) -> ModalBas
         return np.array([key(r) for r in rows]).reshape(count, width)
 
     return ModalBasis(
-        element_properties=_element_properties(section, section_mesh),
-        interface_nodes=_boundary_nodes(ops, section_mesh),
-        **_node_sets(ops, section_mesh),
+        element_properties=element_properties(section, section_mesh),
+        interface_nodes=boundary_nodes(ops, section_mesh),
+        **node_sets(ops, section_mesh),
         f_hz=np.array([r.f_hz for r in rows]),
         n=np.array([r.n for r in rows], dtype=np.int64),
         m=np.array([r.cls.m for r in rows], dtype=np.int64),
@@ -436,32 +372,3 @@ def _basis(section, section_mesh, ctx, rows, labels, zeta, **fields) -> ModalBas
         boundary=ops.boundary,
         **fields,
     )
-
-
-def _element_properties(section: Section, section_mesh: SectionMesh) -> np.ndarray:
-    """(E, nu, rho) of every triangle, shape (n_elements, 3), Pa, -, kg/m^3."""
-    props = np.zeros((section_mesh.mesh.t.shape[1], 3))
-    for region, elements in section_mesh.regions.items():
-        m = section.materials[section_mesh.region_materials[region]]
-        props[elements] = (m.E, m.nu, m.rho)
-    return props
-
-
-def _boundary_nodes(
-    ops: HarmonicOperators, section_mesh: SectionMesh, part: str = "hub_bore"
-) -> np.ndarray:
-    """Indices of the nodes (vertices and edge midpoints) on a boundary part (the hub bore by
-    default); empty without one."""
-    if part not in section_mesh.boundaries:
-        return np.zeros(0, dtype=np.int64)
-    dofs = np.unique(ops.basis.get_dofs(section_mesh.boundaries[part]).flatten())
-    return np.flatnonzero(np.isin(ops.component_dofs[0], dofs)).astype(np.int64)
-
-
-def _node_sets(ops: HarmonicOperators, section_mesh: SectionMesh) -> dict:
-    """``node_set_names`` (the boundary parts, sorted) and ``node_sets`` (n_parts, n_nodes) bool."""
-    names = tuple(sorted(section_mesh.boundaries))
-    sets = np.zeros((len(names), len(section_mesh.nodes)), dtype=bool)
-    for k, part in enumerate(names):
-        sets[k, _boundary_nodes(ops, section_mesh, part)] = True
-    return {"node_set_names": names, "node_sets": sets}
