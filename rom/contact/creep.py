@@ -140,7 +140,8 @@ def vermeulen_johnson(gamma1, gamma2, contact: CreepContact):
     # Gamma)
     g_c = np.minimum(Gam, 3.0)
     safe = np.where(Gam > 0, Gam, 1.0)
-    ratio = np.where(sat, 1.0 / safe, 1.0 - g_c / 3.0 + g_c**2 / 27.0)
+    # divide by the saturated Gamma only (>= 3): a subnormal Gamma would overflow 1 / Gamma
+    ratio = np.where(sat, 1.0 / np.where(sat, Gam, 1.0), 1.0 - g_c / 3.0 + g_c**2 / 27.0)
     # d(f / Gamma) / dGamma: -1 / Gamma^2 when saturated
     dratio = np.where(sat, -(ratio**2), -1.0 / 3.0 + 2.0 * g_c / 27.0)
     mu = -c.mu0 * np.stack([ratio * G1, ratio * G2])
