@@ -17,7 +17,6 @@ from typing import Mapping, Sequence
 
 import numpy as np
 from scipy.optimize import least_squares
-from scipy.signal import find_peaks
 
 from femodal.errors import InputError
 
@@ -82,6 +81,8 @@ def modal_mobility(f_hz, f_n, phi, zeta) -> np.ndarray:
 def peak_frequencies(f_hz, Y, max_peaks: int = 4) -> np.ndarray:
     """Frequencies (Hz) of the most prominent peaks of |Y|, ascending."""
     logY = np.log(np.abs(np.asarray(Y)))
+    from scipy.signal import find_peaks  # lazy: scipy.signal costs 0.5 s of start-up
+
     idx, props = find_peaks(logY, prominence=0.02)
     if len(idx) == 0:
         return np.array([])
