@@ -85,3 +85,17 @@ def test_off_centre_point_sees_the_lateral_waves(example_result):
     at_a, at_b = _peaks_hz(example_result, 0, 2, 2), _peaks_hz(example_result, 1, 2, 2)
     for f in web:
         assert np.min(np.abs(at_b / f - 1)) < 0.02 and np.min(np.abs(at_a / f - 1)) > 0.05
+
+
+def test_rail_results_are_reproducible():
+    """Two solves of the same rail give the same numbers (ARPACK's starting vectors are fixed)."""
+    from reference_helpers import COARSE_RAIL_MESH, RAIL_PAD
+
+    from femodal.rail import RailSolve, RailSpec, solve_rail
+
+    spec = RailSpec(pad=RAIL_PAD, response_y_m=(0.0, 0.0185))
+    options = RailSolve(f_min_hz=100.0, f_max_hz=3000.0, n_frequencies=12)
+    a, b = (solve_rail(spec, COARSE_RAIL_MESH, options) for _ in range(2))
+    assert np.array_equal(a.transfer, b.transfer) and np.array_equal(a.cut_on_hz, b.cut_on_hz)
+    assert np.array_equal(a.kappa, b.kappa, equal_nan=True)
+    assert a.max_wave_residual == b.max_wave_residual

@@ -156,8 +156,14 @@ def reduce_waveguide(
     K0r, K1r, K2r = ops.K0.real, ops.K1.real, ops.K2.real
     diag = ops.M.diagonal()
     M_reg = (ops.M + sp.diags(np.where(diag == 0, 1e-6 * diag.max(), 0.0))).tocsc()
+    # a fixed starting vector: ARPACK's random one made the rail's results differ between runs
     _, modes = sla.eigsh(
-        K0r.tocsc(), k=min(n_modes, ops.n_dofs - 2), M=M_reg, sigma=-1.0, which="LM"
+        K0r.tocsc(),
+        k=min(n_modes, ops.n_dofs - 2),
+        M=M_reg,
+        sigma=-1.0,
+        which="LM",
+        v0=np.ones(ops.n_dofs),
     )
     E = np.asarray(loads, dtype=float)
     E = unit_loads(ops, E.astype(int)) if E.ndim == 1 else E

@@ -189,7 +189,9 @@ def section_cut_ons(ops: WaveguideOperators, f_max_hz: float) -> tuple[np.ndarra
         keep, S, Mk = np.arange(ops.n_dofs), K0, M
     k = 12
     while True:
-        vals, vecs = sla.eigsh(S, k=min(k, S.shape[0] - 2), M=Mk, sigma=-1.0, which="LM")
+        vals, vecs = sla.eigsh(
+            S, k=min(k, S.shape[0] - 2), M=Mk, sigma=-1.0, which="LM", v0=np.ones(S.shape[0])
+        )
         f = np.sqrt(np.clip(vals, 0, None)) / (2 * np.pi)
         if f.max() > f_max_hz or k >= S.shape[0] - 2:
             break
