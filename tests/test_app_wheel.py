@@ -86,3 +86,23 @@ def test_examples_on_disk_are_the_built_in_jobs():
     )
     assert load_rail_job(EXAMPLE_RAIL_CONFIG) == example_rail_job()
     assert load_squeal_job(EXAMPLE_RAIL_CONFIG.parent / "squeal_reference.toml") == SquealScenario()
+
+
+@pytest.mark.parametrize("name", ["resilient_wheel", "wheel_680_tram"])
+def test_example_job_files_are_the_wheels_the_core_tests_build(name):
+    """The core tests build the shipped example wheels with the library (tests/sample_wheels.py);
+    the job files in examples/ must parse to the same jobs."""
+    import numpy as np
+    from sample_wheels import resilient_wheel_job, tram_wheel_job
+
+    from femodal.app.jobs.wheel import EXAMPLE_CONFIG, load_job
+
+    built = {"resilient_wheel": resilient_wheel_job, "wheel_680_tram": tram_wheel_job}[name]()
+    parsed = load_job(EXAMPLE_CONFIG.parent / f"{name}.toml")
+    assert (parsed.mesh, parsed.solve, parsed.design) == (built.mesh, built.solve, built.design)
+    a, b = parsed.section, built.section
+    assert a.contact_point == b.contact_point and dict(a.materials) == dict(b.materials)
+    assert [r.name for r in a.regions] == [r.name for r in b.regions]
+    assert all(np.array_equal(x.outline, y.outline) for x, y in zip(a.regions, b.regions))
+    assert [p.name for p in a.parts] == [p.name for p in b.parts]
+    assert all(np.array_equal(x.points, y.points) for x, y in zip(a.parts, b.parts))
