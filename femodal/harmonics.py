@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import logging
 import os
+import sys
 from concurrent.futures import ThreadPoolExecutor
 from typing import Callable, NamedTuple
 
@@ -257,18 +258,16 @@ def p2_triangles(ops: HarmonicOperators) -> np.ndarray:
 def default_workers() -> int:
     """The cores this process may use, or 1 inside a dask worker (the study runs one task per
     thread; more would oversubscribe the cores)."""
-    try:
-        from distributed import get_worker  # lazy: dask loads only inside a study
-
-        get_worker()
-        return 1
-    except (ImportError, ValueError):
-        return max(
-            1,
-            len(os.sched_getaffinity(0))
-            if hasattr(os, "sched_getaffinity")
-            else os.cpu_count() or 1,
-        )
+    distributed = sys.modules.get("distributed")  # a dask worker has it loaded; importing costs 1 s
+    if distributed is not None:
+        try:
+            distributed.get_worker()
+            return 1
+        except ValueError:  # loaded, but not running inside a worker
+            pass
+    if hasattr(os, "sched_getaffinity"):
+        return max(1, len(os.sched_getaffinity(0)))
+    return max(1, os.cpu_count() or 1)
 
 
 def solve_harmonics(

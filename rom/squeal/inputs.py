@@ -196,10 +196,7 @@ class ProfileContactInput:
                     f"{sorted(shipped)} "
                     "or a profile file."
                 )
-        try:
-            check_setup(self._setup(TrackSetup().radius_right_m))
-        except InputError as exc:
-            raise InputError(str(exc).replace("[track]", "[contact]")) from None
+        check_setup(self._setup(TrackSetup().radius_right_m), where="contact")
         return self
 
     def _setup(self, radius_m: float) -> TrackSetup:

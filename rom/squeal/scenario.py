@@ -267,8 +267,9 @@ class SquealScenario:
             Unstable roots (growth rates in 1/s, frequencies in Hz) and Nyquist crossings with
             the responsible wheel modes.
         """
+        self.check()  # every input before the basis file is read
         basis = self._basis(basis)
-        scenario = self.check().resolved(basis)
+        scenario = self.resolved(basis)
         w = scenario.wheel
         contacts, wheel, rail, notes = scenario.coupled_models(basis)
         cea = complex_eigenvalues(wheel, rail, contacts, f_max_hz=w.f_max_hz)
@@ -302,8 +303,9 @@ class SquealScenario:
         tuple of (TimeHistory, LimitCycle)
             The history and the limit cycle at the first contact over the last third.
         """
+        self.check()  # every input before the basis file is read
         basis = self._basis(basis)
-        scenario = self.check().resolved(basis)
+        scenario = self.resolved(basis)
         contacts, wheel, rail, _ = scenario.coupled_models(basis)
         laws = [
             creep_law(c, scenario.friction, scenario.wheel.speed_m_s)

@@ -79,13 +79,15 @@ class TrackSetup:
         return self.radius_right_m if side == "right" else self.radius_left_m
 
 
-def check_setup(t: TrackSetup) -> TrackSetup:
+def check_setup(t: TrackSetup, where: str = "track") -> TrackSetup:
     """Check a track setup for plausible railway values.
 
     Parameters
     ----------
     t : TrackSetup
         Track and wheelset dimensions (m, rad).
+    where : str
+        The job table the values come from, for the message.
 
     Returns
     -------
@@ -104,7 +106,9 @@ def check_setup(t: TrackSetup) -> TrackSetup:
         value = getattr(t, key)
         if not lo <= value <= hi:
             hint = " (looks like millimetres; give metres)" if value > 10 * hi else ""
-            raise InputError(f"[track] {key} = {value!r} must lie within {lo}-{hi} m{hint}.")
+            raise InputError(f"[{where}] {key} = {value!r} must lie within {lo}-{hi} m{hint}.")
     if not 0 <= t.inclination_rad < 0.1:
-        raise InputError(f"[track] inclination = {t.inclination_rad!r} rad: give 1:40, 1:20 or 0.")
+        raise InputError(
+            f"[{where}] inclination = {t.inclination_rad!r} rad: give 1:40, 1:20 or 0."
+        )
     return t

@@ -7,7 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping
 
-from ...errors import InputError
+from ...errors import InputError, require_number
 from ...rail.section import SHIPPED_RAILS
 from ...rom.wheelrail.job import ContactGeometryJob
 from ...rom.wheelrail.setup import (
@@ -52,10 +52,7 @@ KEYS = {
 
 
 def _number(table: Mapping, key: str, default: float, where: str) -> float:
-    value = table.get(key, default)
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InputError(f"[{where}] {key} = {value!r} must be a number (SI units).")
-    return float(value)
+    return require_number(table.get(key, default), f"[{where}] {key}")
 
 
 def _setup(w: Mapping, t: Mapping, c: Mapping) -> TrackSetup:
