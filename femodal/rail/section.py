@@ -29,6 +29,7 @@ from ..geometry import (
 )
 from ..materials import Material
 from ..mesh import SectionMesh
+from .head import HEAD_60E1, RailHead, head_points
 from .pad import (
     PadSpec,
     calibrate_pad,
@@ -44,6 +45,8 @@ __all__ = [
     "RailSpec",
     "SectionProperties",
     "SHIPPED_RAILS",
+    "SHIPPED_HEADS",
+    "with_design_head",
     "rail_outline",
     "build_rail_section",
     "section_properties",
@@ -59,6 +62,14 @@ __all__ = [
 
 _RAIL_DIR = Path(__file__).resolve().parent.parent / "meshes" / "rails"
 SHIPPED_RAILS = {"60E1": "60E1.csv"}
+SHIPPED_HEADS = {"60E1": HEAD_60E1}
+"""The design heads of the shipped rails: their outlines' crowns are replaced by them, so that
+the SAFE rail and the contact search share one head."""
+HEAD_DEPTH_M = 0.03
+"""Depth below the top (m) down to which a shipped outline's head is the design head (on the
+flanks, below the corner arcs)."""
+HEAD_SPACING_M = 5e-4
+"""Point spacing of the design head in a rail outline (m; the mesh sizes the elements)."""
 OUTLINE_SIMPLIFY_M = 2e-4  # 0.2 mm: section properties within 0.2 % of the full outline
 RAIL_STEEL = Material(name="rail_steel", E=2.1e11, nu=0.3, rho=7850.0)
 """Rail steel (EN 13674-1 density 7850 kg/m^3, giving 60.21 kg/m for 60E1)."""
@@ -160,6 +171,8 @@ def rail_outline(name: str, crown_y_m=(0.0,)) -> np.ndarray:
             f"{sorted(SHIPPED_RAILS)}."
         )
     outline = read_outline_csv(path, half_plane=False)
+    if name in SHIPPED_HEADS:
+        outline = with_design_head(outline, SHIPPED_HEADS[name])
     where = f"rail outline '{name}'"
     if mirror_deviation(outline) <= MIRROR_TOLERANCE_M:
         return validate_outline(
@@ -196,6 +209,37 @@ def _mirrored_outline(outline: np.ndarray, crown_y_m) -> np.ndarray:
     chain = half[: int(np.argmin(np.linalg.norm(half - top, axis=1))) + 1]
     full = np.vstack([chain, (chain[1:-1] * np.array([-1.0, 1.0]))[::-1]])
     return np.vstack([full, full[:1]])
+
+
+def with_design_head(
+    outline: np.ndarray, head: RailHead, depth_m: float = HEAD_DEPTH_M
+) -> np.ndarray:
+    """The outline with its head above ``depth_m`` below the top replaced by the design head.
+
+    Parameters
+    ----------
+    outline : ndarray
+        Shape (n, 2): the rail's (y, z) outline, z up, axis at y = 0, m.
+    head : RailHead
+        The design head.
+    depth_m : float
+        Where the design head's flanks join the outline, m below the top.
+
+    Returns
+    -------
+    ndarray
+        The outline with the design head, in the same orientation, m.
+    """
+    top = float(outline[:, 1].max())
+    above = outline[:, 1] > top - depth_m
+    start = int(np.flatnonzero(~above)[0])
+    ring = np.roll(outline, -start, axis=0)  # begins below the cut, so the head is one run
+    run = np.flatnonzero(ring[:, 1] > top - depth_m)
+    a, b = int(run[0]), int(run[-1])
+    crown = head_points(head, depth_m, HEAD_SPACING_M) * np.array([1.0, -1.0]) + [0.0, top]
+    if ring[a - 1, 0] > 0:  # the ring reaches the head on the +y flank
+        crown = crown[::-1]
+    return np.vstack([ring[:a], crown, ring[b + 1 :]])
 
 
 def _foot_flat(outline: np.ndarray) -> tuple[float, float, float]:

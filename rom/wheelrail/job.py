@@ -23,12 +23,13 @@ import numpy as np
 
 from femodal.errors import InputError
 from femodal.profiles import read_profile
-from femodal.rail.section import SHIPPED_RAILS, rail_outline
+from femodal.rail.section import SHIPPED_HEADS, SHIPPED_RAILS, rail_outline
 from femodal.wheel import profile_path
 
 from .conicity import AMPLITUDES_M, equivalent_conicity
 from .profiles import (
     ContactProfile,
+    design_rail_head,
     rail_contact_profile,
     rail_head_from_outline,
     wheel_contact_profile,
@@ -217,6 +218,8 @@ def example_contact_job() -> ContactGeometryJob:
 
 
 def _rail(name: str, canted: str) -> ContactProfile:
+    if name in SHIPPED_HEADS:
+        return design_rail_head(SHIPPED_HEADS[name])
     if name in SHIPPED_RAILS:
         return rail_head_from_outline(rail_outline(name), name)
     return rail_contact_profile(name, canted=canted)

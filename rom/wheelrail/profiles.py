@@ -20,6 +20,7 @@ from scipy.interpolate import CubicSpline
 
 from femodal.errors import InputError
 from femodal.profiles import Profile, read_ban_points, read_simpack
+from femodal.rail.head import RailHead, head_points
 
 __all__ = [
     "ContactProfile",
@@ -27,6 +28,7 @@ __all__ = [
     "wheel_profile_from_tread",
     "rail_contact_profile",
     "rail_head_from_outline",
+    "design_rail_head",
     "incline",
     "curvature",
     "read_rail_ban",
@@ -218,6 +220,16 @@ def rail_head_from_outline(
         runs = [np.concatenate([runs[-1], runs[0]])] + runs[1:-1]
     head = max(runs, key=len)
     return _rail(pts[head, 0], top - pts[head, 1], name, 0.0)
+
+
+def design_rail_head(
+    head: RailHead, depth_m: float = 0.02, spacing_m: float = 5e-5
+) -> ContactProfile:
+    """A design head (:mod:`femodal.rail.head`) as a contact profile, upright, sampled every
+    ``spacing_m`` (m) down to ``depth_m`` (m) below the top: the exact arcs, not the SAFE
+    outline's polyline."""
+    points = head_points(head, depth_m, spacing_m)
+    return _rail(points[:, 0], points[:, 1], head.name, 0.0)
 
 
 def curvature(profile: ContactProfile, s_m: float, filter_m: float) -> float:
