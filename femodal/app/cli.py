@@ -1,17 +1,4 @@
-"""femodal: railway wheel/rail squeal toolkit.
-
-Commands:
-  wheel   modal basis of an axisymmetric wheel (mesh, solve, classify, write files)
-  rail    waveguide model of a rail on pads (dispersion, cut-ons, mobilities)
-  contact wheel-rail contact geometry from profiles (contact points, Delta r, conicity)
-  rom     wheel and rail reduced-order models (state space, fit reports)
-  export  a wheel basis as UFF, VTU, MATLAB, NumPy or TOML files, or a flexible body
-          (Nastran, OP4, EXUDYN)
-  squeal  squeal stability: unstable frequencies, mechanisms and responsible modes
-  view    rerun recording, renders and plots of a wheel basis
-  report  an HTML report of a run folder
-  study   design screening, wear and squeal-occurrence studies (dask)
-  compare pair the modes of two bases by MAC (designs, wear states, meshes)
+"""femodal: railway wheel/rail squeal toolkit (SI units: m, kg, s, Pa, N, Hz).
 
 Exit codes: 0 done; 1 internal error (--debug shows the traceback); 2 bad input (one line naming
 the field, nothing written); 3 a study finished with failed tasks (the others are written);
@@ -21,6 +8,7 @@ the field, nothing written); 3 a study finished with failed tasks (the others ar
 from __future__ import annotations
 
 import argparse
+import importlib
 import logging
 import signal
 import sys
@@ -28,24 +16,26 @@ import traceback
 
 from .. import __version__
 from ..errors import FemodalError
-from . import compare, contact, export, rail, report, rom, squeal, study, view, wheel
-from .common import Interrupted, raise_interrupted
+from .common import Interrupted, add_global_flags, raise_interrupted
 
 __all__ = ["main", "build_parser", "EXIT_INPUT", "EXIT_PARTIAL", "EXIT_INTERNAL"]
 
 COMMANDS = {
-    "wheel": wheel,
-    "rail": rail,
-    "contact": contact,
-    "rom": rom,
-    "export": export,
-    "squeal": squeal,
-    "view": view,
-    "report": report,
-    "study": study,
-    "compare": compare,
+    "wheel": "modal basis of a wheel section (mesh, solve, label)",
+    "rail": "waveguide rail on pads: dispersion, cut-ons, mobilities",
+    "contact": "wheel-rail contact geometry of a profile pair",
+    "rom": "wheel and rail reduced-order models (state space)",
+    "export": "a basis as UFF, VTU, MATLAB, TOML or a flexible body",
+    "squeal": "squeal stability: frequencies, mechanisms, modes",
+    "view": "rerun recording, renders and plots of a basis",
+    "report": "an HTML report of a run folder",
+    "study": "design, wear and squeal-occurrence studies (dask)",
+    "compare": "pair the modes of two bases by MAC",
 }
+"""Every command and its one-line help; a command's module (``femodal.app.<name>``) is imported
+only when that command runs, so ``femodal --help`` loads no numerical library."""
 EXIT_INTERNAL, EXIT_INPUT, EXIT_PARTIAL, EXIT_SIGINT = 1, 2, 3, 130
+_GLOBAL_FLAGS = ("-v", "--verbose", "--debug")
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -55,21 +45,45 @@ class OneLineParser(argparse.ArgumentParser):
         self.exit(EXIT_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(commands=None) -> argparse.ArgumentParser:
+    """The ``femodal`` parser.
+
+    Parameters
+    ----------
+    commands : iterable of str, optional
+        The commands whose modules are imported and whose options are parsed; the others are
+        listed by name and help only. None: every command (the full reference).
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser.
+    """
     parser = OneLineParser(
         prog="femodal", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     parser.add_argument("--version", action="version", version=f"femodal {__version__}")
-    parser.add_argument(
-        "-v", "--verbose", action="store_true", help="show femodal's log lines (and dask's)"
-    )
-    parser.add_argument(
-        "--debug", action="store_true", help="show the traceback of an internal error"
-    )
+    add_global_flags(parser)
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in COMMANDS.values():
-        module.add_parser(sub)
+    full = set(COMMANDS) if commands is None else set(commands)
+    for name, summary in COMMANDS.items():
+        if name in full:
+            _module(name).add_parser(sub)
+        else:
+            sub.add_parser(name, help=summary, add_help=False)
     return parser
+
+
+def _module(name: str):
+    return importlib.import_module(f".{name}", __package__)
+
+
+def _command_in(argv: list[str]) -> str | None:
+    """The command named in ``argv`` (the first word that is not a global flag), if any."""
+    for word in argv:
+        if word not in _GLOBAL_FLAGS:
+            return word if word in COMMANDS else None
+    return None
 
 
 def _configure_logging(command: str, verbose: bool) -> None:
@@ -86,28 +100,36 @@ def _configure_logging(command: str, verbose: bool) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the CLI; returns the exit code (see the module docstring)."""
-    args = build_parser().parse_args(argv)
-    _configure_logging(args.command, args.verbose)
+    """Run the CLI; returns the exit code (see the module docstring).
+
+    The signal handlers come first, before the command's module (and its numerical libraries)
+    is imported: an interrupt at any moment prints one line and exits 130 or 143.
+    """
+    argv = sys.argv[1:] if argv is None else list(argv)
+    command = _command_in(argv) or "command"
     previous = signal.signal(signal.SIGTERM, raise_interrupted)
+    debug = "--debug" in argv
     try:
-        return COMMANDS[args.command].run(args)
+        args = build_parser([command] if command in COMMANDS else ()).parse_args(argv)
+        debug = args.debug
+        _configure_logging(args.command, args.verbose)
+        return _module(args.command).run(args)
     except FemodalError as exc:
-        print(f"femodal {args.command}: error: {exc}", file=sys.stderr)
+        print(f"femodal {command}: error: {exc}", file=sys.stderr)
         return EXIT_INPUT
     except KeyboardInterrupt:
-        print(f"femodal {args.command}: interrupted", file=sys.stderr)
+        print(f"femodal {command}: interrupted", file=sys.stderr)
         return EXIT_SIGINT
     except Interrupted as exc:
-        print(f"femodal {args.command}: interrupted", file=sys.stderr)
+        print(f"femodal {command}: interrupted", file=sys.stderr)
         return exc.exit_code
     # noqa: BLE001 - the last line of defence: a short message, not a traceback
     except Exception as exc:
-        if args.debug:
+        if debug:
             traceback.print_exc()
         print(
-            f"femodal {args.command}: internal error: {type(exc).__name__}: {exc}"
-            + ("" if args.debug else " (run with --debug for the traceback)"),
+            f"femodal {command}: internal error: {type(exc).__name__}: {exc}"
+            + ("" if debug else " (run with --debug for the traceback)"),
             file=sys.stderr,
         )
         return EXIT_INTERNAL

@@ -16,7 +16,7 @@ import signal
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Callable, Iterator, TypeVar
+from typing import Callable, Iterator, Sequence, TypeVar
 
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -26,9 +26,11 @@ from ..files import default_permissions
 
 __all__ = [
     "add_command",
+    "add_global_flags",
     "job_from_args",
     "add_job_arguments",
     "check_output",
+    "refuse_overwriting_inputs",
     "staged_output",
     "progress_bar",
     "stderr_console",
@@ -65,9 +67,28 @@ def job_from_args(
 
 
 def add_command(subparsers, name: str, help_text: str, doc: str | None) -> argparse.ArgumentParser:
-    """The parser of command ``name``: its one-line help and its module docstring as description."""
-    return subparsers.add_parser(
+    """The parser of command ``name``: its one-line help, its module docstring as description,
+    and the global flags, which may also follow the command."""
+    parser = subparsers.add_parser(
         name, help=help_text, description=doc, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    add_global_flags(parser, default=argparse.SUPPRESS)
+    return parser
+
+
+def add_global_flags(parser: argparse.ArgumentParser, default=None) -> None:
+    """-v and --debug (``default``: SUPPRESS on a command's parser, so that the flag given before
+    the command is not reset)."""
+    kwargs = {} if default is None else {"default": default}
+    parser.add_argument(
+        "-v",
+        "--verbose",
+        action="store_true",
+        help="show femodal's log lines (and dask's)",
+        **kwargs,
+    )
+    parser.add_argument(
+        "--debug", action="store_true", help="show the traceback of an internal error", **kwargs
     )
 
 
@@ -130,6 +151,32 @@ def check_output(path: Path, *, is_file: bool = False, option: str = "--out") ->
             f"{option} {path}: folder '{base}' is not writable; choose another output path."
         )
     return path
+
+
+def refuse_overwriting_inputs(
+    out: Path, writes: Sequence[str], inputs: Sequence[Path], option: str = "--out"
+) -> None:
+    """Refuse an output folder where a file the command ``writes`` is one of its ``inputs``
+    (an output must never replace an input).
+
+    Parameters
+    ----------
+    out : Path
+        The output folder.
+    writes : sequence of str
+        The names the command writes into it.
+    inputs : sequence of Path
+        The files the command reads.
+    option : str
+        The option named in the message.
+    """
+    read = {Path(p).resolve() for p in inputs}
+    for name in writes:
+        if (Path(out) / name).resolve() in read:
+            raise InputError(
+                f"{option} {out}: its {name} is an input of this job and would be replaced by "
+                "the output of that name; choose another output folder or move the input."
+            )
 
 
 def _commit(tmp: Path, path: Path, is_file: bool) -> None:
