@@ -215,9 +215,16 @@ def _read_basis(path: str | Path) -> ModalBasis:
         if "mesh/node_sets" in h:
             modes["node_sets"] = h["mesh/node_sets"][()]
             modes["node_set_names"] = hdf5_strings(h["mesh/node_sets"].attrs["names"])
+        nodes = h["mesh/nodes"][()]
+        for name, data in (("f_hz", modes["f_hz"]), ("shapes", modes["shapes"]), ("nodes", nodes)):
+            if not np.all(np.isfinite(data)):
+                raise FileFormatError(
+                    f"basis file '{path}': {name} holds NaN or inf values; the file is damaged: "
+                    "write it again with femodal wheel."
+                )
         return ModalBasis(
             **modes,
-            nodes=h["mesh/nodes"][()],
+            nodes=nodes,
             triangles=h["mesh/triangles"][()],
             contact_point=h["contact/point"][()],
             contact_node=int(h["contact/node"][()]),

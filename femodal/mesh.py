@@ -27,7 +27,7 @@ from .errors import FileFormatError, InputError, MeshError
 from .files import default_permissions
 from .geometry import DEFAULT_PART, Section, segment_part_names
 
-__all__ = ["MeshSpec", "SectionMesh", "mesh_section", "read_msh"]
+__all__ = ["MeshSpec", "SectionMesh", "mesh_section", "read_msh", "estimated_nodes", "MAX_NODES"]
 
 logger = logging.getLogger(__name__)
 INTERFACE_PART = "interface"
@@ -179,6 +179,70 @@ def _tag_curves(gmsh, section: Section) -> dict[str, list[int]]:
     return groups
 
 
+MAX_NODES = 300_000
+"""The most nodes a section mesh may have (about 20 times the example's finest convergence mesh;
+beyond it the per-harmonic factorisations need gigabytes and minutes each)."""
+
+
+def estimated_nodes(section: Section, spec: MeshSpec) -> float:
+    """The node count of the quadratic mesh gmsh will make, estimated before meshing.
+
+    An equilateral triangle of edge h covers sqrt(3)/4 h^2; a 6-node mesh has about two nodes
+    per triangle, and two per edge length h on the boundary. Over the refined band the size
+    grows linearly from ``tread_size_m`` t to ``size_m`` h within ``tread_band_m`` b, which adds
+    L b / (t h) triangle areas per unit length L of the refined parts.
+
+    Parameters
+    ----------
+    section : Section
+        The section (m).
+    spec : MeshSpec
+        Element sizes (m).
+
+    Returns
+    -------
+    float
+        Estimated nodes (within a factor of about three of gmsh's count).
+    """
+    area = sum(abs(_shoelace(r.outline)) for r in section.regions)
+    refined = sum(_length(p.points) for p in section.parts if p.name in section.refine_parts)
+    perimeter = sum(_length(np.vstack([r.outline, r.outline[:1]])) for r in section.regions)
+    h, t, b = spec.size_m, min(spec.tread_size_m, spec.size_m), spec.tread_band_m
+    interior = 2.0 / (np.sqrt(3) / 4) * (area / h**2 + refined * b / (t * h))
+    return interior + 2.0 * perimeter / h  # the boundary's vertices and mid-side nodes
+
+
+def _length(points: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+
+def _shoelace(outline: np.ndarray) -> float:
+    r, z = np.asarray(outline, dtype=float).T
+    return 0.5 * float(np.dot(r, np.roll(z, -1)) - np.dot(z, np.roll(r, -1)))
+
+
+def check_mesh_size(section: Section, spec: MeshSpec, where: str = "mesh") -> None:
+    """Refuse sizes whose mesh would exceed :data:`MAX_NODES`, before gmsh starts (gmsh cannot
+    be interrupted while it meshes).
+
+    Parameters
+    ----------
+    section : Section
+        The section (m).
+    spec : MeshSpec
+        Element sizes (m).
+    where : str
+        The job table the sizes come from, for the message.
+    """
+    nodes = estimated_nodes(section, spec)
+    if nodes > MAX_NODES:
+        raise InputError(
+            f"[{where}] size_m = {spec.size_m:g}, tread_size_m = {spec.tread_size_m:g} would "
+            f"give about {nodes:.2g} nodes, more than {MAX_NODES:,}; give larger sizes (the "
+            "example uses 0.012 and 0.005 m)."
+        )
+
+
 def _initialize_gmsh(gmsh) -> None:
     """Start gmsh, keeping Python's SIGINT and SIGTERM handlers: gmsh's C++ start-up installs its
     own, after which SIGTERM would kill the process without cleaning up staged output."""
@@ -212,6 +276,7 @@ def mesh_section(
     import gmsh  # lazy: gmsh loads only when this runs (start-up time)
 
     spec.check()
+    check_mesh_size(section, spec)
     own_session = not gmsh.isInitialized()
     if own_session:
         _initialize_gmsh(gmsh)

@@ -23,6 +23,11 @@ __all__ = [
 MAX_PLAUSIBLE_SIZE_M = 5.0
 
 
+CLOSING_GAP_SEGMENTS = 2.0
+"""An outline not closed explicitly is closed when its last point lies within this many median
+segment lengths of its first (a polygon listed by its corners); a wider gap is a missing piece."""
+
+
 def outline_polygon(outline: np.ndarray) -> Polygon:
     """A shapely polygon of an (n, 2) outline in (r, z)."""
     return Polygon(np.asarray(outline, dtype=float))
@@ -32,8 +37,8 @@ def validate_outline(points, where: str = "outline", half_plane: bool = True) ->
     """Check and normalise a closed outline of (r, z) points in metres.
 
     The outline may repeat its first point at the end; a small gap between the last
-    and first points (at most five typical segment lengths) is closed, a larger one
-    is an error. Consecutive duplicate points are dropped.
+    and first points (at most :data:`CLOSING_GAP_SEGMENTS` typical segment lengths) is closed,
+    a larger one is an error, and so is any other repeated point.
 
     Parameters
     ----------
@@ -96,20 +101,24 @@ def _coordinates(points, where: str, half_plane: bool) -> np.ndarray:
 
 
 def _distinct_points(pts: np.ndarray, where: str) -> np.ndarray:
-    """Consecutive duplicates dropped, the closing point removed; an open outline is an error."""
-    keep = np.ones(len(pts), dtype=bool)
-    keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
-    pts = pts[keep]
+    """The closing point removed; a repeated point or an open outline is an error."""
     explicitly_closed = len(pts) >= 2 and np.allclose(pts[0], pts[-1], atol=1e-12)
     if explicitly_closed:
         pts = pts[:-1]
+    repeated = np.flatnonzero(np.all(np.abs(np.diff(pts, axis=0)) <= 1e-12, axis=1))
+    if repeated.size:
+        i = int(repeated[0]) + 1
+        raise InputError(
+            f"{where}: point {i} {pts[i].tolist()} repeats point {i - 1}; remove it (only the "
+            "first point may be repeated, at the end, to close the outline)."
+        )
     if len(pts) < 3:
         raise InputError(f"{where}: needs at least 3 distinct points, got {len(pts)}.")
     segment = np.linalg.norm(np.diff(pts, axis=0), axis=1)
     gap = float(np.linalg.norm(pts[-1] - pts[0]))
     if (
         not explicitly_closed
-        and gap > 5 * float(np.median(segment))
+        and gap > CLOSING_GAP_SEGMENTS * float(np.median(segment))
         and gap > 1e-3 * float(np.ptp(pts, axis=0).max())
     ):
         raise InputError(

@@ -29,6 +29,7 @@ from .harmonics import (
 )
 from .labels import ModeLabel
 from .ladder import fill_ladder, follow_families_down, unique_labels
+from .limits import require_band
 from .mesh import SectionMesh
 from .tracking import mac_matrix
 
@@ -125,6 +126,7 @@ def check_solve_options(o: SolveOptions, where: str = "solve") -> SolveOptions:
         )
     if not o.f_max_hz > 0:
         raise InputError(f"[{where}] f_max_hz = {o.f_max_hz!r} must be a positive frequency in Hz.")
+    require_band(o.f_max_hz, f"[{where}] f_max_hz")
     if o.boundary not in ("clamped", "free"):
         raise InputError(f"[{where}] boundary = {o.boundary!r} must be 'clamped' or 'free'.")
     if o.rotation_method not in ("fit", "curl"):

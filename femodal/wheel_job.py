@@ -21,18 +21,19 @@ from typing import Callable, Mapping
 import numpy as np
 
 from .basis import ModalBasis
+from .errors import InputError
 from .geometry import Section
 from .mesh import MeshSpec, mesh_section
 from .solve import SolveOptions, solve_wheel
 from .wheel import EXAMPLE_WHEEL, WheelDesign, build_wheel_section
 
-__all__ = ["WheelJob", "example_job", "plausibility", "PLAUSIBLE_RADIUS_M"]
+__all__ = ["WheelJob", "example_job", "plausibility", "refuse_unusual", "PLAUSIBLE_RADIUS_M"]
 
 log = logging.getLogger(__name__)
 
 PLAUSIBLE_RADIUS_M = (0.15, 0.7)
-"""Rolling radii of railway and tram wheels; outside it a warning (a millimetre slip, or a
-model)."""
+"""Rolling radii of railway and tram wheels, m; outside it an error unless the job allows
+unusual wheels (a millimetre slip, or a scale model)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -99,6 +100,36 @@ class WheelJob:
         )
 
 
+def _radius_note(job: WheelJob) -> str | None:
+    radius = job.design.nominal_radius_m if job.design is not None else job.section.contact_point[0]
+    lo, hi = PLAUSIBLE_RADIUS_M
+    if lo <= radius <= hi:
+        return None
+    return (
+        f"wheel radius {radius:g} m is outside {lo}-{hi} m (railway and tram wheels); check the "
+        "units"
+    )
+
+
+def refuse_unusual(job: WheelJob) -> None:
+    """Refuse a wheel outside the railway range before minutes of solving.
+
+    Parameters
+    ----------
+    job : WheelJob
+        The job.
+
+    Raises
+    ------
+    InputError
+        When the rolling radius is outside :data:`PLAUSIBLE_RADIUS_M`; the message names the
+        override (``--allow-unusual`` on the command line).
+    """
+    note = _radius_note(job)
+    if note is not None:
+        raise InputError(f"{note}, or pass --allow-unusual to solve it anyway.")
+
+
 def example_job() -> WheelJob:
     """The built-in example: the 920 mm S1002 wheel with default mesh and solve options.
 
@@ -124,14 +155,7 @@ def plausibility(job: WheelJob) -> list[str]:
         A rolling radius outside :data:`PLAUSIBLE_RADIUS_M` (m), a mesh size above a tenth of
         the section.
     """
-    notes = []
-    radius = job.design.nominal_radius_m if job.design is not None else job.section.contact_point[0]
-    lo, hi = PLAUSIBLE_RADIUS_M
-    if not lo <= radius <= hi:
-        notes.append(
-            f"wheel radius {radius:g} m is outside {lo}-{hi} m (railway and tram wheels); check "
-            f"the units."
-        )
+    notes = [] if _radius_note(job) is None else [_radius_note(job)]
     outline = np.vstack([r.outline for r in job.section.regions])
     extent = float(np.ptp(outline, axis=0).max())
     if job.mesh.size_m > 0.1 * extent:

@@ -9,6 +9,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 from sample_jobs import COARSE_WHEEL as WHEEL
 from sample_jobs import STUDY_BASE
@@ -174,6 +175,87 @@ CASES = [
         ["wheel", "{cfg}", "--out", "{out}"],
         _edit(WHEEL, "n_max = 4", 'n_max = 4\nboundary = "pinned"'),
         "boundary",
+    ),
+    (
+        "wheel radius runaway",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        _edit(WHEEL, "nominal_radius_m = 0.46", "nominal_radius_m = 4.6"),
+        "--allow-unusual",
+    ),
+    (
+        "wheel mesh runaway",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        _edit(WHEEL, "size_m = 0.02\ntread_size_m = 0.008", "size_m = 1e-7\ntread_size_m = 1e-7"),
+        "size_m",
+    ),
+    (
+        "wheel f_max huge",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        _edit(WHEEL, "f_max_hz = 3000.0", "f_max_hz = 1e9"),
+        "f_max_hz",
+    ),
+    (
+        "wheel outline repeated point",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        "[section]\noutline = [[0.1, 0.0], [0.46, 0.0], [0.46, 0.1], [0.46, 0.1], [0.1, 0.1]]\n"
+        "contact_point = [0.46, 0.05]\n",
+        "repeats point 2",
+    ),
+    (
+        "wheel outline gap",
+        ["wheel", "{cfg}", "--out", "{out}"],
+        "[section]\noutline = ["
+        + ", ".join(f"[{0.1 + 0.01 * i:.2f}, 0.0]" for i in range(37))
+        + ", [0.46, 0.1], [0.36, 0.1]]\ncontact_point = [0.46, 0.05]\n",
+        "open",
+    ),
+    (
+        "rail f_max huge",
+        ["rail", "{cfg}", "--out", "{out}"],
+        _edit(RAIL, "n_frequencies = 4", "n_frequencies = 4\nf_max_hz = 1e9"),
+        "f_max_hz",
+    ),
+    (
+        "rail n_frequencies huge",
+        ["rail", "{cfg}", "--out", "{out}"],
+        _edit(RAIL, "n_frequencies = 4", "n_frequencies = 10000000"),
+        "n_frequencies",
+    ),
+    (
+        "squeal f_max huge",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        SQUEAL + "f_max_hz = 1e9\n",
+        "f_max_hz",
+    ),
+    (
+        "squeal time domain memory",
+        ["squeal", "{cfg}", "--out", "{out}", "--time-domain", "1e6"],
+        SQUEAL,
+        "--time-domain",
+    ),
+    (
+        "export n-theta memory",
+        ["export", "{basis}", "--to", "uff", "--n-theta", "10000000", "--out", "{out}/w.uff"],
+        None,
+        "--n-theta",
+    ),
+    (
+        "view frames memory",
+        ["view", "{basis}", "--out", "{out}", "--frames", "10000000"],
+        None,
+        "--frames",
+    ),
+    (
+        "export nan basis",
+        ["export", "{nan_basis}", "--to", "uff", "--out", "{out}/w.uff"],
+        None,
+        "NaN",
+    ),
+    (
+        "study scheduler unreachable",
+        ["study", "{cfg}", "--out", "{out}", "--scheduler", "tcp://127.0.0.1:9"],
+        STUDY.replace("n_variants = 0", "n_variants = 2").replace("-0.03", "0.035"),
+        "--scheduler",
     ),
     ("wheel out is a file", ["wheel", "{cfg}", "--out", "{out}/basis.h5"], WHEEL, "--out"),
     ("wheel out under a file", ["wheel", "{cfg}", "--out", "{out}/basis.h5/x"], WHEEL, "--out"),
@@ -358,6 +440,13 @@ CASES = [
 ]
 
 
+def _default_sigint() -> None:
+    """In the child: SIGINT back to its default, so that Python turns it into KeyboardInterrupt
+    also when the test runner was started in the background (a shell then ignores SIGINT for
+    its children, and Python keeps an ignored SIGINT ignored)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _earlier_run(folder: Path) -> dict[str, bytes]:
     """An output folder as an earlier run left it."""
     folder.mkdir(parents=True)
@@ -388,7 +477,11 @@ def test_bad_input_exits_2_with_one_line_and_leaves_earlier_output(
         cfg.write_bytes(
             config.replace("{basis}", str(basis_file)).encode("utf-8", "surrogateescape")
         )
-    args = [a.format(cfg=cfg, out=out, basis=basis_file, rail=rail_file) for a in argv]
+    nan_basis = _nan_basis(basis_file, tmp_path / "nan") if "{nan_basis}" in argv else None
+    args = [
+        a.format(cfg=cfg, out=out, basis=basis_file, rail=rail_file, nan_basis=nan_basis)
+        for a in argv
+    ]
     try:
         code = main(args)
     except SystemExit as exc:  # argparse usage errors
@@ -398,17 +491,34 @@ def test_bad_input_exits_2_with_one_line_and_leaves_earlier_output(
     assert len(err.splitlines()) == 1 and word in err, err
     assert _snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
-        ["run", "job.toml"] if config is not None else ["run"]
+        ["run"] + (["job.toml"] if config is not None else []) + (["nan"] if nan_basis else [])
     )
 
 
-def test_plausibility_warns_on_unusual_wheels():
-    """A 4.6 m wheel and a 0.5 m mesh are possible but unusual: one line each, not an error."""
+def _nan_basis(basis_file: Path, folder: Path) -> Path:
+    """A copy of the basis with one NaN in a mode shape (a damaged file)."""
+    import shutil
+
+    import h5py
+
+    folder.mkdir()
+    path = shutil.copy(basis_file, folder / "basis.h5")
+    with h5py.File(path, "r+") as h:
+        shapes = h["modes/shapes"][()]
+        shapes.flat[0] = np.nan
+        h["modes/shapes"][...] = shapes
+    return Path(path)
+
+
+def test_plausibility_notes_unusual_wheels_and_refuses_radii_outside_the_railway_range():
+    """A 4.6 m wheel and a 0.5 m mesh are possible but unusual: one line each. The radius is
+    refused unless allowed (it solves for minutes); the coarse mesh is a warning only."""
     import dataclasses
 
+    from femodal.errors import InputError
     from femodal.mesh import MeshSpec
     from femodal.wheel import EXAMPLE_WHEEL, build_wheel_section
-    from femodal.wheel_job import example_job, plausibility
+    from femodal.wheel_job import example_job, plausibility, refuse_unusual
 
     assert plausibility(example_job()) == []
     big = dataclasses.replace(EXAMPLE_WHEEL, nominal_radius_m=4.6)
@@ -417,6 +527,9 @@ def test_plausibility_warns_on_unusual_wheels():
     )
     notes = plausibility(job)
     assert len(notes) == 2 and "4.6 m" in notes[0] and "size_m = 0.5" in notes[1]
+    with pytest.raises(InputError, match="--allow-unusual"):
+        refuse_unusual(job)
+    refuse_unusual(example_job())
 
 
 def test_warning_is_one_line_and_the_job_runs(tmp_path, capsys):
@@ -463,6 +576,7 @@ def test_interrupted_job_leaves_earlier_output_and_no_temporary_folder(tmp_path,
     before = _snapshot(out)
     proc = subprocess.Popen(
         [sys.executable, "-m", "femodal.app", "rail", "--example", "--out", str(out), "--quiet"],
+        preexec_fn=_default_sigint,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -471,8 +585,7 @@ def test_interrupted_job_leaves_earlier_output_and_no_temporary_folder(tmp_path,
     # the staging folder: solving
     while not any(p.name.startswith(".run.") for p in tmp_path.iterdir()):
         assert proc.poll() is None and time.time() < deadline, proc.communicate()
-        time.sleep(0.05)
-    time.sleep(1.0)
+        time.sleep(0.05)  # polling an observed state, not a fixed wait
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == code, err
@@ -480,6 +593,48 @@ def test_interrupted_job_leaves_earlier_output_and_no_temporary_folder(tmp_path,
     assert len(err.strip().splitlines()) == 1, err
     assert _snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]
+
+
+@pytest.mark.parametrize(
+    "sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)], ids=["SIGINT", "SIGTERM"]
+)
+def test_interrupt_while_the_command_imports_prints_one_line(tmp_path, sig, code):
+    """An interrupt while the command's numerical libraries load (observed: -X importtime has
+    reported a scipy module) is handled like one mid-solve: one line, 130/143, nothing
+    written."""
+    proc = subprocess.Popen(
+        [sys.executable, "-X", "importtime", "-m", "femodal.app", "wheel", "--example"]
+        + ["--out", str(tmp_path / "o"), "--quiet"],
+        preexec_fn=_default_sigint,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    for line in proc.stderr:
+        if "scipy" in line:
+            break
+    proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
+    lines = [line for line in err.splitlines() if not line.startswith("import time:")]
+    assert proc.returncode == code and lines == ["femodal wheel: interrupted"], err[-2000:]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_output_never_replaces_an_input(tmp_path, capsys):
+    """A job whose outline_csv is the outline.csv that femodal wheel writes into --out is
+    refused before any work (it used to be overwritten, and the next run failed)."""
+    folder = tmp_path / "job"
+    folder.mkdir()
+    outline = "r_m,z_m\n0.1,0.0\n0.46,0.0\n0.46,0.1\n0.1,0.1\n0.1,0.0\n"
+    (folder / "outline.csv").write_text(outline)
+    (folder / "job.toml").write_text(
+        '[section]\noutline_csv = "outline.csv"\ncontact_point = [0.46, 0.05]\n'
+    )
+    before = _snapshot(folder)
+    assert main(["wheel", str(folder / "job.toml"), "--out", str(folder)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "outline.csv is an input" in err, err
+    assert _snapshot(folder) == before
 
 
 def test_verbose_shows_femodal_lines_only(tmp_path, capsys):

@@ -60,6 +60,19 @@ def test_interrupted_study_resumes_only_the_missing_tasks(tmp_path):
     assert len(list((tmp_path / "run" / "cache").glob("*.h5"))) == 3
 
 
+def test_a_run_removes_what_a_killed_worker_left(tmp_path):
+    """A worker killed mid-write (SIGTERM to the study) leaves cache/.KEY.h5.*.tmp; the next run
+    removes it before its tasks start, and it does not come back."""
+    study = _study(**WEAR)
+    run_study(study, tmp_path, serial=True, max_tasks=1)
+    stale = [tmp_path / "cache" / ".abc.h5.x1.tmp", tmp_path / "tasks" / ".t.json.x2.tmp"]
+    for path in stale:
+        path.write_bytes(b"half a file")
+    run_study(study, tmp_path, serial=True, max_tasks=1)
+    assert not any(p.exists() for p in stale)
+    assert not list(tmp_path.rglob("*.tmp"))
+
+
 def test_scaling_the_section_scales_every_frequency(tmp_path):
     study = parse_study(
         {

@@ -1,5 +1,7 @@
 """Exports and imports: state-space files, universal files, VTU, measured-mode pairing."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -119,4 +121,30 @@ def test_csv_without_damping_is_refused(tmp_path):
     path = tmp_path / "bad.csv"
     path.write_text("f_hz\n100\n")
     with pytest.raises(FileFormatError, match="damping_ratio"):
+        read_modes_csv(path)
+
+
+@pytest.mark.parametrize(
+    "cells, word",
+    [
+        ("380.0,-0.001", "damping ratio -0.001"),
+        ("380.0,5.0", "damping ratio 5.0"),
+        ("380.0,0.0", "damping ratio 0.0"),
+        ("nan,0.001", "f_hz = nan"),
+        ("380.0,x", "is not a number"),
+    ],
+)
+def test_measured_values_outside_their_range_are_refused(tmp_path, cells, word):
+    """A damping ratio must be a ratio of a wheel mode, (0, 0.2]: -0.001 or 5.0 (a per cent
+    slip) no longer calibrate."""
+    path = tmp_path / "ema.csv"
+    path.write_text(f"f_hz,damping_ratio\n{cells}\n")
+    with pytest.raises(FileFormatError, match=re.escape(word)):
+        read_modes_csv(path)
+
+
+def test_a_header_without_modes_is_named_as_such(tmp_path):
+    path = tmp_path / "ema.csv"
+    path.write_text("f_hz,damping_ratio\n")
+    with pytest.raises(FileFormatError, match="no modes"):
         read_modes_csv(path)

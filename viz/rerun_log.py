@@ -23,6 +23,7 @@ import numpy as np
 from femodal.basis import ModalBasis
 from femodal.errors import InputError
 from femodal.files import atomic_write
+from femodal.limits import require_memory
 from femodal.rail import RailWaves
 
 from .atlas import atlas_layout, deformed_section
@@ -93,6 +94,27 @@ def _animate(
 def _scale(U: np.ndarray, size_m: float, fraction: float) -> float:
     peak = np.abs(U).max()
     return fraction * size_m / peak if peak > 0 else 0.0
+
+
+def check_recording_size(basis: ModalBasis, n_frames: int, field: str, n_theta: int = 40) -> None:
+    """Refuse an animation of every mode whose frames would not fit in memory.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis whose modes are animated.
+    n_frames : int
+        Frames per period.
+    field : str
+        The option named in the message, e.g. ``"--frames 100000"``.
+    n_theta : int
+        Angles of the revolved surface.
+    """
+    points = n_theta * sum(min(len(l), 80) for l in outline_loops(basis.triangles))
+    # float32 positions in the recording for every mode, float64 frames of the mode being logged
+    require_memory(
+        n_frames * points * 3 * (4 * basis.n_modes + 8), field, "give fewer frames per period"
+    )
 
 
 def log_wheel_modes(

@@ -10,6 +10,7 @@ from femodal.basis import ModalBasis
 from femodal.rail import RailWaves
 
 from .rerun_log import (
+    check_recording_size,
     log_mode_atlas,
     log_rail_waves,
     log_travelling_waves,
@@ -41,6 +42,7 @@ def view_wheel(
     Path
         The recording (open it with ``rerun``).
     """
+    check_recording_size(basis, n_frames, f"n_frames = {n_frames}")
     path = Path(out_dir) / "wheel.rrd"
 
     def log(rec):

@@ -38,6 +38,7 @@ import numpy as np
 from ..basis_files import load_basis
 from ..errors import InputError
 from ..frames import Direction
+from ..limits import require_memory
 from ..mobility import contact_shapes, mobility
 from ..revolve import default_angles, min_angles
 from ..rom.craig_bampton import craig_bampton, require_hub_interface
@@ -205,6 +206,12 @@ def run(args: argparse.Namespace) -> int:
                 f"--labels: {missing} not in the basis; its labels are {sorted(set(basis.label))}."
             )
     n_theta = _angles(args, to, basis)
+    if n_theta is not None:
+        # the revolved mode shapes (every node at every angle), and a body's matrices beside them
+        per_point = 3 * 8 * (basis.n_modes + 8) * (3 if to in FLEXIBLE else 1)
+        require_memory(
+            n_theta * len(basis.nodes) * per_point, f"--n-theta {n_theta}", "give fewer angles"
+        )
     elastic = basis.f_hz[np.array(basis.family) != "rigid"]
     if args.f_max is not None and to in FLEXIBLE and not np.any(elastic <= args.f_max):
         raise InputError(

@@ -47,7 +47,9 @@ from rich.table import Table
 
 from ..errors import InputError
 from ..files import atomic_write
+from ..limits import require_memory
 from ..rom.squeal.scenario import SquealResult, SquealScenario
+from ..rom.squeal.timedomain import history_bytes
 from .common import (
     add_command,
     add_job_arguments,
@@ -209,6 +211,14 @@ def run(args: argparse.Namespace) -> int:
     positive("--time-domain", args.time_domain)
     job, name = job_from_args(args, SquealScenario, load_squeal_job)
     basis, calibration = _wheel(args, job)
+    if args.time_domain:
+        # at least the wheel's modes are integrated (the rail's add to them)
+        modes = len(basis.f_hz) if basis is not None else 1
+        require_memory(
+            history_bytes(modes, len(job.contacts), args.time_domain),
+            f"--time-domain {args.time_domain:g}",
+            "simulate a shorter time (a limit cycle settles in well under a second)",
+        )
     console = stderr_console()
     extra, lines = {}, []
     if calibration:

@@ -83,10 +83,13 @@ def run(args: argparse.Namespace) -> int:
         save_figure,
         wheel_mobility_figure,
     )
+    from ..viz.rerun_log import check_recording_size
     from ..viz.views import (  # lazy: plotting loads only when a command draws
         spawn_viewer,
         view_wheel,
     )
+
+    check_recording_size(basis, args.frames, f"--frames {args.frames}")
 
     console = stderr_console()
     with staged_output(args.out) as tmp:

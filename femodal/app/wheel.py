@@ -24,7 +24,7 @@ from rich.table import Table
 from ..basis import ModalBasis
 from ..basis_files import save_basis, write_modes_json
 from ..errors import InputError
-from ..wheel_job import WheelJob, example_job, plausibility
+from ..wheel_job import WheelJob, example_job, plausibility, refuse_unusual
 from .common import (
     add_command,
     add_job_arguments,
@@ -32,9 +32,11 @@ from .common import (
     job_from_args,
     positive_int,
     progress_bar,
+    refuse_overwriting_inputs,
     staged_output,
     stderr_console,
 )
+from .jobs.tables import job_files
 from .jobs.wheel import load_job
 
 __all__ = ["run_wheel", "mode_table", "low_confidence_note", "OUTPUT_FILES", "add_parser", "run"]
@@ -83,6 +85,11 @@ def add_parser(subparsers) -> None:
         default=None,
         help="harmonics solved at the same time (threads; the result is the same for any number) "
         "[default: the cores available]",
+    )
+    p.add_argument(
+        "--allow-unusual",
+        action="store_true",
+        help="solve a wheel outside the railway range (rolling radius 0.15-0.7 m) anyway",
     )
 
 
@@ -138,6 +145,10 @@ def run(args: argparse.Namespace) -> int:
     positive_int("--workers", args.workers)
     job, name = job_from_args(args, example_job, load_job)
     check_output(args.out)
+    inputs = job_files(args.config) if args.config is not None else []
+    refuse_overwriting_inputs(args.out, (*OUTPUT_FILES, "wheel.rrd"), inputs)
+    if not args.allow_unusual:
+        refuse_unusual(job)
     for note in plausibility(job):
         log.warning(note)
     console = stderr_console()

@@ -15,6 +15,7 @@ from threadpoolctl import threadpool_limits
 
 from ..errors import InputError
 from ..frames import axial_rotation
+from ..limits import MAX_FREQUENCIES, require_band
 from ..mesh import MeshSpec, SectionMesh, mesh_section
 from .branches import Branch, track_branches
 from .labels import label_shapes, nodal_shapes, physical_receptance
@@ -185,8 +186,12 @@ def check_rail_solve(s: RailSolve, where: str = "solve") -> RailSolve:
         raise InputError(
             f"[{where}] need 0 < f_min_hz < f_max_hz, got {s.f_min_hz} and {s.f_max_hz} Hz."
         )
-    if s.n_frequencies < 2:
-        raise InputError(f"[{where}] n_frequencies = {s.n_frequencies} must be at least 2.")
+    require_band(s.f_max_hz, f"[{where}] f_max_hz")
+    if not 2 <= s.n_frequencies <= MAX_FREQUENCIES:
+        raise InputError(
+            f"[{where}] n_frequencies = {s.n_frequencies} must be between 2 and "
+            f"{MAX_FREQUENCIES:,} (one rail solve each)."
+        )
     if s.n_waves < 1:
         raise InputError(f"[{where}] n_waves = {s.n_waves} must be at least 1.")
     if not s.max_decay_db_per_m > 0:

@@ -55,9 +55,14 @@ def read_uff_modes(path: str | Path) -> MeasuredModes:
     shapes = np.stack(
         [np.column_stack([np.real(s["r1"]), np.real(s["r2"]), np.real(s["r3"])]) for s in sets]
     )
+    f_hz, zeta = _checked(
+        path,
+        np.array([s["freq"] for s in sets], dtype=float),
+        np.array([s.get("modal_damp_vis", 0.0) for s in sets], dtype=float),
+    )
     return MeasuredModes(
-        f_hz=np.array([s["freq"] for s in sets]),
-        damping_ratio=np.array([s.get("modal_damp_vis", 0.0) for s in sets]),
+        f_hz=f_hz,
+        damping_ratio=zeta,
         labels=tuple(str(s.get("id1", "")) for s in sets),
         shapes=shapes,
         node_nums=node_nums,
@@ -68,31 +73,50 @@ def read_modes_csv(path: str | Path) -> MeasuredModes:
     """Measured modes from a CSV with columns ``f_hz``, ``damping_ratio`` and optionally ``label``
     (e.g. ``(2,0)``); damping may instead be given in percent as ``damping_percent``."""
     with open(path, newline="") as fh:
-        rows = list(csv.DictReader(fh))
-    if not rows or "f_hz" not in rows[0]:
+        reader = csv.DictReader(fh)
+        rows = list(reader)
+        header = reader.fieldnames or []
+    if "f_hz" not in header:
         raise FileFormatError(
             f"'{path}': needs a header with f_hz and damping_ratio (or damping_percent)."
         )
+    if not rows:
+        raise FileFormatError(f"'{path}': has a header but no modes; add one row per mode.")
     if "damping_ratio" in rows[0]:
         zeta = [_cell(r, "damping_ratio", path, k) for k, r in enumerate(rows)]
     elif "damping_percent" in rows[0]:
         zeta = [_cell(r, "damping_percent", path, k) / 100 for k, r in enumerate(rows)]
     else:
         raise FileFormatError(f"'{path}': missing column damping_ratio (or damping_percent).")
-    f_hz = np.array([_cell(r, "f_hz", path, k) for k, r in enumerate(rows)])
-    bad = [k for k, z in enumerate(zeta) if not 0 <= z < 1]
-    if bad:
-        raise FileFormatError(
-            f"'{path}', row {bad[0] + 1}: damping ratio {zeta[bad[0]]} must be in "
-            "[0, 1) (damping_percent: 0 to 100)."
-        )
-    if np.any(f_hz <= 0):
-        raise FileFormatError(f"'{path}': f_hz must be positive frequencies in Hz.")
+    f_hz, zeta = _checked(
+        path, np.array([_cell(r, "f_hz", path, k) for k, r in enumerate(rows)]), np.array(zeta)
+    )
     return MeasuredModes(
         f_hz=f_hz,
-        damping_ratio=np.array(zeta),
+        damping_ratio=zeta,
         labels=tuple(r.get("label", "") or "" for r in rows),
     )
+
+
+MAX_MEASURED_DAMPING = 0.2
+"""The largest viscous damping ratio a measured wheel mode may have (steel wheels: 1e-4 to 1e-2;
+resilient and damped wheels a few per cent); above it the value is a unit slip."""
+
+
+def _checked(path, f_hz: np.ndarray, zeta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The measured frequencies (Hz) and damping ratios, or a FileFormatError naming the row."""
+    for k, (f, z) in enumerate(zip(f_hz, zeta)):
+        if not (np.isfinite(f) and f > 0):
+            raise FileFormatError(
+                f"'{path}', mode {k + 1}: f_hz = {f} must be a positive frequency in Hz."
+            )
+        if not 0 < z <= MAX_MEASURED_DAMPING:
+            raise FileFormatError(
+                f"'{path}', mode {k + 1}: damping ratio {z} must be in (0, "
+                f"{MAX_MEASURED_DAMPING}] (a ratio, not per cent: 0.001 is 0.1 %; "
+                "damping_percent takes per cent)."
+            )
+    return f_hz, zeta
 
 
 def _cell(row: dict, column: str, path, k: int) -> float:

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Literal
 
 from femodal.errors import InputError
+from femodal.limits import require_band
 from femodal.rail.section import SHIPPED_RAILS
 from femodal.wheel import SHIPPED_PROFILES
 
@@ -73,6 +74,7 @@ class WheelInput:
                 f"[wheel] need 0 <= f_min_hz < f_max_hz, got {self.f_min_hz} and {self.f_max_hz} "
                 f"Hz."
             )
+        require_band(self.f_max_hz, "[wheel] f_max_hz")
         if not 0 < self.speed_m_s < 150:
             raise InputError(
                 f"[wheel] speed_m_s = {self.speed_m_s!r} must be a rolling speed in m/s (0 < V < "

@@ -19,13 +19,25 @@ from scipy.integrate import solve_ivp
 from threadpoolctl import threadpool_limits
 
 from femodal.errors import ConvergenceError, InputError
+from femodal.limits import require_memory
 
 from ..contact.point import ContactPoint
 from ..statespace import ModalModel
 from .cea import coupled_state_matrix, uncoupled_system
 from .sources import in_contact_frames
 
-__all__ = ["NonlinearContact", "TimeHistory", "LimitCycle", "simulate", "limit_cycle"]
+__all__ = [
+    "NonlinearContact",
+    "TimeHistory",
+    "LimitCycle",
+    "SAMPLE_RATE_HZ",
+    "history_bytes",
+    "simulate",
+    "limit_cycle",
+]
+
+SAMPLE_RATE_HZ = 20e3
+"""The time history's default sample rate, Hz (the squeal band lies below 10 kHz)."""
 
 
 @dataclass(frozen=True)
@@ -86,6 +98,15 @@ def _force(nc: NonlinearContact, du: np.ndarray, dv: np.ndarray, mu0N0: np.ndarr
     return F
 
 
+def history_bytes(
+    n_modes: int, n_contacts: int, t_end_s: float, sample_rate_hz: float = SAMPLE_RATE_HZ
+) -> float:
+    """The memory a time integration holds, bytes: the solver's states (velocities and
+    displacements of ``n_modes`` coupled modes) at every sample, and the history's copy with
+    the contact forces."""
+    return t_end_s * sample_rate_hz * (2 * n_modes + 8 * n_contacts) * 8 * 2
+
+
 def simulate(
     wheel: ModalModel,
     rail: ModalModel | None,
@@ -93,7 +114,7 @@ def simulate(
     t_end_s: float,
     *,
     initial_velocity: float = 1e-4,
-    sample_rate_hz: float = 20e3,
+    sample_rate_hz: float = SAMPLE_RATE_HZ,
     method: str = "LSODA",
     rtol: float = 1e-7,
     atol: float = 1e-13,
@@ -121,6 +142,11 @@ def simulate(
         for nc in contacts
     ]
 
+    require_memory(
+        history_bytes(n, len(contacts), t_end_s, sample_rate_hz),
+        f"t_end_s = {t_end_s:g}",
+        "simulate a shorter time (a limit cycle settles in well under a second)",
+    )
     rhs = _right_hand_side(K, C, P, contacts, mu0N0, t_end_s, progress)
     x0 = np.zeros(2 * n)
     x0[:nw] = initial_velocity

@@ -99,6 +99,22 @@ def load_job_file(parse, path: str | Path):
     return parse(read_toml(path), base=Path(path).parent)
 
 
+def job_files(path: str | Path) -> list[Path]:
+    """The files a job reads: the TOML file ``path`` and every string value in it that names an
+    existing file (relative to the job file's folder)."""
+    path = Path(path)
+    files, stack = [path], [read_toml(path)]
+    while stack:
+        value = stack.pop()
+        if isinstance(value, dict):
+            stack.extend(value.values())
+        elif isinstance(value, list):
+            stack.extend(value)
+        elif isinstance(value, str) and value and (path.parent / value).is_file():
+            files.append(path.parent / value)
+    return files
+
+
 def read_toml(path: str | Path) -> dict:
     """Parse a TOML config file, turning read and syntax errors into :class:`InputError`."""
     path = Path(path)

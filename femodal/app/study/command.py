@@ -23,11 +23,14 @@ Examples
 from __future__ import annotations
 
 import argparse
+import socket
 from pathlib import Path
+from urllib.parse import urlsplit
 
 from rich.console import Console
 from rich.table import Table
 
+from ...errors import InputError
 from ..common import (
     add_command,
     check_output,
@@ -68,12 +71,42 @@ def add_parser(subparsers) -> None:
     p.add_argument("--serial", action="store_true", help="run in this process, without dask")
 
 
+def check_scheduler(address: str, timeout_s: float = 5.0) -> None:
+    """Refuse a --scheduler address where nothing answers, before the output folder is made.
+
+    Parameters
+    ----------
+    address : str
+        ``tcp://host:port`` (the scheme may be left out).
+    timeout_s : float
+        How long to wait for the connection, s.
+    """
+    parsed = urlsplit(address if "://" in address else f"tcp://{address}")
+    try:
+        host, port = parsed.hostname, parsed.port
+    except ValueError:
+        host = port = None
+    if parsed.scheme not in ("tcp", "tls") or not host or port is None:
+        raise InputError(
+            f"--scheduler {address}: give the dask scheduler's address as tcp://HOST:PORT."
+        )
+    try:
+        socket.create_connection((host, port), timeout=timeout_s).close()
+    except OSError as exc:
+        raise InputError(
+            f"--scheduler {address}: no scheduler answers there ({exc.strerror or exc}); start "
+            "one (dask scheduler) or leave --scheduler out to run on this machine."
+        ) from None
+
+
 def run(args: argparse.Namespace) -> int:
     from ...viz.report import write_report  # lazy: plotting loads only when a command draws
 
     positive_int("--workers", args.workers)
     study = load_study(args.config)
     check_output(args.out)
+    if args.scheduler is not None:
+        check_scheduler(args.scheduler)
     console = stderr_console()
     with progress_bar(console) as progress:
         bar = progress.add_task(f"{study.name}: tasks", total=None)

@@ -229,6 +229,7 @@ def run_study(
     total)`` is called after each task.
     """
     store = Store(out_dir)
+    store.remove_stale_temporaries()  # what a run killed mid-write left
     tasks = plan(study)
     store.write_manifest(
         {

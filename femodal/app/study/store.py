@@ -66,6 +66,20 @@ class Store:
         (self.root / "tasks").mkdir(parents=True, exist_ok=True)
         (self.root / "cache").mkdir(parents=True, exist_ok=True)
 
+    def remove_stale_temporaries(self) -> list[Path]:
+        """Remove the temporary files a killed worker left (``.NAME.*.tmp``, see
+        :func:`~femodal.files.atomic_write`); call it while no task of this store runs.
+
+        Returns
+        -------
+        list of Path
+            The files removed.
+        """
+        stale = [p for folder in ("tasks", "cache") for p in (self.root / folder).glob(".*.tmp")]
+        for path in stale:
+            path.unlink(missing_ok=True)
+        return stale
+
     def task_path(self, task_id: str) -> Path:
         """Path of a task's result file."""
         return self.root / "tasks" / f"{task_id}.json"
