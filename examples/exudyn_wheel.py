@@ -2,9 +2,8 @@
 recover its frequencies with EXUDYN's own eigenvalue analysis of the assembled system.
 
     femodal wheel --example --out out/example
-    femodal export out/example/basis.h5 --to exudyn --interface hub --out
-    out/example/wheel_exudyn.npz
-    python3 examples/exudyn_wheel.py out/example/wheel_exudyn.npz out/example/basis.h5
+    femodal export out/example/basis.h5 --to exudyn --interface hub --out out/example/wheel.npz
+    python3 examples/exudyn_wheel.py out/example/wheel.npz out/example/basis.h5
 
 With its floating frame (the hub) held, the body has the clamped frequencies of the basis; free, six
 rigid-body modes and the free wheel with a rigid hub (femodal's Craig-Bampton body, the reference).
