@@ -93,6 +93,9 @@ FamilyRule = Literal["energy", "contact"]
 AXIAL_ENERGY_SHARE = 0.5
 LAYER_ENERGY_SHARE = 0.5
 LOW_CONFIDENCE = 0.1
+CONTACT_AXIAL_SHARE = 0.5
+"""Where the energy rule cannot tell (margin below :data:`LOW_CONFIDENCE`), a mode whose contact
+point moves at least this share (squared) axially, with the rim rocking out of plane, is axial."""
 CENTRE_ENERGY_SHARE = 0.5
 EVIDENCE = (
     "nodal_circles_counted",
@@ -254,6 +257,12 @@ def _family(n, energy_share, at_contact, rim_fit, torsional, rule):
         )
     if energy_share[2] >= AXIAL_ENERGY_SHARE:
         return "axial", "energy", axial_margin
+    contact_axial = squared[2] / squared.sum() if squared.sum() > 0 else 0.0
+    rim_out_of_plane = rim_fit is None or rim_fit[3] + rim_fit[4] >= 0.5
+    if axial_margin < LOW_CONFIDENCE and contact_axial >= CONTACT_AXIAL_SHARE and rim_out_of_plane:
+        # the body's energy splits evenly (n = 0, 1 of small wheels: hub and web move in plane
+        # while the rim rocks out of it): the tread's own motion decides
+        return "axial", "contact", abs(2 * contact_axial - 1)
     if n == 0 or radial_share >= 1 - radial_share:
         return "radial", "energy", axial_margin if n == 0 else min(axial_margin, in_plane_margin)
     return "circumferential", "energy", min(axial_margin, in_plane_margin)

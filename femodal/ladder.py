@@ -166,7 +166,28 @@ def follow_families_down(
         if changed and len(set(labels)) == len(labels):
             for i, c in changed.items():
                 out[i] = c
-    return _record_continuity(out, np.asarray(n_of), mac_with_next)
+    return _record_continuity(
+        _rungs_in_frequency_order(out, n_of, f_hz), np.asarray(n_of), mac_with_next
+    )
+
+
+def _rungs_in_frequency_order(
+    out: list[ModeClass], n_of: np.ndarray, f_hz: np.ndarray
+) -> list[ModeClass]:
+    """Per n, the axial modes' rungs rise with frequency: continuity may hand rungs over, never
+    put (n,1) below (n,0). The set of rungs of each n is kept; only their order is restored."""
+    out = list(out)
+    for n in sorted(set(int(n) for n in n_of)):
+        axial = sorted(
+            (f_hz[i], i) for i in range(len(out)) if n_of[i] == n and out[i].family == "axial"
+        )
+        rungs = sorted(out[i].m for _, i in axial)
+        for (_, i), rung in zip(axial, rungs):
+            if out[i].m != rung:
+                out[i] = replace(
+                    out[i], m=rung, label=mode_label(n, "axial", rung), reason="ladder"
+                )
+    return out
 
 
 def _mark_repeats(f_hz: Sequence[float], classes: list[ModeClass]) -> list[ModeClass]:

@@ -140,7 +140,7 @@ def crown_points(outline: np.ndarray, y_positions) -> np.ndarray:
     for y in y_positions:
         if not crown[0, 0] < y < crown[-1, 0]:
             raise InputError(
-                f"response point y = {y} m is not on the crown ({crown[0, 0]:.4f} .. "
+                f"[rail] response_y_m: y = {y} m is not on the crown ({crown[0, 0]:.4f} .. "
                 f"{crown[-1, 0]:.4f} m)."
             )
         out.append([y, float(np.interp(y, crown[:, 0], crown[:, 1]))])

@@ -7,6 +7,7 @@ inputs of :mod:`femodal.rom.contact.inputs`.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -170,6 +171,18 @@ class ProfileContactInput:
     def check(self) -> "ProfileContactInput":
         """Check every field; returns ``self`` or raises an InputError naming ``[contact]
         field``."""
+        if not self.from_profiles:
+            unused = [
+                f.name
+                for f in dataclasses.fields(self)
+                if f.name != "from_profiles" and getattr(self, f.name) != f.default
+            ]
+            if unused:
+                raise InputError(
+                    f"[contact] {', '.join(unused)}: used only with from_profiles = true (the "
+                    "contacts then come from the profiles); set it, or drop the field."
+                )
+            return self
         if self.inclination not in INCLINATIONS:
             raise InputError(
                 f"[contact] inclination = {self.inclination!r} must be one of "

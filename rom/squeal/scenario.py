@@ -175,7 +175,7 @@ class SquealScenario:
         pair = placed_pair(
             c.geometry_job(basis.nominal_radius_m).check(), wheels={"right": wheel, "left": wheel}
         )
-        at = contact_at(pair, c.lateral_shift_m)
+        at = contact_at(pair, c.lateral_shift_m, shift_field="[contact] lateral_shift_m")
         contacts = scenario_contacts(
             pair, at, self.wheel.side, c.normal_load_n, template=self.contacts[0]
         )

@@ -283,13 +283,15 @@ def contact_at(
     roll_bracket_rad: float = 0.05,
     roll_guess_rad: float | None = None,
     yaw_rad: float = 0.0,
+    shift_field: str = "the lateral shift range",
 ) -> WheelsetContact:
     """Contact of the wheelset at lateral shift ``y_ws`` (m, + right): with the rigid axle's roll
     (``roll``: both wheels touch) or each wheel closed on its own (roll-free, for closed-form
     checks).
     ``roll_guess_rad`` (a neighbouring shift's roll) narrows the first bracket to +-1 mrad round it.
     ``yaw_rad`` (+: nose to the right) puts the contacts on the wheels' contact loci (the rail is
-    prismatic along X; its plan curvature, about x_c^2 / 2R, is left out)."""
+    prismatic along X; its plan curvature, about x_c^2 / 2R, is left out). ``shift_field`` is the
+    job field that set the shift, named in the error beyond flange climb."""
     if not abs(yaw_rad) < 0.05:
         raise InputError(
             f"yaw = {yaw_rad!r} rad: the contact locus is for small yaw, below 0.05 rad."
@@ -330,7 +332,7 @@ def contact_at(
             closed, others = cands[:1], cands[1:]
         points += closed
         gap_next[side] = others[0].normal_gap_m if others else float("nan")
-        _check_climb(pair, side, closed, y_ws)
+        _check_climb(pair, side, closed, y_ws, shift_field)
     return WheelsetContact(
         y_m=float(y_ws),
         z_m=float(z0 + heights["right"]),
@@ -341,7 +343,7 @@ def contact_at(
 
 
 def _check_climb(
-    pair: PlacedPair, side: str, closed: list[ContactPointGeometry], y_ws: float
+    pair: PlacedPair, side: str, closed: list[ContactPointGeometry], y_ws: float, field: str
 ) -> None:
     """Past the flange's steepest point the rigid wheelset climbs; once the contact angle there has
     fallen below :data:`FLANGE_ANGLE_DEG` the flange no longer guides: the shift is beyond flange
@@ -354,5 +356,5 @@ def _check_climb(
                 f"(contact "
                 f"{1e3 * (steepest - p.y_wheel_m):.1f} mm past the steepest flange "
                 f"point at "
-                f"{p.contact_angle_deg:.0f} degrees); reduce the lateral shift range."
+                f"{p.contact_angle_deg:.0f} degrees); reduce {field}."
             )

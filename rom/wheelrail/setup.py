@@ -10,6 +10,7 @@ and the 62 kN vertical wheel load of the reference squeal case
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Mapping
 
 import numpy as np
 
@@ -79,7 +80,9 @@ class TrackSetup:
         return self.radius_right_m if side == "right" else self.radius_left_m
 
 
-def check_setup(t: TrackSetup, where: str = "track") -> TrackSetup:
+def check_setup(
+    t: TrackSetup, where: str = "track", names: Mapping[str, str] | None = None
+) -> TrackSetup:
     """Check a track setup for plausible railway values.
 
     Parameters
@@ -88,6 +91,9 @@ def check_setup(t: TrackSetup, where: str = "track") -> TrackSetup:
         Track and wheelset dimensions (m, rad).
     where : str
         The job table the values come from, for the message.
+    names : mapping of str to str, optional
+        How the message names a field that a job reads from elsewhere (e.g. ``radius_right_m``
+        from ``"[wheels] right_radius_m"``); other fields are ``[where] field``.
 
     Returns
     -------
@@ -106,7 +112,8 @@ def check_setup(t: TrackSetup, where: str = "track") -> TrackSetup:
         value = getattr(t, key)
         if not lo <= value <= hi:
             hint = " (looks like millimetres; give metres)" if value > 10 * hi else ""
-            raise InputError(f"[{where}] {key} = {value!r} must lie within {lo}-{hi} m{hint}.")
+            name = (names or {}).get(key, f"[{where}] {key}")
+            raise InputError(f"{name} = {value!r} must lie within {lo}-{hi} m{hint}.")
     if not 0 <= t.inclination_rad < 0.1:
         raise InputError(
             f"[{where}] inclination = {t.inclination_rad!r} rad: give 1:40, 1:20 or 0."

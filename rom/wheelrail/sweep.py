@@ -87,7 +87,14 @@ def contact_table(
     for v in y:  # each shift starts its roll search round its neighbour's
         guess = contacts[-1].roll_rad if contacts and roll else None
         contacts.append(
-            contact_at(pair, float(v), roll=roll, roll_guess_rad=guess, yaw_rad=yaw_rad)
+            contact_at(
+                pair,
+                float(v),
+                roll=roll,
+                roll_guess_rad=guess,
+                yaw_rad=yaw_rad,
+                shift_field="[sweep] y_min_m / y_max_m",
+            )
         )
     return ContactTable(y_m=y, contacts=tuple(contacts))
 

@@ -17,6 +17,7 @@ from ...rom.wheelrail.setup import (
     INCLINATIONS,
     TAPE_OFFSET_M,
     TrackSetup,
+    check_setup,
 )
 from ...wheel import SHIPPED_PROFILES
 from .tables import check_keys, load_job_file, shipped_or_path
@@ -62,7 +63,7 @@ def _setup(w: Mapping, t: Mapping, c: Mapping) -> TrackSetup:
             f"[track] inclination = {inclination!r} must be one of {', '.join(INCLINATIONS)}."
         )
     radius = _number(w, "nominal_radius_m", TrackSetup().radius_right_m, "wheels")
-    return TrackSetup(
+    setup = TrackSetup(
         gauge_m=_number(t, "gauge_m", GAUGE_M, "track"),
         gauge_depth_m=_number(t, "gauge_depth_m", GAUGE_DEPTH_M, "track"),
         inclination_rad=INCLINATIONS[inclination],
@@ -71,6 +72,19 @@ def _setup(w: Mapping, t: Mapping, c: Mapping) -> TrackSetup:
         radius_right_m=_number(w, "right_radius_m", radius, "wheels"),
         radius_left_m=_number(w, "left_radius_m", radius, "wheels"),
         two_point_gap_m=_number(c, "two_point_gap_m", 1e-5, "contact"),
+    )
+    side_radius = {
+        side: f"{side}_radius_m" if f"{side}_radius_m" in w else "nominal_radius_m"
+        for side in ("right", "left")
+    }
+    return check_setup(
+        setup,
+        names={
+            "radius_right_m": f"[wheels] {side_radius['right']}",
+            "radius_left_m": f"[wheels] {side_radius['left']}",
+            "flange_back_m": "[wheels] flange_back_m",
+            "tape_offset_m": "[wheels] tape_offset_m",
+        },
     )
 
 

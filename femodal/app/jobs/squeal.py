@@ -55,7 +55,7 @@ def _contacts(tables) -> tuple[ContactInput, ...]:
 def _profile_contact(table: Mapping[str, Any], base: Path) -> ProfileContactInput:
     c = build_from_table(ProfileContactInput, table, "contact")
     if not c.from_profiles:
-        return c
+        return c.check()  # refuses profile fields that would go unused
     return dataclasses.replace(
         c,
         profile=shipped_or_path(c.profile, SHIPPED_PROFILES, base, "[contact] profile"),
