@@ -45,6 +45,7 @@ nav:
       - Squeal: guide/squeal.md
       - Studies: guide/studies.md
       - Commands and files: guide/commands.md
+      - Reliability: guide/reliability.md
   - Theory:
       - Conventions: theory/conventions.md
       - Harmonic FE: theory/harmonic-fe.md

@@ -5,6 +5,8 @@
   figures its page shows (``FEMODAL_DOCS_FIGURES`` names the folder).
 - ``validation.md``: each ``<!-- validation: CASE -->`` marker becomes the table of what the test
   suite measured for CASE (``build/validation.json``, written by ``pytest``; run the tests first).
+- ``guide/reliability.md``: the ``<!-- bad-input-cases -->`` marker becomes the table of bad
+  inputs the tests feed every command (``tests/test_app_common.py``, ``CASES``).
 """
 
 from __future__ import annotations
@@ -86,7 +88,25 @@ def validation_table(records: list[dict]) -> str:
     return "\n".join(rows)
 
 
+def bad_input_table() -> str:
+    """The bad-input cases of the tests as a markdown table: what is given, what the one-line
+    message names."""
+    sys.path.insert(0, str(ROOT / "tests"))
+    try:
+        cases = runpy.run_path(str(ROOT / "tests" / "test_app_common.py"))["CASES"]
+    finally:
+        sys.path.remove(str(ROOT / "tests"))
+    rows = ["| case | command | the message names |", "|---|---|---|"]
+    for name, argv, _config, word in cases:
+        command = " ".join(["femodal", *argv]).replace("|", "\\|")
+        shown = word.replace("|", "\\|").replace("\n", " ")
+        rows.append(f"| {name} | `{command}` | `{shown}` |")
+    return "\n".join(rows)
+
+
 def on_page_markdown(markdown, page, config, files):
+    if page.file.src_uri == "guide/reliability.md":
+        return markdown.replace("<!-- bad-input-cases -->", bad_input_table())
     if page.file.src_uri != "validation.md":
         return markdown
     if not VALIDATION.exists():
