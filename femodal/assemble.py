@@ -25,6 +25,8 @@ __all__ = [
 
 Boundary = Literal["clamped", "free"]
 COMPONENTS = ("r", "theta", "z")
+AXIS_TOLERANCE_M = 1e-9
+"""Nodes closer than this to r = 0 (m) lie on the axis."""
 
 
 def harmonic_weight(n: int) -> float:
@@ -68,6 +70,53 @@ class HarmonicOperators:
     boundary: str
     regions: Mapping[str, tuple[sp.csr_matrix, ...]] = field(default_factory=dict)
     """Each region's own (K0, K1, K2, M), for energies by region."""
+    axis_nodes: np.ndarray = field(default_factory=lambda: np.array([], dtype=np.int64))
+    """Nodes on the axis r = 0 (a solid of revolution that reaches it: shafts, wheelsets), which
+    carry the regularity conditions of :meth:`constraint`."""
+
+    def constraint(self, n: int, within: np.ndarray | None = None) -> sp.csr_matrix:
+        """The displacements allowed in harmonic ``n``: u = T q (docs/theory/harmonic-fe.md#axis).
+
+        Besides the boundary condition's fixed degrees of freedom, nodes on the axis must move
+        independently of theta. With u_r = U_r cos n theta and u_theta = U_theta sin n theta:
+        n = 0 holds U_r = U_theta = 0 (U_z free); n = 1 holds U_z = 0 and ties U_theta = -U_r
+        (the axis point translates by U_r along theta = 0); n >= 2 holds all three. Constraints by
+        elimination and a transformation, not penalties.
+
+        Parameters
+        ----------
+        n : int
+            Harmonic.
+        within : ndarray, optional
+            Degrees of freedom to choose from (a subproblem's); default all.
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix
+            Shape (n_dofs, n_kept); each column a kept degree of freedom, with ``-1`` on the tied
+            U_theta of an axis node for n = 1.
+        """
+        ur, ut, uz = (np.asarray(d)[self.axis_nodes] for d in self.component_dofs)
+        on_axis = {0: (ur, ut), 1: (ut, uz)}.get(n, (ur, ut, uz))
+        held = np.union1d(self.fixed_dofs, np.concatenate([np.asarray(a) for a in on_axis]))
+        pool = np.arange(self.basis.N) if within is None else np.asarray(within)
+        keep = np.setdiff1d(pool, held)
+        rows, cols = [keep], [np.arange(len(keep))]
+        values = [np.ones(len(keep))]
+        if n == 1:
+            column = {int(d): k for k, d in enumerate(keep)}
+            tied = [(int(t), column[int(r)]) for r, t in zip(ur, ut) if int(r) in column]
+            if tied:
+                t_dofs, t_cols = np.array(tied).T
+                rows, cols, values = (
+                    rows + [t_dofs],
+                    cols + [t_cols],
+                    values + [-np.ones(len(tied))],
+                )
+        return sp.csr_matrix(
+            (np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))),
+            shape=(self.basis.N, len(keep)),
+        )
 
     @cached_property
     def probe_basis(self) -> Basis:
@@ -120,10 +169,6 @@ def assemble_operators(
         Boundary part that is clamped.
     """
     mesh = section_mesh.mesh
-    if float(mesh.p[0].min()) <= 1e-9:
-        raise InputError(
-            "section touches the axis r = 0; axis conditions are not implemented: leave a bore."
-        )
     element = ElementVector(ElementTriP2(), 3)
     full = Basis(mesh, element, intorder=4)
     N = full.N
@@ -157,6 +202,7 @@ def assemble_operators(
         fixed_dofs=fixed,
         boundary=boundary,
         regions=parts,
+        axis_nodes=np.flatnonzero(np.abs(section_mesh.nodes[:, 0]) <= AXIS_TOLERANCE_M),
     )
 
 

@@ -116,12 +116,20 @@ def solve_harmonic(
     shift = -((2 * np.pi * RIGID_BODY_HZ) ** 2) * 100 if ops.boundary == "free" else 0.0
     out = []
     for name, dofs in _subproblems(ops, n):
-        Ks, Ms = K[dofs][:, dofs], M[dofs][:, dofs]
+        # a section reaching the axis: its regularity conditions as a transformation u = T q
+        T = ops.constraint(n, dofs) if len(ops.axis_nodes) else None
+        if T is None:
+            Ks, Ms = K[dofs][:, dofs], M[dofs][:, dofs]
+        else:
+            Ks, Ms = ((T.T @ A @ T).tocsr() for A in (K, M))
         vals, vecs = _eigs_below(Ks, Ms, omega_max, shift, k_start)
         norms = np.sqrt(np.einsum("ij,ij->j", vecs, Ms @ vecs))
         vecs = _sign_fix(vecs / norms)
-        full = np.zeros((ops.basis.N, vecs.shape[1]))
-        full[dofs] = vecs
+        if T is None:
+            full = np.zeros((ops.basis.N, vecs.shape[1]))
+            full[dofs] = vecs
+        else:
+            full = T @ vecs
         f_hz = np.sqrt(np.clip(vals, 0.0, None)) / (2 * np.pi)
         f_hz[f_hz < RIGID_BODY_HZ] = 0.0
         out.append(HarmonicModes(n=n, subfamily=name, f_hz=f_hz, vectors=full))

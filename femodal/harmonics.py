@@ -241,10 +241,11 @@ def _residual(
 ) -> np.ndarray:
     """Static flexibility of harmonic n at the contact point not captured by its modes (6, 6),
     m/N."""
-    free = ops.free_dofs
-    K = ops.stiffness(n)[free][:, free].tocsc()
-    X = sla.splu(K).solve(np.ascontiguousarray(O[:, free].T))
-    static = O[:, free] @ X
+    T = ops.constraint(n)  # the free degrees of freedom, with the axis conditions if any
+    K = (T.T @ ops.stiffness(n) @ T).tocsc()
+    OT = (T.T @ O.T).T
+    X = sla.splu(K).solve(np.ascontiguousarray(OT.T))
+    static = OT @ X
     omega2 = (2 * np.pi * f_hz) ** 2
     modal = (psi.T / omega2) @ psi
     return (static - modal) * type_mask()

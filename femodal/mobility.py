@@ -238,11 +238,11 @@ def direct_mobility(
     idx = direction_indices(directions)
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
     C = cylindrical_to_contact(side)
-    free = ops.free_dofs
     out = np.zeros((len(omega), len(idx), len(idx)), dtype=complex)
     for n in range(n_max + 1):
-        K, M = ops.stiffness(n)[free][:, free], ops.mass(n)[free][:, free]
-        O = observation(n)[:, free]
+        T = ops.constraint(n)  # the free degrees of freedom, with the axis conditions if any
+        K, M = ((T.T @ A @ T).tocsc() for A in (ops.stiffness(n), ops.mass(n)))
+        O = (T.T @ observation(n).T).T
         for i, w in enumerate(omega):
             X = sla.splu(((1 + 1j * loss_factor) * K - w**2 * M).tocsc()).solve(
                 np.ascontiguousarray(O.T, dtype=complex)

@@ -1,0 +1,137 @@
+"""Sections that reach the axis r = 0: the regularity conditions of each harmonic, against
+exact and tabulated answers (a free-free solid shaft, a clamped solid circular plate).
+
+Tolerances: torsion of a circular shaft is exact in 3D (a shear wave along it), so only the
+elements' axial discretisation remains: 5e-5 (measured 1.5e-5 for the third mode); the
+longitudinal modes are compared with the Rayleigh-Love rod (a first-order correction, 1e-3);
+bending with a converged Timoshenko beam (Cowper's shear coefficient), which a solid of
+L/D = 10 matches to well under 1 % in its first modes; the thin plate converges to Kirchhoff as
+(h/a)^2.
+"""
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+import scipy.sparse.linalg as sla
+
+import femodal as fm
+from femodal.assemble import assemble_operators
+from femodal.eigen import solve_harmonic
+from femodal.geometry import BoundaryPart, Region, Section
+
+STEEL = fm.STEEL
+R_M, L_M = 0.05, 1.0
+
+
+def _rectangle(r_max: float, z_max: float, parts=()) -> Section:
+    outline = np.array([[0.0, 0.0], [r_max, 0.0], [r_max, z_max], [0.0, z_max]])
+    return Section(
+        regions=(Region(name="body", outline=outline, material="steel"),),
+        materials={"steel": STEEL},
+        parts=parts,
+        refine_parts=(),
+    )
+
+
+@pytest.fixture(scope="module")
+def shaft():
+    mesh = fm.mesh_section(_rectangle(R_M, L_M), fm.MeshSpec(size_m=0.02, tread_size_m=0.02))
+    return assemble_operators(mesh, {"steel": STEEL}, boundary="free")
+
+
+def _timoshenko_free_free(n_elements: int = 2000, k: int = 4) -> np.ndarray:
+    """Bending frequencies (Hz) of the free-free Timoshenko beam of the shaft: linear elements
+    with one-point shear (no locking), consistent mass with rotary inertia; converged to 1e-6."""
+    A, I = np.pi * R_M**2, np.pi * R_M**4 / 4
+    G = STEEL.E / (2 * (1 + STEEL.nu))
+    kappa = 6 * (1 + STEEL.nu) / (7 + 6 * STEEL.nu)
+    le = L_M / n_elements
+    bend = STEEL.E * I / le * np.array([[0, 0, 0, 0], [0, 1, 0, -1], [0, 0, 0, 0], [0, -1, 0, 1]])
+    g = np.array([-1 / le, -0.5, 1 / le, -0.5])
+    ke = bend + kappa * G * A * le * np.outer(g, g)
+    me = np.zeros((4, 4))
+    lumped = le / 6 * np.array([[2, 1], [1, 2]])
+    me[np.ix_([0, 2], [0, 2])] = STEEL.rho * A * lumped
+    me[np.ix_([1, 3], [1, 3])] = STEEL.rho * I * lumped
+    dofs = 2 * np.arange(n_elements)[:, None] + np.arange(4)
+    rows = np.repeat(dofs, 4, axis=1).ravel()
+    cols = np.tile(dofs, 4).ravel()
+    N = 2 * (n_elements + 1)
+    K = sp.csc_matrix((np.tile(ke.ravel(), n_elements), (rows, cols)), shape=(N, N))
+    M = sp.csc_matrix((np.tile(me.ravel(), n_elements), (rows, cols)), shape=(N, N))
+    vals = np.sort(sla.eigsh(K, k=k + 2, M=M, sigma=-1.0, which="LM")[0])
+    return np.sqrt(np.clip(vals[2:], 0, None)) / (2 * np.pi)
+
+
+def test_a_free_free_shaft_has_six_rigid_modes_and_its_mass(shaft):
+    """At n = 0: axial translation and rotation about the axis; n = 1: lateral translation and
+    tilt, each a pair (S and A members): six zeros. The translation modes' amplitudes give the
+    mass rho pi R^2 L (modal mass 1 kg)."""
+    axial, torsional = solve_harmonic(shaft, 0, 100.0)
+    bending = solve_harmonic(shaft, 1, 100.0)[0]
+    assert list(axial.f_hz) == [0.0] and list(torsional.f_hz) == [0.0]
+    assert list(bending.f_hz) == [0.0, 0.0]
+    mass = STEEL.rho * np.pi * R_M**2 * L_M
+    uz = axial.vectors[shaft.component_dofs[2], 0]
+    np.testing.assert_allclose(uz, uz.mean(), rtol=1e-8)
+    assert 1 / uz.mean() ** 2 == pytest.approx(mass, rel=1e-10)
+    # the n = 1 axis points translate: U_theta = -U_r there, U_z = 0
+    ur, ut, uz1 = (bending.vectors[d[shaft.axis_nodes]] for d in shaft.component_dofs)
+    np.testing.assert_array_equal(ut, -ur)
+    np.testing.assert_array_equal(uz1, 0.0)
+
+
+def test_shaft_torsion_is_exact_and_longitudinal_modes_follow_rayleigh_love(shaft):
+    k = np.arange(1, 4)
+    axial, torsional = solve_harmonic(shaft, 0, 8000.0)
+    G = STEEL.E / (2 * (1 + STEEL.nu))
+    np.testing.assert_allclose(
+        torsional.f_hz[1:4], k / (2 * L_M) * np.sqrt(G / STEEL.rho), rtol=5e-5
+    )
+    c, r_g = np.sqrt(STEEL.E / STEEL.rho), R_M / np.sqrt(2)
+    love = k * c / (2 * L_M) * (1 - 0.5 * (STEEL.nu * k * np.pi * r_g / L_M) ** 2)
+    np.testing.assert_allclose(axial.f_hz[1:4], love, rtol=1e-3)
+
+
+def test_shaft_bending_is_the_timoshenko_beam(shaft):
+    """At n = 1 (the tied axis condition): the first four bending modes within 0.5 % of the
+    Timoshenko beam (measured 0.05, 0.15, 0.29, 0.44 %: the 3D solid is not a beam)."""
+    bending = solve_harmonic(shaft, 1, 4000.0)[0]
+    np.testing.assert_allclose(bending.f_hz[2:6], _timoshenko_free_free(), rtol=5e-3)
+
+
+def test_a_harmonic_above_one_holds_the_axis_and_has_no_low_modes(shaft):
+    assert solve_harmonic(shaft, 2, 8000.0)[0].f_hz.size == 0  # section modes lie far above
+    T = shaft.constraint(2)
+    held = np.concatenate([d[shaft.axis_nodes] for d in shaft.component_dofs])
+    assert T[held].nnz == 0 and T.shape[1] == shaft.basis.N - held.size
+
+
+# Leissa (NASA SP-160), clamped circular plate: lambda^2 = omega a^2 sqrt(rho h / D)
+CLAMPED_LAMBDA2 = {0: 10.2158, 1: 21.2604, 2: 34.8770}
+
+
+def _plate_errors(h_over_a: float, a: float = 0.5) -> dict[int, float]:
+    h = h_over_a * a
+    section = _rectangle(
+        a, h, parts=(BoundaryPart(name="edge", points=np.array([[a, 0], [a, h]])),)
+    )
+    mesh = fm.mesh_section(section, fm.MeshSpec(size_m=h / 2, tread_size_m=h / 2))
+    ops = assemble_operators(mesh, {"steel": STEEL}, boundary="clamped", clamped_part="edge")
+    D = STEEL.E * h**3 / (12 * (1 - STEEL.nu**2))
+    errors = {}
+    for n, lam2 in CLAMPED_LAMBDA2.items():
+        f = solve_harmonic(ops, n, 1e4)[0].f_hz[0]
+        errors[n] = f / (lam2 / (2 * np.pi * a**2) * np.sqrt(D / (STEEL.rho * h))) - 1
+    return errors
+
+
+def test_a_thin_clamped_plate_converges_to_kirchhoff():
+    """Each of n = 0, 1 and 2 tests one branch of the axis condition. The solid plate is stiffer in
+    no way and softer by shear and rotary inertia, of order (h/a)^2: halving h/a cuts the error
+    about four times, and the Richardson extrapolation is Kirchhoff within 0.1 %."""
+    coarse, fine = _plate_errors(0.04), _plate_errors(0.02)
+    for n in CLAMPED_LAMBDA2:
+        assert -3e-3 < fine[n] < 0 and coarse[n] < fine[n]
+        assert coarse[n] / fine[n] > 3
+        assert abs(fine[n] + (fine[n] - coarse[n]) / 3) < 1e-3
