@@ -1,0 +1,208 @@
+"""A wheelset as one axisymmetric body: the axle and two wheels pressed on, down to the axis.
+
+The section lies in (r, z) with z along the axle from its mid-plane (+z: the right wheel) and
+reaches r = 0, where the harmonic FE applies each harmonic's axis conditions
+(docs/theory/harmonic-fe.md#axis). The wheels are :class:`~femodal.wheel.WheelDesign` sections
+placed at the back-to-back distance, the left one mirrored; their bores and the axle's wheel
+seats share their boundary, so the mesh is conforming there: the press fits are tied.
+
+The default axle is a plausible standard-gauge passenger axle, not a drawing: 130 mm journals
+with the bearing centres 2.0 m apart, 165 mm dust-guard seats, wheel seats of the wheels' bore
+(190 mm for the example wheel), a 170 mm body, and 25 mm fillets at every step (the steps of
+EN 13103 designs lie within these proportions).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+from shapely.geometry import box
+
+from .errors import InputError
+from .geometry import BoundaryPart, Region, Section, validate_section
+from .materials import STEEL, Material
+from .outlines import validate_outline
+from .wheel import EXAMPLE_WHEEL, WheelDesign, build_wheel_section
+
+__all__ = [
+    "AxleDesign",
+    "WheelsetDesign",
+    "EXAMPLE_WHEELSET",
+    "BACK_TO_BACK_M",
+    "build_wheelset_section",
+    "axle_outline",
+]
+
+BACK_TO_BACK_M = 1.360
+"""Distance between the flange backs of standard-gauge wheelsets, m."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class AxleDesign:
+    """A solid axle, symmetric about its mid-plane (lengths in m).
+
+    Parameters
+    ----------
+    bearing_centres_m : float
+        Distance between the axle-box bearing centres.
+    journal_radius_m, journal_length_m : float
+        The journals (bearing seats), centred on the bearing centres.
+    dust_guard_radius_m, dust_guard_length_m : float
+        The dust-guard seats inboard of the journals.
+    body_radius_m : float
+        The body between the wheel seats.
+    fillet_radius_m : float
+        Fillets at every step.
+    material : Material
+        Axle steel.
+    """
+
+    bearing_centres_m: float = 2.0
+    journal_radius_m: float = 0.065
+    journal_length_m: float = 0.19
+    dust_guard_radius_m: float = 0.0825
+    dust_guard_length_m: float = 0.04
+    body_radius_m: float = 0.085
+    fillet_radius_m: float = 0.025
+    material: Material = STEEL
+
+
+@dataclass(frozen=True, kw_only=True)
+class WheelsetDesign:
+    """An axle with a wheel on each end (lengths in m).
+
+    Parameters
+    ----------
+    axle : AxleDesign
+        The axle; its wheel seats take each wheel's bore radius and hub length.
+    right, left : WheelDesign
+        The wheels (they may differ: two designs, or a worn one).
+    back_to_back_m : float
+        Distance between the flange backs.
+    """
+
+    axle: AxleDesign = field(default_factory=AxleDesign)
+    right: WheelDesign = EXAMPLE_WHEEL
+    left: WheelDesign = EXAMPLE_WHEEL
+    back_to_back_m: float = BACK_TO_BACK_M
+
+
+EXAMPLE_WHEELSET = WheelsetDesign()
+"""The example wheels (920 mm, S1002) on the default passenger axle at 1360 mm."""
+
+
+def _placed_wheel(design: WheelDesign, side: str, back_to_back_m: float) -> Section:
+    """The wheel's section moved along the axle so that its flange back is at +-B/2 (the left
+    wheel mirrored): the wheel frame's -z is inboard."""
+    section = build_wheel_section(design)
+    flange = section.part("flange").points
+    z_back = float(flange[:, 1].min())
+    shift = back_to_back_m / 2 - z_back
+    sign = 1.0 if side == "right" else -1.0
+
+    def move(points):
+        p = np.asarray(points, dtype=float)
+        return np.column_stack([p[:, 0], sign * (p[:, 1] + shift)])
+
+    outline = move(section.regions[0].outline)
+    if sign < 0:
+        outline = outline[::-1]
+    return Section(
+        regions=(Region(name=f"wheel_{side}", outline=outline, material=design.material.name),),
+        materials=dict(section.materials),
+        parts=tuple(
+            BoundaryPart(name=f"{p.name}_{side}", points=move(p.points)) for p in section.parts
+        ),
+        contact_point=tuple(move([section.contact_point])[0]),
+    )
+
+
+def axle_outline(design: WheelsetDesign) -> np.ndarray:
+    """The axle's (r, z) outline: journals, dust-guard seats, wheel seats under each hub, the
+    body, filleted steps; from the axis r = 0 (m)."""
+    a = design.axle
+    half = a.bearing_centres_m / 2 + a.journal_length_m / 2
+    pieces = [box(0.0, -half, a.journal_radius_m, half), box(0.0, -half, a.body_radius_m, 0.0)]
+    for side, wheel in (("right", design.right), ("left", design.left)):
+        bore = _placed_wheel(wheel, side, design.back_to_back_m).part(f"hub_bore_{side}").points
+        z0, z1 = sorted(bore[:, 1])
+        if not a.body_radius_m < wheel.hub_bore_radius_m:
+            raise InputError(
+                f"axle.body_radius_m = {a.body_radius_m} must be below the {side} wheel's bore "
+                f"radius {wheel.hub_bore_radius_m} m (the wheel seat is the larger step)."
+            )
+        inner_journal = a.bearing_centres_m / 2 - a.journal_length_m / 2
+        guard = (inner_journal - a.dust_guard_length_m, inner_journal)
+        sign = 1.0 if side == "right" else -1.0
+        if not (abs(z1 if sign > 0 else z0) < guard[0]):
+            raise InputError(
+                f"the {side} wheel's hub reaches the dust-guard seat; move the bearings out "
+                "(axle.bearing_centres_m) or the wheels in."
+            )
+        pieces.append(box(0.0, z0, wheel.hub_bore_radius_m, z1))
+        lo, hi = sorted(sign * np.array(guard))
+        pieces.append(box(0.0, lo, a.dust_guard_radius_m, hi))
+        pieces.append(
+            box(
+                0.0, min(0.0, sign * inner_journal), a.body_radius_m, max(0.0, sign * inner_journal)
+            )
+        )
+    body = shapely.union_all(pieces)
+    r = a.fillet_radius_m
+    body = body.buffer(r, join_style="mitre", mitre_limit=100.0).buffer(
+        -r, join_style="round", quad_segs=8
+    )
+    body = body.intersection(box(0.0, -half, 1.0, half)).simplify(1e-7)
+    return validate_outline(np.asarray(body.exterior.coords), where="axle outline")
+
+
+def build_wheelset_section(design: WheelsetDesign = EXAMPLE_WHEELSET) -> Section:
+    """The validated section of a wheelset: regions ``axle``, ``wheel_right``, ``wheel_left``.
+
+    Parameters
+    ----------
+    design : WheelsetDesign
+        The axle, the wheels and their spacing (m).
+
+    Returns
+    -------
+    Section
+        Reaching the axis; parts ``tread_right``, ``flange_right``, ``hub_bore_right`` (and the
+        ``_left`` ones) and ``journal_right``, ``journal_left`` (the bearing seats); the contact
+        point is the right wheel's.
+    """
+    wheels = [
+        _placed_wheel(w, s, design.back_to_back_m)
+        for s, w in (("right", design.right), ("left", design.left))
+    ]
+    a = design.axle
+    journals = tuple(
+        BoundaryPart(
+            name=f"journal_{side}",
+            points=np.array(
+                [
+                    [a.journal_radius_m, sign * (a.bearing_centres_m / 2 - a.journal_length_m / 2)],
+                    [a.journal_radius_m, sign * (a.bearing_centres_m / 2 + a.journal_length_m / 2)],
+                ]
+            ),
+        )
+        for side, sign in (("right", 1.0), ("left", -1.0))
+    )
+    materials = {a.material.name: a.material}
+    for w in wheels:
+        materials.update(w.materials)
+    section = Section(
+        regions=(
+            Region(name="axle", outline=axle_outline(design), material=a.material.name),
+            *(w.regions[0] for w in wheels),
+        ),
+        materials=materials,
+        parts=tuple(p for w in wheels for p in w.parts) + journals,
+        contact_point=wheels[0].contact_point,
+        refine_parts=tuple(
+            f"{part}_{side}" for side in ("right", "left") for part in ("tread", "flange")
+        ),
+    )
+    return validate_section(section)

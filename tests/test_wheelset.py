@@ -1,0 +1,109 @@
+"""The wheelset as one axisymmetric body: geometry, mass, rigid-body modes, and how its two wheels
+share (symmetric wheelset) or split (one worn wheel) the wheel modes."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import femodal as fm
+from femodal.assemble import assemble_operators
+from femodal.eigen import solve_harmonic
+from femodal.wheelset import EXAMPLE_WHEELSET, build_wheelset_section
+
+MESH = fm.MeshSpec(size_m=0.02, tread_size_m=0.008)
+
+
+def _operators(design):
+    section = build_wheelset_section(design)
+    mesh = fm.mesh_section(section, MESH)
+    return section, assemble_operators(mesh, section.materials, boundary="free")
+
+
+@pytest.fixture(scope="module")
+def wheelset():
+    return _operators(EXAMPLE_WHEELSET)
+
+
+def _green_mass(section) -> float:
+    """Rho 2 pi int r dA of every region by Green's theorem on its outline (int r dA = closed
+    integral of r^2/2 dz), independent of the mesh."""
+    total = 0.0
+    for region in section.regions:
+        r, z = np.vstack([region.outline, region.outline[:1]]).T
+        rho = section.materials[region.material].rho
+        total += (
+            rho
+            * 2
+            * np.pi
+            * abs(np.sum(0.5 * (r[:-1] ** 2 + r[:-1] * r[1:] + r[1:] ** 2) / 3 * np.diff(z)))
+        )
+    return total
+
+
+def _kinetic_shares(ops, vector) -> dict[str, float]:
+    total = vector @ (ops.M @ vector)
+    return {name: float(vector @ (m[3] @ vector) / total) for name, m in ops.regions.items()}
+
+
+def test_the_section_reaches_the_axis_with_conforming_press_fits(wheelset):
+    section, ops = wheelset
+    assert [r.name for r in section.regions] == ["axle", "wheel_right", "wheel_left"]
+    assert len(ops.axis_nodes) > 50
+    flange_backs = [section.part(f"flange_{s}").points[:, 1] for s in ("right", "left")]
+    assert flange_backs[0].min() - flange_backs[1].max() == pytest.approx(1.360, abs=1e-12)
+    # tied press fits: the wheel bores' nodes are axle nodes (one mesh, shared boundary)
+    bore = section.part("hub_bore_right").points
+    nodes = ops.basis.mesh.doflocs.T
+    on_bore = np.abs(nodes[:, 0] - bore[0, 0]) < 1e-9
+    on_bore &= (nodes[:, 1] >= bore[:, 1].min() - 1e-9) & (nodes[:, 1] <= bore[:, 1].max() + 1e-9)
+    assert on_bore.sum() > 10
+
+
+def test_a_free_wheelset_has_six_rigid_modes_and_its_mass(wheelset):
+    """About 1070 kg for the example (two 920 mm wheels on a passenger axle without discs); the
+    axial rigid mode's amplitude gives the mass to 1e-9 against Green's theorem on the outlines."""
+    section, ops = wheelset
+    axial, torsional = solve_harmonic(ops, 0, 20.0)
+    assert list(axial.f_hz) == [0.0] and list(torsional.f_hz) == [0.0]
+    assert list(solve_harmonic(ops, 1, 20.0)[0].f_hz) == [0.0, 0.0]
+    uz = axial.vectors[ops.component_dofs[2], 0]
+    mass = _green_mass(section)
+    assert 1 / uz.mean() ** 2 == pytest.approx(mass, rel=1e-9)
+    assert 1000 < mass < 1150
+
+
+def test_the_first_torsion_and_bending_modes_lie_where_wheelsets_have_them(wheelset):
+    """Measured and modelled passenger wheelsets have their first torsion and bending modes at
+    60-100 Hz; the example's are 73 and 80 Hz, the wheels moving against each other."""
+    _, ops = wheelset
+    torsion = solve_harmonic(ops, 0, 150.0)[1]
+    bending = solve_harmonic(ops, 1, 150.0)[0]
+    assert 60 < torsion.f_hz[1] < 100 and 60 < bending.f_hz[2] < 100
+    shares = _kinetic_shares(ops, torsion.vectors[:, 1])
+    assert shares["wheel_right"] == pytest.approx(shares["wheel_left"], abs=0.02)
+
+
+def test_two_equal_wheels_share_each_wheel_mode_and_a_worn_one_localises_it(wheelset):
+    """The (2,0) of a symmetric wheelset is a pair a hair apart (the axle barely couples its
+    wheels at n = 2): any two orthonormal modes of the pair carry one wheel's worth of energy in
+    each wheel between them (a trace, whatever mix the solver returns). With the left wheel's rim
+    10 mm thinner the pair splits and each mode lives on one wheel."""
+    _, ops = wheelset
+    pair = solve_harmonic(ops, 2, 500.0)[0]
+    assert len(pair.f_hz) == 2 and pair.f_hz[1] / pair.f_hz[0] - 1 < 1e-3
+    shares = [_kinetic_shares(ops, pair.vectors[:, k]) for k in range(2)]
+    for wheel in ("wheel_right", "wheel_left"):
+        assert sum(s[wheel] for s in shares) == pytest.approx(1.0, abs=0.05)
+    worn = dataclasses.replace(
+        EXAMPLE_WHEELSET,
+        left=dataclasses.replace(EXAMPLE_WHEELSET.left, rim_depth_m=0.055),
+    )
+    _, worn_ops = _operators(worn)
+    split = solve_harmonic(worn_ops, 2, 500.0)[0]
+    owners = []
+    for k in range(len(split.f_hz)):
+        shares = _kinetic_shares(worn_ops, split.vectors[:, k])
+        owners.append(max(("wheel_right", "wheel_left"), key=shares.get))
+        assert max(shares["wheel_right"], shares["wheel_left"]) > 0.9
+    assert sorted(owners) == ["wheel_left", "wheel_right"]
