@@ -16,6 +16,8 @@ from sample_jobs import STUDY_BASE
 
 from femodal.app.cli import main
 
+ROOT = Path(__file__).resolve().parents[1]
+
 RAIL = """
 [rail]
 outline = "60E1"
@@ -658,6 +660,13 @@ def test_an_output_never_replaces_an_input(tmp_path, capsys):
     assert main(["wheel", str(folder / "job.toml"), "--out", str(folder)]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "outline.csv is an input" in err, err
+    assert _snapshot(folder) == before
+    # a rail outline that happens to be called like one of the rail's outputs
+    (folder / "mobility.csv").write_text((ROOT / "meshes" / "rails" / "60E1.csv").read_text())
+    (folder / "rail.toml").write_text(_edit(RAIL, 'outline = "60E1"', 'outline = "mobility.csv"'))
+    before = _snapshot(folder)
+    assert main(["rail", str(folder / "rail.toml"), "--out", str(folder)]) == 2
+    assert "mobility.csv is an input" in capsys.readouterr().err
     assert _snapshot(folder) == before
 
 

@@ -67,3 +67,21 @@ def test_rail_waves_recording(tmp_path):
     rows = rrd_entities(path)
     assert any("vertical" in k for k in rows) and any("lateral" in k for k in rows)
     assert set(rows.values()) == {3}
+
+
+def test_the_same_basis_gives_the_same_recording(example_basis, tmp_path):
+    """Reproducible recordings: the recording id comes from the input, the entities and their
+    frames are the same, and no start-time property is written; a different input gets another
+    id (so two designs opened in one viewer stay apart). Only rerun's row ids carry time."""
+    from rerun.chunk import RrdReader
+
+    from femodal.viz.views import view_wheel
+
+    paths = [
+        view_wheel(example_basis, tmp_path / name, n_frames=n)
+        for name, n in (("a", 4), ("b", 4), ("c", 5))
+    ]
+    ids = [RrdReader(str(p)).recordings()[0].recording_id for p in paths]
+    assert ids[0] == ids[1] != ids[2]
+    assert rrd_entities(paths[0]) == rrd_entities(paths[1])
+    assert rrd_entities(paths[0], static=True) == rrd_entities(paths[1], static=True)

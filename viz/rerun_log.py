@@ -15,6 +15,8 @@ through every mode, one at a time, in the same view.
 
 from __future__ import annotations
 
+import hashlib
+import uuid
 from pathlib import Path
 from typing import Callable, Sequence
 
@@ -305,12 +307,24 @@ def log_rail_waves(
     return paths
 
 
-def write_rrd(path: str | Path, log: Callable, application_id: str = "femodal") -> None:
-    """Record ``log(rec)`` into ``path`` atomically (a failed recording leaves no file)."""
+def write_rrd(
+    path: str | Path, log: Callable, application_id: str = "femodal", content: bytes = b""
+) -> None:
+    """Record ``log(rec)`` into ``path`` atomically (a failed recording leaves no file).
+
+    The recording id is a UUID of ``application_id`` and ``content`` (what the recording is made
+    from), so that the same input gives the same recording, and different inputs opened side by
+    side in one viewer stay apart; no start-time property is written. Only rerun's row ids,
+    which carry a timestamp, differ between two runs.
+    """
     import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
+    recording_id = uuid.uuid5(
+        uuid.NAMESPACE_URL, f"femodal:{application_id}:" + hashlib.sha256(content).hexdigest()
+    )
+
     def write(tmp):
-        rec = rr.RecordingStream(application_id)
+        rec = rr.RecordingStream(application_id, recording_id=recording_id, send_properties=False)
         rec.save(tmp)
         log(rec)
         rec.flush()

@@ -6,6 +6,8 @@ import subprocess
 from pathlib import Path
 from typing import Sequence
 
+import numpy as np
+
 from femodal.basis import ModalBasis
 from femodal.rail import RailWaves
 
@@ -51,7 +53,11 @@ def view_wheel(
         if rolling:
             log_travelling_waves(basis, rec, rolling, start=next_frame)
 
-    write_rrd(path, log)
+    content = (
+        b"".join(np.ascontiguousarray(a).tobytes() for a in (basis.f_hz, basis.shapes, basis.nodes))
+        + repr((tuple(rolling), n_frames)).encode()
+    )
+    write_rrd(path, log, content=content)
     return path
 
 
@@ -71,7 +77,12 @@ def view_rail(waves: RailWaves, out_dir: str | Path) -> Path:
         The recording (open it with ``rerun``).
     """
     path = Path(out_dir) / "rail.rrd"
-    write_rrd(path, lambda rec: log_rail_waves(waves, rec))
+    content = b"".join(
+        np.ascontiguousarray(v).tobytes()
+        for v in vars(waves).values()
+        if isinstance(v, np.ndarray) and v.dtype != object
+    )
+    write_rrd(path, lambda rec: log_rail_waves(waves, rec), content=content)
     return path
 
 

@@ -41,10 +41,12 @@ from .common import (
     job_from_args,
     positive,
     progress_bar,
+    refuse_overwriting_inputs,
     staged_output,
     stderr_console,
 )
 from .jobs.rail import load_rail_job
+from .jobs.tables import job_files
 
 __all__ = ["add_parser", "run"]
 
@@ -75,6 +77,8 @@ def run(args: argparse.Namespace) -> int:
             f"{job.solve.f_max_hz:g} Hz."
         )
     check_output(args.out)
+    inputs = job_files(args.config) if args.config is not None else []
+    refuse_overwriting_inputs(args.out, (*RAIL_FILES, "rail.rrd"), inputs)
     console = stderr_console()
     with staged_output(args.out) as tmp:
         with progress_bar(console) as progress:
