@@ -389,6 +389,7 @@ def _safe_job(tmp_path, basis_file, rail_h5, contacts, cross_terms=True):
     return path
 
 
+@pytest.mark.slow  # over 20 s on the 2-core CI machine
 def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(
     basis_file, waveguide_rail_file, tmp_path
 ):

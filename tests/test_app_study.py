@@ -33,6 +33,7 @@ def _study(kind="wear", **extra):
 WEAR = {"wear": {"hollow_depth_m": [0.001, 0.002]}}
 
 
+@pytest.mark.slow  # over 20 s on the 2-core CI machine
 def test_serial_and_two_workers_give_identical_tables(tmp_path):
     study = _study(**WEAR)
     run_study(study, tmp_path / "serial", serial=True)
@@ -178,6 +179,7 @@ def coarse_basis(tmp_path_factory):
     return state_basis(study.states[0], Store(tmp_path_factory.mktemp("cache")))[0]
 
 
+@pytest.mark.slow  # over 20 s on the 2-core CI machine
 def test_occurrence_is_reproducible_and_converges(coarse_basis):
     """Same seed, same variants and percentages; P_b from the first n of 160 variants stays within
     three binomial standard errors of the 160-variant value, which shrink as 1/sqrt(n)."""

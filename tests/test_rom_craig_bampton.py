@@ -198,6 +198,7 @@ def _orthogonality(b, members, Phi, M):
     return C[same].max(), C[~same].max(), np.abs(d**2 - 1).max()
 
 
+@pytest.mark.slow  # over 20 s on the 2-core CI machine
 def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally(example_basis):
     """The expanded shapes on the 18-node wedge ring (28 sectors, the default for n_max = 12).
 

@@ -8,6 +8,8 @@ from femodal.rail import example_rail_job
 from femodal.rom.rail_mimo import default_seeds, fit_rail_matrix, matrix_mobility, symmetric_masks
 from femodal.rom.statespace import passivity_margin
 
+pytestmark = pytest.mark.slow  # the waveguide rail and its fits: about 50 s before the first test
+
 
 @pytest.fixture(scope="module")
 def rail():
