@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Literal, Mapping
+from typing import TYPE_CHECKING, Literal, Mapping
 
 import numpy as np
 import scipy.sparse as sp
@@ -14,6 +15,9 @@ from .errors import InputError
 from .forms import harmonic_stiffness_forms, mass_form
 from .materials import Material, lame_parameters
 from .mesh import SectionMesh
+
+if TYPE_CHECKING:
+    from .bearings import BearingSprings
 
 __all__ = [
     "HarmonicOperators",
@@ -70,6 +74,9 @@ class HarmonicOperators:
     boundary: str
     regions: Mapping[str, tuple[sp.csr_matrix, ...]] = field(default_factory=dict)
     """Each region's own (K0, K1, K2, M), for energies by region."""
+    springs: Mapping[int, sp.csr_matrix] = field(default_factory=dict)
+    """Stiffness of supports by harmonic (3D, N/m; axle boxes: :mod:`femodal.bearings`), added to
+    :meth:`stiffness`."""
     axis_nodes: np.ndarray = field(default_factory=lambda: np.array([], dtype=np.int64))
     """Nodes on the axis r = 0 (a solid of revolution that reaches it: shafts, wheelsets), which
     carry the regularity conditions of :meth:`constraint`."""
@@ -137,7 +144,8 @@ class HarmonicOperators:
 
     def stiffness(self, n: int) -> sp.csr_matrix:
         """3D stiffness of harmonic n (weighted by :func:`harmonic_weight`), N/m."""
-        return (harmonic_weight(n) * (self.K0 + n * self.K1 + (n * n) * self.K2)).tocsr()
+        K = harmonic_weight(n) * (self.K0 + n * self.K1 + (n * n) * self.K2)
+        return (K + self.springs[n]).tocsr() if n in self.springs else K.tocsr()
 
     def mass(self, n: int) -> sp.csr_matrix:
         """3D mass of harmonic n (weighted by :func:`harmonic_weight`), kg."""
@@ -154,6 +162,7 @@ def assemble_operators(
     materials: Mapping[str, Material],
     boundary: Boundary = "clamped",
     clamped_part: str = "hub_bore",
+    bearings: Mapping[str, "BearingSprings"] | None = None,
 ) -> HarmonicOperators:
     """Assemble K0, K1, K2 and M region by region.
 
@@ -167,6 +176,8 @@ def assemble_operators(
         ``"clamped"``: all displacements fixed on ``clamped_part``; ``"free"``: none fixed.
     clamped_part
         Boundary part that is clamped.
+    bearings
+        Boundary part (a journal) -> the springs of its axle box (:mod:`femodal.bearings`).
     """
     mesh = section_mesh.mesh
     element = ElementVector(ElementTriP2(), 3)
@@ -192,7 +203,7 @@ def assemble_operators(
         fixed = np.array([], dtype=np.int64)
     else:
         raise InputError(f"boundary = '{boundary}' is not known; use 'clamped' or 'free'.")
-    return HarmonicOperators(
+    ops = HarmonicOperators(
         basis=full,
         K0=K0.tocsr(),
         K1=K1.tocsr(),
@@ -204,6 +215,11 @@ def assemble_operators(
         regions=parts,
         axis_nodes=np.flatnonzero(np.abs(section_mesh.nodes[:, 0]) <= AXIS_TOLERANCE_M),
     )
+    if not bearings:
+        return ops
+    from .bearings import bearing_stiffness
+
+    return dataclasses.replace(ops, springs=bearing_stiffness(ops, section_mesh, bearings))
 
 
 def group_operators(

@@ -8,7 +8,7 @@ seats share their boundary, so the mesh is conforming there: the press fits are 
 
 The default axle is a plausible standard-gauge passenger axle, not a drawing: 130 mm journals
 with the bearing centres 2.0 m apart, 165 mm dust-guard seats, wheel seats of the wheels' bore
-(190 mm for the example wheel), a 170 mm body, and 25 mm fillets at every step (the steps of
+(190 mm for the example wheel), a 160 mm body, and 25 mm fillets at every step (the steps of
 EN 13103 designs lie within these proportions).
 """
 
@@ -64,7 +64,7 @@ class AxleDesign:
     journal_length_m: float = 0.19
     dust_guard_radius_m: float = 0.0825
     dust_guard_length_m: float = 0.04
-    body_radius_m: float = 0.085
+    body_radius_m: float = 0.08
     fillet_radius_m: float = 0.025
     material: Material = STEEL
 
@@ -124,31 +124,32 @@ def axle_outline(design: WheelsetDesign) -> np.ndarray:
     body, filleted steps; from the axis r = 0 (m)."""
     a = design.axle
     half = a.bearing_centres_m / 2 + a.journal_length_m / 2
-    pieces = [box(0.0, -half, a.journal_radius_m, half), box(0.0, -half, a.body_radius_m, 0.0)]
+    inner_journal = a.bearing_centres_m / 2 - a.journal_length_m / 2
+    pieces = [box(0.0, -half, a.journal_radius_m, half)]
+    inboard = []
     for side, wheel in (("right", design.right), ("left", design.left)):
         bore = _placed_wheel(wheel, side, design.back_to_back_m).part(f"hub_bore_{side}").points
-        z0, z1 = sorted(bore[:, 1])
+        # the seat reaches a fillet radius past the hub at both ends: the steps' fillets lie
+        # outside the press fit
+        z0, z1 = np.sort(bore[:, 1]) + np.array([-1.0, 1.0]) * a.fillet_radius_m
+        sign = 1.0 if side == "right" else -1.0
+        outboard = z1 if sign > 0 else z0
         if not a.body_radius_m < wheel.hub_bore_radius_m:
             raise InputError(
                 f"axle.body_radius_m = {a.body_radius_m} must be below the {side} wheel's bore "
                 f"radius {wheel.hub_bore_radius_m} m (the wheel seat is the larger step)."
             )
-        inner_journal = a.bearing_centres_m / 2 - a.journal_length_m / 2
-        guard = (inner_journal - a.dust_guard_length_m, inner_journal)
-        sign = 1.0 if side == "right" else -1.0
-        if not (abs(z1 if sign > 0 else z0) < guard[0]):
+        if not abs(outboard) < inner_journal - a.dust_guard_length_m:
             raise InputError(
                 f"the {side} wheel's hub reaches the dust-guard seat; move the bearings out "
                 "(axle.bearing_centres_m) or the wheels in."
             )
-        pieces.append(box(0.0, z0, wheel.hub_bore_radius_m, z1))
-        lo, hi = sorted(sign * np.array(guard))
+        pieces.append(box(0.0, z0, wheel.hub_bore_radius_m, z1))  # the wheel seat
+        # the dust-guard seat, from the wheel seat out to the journal
+        lo, hi = sorted((outboard, sign * inner_journal))
         pieces.append(box(0.0, lo, a.dust_guard_radius_m, hi))
-        pieces.append(
-            box(
-                0.0, min(0.0, sign * inner_journal), a.body_radius_m, max(0.0, sign * inner_journal)
-            )
-        )
+        inboard.append(z0 if sign > 0 else z1)
+    pieces.append(box(0.0, min(inboard), a.body_radius_m, max(inboard)))  # the body
     body = shapely.union_all(pieces)
     r = a.fillet_radius_m
     body = body.buffer(r, join_style="mitre", mitre_limit=100.0).buffer(
@@ -156,6 +157,24 @@ def axle_outline(design: WheelsetDesign) -> np.ndarray:
     )
     body = body.intersection(box(0.0, -half, 1.0, half)).simplify(1e-7)
     return validate_outline(np.asarray(body.exterior.coords), where="axle outline")
+
+
+def _journal_part(axle: np.ndarray, a: AxleDesign, side: str) -> BoundaryPart:
+    """The bearing seat: the axle outline's straight run at the journal radius on ``side`` (the
+    fillet to the dust-guard seat is not part of it)."""
+    sign = 1.0 if side == "right" else -1.0
+    on = np.abs(axle[:, 0] - a.journal_radius_m) < 1e-9
+    on &= sign * axle[:, 1] > a.bearing_centres_m / 2 - a.journal_length_m
+    z = np.sort(axle[on, 1])
+    if len(z) < 2:
+        raise InputError(
+            f"axle: the {side} journal has no straight seat; shorten axle.fillet_radius_m or "
+            "lengthen axle.journal_length_m."
+        )
+    return BoundaryPart(
+        name=f"journal_{side}",
+        points=np.array([[a.journal_radius_m, z[0]], [a.journal_radius_m, z[-1]]]),
+    )
 
 
 def build_wheelset_section(design: WheelsetDesign = EXAMPLE_WHEELSET) -> Section:
@@ -178,18 +197,8 @@ def build_wheelset_section(design: WheelsetDesign = EXAMPLE_WHEELSET) -> Section
         for s, w in (("right", design.right), ("left", design.left))
     ]
     a = design.axle
-    journals = tuple(
-        BoundaryPart(
-            name=f"journal_{side}",
-            points=np.array(
-                [
-                    [a.journal_radius_m, sign * (a.bearing_centres_m / 2 - a.journal_length_m / 2)],
-                    [a.journal_radius_m, sign * (a.bearing_centres_m / 2 + a.journal_length_m / 2)],
-                ]
-            ),
-        )
-        for side, sign in (("right", 1.0), ("left", -1.0))
-    )
+    axle = axle_outline(design)
+    journals = tuple(_journal_part(axle, a, side) for side in ("right", "left"))
     materials = {a.material.name: a.material}
     for w in wheels:
         materials.update(w.materials)

@@ -24,7 +24,10 @@ R_M, L_M = 0.05, 1.0
 
 
 def _rectangle(r_max: float, z_max: float, parts=()) -> Section:
-    outline = np.array([[0.0, 0.0], [r_max, 0.0], [r_max, z_max], [0.0, z_max]])
+    """The (r, z) rectangle from the axis, with the parts' ends on its outer side as vertices."""
+    ends = sorted({float(z) for p in parts for r, z in p.points if 0 < z < z_max and r == r_max})
+    outer = [[r_max, 0.0], *([r_max, z] for z in ends), [r_max, z_max]]
+    outline = np.array([[0.0, 0.0], *outer, [0.0, z_max]])
     return Section(
         regions=(Region(name="body", outline=outline, material="steel"),),
         materials={"steel": STEEL},
@@ -135,3 +138,33 @@ def test_a_thin_clamped_plate_converges_to_kirchhoff():
         assert -3e-3 < fine[n] < 0 and coarse[n] < fine[n]
         assert coarse[n] / fine[n] > 3
         assert abs(fine[n] + (fine[n] - coarse[n]) / 3) < 1e-3
+
+
+def test_a_shaft_on_axle_box_springs_bounces_pitches_and_still_spins_freely():
+    """Soft springs under a stiff shaft (the springs' modes far below its first bending mode at
+    449 Hz): lateral bounce sqrt(2 k_r / m), pitch sqrt(2 k_r b^2 / I) with b the journal
+    centres' half-distance, axial sqrt(2 k_a / m), tilt springs add 2 k_t to the pitch; the
+    spin about the axis stays a rigid mode. Within 0.5 % (the shaft's own flexibility)."""
+    from femodal.bearings import BearingSprings
+
+    journal = 0.1
+    parts = tuple(
+        BoundaryPart(name=name, points=np.array([[R_M, z0], [R_M, z0 + journal]]))
+        for name, z0 in (("journal_left", 0.0), ("journal_right", L_M - journal))
+    )
+    mesh = fm.mesh_section(_rectangle(R_M, L_M, parts), fm.MeshSpec(size_m=0.02, tread_size_m=0.02))
+    springs = BearingSprings(radial_n_per_m=1e6, axial_n_per_m=2e6, tilting_nm_per_rad=3e3)
+    ops = assemble_operators(
+        mesh, {"steel": STEEL}, boundary="free", bearings={p.name: springs for p in parts}
+    )
+    m = STEEL.rho * np.pi * R_M**2 * L_M
+    inertia = m * (L_M**2 / 12 + R_M**2 / 4)
+    b = L_M / 2 - journal / 2
+    axial, spin = solve_harmonic(ops, 0, 200.0)
+    assert spin.f_hz[0] == 0.0
+    two_pi = 2 * np.pi
+    assert axial.f_hz[0] == pytest.approx(np.sqrt(2 * springs.axial_n_per_m / m) / two_pi, rel=5e-3)
+    bounce, pitch = solve_harmonic(ops, 1, 200.0)[0].f_hz[:2]
+    assert bounce == pytest.approx(np.sqrt(2 * springs.radial_n_per_m / m) / two_pi, rel=5e-3)
+    k_pitch = 2 * springs.radial_n_per_m * b**2 + 2 * springs.tilting_nm_per_rad
+    assert pitch == pytest.approx(np.sqrt(k_pitch / inertia) / two_pi, rel=5e-3)

@@ -107,3 +107,29 @@ def test_two_equal_wheels_share_each_wheel_mode_and_a_worn_one_localises_it(whee
         owners.append(max(("wheel_right", "wheel_left"), key=shares.get))
         assert max(shares["wheel_right"], shares["wheel_left"]) > 0.9
     assert sorted(owners) == ["wheel_left", "wheel_right"]
+
+
+def test_on_its_axle_boxes_the_wheelset_keeps_only_its_spin_free():
+    """Primary-suspension springs at both journals: the lateral and axial rigid modes become
+    spring modes at sqrt(2 k / m) (7.7 and 15.6 Hz, the wheelset stiff against them), the spin
+    about the axle stays at zero."""
+    from femodal.bearings import BearingSprings
+
+    section = build_wheelset_section(EXAMPLE_WHEELSET)
+    mesh = fm.mesh_section(section, MESH)
+    springs = BearingSprings()
+    ops = assemble_operators(
+        mesh,
+        section.materials,
+        boundary="free",
+        bearings={"journal_right": springs, "journal_left": springs},
+    )
+    mass = _green_mass(section)
+    axial, spin = solve_harmonic(ops, 0, 30.0)
+    assert list(spin.f_hz) == [0.0]
+    expected = np.sqrt(2 * springs.axial_n_per_m / mass) / (2 * np.pi)
+    assert axial.f_hz[0] == pytest.approx(expected, rel=0.01)
+    bounce = solve_harmonic(ops, 1, 30.0)[0].f_hz[0]
+    assert bounce == pytest.approx(
+        np.sqrt(2 * springs.radial_n_per_m / mass) / (2 * np.pi), rel=0.01
+    )
