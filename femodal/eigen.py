@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 import scipy.sparse.linalg as sla
@@ -44,6 +45,10 @@ class HarmonicModes:
     subfamily: str
     f_hz: np.ndarray
     vectors: np.ndarray
+    static: "Callable[[np.ndarray], np.ndarray] | None" = None
+    """Static solve of this subproblem, u = T K^-1 T^T f for loads ``f`` over all degrees of
+    freedom (columns), when the eigen solve factorised K itself (a body held at zero shift):
+    the residual flexibility reuses that factorisation."""
 
 
 def _subproblems(ops: HarmonicOperators, n: int) -> list[tuple[str, np.ndarray]]:
@@ -66,11 +71,12 @@ def _sign_fix(vectors: np.ndarray) -> np.ndarray:
     return vectors * signs
 
 
-def _eigs_below(K, M, omega_max: float, shift: float, k0: int):
+def _eigs_below(K, M, omega_max: float, shift: float, k0: int, factorised: list):
     ndof = K.shape[0]
     k = min(k0, ndof - 2)
     lu = sla.splu((K - shift * M).tocsc())
     op = sla.LinearOperator(K.shape, matvec=lu.solve, dtype=float)
+    factorised.append(lu)
     while True:
         try:
             vals, vecs = sla.eigsh(
@@ -86,6 +92,21 @@ def _eigs_below(K, M, omega_max: float, shift: float, k0: int):
             keep = vals <= omega_max**2
             return vals[keep], vecs[:, keep]
         k = min(2 * k, ndof - 2)
+
+
+def _static_solve(lu, dofs: np.ndarray, T, n_dofs: int):
+    """U = K^-1 f restricted to a subproblem (its degrees of freedom ``dofs``, or the constraint
+    basis ``T`` of a section on the axis), for loads given over all degrees of freedom."""
+
+    def solve(f: np.ndarray) -> np.ndarray:
+        f = np.asarray(f, dtype=float).reshape(n_dofs, -1)
+        if T is None:
+            u = np.zeros_like(f)
+            u[dofs] = lu.solve(np.ascontiguousarray(f[dofs]))
+            return u
+        return T @ lu.solve(np.ascontiguousarray(T.T @ f))
+
+    return solve
 
 
 def solve_harmonic(
@@ -122,7 +143,8 @@ def solve_harmonic(
             Ks, Ms = K[dofs][:, dofs], M[dofs][:, dofs]
         else:
             Ks, Ms = ((T.T @ A @ T).tocsr() for A in (K, M))
-        vals, vecs = _eigs_below(Ks, Ms, omega_max, shift, k_start)
+        factorised: list = []
+        vals, vecs = _eigs_below(Ks, Ms, omega_max, shift, k_start, factorised)
         norms = np.sqrt(np.einsum("ij,ij->j", vecs, Ms @ vecs))
         vecs = _sign_fix(vecs / norms)
         if T is None:
@@ -132,6 +154,9 @@ def solve_harmonic(
             full = T @ vecs
         f_hz = np.sqrt(np.clip(vals, 0.0, None)) / (2 * np.pi)
         f_hz[f_hz < RIGID_BODY_HZ] = 0.0
-        out.append(HarmonicModes(n=n, subfamily=name, f_hz=f_hz, vectors=full))
+        static = None
+        if shift == 0.0:
+            static = _static_solve(factorised[0], dofs, T, ops.basis.N)
+        out.append(HarmonicModes(n=n, subfamily=name, f_hz=f_hz, vectors=full, static=static))
         logger.debug("n=%d %s: %d modes below %g Hz", n, name, len(f_hz), f_max_hz)
     return out

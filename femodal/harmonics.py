@@ -13,7 +13,7 @@ import logging
 import os
 import sys
 from concurrent.futures import ThreadPoolExecutor
-from typing import Callable, NamedTuple
+from typing import Callable, NamedTuple, Sequence
 
 import numpy as np
 import scipy.sparse.linalg as sla
@@ -168,7 +168,8 @@ def solve_one_harmonic(ctx: HarmonicContext, n: int, f_max_hz: float) -> Harmoni
     O = observation_operator(ops, ctx.node, n, ctx.rotation_method, ctx.fit_radius_m)
     comps = ops.component_dofs
     modes = []
-    for block in solve_harmonic(ops, n, f_max_hz):
+    blocks = solve_harmonic(ops, n, f_max_hz)
+    for block in blocks:
         for j in range(len(block.f_hz)):
             vec = block.vectors[:, j]
             cls: ModeClass = classify_mode(
@@ -195,7 +196,8 @@ def solve_one_harmonic(ctx: HarmonicContext, n: int, f_max_hz: float) -> Harmoni
     residual = np.zeros((6, 6))
     if ops.boundary == "clamped":
         psi = np.array([m.psi for m in elastic]).reshape(-1, 6)
-        residual = _residual(ops, n, O, psi, np.array([m.f_hz for m in elastic]))
+        static = [b.static for b in blocks]
+        residual = _residual(ops, n, O, psi, np.array([m.f_hz for m in elastic]), static)
     return HarmonicModes(n=n, modes=modes, residual=residual)
 
 
@@ -237,15 +239,23 @@ def _rim_probe(
 
 
 def _residual(
-    ops: HarmonicOperators, n: int, O: np.ndarray, psi: np.ndarray, f_hz: np.ndarray
+    ops: HarmonicOperators,
+    n: int,
+    O: np.ndarray,
+    psi: np.ndarray,
+    f_hz: np.ndarray,
+    static_solves: Sequence | None = None,
 ) -> np.ndarray:
     """Static flexibility of harmonic n at the contact point not captured by its modes (6, 6),
-    m/N."""
-    T = ops.constraint(n)  # the free degrees of freedom, with the axis conditions if any
-    K = (T.T @ ops.stiffness(n) @ T).tocsc()
-    OT = (T.T @ O.T).T
-    X = sla.splu(K).solve(np.ascontiguousarray(OT.T))
-    static = OT @ X
+    m/N. ``static_solves`` are the eigen solve's own factorisations of K (one per subproblem,
+    which together span the free degrees of freedom); without them K is factorised here."""
+    if static_solves and all(s is not None for s in static_solves):
+        static = sum(O @ solve(O.T) for solve in static_solves)
+    else:
+        T = ops.constraint(n)  # the free degrees of freedom, with the axis conditions if any
+        K = (T.T @ ops.stiffness(n) @ T).tocsc()
+        OT = (T.T @ O.T).T
+        static = OT @ sla.splu(K).solve(np.ascontiguousarray(OT.T))
     omega2 = (2 * np.pi * f_hz) ** 2
     modal = (psi.T / omega2) @ psi
     return (static - modal) * type_mask()
