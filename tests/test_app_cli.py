@@ -35,3 +35,28 @@ def test_console_script_exit_code(tmp_path):
         text=True,
     )
     assert result.returncode == 2 and "cannot be read" in result.stderr
+
+
+def test_python_m_femodal_lists_each_command_once_and_loads_no_numerical_library():
+    """``python -m femodal --help``: the command list once, lines within 80 columns, and no
+    numpy, scipy, gmsh, matplotlib, rerun, dask, pyvista or h5py imported for it."""
+    code = (
+        "import runpy, sys; sys.argv = ['femodal', '--help']\n"
+        "try:\n    runpy.run_module('femodal', run_name='__main__')\n"
+        "except SystemExit:\n    pass\n"
+        "heavy = [m for m in ('numpy', 'scipy', 'gmsh', 'matplotlib', 'rerun', 'distributed',"
+        " 'pyvista', 'h5py') if m in sys.modules]\n"
+        "print('HEAVY', heavy)"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={"COLUMNS": "80", "PATH": ""},
+    )
+    lines = done.stdout.splitlines()
+    assert lines[-1] == "HEAVY []", done.stdout + done.stderr
+    listed = [line.split()[0] for line in lines if line.startswith("    ") and line.split()]
+    assert sorted(listed) == sorted(set(listed)) and "wheel" in listed
+    assert max(len(line) for line in lines[:-1]) <= 80

@@ -112,9 +112,7 @@ def test_export_bdf_command_and_its_bad_inputs(basis_file, tmp_path, capsys):
                 "export",
                 str(basis_file),
                 "--to",
-                "bdf",
-                "--interface",
-                "hub",
+                "bdf",  # and no --interface: the hub is the only one, and the default
                 "--f-max",
                 "3000",
                 "--out",
@@ -126,7 +124,6 @@ def test_export_bdf_command_and_its_bad_inputs(basis_file, tmp_path, capsys):
     assert (tmp_path / "b.bdf").read_bytes() == out.read_bytes()  # the same format by either name
     capsys.readouterr()
     for argv, word in (
-        (["--to", "nastran", "--out", str(tmp_path / "a.bdf")], "--interface hub"),
         (
             ["--to", "nastran", "--interface", "hub", "--out", str(tmp_path / "a.nas")],
             "should end in .bdf",

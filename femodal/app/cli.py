@@ -1,8 +1,9 @@
 """femodal: railway wheel/rail squeal toolkit (SI units: m, kg, s, Pa, N, Hz).
 
-Exit codes: 0 done; 1 internal error (--debug shows the traceback); 2 bad input (one line naming
-the field, nothing written); 3 a study finished with failed tasks (the others are written);
-130 interrupted (Ctrl-C), 143 terminated (SIGTERM): earlier output is left as it was.
+Exit codes: 0 done; 1 internal error (--debug shows the traceback);
+2 bad input (one line naming the field, nothing written); 3 a study finished
+with failed tasks (the others are written); 130 interrupted (Ctrl-C),
+143 terminated (SIGTERM): earlier output is left as it was.
 """
 
 from __future__ import annotations

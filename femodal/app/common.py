@@ -100,7 +100,8 @@ def add_job_arguments(
         "config",
         nargs="?",
         type=Path,
-        help="job file (TOML, SI units); schema above or in the README",
+        help="job file (TOML, SI units); its tables are described above and in the user "
+        "guide (docs/guide/)",
     )
     parser.add_argument("--example", action="store_true", help=example)
     parser.add_argument(

@@ -104,8 +104,8 @@ def add_parser(subparsers) -> None:
         "--interface",
         choices=("hub",),
         default=None,
-        help="with --to nastran, op4 or exudyn: the flexible body's interface (the hub "
-        "bore, rigid to a master node)",
+        help="with --to nastran, op4 or exudyn: the flexible body's interface, the hub bore "
+        "rigid to a master node [hub, the only one so far]",
     )
     p.add_argument(
         "--f-max",
@@ -146,12 +146,10 @@ def _check_options(args: argparse.Namespace, to: str) -> None:
         raise InputError(
             f"--n-theta applies to uff, vtu, nastran and exudyn, not to --to {args.to}."
         )
-    if (args.interface is not None) != (to in FLEXIBLE):
+    if args.interface is not None and to not in FLEXIBLE:
         raise InputError(
             "--interface hub goes with --to nastran, op4 or exudyn (a flexible body needs its "
             "interface); drop it for other formats."
-            if args.interface
-            else f"--to {args.to} needs --interface hub (the hub bore, rigid to the master node)."
         )
 
 
