@@ -25,7 +25,7 @@ from skfem import MeshTri2
 
 from .errors import FileFormatError, InputError, MeshError
 from .files import default_permissions
-from .geometry import DEFAULT_PART, Section, segment_part_names
+from .geometry import DEFAULT_PART, Section, section_area, segment_part_names
 
 __all__ = ["MeshSpec", "SectionMesh", "mesh_section", "read_msh", "estimated_nodes", "MAX_NODES"]
 
@@ -204,7 +204,7 @@ def estimated_nodes(section: Section, spec: MeshSpec) -> float:
     float
         Estimated nodes (within a factor of about three of gmsh's count).
     """
-    area = sum(abs(_shoelace(r.outline)) for r in section.regions)
+    area = section_area(section)
     refined = sum(_length(p.points) for p in section.parts if p.name in section.refine_parts)
     perimeter = sum(_length(np.vstack([r.outline, r.outline[:1]])) for r in section.regions)
     h, t, b = spec.size_m, min(spec.tread_size_m, spec.size_m), spec.tread_band_m
@@ -214,11 +214,6 @@ def estimated_nodes(section: Section, spec: MeshSpec) -> float:
 
 def _length(points: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
-
-
-def _shoelace(outline: np.ndarray) -> float:
-    r, z = np.asarray(outline, dtype=float).T
-    return 0.5 * float(np.dot(r, np.roll(z, -1)) - np.dot(z, np.roll(r, -1)))
 
 
 def check_mesh_size(section: Section, spec: MeshSpec, where: str = "mesh") -> None:

@@ -55,3 +55,14 @@ def test_multi_material_mesh_is_conforming():
 def test_bad_mesh_size_names_the_field(example_section):
     with pytest.raises(InputError, match="size_m"):
         fm.mesh_section(example_section, fm.MeshSpec(size_m=12.0))
+
+
+@pytest.mark.parametrize("scale", [1.0, 0.5, 0.25])
+def test_the_node_estimate_is_within_a_factor_of_three_of_gmsh(scale):
+    """The estimate that refuses runaway meshes before gmsh starts (femodal.mesh.MAX_NODES)."""
+    from femodal.mesh import estimated_nodes
+
+    section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
+    spec = fm.MeshSpec().scaled(scale)
+    nodes = len(fm.mesh_section(section, spec).nodes)
+    assert 1 / 3 < estimated_nodes(section, spec) / nodes < 3
