@@ -39,6 +39,7 @@ nav:
   - User guide:
       - Wheel modal basis: guide/wheel.md
       - Mode labels: guide/labels.md
+      - Wheelsets: guide/wheelset.md
       - Rail and track: guide/rail.md
       - Contact geometry: guide/contact.md
       - ROMs and export: guide/export.md

@@ -40,6 +40,17 @@ class BearingSprings:
     axial_n_per_m: float = 5.0e6
     tilting_nm_per_rad: float = 0.0
 
+    def check(self, where: str = "bearings") -> "BearingSprings":
+        """Check the stiffnesses; returns ``self`` or raises an InputError naming
+        ``[where] field``."""
+        for name in ("radial_n_per_m", "axial_n_per_m", "tilting_nm_per_rad"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value >= 0):
+                raise InputError(
+                    f"[{where}] {name} = {value!r} must be a stiffness >= 0 (per axle box)."
+                )
+        return self
+
 
 def _mean_over(section_mesh, part: str) -> tuple[np.ndarray, float, float]:
     """The averaging vector over the scalar P2 dofs of a boundary part (sum 1), its length (m)
@@ -79,14 +90,8 @@ def bearing_stiffness(ops, section_mesh, bearings) -> dict[int, sp.csr_matrix]:
     ur, ut, uz = (np.asarray(d) for d in ops.component_dofs)
     out = {0: sp.csr_matrix((N, N)), 1: sp.csr_matrix((N, N))}
     for part, springs in bearings.items():
+        springs.check(f"bearing {part}")
         c, _, radius = _mean_over(section_mesh, part)
-        for value, name in (
-            (springs.radial_n_per_m, "radial_n_per_m"),
-            (springs.axial_n_per_m, "axial_n_per_m"),
-            (springs.tilting_nm_per_rad, "tilting_nm_per_rad"),
-        ):
-            if not (np.isfinite(value) and value >= 0):
-                raise InputError(f"bearing '{part}': {name} = {value!r} must be >= 0.")
         axial = _vector(N, (uz, c))
         lateral = _vector(N, (ur, 0.5 * c), (ut, -0.5 * c))
         tilt = _vector(N, (uz, -c / radius))

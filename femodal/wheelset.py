@@ -33,6 +33,7 @@ __all__ = [
     "BACK_TO_BACK_M",
     "build_wheelset_section",
     "axle_outline",
+    "wheel_placement",
 ]
 
 BACK_TO_BACK_M = 1.360
@@ -93,24 +94,46 @@ EXAMPLE_WHEELSET = WheelsetDesign()
 """The example wheels (920 mm, S1002) on the default passenger axle at 1360 mm."""
 
 
-def _placed_wheel(design: WheelDesign, side: str, back_to_back_m: float) -> Section:
-    """The wheel's section moved along the axle so that its flange back is at +-B/2 (the left
-    wheel mirrored): the wheel frame's -z is inboard."""
-    section = build_wheel_section(design)
-    flange = section.part("flange").points
-    z_back = float(flange[:, 1].min())
-    shift = back_to_back_m / 2 - z_back
+def wheel_placement(design: WheelsetDesign, side: str):
+    """The map of a wheel's own (r, z) into the wheelset's: its flange back at +-B/2, the left
+    wheel mirrored (the wheel frame's -z is inboard).
+
+    Parameters
+    ----------
+    design : WheelsetDesign
+        The wheelset.
+    side : {"right", "left"}
+        The wheel.
+
+    Returns
+    -------
+    callable
+        ``move(points)``: (n, 2) wheel-frame points to wheelset-frame points, m.
+    """
+    wheel = design.right if side == "right" else design.left
+    flange = build_wheel_section(wheel).part("flange").points
+    shift = design.back_to_back_m / 2 - float(flange[:, 1].min())
     sign = 1.0 if side == "right" else -1.0
 
     def move(points):
-        p = np.asarray(points, dtype=float)
+        p = np.atleast_2d(np.asarray(points, dtype=float))
         return np.column_stack([p[:, 0], sign * (p[:, 1] + shift)])
+
+    return move
+
+
+def _placed_wheel(design: WheelsetDesign, side: str) -> Section:
+    """The wheel's section in the wheelset's frame (:func:`wheel_placement`)."""
+    wheel = design.right if side == "right" else design.left
+    section = build_wheel_section(wheel)
+    move = wheel_placement(design, side)
+    sign = 1.0 if side == "right" else -1.0
 
     outline = move(section.regions[0].outline)
     if sign < 0:
         outline = outline[::-1]
     return Section(
-        regions=(Region(name=f"wheel_{side}", outline=outline, material=design.material.name),),
+        regions=(Region(name=f"wheel_{side}", outline=outline, material=wheel.material.name),),
         materials=dict(section.materials),
         parts=tuple(
             BoundaryPart(name=f"{p.name}_{side}", points=move(p.points)) for p in section.parts
@@ -128,7 +151,7 @@ def axle_outline(design: WheelsetDesign) -> np.ndarray:
     pieces = [box(0.0, -half, a.journal_radius_m, half)]
     inboard = []
     for side, wheel in (("right", design.right), ("left", design.left)):
-        bore = _placed_wheel(wheel, side, design.back_to_back_m).part(f"hub_bore_{side}").points
+        bore = _placed_wheel(design, side).part(f"hub_bore_{side}").points
         # the seat reaches a fillet radius past the hub at both ends: the steps' fillets lie
         # outside the press fit
         z0, z1 = np.sort(bore[:, 1]) + np.array([-1.0, 1.0]) * a.fillet_radius_m
@@ -192,10 +215,7 @@ def build_wheelset_section(design: WheelsetDesign = EXAMPLE_WHEELSET) -> Section
         ``_left`` ones) and ``journal_right``, ``journal_left`` (the bearing seats); the contact
         point is the right wheel's.
     """
-    wheels = [
-        _placed_wheel(w, s, design.back_to_back_m)
-        for s, w in (("right", design.right), ("left", design.left))
-    ]
+    wheels = [_placed_wheel(design, side) for side in ("right", "left")]
     a = design.axle
     axle = axle_outline(design)
     journals = tuple(_journal_part(axle, a, side) for side in ("right", "left"))

@@ -23,6 +23,7 @@ __all__ = ["main", "build_parser", "EXIT_INPUT", "EXIT_PARTIAL", "EXIT_INTERNAL"
 
 COMMANDS = {
     "wheel": "modal basis of a wheel section (mesh, solve, label)",
+    "wheelset": "modes of a wheelset: the axle and two wheels",
     "rail": "waveguide rail on pads: dispersion, cut-ons, mobilities",
     "contact": "wheel-rail contact geometry of a profile pair",
     "rom": "wheel and rail reduced-order models (state space)",

@@ -34,7 +34,7 @@ from .tables import (
     shipped_or_path,
 )
 
-__all__ = ["parse_job", "load_job", "EXAMPLE_CONFIG"]
+__all__ = ["parse_job", "load_job", "wheel_design", "EXAMPLE_CONFIG"]
 
 EXAMPLE_CONFIG = Path(__file__).resolve().parents[3] / "examples" / "wheel_920_s1002.toml"
 """The example's TOML twin in a source checkout (not installed;
@@ -100,6 +100,24 @@ def _section(table: Mapping[str, Any], materials: dict[str, Material], base: Pat
     return validate_section(section)
 
 
+def wheel_design(table: Mapping[str, Any], base: Path, where: str = "wheel") -> WheelDesign:
+    """A :class:`WheelDesign` from a ``[wheel]``-like table (its profile path relative to
+    ``base``), every value checked; an InputError naming ``[where] field`` otherwise."""
+    table = dict(table)
+    material = (
+        material_from_table(table.pop("material"), where, f"{where}.material")
+        if "material" in table
+        else STEEL
+    )
+    if "profile" in table:
+        table["profile"] = shipped_or_path(
+            table["profile"], SHIPPED_PROFILES, base, f"[{where}] profile"
+        )
+    return dataclasses.replace(
+        build_from_table(WheelDesign, table, where, skip=("material",)), material=material
+    )
+
+
 def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
     """Build a :class:`WheelJob` from a parsed TOML mapping; paths are relative to ``base``."""
     check_keys(data, ["wheel", "section", "materials", "mesh", "solve", "damping"], "top level")
@@ -112,19 +130,7 @@ def parse_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelJob:
         materials[key] = material_from_table(table, key, f"materials.{key}")
     design = None
     if "wheel" in data:
-        table = dict(data["wheel"])
-        material = (
-            material_from_table(table.pop("material"), "wheel", "wheel.material")
-            if "material" in table
-            else STEEL
-        )
-        if "profile" in table:
-            table["profile"] = shipped_or_path(
-                table["profile"], SHIPPED_PROFILES, base, "[wheel] profile"
-            )
-        design = dataclasses.replace(
-            build_from_table(WheelDesign, table, "wheel", skip=("material",)), material=material
-        )
+        design = wheel_design(data["wheel"], base)
         section = build_wheel_section(design)
     else:
         section = _section(data["section"], materials, base)

@@ -1,0 +1,108 @@
+"""The modes of a wheelset: the axle and two wheels as one axisymmetric body, down to the axis.
+
+Meshes the axle with both wheels pressed on (the press fits tied), solves every harmonic
+n = 0..n_max free-free or on the axle boxes' springs, and names every mode below f_max_hz: axle
+torsion T1, T2, ..., bending B1, ..., axial A1, ..., and wheel modes by the lone wheel's label
+with the wheel that carries them: R or L (one wheel), s or a (both, symmetric or
+antisymmetric about the mid-plane). Writes DIR/wheelset_modes.json and DIR/wheelset_modes.csv.
+
+Job file (TOML, SI units; every table optional):
+  [wheelset]    back_to_back_m (1.360)
+  [axle]        bearing_centres_m, journal_radius_m, journal_length_m, dust_guard_radius_m,
+                dust_guard_length_m, body_radius_m, fillet_radius_m
+  [wheels]      the [wheel] fields of femodal wheel, for both wheels
+  [right_wheel], [left_wheel]
+                overrides of [wheels] for one side (e.g. a worn profile, a thinner rim)
+  [mesh]        size_m, tread_size_m, tread_band_m
+  [solve]       f_max_hz (3000), n_max (8)
+  [bearings]    radial_n_per_m, axial_n_per_m, tilting_nm_per_rad (per axle box; without
+                this table the wheelset is free-free)
+
+Examples
+--------
+  femodal wheelset --example --out out/wheelset
+  femodal wheelset examples/wheelset_worn.toml --out out/wheelset_worn
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+from dataclasses import asdict
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+from ..wheelset_job import WheelsetJob
+from .common import (
+    add_command,
+    add_job_arguments,
+    check_output,
+    job_from_args,
+    progress_bar,
+    refuse_overwriting_inputs,
+    staged_output,
+    stderr_console,
+)
+from .jobs.tables import job_files
+from .jobs.wheelset import load_wheelset_job
+
+__all__ = ["add_parser", "run", "OUTPUT_FILES"]
+
+OUTPUT_FILES = ("wheelset_modes.json", "wheelset_modes.csv")
+COLUMNS = ("label", "n", "f_hz", "carrier", "symmetry", "wheel_label", "mac")
+
+
+def add_parser(subparsers) -> None:
+    p = add_command(subparsers, "wheelset", "modes of a wheelset (axle and two wheels)", __doc__)
+    add_job_arguments(p, "the example wheels on the default passenger axle", "out/wheelset")
+
+
+def _write(modes, folder: Path) -> None:
+    rows = [asdict(m) for m in modes]
+    (folder / "wheelset_modes.json").write_text(json.dumps(rows, indent=1))
+    with open(folder / "wheelset_modes.csv", "w", newline="") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(
+            [*COLUMNS, "axle_strain_share", "right_kinetic_share", "left_kinetic_share"]
+        )
+        for m in modes:
+            writer.writerow(
+                [getattr(m, c) for c in COLUMNS]
+                + [
+                    m.strain_share["axle"],
+                    m.kinetic_share["wheel_right"],
+                    m.kinetic_share["wheel_left"],
+                ]
+            )
+
+
+def run(args: argparse.Namespace) -> int:
+    job, name = job_from_args(args, WheelsetJob, load_wheelset_job)
+    check_output(args.out)
+    inputs = job_files(args.config) if args.config is not None else []
+    refuse_overwriting_inputs(args.out, OUTPUT_FILES, inputs)
+    console = stderr_console()
+    with staged_output(args.out) as tmp:
+        with progress_bar(console) as progress:
+            task = progress.add_task("solving harmonics", total=job.n_max + 1)
+            modes = job.run(progress=lambda n: progress.update(task, advance=1))
+        _write(modes, tmp)
+    if not args.quiet:
+        table = Table(title=f"{name}: {len(modes)} modes below {job.f_max_hz:g} Hz")
+        for col in ("label", "n", "f [Hz]", "carrier", "wheel mode (MAC)", "axle strain"):
+            table.add_column(col, justify="right" if col in ("n", "f [Hz]") else "left")
+        for m in modes:
+            table.add_row(
+                m.label,
+                str(m.n),
+                f"{m.f_hz:.1f}",
+                m.carrier if not m.symmetry else f"both, {m.symmetry}",
+                f"{m.wheel_label} ({m.mac:.2f})" if m.wheel_label else "",
+                f"{m.strain_share['axle']:.2f}",
+            )
+        Console().print(table)
+    console.print(f"wrote {', '.join(str(args.out / f) for f in OUTPUT_FILES)}")
+    return 0

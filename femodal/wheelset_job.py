@@ -1,0 +1,130 @@
+"""A wheelset job: the axle and two wheels meshed as one section, solved free or on its axle
+boxes, every mode below a limit named (SI units).
+
+Examples
+--------
+>>> from femodal.wheelset_job import WheelsetJob
+>>> modes = WheelsetJob().run()                                        # doctest: +SKIP
+>>> [m.label for m in modes[:3]]                                       # doctest: +SKIP
+['T1', 'B1', 'B2']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+import shapely
+from shapely.geometry import Polygon
+
+from .assemble import assemble_operators
+from .bearings import BearingSprings
+from .eigen import solve_harmonic
+from .errors import InputError
+from .limits import require_band
+from .mesh import MeshSpec, mesh_section
+from .solve import SolveOptions
+from .wheel import build_wheel_section
+from .wheel_job import WheelJob
+from .wheelset import EXAMPLE_WHEELSET, WheelsetDesign, build_wheelset_section, wheel_placement
+from .wheelset_modes import WheelsetMode, identify_wheelset_modes
+
+__all__ = ["WheelsetJob"]
+
+
+INSIDE_M = 1e-6
+"""Lone-wheel nodes are read where they lie at least this far (m) inside the wheel's region of
+the wheelset (the boundary ones, moved by rounding, may fall just outside its mesh)."""
+
+
+def _inside(points: np.ndarray, outline: np.ndarray) -> np.ndarray:
+    """Indices of ``points`` inside the region ``outline`` by at least :data:`INSIDE_M`."""
+    region = Polygon(outline).buffer(-INSIDE_M)
+    return np.flatnonzero(shapely.contains_xy(region, points[:, 0], points[:, 1]))
+
+
+@dataclass(frozen=True, kw_only=True)
+class WheelsetJob:
+    """A wheelset, its mesh sizes, the band and the supports.
+
+    Parameters
+    ----------
+    design : WheelsetDesign
+        Axle and wheels (m).
+    mesh : MeshSpec
+        Element sizes (m), for the wheelset and the lone wheels its modes are named after.
+    f_max_hz : float
+        Frequency limit, Hz.
+    n_max : int
+        Highest harmonic.
+    bearings : BearingSprings or None
+        The springs of each axle box; None: free-free (for multibody export and squeal).
+    """
+
+    design: WheelsetDesign = EXAMPLE_WHEELSET
+    mesh: MeshSpec = MeshSpec(size_m=0.02, tread_size_m=0.008)
+    f_max_hz: float = 3000.0
+    n_max: int = 8
+    bearings: BearingSprings | None = None
+
+    def check(self) -> "WheelsetJob":
+        """Check the band and the mesh; returns ``self`` or raises an InputError."""
+        if not self.f_max_hz > 0:
+            raise InputError(f"[solve] f_max_hz = {self.f_max_hz!r} must be a positive frequency.")
+        require_band(self.f_max_hz, "[solve] f_max_hz")
+        if (
+            isinstance(self.n_max, bool)
+            or not isinstance(self.n_max, int)
+            or not 0 <= self.n_max <= 30
+        ):
+            raise InputError(f"[solve] n_max = {self.n_max!r} must be a whole number from 0 to 30.")
+        self.mesh.check()
+        if self.bearings is not None:
+            self.bearings.check()
+        build_wheelset_section(self.design)  # the geometry, before any meshing
+        return self
+
+    def run(self, progress: Callable[[int], None] | None = None) -> list[WheelsetMode]:
+        """Mesh, solve every harmonic and name the modes.
+
+        Parameters
+        ----------
+        progress : callable, optional
+            Called with each harmonic n as it is solved.
+
+        Returns
+        -------
+        list of WheelsetMode
+            Every elastic mode below ``f_max_hz``, in frequency order.
+        """
+        self.check()
+        section = build_wheelset_section(self.design)
+        mesh = mesh_section(section, self.mesh)
+        supports = (
+            None
+            if self.bearings is None
+            else {"journal_right": self.bearings, "journal_left": self.bearings}
+        )
+        ops = assemble_operators(mesh, section.materials, boundary="free", bearings=supports)
+        blocks = {}
+        for n in range(self.n_max + 1):
+            blocks[n] = solve_harmonic(ops, n, self.f_max_hz)
+            if progress is not None:
+                progress(n)
+        lone = {}
+        for side, wheel in (("right", self.design.right), ("left", self.design.left)):
+            # the lone wheel, clamped at its bore, whose labels the wheel modes take
+            basis = WheelJob(
+                section=build_wheel_section(wheel),
+                design=wheel,
+                mesh=self.mesh,
+                solve=SolveOptions(f_max_hz=1.5 * self.f_max_hz, n_max=self.n_max),
+            ).run(workers=1)
+            move = wheel_placement(self.design, side)
+            nodes = move(basis.nodes)
+            keep = _inside(nodes, section.regions[1 if side == "right" else 2].outline)
+            contact = move([basis.contact_point])[0]
+            nearest = keep[np.argmin(np.linalg.norm(nodes[keep] - contact, axis=1))]
+            lone[side] = (basis, nodes, nodes[nearest], keep)
+        return identify_wheelset_modes(ops, blocks, lone)

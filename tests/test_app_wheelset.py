@@ -1,0 +1,42 @@
+"""``femodal wheelset``: the job file, the table and the files it writes."""
+
+import csv
+import json
+
+from femodal.app.cli import main
+
+JOB = """
+[wheels]
+nominal_radius_m = 0.46
+[left_wheel]
+rim_depth_m = 0.055
+[mesh]
+size_m = 0.025
+tread_size_m = 0.01
+[solve]
+f_max_hz = 1200.0
+n_max = 3
+[bearings]
+radial_n_per_m = 1.2e6
+axial_n_per_m = 5e6
+"""
+
+
+def test_wheelset_command_names_the_modes_and_writes_json_and_csv(tmp_path, capsys):
+    job = tmp_path / "ws.toml"
+    job.write_text(JOB)
+    assert main(["wheelset", str(job), "--out", str(tmp_path / "out")]) == 0
+    printed = capsys.readouterr().out
+    assert "T1" in printed and "B1" in printed
+    modes = json.loads((tmp_path / "out" / "wheelset_modes.json").read_text())
+    labels = [m["label"] for m in modes]
+    # on its axle boxes: the lowest modes move the wheelset on its springs (bounce, axial,
+    # pitch), then the axle's torsion and bending; the spin about the axle is left out (0 Hz)
+    supports = [m for m in modes if m["carrier"] == "supports"]
+    assert len(supports) == 3 and all(m["f_hz"] < 30 for m in supports)
+    elastic = [m["label"] for m in modes if m["carrier"] != "supports"]
+    assert elastic[:2] == ["T1", "B1"] and "(2,0)L" in labels and "(2,0)R" in labels
+    assert len(set(labels)) == len(labels) and all(m["f_hz"] > 1.0 for m in modes)
+    with open(tmp_path / "out" / "wheelset_modes.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [r["label"] for r in rows] == labels and float(rows[0]["axle_strain_share"]) > 0.7
