@@ -84,10 +84,19 @@ def test_a_free_free_shaft_has_six_rigid_modes_and_its_mass(shaft):
     np.testing.assert_array_equal(uz1, 0.0)
 
 
-def test_shaft_torsion_is_exact_and_longitudinal_modes_follow_rayleigh_love(shaft):
+def test_shaft_torsion_is_exact_and_longitudinal_modes_follow_rayleigh_love(shaft, validation):
     k = np.arange(1, 4)
     axial, torsional = solve_harmonic(shaft, 0, 8000.0)
     G = STEEL.E / (2 * (1 + STEEL.nu))
+    for i in range(3):
+        validation(
+            "shaft-and-plate",
+            f"free shaft torsion, mode {i + 1} [Hz]",
+            (i + 1) / (2 * L_M) * np.sqrt(G / STEEL.rho),
+            torsional.f_hz[i + 1],
+            5e-5,
+            "exact: k/(2L) sqrt(G/rho)",
+        )
     np.testing.assert_allclose(
         torsional.f_hz[1:4], k / (2 * L_M) * np.sqrt(G / STEEL.rho), rtol=5e-5
     )
@@ -96,11 +105,21 @@ def test_shaft_torsion_is_exact_and_longitudinal_modes_follow_rayleigh_love(shaf
     np.testing.assert_allclose(axial.f_hz[1:4], love, rtol=1e-3)
 
 
-def test_shaft_bending_is_the_timoshenko_beam(shaft):
+def test_shaft_bending_is_the_timoshenko_beam(shaft, validation):
     """At n = 1 (the tied axis condition): the first four bending modes within 0.5 % of the
     Timoshenko beam (measured 0.05, 0.15, 0.29, 0.44 %: the 3D solid is not a beam)."""
     bending = solve_harmonic(shaft, 1, 4000.0)[0]
-    np.testing.assert_allclose(bending.f_hz[2:6], _timoshenko_free_free(), rtol=5e-3)
+    beam = _timoshenko_free_free()
+    for i, (f, ref) in enumerate(zip(bending.f_hz[2:6], beam)):
+        validation(
+            "shaft-and-plate",
+            f"free shaft bending (n = 1), mode {i + 1} [Hz]",
+            ref,
+            f,
+            5e-3,
+            "Timoshenko beam, Cowper's kappa",
+        )
+    np.testing.assert_allclose(bending.f_hz[2:6], beam, rtol=5e-3)
 
 
 def test_a_harmonic_above_one_holds_the_axis_and_has_no_low_modes(shaft):
@@ -129,11 +148,21 @@ def _plate_errors(h_over_a: float, a: float = 0.5) -> dict[int, float]:
     return errors
 
 
-def test_a_thin_clamped_plate_converges_to_kirchhoff():
+def test_a_thin_clamped_plate_converges_to_kirchhoff(validation):
     """Each of n = 0, 1 and 2 tests one branch of the axis condition. The solid plate is stiffer in
     no way and softer by shear and rotary inertia, of order (h/a)^2: halving h/a cuts the error
     about four times, and the Richardson extrapolation is Kirchhoff within 0.1 %."""
     coarse, fine = _plate_errors(0.04), _plate_errors(0.02)
+    for n, lam2 in CLAMPED_LAMBDA2.items():
+        extrapolated = fine[n] + (fine[n] - coarse[n]) / 3
+        validation(
+            "shaft-and-plate",
+            f"clamped solid plate, n = {n}, lambda^2 (Richardson, h/a -> 0)",
+            lam2,
+            lam2 * (1 + extrapolated),
+            2e-3,
+            "Leissa, NASA SP-160 (Kirchhoff)",
+        )
     for n in CLAMPED_LAMBDA2:
         assert -3e-3 < fine[n] < 0 and coarse[n] < fine[n]
         assert coarse[n] / fine[n] > 3
