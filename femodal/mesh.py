@@ -243,10 +243,17 @@ def _initialize_gmsh(gmsh) -> None:
     own, after which SIGTERM would kill the process without cleaning up staged output."""
     main = threading.current_thread() is threading.main_thread()
     saved = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)} if main else {}
-    gmsh.initialize(interruptible=False)
-    for sig, handler in saved.items():
-        if handler is not None:
-            signal.signal(sig, handler)
+    # held back while gmsh's handlers are in place: a signal in that window is delivered to
+    # Python's handler once it is back, instead of killing the process uncleaned
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, set(saved)) if main else None
+    try:
+        gmsh.initialize(interruptible=False)
+        for sig, handler in saved.items():
+            if handler is not None:
+                signal.signal(sig, handler)
+    finally:
+        if old is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def mesh_section(

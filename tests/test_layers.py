@@ -11,7 +11,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-LAYERS = {"app": 3, "viz": 2, "rom": 1}  # everything else in femodal is the core (0)
+LAYERS = {"__main__": 4, "app": 3, "viz": 2, "rom": 1}  # the rest of femodal is the core (0)
+"""``femodal.__main__`` (``python -m femodal``) is the entry point above the application."""
 
 
 def _layer(module: str) -> int:
