@@ -11,17 +11,20 @@ Examples
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 import shapely
 from shapely.geometry import Polygon
+from threadpoolctl import threadpool_limits
 
 from .assemble import assemble_operators
 from .bearings import BearingSprings
 from .eigen import solve_harmonic
 from .errors import InputError
+from .harmonics import default_workers
 from .limits import require_band
 from .mesh import MeshSpec, mesh_section
 from .solve import SolveOptions
@@ -85,13 +88,18 @@ class WheelsetJob:
         build_wheelset_section(self.design)  # the geometry, before any meshing
         return self
 
-    def run(self, progress: Callable[[int], None] | None = None) -> list[WheelsetMode]:
+    def run(
+        self, progress: Callable[[int], None] | None = None, workers: int | None = None
+    ) -> list[WheelsetMode]:
         """Mesh, solve every harmonic and name the modes.
 
         Parameters
         ----------
         progress : callable, optional
-            Called with each harmonic n as it is solved.
+            Called with each harmonic n as it is solved, in n order.
+        workers : int, optional
+            Harmonics solved at the same time (threads, one BLAS thread each: the result does
+            not depend on it); default: the cores available.
 
         Returns
         -------
@@ -107,20 +115,27 @@ class WheelsetJob:
             else {"journal_right": self.bearings, "journal_left": self.bearings}
         )
         ops = assemble_operators(mesh, section.materials, boundary="free", bearings=supports)
+        workers = default_workers() if workers is None else int(workers)
         blocks = {}
-        for n in range(self.n_max + 1):
-            blocks[n] = solve_harmonic(ops, n, self.f_max_hz)
-            if progress is not None:
-                progress(n)
-        lone = {}
+        with threadpool_limits(1), ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+            solved = pool.map(
+                lambda k: solve_harmonic(ops, k, self.f_max_hz), range(self.n_max + 1)
+            )
+            for n, block in enumerate(solved):
+                blocks[n] = block
+                if progress is not None:
+                    progress(n)
+        lone, bases = {}, {}
         for side, wheel in (("right", self.design.right), ("left", self.design.left)):
-            # the lone wheel, clamped at its bore, whose labels the wheel modes take
-            basis = WheelJob(
-                section=build_wheel_section(wheel),
-                design=wheel,
-                mesh=self.mesh,
-                solve=SolveOptions(f_max_hz=1.5 * self.f_max_hz, n_max=self.n_max),
-            ).run(workers=1)
+            if wheel not in bases:  # two equal wheels: one lone basis
+                # the lone wheel, clamped at its bore, whose labels the wheel modes take
+                bases[wheel] = WheelJob(
+                    section=build_wheel_section(wheel),
+                    design=wheel,
+                    mesh=self.mesh,
+                    solve=SolveOptions(f_max_hz=1.5 * self.f_max_hz, n_max=self.n_max),
+                ).run(workers=workers)
+            basis = bases[wheel]
             move = wheel_placement(self.design, side)
             nodes = move(basis.nodes)
             keep = _inside(nodes, section.regions[1 if side == "right" else 2].outline)

@@ -86,10 +86,9 @@ def _shares(ops: HarmonicOperators, n: int, vector: np.ndarray) -> tuple[dict, d
     )
 
 
-def _at_points(ops: HarmonicOperators, points: np.ndarray, vector: np.ndarray, mirror: bool):
-    """(U_r, U_theta, U_z) of ``vector`` at (r, z) ``points``, shape (n_points, 3); ``mirror``
-    flips U_z (the left wheel read in its own frame)."""
-    P = ops.probe_basis.probes(points.T)
+def _at_points(ops: HarmonicOperators, P, vector: np.ndarray, mirror: bool):
+    """(U_r, U_theta, U_z) of ``vector`` at the points of the interpolation matrix ``P``, shape
+    (n_points, 3); ``mirror`` flips U_z (the left wheel read in its own frame)."""
     U = np.column_stack([P @ vector[np.asarray(d)] for d in ops.component_dofs])
     return U * np.array([1.0, 1.0, -1.0 if mirror else 1.0])
 
@@ -132,12 +131,22 @@ def identify_wheelset_modes(
         In frequency order; rigid-body modes (0 Hz) are left out.
     """
     rows, counts = [], {}
+    # interpolation at each wheel's compared nodes and at its contact point, found once
+    probes = {
+        side: (
+            ops.probe_basis.probes(nodes[keep].T),
+            ops.probe_basis.probes(np.atleast_2d(point).T),
+        )
+        for side, (_, nodes, point, keep) in lone.items()
+    }
     for n in sorted(blocks):
         for block in blocks[n]:
             for j, f in enumerate(block.f_hz):
                 if f <= 0:
                     continue
-                rows.append(_identify(ops, n, block.subfamily, float(f), block.vectors[:, j], lone))
+                rows.append(
+                    _identify(ops, n, block.subfamily, float(f), block.vectors[:, j], lone, probes)
+                )
     rows.sort(key=lambda m: m.f_hz)
     out = []
     for m in rows:
@@ -154,7 +163,7 @@ def identify_wheelset_modes(
     return out
 
 
-def _identify(ops, n, subfamily, f_hz, vector, lone) -> WheelsetMode:
+def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
     kinetic, strain, body = _shares(ops, n, vector)
     common = dict(n=n, f_hz=f_hz, kinetic_share=kinetic, strain_share=strain)
     if body < 0.5:  # the wheelset moves as a rigid body on its axle boxes
@@ -172,8 +181,7 @@ def _identify(ops, n, subfamily, f_hz, vector, lone) -> WheelsetMode:
             label=family, carrier="axle", symmetry="", wheel_label="", mac=float("nan"), **common
         )
     shapes = {
-        side: _at_points(ops, nodes[keep], vector, mirror=side == "left")
-        for side, (_, nodes, _, keep) in lone.items()
+        side: _at_points(ops, probes[side][0], vector, mirror=side == "left") for side in lone
     }
     right = kinetic["wheel_right"] / (kinetic["wheel_right"] + kinetic["wheel_left"])
     if right > LOCAL_SHARE or right < 1 - LOCAL_SHARE:
@@ -190,10 +198,7 @@ def _identify(ops, n, subfamily, f_hz, vector, lone) -> WheelsetMode:
     label, mac = _best_pair(shapes["right"], lone["right"][0], n, lone["right"][3])
     # mirror images: at its contact point, read in its own (mirrored) frame, the left wheel moves
     # as the right one does at its own
-    at = {
-        side: _at_points(ops, np.atleast_2d(point), vector, mirror=side == "left")[0]
-        for side, (_, _, point, _) in lone.items()
-    }
+    at = {side: _at_points(ops, probes[side][1], vector, mirror=side == "left")[0] for side in lone}
     symmetry = "symmetric" if float(at["right"] @ at["left"]) >= 0 else "antisymmetric"
     return WheelsetMode(
         label=f"{label}{symmetry[0]}",
