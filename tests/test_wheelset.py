@@ -133,3 +133,47 @@ def test_on_its_axle_boxes_the_wheelset_keeps_only_its_spin_free():
     assert bounce == pytest.approx(
         np.sqrt(2 * springs.radial_n_per_m / mass) / (2 * np.pi), rel=0.01
     )
+
+
+def _green_inertia(section) -> tuple[float, float, float]:
+    """Mass, polar and diametral inertia (about the centre of mass) by Green's theorem on the
+    outlines: int f dA as the closed integral of F dz with dF/dr = f, for f = r, r^3, r z^k."""
+    m = J = Iz2 = mz = 0.0
+    for region in section.regions:
+        rho = section.materials[region.material].rho * 2 * np.pi
+        r, z = np.vstack([region.outline, region.outline[:1]]).T
+        for (r0, z0), (r1, z1) in zip(zip(r[:-1], z[:-1]), zip(r[1:], z[1:])):
+            # Gauss-Legendre on each edge, exact for these polynomial integrands
+            t, w = np.polynomial.legendre.leggauss(6)
+            rr = 0.5 * (r0 + r1) + 0.5 * (r1 - r0) * t
+            zz = 0.5 * (z0 + z1) + 0.5 * (z1 - z0) * t
+            dz = 0.5 * (z1 - z0) * w
+            m += rho * np.sum(rr**2 / 2 * dz)
+            J += rho * np.sum(rr**4 / 4 * dz)
+            mz += rho * np.sum(rr**2 / 2 * zz * dz)
+            Iz2 += rho * np.sum(rr**2 / 2 * zz**2 * dz)
+    m, J, mz, Iz2 = (abs(v) for v in (m, J, mz, Iz2))
+    zc = mz / m if m else 0.0
+    return m, J, J / 2 + Iz2 - m * zc**2
+
+
+def test_the_mass_matrix_gives_the_wheelsets_inertia(wheelset):
+    """Rigid rotations through the mass matrix: about the axle (n = 0, U_theta = r) the polar
+    inertia, about a diameter through the centre of mass (n = 1, U_r = -U_theta = z - z_c,
+    U_z = -r) the diametral one; both equal Green's theorem on the outlines to 1e-6 (Pappus)."""
+    section, ops = wheelset
+    r, z = ops.basis.mesh.doflocs
+    ur, ut, uz = (np.asarray(d) for d in ops.component_dofs)
+    mass, polar, diametral = _green_inertia(section)
+    spin = np.zeros(ops.basis.N)
+    spin[ut] = r
+    assert spin @ (ops.mass(0) @ spin) == pytest.approx(polar, rel=1e-6)
+    axial = np.zeros(ops.basis.N)
+    axial[uz] = 1.0
+    lever = np.zeros(ops.basis.N)
+    lever[uz] = z
+    z_c = float(lever @ (ops.mass(0) @ axial)) / float(axial @ (ops.mass(0) @ axial))
+    tilt = np.zeros(ops.basis.N)
+    tilt[ur], tilt[ut], tilt[uz] = z - z_c, -(z - z_c), -r
+    assert tilt @ (ops.mass(1) @ tilt) == pytest.approx(diametral, rel=1e-6)
+    assert axial @ (ops.mass(0) @ axial) == pytest.approx(mass, rel=1e-6)
