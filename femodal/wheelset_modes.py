@@ -21,9 +21,10 @@ from typing import Mapping
 
 import numpy as np
 
-from .assemble import HarmonicOperators, harmonic_weight
+from .assemble import HarmonicOperators
 from .basis import ModalBasis
 from .eigen import HarmonicModes
+from .evidence import region_energy_shares
 
 __all__ = ["WheelsetMode", "identify_wheelset_modes", "LOCAL_SHARE", "AXLE_STRAIN_SHARE"]
 
@@ -69,21 +70,18 @@ class WheelsetMode:
     strain_share: Mapping[str, float]
 
 
-def _shares(ops: HarmonicOperators, n: int, vector: np.ndarray) -> tuple[dict, dict, float]:
+def _shares(
+    ops: HarmonicOperators, n: int, vector: np.ndarray, f_hz: float
+) -> tuple[dict, dict, float]:
     """Kinetic and strain energy shares by region, and the body's share of the mode's whole
-    stiffness energy (the rest is in the axle-box springs)."""
-    w = harmonic_weight(n)
-    kinetic, strain = {}, {}
-    for name, (K0, K1, K2, M) in ops.regions.items():
-        kinetic[name] = float(vector @ (M @ vector))
-        strain[name] = float(w * vector @ ((K0 + n * K1 + n * n * K2) @ vector))
-    total = float(vector @ (ops.stiffness(n) @ vector))
-    body = sum(strain.values()) / total if total > 0 else 1.0
-    return (
-        {k: v / sum(kinetic.values()) for k, v in kinetic.items()},
-        {k: v / s if (s := sum(strain.values())) > 0 else 0.0 for k, v in strain.items()},
-        body,
-    )
+    stiffness energy (the rest is in the axle-box springs; the mode is mass-normalised, so that
+    whole energy is omega^2)."""
+    kinetic, strain = region_energy_shares(ops, vector, n)
+    names = list(ops.regions)
+    springs = ops.springs.get(n)
+    in_springs = float(vector @ (springs @ vector)) if springs is not None else 0.0
+    body = 1.0 - in_springs / (2 * np.pi * f_hz) ** 2
+    return dict(zip(names, map(float, kinetic))), dict(zip(names, map(float, strain))), body
 
 
 def _at_points(ops: HarmonicOperators, P, vector: np.ndarray, mirror: bool):
@@ -164,7 +162,7 @@ def identify_wheelset_modes(
 
 
 def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
-    kinetic, strain, body = _shares(ops, n, vector)
+    kinetic, strain, body = _shares(ops, n, vector, f_hz)
     common = dict(n=n, f_hz=f_hz, kinetic_share=kinetic, strain_share=strain)
     if body < 0.5:  # the wheelset moves as a rigid body on its axle boxes
         return WheelsetMode(
