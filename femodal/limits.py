@@ -65,11 +65,11 @@ def require_memory(n_bytes: float, field: str, fix: str) -> None:
     InputError
         When the estimate is above the bound.
     """
-    bound = MEMORY_SHARE * machine_memory_bytes()
-    if n_bytes > bound:
+    available = machine_memory_bytes()
+    if n_bytes > MEMORY_SHARE * available:
         raise InputError(
             f"{field} needs about {n_bytes / 2**30:.3g} GiB, more than {MEMORY_SHARE:.0%} of "
-            f"this machine's {machine_memory_bytes() / 2**30:.3g} GiB; {fix}."
+            f"this machine's {available / 2**30:.3g} GiB; {fix}."
         )
 
 

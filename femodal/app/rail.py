@@ -77,8 +77,7 @@ def run(args: argparse.Namespace) -> int:
             f"{job.solve.f_max_hz:g} Hz."
         )
     check_output(args.out)
-    inputs = job_files(args.config) if args.config is not None else []
-    refuse_overwriting_inputs(args.out, (*RAIL_FILES, "rail.rrd"), inputs)
+    refuse_overwriting_inputs(args.out, (*RAIL_FILES, "rail.rrd"), job_files(args.config))
     console = stderr_console()
     with staged_output(args.out) as tmp:
         with progress_bar(console) as progress:

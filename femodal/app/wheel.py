@@ -145,8 +145,7 @@ def run(args: argparse.Namespace) -> int:
     positive_int("--workers", args.workers)
     job, name = job_from_args(args, example_job, load_job)
     check_output(args.out)
-    inputs = job_files(args.config) if args.config is not None else []
-    refuse_overwriting_inputs(args.out, (*OUTPUT_FILES, "wheel.rrd"), inputs)
+    refuse_overwriting_inputs(args.out, (*OUTPUT_FILES, "wheel.rrd"), job_files(args.config))
     if not args.allow_unusual:
         refuse_unusual(job)
     for note in plausibility(job):

@@ -82,8 +82,7 @@ def _write(modes, folder: Path) -> None:
 def run(args: argparse.Namespace) -> int:
     job, name = job_from_args(args, WheelsetJob, load_wheelset_job)
     check_output(args.out)
-    inputs = job_files(args.config) if args.config is not None else []
-    refuse_overwriting_inputs(args.out, OUTPUT_FILES, inputs)
+    refuse_overwriting_inputs(args.out, OUTPUT_FILES, job_files(args.config))
     console = stderr_console()
     with staged_output(args.out) as tmp:
         with progress_bar(console) as progress:

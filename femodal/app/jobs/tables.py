@@ -99,9 +99,11 @@ def load_job_file(parse, path: str | Path):
     return parse(read_toml(path), base=Path(path).parent)
 
 
-def job_files(path: str | Path) -> list[Path]:
+def job_files(path: str | Path | None) -> list[Path]:
     """The files a job reads: the TOML file ``path`` and every string value in it that names an
-    existing file (relative to the job file's folder)."""
+    existing file (relative to the job file's folder); none for a built-in example (None)."""
+    if path is None:
+        return []
     path = Path(path)
     files, stack = [path], [read_toml(path)]
     while stack:
