@@ -111,8 +111,12 @@ def wheel_placement(design: WheelsetDesign, side: str):
         ``move(points)``: (n, 2) wheel-frame points to wheelset-frame points, m.
     """
     wheel = design.right if side == "right" else design.left
-    flange = build_wheel_section(wheel).part("flange").points
-    shift = design.back_to_back_m / 2 - float(flange[:, 1].min())
+    return _placement(build_wheel_section(wheel), side, design.back_to_back_m)
+
+
+def _placement(section: Section, side: str, back_to_back_m: float):
+    """:func:`wheel_placement` of a wheel whose section is built already."""
+    shift = back_to_back_m / 2 - float(section.part("flange").points[:, 1].min())
     sign = 1.0 if side == "right" else -1.0
 
     def move(points):
@@ -126,11 +130,9 @@ def _placed_wheel(design: WheelsetDesign, side: str) -> Section:
     """The wheel's section in the wheelset's frame (:func:`wheel_placement`)."""
     wheel = design.right if side == "right" else design.left
     section = build_wheel_section(wheel)
-    move = wheel_placement(design, side)
-    sign = 1.0 if side == "right" else -1.0
-
+    move = _placement(section, side, design.back_to_back_m)
     outline = move(section.regions[0].outline)
-    if sign < 0:
+    if side == "left":  # mirrored: the same counter-clockwise order
         outline = outline[::-1]
     return Section(
         regions=(Region(name=f"wheel_{side}", outline=outline, material=wheel.material.name),),
