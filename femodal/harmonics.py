@@ -16,7 +16,6 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Callable, NamedTuple, Sequence
 
 import numpy as np
-import scipy.sparse.linalg as sla
 from scipy.spatial import cKDTree
 from threadpoolctl import threadpool_limits
 
@@ -197,7 +196,7 @@ def solve_one_harmonic(ctx: HarmonicContext, n: int, f_max_hz: float) -> Harmoni
     if ops.boundary == "clamped":
         psi = np.array([m.psi for m in elastic]).reshape(-1, 6)
         static = [b.static for b in blocks]
-        residual = _residual(ops, n, O, psi, np.array([m.f_hz for m in elastic]), static)
+        residual = _residual(O, psi, np.array([m.f_hz for m in elastic]), static)
     return HarmonicModes(n=n, modes=modes, residual=residual)
 
 
@@ -239,23 +238,12 @@ def _rim_probe(
 
 
 def _residual(
-    ops: HarmonicOperators,
-    n: int,
-    O: np.ndarray,
-    psi: np.ndarray,
-    f_hz: np.ndarray,
-    static_solves: Sequence | None = None,
+    O: np.ndarray, psi: np.ndarray, f_hz: np.ndarray, static_solves: Sequence[Callable]
 ) -> np.ndarray:
     """Static flexibility of harmonic n at the contact point not captured by its modes (6, 6),
     m/N. ``static_solves`` are the eigen solve's own factorisations of K (one per subproblem,
-    which together span the free degrees of freedom); without them K is factorised here."""
-    if static_solves and all(s is not None for s in static_solves):
-        static = sum(O @ solve(O.T) for solve in static_solves)
-    else:
-        T = ops.constraint(n)  # the free degrees of freedom, with the axis conditions if any
-        K = (T.T @ ops.stiffness(n) @ T).tocsc()
-        OT = (T.T @ O.T).T
-        static = OT @ sla.splu(K).solve(np.ascontiguousarray(OT.T))
+    which together span the free degrees of freedom): no second factorisation."""
+    static = sum(O @ solve(O.T) for solve in static_solves)
     omega2 = (2 * np.pi * f_hz) ** 2
     modal = (psi.T / omega2) @ psi
     return (static - modal) * type_mask()
