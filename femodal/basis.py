@@ -17,7 +17,7 @@ from .classify import LOW_CONFIDENCE
 from .deprecation import moved_names
 from .errors import InputError
 
-__all__ = ["ModalBasis", "MODE_FIELDS", "json_value"]
+__all__ = ["ModalBasis", "JournalReduction", "MODE_FIELDS", "json_value"]
 
 __getattr__ = moved_names(
     __name__,
@@ -39,6 +39,45 @@ MODE_FIELDS = (
     "contact_share",
     "shapes",
 )
+
+
+@dataclass(frozen=True, kw_only=True)
+class JournalReduction:
+    """The journals of a wheelset as a flexible body's interface: its Craig-Bampton ingredients
+    (:mod:`femodal.journals`).
+
+    Attributes
+    ----------
+    master_names : tuple of str
+        The interfaces, in order (``journal_right``, ``journal_left``).
+    master_points_m : ndarray
+        Master points (0, 0, z), shape (n_masters, 3), m.
+    boundary_stiffness, boundary_mass : ndarray
+        K_bb (N/m, N/rad, N m/rad) and M_bb (kg, kg m, kg m^2), shape (6 n_masters, 6 n_masters),
+        coordinates (X, Y, Z, RX, RY, RZ) of each master in turn.
+    f_hz : ndarray
+        Fixed-interface frequencies, one per 3D mode member, shape (n_modes,), Hz, ascending.
+    n : ndarray
+        Harmonic of each modal coordinate, shape (n_modes,).
+    member : tuple of str
+        ``S`` or ``A`` of each modal coordinate.
+    coupling : ndarray
+        M_qb, shape (n_modes, 6 n_masters), kg^1/2 (m).
+    """
+
+    master_names: tuple[str, ...]
+    master_points_m: np.ndarray
+    boundary_stiffness: np.ndarray
+    boundary_mass: np.ndarray
+    f_hz: np.ndarray
+    n: np.ndarray
+    member: tuple[str, ...]
+    coupling: np.ndarray
+
+    @property
+    def n_boundary(self) -> int:
+        """Number of master coordinates (six per master)."""
+        return 6 * len(self.master_names)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -76,6 +115,9 @@ class ModalBasis:
         (E, nu, rho) of each triangle, shape (n_elements, 3), Pa, -, kg/m^3; None when not recorded.
     interface_nodes
         Nodes on the hub bore (the interface of a flexible body); None when not recorded.
+    journals
+        The journals' Craig-Bampton ingredients of a wheelset basis (:class:`JournalReduction`);
+        None otherwise.
     node_set_names, node_sets
         Names of the section's boundary parts and which nodes lie on each, shape (n_sets,
         n_nodes), bool: the node sets of the exported flexible bodies; () and None when not
@@ -133,6 +175,7 @@ class ModalBasis:
     interface_nodes: np.ndarray | None = None
     node_set_names: tuple[str, ...] = ()
     node_sets: np.ndarray | None = None
+    journals: JournalReduction | None = None
 
     def __post_init__(self):
         k = len(self.f_hz)

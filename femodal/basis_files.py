@@ -41,6 +41,12 @@ HDF5 schema (``schema_version`` 2)::
     /contact/psi            (n_modes, 6)       (u_r, u_theta, u_z, beta_r, beta_theta, beta_z)
                                                amplitudes, kg^-1/2 and kg^-1/2 m^-1
     /contact/residual_flexibility (6, 6)       m/N in the same order (absent for free bodies)
+    /journals/...                               a wheelset's journal interface (optional, attrs
+                                               master_names; femodal.journals): master_points_m
+                                               (n_masters, 3) m, boundary_stiffness and
+                                               boundary_mass (6 n_masters square), f_hz, n,
+                                               member (S/A) and coupling (n_modes, 6 n_masters)
+                                               of the fixed-interface modes
 
 Files without the confidence or region datasets (written before they existed) load with empty
 region fields. Version 1 files (contact_share ordered (axial, radial, circumferential)) are read
@@ -58,7 +64,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .basis import MODE_FIELDS, ModalBasis
+from .basis import MODE_FIELDS, JournalReduction, ModalBasis
 from .errors import FileFormatError
 from .files import atomic_write, hdf5_strings, open_hdf5, schema_version
 
@@ -146,12 +152,46 @@ def save_basis(basis: ModalBasis, path: str | Path) -> None:
                 ds.attrs["evidence_names"] = np.asarray(
                     basis.evidence_names, dtype=h5py.string_dtype()
                 )
+            if basis.journals is not None:
+                _write_journals(h.create_group("journals"), basis.journals)
             if basis.residual_flexibility is not None:
                 h.create_dataset(
                     "contact/residual_flexibility", data=basis.residual_flexibility
                 ).attrs["unit"] = "m/N"
 
     atomic_write(Path(path), write)
+
+
+_JOURNAL_UNITS = {
+    "master_points_m": "m",
+    "boundary_stiffness": "N/m, N/rad, N m/rad",
+    "boundary_mass": "kg, kg m, kg m^2",
+    "f_hz": "Hz",
+    "coupling": "kg^1/2, kg^1/2 m",
+}
+
+
+def _write_journals(g, journals: JournalReduction) -> None:
+    import h5py
+
+    g.attrs["master_names"] = np.asarray(journals.master_names, dtype=h5py.string_dtype())
+    for name in ("master_points_m", "boundary_stiffness", "boundary_mass", "f_hz", "n", "coupling"):
+        ds = g.create_dataset(name, data=getattr(journals, name))
+        if name in _JOURNAL_UNITS:
+            ds.attrs["unit"] = _JOURNAL_UNITS[name]
+    g.create_dataset("member", data=np.asarray(journals.member, dtype=h5py.string_dtype()))
+
+
+def _read_journals(g) -> JournalReduction:
+    return JournalReduction(
+        master_names=hdf5_strings(g.attrs["master_names"]),
+        member=hdf5_strings(g["member"][()]),
+        **{
+            name: g[name][()]
+            for name in ("master_points_m", "boundary_stiffness", "boundary_mass", "f_hz", "n")
+        },
+        coupling=g["coupling"][()].reshape(len(g["f_hz"]), -1),
+    )
 
 
 def load_basis(path: str | Path) -> ModalBasis:
@@ -215,6 +255,8 @@ def _read_basis(path: str | Path) -> ModalBasis:
         if "mesh/node_sets" in h:
             modes["node_sets"] = h["mesh/node_sets"][()]
             modes["node_set_names"] = hdf5_strings(h["mesh/node_sets"].attrs["names"])
+        if "journals" in h:
+            modes["journals"] = _read_journals(h["journals"])
         nodes = h["mesh/nodes"][()]
         for name, data in (("f_hz", modes["f_hz"]), ("shapes", modes["shapes"]), ("nodes", nodes)):
             if not np.all(np.isfinite(data)):

@@ -45,6 +45,8 @@ __all__ = [
     "write_op4",
     "FreeInterfaceBody",
     "free_interface_body",
+    "journal_body",
+    "require_journal_interface",
 ]
 
 MASTER_DOFS = ("X", "Y", "Z", "RX", "RY", "RZ")
@@ -145,6 +147,10 @@ class CraigBamptonBody:
     mass_kg, centre_of_mass_m, inertia_kg_m2
         Rigid-body invariants from the reduced mass matrix: mass, centre of mass (3,) and inertia
         tensor about the centre of mass (3, 3).
+    master_names, master_points_m
+        The interfaces (``("hub",)``, or ``("journal_right", "journal_left")`` of a wheelset) and
+        their master points, shape (n_masters, 3), m; the coordinates start with six per master
+        in this order.
     """
 
     mass_matrix: np.ndarray
@@ -157,6 +163,8 @@ class CraigBamptonBody:
     mass_kg: float
     centre_of_mass_m: np.ndarray
     inertia_kg_m2: np.ndarray
+    master_names: tuple[str, ...] = ("hub",)
+    master_points_m: np.ndarray | None = None
 
     @property
     def n_modes(self) -> int:
@@ -164,22 +172,47 @@ class CraigBamptonBody:
         return len(self.f_hz)
 
     @property
+    def n_boundary(self) -> int:
+        """Number of master coordinates (six per master)."""
+        return 6 * len(self.master_names)
+
+    @property
+    def points(self) -> np.ndarray:
+        """Master points, shape (n_masters, 3), m."""
+        if self.master_points_m is None:
+            return np.atleast_2d(self.master_point_m)
+        return np.asarray(self.master_points_m)
+
+    @property
     def coupling(self) -> np.ndarray:
-        """Modal participation of the master motions M_qb, shape (n_modes, 6): the translational
-        and rotational coupling terms of the floating-frame formulation."""
-        return self.mass_matrix[6:, :6]
+        """Modal participation of the master motions M_qb, shape (n_modes, 6 n_masters): the
+        translational and rotational coupling terms of the floating-frame formulation."""
+        return self.mass_matrix[self.n_boundary :, : self.n_boundary]
 
     def frequencies_hz(self, master: str = "free") -> np.ndarray:
-        """Natural frequencies of the reduced body with the master node ``"free"`` (six rigid-body
+        """Natural frequencies of the reduced body with the master nodes ``"free"`` (six rigid-body
         zeros first) or ``"fixed"`` (the fixed-interface frequencies)."""
+        b = self.n_boundary
         if master == "fixed":
-            K, M = self.stiffness_matrix[6:, 6:], self.mass_matrix[6:, 6:]
+            K, M = self.stiffness_matrix[b:, b:], self.mass_matrix[b:, b:]
         elif master == "free":
             K, M = self.stiffness_matrix, self.mass_matrix
         else:
             raise InputError(f"master = {master!r} must be 'free' or 'fixed'.")
         w2 = eigh(K, M, eigvals_only=True)
         return np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi)
+
+
+def _rigid_invariants(rigid_mass: np.ndarray, zm: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """Mass, centre of mass and inertia about it from the 6 x 6 rigid-body mass matrix about
+    the point (0, 0, zm) on the axis."""
+    mass = rigid_mass[0, 0]
+    # the X-RY static moment is m (z_G - z_master)
+    com = np.array([0.0, 0.0, zm + rigid_mass[0, 4] / mass])
+    d = com - np.array([0.0, 0.0, zm])
+    # parallel axes, to the centre of mass
+    inertia = rigid_mass[3:, 3:] - mass * (d @ d * np.eye(3) - np.outer(d, d))
+    return float(mass), com, inertia
 
 
 def require_hub_interface(basis: ModalBasis) -> None:
@@ -234,12 +267,7 @@ def craig_bampton(
     Mr[:6, :6], Mr[6:, :6], Mr[:6, 6:] = Mbb, Mqb, Mqb.T
     Kr, Cr = np.zeros((n_all, n_all)), np.zeros((n_all, n_all))
     Kr[6:, 6:], Cr[6:, 6:] = np.diag(w**2), np.diag(2 * zeta * w)
-    mass = Mbb[0, 0]
-    # the X-RY static moment is m (z_G - z_master)
-    com = np.array([0.0, 0.0, zm + Mbb[0, 4] / mass])
-    d = com - np.array([0.0, 0.0, zm])
-    # parallel axes, to the centre of mass
-    inertia = Mbb[3:, 3:] - mass * (d @ d * np.eye(3) - np.outer(d, d))
+    mass, com, inertia = _rigid_invariants(Mbb, zm)
     return CraigBamptonBody(
         mass_matrix=Mr,
         stiffness_matrix=Kr,
@@ -251,6 +279,83 @@ def craig_bampton(
         mass_kg=float(mass),
         centre_of_mass_m=com,
         inertia_kg_m2=inertia,
+    )
+
+
+def require_journal_interface(basis: ModalBasis) -> None:
+    """An InputError unless the basis carries a wheelset's journal interface."""
+    if basis.journals is None:
+        raise InputError(
+            "--interface journals needs a wheelset basis with its journals (femodal wheelset "
+            "writes one); this basis has none: use --interface hub for a wheel clamped at its bore."
+        )
+
+
+def _rigid_map(points: np.ndarray) -> np.ndarray:
+    """(6 n_masters, 6): every master's DOFs for a rigid motion of the body about the first
+    master (translations pick up the rotation times the lever, here along Z only)."""
+    R = []
+    for p in points:
+        dz = float(p[2] - points[0][2])
+        block = np.eye(6)
+        block[0, 4], block[1, 3] = dz, -dz  # X += RY dz, Y -= RX dz
+        R.append(block)
+    return np.vstack(R)
+
+
+def journal_body(basis: ModalBasis, *, f_max_hz: float | None = None) -> CraigBamptonBody:
+    """The Craig-Bampton body of a wheelset with both journals as 6-DOF masters.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        A wheelset basis with its journal interface (:mod:`femodal.journals`).
+    f_max_hz : float, optional
+        Keep the fixed-interface modes up to this frequency, Hz; default all.
+
+    Returns
+    -------
+    CraigBamptonBody
+        Coordinates: (X, Y, Z, RX, RY, RZ) of the right, then the left journal's master (the
+        bearing centres, Z along the axle), then the fixed-interface modes. The constraint modes
+        are elastic: K_bb is the wheelset's stiffness between its bearings, singular only in
+        the six rigid-body motions.
+    """
+    require_journal_interface(basis)
+    j = basis.journals
+    keep = np.ones(len(j.f_hz), bool) if f_max_hz is None else j.f_hz <= f_max_hz
+    zeta = np.interp(j.f_hz[keep], basis.f_hz, basis.damping_ratio) if basis.n_modes else []
+    nb, nq = j.n_boundary, int(keep.sum())
+    w = 2 * np.pi * j.f_hz[keep]
+    M, K, C = (np.zeros((nb + nq, nb + nq)) for _ in range(3))
+    M[:nb, :nb], K[:nb, :nb] = j.boundary_mass, j.boundary_stiffness
+    M[nb:, :nb] = j.coupling[keep]
+    M[:nb, nb:] = j.coupling[keep].T
+    M[nb:, nb:] = np.eye(nq)
+    K[nb:, nb:] = np.diag(w**2)
+    C[nb:, nb:] = np.diag(2 * np.asarray(zeta) * w)
+    points = np.asarray(j.master_points_m, dtype=float)
+    R = _rigid_map(points)
+    mass, com, inertia = _rigid_invariants(R.T @ j.boundary_mass @ R, float(points[0][2]))
+    counts: dict[int, int] = {}
+    modes = []
+    for n, member in zip(j.n[keep], np.asarray(j.member)[keep]):
+        if member == "S":
+            counts[int(n)] = counts.get(int(n), 0) + 1
+        modes.append((f"n={int(n)} #{counts[int(n)]}", str(member)))
+    return CraigBamptonBody(
+        mass_matrix=M,
+        stiffness_matrix=K,
+        damping_matrix=C,
+        f_hz=j.f_hz[keep],
+        damping_ratio=np.asarray(zeta, dtype=float),
+        modes=tuple(modes),
+        master_point_m=points[0],
+        mass_kg=mass,
+        centre_of_mass_m=com,
+        inertia_kg_m2=inertia,
+        master_names=tuple(j.master_names),
+        master_points_m=points,
     )
 
 
