@@ -159,6 +159,12 @@ def axle_outline(design: WheelsetDesign) -> np.ndarray:
         z0, z1 = np.sort(bore[:, 1]) + np.array([-1.0, 1.0]) * a.fillet_radius_m
         sign = 1.0 if side == "right" else -1.0
         outboard = z1 if sign > 0 else z0
+        if not sign * (z0 if sign > 0 else z1) > 0:
+            raise InputError(
+                f"[wheelset] back_to_back_m = {design.back_to_back_m} puts the {side} wheel's hub "
+                "across the mid-plane (the wheels overlap); give the distance between the flange "
+                f"backs, {BACK_TO_BACK_M} m for standard gauge."
+            )
         if not a.body_radius_m < wheel.hub_bore_radius_m:
             raise InputError(
                 f"axle.body_radius_m = {a.body_radius_m} must be below the {side} wheel's bore "

@@ -11,6 +11,7 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Callable
@@ -20,20 +21,23 @@ import shapely
 from shapely.geometry import Polygon
 from threadpoolctl import threadpool_limits
 
-from .assemble import assemble_operators
+from .assemble import HarmonicOperators, assemble_operators
+from .basis import ModalBasis
 from .bearings import BearingSprings
 from .eigen import solve_harmonic
 from .errors import InputError
 from .harmonics import default_workers
+from .journals import reduce_journals
 from .limits import require_band
 from .mesh import MeshSpec, mesh_section
 from .solve import SolveOptions
 from .wheel import build_wheel_section
 from .wheel_job import WheelJob
 from .wheelset import EXAMPLE_WHEELSET, WheelsetDesign, build_wheelset_section, wheel_placement
+from .wheelset_basis import wheelset_basis
 from .wheelset_modes import WheelsetMode, identify_wheelset_modes
 
-__all__ = ["WheelsetJob"]
+__all__ = ["WheelsetJob", "WheelsetResult"]
 
 
 INSIDE_M = 1e-6
@@ -45,6 +49,43 @@ def _inside(points: np.ndarray, outline: np.ndarray) -> np.ndarray:
     """Indices of ``points`` inside the region ``outline`` by at least :data:`INSIDE_M`."""
     region = Polygon(outline).buffer(-INSIDE_M)
     return np.flatnonzero(shapely.contains_xy(region, points[:, 0], points[:, 1]))
+
+
+def _solve_all(
+    ops: HarmonicOperators,
+    n_max: int,
+    f_max_hz: float,
+    workers: int,
+    progress: Callable[[int], None] | None = None,
+) -> dict:
+    """Harmonics 0..n_max of ``ops`` in threads (one BLAS thread each: the result does not
+    depend on ``workers``), by n."""
+    blocks = {}
+    with threadpool_limits(1), ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+        for n, block in enumerate(
+            pool.map(lambda k: solve_harmonic(ops, k, f_max_hz), range(n_max + 1))
+        ):
+            blocks[n] = block
+            if progress is not None:
+                progress(n)
+    return blocks
+
+
+@dataclass(frozen=True, kw_only=True)
+class WheelsetResult:
+    """A solved wheelset.
+
+    Attributes
+    ----------
+    modes : list of WheelsetMode
+        Every elastic mode below the limit, named, in frequency order.
+    basis : ModalBasis
+        The same modes with the rigid-body ones, as a basis (:mod:`femodal.wheelset_basis`), with
+        the journals' Craig-Bampton ingredients when the job asked for them.
+    """
+
+    modes: list[WheelsetMode]
+    basis: ModalBasis
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -63,6 +104,9 @@ class WheelsetJob:
         Highest harmonic.
     bearings : BearingSprings or None
         The springs of each axle box; None: free-free (for multibody export and squeal).
+    journals : bool
+        Also reduce the free wheelset to its two journals (fixed-interface and constraint modes
+        to ``f_max_hz``, :mod:`femodal.journals`), for ``femodal export --interface journals``.
     """
 
     design: WheelsetDesign = EXAMPLE_WHEELSET
@@ -70,6 +114,7 @@ class WheelsetJob:
     f_max_hz: float = 3000.0
     n_max: int = 8
     bearings: BearingSprings | None = None
+    journals: bool = True
 
     def check(self) -> "WheelsetJob":
         """Check the band and the mesh; returns ``self`` or raises an InputError."""
@@ -91,7 +136,7 @@ class WheelsetJob:
     def run(
         self, progress: Callable[[int], None] | None = None, workers: int | None = None
     ) -> list[WheelsetMode]:
-        """Mesh, solve every harmonic and name the modes.
+        """Mesh, solve every harmonic and name the modes (:meth:`solve` without the basis).
 
         Parameters
         ----------
@@ -106,6 +151,27 @@ class WheelsetJob:
         list of WheelsetMode
             Every elastic mode below ``f_max_hz``, in frequency order.
         """
+        return dataclasses.replace(self, journals=False).solve(progress, workers).modes
+
+    def solve(
+        self, progress: Callable[[int], None] | None = None, workers: int | None = None
+    ) -> WheelsetResult:
+        """Mesh, solve every harmonic, name the modes and build the basis.
+
+        Parameters
+        ----------
+        progress : callable, optional
+            Called with each harmonic n as it is solved, in n order (the journals' harmonics
+            after, n_max + 1 more calls, when ``journals``).
+        workers : int, optional
+            Harmonics solved at the same time (threads, one BLAS thread each: the result does
+            not depend on it); default: the cores available.
+
+        Returns
+        -------
+        WheelsetResult
+            The named modes and the basis (frequencies in Hz, shapes in kg^-1/2).
+        """
         self.check()
         section = build_wheelset_section(self.design)
         mesh = mesh_section(section, self.mesh)
@@ -116,15 +182,7 @@ class WheelsetJob:
         )
         ops = assemble_operators(mesh, section.materials, boundary="free", bearings=supports)
         workers = default_workers() if workers is None else int(workers)
-        blocks = {}
-        with threadpool_limits(1), ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
-            solved = pool.map(
-                lambda k: solve_harmonic(ops, k, self.f_max_hz), range(self.n_max + 1)
-            )
-            for n, block in enumerate(solved):
-                blocks[n] = block
-                if progress is not None:
-                    progress(n)
+        blocks = _solve_all(ops, self.n_max, self.f_max_hz, workers, progress)
         lone, bases = {}, {}
         for side, wheel in (("right", self.design.right), ("left", self.design.left)):
             if wheel not in bases:  # two equal wheels: one lone basis
@@ -142,4 +200,33 @@ class WheelsetJob:
             contact = move([basis.contact_point])[0]
             nearest = keep[np.argmin(np.linalg.norm(nodes[keep] - contact, axis=1))]
             lone[side] = (basis, nodes, nodes[nearest], keep)
-        return identify_wheelset_modes(ops, blocks, lone)
+        modes = identify_wheelset_modes(ops, blocks, lone)
+        journals = None
+        if self.journals:
+            half = self.design.axle.bearing_centres_m / 2  # the masters at the bearing centres
+            free = dataclasses.replace(ops, springs={})
+            journals = reduce_journals(
+                free,
+                mesh,
+                self.f_max_hz,
+                self.n_max,
+                solve_all=lambda held, n_max, f_max: _solve_all(
+                    held,
+                    n_max,
+                    f_max,
+                    workers,
+                    None if progress is None else lambda n: progress(self.n_max + 1 + n),
+                ),
+                master_z_m=(half, -half),
+            )
+        basis = wheelset_basis(
+            section,
+            mesh,
+            ops,
+            blocks,
+            modes,
+            f_max_hz=self.f_max_hz,
+            n_max=self.n_max,
+            journals=journals,
+        )
+        return WheelsetResult(modes=modes, basis=basis)

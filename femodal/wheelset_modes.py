@@ -26,7 +26,13 @@ from .basis import ModalBasis
 from .eigen import HarmonicModes
 from .evidence import region_energy_shares
 
-__all__ = ["WheelsetMode", "identify_wheelset_modes", "LOCAL_SHARE", "AXLE_STRAIN_SHARE"]
+__all__ = [
+    "WheelsetMode",
+    "identify_wheelset_modes",
+    "mode_columns",
+    "LOCAL_SHARE",
+    "AXLE_STRAIN_SHARE",
+]
 
 LOCAL_SHARE = 0.9
 """A wheel mode with more than this share of the wheels' kinetic energy in one wheel is that
@@ -105,6 +111,23 @@ def _best_pair(shape: np.ndarray, lone: ModalBasis, n: int, keep: np.ndarray) ->
     return lone.label[candidates[best]], macs[best]
 
 
+def mode_columns(
+    blocks: Mapping[int, list[HarmonicModes]], rigid: bool = False
+) -> list[tuple[int, HarmonicModes, int]]:
+    """(n, block, column) of every mode of the solved harmonics in frequency order (ties in n
+    order), the rigid-body modes (0 Hz) first with ``rigid``, else left out: the order of
+    :func:`identify_wheelset_modes`."""
+    found = [
+        (float(block.f_hz[j]), n, block, j)
+        for n in sorted(blocks)
+        for block in blocks[n]
+        for j in range(len(block.f_hz))
+        if rigid or block.f_hz[j] > 0
+    ]
+    found.sort(key=lambda x: (x[0], x[1]))
+    return [(n, block, j) for _, n, block, j in found]
+
+
 def identify_wheelset_modes(
     ops: HarmonicOperators,
     blocks: Mapping[int, list[HarmonicModes]],
@@ -137,15 +160,12 @@ def identify_wheelset_modes(
         )
         for side, (_, nodes, point, keep) in lone.items()
     }
-    for n in sorted(blocks):
-        for block in blocks[n]:
-            for j, f in enumerate(block.f_hz):
-                if f <= 0:
-                    continue
-                rows.append(
-                    _identify(ops, n, block.subfamily, float(f), block.vectors[:, j], lone, probes)
-                )
-    rows.sort(key=lambda m: m.f_hz)
+    for n, block, j in mode_columns(blocks):
+        rows.append(
+            _identify(
+                ops, n, block.subfamily, float(block.f_hz[j]), block.vectors[:, j], lone, probes
+            )
+        )
     out = []
     for m in rows:
         if m.carrier == "axle" and m.n <= 1:
