@@ -15,6 +15,11 @@
              revolved solid (GRIDs, CPENTA15, MAT1, PSOLID, the hub RBE2; --n-theta angles)
   --to op4   the same three matrices as a binary OP4 file (coordinates: master X, Y, Z, RX, RY, RZ,
              then the fixed-interface modes in the order femodal export --to nastran lists them)
+  --interface hub (a wheel clamped at its bore; the default for a wheel basis) or journals (a
+             wheelset basis from femodal wheelset; its default): the masters of the flexible body.
+             journals: two master GRIDs at the bearing centres (1 right, 2 left), each bearing seat
+             rigid to its master, so 12 boundary DOFs with elastic constraint modes, then the
+             fixed-interface modes (both seats clamped); nastran and op4
   --to exudyn  an EXUDYN flexible body (.npz, ObjectFFRFreducedOrderInterface.LoadFromFile) with
              --interface hub: the clamped modes on the revolved 18-node wedge ring (--n-theta
              sectors, default 2 n_max + 4), its 3D mass matrix and the floating-frame invariants,
@@ -26,6 +31,7 @@ Examples
   femodal export out/example/basis.h5 --to vtu --out out/example/wheel.vtu --n-theta 32
   femodal export out/example/basis.h5 --to nastran --interface hub --out out/example/wheel.bdf
   femodal export out/example/basis.h5 --to exudyn --interface hub --out out/example/wheel_exudyn.npz
+  femodal export out/wheelset/basis.h5 --to nastran --interface journals --out out/wheelset/ws.bdf
 """
 
 from __future__ import annotations
@@ -41,7 +47,12 @@ from ..frames import Direction
 from ..limits import require_memory
 from ..mobility import contact_shapes, mobility
 from ..revolve import default_angles, min_angles
-from ..rom.craig_bampton import craig_bampton, require_hub_interface
+from ..rom.craig_bampton import (
+    craig_bampton,
+    journal_body,
+    require_hub_interface,
+    require_journal_interface,
+)
 from ..rom.exchange import save_state_space, write_uff, write_vtu
 from ..rom.exchange.exudyn import write_exudyn_body
 from ..rom.exchange.nastran import revolved_geometry, write_nastran_dmig
@@ -93,7 +104,7 @@ def add_parser(subparsers) -> None:
         "a flexible body (Nastran, OP4, EXUDYN)",
         __doc__,
     )
-    p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel")
+    p.add_argument("basis", type=Path, help="basis.h5 written by femodal wheel or femodal wheelset")
     p.add_argument(
         "--to",
         choices=("uff", "vtu", "mat", "npz", "toml", "nastran", "bdf", "op4", "exudyn"),
@@ -102,10 +113,11 @@ def add_parser(subparsers) -> None:
     )
     p.add_argument(
         "--interface",
-        choices=("hub",),
+        choices=("hub", "journals"),
         default=None,
         help="with --to nastran, op4 or exudyn: the flexible body's interface, the hub bore "
-        "rigid to a master node [hub, the only one so far]",
+        "or a wheelset's two bearing seats, each rigid to a master node [hub for a wheel "
+        "basis, journals for a wheelset basis]",
     )
     p.add_argument(
         "--f-max",
@@ -148,8 +160,8 @@ def _check_options(args: argparse.Namespace, to: str) -> None:
         )
     if args.interface is not None and to not in FLEXIBLE:
         raise InputError(
-            "--interface hub goes with --to nastran, op4 or exudyn (a flexible body needs its "
-            "interface); drop it for other formats."
+            f"--interface {args.interface} goes with --to nastran, op4 or exudyn (a flexible body "
+            "needs its interface); drop it for other formats."
         )
 
 
@@ -164,6 +176,27 @@ def _angles(args: argparse.Namespace, to: str, basis) -> int | None:
             f"{min_angles(basis.n_max)} angles."
         )
     return n_theta
+
+
+def _interface(args: argparse.Namespace, basis) -> str:
+    """The flexible body's interface: as asked, else the one the basis has."""
+    if args.interface is not None:
+        return args.interface
+    return "journals" if basis.journals is not None else "hub"
+
+
+def _flexible_body(args: argparse.Namespace, to: str, basis):
+    """The checked interface and, but for EXUDYN, the Craig-Bampton body on it."""
+    if _interface(args, basis) == "journals":
+        require_journal_interface(basis)
+        if to == "exudyn":
+            raise InputError(
+                "--to exudyn --interface journals: the EXUDYN body of a wheelset is not written "
+                "yet; export it with --to nastran or --to op4."
+            )
+        return journal_body(basis, f_max_hz=args.f_max)
+    require_hub_interface(basis)
+    return None if to == "exudyn" else craig_bampton(basis, f_max_hz=args.f_max)
 
 
 def _write(to: str, target: Path, basis, body, n_theta, args: argparse.Namespace) -> None:
@@ -181,7 +214,7 @@ def _write(to: str, target: Path, basis, body, n_theta, args: argparse.Namespace
             body,
             target,
             title=args.basis.parent.name or "wheel",
-            geometry=revolved_geometry(basis, n_theta),
+            geometry=revolved_geometry(basis, n_theta, _interface(args, basis)),
         )
     elif to == "op4":
         write_op4(body, target)
@@ -216,11 +249,7 @@ def run(args: argparse.Namespace) -> int:
             f"--f-max {args.f_max:g}: no mode of the basis lies below it (the lowest is "
             f"{elastic.min():.1f} Hz); raise it or leave it out."
         )
-    body = None
-    if to in FLEXIBLE:
-        require_hub_interface(basis)
-        if to != "exudyn":
-            body = craig_bampton(basis, f_max_hz=args.f_max)
+    body = _flexible_body(args, to, basis) if to in FLEXIBLE else None
     console = stderr_console()
     with staged_output(args.out, is_file=True) as tmp, console.status(f"writing {args.out.name}"):
         _write(to, tmp / args.out.name, basis, body, n_theta, args)

@@ -6,7 +6,9 @@ input run::
     $ case control of the user's run:  K2GG = KAAX   M2GG = MAAX   B2GG = BAAX
     INCLUDE 'wheel.bdf'
 
-Contents: the master GRID (id ``MASTER_GRID``, at the wheel centre on the axle, basic system),
+Contents: the master GRID (id ``MASTER_GRID``, at the wheel centre on the axle, basic system;
+a wheelset's journal body has two, ``MASTER_GRID`` at the right and ``MASTER_GRID + 1`` at the
+left bearing centre),
 one SPOINT per modal coordinate (``FIRST_SPOINT`` + k, in the order of ``CraigBamptonBody.modes``,
 listed in the header comments with label, member and frequency), and the symmetric DMIG matrices
 KAAX (N/m, N/rad, ...), MAAX (kg, kg m, kg m^2 and the modal couplings) and BAAX (modal viscous
@@ -17,8 +19,9 @@ With ``geometry`` the deck also holds the revolved wheel as a solid model: GRID 
 + i for node i of :func:`femodal.revolve.revolved_wedge15` (its numbering: section node j at angle
 k is node k n_nodes + j, the wedges' circumferential midside nodes after them), CPENTA (15-node)
 elements, one MAT1 and PSOLID per material, the RBE2 ``RBE2_ID`` that ties every hub-bore node to
-GRID 1, and one SET1 of GRIDs per boundary part of the section (SID 1, 2, ... in the order the
-header lists: e.g. faces, flange, hub_bore, tread) for the user's loads, markers and output.
+GRID 1 (a wheelset: RBE2 ``RBE2_ID + k`` ties journal k's bearing seat to its master), and
+one SET1 of GRIDs per boundary part of the section (SID 1, 2, ... in the order the header
+lists: e.g. faces, flange, hub_bore, tread) for the user's loads, markers and output.
 That solid model and the DMIG are two descriptions of one body: a run uses either the solid
 elements (e.g. for its own reduction or stress recovery) or K2GG/M2GG, not both.
 """
@@ -56,20 +59,27 @@ RBE2_ID = 9_000_001
 @dataclass(frozen=True)
 class RevolvedGeometry:
     """The revolved solid: points (n, 3) m, CPENTA15 cells (n_cells, 15) as point indices, each
-    cell's material row, the materials (E Pa, nu, rho kg/m^3), the hub-bore point indices and the
-    point indices of each boundary part of the section (``ModalBasis.node_set_names``)."""
+    cell's material row, the materials (E Pa, nu, rho kg/m^3), the point indices of each rigid
+    interface (the hub bore, or each journal's bearing seat, in master order) and of each
+    boundary part of the section (``ModalBasis.node_set_names``)."""
 
     points: np.ndarray
     cells: np.ndarray
     cell_material: np.ndarray
     materials: np.ndarray
-    bore_points: np.ndarray
+    interfaces: tuple[np.ndarray, ...]
     node_sets: dict[str, np.ndarray]
 
+    @property
+    def bore_points(self) -> np.ndarray:
+        """The first interface's points (the hub bore of a wheel)."""
+        return self.interfaces[0]
 
-def revolved_geometry(basis: ModalBasis, n_theta: int) -> RevolvedGeometry:
+
+def revolved_geometry(basis: ModalBasis, n_theta: int, interface: str = "hub") -> RevolvedGeometry:
     """The basis's section revolved at ``n_theta`` angles
-    (:func:`femodal.revolve.revolved_wedge15`)."""
+    (:func:`femodal.revolve.revolved_wedge15`); ``interface`` ``"hub"`` (the hub bore) or
+    ``"journals"`` (both bearing seats) is what the RBE2s tie to the masters."""
     points, cells, corners = revolved_wedge15(basis.nodes, basis.triangles, n_theta)
     materials, which = np.unique(basis.element_properties, axis=0, return_inverse=True)
     n_nodes = len(basis.nodes)
@@ -90,14 +100,18 @@ def revolved_geometry(basis: ModalBasis, n_theta: int) -> RevolvedGeometry:
         cells=cells,
         cell_material=np.tile(which.ravel(), n_theta),
         materials=materials,
-        bore_points=on_ring(np.asarray(basis.interface_nodes)),
+        interfaces=(
+            tuple(on_ring(basis.node_set(name)) for name in basis.journals.master_names)
+            if interface == "journals"
+            else (on_ring(np.asarray(basis.interface_nodes)),)
+        ),
         node_sets=sets,
     )
 
 
 def dof_index(body: CraigBamptonBody) -> list[tuple[int, int]]:
     """(grid or SPOINT id, component) of every coordinate of ``body`` (component 0 for SPOINTs)."""
-    return [(MASTER_GRID, c) for c in range(1, 7)] + [
+    return [(MASTER_GRID + k, c) for k in range(body.n_boundary // 6) for c in range(1, 7)] + [
         (FIRST_SPOINT + k, 0) for k in range(body.n_modes)
     ]
 
@@ -125,17 +139,17 @@ def write_nastran_dmig(
     def write(tmp):
         with open(tmp, "w") as f:
             f.write(f"$ {title}: Craig-Bampton body written by femodal (SI units: m, kg, s, N)\n")
-            f.write(
-                f"$ master GRID {MASTER_GRID} at z = {body.master_point_m[2]:.9g} m; mass "
-                f"{body.mass_kg:.9g} kg\n"
-            )
+            for k, (name, point) in enumerate(zip(body.master_names, body.points)):
+                f.write(f"$ master GRID {MASTER_GRID + k} ({name}) at z = {point[2]:.9g} m\n")
+            f.write(f"$ mass {body.mass_kg:.9g} kg\n")
             f.write("$ case control: K2GG = KAAX, M2GG = MAAX, B2GG = BAAX\n")
             for k, ((label, member), f_hz) in enumerate(zip(body.modes, body.f_hz)):
                 f.write(
                     f"$ SPOINT {FIRST_SPOINT + k}: {label} {member} {f_hz:.6f} Hz (fixed "
                     f"interface)\n"
                 )
-            bulk.wtgrids(f, [MASTER_GRID], xyz=np.atleast_2d(body.master_point_m))
+            masters = MASTER_GRID + np.arange(len(body.points))
+            bulk.wtgrids(f, masters, xyz=body.points)
             bulk.wtspoints(f, list(range(FIRST_SPOINT, FIRST_SPOINT + body.n_modes)))
             bulk.wtdmig(f, matrices)
             if geometry is not None:
@@ -147,8 +161,8 @@ def write_nastran_dmig(
 def _write_geometry(f, g: RevolvedGeometry, bulk) -> None:
     f.write(
         f"$ solid model: {len(g.points)} GRIDs from {GEOMETRY_GRID}, {len(g.cells)} CPENTA (15 "
-        f"nodes), RBE2 {RBE2_ID} "
-        "from the hub bore to GRID 1\n"
+        f"nodes), RBE2 {RBE2_ID}.. from each interface (hub bore or bearing seat) to its master "
+        "GRID\n"
     )
     bulk.wtgrids(f, GEOMETRY_GRID + np.arange(len(g.points)), xyz=g.points)
     for k, (E, nu, rho) in enumerate(g.materials):
@@ -160,7 +174,8 @@ def _write_geometry(f, g: RevolvedGeometry, bulk) -> None:
             ("CPENTA  " + "%8d" * 8 + "\n        " + "%8d" * 8 + "\n        %8d\n")
             % (e + 1, pid, *nodes)
         )
-    bulk.wtrbe2(f, RBE2_ID, MASTER_GRID, 123456, GEOMETRY_GRID + g.bore_points)
+    for k, points in enumerate(g.interfaces):
+        bulk.wtrbe2(f, RBE2_ID + k, MASTER_GRID + k, 123456, GEOMETRY_GRID + points)
     for sid, (name, points) in enumerate(g.node_sets.items(), start=1):
         f.write(f"$ SET1 {sid}: {name} ({len(points)} GRIDs)\n")
         fields = ["SET1", sid, *(GEOMETRY_GRID + points).tolist()]
