@@ -85,8 +85,12 @@ def mode_atlas_figure(
     layout = atlas_layout(basis, f_max_hz)
     n_rows = 1 + max(r for r, _ in layout)
     cols = sorted({c for _, c in layout})
+    # panels fit the section: a wheel is tall, a wheelset long
+    r_extent, z_extent = np.ptp(basis.nodes[:, 0]), np.ptp(basis.nodes[:, 1])
+    width = 1.25 if r_extent >= z_extent else 2.5
+    height = float(np.clip(width * r_extent / z_extent + 0.5, 0.9, 1.5))
     fig, axes = _figure(
-        n_rows, len(cols), size=(1.25 * len(cols) + 0.6, 1.5 * n_rows + 0.6), squeeze=False
+        n_rows, len(cols), size=(width * len(cols) + 0.6, height * n_rows + 0.6), squeeze=False
     )
     for ax in axes.ravel():
         ax.set_axis_off()

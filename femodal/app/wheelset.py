@@ -4,7 +4,16 @@ Meshes the axle with both wheels pressed on (the press fits tied), solves every 
 n = 0..n_max free-free or on the axle boxes' springs, and names every mode below f_max_hz: axle
 torsion T1, T2, ..., bending B1, ..., axial A1, ..., and wheel modes by the lone wheel's label
 with the wheel that carries them: R or L (one wheel), s or a (both, symmetric or
-antisymmetric about the mid-plane). Writes DIR/wheelset_modes.json and DIR/wheelset_modes.csv.
+antisymmetric about the mid-plane). Writes into DIR:
+  basis.h5              the wheelset's basis (rigid-body modes first), for femodal export
+                        (--interface journals: the Craig-Bampton body on both bearing centres),
+                        femodal squeal (contacts on either wheel) and femodal view
+  modes.json            its mode table
+  wheelset_modes.json, wheelset_modes.csv
+                        each elastic mode's carrier, symmetry, lone-wheel label and energy shares
+  mass.json             mass (kg), centre of mass (m) and inertia tensor (kg m^2) of the wheelset
+  figures/mode_atlas.png
+                        the deformed section of every mode
 
 Job file (TOML, SI units; every table optional):
   [wheelset]    back_to_back_m (1.360)
@@ -17,11 +26,13 @@ Job file (TOML, SI units; every table optional):
   [solve]       f_max_hz (3000), n_max (8)
   [bearings]    radial_n_per_m, axial_n_per_m, tilting_nm_per_rad (per axle box; without
                 this table the wheelset is free-free)
+  [flexible_body] journals (true): also reduce the free wheelset to its two journals
 
 Examples
 --------
   femodal wheelset --example --out out/wheelset
   femodal wheelset examples/wheelset_worn.toml --out out/wheelset_worn
+  femodal export out/wheelset/basis.h5 --to nastran --interface journals --out out/wheelset/ws.bdf
 """
 
 from __future__ import annotations
@@ -35,6 +46,8 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
+from ..basis_files import save_basis, write_modes_json
+from ..rom.craig_bampton import section_inertia
 from ..wheelset_job import WheelsetJob
 from .common import (
     add_command,
@@ -49,9 +62,16 @@ from .common import (
 from .jobs.tables import job_files
 from .jobs.wheelset import load_wheelset_job
 
-__all__ = ["add_parser", "run", "OUTPUT_FILES"]
+__all__ = ["add_parser", "run", "OUTPUT_FILES", "mass_summary"]
 
-OUTPUT_FILES = ("wheelset_modes.json", "wheelset_modes.csv")
+OUTPUT_FILES = (
+    "basis.h5",
+    "modes.json",
+    "wheelset_modes.json",
+    "wheelset_modes.csv",
+    "mass.json",
+    "figures/mode_atlas.png",
+)
 COLUMNS = ("label", "n", "f_hz", "carrier", "symmetry", "wheel_label", "mac")
 
 
@@ -60,7 +80,28 @@ def add_parser(subparsers) -> None:
     add_job_arguments(p, "the example wheels on the default passenger axle", "out/wheelset")
 
 
-def _write(modes, folder: Path) -> None:
+def mass_summary(basis) -> dict:
+    """Mass (kg), centre of mass (m) and inertia tensor about it (kg m^2) of the wheelset, by
+    Pappus on its section (:func:`femodal.rom.craig_bampton.section_inertia`)."""
+    whole = section_inertia(basis)
+    return {
+        "mass_kg": float(whole["mass_kg"]),
+        "centre_of_mass_m": [float(v) for v in whole["centre_of_mass_m"]],
+        "inertia_kg_m2": [[float(v) for v in row] for row in whole["inertia_kg_m2"]],
+        "frame": "z along the axle towards the right wheel, origin at the mid-plane",
+    }
+
+
+def _write(result, folder: Path, title: str) -> None:
+    from ..viz.atlas import mode_atlas_figure  # lazy: plotting loads only when a command draws
+    from ..viz.plots import save_figure
+
+    modes, basis = result.modes, result.basis
+    save_basis(basis, folder / "basis.h5")
+    write_modes_json(basis, folder / "modes.json")
+    (folder / "mass.json").write_text(json.dumps(mass_summary(basis), indent=1))
+    (folder / "figures").mkdir()
+    save_figure(mode_atlas_figure(basis, title=title), folder / "figures" / "mode_atlas", ("png",))
     rows = [asdict(m) for m in modes]
     (folder / "wheelset_modes.json").write_text(json.dumps(rows, indent=1))
     with open(folder / "wheelset_modes.csv", "w", newline="") as fh:
@@ -86,9 +127,12 @@ def run(args: argparse.Namespace) -> int:
     console = stderr_console()
     with staged_output(args.out) as tmp:
         with progress_bar(console) as progress:
-            task = progress.add_task("solving harmonics", total=job.n_max + 1)
-            modes = job.run(progress=lambda n: progress.update(task, advance=1))
-        _write(modes, tmp)
+            total = (job.n_max + 1) * (2 if job.journals else 1)
+            task = progress.add_task("solving harmonics", total=total)
+            result = job.solve(progress=lambda n: progress.update(task, advance=1))
+        with console.status("writing the basis and the atlas"):
+            _write(result, tmp, f"{name}: mode atlas")
+    modes = result.modes
     if not args.quiet:
         table = Table(title=f"{name}: {len(modes)} modes below {job.f_max_hz:g} Hz")
         for col in ("label", "n", "f [Hz]", "carrier", "wheel mode (MAC)", "axle strain"):
@@ -103,5 +147,11 @@ def run(args: argparse.Namespace) -> int:
                 f"{m.strain_share['axle']:.2f}",
             )
         Console().print(table)
+        mass = mass_summary(result.basis)
+        Console().print(
+            f"mass {mass['mass_kg']:.1f} kg; inertia about the axle "
+            f"{mass['inertia_kg_m2'][2][2]:.2f} kg m^2, about a diameter through the centre of "
+            f"mass {mass['inertia_kg_m2'][0][0]:.1f} kg m^2"
+        )
     console.print(f"wrote {', '.join(str(args.out / f) for f in OUTPUT_FILES)}")
     return 0

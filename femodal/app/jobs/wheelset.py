@@ -16,7 +16,17 @@ from .wheel import wheel_design
 
 __all__ = ["parse_wheelset_job", "load_wheelset_job"]
 
-TABLES = ["wheelset", "axle", "wheels", "right_wheel", "left_wheel", "mesh", "solve", "bearings"]
+TABLES = [
+    "wheelset",
+    "axle",
+    "wheels",
+    "right_wheel",
+    "left_wheel",
+    "mesh",
+    "solve",
+    "bearings",
+    "flexible_body",
+]
 
 
 def parse_wheelset_job(data: Mapping[str, Any], base: Path = Path(".")) -> WheelsetJob:
@@ -27,8 +37,8 @@ def parse_wheelset_job(data: Mapping[str, Any], base: Path = Path(".")) -> Wheel
     data : mapping
         The tables ``[wheelset]`` (``back_to_back_m``), ``[axle]``, ``[wheels]`` (both wheels),
         ``[right_wheel]`` and ``[left_wheel]`` (each overrides ``[wheels]`` for its side),
-        ``[mesh]``, ``[solve]`` (``f_max_hz``, ``n_max``) and ``[bearings]`` (present: on axle
-        boxes).
+        ``[mesh]``, ``[solve]`` (``f_max_hz``, ``n_max``), ``[bearings]`` (present: on axle
+        boxes) and ``[flexible_body]`` (``journals``, default true).
     base : Path
         Folder that relative profile paths are resolved against.
 
@@ -67,8 +77,13 @@ def parse_wheelset_job(data: Mapping[str, Any], base: Path = Path(".")) -> Wheel
             else None
         ),
     )
+    body = data.get("flexible_body", {})
+    check_keys(body, ["journals"], "flexible_body")
     return dataclasses.replace(
         job,
+        journals=typed_value(
+            body.get("journals", job.journals), job.journals, "[flexible_body] journals"
+        ),
         f_max_hz=typed_value(solve.get("f_max_hz", job.f_max_hz), job.f_max_hz, "[solve] f_max_hz"),
         n_max=typed_value(solve.get("n_max", job.n_max), job.n_max, "[solve] n_max"),
     ).check()
