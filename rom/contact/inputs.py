@@ -95,6 +95,9 @@ class ContactInput:
         Steady creepages (gamma1, gamma2, spin gamma6 in 1/m).
     point_rz : tuple of 2 float or None
         The point (r, z) of the wheel section's boundary, m; None: the basis's contact point.
+    wheel : {"", "right", "left"}
+        On a wheelset basis, the wheel the contact is on ("": the [wheel] side); its nominal
+        point when ``point_rz`` is not given. On a wheel basis "" or the [wheel] side.
     """
 
     name: str = "tread"
@@ -105,6 +108,7 @@ class ContactInput:
     k_hertz_n_per_m: float = 1.12e9
     creepage: tuple[float, float, float] = (0.0, -0.025, 0.0)
     point_rz: tuple[float, float] | None = None
+    wheel: str = ""
 
     def check(self) -> "ContactInput":
         """Check every field; returns ``self`` or raises an InputError naming the contact and
@@ -160,6 +164,11 @@ def check_contact(c: ContactInput) -> ContactInput:
     if not c.normal_load_n > 0:
         raise InputError(
             f"contact '{c.name}': normal_load_n = {c.normal_load_n} must be a positive load in N."
+        )
+    if c.wheel not in ("", "right", "left"):
+        raise InputError(
+            f"contact '{c.name}': wheel = {c.wheel!r} must be 'right' or 'left' (the wheel of a "
+            "wheelset the contact is on)."
         )
     return c
 
@@ -228,6 +237,7 @@ def linear_contact(c: ContactInput, friction: FrictionInput, speed_m_s: float) -
         normal_load_n=c.normal_load_n,
         speed_m_s=speed_m_s,
         point_rz=c.point_rz,
+        wheel=c.wheel,
     )
     law = creep_law(c, friction, speed_m_s)
     if law is None:

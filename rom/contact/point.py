@@ -66,6 +66,8 @@ class ContactPoint:
         The contact's point (r, z) on the FE section's boundary when it was found from the profiles
         (the wheel's shapes are then taken there, :func:`femodal.boundary.boundary_psi`); None: the
         nominal contact point with ``offset_m``.
+    wheel
+        The wheel of a wheelset the contact is on (``right``, ``left``; empty: a lone wheel's).
     """
 
     name: str = "tread"
@@ -78,6 +80,7 @@ class ContactPoint:
     dmu_dgamma: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
     dmu_dN: np.ndarray = field(default_factory=lambda: np.zeros(3))
     point_rz: tuple[float, float] | None = None
+    wheel: str = ""
 
     def __post_init__(self):
         if not self.k_hertz_n_per_m > 0:

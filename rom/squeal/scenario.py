@@ -31,6 +31,7 @@ from femodal.errors import InputError
 from femodal.rail.store import load_rail_result
 from femodal.track import track_point_mobilities
 from femodal.wheel import WheelDesign, tread_curve
+from femodal.wheelset_basis import is_wheelset_basis, nominal_contact_point
 
 from ..contact.inputs import ContactInput, FrictionInput, constant_law, creep_law, linear_contact
 from ..contact.point import ContactPoint
@@ -48,7 +49,7 @@ from .cea import complex_eigenvalues
 from .inputs import RAIL_MODELS, ProfileContactInput, RailInput, WheelInput
 from .nyquist import nyquist, responsible_modes
 from .results import SquealResult, TwoModeStudy
-from .sources import rail_at_contacts
+from .sources import on_two_rails, rail_at_contacts
 from .timedomain import LimitCycle, NonlinearContact, TimeHistory, limit_cycle, simulate
 from .twomode import TwoModeModel, modes_from_basis
 
@@ -159,6 +160,13 @@ class SquealScenario:
         SquealScenario
             The scenario with concrete contacts.
         """
+        if basis is not None and is_wheelset_basis(basis):
+            return self._on_wheelset(basis)
+        if any(c.wheel not in ("", self.wheel.side) for c in self.contacts):
+            raise InputError(
+                f"[[contacts]] wheel: the basis is one wheel's (the {self.wheel.side} one); "
+                "contacts on another wheel need a wheelset basis (femodal wheelset)."
+            )
         if not self.contact.from_profiles:
             return self
         c = self.contact
@@ -181,6 +189,28 @@ class SquealScenario:
         )
         return dataclasses.replace(self, contacts=contacts)
 
+    def _on_wheelset(self, basis: ModalBasis) -> "SquealScenario":
+        """Each contact on its wheel of the wheelset basis, at that wheel's nominal point unless
+        it gives its own."""
+        if self.contact.from_profiles:
+            raise InputError(
+                "[contact] from_profiles places one wheel's contacts; on a wheelset basis give "
+                "[[contacts]] with wheel = 'right' or 'left' (and point_rz where not nominal)."
+            )
+        if self.rail.model == "safe":
+            raise InputError(
+                "[rail] model = 'safe' is one rail's waveguide; on a wheelset basis use 'ding', "
+                "'fit' or 'rigid' (each wheel then has its own rail)."
+            )
+        contacts = []
+        for c in self.contacts:
+            wheel = c.wheel or self.wheel.side
+            point = c.point_rz
+            if point is None and wheel == "left":
+                point = nominal_contact_point(basis, "left")
+            contacts.append(dataclasses.replace(c, wheel=wheel, point_rz=point))
+        return dataclasses.replace(self, contacts=tuple(contacts))
+
     def rail_model(self) -> tuple[ModalModel | None, tuple[str, ...]]:
         """The one-point rail model ("ding", "fit"; None for "rigid") and notes on its fit."""
         if self.rail.model == "rigid":
@@ -201,6 +231,7 @@ class SquealScenario:
         """
         w = self.wheel
         contacts = tuple(linear_contact(c, self.friction, w.speed_m_s) for c in self.contacts)
+        on_wheelset = basis is not None and is_wheelset_basis(basis)
         if self.wheel_modes:
             wheel = tabulated_model(self.wheel_modes, [c.name for c in contacts], w.side)
         else:
@@ -209,7 +240,9 @@ class SquealScenario:
                 f_min_hz=w.f_min_hz,
                 f_max_hz=w.f_max_hz,
                 contacts=contacts,
-                side=w.side,
+                # a wheelset's coordinates see both wheels as a right wheel sees itself
+                # (femodal.wheelset_basis)
+                side="right" if on_wheelset else w.side,
                 speed_m_s=w.speed_m_s,
                 min_participation=w.min_participation,
             ).model
@@ -217,7 +250,14 @@ class SquealScenario:
             rail, notes = self._safe_rail(contacts)
             return contacts, wheel, rail, notes
         rail_model, notes = self.rail_model()
-        rail = rail_at_contacts(rail_model, contacts) if rail_model is not None else None
+        rail = None
+        if rail_model is not None:
+            # each wheel of a wheelset on its own rail; one wheel's contacts share one
+            rails = [
+                rail_at_contacts(rail_model, [c for c in contacts if c.wheel == side])
+                for side in dict.fromkeys(c.wheel for c in contacts)
+            ]
+            rail = rails[0] if len(rails) == 1 else on_two_rails(rails)
         return contacts, wheel, rail, notes
 
     def _safe_rail(self, contacts: Sequence[ContactPoint]):

@@ -7,6 +7,7 @@ wheel has no spin) count as rigid in that direction: zero mobility.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Callable, Mapping, Sequence
 
@@ -16,9 +17,10 @@ from femodal.errors import InputError
 from femodal.frames import axial_rotation
 
 from ..contact.point import ContactPoint, output_names
-from ..statespace import ContactFrame, ModalModel
+from ..statespace import ContactFrame, ModalModel, combine
 
 __all__ = [
+    "on_two_rails",
     "DIRECTIONS",
     "contact_outputs",
     "rail_rotation",
@@ -69,6 +71,13 @@ def rail_at_contacts(rail: ModalModel, contacts: Sequence[ContactPoint]) -> Moda
         modes=rail.modes,
         frames=tuple(ContactFrame.of(c) for c in contacts),
     )
+
+
+def on_two_rails(rails: Sequence[ModalModel]) -> ModalModel:
+    """The rails under each wheel of a wheelset (:func:`rail_at_contacts` of each wheel's
+    contacts) as one model: their modes apart, so there is no mobility between the rails."""
+    joined = combine(rails)
+    return dataclasses.replace(joined, frames=tuple(f for r in rails for f in r.frames))
 
 
 def _check_frames(model: ModalModel, contacts: Sequence[ContactPoint], body: str) -> None:
