@@ -167,3 +167,12 @@ def wheel(example_basis):
     return wheel_rom(
         example_basis, f_min_hz=300.0, f_max_hz=6000.0, contacts=[ding_contact(0.3)]
     ).model
+
+
+@pytest.fixture(scope="session")
+def coarse_wheelset():
+    """The example wheelset on a coarse mesh to 2.5 kHz, n <= 3, with its journal reduction."""
+    from femodal.wheelset_job import WheelsetJob
+
+    job = WheelsetJob(mesh=fm.MeshSpec(size_m=0.03, tread_size_m=0.012), f_max_hz=2500.0, n_max=3)
+    return job, job.solve()

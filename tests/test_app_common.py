@@ -296,6 +296,24 @@ CASES = [
         "[bearings] radial_n_per_m",
     ),
     (
+        "wheelset wheels overlapping",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[wheelset]\nback_to_back_m = -1.0\n",
+        "[wheelset] back_to_back_m",
+    ),
+    (
+        "wheelset hubs on the journals",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[wheelset]\nback_to_back_m = 2.2\n",
+        "dust-guard seat",
+    ),
+    (
+        "wheelset journals not a flag",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        '[flexible_body]\njournals = "yes"\n',
+        "[flexible_body] journals",
+    ),
+    (
         "wheelset axle body above the seat",
         ["wheelset", "{cfg}", "--out", "{out}"],
         "[axle]\nbody_radius_m = 0.1\n",

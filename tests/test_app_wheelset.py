@@ -4,6 +4,7 @@ import csv
 import json
 
 from femodal.app.cli import main
+from femodal.app.wheelset import OUTPUT_FILES
 
 JOB = """
 [wheels]
@@ -40,3 +41,27 @@ def test_wheelset_command_names_the_modes_and_writes_json_and_csv(tmp_path, caps
     with open(tmp_path / "out" / "wheelset_modes.csv") as fh:
         rows = list(csv.DictReader(fh))
     assert [r["label"] for r in rows] == labels and float(rows[0]["axle_strain_share"]) > 0.7
+    # the basis, its table, the mass summary and the atlas; the journals' flexible body exports
+    out = tmp_path / "out"
+    for name in OUTPUT_FILES:
+        assert (out / name).stat().st_size > 0, name
+    mass = json.loads((out / "mass.json").read_text())
+    # the left wheel's shallower rim is lighter: the centre of mass lies towards the right (+z)
+    assert 900 < mass["mass_kg"] < 1200 and 0.001 < mass["centre_of_mass_m"][2] < 0.05
+    basis = json.loads((out / "modes.json").read_text())
+    assert [m["label"] for m in basis if m["family"] != "rigid"] == labels
+    assert (
+        main(["export", str(out / "basis.h5"), "--to", "nastran", "--out", str(out / "ws.bdf")])
+        == 0
+    )
+    deck = (out / "ws.bdf").read_text()
+    assert "master GRID 2 (journal_left)" in deck and "RBE2" in deck
+    for extra, message in (
+        (["--to", "exudyn", "--out", str(out / "ws.npz")], "not written yet"),
+        (["--to", "nastran", "--interface", "hub", "--out", str(out / "h.bdf")], "hub bore"),
+    ):
+        capsys.readouterr()
+        assert main(["export", str(out / "basis.h5"), *extra]) == 2
+        err = capsys.readouterr().err
+        assert message in err and len(err.strip().splitlines()) == 1
+        assert not (out / extra[-1]).exists()

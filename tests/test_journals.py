@@ -1,0 +1,163 @@
+"""The journals as a flexible body's interface (femodal.journals, femodal.rom.craig_bampton
+.journal_body): elastic constraint modes, the rigid-body invariants, the body with its masters
+fixed and free against independent solves, and the Nastran deck."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+import scipy.sparse.linalg as sla
+
+from femodal.assemble import assemble_operators
+from femodal.mesh import mesh_section
+from femodal.rom.craig_bampton import journal_body, section_inertia
+from femodal.wheelset import build_wheelset_section
+
+
+@pytest.fixture(scope="module")
+def body(coarse_wheelset):
+    return journal_body(coarse_wheelset[1].basis)
+
+
+def test_the_constraint_modes_are_elastic_but_for_the_six_rigid_motions(coarse_wheelset):
+    j = coarse_wheelset[1].basis.journals
+    K = j.boundary_stiffness
+    assert K.shape == (12, 12) and np.allclose(K, K.T, rtol=0, atol=1e-9 * np.abs(K).max())
+    lam = np.linalg.eigvalsh(K)
+    # six rigid-body motions of the two masters together cost nothing (to round-off); the six
+    # relative ones bend, stretch and twist the axle between the bearings
+    assert np.all(np.abs(lam[:6]) < 1e-9 * lam[-1])
+    assert np.all(lam[6:] > 1e-4 * lam[-1])
+    np.testing.assert_allclose(j.master_points_m[:, 2], [1.0, -1.0])
+
+
+def test_the_body_has_the_wheelsets_mass_and_inertia(coarse_wheelset, body):
+    exact = section_inertia(coarse_wheelset[1].basis)  # Pappus on the section, independent
+    assert body.mass_kg == pytest.approx(exact["mass_kg"], rel=1e-9)
+    np.testing.assert_allclose(body.centre_of_mass_m, exact["centre_of_mass_m"], atol=1e-9)
+    np.testing.assert_allclose(body.inertia_kg_m2, exact["inertia_kg_m2"], rtol=1e-8, atol=1e-6)
+
+
+def test_masters_fixed_give_the_fixed_journal_frequencies(body, coarse_wheelset):
+    j = coarse_wheelset[1].basis.journals
+    np.testing.assert_allclose(body.frequencies_hz("fixed"), np.sort(j.f_hz), rtol=1e-10)
+    assert body.mass_matrix.shape == (12 + len(j.f_hz),) * 2
+
+
+def _rigid_seat_frequencies(job, n: int, count: int) -> np.ndarray:
+    """Harmonic n of the free wheelset with each bearing seat moving rigidly (multipoint
+    constraints by a transformation, no Craig-Bampton): the body the masters-free reduction
+    approximates, solved directly."""
+    section = build_wheelset_section(job.design)
+    mesh = mesh_section(section, job.mesh)
+    ops = assemble_operators(mesh, section.materials, boundary="free")
+    seats = {
+        p: np.unique(ops.basis.get_dofs(mesh.boundaries[p]).flatten())
+        for p in ("journal_right", "journal_left")
+    }
+    held = dataclasses.replace(ops, fixed_dofs=np.concatenate(list(seats.values())))
+    r, z = mesh.nodes[:, 0], mesh.nodes[:, 1]
+    columns = []
+    for part, zc in zip(seats, (1.0, -1.0)):
+        on = np.zeros(ops.basis.N)
+        on[seats[part]] = 1.0
+        dz = z - zc
+        patterns = (
+            {"Z": (0 * r, 0 * r, 1 + 0 * r), "RZ": (0 * r, r, 0 * r)}
+            if n == 0
+            else {"X": (1 + 0 * r, -1 - 0 * r, 0 * r), "RY": (dz, -dz, -r)}
+        )
+        for ur, ut, uz in patterns.values():
+            u = np.zeros(ops.basis.N)
+            for d, values in zip(ops.component_dofs, (ur, ut, uz)):
+                u[d] = values
+            columns.append(on * u)
+    T = sp.hstack([held.constraint(n), sp.csr_matrix(np.array(columns).T)]).tocsc()
+    K, M = (T.T @ A @ T for A in (ops.stiffness(n), ops.mass(n)))
+    vals = sla.eigsh(K.tocsc(), k=count, M=M.tocsc(), sigma=-1e3, return_eigenvectors=False)
+    return np.sort(np.sqrt(np.clip(vals, 0, None)) / (2 * np.pi))
+
+
+def test_masters_free_converge_to_the_wheelset_with_rigid_seats(body, coarse_wheelset, validation):
+    job, result = coarse_wheelset
+    free = body.frequencies_hz("free")
+    assert np.all(free[:6] < 1e-3) and free[6] > 10.0  # six rigid-body modes, no more
+    fewer = journal_body(result.basis, f_max_hz=1500.0).frequencies_hz("free")[6:]
+    # harmonic 1's bending modes and harmonic 0's axial and torsion modes below 1 kHz: with
+    # fixed-interface modes to 2.5 kHz the reduction is within 0.5 % (measured 0.32 % on A1 and
+    # 0.27 % on B3; 0.05 % on the default mesh with modes to 4.5 kHz), converging from above as
+    # modes are added
+    for n in (0, 1):
+        exact = _rigid_seat_frequencies(job, n, 16)
+        exact = exact[(exact > 1.0) & (exact < 1000.0)]
+        error, coarser = (
+            np.array([f[np.argmin(np.abs(f - x))] for x in exact]) / exact - 1
+            for f in (free[6:], fewer)
+        )
+        assert np.all(error > -1e-6) and np.all(error < 5e-3), (n, exact, error)
+        assert np.all(coarser >= error - 1e-9)
+        validation(
+            "journal-body",
+            f"n = {n}: masters free vs rigid-seat FE, worst below 1 kHz",
+            1.0,
+            1 + float(np.abs(error).max()),
+            0.005,
+            "the same wheelset solved with rigid seats by multipoint constraints",
+        )
+
+
+def test_rigid_seats_only_stiffen_the_free_wheelset(body, coarse_wheelset, validation):
+    """Rigid seats are constraints: every frequency of the masters-free body lies at or above
+    the free-free wheelset's of the same rank (Rayleigh's minimax), and the axle's bending
+    modes move most."""
+    basis = coarse_wheelset[1].basis
+    members = np.sort(np.repeat(basis.f_hz, np.where(basis.n == 0, 1, 2)))
+    band = members < 2000.0
+    cb = body.frequencies_hz("free")[: band.sum()]
+    rise = cb[6:] / members[band][6:] - 1
+    assert np.all(rise > -1e-4)
+    b2 = basis.f_hz[basis.index("B2")]
+    near = body.frequencies_hz("free")
+    measured = near[np.argmin(np.abs(near - b2 * 1.01))]
+    validation(
+        "journal-body",
+        "B2: masters free (rigid seats) vs free-free wheelset",
+        b2,
+        measured,
+        "reported",
+        "femodal wheelset, free-free",
+    )
+
+
+def test_the_nastran_deck_holds_both_masters_and_reads_back(coarse_wheelset, body, tmp_path):
+    from femodal.rom.exchange.nastran import (
+        MASTER_GRID,
+        RBE2_ID,
+        dof_index,
+        revolved_geometry,
+        write_nastran_dmig,
+    )
+
+    if not hasattr(np, "in1d"):  # pyNastran 1.4.1 still calls np.in1d, which NumPy 2.4 removed
+        np.in1d = np.isin
+    reader = pytest.importorskip("pyNastran.bdf.bdf", reason="pyNastran is installed by .ci/run")
+
+    basis = coarse_wheelset[1].basis
+    path = tmp_path / "ws.bdf"
+    write_nastran_dmig(body, path, geometry=revolved_geometry(basis, 8, "journals"))
+    model = reader.read_bdf(str(path), debug=None, xref=False, punch=True)
+    assert model.nodes[MASTER_GRID].xyz[2] == pytest.approx(1.0)
+    assert model.nodes[MASTER_GRID + 1].xyz[2] == pytest.approx(-1.0)
+    rbe = [model.rigid_elements[RBE2_ID + k] for k in range(2)]
+    assert [e.gn for e in rbe] == [MASTER_GRID, MASTER_GRID + 1]
+    seat_z = [np.mean([model.nodes[g].xyz[2] for g in e.Gmi]) for e in rbe]
+    assert seat_z[0] > 0.9 and seat_z[1] < -0.9
+    index = dof_index(body)
+    assert index[:12] == [(MASTER_GRID + k, c) for k in range(2) for c in range(1, 7)]
+    for name, matrix in (("KAAX", body.stiffness_matrix), ("MAAX", body.mass_matrix)):
+        values, rows, cols = model.dmig[name].get_matrix(is_sparse=False)
+        pick = [index.index(tuple(rows[k])) for k in range(len(rows))]
+        np.testing.assert_allclose(
+            values, matrix[np.ix_(pick, pick)], rtol=1e-9, atol=1e-12 * np.abs(matrix).max()
+        )
