@@ -63,6 +63,15 @@ class JournalReduction:
         ``S`` or ``A`` of each modal coordinate.
     coupling : ndarray
         M_qb, shape (n_modes, 6 n_masters), kg^1/2 (m).
+    entry_shapes : ndarray
+        The fixed-interface modes' section amplitudes (U_r, U_theta, U_z), one per eigenpair
+        (both members of an n >= 1 pair share it), shape (n_entries, n_nodes, 3), kg^-1/2.
+    entry : ndarray
+        The entry of each modal coordinate, shape (n_modes,).
+    constraint_shapes : ndarray
+        The constraint mode of each master DOF, (U_r, U_theta, U_z) at the nodes, shape
+        (6 n_masters, n_nodes, 3), m per m or per rad (the member of each:
+        :func:`femodal.journals.master_patterns`).
     """
 
     master_names: tuple[str, ...]
@@ -73,6 +82,9 @@ class JournalReduction:
     n: np.ndarray
     member: tuple[str, ...]
     coupling: np.ndarray
+    entry_shapes: np.ndarray
+    entry: np.ndarray
+    constraint_shapes: np.ndarray
 
     @property
     def n_boundary(self) -> int:

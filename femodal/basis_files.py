@@ -45,8 +45,10 @@ HDF5 schema (``schema_version`` 2)::
                                                master_names; femodal.journals): master_points_m
                                                (n_masters, 3) m, boundary_stiffness and
                                                boundary_mass (6 n_masters square), f_hz, n,
-                                               member (S/A) and coupling (n_modes, 6 n_masters)
-                                               of the fixed-interface modes
+                                               member (S/A), coupling (n_modes, 6 n_masters)
+                                               and entry of the fixed-interface modes,
+                                               entry_shapes (n_entries, n_nodes, 3) kg^-1/2,
+                                               constraint_shapes (6 n_masters, n_nodes, 3)
 
 Files without the confidence or region datasets (written before they existed) load with empty
 region fields. Version 1 files (contact_share ordered (axial, radial, circumferential)) are read
@@ -162,7 +164,19 @@ def save_basis(basis: ModalBasis, path: str | Path) -> None:
     atomic_write(Path(path), write)
 
 
+_JOURNAL_ARRAYS = (
+    "master_points_m",
+    "boundary_stiffness",
+    "boundary_mass",
+    "f_hz",
+    "n",
+    "coupling",
+    "entry_shapes",
+    "entry",
+    "constraint_shapes",
+)
 _JOURNAL_UNITS = {
+    "entry_shapes": "kg^-1/2",
     "master_points_m": "m",
     "boundary_stiffness": "N/m, N/rad, N m/rad",
     "boundary_mass": "kg, kg m, kg m^2",
@@ -175,7 +189,7 @@ def _write_journals(g, journals: JournalReduction) -> None:
     import h5py
 
     g.attrs["master_names"] = np.asarray(journals.master_names, dtype=h5py.string_dtype())
-    for name in ("master_points_m", "boundary_stiffness", "boundary_mass", "f_hz", "n", "coupling"):
+    for name in _JOURNAL_ARRAYS:
         ds = g.create_dataset(name, data=getattr(journals, name))
         if name in _JOURNAL_UNITS:
             ds.attrs["unit"] = _JOURNAL_UNITS[name]
@@ -186,10 +200,7 @@ def _read_journals(g) -> JournalReduction:
     return JournalReduction(
         master_names=hdf5_strings(g.attrs["master_names"]),
         member=hdf5_strings(g["member"][()]),
-        **{
-            name: g[name][()]
-            for name in ("master_points_m", "boundary_stiffness", "boundary_mass", "f_hz", "n")
-        },
+        **{name: g[name][()] for name in _JOURNAL_ARRAYS if name != "coupling"},
         coupling=g["coupling"][()].reshape(len(g["f_hz"]), -1),
     )
 

@@ -78,6 +78,11 @@ def _stacked(ops: HarmonicOperators, vector: np.ndarray) -> np.ndarray:
     return np.concatenate([vector[np.asarray(d)] for d in ops.component_dofs])
 
 
+def _section_shape(ops: HarmonicOperators, vector: np.ndarray) -> np.ndarray:
+    """A dof vector as the section amplitudes (U_r, U_theta, U_z) of each node, (n_nodes, 3)."""
+    return np.stack([vector[np.asarray(d)] for d in ops.component_dofs], axis=1)
+
+
 def _dof_vector(ops: HarmonicOperators, stacked: np.ndarray) -> np.ndarray:
     u = np.zeros(ops.basis.N)
     for k, d in enumerate(ops.component_dofs):
@@ -157,21 +162,26 @@ def reduce_journals(
             if (na, ma) == (nb_, mb):
                 Kbb[a, b] = ua @ (held.stiffness(na) @ ub)
                 Mbb[a, b] = ua @ (held.mass(na) @ ub)
-    rows = []  # (f, n, member, coupling row) of each fixed-interface member
+    rows, shapes = [], []  # (f, n, member, coupling row, entry) of each fixed-interface member
     for n in range(n_max + 1):
         # only harmonics 0 and 1 couple to the masters
         coupled = [(c, u) for c, (nc, _, u) in enumerate(columns) if nc == n]
         for block in blocks[n]:
             M_phi = (held.mass(n) @ block.vectors).T if coupled else None
             for j, f in enumerate(block.f_hz):
+                shapes.append(_section_shape(ops, block.vectors[:, j]))
                 for member in ("S",) if n == 0 else ("S", "A"):
                     row = np.zeros(nb)
                     for c, u in coupled:
                         if columns[c][1] == member:
                             row[c] = M_phi[j] @ u
-                    rows.append((float(f), n, member, row))
+                    rows.append((float(f), n, member, row, len(shapes) - 1))
     rows.sort(key=lambda x: (x[0], x[1], x[2] != "S"))  # S before A
+    order = list(dict.fromkeys(x[4] for x in rows))  # the entries in frequency order
     return JournalReduction(
+        entry_shapes=np.array([shapes[e] for e in order]).reshape(len(order), len(nodes), 3),
+        entry=np.array([order.index(x[4]) for x in rows], dtype=np.int64),
+        constraint_shapes=np.array([_section_shape(ops, u) for _, _, u in columns]),
         master_names=JOURNALS,
         master_points_m=np.array(points),
         boundary_stiffness=0.5 * (Kbb + Kbb.T),

@@ -161,3 +161,30 @@ def test_the_nastran_deck_holds_both_masters_and_reads_back(coarse_wheelset, bod
         np.testing.assert_allclose(
             values, matrix[np.ix_(pick, pick)], rtol=1e-9, atol=1e-12 * np.abs(matrix).max()
         )
+
+
+@pytest.mark.slow
+def test_the_exudyn_body_on_axle_box_springs_matches_femodals(coarse_wheelset, tmp_path):
+    """The shipped example: EXUDYN's eigenvalue analysis of the exported wheelset hung on a
+    spring at each bearing seat, against femodal's journal body on the same springs (bounce,
+    pitch, axial on the springs, then the elastic modes): within 1e-5 measured, 1e-4 asked."""
+    pytest.importorskip("exudyn")
+    import runpy
+    from pathlib import Path
+
+    from femodal.basis_files import save_basis
+    from femodal.rom.exchange.exudyn import write_exudyn_body
+
+    save_basis(coarse_wheelset[1].basis, tmp_path / "basis.h5")
+    write_exudyn_body(coarse_wheelset[1].basis, tmp_path / "ws.npz", interface="journals")
+    example = runpy.run_path(
+        str(Path(__file__).resolve().parents[1] / "examples" / "exudyn_wheelset.py")
+    )
+    assert example["main"](str(tmp_path / "ws.npz"), str(tmp_path / "basis.h5")) < 1e-4
+    springs = example["femodal_frequencies"](str(tmp_path / "ws.npz"), str(tmp_path / "basis.h5"))
+    # bounce and sway on 2 x 1.2 MN/m and the axial mode on 2 x 5 MN/m: the rigid-body values,
+    # the axle's flexibility lowering them by under 1 % (0.6 % for the bounce, whose B1 lies only
+    # ten times higher)
+    mass = section_inertia(coarse_wheelset[1].basis)["mass_kg"]
+    rigid = np.sqrt(np.array([2.4e6, 2.4e6, 1e7]) / mass) / (2 * np.pi)
+    np.testing.assert_allclose(springs[[1, 2, 5]], rigid, rtol=1e-2)

@@ -50,7 +50,17 @@ def test_the_file_keeps_the_journals(basis, tmp_path):
     assert back.label == basis.label and back.node_set_names == basis.node_set_names
     j, k = basis.journals, back.journals
     assert k.master_names == j.master_names and k.member == j.member
-    for name in ("master_points_m", "boundary_stiffness", "boundary_mass", "f_hz", "n", "coupling"):
+    for name in (
+        "master_points_m",
+        "boundary_stiffness",
+        "boundary_mass",
+        "f_hz",
+        "n",
+        "coupling",
+        "entry_shapes",
+        "entry",
+        "constraint_shapes",
+    ):
         np.testing.assert_array_equal(getattr(k, name), getattr(j, name))
 
 

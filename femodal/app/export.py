@@ -19,7 +19,9 @@
              wheelset basis from femodal wheelset; its default): the masters of the flexible body.
              journals: two master GRIDs at the bearing centres (1 right, 2 left), each bearing seat
              rigid to its master, so 12 boundary DOFs with elastic constraint modes, then the
-             fixed-interface modes (both seats clamped); nastran and op4
+             fixed-interface modes (both seats clamped); for exudyn the frame is the right
+             journal's master and the modes are the left journal's constraint modes and the
+             fixed-interface modes (examples/exudyn_wheelset.py)
   --to exudyn  an EXUDYN flexible body (.npz, ObjectFFRFreducedOrderInterface.LoadFromFile) with
              --interface hub: the clamped modes on the revolved 18-node wedge ring (--n-theta
              sectors, default 2 n_max + 4), its 3D mass matrix and the floating-frame invariants,
@@ -189,12 +191,7 @@ def _flexible_body(args: argparse.Namespace, to: str, basis):
     """The checked interface and, but for EXUDYN, the Craig-Bampton body on it."""
     if _interface(args, basis) == "journals":
         require_journal_interface(basis)
-        if to == "exudyn":
-            raise InputError(
-                "--to exudyn --interface journals: the EXUDYN body of a wheelset is not written "
-                "yet; export it with --to nastran or --to op4."
-            )
-        return journal_body(basis, f_max_hz=args.f_max)
+        return None if to == "exudyn" else journal_body(basis, f_max_hz=args.f_max)
     require_hub_interface(basis)
     return None if to == "exudyn" else craig_bampton(basis, f_max_hz=args.f_max)
 
@@ -219,7 +216,7 @@ def _write(to: str, target: Path, basis, body, n_theta, args: argparse.Namespace
     elif to == "op4":
         write_op4(body, target)
     elif to == "exudyn":
-        write_exudyn_body(basis, target, n_theta, args.f_max)
+        write_exudyn_body(basis, target, n_theta, args.f_max, _interface(args, basis))
     else:
         save_state_space(state_space(wheel_rom(basis).model), target)
 

@@ -25,6 +25,7 @@ No stiffness matrix of the 3D mesh is assembled: EXUDYN only uses Phi^T K Phi, w
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import tempfile
 import zipfile
@@ -46,9 +47,9 @@ from femodal.revolve import (
 )
 from femodal.wedge import wedge_mass_matrix
 
-from ..craig_bampton import require_hub_interface
+from ..craig_bampton import require_hub_interface, require_journal_interface
 
-__all__ = ["exudyn_body", "write_exudyn_body", "skew_matrix", "RIGID_BODY_NODE"]
+__all__ = ["exudyn_body", "write_exudyn_body", "journal_modes", "skew_matrix", "RIGID_BODY_NODE"]
 
 RIGID_BODY_NODE = "NodeType.RotationRxyz"
 """The body's rigid-body node: three Cardan angles (six rigid coordinates)."""
@@ -73,7 +74,6 @@ def skew_matrix(v: np.ndarray) -> np.ndarray:
 
 def _ring(basis: ModalBasis, n_theta: int | None, f_max_hz: float | None):
     """Checked inputs and the ring: (n_theta, members, points, scalar 3D mass matrix)."""
-    require_hub_interface(basis)
     n_theta = default_angles(basis.n_max) if n_theta is None else int(n_theta)
     if n_theta < min_angles(basis.n_max):
         raise InputError(
@@ -104,6 +104,7 @@ def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float |
         ObjectFFRFreducedOrderInterface,
     )
 
+    require_hub_interface(basis)
     n_theta, members, points, scalar = _ring(basis, n_theta, f_max_hz)
     fem = FEMinterface()
     fem.nodes = {"Position": points}
@@ -124,6 +125,78 @@ def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float |
         _omega(basis, members) ** 2 * np.diag(body.massMatrixReduced)
     )
     return body
+
+
+def _reduced_stiffness(basis, members, reduced_mass, stiffness) -> np.ndarray:
+    """omega_k^2 times each mode's mass on the ring (so that the frame held gives the basis's
+    frequencies), with the given block of a journal body's constraint modes in front."""
+    K = np.diag(_omega(basis, members) ** 2 * np.diag(reduced_mass))
+    if stiffness is not None:
+        b = len(stiffness)
+        K[:b, :b] = stiffness
+    return K
+
+
+# the left journal's master DOFs (X, Y, Z, RX, RY, RZ = 6..11 of the journal body) carried by the
+# members of the four constraint entries Z, RZ (n = 0) and X, RY (n = 1): (DOF, sign) per member
+_LEFT_MEMBERS = ((8, 1.0), (11, 1.0), (6, 1.0), (7, 1.0), (10, 1.0), (9, -1.0))
+
+
+def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
+    """A wheelset's journal body as floating-frame modes: the frame is the right journal's
+    master (its seat clamped to the frame), the modes are the left journal's six constraint
+    modes and the fixed-interface modes up to ``f_max_hz`` (Hz; all by default).
+
+    The constraint modes enter as four entries, Z and RZ of n = 0 and X and RY of n = 1, whose
+    A members are Y and -RX (:func:`femodal.journals.master_patterns`).
+
+    Returns
+    -------
+    tuple of (ModalBasis, ndarray)
+        The entries as a basis (constraint entries first, at 0 Hz) and the constraint members'
+        stiffness block (6, 6), N/m, N/rad, N m/rad, from the reduction's K_bb.
+    """
+    require_journal_interface(basis)
+    j = basis.journals
+    kept = [
+        e for e in dict.fromkeys(j.entry) if f_max_hz is None or j.f_hz[j.entry == e][0] <= f_max_hz
+    ]
+    if not kept:
+        raise InputError(f"--f-max {f_max_hz}: no fixed-interface mode at or below it; raise it.")
+    first = {e: int(np.flatnonzero(j.entry == e)[0]) for e in kept}
+    constraint = j.constraint_shapes[[8, 11, 6, 10]]
+    shapes = np.concatenate([constraint, j.entry_shapes[kept]])
+    n = np.concatenate([[0, 0, 1, 1], [j.n[first[e]] for e in kept]]).astype(np.int64)
+    f = np.concatenate([np.zeros(4), [j.f_hz[first[e]] for e in kept]])
+    count = len(f)
+    zeta = np.interp(f, basis.f_hz, basis.damping_ratio)
+    labels = ("Z left", "RZ left", "X left", "RY left") + tuple(
+        f"n={int(n[k])} fixed {k - 3}" for k in range(4, count)
+    )
+    entries = dataclasses.replace(
+        basis,
+        f_hz=f,
+        n=n,
+        m=-np.ones(count, dtype=np.int64),
+        family=("constraint",) * 4 + ("fixed",) * (count - 4),
+        label=labels,
+        multiplicity=np.where(n == 0, 1, 2),
+        modal_mass_kg=np.ones(count),
+        damping_ratio=zeta,
+        energy_share=np.zeros((count, 3)),
+        contact_share=np.zeros((count, 3)),
+        shapes=shapes,
+        contact_psi=np.zeros((count, 6)),
+        label_confidence=None,
+        label_reason=(),
+        region_kinetic_share=None,
+        region_strain_share=None,
+        label_evidence=None,
+        evidence_names=(),
+    )
+    dofs, signs = np.array([d for d, _ in _LEFT_MEMBERS]), np.array([s for _, s in _LEFT_MEMBERS])
+    stiffness = np.outer(signs, signs) * j.boundary_stiffness[np.ix_(dofs, dofs)]
+    return entries, stiffness
 
 
 def _field_coefficients(n_modes: int) -> np.ndarray:
@@ -152,7 +225,11 @@ def _npy(archive: zipfile.ZipFile, key: str, value) -> None:
 
 
 def write_exudyn_body(
-    basis: ModalBasis, path: str | Path, n_theta: int | None = None, f_max_hz: float | None = None
+    basis: ModalBasis,
+    path: str | Path,
+    n_theta: int | None = None,
+    f_max_hz: float | None = None,
+    interface: str = "hub",
 ) -> None:
     """Write the basis's clamped modes as an EXUDYN body file (``.npz``, the layout of EXUDYN's
     ``SaveToFile``; read it with ``ObjectFFRFreducedOrderInterface().LoadFromFile(path)``),
@@ -171,10 +248,20 @@ def write_exudyn_body(
         Sectors of the ring (:func:`femodal.revolve.default_angles` by default).
     f_max_hz : float, optional
         Highest fixed-interface mode kept, Hz (all by default).
+    interface : {"hub", "journals"}
+        A wheel clamped at its hub (the frame is the hub), or a wheelset's journals (the frame is
+        the right journal's master; :func:`journal_modes`).
     """
     path = Path(path)
     if path.suffix != ".npz":
         raise InputError(f"--out {path}: an EXUDYN body file ends in .npz.")
+    stiffness = None
+    if interface == "journals":
+        require_journal_interface(basis)
+        basis, stiffness = journal_modes(basis, f_max_hz)
+        f_max_hz = None  # journal_modes has kept the modes
+    else:
+        require_hub_interface(basis)
     n_theta, members, points, scalar = _ring(basis, n_theta, f_max_hz)
     n_sec = len(basis.nodes)
     coo = scalar.tocoo()
@@ -187,7 +274,7 @@ def write_exudyn_body(
         staged = Path(tmp) / path.name
         with zipfile.ZipFile(staged, "w", zipfile.ZIP_STORED, allowZip64=True) as archive:
             H = _stream_modes(archive, basis, members, points, scalar, n_theta)
-            fields = _invariants(basis, members, points, H, n_theta)
+            fields = _invariants(basis, members, points, H, n_theta, stiffness)
             for key, value in fields.items():
                 _npy(archive, key, value)
         os.replace(staged, path)
@@ -213,7 +300,7 @@ def _stream_modes(archive, basis, members, points, scalar, n_theta) -> np.ndarra
     return H
 
 
-def _invariants(basis, members, points, H, n_theta) -> dict:
+def _invariants(basis, members, points, H, n_theta, stiffness=None) -> dict:
     """EXUDYN's floating-frame invariants (blocks of one Gram matrix), the reduced matrices and
     femodal's node sets (beside EXUDYN's keys: LoadFromFile reads only its own)."""
     m, n_sec = len(members), len(basis.nodes)
@@ -228,7 +315,7 @@ def _invariants(basis, members, points, H, n_theta) -> dict:
         "trigList": ring_surface(basis.nodes, basis.triangles, n_theta),
         "postProcessingModes": {},
         "massMatrixReduced": reduced,
-        "stiffnessMatrixReduced": np.diag(_omega(basis, members) ** 2 * np.diag(reduced)),
+        "stiffnessMatrixReduced": _reduced_stiffness(basis, members, reduced, stiffness),
         "infoList": np.array([m, len(points), 3, 3, 6, 6 + m]),
         "rigidBodyNodeType": RIGID_BODY_NODE,
         "xRef": points.ravel(),
