@@ -82,42 +82,76 @@ def mode_atlas_figure(
     matplotlib.figure.Figure
         One panel per mode, by family and nodal diameters.
     """
+    from matplotlib.tri import Triangulation  # lazy: matplotlib loads only when a figure is made
+
     layout = atlas_layout(basis, f_max_hz)
     n_rows = 1 + max(r for r, _ in layout)
     cols = sorted({c for _, c in layout})
-    # panels fit the section: a wheel is tall, a wheelset long
+    # panels fit the section, at most 2.5 in wide and 1.6 in tall (a wheel is tall, a wheelset
+    # long), with room above each for its label
     r_extent, z_extent = np.ptp(basis.nodes[:, 0]), np.ptp(basis.nodes[:, 1])
-    width = 1.25 if r_extent >= z_extent else 2.5
-    height = float(np.clip(width * r_extent / z_extent + 0.5, 0.9, 1.5))
-    fig, axes = _figure(
-        n_rows, len(cols), size=(width * len(cols) + 0.6, height * n_rows + 0.6), squeeze=False
+    cell_z = z_extent * (1.0 + 2 * scale) * 1.15
+    first = min(2.5 / cell_z, 1.5 / (1.2 * r_extent))  # inches per metre
+    cell_r = r_extent * (1.0 + 2 * scale) + 0.3 / first
+    inch = min(2.5 / cell_z, 1.6 / cell_r)
+    fig, ax = _figure(size=(inch * cell_z * len(cols) + 0.4, inch * cell_r * (n_rows + 0.3) + 0.4))
+    ax.set_axis_off()
+    # every panel in one axes, each section shifted to its cell: two draw calls in all (the
+    # undeformed meshes, the deformed ones), not two per panel
+    tri, n_nodes = basis.triangles[:, :3], len(basis.nodes)
+    z0, r0 = (
+        basis.nodes[:, 1] - basis.nodes[:, 1].min(),
+        basis.nodes[:, 0] - basis.nodes[:, 0].min(),
     )
-    for ax in axes.ravel():
-        ax.set_axis_off()
-    tri = basis.triangles[:, :3]
-    for (r, n), i in layout.items():
-        ax = axes[r, cols.index(n)]
-        U = basis.shapes[i]
-        peak = np.abs(U).max() or 1.0
+    plain, moved, colour, cells = [], [], [], []
+    for k, ((row, n), i) in enumerate(sorted(layout.items())):
+        dz, dr = cols.index(n) * cell_z, -row * cell_r
         z, rr = deformed_section(basis, i, scale)
-        # the undeformed mesh
-        ax.triplot(basis.nodes[:, 1], basis.nodes[:, 0], tri, color="0.85", lw=0.2, rasterized=True)
-        ax.tripcolor(
-            z,
-            rr,
-            tri,
-            np.abs(U[:, 1]) / peak,
-            cmap="viridis",
-            vmin=0,
-            vmax=1,
-            shading="gouraud",
-            rasterized=True,
+        z, rr = z - basis.nodes[:, 1].min(), rr - basis.nodes[:, 0].min()
+        plain.append((z0 + dz, r0 + dr))
+        moved.append((z + dz, rr + dr))
+        U = basis.shapes[i]
+        colour.append(np.abs(U[:, 1]) / (np.abs(U).max() or 1.0))
+        cells.append(tri + k * n_nodes)
+        ax.text(
+            dz + 0.5 * z_extent,
+            dr + r_extent * (1 + scale),
+            f"{basis.label[i]}\n{basis.f_hz[i]:.0f} Hz",
+            ha="center",
+            va="bottom",
+            fontsize=6,
         )
-        ax.set_aspect("equal")
-        ax.set_title(f"{basis.label[i]}\n{basis.f_hz[i]:.0f} Hz", fontsize=6)
+    triangles = np.concatenate(cells)
+    for points, style in ((plain, "mesh"), (moved, "shape")):
+        mesh = Triangulation(
+            np.concatenate([p[0] for p in points]),
+            np.concatenate([p[1] for p in points]),
+            triangles,
+        )
+        if style == "mesh":
+            ax.triplot(mesh, color="0.85", lw=0.2, rasterized=True)
+        else:
+            ax.tripcolor(
+                mesh,
+                np.concatenate(colour),
+                cmap="viridis",
+                vmin=0,
+                vmax=1,
+                shading="gouraud",
+                rasterized=True,
+            )
+    label_room = cell_r - r_extent * (1.0 + 2 * scale)
+    header = r_extent * (1.0 + scale) + label_room
     for c, n in enumerate(cols):
-        axes[0, c].text(
-            0.5, 1.45, f"n = {n}", transform=axes[0, c].transAxes, ha="center", fontsize=8
+        ax.text(
+            c * cell_z + 0.5 * z_extent,
+            header,
+            f"n = {n}",
+            ha="center",
+            fontsize=8,
         )
-    fig.suptitle(title, fontsize=9)
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.05 * cell_z, len(cols) * cell_z)
+    ax.set_ylim(-(n_rows - 1) * cell_r - scale * r_extent, header + 0.6 * label_room)
+    ax.set_title(title, fontsize=9)
     return fig
