@@ -27,7 +27,11 @@ from .outlines import validate_outline
 from .wheel import EXAMPLE_WHEEL, WheelDesign, build_wheel_section
 
 __all__ = [
+    "check_discs",
+    "disc_outline",
     "AxleDesign",
+    "BrakeDisc",
+    "GREY_CAST_IRON",
     "WheelsetDesign",
     "EXAMPLE_WHEELSET",
     "BACK_TO_BACK_M",
@@ -70,6 +74,43 @@ class AxleDesign:
     material: Material = STEEL
 
 
+GREY_CAST_IRON = Material(name="grey cast iron", E=1.1e11, nu=0.26, rho=7200.0)
+"""A brake disc's material (grey cast iron, EN-GJL-250, in round figures)."""
+
+
+@dataclass(frozen=True, kw_only=True)
+class BrakeDisc:
+    """An axle-mounted brake disc (m): a hub pressed on the axle body, a web, a friction ring.
+
+    The ring is solid: a ventilated disc (two friction plates and cooling vanes) is given as the
+    solid ring of its outer dimensions with its density scaled to its mass (the vanes add
+    little stiffness out of plane; an equivalent ring, not the vanes' own modes).
+
+    Parameters
+    ----------
+    z_m : float
+        Position of the disc's mid-plane along the axle (wheelset frame: + towards the right
+        wheel, 0 at the mid-plane).
+    hub_outer_radius_m, hub_length_m : float
+        The hub: from the axle body's surface out to this radius, this long.
+    web_thickness_m : float
+        The web joining hub and ring.
+    ring_inner_radius_m, ring_outer_radius_m, ring_width_m : float
+        The friction ring.
+    material : Material
+        The disc's material.
+    """
+
+    z_m: float = 0.0
+    hub_outer_radius_m: float = 0.13
+    hub_length_m: float = 0.16
+    web_thickness_m: float = 0.04
+    ring_inner_radius_m: float = 0.2
+    ring_outer_radius_m: float = 0.32
+    ring_width_m: float = 0.11
+    material: Material = GREY_CAST_IRON
+
+
 @dataclass(frozen=True, kw_only=True)
 class WheelsetDesign:
     """An axle with a wheel on each end (lengths in m).
@@ -82,12 +123,16 @@ class WheelsetDesign:
         The wheels (they may differ: two designs, or a worn one).
     back_to_back_m : float
         Distance between the flange backs.
+    discs : tuple of BrakeDisc
+        Axle-mounted brake discs (none by default; a disc-braked passenger wheelset has two to
+        four).
     """
 
     axle: AxleDesign = field(default_factory=AxleDesign)
     right: WheelDesign = EXAMPLE_WHEEL
     left: WheelDesign = EXAMPLE_WHEEL
     back_to_back_m: float = BACK_TO_BACK_M
+    discs: tuple[BrakeDisc, ...] = ()
 
 
 EXAMPLE_WHEELSET = WheelsetDesign()
@@ -208,8 +253,71 @@ def _journal_part(axle: np.ndarray, a: AxleDesign, side: str) -> BoundaryPart:
     )
 
 
+def disc_outline(disc: BrakeDisc, axle: AxleDesign) -> np.ndarray:
+    """A brake disc's (r, z) outline: hub on the axle body, web, friction ring (m)."""
+    r0, z = axle.body_radius_m, disc.z_m
+    pieces = [
+        box(r0, z - disc.hub_length_m / 2, disc.hub_outer_radius_m, z + disc.hub_length_m / 2),
+        box(
+            disc.hub_outer_radius_m - 1e-9,
+            z - disc.web_thickness_m / 2,
+            disc.ring_inner_radius_m + 1e-9,
+            z + disc.web_thickness_m / 2,
+        ),
+        box(
+            disc.ring_inner_radius_m,
+            z - disc.ring_width_m / 2,
+            disc.ring_outer_radius_m,
+            z + disc.ring_width_m / 2,
+        ),
+    ]
+    body = shapely.union_all(pieces).simplify(1e-7)
+    return validate_outline(np.asarray(body.exterior.coords), where="brake disc outline")
+
+
+def check_discs(design: WheelsetDesign) -> None:
+    """An InputError naming the disc and the field unless every disc sits on the axle body,
+    between the wheels' seats, apart from the others and shaped hub < web < ring."""
+    a = design.axle
+    seats = []
+    for side in ("right", "left"):
+        bore = _placed_wheel(design, side).part(f"hub_bore_{side}").points[:, 1]
+        seats.append(np.min(np.abs(bore)) - a.fillet_radius_m)  # the body ends a fillet short
+    reach = min(seats)
+    spans = []
+    for k, d in enumerate(design.discs):
+        where = f"[[discs]] {k}"
+        if (
+            not a.body_radius_m
+            < d.hub_outer_radius_m
+            < d.ring_inner_radius_m
+            < d.ring_outer_radius_m
+        ):
+            raise InputError(
+                f"{where}: radii must grow from the axle body ({a.body_radius_m} m) through "
+                "hub_outer_radius_m and ring_inner_radius_m to ring_outer_radius_m."
+            )
+        if not 0 < d.web_thickness_m <= min(d.hub_length_m, d.ring_width_m):
+            raise InputError(
+                f"{where}: web_thickness_m = {d.web_thickness_m} must be positive and no more than "
+                "the hub's length and the ring's width."
+            )
+        half = max(d.hub_length_m, d.ring_width_m) / 2
+        if not abs(d.z_m) + d.hub_length_m / 2 <= reach:
+            raise InputError(
+                f"{where}: z_m = {d.z_m} puts the disc's hub off the axle body (it runs to +-"
+                f"{reach:.3f} m between the wheel seats); move the disc towards the mid-plane."
+            )
+        spans.append((d.z_m - half, d.z_m + half, k))
+    spans.sort()
+    for (_, hi, j), (lo, _, k) in zip(spans, spans[1:]):
+        if lo < hi:
+            raise InputError(f"[[discs]] {j} and {k} overlap; space their z_m further apart.")
+
+
 def build_wheelset_section(design: WheelsetDesign = EXAMPLE_WHEELSET) -> Section:
-    """The validated section of a wheelset: regions ``axle``, ``wheel_right``, ``wheel_left``.
+    """The validated section of a wheelset: regions ``axle``, ``wheel_right``, ``wheel_left`` and
+    ``disc_1``, ``disc_2``, ... (the brake discs, in the order given).
 
     Parameters
     ----------
@@ -226,14 +334,22 @@ def build_wheelset_section(design: WheelsetDesign = EXAMPLE_WHEELSET) -> Section
     wheels = [_placed_wheel(design, side) for side in ("right", "left")]
     a = design.axle
     axle = axle_outline(design)
+    check_discs(design)
     journals = tuple(_journal_part(axle, a, side) for side in ("right", "left"))
     materials = {a.material.name: a.material}
     for w in wheels:
         materials.update(w.materials)
+    discs = []
+    for k, disc in enumerate(design.discs):
+        materials[disc.material.name] = disc.material
+        discs.append(
+            Region(name=f"disc_{k + 1}", outline=disc_outline(disc, a), material=disc.material.name)
+        )
     section = Section(
         regions=(
-            Region(name="axle", outline=axle_outline(design), material=a.material.name),
+            Region(name="axle", outline=axle, material=a.material.name),
             *(w.regions[0] for w in wheels),
+            *discs,
         ),
         materials=materials,
         parts=tuple(p for w in wheels for p in w.parts) + journals,

@@ -4,7 +4,8 @@ ROMs and the exports that take a wheel basis take a wheelset's too.
 The basis holds every mode of the free (or axle-box supported) wheelset below the limit,
 rigid-body modes included, with its wheelset label (:mod:`femodal.wheelset_modes`) and a family:
 the lone wheel's family for a wheel mode (``(2,0)s`` is ``axial`` with m = 0), ``axle`` for axle
-modes, ``support`` for the wheelset moving on its springs and ``rigid`` for rigid-body modes.
+modes, ``disc`` for a brake disc's own modes, ``support`` for the wheelset moving on its springs
+and ``rigid`` for rigid-body modes.
 Its contact point is the right wheel's nominal one; a contact anywhere else (the left wheel's
 tread, a flange) is reached by its boundary point (``point_rz``). Its node sets are the
 section's boundary parts (``tread_right``, ``flange_left``, ``journal_right``, ...); with
@@ -56,6 +57,8 @@ def wheelset_family(mode: WheelsetMode | None) -> tuple[str, int]:
         return "axle", -1
     if mode.carrier == "supports":
         return "support", -1
+    if mode.carrier.startswith("disc"):
+        return "disc", -1
     label = ModeLabel.parse(mode.wheel_label)
     return label.family, label.m
 
@@ -63,7 +66,7 @@ def wheelset_family(mode: WheelsetMode | None) -> tuple[str, int]:
 def _damping(n: int, family: str) -> float:
     if family == "support":
         return SUPPORT_DAMPING
-    if family == "axle":
+    if family in ("axle", "disc"):
         return LOW_HARMONIC_DAMPING
     return default_damping(n, family if family in DEFAULT_DAMPING else "axial")
 

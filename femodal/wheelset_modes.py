@@ -54,7 +54,10 @@ class WheelsetMode:
     f_hz : float
         Frequency, Hz.
     carrier : str
-        ``axle``, ``right``, ``left``, ``both`` or ``supports``.
+        ``axle``, ``right``, ``left``, ``both``, ``supports``, or ``disc_1``, ``disc_2``, ...
+        (a brake disc's own mode, at least :data:`AXLE_STRAIN_SHARE` of the strain energy in the
+        discs, labelled ``(n,disc1)``; ``discs`` and ``(n,disc)`` when no disc holds more than
+        :data:`LOCAL_SHARE` of the discs' kinetic energy).
     symmetry : str
         ``symmetric`` or ``antisymmetric`` about the mid-plane for ``both``; else empty.
     wheel_label : str
@@ -188,6 +191,19 @@ def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
         return WheelsetMode(
             label=f"({n},support)",
             carrier="supports",
+            symmetry="",
+            wheel_label="",
+            mac=float("nan"),
+            **common,
+        )
+    in_discs = sum(v for name, v in strain.items() if name.startswith("disc_"))
+    if in_discs >= AXLE_STRAIN_SHARE:  # a brake disc's own mode: on one disc, or on several
+        moving = {k: v for k, v in kinetic.items() if k.startswith("disc_")}
+        top = max(moving, key=moving.get)
+        alone = moving[top] > LOCAL_SHARE * sum(moving.values())
+        return WheelsetMode(
+            label=f"({n},{top.replace('_', '') if alone else 'disc'})",
+            carrier=top if alone else "discs",
             symmetry="",
             wheel_label="",
             mac=float("nan"),

@@ -308,6 +308,12 @@ CASES = [
         "dust-guard seat",
     ),
     (
+        "wheelset disc off the axle",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[[discs]]\nz_m = 0.6\n",
+        "[[discs]] 0",
+    ),
+    (
         "wheelset journals not a flag",
         ["wheelset", "{cfg}", "--out", "{out}"],
         '[flexible_body]\njournals = "yes"\n',

@@ -169,6 +169,62 @@ def test_a_thin_clamped_plate_converges_to_kirchhoff(validation):
         assert abs(fine[n] + (fine[n] - coarse[n]) / 3) < 1e-3
 
 
+def _free_plate_lambda2(n: int, nu: float) -> float:
+    """Kirchhoff's free circular plate: the first root x > 0 of the edge conditions M_r = 0 and
+    V_r = 0 for w = (A J_n(x r/a) + C I_n(x r/a)) cos n theta (Leissa, NASA SP-160, eq. 2.17),
+    as lambda^2 = x^2; n = 0 and 1 skip their rigid-body root at 0."""
+    from scipy.optimize import brentq
+    from scipy.special import iv, ivp, jv, jvp
+
+    def det(x):
+        J, Jp, Jpp = jv(n, x), jvp(n, x, 1), jvp(n, x, 2)
+        I, Ip, Ipp = iv(n, x), ivp(n, x, 1), ivp(n, x, 2)
+        mJ, mI = x * x * Jpp + nu * (x * Jp - n * n * J), x * x * Ipp + nu * (x * Ip - n * n * I)
+        vJ = -(x**3) * Jp - (1 - nu) * n * n * (x * Jp - J)
+        vI = x**3 * Ip - (1 - nu) * n * n * (x * Ip - I)
+        return mJ * vI - mI * vJ
+
+    xs = np.linspace(0.5, 8.0, 3000)
+    d = det(xs)
+    k = int(np.flatnonzero(np.sign(d[:-1]) != np.sign(d[1:]))[0])
+    return brentq(det, xs[k], xs[k + 1]) ** 2
+
+
+def _free_plate_errors(h_over_a: float, a: float = 0.5) -> dict[int, float]:
+    h = h_over_a * a
+    mesh = fm.mesh_section(_rectangle(a, h), fm.MeshSpec(size_m=h / 2, tread_size_m=h / 2))
+    ops = assemble_operators(mesh, {"steel": STEEL}, boundary="free")
+    D = STEEL.E * h**3 / (12 * (1 - STEEL.nu**2))
+    errors = {}
+    for n in (0, 1, 2):
+        f = solve_harmonic(ops, n, 2e3)[0].f_hz
+        lowest = f[f > 0][0]  # the first bending mode: in-plane ones lie far higher
+        exact = _free_plate_lambda2(n, STEEL.nu) / (2 * np.pi * a**2) * np.sqrt(D / (STEEL.rho * h))
+        errors[n] = lowest / exact - 1
+    return errors
+
+
+def test_a_thin_free_plate_converges_to_kirchhoff(validation):
+    """The free edge, whose Kirchhoff answer (9.0031, 20.475, 5.3583 for n = 0, 1, 2 at nu = 0.3)
+    the test solves from the Bessel-function edge conditions: the same (h/a)^2 convergence from
+    below, Richardson within 0.1 %."""
+    assert _free_plate_lambda2(2, 0.3) == pytest.approx(5.3583, abs=1e-4)
+    coarse, fine = _free_plate_errors(0.04), _free_plate_errors(0.02)
+    for n in (0, 1, 2):
+        lam2 = _free_plate_lambda2(n, STEEL.nu)
+        extrapolated = fine[n] + (fine[n] - coarse[n]) / 3
+        validation(
+            "shaft-and-plate",
+            f"free solid plate, n = {n}, lambda^2 (Richardson, h/a -> 0)",
+            lam2,
+            lam2 * (1 + extrapolated),
+            2e-3,
+            "Kirchhoff's free-edge conditions (Leissa, NASA SP-160, eq. 2.17), solved",
+        )
+        assert -3e-3 < fine[n] < 0 and coarse[n] < fine[n]
+        assert abs(extrapolated) < 1e-3
+
+
 def test_a_shaft_on_axle_box_springs_bounces_pitches_and_still_spins_freely():
     """Soft springs under a stiff shaft (the springs' modes far below its first bending mode at
     449 Hz): lateral bounce sqrt(2 k_r / m), pitch sqrt(2 k_r b^2 / I) with b the journal

@@ -9,7 +9,9 @@ import pytest
 import femodal as fm
 from femodal.assemble import assemble_operators
 from femodal.eigen import solve_harmonic
-from femodal.wheelset import EXAMPLE_WHEELSET, build_wheelset_section
+from femodal.rom.craig_bampton import section_inertia
+from femodal.wheel_job import WheelJob
+from femodal.wheelset import EXAMPLE_WHEELSET, BrakeDisc, build_wheelset_section
 
 MESH = fm.MeshSpec(size_m=0.02, tread_size_m=0.008)
 
@@ -177,3 +179,86 @@ def test_the_mass_matrix_gives_the_wheelsets_inertia(wheelset):
     tilt[ur], tilt[ut], tilt[uz] = z - z_c, -(z - z_c), -r
     assert tilt @ (ops.mass(1) @ tilt) == pytest.approx(diametral, rel=1e-6)
     assert axial @ (ops.mass(0) @ axial) == pytest.approx(mass, rel=1e-6)
+
+
+def _wheel_shift(job, result) -> dict[str, float]:
+    """Each n >= 2 wheel mode of a wheelset against the lone wheel clamped at its bore (same
+    mesh sizes): relative frequency difference by wheelset label."""
+    lone = WheelJob(
+        section=fm.build_wheel_section(job.design.right),
+        design=job.design.right,
+        mesh=job.mesh,
+        solve=fm.SolveOptions(f_max_hz=job.f_max_hz * 1.5, n_max=job.n_max),
+    ).run()
+    clamped = dict(zip(lone.label, lone.f_hz))
+    return {
+        m.label: m.f_hz / clamped[m.wheel_label] - 1
+        for m in result.modes
+        if m.n >= 2 and m.wheel_label in clamped and m.mac > 0.9
+    }
+
+
+def test_on_a_stiff_axle_the_wheel_modes_are_the_clamped_wheels(coarse_wheelset, validation):
+    """The lone wheel as a limit: with the axle 1e4 times stiffer its bore is clamped, and every
+    n >= 2 wheel mode is the clamped-bore wheel's within 0.05 % (the two meshes differ at the
+    press fit). The real axle lowers them a little (its bore is nearly, not quite, clamped):
+    reported on the validation page."""
+    job, real = coarse_wheelset
+    stiff_steel = dataclasses.replace(fm.STEEL, name="stiff steel", E=1e4 * fm.STEEL.E)
+    axle = dataclasses.replace(job.design.axle, material=stiff_steel)
+    stiff = dataclasses.replace(
+        job, design=dataclasses.replace(job.design, axle=axle), journals=False
+    )
+    shift = _wheel_shift(stiff, stiff.solve())
+    assert len(shift) >= 8 and max(abs(v) for v in shift.values()) < 5e-4, shift
+    for label, value in sorted(_wheel_shift(job, real).items()):
+        if label.endswith("R"):
+            validation(
+                "journal-body",
+                f"{label[:-1]} on the real axle vs the clamped-bore wheel",
+                1.0,
+                1.0 + value,
+                "reported",
+                "femodal wheel, boundary = clamped",
+            )
+
+
+def test_brake_discs_add_their_mass_and_their_own_modes(coarse_wheelset):
+    """Two 640 mm discs on the axle body: the section's mass by Green's theorem grows by the
+    discs' (each a hub, a web and a ring: their annuli, 2 pi rho int r dA, exactly), the mass
+    matrix gives it to 1e-9, and each disc's n >= 2 modes are its own, labelled (n,disc1) /
+    (n,disc2) at equal frequencies."""
+    job = coarse_wheelset[0]
+    discs = (BrakeDisc(z_m=0.35), BrakeDisc(z_m=-0.35))
+    design = dataclasses.replace(job.design, discs=discs)
+    section = build_wheelset_section(design)
+    assert [r.name for r in section.regions][-2:] == ["disc_1", "disc_2"]
+
+    def annuli(d):
+        r0 = job.design.axle.body_radius_m
+        rings = (
+            (r0, d.hub_outer_radius_m, d.hub_length_m),
+            (d.hub_outer_radius_m, d.ring_inner_radius_m, d.web_thickness_m),
+            (d.ring_inner_radius_m, d.ring_outer_radius_m, d.ring_width_m),
+        )
+        return sum(np.pi * (b**2 - a**2) * w for a, b, w in rings) * d.material.rho
+
+    added = _green_mass(section) - _green_mass(build_wheelset_section(job.design))
+    assert added == pytest.approx(sum(annuli(d) for d in discs), rel=1e-6)
+    result = dataclasses.replace(job, design=design, journals=False, f_max_hz=1800.0).solve()
+    mass = section_inertia(result.basis)["mass_kg"]
+    assert mass == pytest.approx(_green_mass(section), rel=1e-9)
+    own = {m.label: m.f_hz for m in result.modes if m.carrier.startswith("disc_")}
+    assert own["(2,disc1)"] == pytest.approx(own["(2,disc2)"], rel=1e-4)
+    assert {"(2,disc1)", "(2,disc2)", "(3,disc1)", "(3,disc2)"} <= set(own)
+
+
+def test_a_disc_off_the_axle_or_on_another_is_refused(coarse_wheelset):
+    design = coarse_wheelset[0].design
+    for discs, message in (
+        ((BrakeDisc(z_m=0.6),), "off the axle body"),
+        ((BrakeDisc(z_m=0.1), BrakeDisc(z_m=0.15)), "overlap"),
+        ((BrakeDisc(ring_inner_radius_m=0.1),), "radii must grow"),
+    ):
+        with pytest.raises(fm.InputError, match=message):
+            build_wheelset_section(dataclasses.replace(design, discs=discs))

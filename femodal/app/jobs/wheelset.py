@@ -8,10 +8,11 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ...bearings import BearingSprings
+from ...errors import InputError
 from ...mesh import MeshSpec
-from ...wheelset import AxleDesign, WheelsetDesign
+from ...wheelset import AxleDesign, BrakeDisc, WheelsetDesign
 from ...wheelset_job import WheelsetJob
-from .tables import build_from_table, check_keys, load_job_file, typed_value
+from .tables import build_from_table, check_keys, load_job_file, material_from_table, typed_value
 from .wheel import wheel_design
 
 __all__ = ["parse_wheelset_job", "load_wheelset_job"]
@@ -26,6 +27,7 @@ TABLES = [
     "solve",
     "bearings",
     "flexible_body",
+    "discs",
 ]
 
 
@@ -38,7 +40,8 @@ def parse_wheelset_job(data: Mapping[str, Any], base: Path = Path(".")) -> Wheel
         The tables ``[wheelset]`` (``back_to_back_m``), ``[axle]``, ``[wheels]`` (both wheels),
         ``[right_wheel]`` and ``[left_wheel]`` (each overrides ``[wheels]`` for its side),
         ``[mesh]``, ``[solve]`` (``f_max_hz``, ``n_max``), ``[bearings]`` (present: on axle
-        boxes) and ``[flexible_body]`` (``journals``, default true).
+        boxes), ``[flexible_body]`` (``journals``, default true) and ``[[discs]]`` (brake
+        discs, each a :class:`~femodal.wheelset.BrakeDisc` with an optional ``[discs.material]``).
     base : Path
         Folder that relative profile paths are resolved against.
 
@@ -57,6 +60,7 @@ def parse_wheelset_job(data: Mapping[str, Any], base: Path = Path(".")) -> Wheel
     check_keys(setup, ["back_to_back_m"], "wheelset")
     default = WheelsetDesign()
     design = WheelsetDesign(
+        discs=_discs(data.get("discs", [])),
         axle=build_from_table(AxleDesign, data.get("axle", {}), "axle", skip=("material",)),
         right=wheels["right"],
         left=wheels["left"],
@@ -87,6 +91,25 @@ def parse_wheelset_job(data: Mapping[str, Any], base: Path = Path(".")) -> Wheel
         f_max_hz=typed_value(solve.get("f_max_hz", job.f_max_hz), job.f_max_hz, "[solve] f_max_hz"),
         n_max=typed_value(solve.get("n_max", job.n_max), job.n_max, "[solve] n_max"),
     ).check()
+
+
+def _discs(tables) -> tuple[BrakeDisc, ...]:
+    if not isinstance(tables, list):
+        raise InputError(f"[[discs]] = {tables!r} must be an array of tables ([[discs]] blocks).")
+    discs = []
+    for k, table in enumerate(tables):
+        where = f"discs[{k}]"
+        if not isinstance(table, Mapping):
+            raise InputError(f"[{where}] = {table!r} must be a table of disc fields.")
+        t = dict(table)
+        material = t.pop("material", None)
+        disc = build_from_table(BrakeDisc, t, where, skip=("material",))
+        if material is not None:
+            disc = dataclasses.replace(
+                disc, material=material_from_table(material, f"disc {k + 1}", f"{where}.material")
+            )
+        discs.append(disc)
+    return tuple(discs)
 
 
 def load_wheelset_job(path: str | Path) -> WheelsetJob:
