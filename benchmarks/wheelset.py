@@ -37,6 +37,9 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from wheel_basis import in_fresh_process  # noqa: E402
+
 GNU_TIME = "/usr/bin/time"
 
 
@@ -157,9 +160,9 @@ def main() -> None:
     parser.add_argument("--f-max", type=float, default=5000.0, help="band, Hz [%(default)s]")
     parser.add_argument("--n-max", type=int, default=12, help="highest harmonic [%(default)s]")
     parser.add_argument(
-        "--size3d", type=float, default=0.03, help="3D element size, m [%(default)s]"
+        "--size3d", type=float, default=0.05, help="3D element size, m [%(default)s]"
     )
-    parser.add_argument("--f3d", type=float, default=1500.0, help="3D band, Hz [%(default)s]")
+    parser.add_argument("--f3d", type=float, default=1000.0, help="3D band, Hz [%(default)s]")
     parser.add_argument("--no3d", action="store_true", help="skip the CalculiX model")
     args = parser.parse_args()
     femodal = [sys.executable, "-m", "femodal"]
@@ -199,7 +202,8 @@ def main() -> None:
         }
         baseline = None
         if not args.no3d and shutil.which("ccx"):
-            baseline = calculix_fixed_journals(args.size3d, args.f3d, work)
+            # in a fresh process, so that the meshing and the deck are timed and measured alone
+            baseline = in_fresh_process(calculix_fixed_journals, args.size3d, args.f3d, work)
         for label, case, _ in rows:
             ratio = (
                 f"  {baseline['seconds'] / case['seconds']:.1f}x faster than 3D" if baseline else ""

@@ -20,6 +20,10 @@ from .errors import ConvergenceError, InputError
 __all__ = ["HarmonicModes", "solve_harmonic", "RIGID_BODY_HZ"]
 
 logger = logging.getLogger(__name__)
+K_START = 8
+"""Modes asked for first: the few a harmonic has below a wheel's band cost least as few (24 took
+1.5 times as long on the example wheel, benchmarks/wheel_basis.py); more are asked for, by
+Weyl's law, until one lies above the band."""
 RIGID_BODY_HZ = 1.0
 """Modes of a free body below this frequency (Hz) count as rigid-body modes."""
 
@@ -71,6 +75,14 @@ def _sign_fix(vectors: np.ndarray) -> np.ndarray:
     return vectors * signs
 
 
+def _more_modes(k: int, highest: float, wanted: float) -> int:
+    """How many modes to ask for next, when ``k`` reached only ``highest`` (omega^2 less the
+    shift) of ``wanted``: a section's mode count grows like omega^2 (Weyl's law in 2D), so
+    k wanted/highest with a fifth more; from twice to three times as many as before (the lowest
+    modes, rigid ones among them, say little of the count)."""
+    return min(max(2 * k, int(np.ceil(1.2 * k * wanted / max(highest, 1e-30))) + 2), 3 * k)
+
+
 def _eigs_below(K, M, omega_max: float, shift: float, k0: int, factorised: list):
     ndof = K.shape[0]
     k = min(k0, ndof - 2)
@@ -91,7 +103,7 @@ def _eigs_below(K, M, omega_max: float, shift: float, k0: int, factorised: list)
         if vals[-1] > omega_max**2 or k >= ndof - 2:
             keep = vals <= omega_max**2
             return vals[keep], vecs[:, keep]
-        k = min(2 * k, ndof - 2)
+        k = min(_more_modes(k, vals[-1] - shift, omega_max**2 - shift), ndof - 2)
 
 
 def _static_solve(lu, dofs: np.ndarray, T, n_dofs: int):
@@ -110,7 +122,7 @@ def _static_solve(lu, dofs: np.ndarray, T, n_dofs: int):
 
 
 def solve_harmonic(
-    ops: HarmonicOperators, n: int, f_max_hz: float, k_start: int = 24
+    ops: HarmonicOperators, n: int, f_max_hz: float, k_start: int = K_START
 ) -> list[HarmonicModes]:
     """All modes of harmonic ``n`` below ``f_max_hz``.
 
@@ -123,7 +135,7 @@ def solve_harmonic(
     f_max_hz
         Frequency limit in Hz.
     k_start
-        Number of modes asked for first.
+        Number of modes asked for first (:data:`K_START`).
 
     Returns
     -------

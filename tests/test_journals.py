@@ -188,3 +188,16 @@ def test_the_exudyn_body_on_axle_box_springs_matches_femodals(coarse_wheelset, t
     mass = section_inertia(coarse_wheelset[1].basis)["mass_kg"]
     rigid = np.sqrt(np.array([2.4e6, 2.4e6, 1e7]) / mass) / (2 * np.pi)
     np.testing.assert_allclose(springs[[1, 2, 5]], rigid, rtol=1e-2)
+
+
+def test_the_op4_of_the_journal_body_reads_back_with_pyyeti(coarse_wheelset, body, tmp_path):
+    from pyyeti.nastran import op4
+
+    from femodal.rom.exchange.op4 import write_op4
+
+    write_op4(body, tmp_path / "ws.op4")
+    back = op4.read(str(tmp_path / "ws.op4"))
+    for name, matrix in (("kaax", body.stiffness_matrix), ("maax", body.mass_matrix)):
+        np.testing.assert_allclose(
+            back[name], matrix, rtol=1e-12, atol=1e-14 * np.abs(matrix).max()
+        )

@@ -73,6 +73,9 @@ def test_vtu_has_one_field_per_member(example_basis, tmp_path):
     write_vtu(example_basis, path, n_theta=12)
     mesh = meshio.read(path)
     assert len(mesh.point_data) == int(np.sum(example_basis.multiplicity))
+    i = example_basis.index("(4,0)")
+    name = f"mode{i:03d}_(4,0)_S_{example_basis.f_hz[i]:.1f}Hz"
+    assert name in mesh.point_data  # the frequency in the field's name, for ParaView's list
     corners = np.unique(example_basis.triangles[:, :3])
     assert mesh.cells[0].type == "wedge" and len(mesh.points) == 12 * len(corners)
     assert mesh.points.dtype == np.float32

@@ -262,3 +262,41 @@ def test_a_disc_off_the_axle_or_on_another_is_refused(coarse_wheelset):
     ):
         with pytest.raises(fm.InputError, match=message):
             build_wheelset_section(dataclasses.replace(design, discs=discs))
+
+
+@pytest.mark.slow
+def test_the_wheelsets_modes_converge_under_mesh_refinement(validation):
+    """The example wheelset's modes below 5 kHz on the default mesh against a mesh 0.6 times its
+    size (and 1.5 times: the error shrinks): every mode of n <= 8 paired by its label within
+    0.5 %, the worst recorded. The press fits' re-entrant corners converge slowly (like the
+    hub bore of a lone wheel), so this is the mesh's honest error, not P2's h^4."""
+    from femodal.wheelset_job import WheelsetJob
+
+    runs = {
+        factor: {
+            m.label: m.f_hz
+            for m in WheelsetJob(
+                mesh=fm.MeshSpec(size_m=0.02, tread_size_m=0.008).scaled(factor),
+                f_max_hz=5000.0,
+                n_max=8,
+                journals=False,
+            ).run()
+        }
+        for factor in (1.5, 1.0, 0.6)
+    }
+    fine, default, coarse = runs[0.6], runs[1.0], runs[1.5]
+    common = [k for k in default if k in fine and k in coarse and default[k] < 4800.0]
+    assert len(common) > 0.9 * sum(f < 4800.0 for f in default.values())
+    error = {k: abs(default[k] / fine[k] - 1) for k in common}
+    coarser = {k: abs(coarse[k] / fine[k] - 1) for k in common}
+    worst = max(error, key=error.get)
+    assert error[worst] < 5e-3, (worst, error[worst])
+    assert np.median(list(coarser.values())) > np.median(list(error.values()))
+    validation(
+        "journal-body",
+        f"wheelset modes < 4.8 kHz, default vs 0.6x mesh, worst ({worst})",
+        1.0,
+        1.0 + error[worst],
+        0.005,
+        "femodal wheelset on a finer mesh",
+    )

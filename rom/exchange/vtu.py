@@ -16,8 +16,8 @@ __all__ = ["write_vtu"]
 
 
 def write_vtu(basis: ModalBasis, path: str | Path, n_theta: int = 28) -> None:
-    """The revolved 3D wheel with one point-data vector field per 3D mode member
-    (``mode012_(4,0)_S``, kg^-1/2), atomically.
+    """The revolved 3D wheel with one point-data vector field per 3D mode member, named by its
+    index, label, member and frequency (``mode012_(4,0)_S_1772.9Hz``, kg^-1/2), atomically.
 
     Wedges join the section's corner triangles at ``n_theta`` angles, so only the corner nodes are
     written (the midside nodes would be unused points); coordinates (m) and shapes are single
@@ -33,7 +33,7 @@ def write_vtu(basis: ModalBasis, path: str | Path, n_theta: int = 28) -> None:
     points = revolved_points(basis.nodes[corners], theta).astype(np.float32)
     cells = revolved_wedges(renumber[basis.triangles[:, :3]], len(corners), n_theta)
     data = {
-        f"mode{i:03d}_{basis.label[i]}_{m}": mode_displacement(
+        f"mode{i:03d}_{basis.label[i]}_{m}_{basis.f_hz[i]:.1f}Hz": mode_displacement(
             basis, i, theta, m, nodes=corners
         ).astype(np.float32)
         for i, m in member_list(basis)
