@@ -57,8 +57,8 @@ def test_wheelset_command_names_the_modes_and_writes_json_and_csv(tmp_path, caps
     deck = (out / "ws.bdf").read_text()
     assert "master GRID 2 (journal_left)" in deck and "RBE2" in deck
     for extra, message in (
-        (["--to", "exudyn", "--out", str(out / "ws.npz")], "not written yet"),
         (["--to", "nastran", "--interface", "hub", "--out", str(out / "h.bdf")], "hub bore"),
+        (["--to", "exudyn", "--n-theta", "4", "--out", str(out / "ws.npz")], "--n-theta"),
     ):
         capsys.readouterr()
         assert main(["export", str(out / "basis.h5"), *extra]) == 2

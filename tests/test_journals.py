@@ -75,7 +75,14 @@ def _rigid_seat_frequencies(job, n: int, count: int) -> np.ndarray:
             columns.append(on * u)
     T = sp.hstack([held.constraint(n), sp.csr_matrix(np.array(columns).T)]).tocsc()
     K, M = (T.T @ A @ T for A in (ops.stiffness(n), ops.mass(n)))
-    vals = sla.eigsh(K.tocsc(), k=count, M=M.tocsc(), sigma=-1e3, return_eigenvectors=False)
+    vals = sla.eigsh(
+        K.tocsc(),
+        k=count,
+        M=M.tocsc(),
+        sigma=-1e3,
+        return_eigenvectors=False,
+        v0=np.ones(K.shape[0]),
+    )
     return np.sort(np.sqrt(np.clip(vals, 0, None)) / (2 * np.pi))
 
 

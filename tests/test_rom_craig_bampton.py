@@ -111,7 +111,16 @@ def _rigid_hub_free_reference(section, section_mesh, n_modes=8):
         )
         T = (P @ T.tocsr()).tocsc()
         K, M = T.T @ ops.stiffness(n) @ T, T.T @ ops.mass(n) @ T
-        w2 = eigsh(K.tocsc(), k=n_modes + 2, M=M.tocsc(), sigma=-1.0, return_eigenvectors=False)
+        # a fixed start vector: ARPACK's random one made this reference miss a mode once in a
+        # parallel run (every frequency then 8 % off the same target)
+        w2 = eigsh(
+            K.tocsc(),
+            k=n_modes + 2,
+            M=M.tocsc(),
+            sigma=-1.0,
+            return_eigenvectors=False,
+            v0=np.ones(K.shape[0]),
+        )
         # drop the two rigid-body modes
         out[n] = np.sort(np.sqrt(np.clip(w2, 0, None)) / (2 * np.pi))[2:]
     return out

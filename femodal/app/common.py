@@ -34,6 +34,7 @@ __all__ = [
     "staged_output",
     "progress_bar",
     "stderr_console",
+    "report_written",
     "Interrupted",
     "positive",
     "positive_int",
@@ -233,6 +234,12 @@ def staged_output(path: str | Path, *, is_file: bool = False) -> Iterator[Path]:
 def stderr_console() -> Console:
     """The console for progress and 'wrote ...' lines (stderr; results go to stdout)."""
     return Console(stderr=True)
+
+
+def report_written(console: Console, paths) -> None:
+    """Print ``wrote PATH`` for each file written, one per line (a path is never split)."""
+    for path in paths:
+        console.print(f"wrote {path}", soft_wrap=True, highlight=False)
 
 
 def progress_bar(console: Console) -> Progress:

@@ -25,7 +25,7 @@ from rich.table import Table
 from ..basis_files import load_basis, save_basis
 from ..compare import inherit_labels, pair_bases
 from ..errors import InputError
-from .common import add_command, check_output, staged_output, stderr_console
+from .common import add_command, check_output, report_written, staged_output, stderr_console
 
 __all__ = ["add_parser", "run"]
 
@@ -104,5 +104,5 @@ def run(args: argparse.Namespace) -> int:
             )
         Console().print(table)
     written = [args.out / "pairs.csv"] + ([args.out / "basis.h5"] if args.inherit_labels else [])
-    console.print(f"wrote {', '.join(str(w) for w in written)}")
+    report_written(console, written)
     return 0

@@ -46,6 +46,7 @@ from .common import (
     add_job_arguments,
     check_output,
     job_from_args,
+    report_written,
     staged_output,
     stderr_console,
 )
@@ -152,5 +153,5 @@ def run(args: argparse.Namespace) -> int:
                 f"equivalent conicity at 3 mm: {lam.get('harmonic', float('nan')):.3f} (harmonic), "
                 f"{lam.get('regression', float('nan')):.3f} (regression)"
             )
-    console.print(f"wrote {', '.join(str(args.out / n) for n in names)}")
+    report_written(console, [args.out / n for n in names])
     return 0

@@ -62,7 +62,15 @@ from ..rom.exchange.op4 import write_op4
 from ..rom.statespace import state_space
 from ..rom.tabulated import TABLE_DIRECTIONS, TabulatedMode
 from ..rom.wheel_rom import wheel_rom
-from .common import add_command, check_output, positive, positive_int, staged_output, stderr_console
+from .common import (
+    add_command,
+    check_output,
+    positive,
+    positive_int,
+    report_written,
+    staged_output,
+    stderr_console,
+)
 from .jobs.modes_table import write_modes_table
 
 FLEXIBLE = ("bdf", "op4", "exudyn")
@@ -250,5 +258,5 @@ def run(args: argparse.Namespace) -> int:
     console = stderr_console()
     with staged_output(args.out, is_file=True) as tmp, console.status(f"writing {args.out.name}"):
         _write(to, tmp / args.out.name, basis, body, n_theta, args)
-    console.print(f"wrote {args.out}")
+    report_written(console, [args.out])
     return 0

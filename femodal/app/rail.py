@@ -42,6 +42,7 @@ from .common import (
     positive,
     progress_bar,
     refuse_overwriting_inputs,
+    report_written,
     staged_output,
     stderr_console,
 )
@@ -109,5 +110,5 @@ def run(args: argparse.Namespace) -> int:
             f"of a tracked wave in the full model {result.max_wave_residual:.1e} (limit "
             f"{WAVE_RESIDUAL_TOLERANCE:.0e})"
         )
-    console.print(f"wrote {', '.join(str(f) for f in files)}")
+    report_written(console, files)
     return 0

@@ -14,7 +14,7 @@ import argparse
 from pathlib import Path
 
 from ..errors import InputError
-from .common import add_command, check_output, staged_output, stderr_console
+from .common import add_command, check_output, report_written, staged_output, stderr_console
 
 __all__ = ["add_parser", "run"]
 
@@ -37,5 +37,5 @@ def run(args: argparse.Namespace) -> int:
     console = stderr_console()
     with staged_output(args.dir) as tmp, console.status("writing the report"):
         write_report(args.dir, args.title, out_dir=tmp)
-    console.print(f"wrote {args.dir / 'report.html'}")
+    report_written(console, [args.dir / "report.html"])
     return 0

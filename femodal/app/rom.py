@@ -34,7 +34,7 @@ from ..rom.squeal.reduced import equivalent_wheel
 from ..rom.statespace import combine, state_space
 from ..rom.wheel_rom import ContactGeometry, WheelROM, wheel_rom
 from ..track import track_point_mobilities
-from .common import add_command, check_output, staged_output, stderr_console
+from .common import add_command, check_output, report_written, staged_output, stderr_console
 
 __all__ = [
     "wheel_rom_report",
@@ -301,5 +301,5 @@ def run(args: argparse.Namespace) -> int:
     _check_band(args)
     check_output(args.out)
     paths = (_wheel if args.rom_kind == "wheel" else _rail)(args, Console())
-    stderr_console().print(f"wrote {', '.join(str(p) for p in paths)}")
+    report_written(stderr_console(), paths)
     return 0

@@ -57,6 +57,7 @@ from .common import (
     job_from_args,
     positive,
     progress_bar,
+    report_written,
     staged_output,
     stderr_console,
 )
@@ -250,5 +251,5 @@ def run(args: argparse.Namespace) -> int:
     for line in lines:
         Console().print(line)
     written = [args.out / "squeal.json"] + [args.out / figures / Path(f).name for f in files]
-    console.print(f"wrote {', '.join(str(f) for f in written)}")
+    report_written(console, written)
     return 0

@@ -25,6 +25,7 @@ from .common import (
     check_output,
     positive_int,
     progress_bar,
+    report_written,
     staged_output,
     stderr_console,
 )
@@ -110,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
                     picture = render_mode(basis, label, tmp / "figures" / f"mode {label}.png")
                     files.append(f"figures/{picture.name}")
                     progress.update(bar, advance=1)
-    console.print(f"wrote {', '.join(str(args.out / f) for f in files)}")
+    report_written(console, [args.out / f for f in files])
     if args.spawn:
         spawn_viewer(args.out / "wheel.rrd")
     return 0

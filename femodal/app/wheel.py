@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Callable
 
 import numpy as np
+from rich import box
 from rich.console import Console
 from rich.table import Table
 
@@ -33,6 +34,7 @@ from .common import (
     positive_int,
     progress_bar,
     refuse_overwriting_inputs,
+    report_written,
     staged_output,
     stderr_console,
 )
@@ -94,19 +96,13 @@ def add_parser(subparsers) -> None:
 
 
 def mode_table(basis: ModalBasis, title: str) -> Table:
-    """The mode table printed by ``femodal wheel``."""
-    table = Table(title=title)
-    for col in (
-        "label",
-        "n",
-        "m",
-        "family",
-        "f [Hz]",
-        "mult.",
-        "radial/circ./axial at contact",
-        "confidence",
-    ):
-        table.add_column(col, justify="right" if col in ("n", "m", "f [Hz]", "mult.") else "left")
+    """The mode table printed by ``femodal wheel``: one line per mode within 80 columns (the
+    multiplicity is n's, 1 for n = 0 and 2 above; modes.json has it)."""
+    table = Table(title=title, box=box.SIMPLE_HEAD, pad_edge=False)
+    for col in ("label", "n", "m", "family", "f [Hz]", "contact r/c/z", "confidence"):
+        table.add_column(
+            col, justify="right" if col in ("n", "m", "f [Hz]") else "left", no_wrap=True
+        )
     for row in basis.mode_table():
         share = row["contact_share"]
         confidence = (
@@ -121,8 +117,7 @@ def mode_table(basis: ModalBasis, title: str) -> Table:
             "" if row["m"] < 0 else str(row["m"]),
             row["family"],
             f"{row['f_hz']:.1f}",
-            str(row["multiplicity"]),
-            f"{share['radial']:.2f} / {share['circumferential']:.2f} / {share['axial']:.2f}",
+            f"{share['radial']:.2f} {share['circumferential']:.2f} {share['axial']:.2f}",
             confidence,
         )
     return table
@@ -171,7 +166,7 @@ def run(args: argparse.Namespace) -> int:
     note = low_confidence_note(basis)
     if note:
         log.warning(note)
-    console.print(f"wrote {', '.join(str(f) for f in files)}")
+    report_written(console, files)
     if args.spawn:
         from ..viz.views import spawn_viewer  # lazy: plotting loads only when a command draws
 

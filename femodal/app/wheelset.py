@@ -47,6 +47,7 @@ import json
 from dataclasses import asdict
 from pathlib import Path
 
+from rich import box
 from rich.console import Console
 from rich.table import Table
 
@@ -60,6 +61,7 @@ from .common import (
     job_from_args,
     progress_bar,
     refuse_overwriting_inputs,
+    report_written,
     staged_output,
     stderr_console,
 )
@@ -138,24 +140,30 @@ def run(args: argparse.Namespace) -> int:
             _write(result, tmp, f"{name}: mode atlas")
     modes = result.modes
     if not args.quiet:
-        table = Table(title=f"{name}: {len(modes)} modes below {job.f_max_hz:g} Hz")
+        # one line per mode within 80 columns: the symmetry is the label's s or a
+        table = Table(
+            title=f"{name}: {len(modes)} modes below {job.f_max_hz:g} Hz",
+            box=box.SIMPLE_HEAD,
+            pad_edge=False,
+        )
         for col in ("label", "n", "f [Hz]", "carrier", "wheel mode (MAC)", "axle strain"):
-            table.add_column(col, justify="right" if col in ("n", "f [Hz]") else "left")
+            table.add_column(
+                col, justify="right" if col in ("n", "f [Hz]") else "left", no_wrap=True
+            )
         for m in modes:
             table.add_row(
                 m.label,
                 str(m.n),
                 f"{m.f_hz:.1f}",
-                m.carrier if not m.symmetry else f"both, {m.symmetry}",
+                m.carrier,
                 f"{m.wheel_label} ({m.mac:.2f})" if m.wheel_label else "",
                 f"{m.strain_share['axle']:.2f}",
             )
         Console().print(table)
         mass = mass_summary(result.basis)
         Console().print(
-            f"mass {mass['mass_kg']:.1f} kg; inertia about the axle "
-            f"{mass['inertia_kg_m2'][2][2]:.2f} kg m^2, about a diameter through the centre of "
-            f"mass {mass['inertia_kg_m2'][0][0]:.1f} kg m^2"
+            f"mass {mass['mass_kg']:.1f} kg; inertia {mass['inertia_kg_m2'][2][2]:.2f} kg m^2 "
+            f"about the axle, {mass['inertia_kg_m2'][0][0]:.1f} kg m^2 about a diameter"
         )
-    console.print(f"wrote {', '.join(str(args.out / f) for f in OUTPUT_FILES)}")
+    report_written(console, [args.out / f for f in OUTPUT_FILES])
     return 0

@@ -36,6 +36,7 @@ from ..common import (
     check_output,
     positive_int,
     progress_bar,
+    report_written,
     staged_output,
     stderr_console,
 )
@@ -137,10 +138,9 @@ def run(args: argparse.Namespace) -> int:
             str(len(results.pairs[k])),
         )
     Console().print(table)
-    console.print(
-        f"wrote {args.out / 'ranking.csv'}, {args.out / 'modes.csv'}, "
-        f"{args.out / 'occurrence.csv'}, "
-        f"{args.out / 'report.html'}"
+    report_written(
+        console,
+        [args.out / n for n in ("ranking.csv", "modes.csv", "occurrence.csv", "report.html")],
     )
     if results.failed:
         for failure in results.failed:
