@@ -266,37 +266,37 @@ def test_a_disc_off_the_axle_or_on_another_is_refused(coarse_wheelset):
 
 @pytest.mark.slow
 def test_the_wheelsets_modes_converge_under_mesh_refinement(validation):
-    """The example wheelset's modes below 5 kHz on the default mesh against a mesh 0.6 times its
-    size (and 1.5 times: the error shrinks): every mode of n <= 8 paired by its label within
-    0.5 %, the worst recorded. The press fits' re-entrant corners converge slowly (like the
-    hub bore of a lone wheel), so this is the mesh's honest error, not P2's h^4."""
+    """The example wheelset's modes below 4.8 kHz on the default mesh against a mesh 0.6 times its
+    size (and 1.5 times: the error shrinks): the k-th mode of each harmonic n <= 8 within 0.5 %,
+    the worst recorded. (By rank in each harmonic, not by label: near-equal wheel modes of the
+    two wheels may swap their s/a names between meshes.) The press fits' re-entrant corners
+    converge slowly, like a lone wheel's hub bore, so this is the mesh's honest error."""
     from femodal.wheelset_job import WheelsetJob
 
-    runs = {
-        factor: {
-            m.label: m.f_hz
-            for m in WheelsetJob(
-                mesh=fm.MeshSpec(size_m=0.02, tread_size_m=0.008).scaled(factor),
-                f_max_hz=5000.0,
-                n_max=8,
-                journals=False,
-            ).run()
-        }
-        for factor in (1.5, 1.0, 0.6)
-    }
-    fine, default, coarse = runs[0.6], runs[1.0], runs[1.5]
-    common = [k for k in default if k in fine and k in coarse and default[k] < 4800.0]
-    assert len(common) > 0.9 * sum(f < 4800.0 for f in default.values())
-    error = {k: abs(default[k] / fine[k] - 1) for k in common}
-    coarser = {k: abs(coarse[k] / fine[k] - 1) for k in common}
-    worst = max(error, key=error.get)
-    assert error[worst] < 5e-3, (worst, error[worst])
-    assert np.median(list(coarser.values())) > np.median(list(error.values()))
+    runs = {}
+    for factor in (1.5, 1.0, 0.6):
+        modes = WheelsetJob(
+            mesh=fm.MeshSpec(size_m=0.02, tread_size_m=0.008).scaled(factor),
+            f_max_hz=5000.0,
+            n_max=8,
+            journals=False,
+        ).run()
+        runs[factor] = {n: np.sort([m.f_hz for m in modes if m.n == n]) for n in range(9)}
+    errors, coarser = [], []
+    for n in range(9):
+        fine, default, coarse = (runs[k][n] for k in (0.6, 1.0, 1.5))
+        keep = default[default < 4800.0]
+        assert len(fine) >= len(keep) and len(coarse) >= len(keep)
+        errors.append(np.abs(keep / fine[: len(keep)] - 1))
+        coarser.append(np.abs(coarse[: len(keep)] / fine[: len(keep)] - 1))
+    errors, coarser = np.concatenate(errors), np.concatenate(coarser)
+    assert errors.max() < 5e-3, errors.max()
+    assert np.median(coarser) > np.median(errors)
     validation(
         "journal-body",
-        f"wheelset modes < 4.8 kHz, default vs 0.6x mesh, worst ({worst})",
+        "wheelset modes < 4.8 kHz, default vs 0.6x mesh, worst",
         1.0,
-        1.0 + error[worst],
+        1.0 + errors.max(),
         0.005,
         "femodal wheelset on a finer mesh",
     )
