@@ -22,21 +22,15 @@ def exudyn_frequencies(body_file: str, frame: str = "free") -> np.ndarray:
     import exudyn as exu
     from exudyn.FEM import ObjectFFRFreducedOrderInterface
 
+    from femodal.rom.exchange.exudyn import system_frequencies
+
     body = ObjectFFRFreducedOrderInterface()
     body.LoadFromFile(body_file)
     system = exu.SystemContainer()
     mbs = system.AddSystem()
     body.AddObjectFFRFreducedOrder(mbs, positionRef=[0.0, 0.0, 0.0])
     mbs.Assemble()
-    held = {"constrainedCoordinates": list(range(6))} if frame == "fixed" else {}
-    values, _ = mbs.ComputeODE2Eigenvalues(
-        exu.SimulationSettings(),
-        useSparseSolver=False,
-        numberOfEigenvalues=0,
-        convert2Frequencies=True,
-        **held,
-    )
-    return np.sort(np.abs(values))
+    return system_frequencies(mbs, held=tuple(range(6)) if frame == "fixed" else ())
 
 
 def main(body_file: str, basis_file: str, n_compare: int = 10) -> float:

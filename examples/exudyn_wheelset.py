@@ -46,6 +46,8 @@ def exudyn_frequencies(body_file: str) -> np.ndarray:
         ObjectGround,
     )
 
+    from femodal.rom.exchange.exudyn import system_frequencies
+
     body = ObjectFFRFreducedOrderInterface()
     body.LoadFromFile(body_file)
     system = exu.SystemContainer()
@@ -66,13 +68,7 @@ def exudyn_frequencies(body_file: str) -> np.ndarray:
             ObjectConnectorCartesianSpringDamper(markerNumbers=[fixed, seat], stiffness=stiffness)
         )
     mbs.Assemble()
-    values, _ = mbs.ComputeODE2Eigenvalues(
-        exu.SimulationSettings(),
-        useSparseSolver=False,
-        numberOfEigenvalues=0,
-        convert2Frequencies=True,
-    )
-    return np.sort(np.abs(values))
+    return system_frequencies(mbs)
 
 
 def femodal_frequencies(body_file: str, basis_file: str) -> np.ndarray:

@@ -148,25 +148,33 @@ def _plate_errors(h_over_a: float, a: float = 0.5) -> dict[int, float]:
     return errors
 
 
+def _converges_to_kirchhoff(validation, edge, lambda2, coarse, fine, source) -> None:
+    """The solid plate's errors at h/a = 0.04 (coarse) and 0.02 (fine) are negative, shrink, and
+    extrapolate (Richardson, as (h/a)^2) to Kirchhoff's lambda^2 within 0.1 %; recorded."""
+    for n, lam2 in lambda2.items():
+        extrapolated = fine[n] + (fine[n] - coarse[n]) / 3
+        validation(
+            "shaft-and-plate",
+            f"{edge} solid plate, n = {n}, lambda^2 (Richardson, h/a -> 0)",
+            lam2,
+            lam2 * (1 + extrapolated),
+            2e-3,
+            source,
+        )
+        assert -3e-3 < fine[n] < 0 and coarse[n] < fine[n]
+        assert abs(extrapolated) < 1e-3
+
+
 def test_a_thin_clamped_plate_converges_to_kirchhoff(validation):
     """Each of n = 0, 1 and 2 tests one branch of the axis condition. The solid plate is stiffer in
     no way and softer by shear and rotary inertia, of order (h/a)^2: halving h/a cuts the error
     about four times, and the Richardson extrapolation is Kirchhoff within 0.1 %."""
     coarse, fine = _plate_errors(0.04), _plate_errors(0.02)
-    for n, lam2 in CLAMPED_LAMBDA2.items():
-        extrapolated = fine[n] + (fine[n] - coarse[n]) / 3
-        validation(
-            "shaft-and-plate",
-            f"clamped solid plate, n = {n}, lambda^2 (Richardson, h/a -> 0)",
-            lam2,
-            lam2 * (1 + extrapolated),
-            2e-3,
-            "Leissa, NASA SP-160 (Kirchhoff)",
-        )
+    _converges_to_kirchhoff(
+        validation, "clamped", CLAMPED_LAMBDA2, coarse, fine, "Leissa, NASA SP-160 (Kirchhoff)"
+    )
     for n in CLAMPED_LAMBDA2:
-        assert -3e-3 < fine[n] < 0 and coarse[n] < fine[n]
         assert coarse[n] / fine[n] > 3
-        assert abs(fine[n] + (fine[n] - coarse[n]) / 3) < 1e-3
 
 
 def _free_plate_lambda2(n: int, nu: float) -> float:
@@ -210,19 +218,14 @@ def test_a_thin_free_plate_converges_to_kirchhoff(validation):
     below, Richardson within 0.1 %."""
     assert _free_plate_lambda2(2, 0.3) == pytest.approx(5.3583, abs=1e-4)
     coarse, fine = _free_plate_errors(0.04), _free_plate_errors(0.02)
-    for n in (0, 1, 2):
-        lam2 = _free_plate_lambda2(n, STEEL.nu)
-        extrapolated = fine[n] + (fine[n] - coarse[n]) / 3
-        validation(
-            "shaft-and-plate",
-            f"free solid plate, n = {n}, lambda^2 (Richardson, h/a -> 0)",
-            lam2,
-            lam2 * (1 + extrapolated),
-            2e-3,
-            "Kirchhoff's free-edge conditions (Leissa, NASA SP-160, eq. 2.17), solved",
-        )
-        assert -3e-3 < fine[n] < 0 and coarse[n] < fine[n]
-        assert abs(extrapolated) < 1e-3
+    _converges_to_kirchhoff(
+        validation,
+        "free",
+        {n: _free_plate_lambda2(n, STEEL.nu) for n in (0, 1, 2)},
+        coarse,
+        fine,
+        "Kirchhoff's free-edge conditions (Leissa, NASA SP-160, eq. 2.17), solved",
+    )
 
 
 def test_a_shaft_on_axle_box_springs_bounces_pitches_and_still_spins_freely():

@@ -2,6 +2,8 @@
 normalisation, the file, both wheels' contact points and the mobility between them, and a squeal
 scenario with contacts on both wheels."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -49,19 +51,12 @@ def test_the_file_keeps_the_journals(basis, tmp_path):
     back = load_basis(tmp_path / "basis.h5")
     assert back.label == basis.label and back.node_set_names == basis.node_set_names
     j, k = basis.journals, back.journals
-    assert k.master_names == j.master_names and k.member == j.member
-    for name in (
-        "master_points_m",
-        "boundary_stiffness",
-        "boundary_mass",
-        "f_hz",
-        "n",
-        "coupling",
-        "entry_shapes",
-        "entry",
-        "constraint_shapes",
-    ):
-        np.testing.assert_array_equal(getattr(k, name), getattr(j, name))
+    for field in dataclasses.fields(j):
+        a, b = getattr(k, field.name), getattr(j, field.name)
+        if isinstance(b, tuple):
+            assert a == b, field.name
+        else:
+            np.testing.assert_array_equal(a, b, err_msg=field.name)
 
 
 def test_the_left_wheels_nominal_point_mirrors_the_right_ones(basis):

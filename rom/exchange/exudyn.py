@@ -49,7 +49,14 @@ from femodal.wedge import wedge_mass_matrix
 
 from ..craig_bampton import require_hub_interface, require_journal_interface
 
-__all__ = ["exudyn_body", "write_exudyn_body", "journal_modes", "skew_matrix", "RIGID_BODY_NODE"]
+__all__ = [
+    "exudyn_body",
+    "write_exudyn_body",
+    "journal_modes",
+    "system_frequencies",
+    "skew_matrix",
+    "RIGID_BODY_NODE",
+]
 
 RIGID_BODY_NODE = "NodeType.RotationRxyz"
 """The body's rigid-body node: three Cardan angles (six rigid coordinates)."""
@@ -197,6 +204,21 @@ def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
     dofs, signs = np.array([d for d, _ in _LEFT_MEMBERS]), np.array([s for _, s in _LEFT_MEMBERS])
     stiffness = np.outer(signs, signs) * j.boundary_stiffness[np.ix_(dofs, dofs)]
     return entries, stiffness
+
+
+def system_frequencies(mbs, held: tuple[int, ...] = ()) -> np.ndarray:
+    """Natural frequencies (Hz, ascending) of an assembled EXUDYN system by EXUDYN's own
+    eigenvalue analysis (``ComputeODE2Eigenvalues``, dense), the coordinates ``held`` fixed."""
+    import exudyn as exu  # lazy: EXUDYN loads only when this runs (start-up time)
+
+    values, _ = mbs.ComputeODE2Eigenvalues(
+        exu.SimulationSettings(),
+        useSparseSolver=False,
+        numberOfEigenvalues=0,
+        convert2Frequencies=True,
+        **({"constrainedCoordinates": list(held)} if held else {}),
+    )
+    return np.sort(np.abs(values))
 
 
 def _field_coefficients(n_modes: int) -> np.ndarray:

@@ -15,7 +15,14 @@ from ...rom.squeal.inputs import ProfileContactInput, RailInput, WheelInput
 from ...rom.squeal.scenario import SquealScenario
 from ...wheel import SHIPPED_PROFILES
 from .modes_table import parse_modes_table, read_modes_csv
-from .tables import build_from_table, check_keys, load_job_file, number_list, shipped_or_path
+from .tables import (
+    build_from_table,
+    check_keys,
+    load_job_file,
+    number_list,
+    shipped_or_path,
+    table_array,
+)
 
 __all__ = ["parse_squeal_job", "load_squeal_job"]
 
@@ -35,16 +42,8 @@ def _wheel(table: Mapping[str, Any], base: Path) -> WheelInput:
 
 
 def _contacts(tables) -> tuple[ContactInput, ...]:
-    if not isinstance(tables, list):
-        raise InputError(
-            f"[[contacts]] = {tables!r} must be an array of tables ([[contacts]] blocks)."
-        )
     contacts = []
-    for i, table in enumerate(tables):
-        where = f"contacts[{i}]"
-        if not isinstance(table, Mapping):
-            raise InputError(f"[{where}] = {table!r} must be a table of contact fields.")
-        t = dict(table)
+    for where, t in table_array(tables, "contacts", "contact"):
         for name, length in CONTACT_LISTS:
             if name in t:
                 t[name] = number_list(t[name], length, f"[{where}] {name}")

@@ -54,6 +54,20 @@ def build_from_table(cls, table: Mapping[str, Any], where: str, skip=()):
     return cls(**values)
 
 
+def table_array(tables, name: str, what: str) -> list[tuple[str, dict]]:
+    """The entries of an array of tables ``[[name]]`` as (``name[k]``, a copy of the table); an
+    InputError naming it for anything else. ``what`` says what the tables hold."""
+    if not isinstance(tables, list):
+        raise InputError(f"[[{name}]] = {tables!r} must be an array of tables ([[{name}]] blocks).")
+    entries = []
+    for k, table in enumerate(tables):
+        where = f"{name}[{k}]"
+        if not isinstance(table, Mapping):
+            raise InputError(f"[{where}] = {table!r} must be a table of {what} fields.")
+        entries.append((where, dict(table)))
+    return entries
+
+
 def typed_value(value, default, name: str):
     """``value`` converted to the type of the field's ``default`` (bool, int, float, str), or an
     InputError naming the field."""

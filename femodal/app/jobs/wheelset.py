@@ -8,11 +8,17 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ...bearings import BearingSprings
-from ...errors import InputError
 from ...mesh import MeshSpec
 from ...wheelset import AxleDesign, BrakeDisc, WheelsetDesign
 from ...wheelset_job import WheelsetJob
-from .tables import build_from_table, check_keys, load_job_file, material_from_table, typed_value
+from .tables import (
+    build_from_table,
+    check_keys,
+    load_job_file,
+    material_from_table,
+    table_array,
+    typed_value,
+)
 from .wheel import wheel_design
 
 __all__ = ["parse_wheelset_job", "load_wheelset_job"]
@@ -94,14 +100,8 @@ def parse_wheelset_job(data: Mapping[str, Any], base: Path = Path(".")) -> Wheel
 
 
 def _discs(tables) -> tuple[BrakeDisc, ...]:
-    if not isinstance(tables, list):
-        raise InputError(f"[[discs]] = {tables!r} must be an array of tables ([[discs]] blocks).")
     discs = []
-    for k, table in enumerate(tables):
-        where = f"discs[{k}]"
-        if not isinstance(table, Mapping):
-            raise InputError(f"[{where}] = {table!r} must be a table of disc fields.")
-        t = dict(table)
+    for k, (where, t) in enumerate(table_array(tables, "discs", "disc")):
         material = t.pop("material", None)
         disc = build_from_table(BrakeDisc, t, where, skip=("material",))
         if material is not None:
