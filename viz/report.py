@@ -14,6 +14,8 @@ import base64
 import csv
 import html
 import json
+from datetime import datetime, timezone
+from importlib.metadata import version
 from pathlib import Path
 from typing import Sequence
 
@@ -39,8 +41,9 @@ def _table(headers: Sequence[str], rows: Sequence[Sequence]) -> str:
 
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
+    wide = ' class="wide"' if path.stem.startswith("mode_atlas") else ""  # readable labels
     return (
-        f'<figure><img src="data:image/png;base64,{data}" '
+        f'<figure{wide}><img src="data:image/png;base64,{data}" '
         f'alt="{html.escape(path.stem)}"><figcaption>{html.escape(path.stem)}</figcaption></figure>'
     )
 
@@ -72,12 +75,44 @@ def report_figures(
     return out
 
 
+MODE_COLUMNS = (
+    "label",
+    "n",
+    "m",
+    "family",
+    "f [Hz]",
+    "mult.",
+    "damping",
+    "contact r / c / z",
+    "confidence",
+)
+
+
 def _wheel_modes(path: Path) -> list[str]:
+    """The full mode table of modes.json: every column a user checks a label by."""
     rows = json.loads(path.read_text())
-    table = [
-        [r["label"], f"{r['f_hz']:.1f}", r["n"], r["family"], r["damping_ratio"]] for r in rows
-    ]
-    return ["<h2>Wheel modes</h2>" + _table(["label", "f [Hz]", "n", "family", "damping"], table)]
+    table = []
+    for r in rows:
+        share = r["contact_share"]
+        confidence = (
+            f"{r['confidence']:.2f} {r['reason']}" + (" LOW" if r.get("low_confidence") else "")
+            if "confidence" in r
+            else ""
+        )
+        table.append(
+            [
+                r["label"],
+                r["n"],
+                "" if r["m"] < 0 else r["m"],
+                r["family"],
+                f"{r['f_hz']:.1f}",
+                r["multiplicity"],
+                f"{r['damping_ratio']:.2g}",
+                f"{share['radial']:.2f} / {share['circumferential']:.2f} / {share['axial']:.2f}",
+                confidence,
+            ]
+        )
+    return ["<h2>Modes</h2>" + _table(MODE_COLUMNS, table)]
 
 
 def _cut_ons(path: Path) -> list[str]:
@@ -271,12 +306,19 @@ def write_report(
         "body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}table{border-collapse:collapse;"
         "margin:1em 0}td,th{border:1px solid #ccc;padding:2px "
         "8px;text-align:right}img{max-width:100%}"
-        "figure{display:inline-block;margin:0.5em;max-width:48%}"
+        "figure{display:inline-block;margin:0.5em;max-width:48%}figure.wide{max-width:100%}"
+    )
+    made_at = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    inputs = ", ".join(sorted(p.name for p in run_dir.iterdir() if p.is_file()))
+    provenance = (
+        f"<p>femodal {html.escape(version('femodal'))}, {made_at}; from "
+        f"{html.escape(str(run_dir))}: {html.escape(inputs)}</p>"
     )
     page = (
         f"<!DOCTYPE html><html><head><meta charset='utf-8'>"
         f"<title>{html.escape(title or run_dir.name)}</title><style>{style}</style></head><body>"
         f"<h1>{html.escape(title or f'femodal report: {run_dir.name}')}</h1>"
+        + provenance
         + "".join(parts)
         + ("<h2>Figures</h2>" + "".join(_img(p) for p in pictures) if pictures else "")
         + "</body></html>"
