@@ -3,6 +3,7 @@ nothing written, and an earlier run's output in the same folder left byte-identi
 temporary folders either). Interrupted commands (SIGINT, SIGTERM) leave the same state."""
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -15,8 +16,10 @@ from sample_jobs import COARSE_WHEEL as WHEEL
 from sample_jobs import STUDY_BASE
 
 from femodal.app.cli import main
+from femodal.app.validate import KINDS as VALIDATE_KINDS
 
 ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples"
 
 RAIL = """
 [rail]
@@ -744,3 +747,40 @@ def test_console_is_quiet_without_a_terminal(tmp_path):
     )
     assert done.returncode == 0, done.stderr
     assert "solving harmonics" not in done.stderr and done.stderr.strip().startswith("wrote")
+
+
+FOUND_BY_COMPUTING = {
+    "contact no overlap",
+    "contact no contact",
+    "contact beyond climb",
+    "contact profile file",
+    "squeal lateral shift beyond flange climb",
+}
+"""Bad jobs that only the contact search finds (validate builds no contact)."""
+JOB_CASES = [
+    c
+    for c in CASES
+    if c[1][0] in VALIDATE_KINDS
+    and c[1][1:] == ["{cfg}", "--out", "{out}"]
+    and c[0] not in FOUND_BY_COMPUTING
+]
+"""The bad-input cases whose error is in the job file itself (no option, no other file)."""
+
+
+@pytest.mark.parametrize(
+    "argv, config, word", [c[1:] for c in JOB_CASES], ids=[c[0] for c in JOB_CASES]
+)
+def test_validate_refuses_each_bad_job_as_its_command_does(argv, config, word, tmp_path, capsys):
+    cfg = tmp_path / "job.toml"
+    cfg.write_bytes(config.encode("utf-8", "surrogateescape"))
+    code = main(["validate", argv[0], str(cfg)])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and word in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["job.toml"]
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
+def test_validate_accepts_every_example(path, capsys):
+    words = re.search(rf"femodal (\w+) examples/{re.escape(path.name)}", path.read_text())
+    assert main(["validate", words.group(1), str(path)]) == 0
+    assert "valid" in capsys.readouterr().err

@@ -33,6 +33,7 @@ COMMANDS = {
     "report": "an HTML report of a run folder",
     "study": "design, wear and squeal-occurrence studies (dask)",
     "compare": "pair the modes of two bases by MAC",
+    "validate": "check a job file without computing",
 }
 """Every command and its one-line help; a command's module (``femodal.app.<name>``) is imported
 only when that command runs, so ``femodal --help`` loads no numerical library."""

@@ -1,0 +1,96 @@
+"""Check a job file without computing anything: every table, field, path and limit that the
+command itself checks before it meshes or solves, and nothing written.
+
+  femodal validate COMMAND JOB.toml
+
+COMMAND is the command the job is for (wheel, wheelset, rail, contact, squeal, study). Exit 0
+and one line when the job is valid; exit 2 and the same one-line error the command would give
+otherwise. The geometry is built and the mesh's size estimated (no meshing); a wheel job also
+prints the plausibility warnings of femodal wheel and is refused, as there, when its values are
+unusual (--allow-unusual lets them through). What only the computation finds is not checked: a
+profile pair that never touches, or a lateral shift past flange climb, shows in the contact
+search itself.
+
+Examples
+--------
+  femodal validate wheel examples/wheel_680_tram.toml
+  femodal validate squeal examples/squeal_two_contacts.toml
+  femodal validate study examples/study_wear.toml
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+from pathlib import Path
+
+from .common import add_command, stderr_console
+
+__all__ = ["add_parser", "run", "KINDS"]
+
+KINDS = ("wheel", "wheelset", "rail", "contact", "squeal", "study")
+
+log = logging.getLogger(__name__)
+
+
+def add_parser(subparsers) -> None:
+    p = add_command(subparsers, "validate", "check a job file without computing", __doc__)
+    p.add_argument("kind", choices=KINDS, metavar="COMMAND", help=f"one of {', '.join(KINDS)}")
+    p.add_argument("job", type=Path, help="the job file (TOML)")
+    p.add_argument(
+        "--allow-unusual",
+        action="store_true",
+        help="with wheel: accept unusual values, as femodal wheel --allow-unusual",
+    )
+
+
+def _check(kind: str, path: Path, allow_unusual: bool) -> str:
+    """Parse and check the job as its command does; returns what it is, in a few words."""
+    if kind == "wheel":
+        from ..mesh import check_mesh_size
+        from ..wheel_job import plausibility, refuse_unusual
+        from .jobs.wheel import load_job
+
+        job = load_job(path)
+        check_mesh_size(job.section, job.mesh)
+        if not allow_unusual:
+            refuse_unusual(job)
+        for note in plausibility(job):
+            log.warning(note)
+        return f"a wheel job to {job.solve.f_max_hz:g} Hz, n <= {job.solve.n_max}"
+    if kind == "wheelset":
+        from ..mesh import check_mesh_size
+        from ..wheelset import build_wheelset_section
+        from .jobs.wheelset import load_wheelset_job
+
+        ws = load_wheelset_job(path)
+        check_mesh_size(build_wheelset_section(ws.design), ws.mesh)
+        return f"a wheelset job to {ws.f_max_hz:g} Hz, n <= {ws.n_max}"
+    if kind == "rail":
+        from ..mesh import check_mesh_size
+        from ..rail.section import build_rail_section
+        from .jobs.rail import load_rail_job
+
+        rail = load_rail_job(path)
+        check_mesh_size(build_rail_section(rail.spec), rail.mesh)
+        return "a rail job"
+    if kind == "contact":
+        from .jobs.contact import load_contact_job
+
+        load_contact_job(path).check()
+        return "a contact-geometry job"
+    if kind == "squeal":
+        from .jobs.squeal import load_squeal_job
+
+        scenario = load_squeal_job(path).check()
+        return f"a squeal job with {len(scenario.contacts)} contact(s)"
+    from .study.config import load_study
+
+    study = load_study(path)
+    return f"a study ({study.kind}) of {len(study.states)} state(s)"
+
+
+def run(args: argparse.Namespace) -> int:
+    what = _check(args.kind, args.job, args.allow_unusual)
+    stderr_console().print(f"{args.job}: valid, {what}", soft_wrap=True, highlight=False)
+    return 0
