@@ -151,6 +151,11 @@ class HarmonicOperators:
         """3D mass of harmonic n (weighted by :func:`harmonic_weight`), kg."""
         return (harmonic_weight(n) * self.M).tocsr()
 
+    def section_shape(self, vector: np.ndarray) -> np.ndarray:
+        """A vector over all degrees of freedom as the section amplitudes (U_r, U_theta, U_z) of
+        each node, shape (n_nodes, 3)."""
+        return np.stack([vector[np.asarray(d)] for d in self.component_dofs], axis=1)
+
     @property
     def free_dofs(self) -> np.ndarray:
         """Degrees of freedom not fixed by the boundary condition."""

@@ -56,6 +56,7 @@ from .deprecation import moved_names
 from .errors import InputError
 from .evidence import (
     WHEEL_PARTS,
+    component_shares,
     contact_region,
     count_nodal_circles,
     part_energy_shares,
@@ -218,20 +219,18 @@ def classify_mode(
 def _measurements(ops, vector, n, contact_node, midline_probe, stiff_mass, rim, parts):
     """What the rules read off a mode: energy and contact shares, energies by region and part,
     the rim's rigid motion and the counted nodal circles (the evidence)."""
-    dofs = ops.component_dofs
     names = list(ops.regions)
     kinetic, strain = region_energy_shares(ops, vector, n) if names else (np.ones(1), np.ones(1))
-    Mv = (ops.M if stiff_mass is None else stiff_mass) @ vector
-    energy = np.array([vector[d] @ Mv[d] for d in dofs])
-    energy_share = energy / energy.sum()
-    at_contact = np.array([vector[d[contact_node]] for d in dofs])  # (u_r, u_theta, u_z)
-    squared = at_contact**2
+    # at_contact: (u_r, u_theta, u_z)
+    energy_share, at_contact, contact_share = component_shares(
+        ops, vector, contact_node, stiff_mass
+    )
     counted = count_nodal_circles(midline_probe(vector), np.abs(vector).max())
     rim_fit = rim(vector) if rim is not None else (np.nan,) * 5
     by_part = part_energy_shares(parts, vector, n) if parts else (np.nan,) * 6
     shares = dict(
         energy_share=tuple(energy_share),
-        contact_share=tuple(squared / squared.sum() if squared.sum() > 0 else np.zeros(3)),
+        contact_share=tuple(contact_share),
         region_kinetic=tuple(kinetic) if names else (),
         region_strain=tuple(strain) if names else (),
         evidence=(float(counted), *rim_fit, *by_part, np.nan),

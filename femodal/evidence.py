@@ -16,6 +16,7 @@ from .assemble import HarmonicOperators
 from .geometry import Section, outline_polygon
 
 __all__ = [
+    "component_shares",
     "ZERO_SHARE",
     "SOFT_LAYER_RATIO",
     "RIM_DEPTH_SHARE",
@@ -74,6 +75,20 @@ def energy_shares(operators, vector: np.ndarray, n: int) -> tuple[np.ndarray, np
         kinetic / kinetic.sum(),
         strain / strain.sum() if strain.sum() > 0 else np.zeros_like(strain),
     )
+
+
+def component_shares(
+    ops: HarmonicOperators, vector: np.ndarray, node: int, mass=None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The kinetic-energy share of each component (U_r, U_theta, U_z) of a mode vector (with
+    ``mass``, default the section's), its amplitudes at mesh node ``node``, and their squared
+    shares (zeros where the node stands still)."""
+    Mv = (ops.M if mass is None else mass) @ vector
+    energy = np.array([vector[d] @ Mv[d] for d in ops.component_dofs])
+    at_node = np.array([vector[d[node]] for d in ops.component_dofs])
+    squared = at_node**2
+    contact = squared / squared.sum() if squared.sum() > 0 else np.zeros(3)
+    return energy / energy.sum(), at_node, contact
 
 
 def region_energy_shares(

@@ -13,7 +13,7 @@ import logging
 import os
 import sys
 from concurrent.futures import ThreadPoolExecutor
-from typing import Callable, NamedTuple, Sequence
+from typing import Callable, NamedTuple, Sequence, TypeVar
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -36,8 +36,12 @@ from .evidence import (
 from .geometry import Section
 from .mesh import SectionMesh
 
+T = TypeVar("T")
+
 __all__ = [
     "solve_harmonics",
+    "map_harmonics",
+    "contact_node",
     "default_workers",
     "element_properties",
     "boundary_nodes",
@@ -132,7 +136,7 @@ def harmonic_context(
     )
     return HarmonicContext(
         ops=ops,
-        node=_contact_node(section, section_mesh),
+        node=contact_node(section, section_mesh),
         probe=_midline_probe(ops, section),
         rule=family_rule_for(section, family_rule),
         soft=soft,
@@ -165,7 +169,6 @@ def solve_one_harmonic(ctx: HarmonicContext, n: int, f_max_hz: float) -> Harmoni
     """
     ops = ctx.ops
     O = observation_operator(ops, ctx.node, n, ctx.rotation_method, ctx.fit_radius_m)
-    comps = ops.component_dofs
     modes = []
     blocks = solve_harmonic(ops, n, f_max_hz)
     for block in blocks:
@@ -186,11 +189,7 @@ def solve_one_harmonic(ctx: HarmonicContext, n: int, f_max_hz: float) -> Harmoni
                 centre=ctx.centre,
                 parts=ctx.parts,
             )
-            modes.append(
-                Mode(
-                    float(block.f_hz[j]), n, cls, O @ vec, np.stack([vec[c] for c in comps], axis=1)
-                )
-            )
+            modes.append(Mode(float(block.f_hz[j]), n, cls, O @ vec, ops.section_shape(vec)))
     elastic = [m for m in modes if m.f_hz > 0]
     residual = np.zeros((6, 6))
     if ops.boundary == "clamped":
@@ -207,7 +206,8 @@ def type_mask() -> np.ndarray:
     return np.equal.outer(cyl_type_i, cyl_type_i)
 
 
-def _contact_node(section: Section, section_mesh: SectionMesh) -> int:
+def contact_node(section: Section, section_mesh: SectionMesh) -> int:
+    """The mesh node at the section's contact point; an InputError when there is none."""
     if section.contact_point is None:
         raise InputError(
             "section has no contact_point; give [section] contact_point = [r, z] in metres."
@@ -302,16 +302,48 @@ def solve_harmonics(
     list of HarmonicModes
         Harmonic n at index n.
     """
+
+    def solved(n: int) -> HarmonicModes:
+        harmonic = solve_one_harmonic(ctx, n, f_max_hz)
+        log.info("harmonic n = %d: %d modes below %g Hz", n, len(harmonic.modes), f_max_hz)
+        return harmonic
+
+    return map_harmonics(solved, n_max, workers=workers, progress=progress)
+
+
+def map_harmonics(
+    solve: Callable[[int], T],
+    n_max: int,
+    *,
+    workers: int | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> list[T]:
+    """``solve(n)`` for n = 0..n_max, ``workers`` at a time in threads, each on one BLAS thread
+    (so that the result does not depend on ``workers``), in n order.
+
+    Parameters
+    ----------
+    solve : callable
+        One harmonic's solve.
+    n_max : int
+        Highest harmonic.
+    workers : int, optional
+        Threads; default :func:`default_workers`.
+    progress : callable, optional
+        Called with each harmonic as it completes, in n order.
+
+    Returns
+    -------
+    list
+        ``solve(n)`` at index n.
+    """
     workers = default_workers() if workers is None else int(workers)
     if workers < 1:
         raise InputError(f"workers = {workers} must be at least 1.")
     done = []
     with threadpool_limits(1), ThreadPoolExecutor(max_workers=min(workers, n_max + 1)) as pool:
-        for n, harmonic in enumerate(
-            pool.map(lambda k: solve_one_harmonic(ctx, k, f_max_hz), range(n_max + 1))
-        ):
-            log.info("harmonic n = %d: %d modes below %g Hz", n, len(harmonic.modes), f_max_hz)
-            done.append(harmonic)
+        for n, result in enumerate(pool.map(solve, range(n_max + 1))):
+            done.append(result)
             if progress is not None:
                 progress(n)
     return done

@@ -73,16 +73,6 @@ def _seat_nodes(ops: HarmonicOperators, dofs: np.ndarray) -> np.ndarray:
     return np.flatnonzero(np.isin(ops.component_dofs[0], dofs))
 
 
-def _stacked(ops: HarmonicOperators, vector: np.ndarray) -> np.ndarray:
-    """A dof vector as stacked (U_r of every node, U_theta, U_z)."""
-    return np.concatenate([vector[np.asarray(d)] for d in ops.component_dofs])
-
-
-def _section_shape(ops: HarmonicOperators, vector: np.ndarray) -> np.ndarray:
-    """A dof vector as the section amplitudes (U_r, U_theta, U_z) of each node, (n_nodes, 3)."""
-    return np.stack([vector[np.asarray(d)] for d in ops.component_dofs], axis=1)
-
-
 def _dof_vector(ops: HarmonicOperators, stacked: np.ndarray) -> np.ndarray:
     u = np.zeros(ops.basis.N)
     for k, d in enumerate(ops.component_dofs):
@@ -90,9 +80,10 @@ def _dof_vector(ops: HarmonicOperators, stacked: np.ndarray) -> np.ndarray:
     return u
 
 
-def _constraint_mode(ops, blocks: list[HarmonicModes], n: int, prescribed: np.ndarray):
-    """The static shape with the seats at ``prescribed`` (a dof vector, zero off the seats)."""
-    load = -(ops.stiffness(n) @ prescribed)
+def _constraint_mode(K, blocks: list[HarmonicModes], prescribed: np.ndarray):
+    """The static shape with the seats at ``prescribed`` (a dof vector, zero off the seats), ``K``
+    the harmonic's stiffness."""
+    load = -(K @ prescribed)
     u = prescribed.copy()
     for block in blocks:  # n = 0: the axial-radial and the torsional subproblems
         u += block.static(load)[:, 0]
@@ -145,6 +136,9 @@ def reduce_journals(
     else:
         blocks = solve_all(held, n_max, f_max_hz)
     nodes = section_mesh.nodes
+    # the masters move in harmonics 0 and 1 only: their stiffness and mass, assembled once
+    K = {n: held.stiffness(n) for n in (0, 1)}
+    M = {n: held.mass(n) for n in (0, 1)}
     points, columns = [], []  # columns: (n, member, constraint mode) of each master DOF
     for k, (part, dofs) in enumerate(seats.items()):
         seat_z = nodes[_seat_nodes(ops, dofs), 1]
@@ -153,23 +147,23 @@ def reduce_journals(
         mask = np.zeros(ops.basis.N)
         mask[dofs] = 1.0
         for name, (n, member, pattern) in master_patterns(nodes, z).items():
-            mode = _constraint_mode(held, blocks[n], n, mask * _dof_vector(ops, pattern))
+            mode = _constraint_mode(K[n], blocks[n], mask * _dof_vector(ops, pattern))
             columns.append((n, member, mode))
     nb = len(columns)
     Kbb, Mbb = np.zeros((nb, nb)), np.zeros((nb, nb))
     for a, (na, ma, ua) in enumerate(columns):
         for b, (nb_, mb, ub) in enumerate(columns):
             if (na, ma) == (nb_, mb):
-                Kbb[a, b] = ua @ (held.stiffness(na) @ ub)
-                Mbb[a, b] = ua @ (held.mass(na) @ ub)
+                Kbb[a, b] = ua @ (K[na] @ ub)
+                Mbb[a, b] = ua @ (M[na] @ ub)
     rows, shapes = [], []  # (f, n, member, coupling row, entry) of each fixed-interface member
     for n in range(n_max + 1):
         # only harmonics 0 and 1 couple to the masters
         coupled = [(c, u) for c, (nc, _, u) in enumerate(columns) if nc == n]
         for block in blocks[n]:
-            M_phi = (held.mass(n) @ block.vectors).T if coupled else None
+            M_phi = (M[n] @ block.vectors).T if coupled else None
             for j, f in enumerate(block.f_hz):
-                shapes.append(_section_shape(ops, block.vectors[:, j]))
+                shapes.append(ops.section_shape(block.vectors[:, j]))
                 for member in ("S",) if n == 0 else ("S", "A"):
                     row = np.zeros(nb)
                     for c, u in coupled:
@@ -181,7 +175,7 @@ def reduce_journals(
     return JournalReduction(
         entry_shapes=np.array([shapes[e] for e in order]).reshape(len(order), len(nodes), 3),
         entry=np.array([order.index(x[4]) for x in rows], dtype=np.int64),
-        constraint_shapes=np.array([_section_shape(ops, u) for _, _, u in columns]),
+        constraint_shapes=np.array([ops.section_shape(u) for _, _, u in columns]),
         master_names=JOURNALS,
         master_points_m=np.array(points),
         boundary_stiffness=0.5 * (Kbb + Kbb.T),

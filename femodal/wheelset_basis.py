@@ -23,14 +23,14 @@ from __future__ import annotations
 from typing import Mapping, Sequence
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from .assemble import HarmonicOperators
 from .basis import JournalReduction, ModalBasis
 from .contact import DEFAULT_FIT_RADIUS_M, observation_operator
 from .eigen import HarmonicModes
+from .evidence import component_shares
 from .geometry import Section
-from .harmonics import element_properties, node_sets, p2_triangles
+from .harmonics import contact_node, element_properties, node_sets, p2_triangles
 from .labels import ModeLabel
 from .mesh import SectionMesh
 from .solve import DEFAULT_DAMPING, LOW_HARMONIC_DAMPING, default_damping
@@ -114,16 +114,12 @@ def wheelset_basis(
     columns = mode_columns(blocks, rigid=True)
     n_rigid = len(columns) - len(modes)
     named: list[WheelsetMode | None] = [None] * n_rigid + list(modes)
-    node = int(cKDTree(section_mesh.nodes).query(section.contact_point)[1])
-    comps = [np.asarray(d) for d in ops.component_dofs]
-    ordered_mass = [ops.M[d][:, d] for d in comps]
+    node = contact_node(section, section_mesh)
     observe = {n: observation_operator(ops, node, n, "fit", fit_radius_m) for n in blocks}
     rows = []
     for (n, block, j), mode in zip(columns, named):
         vec = block.vectors[:, j]
-        parts = [vec[d] for d in comps]
-        kinetic = np.array([p @ (Mc @ p) for p, Mc in zip(parts, ordered_mass)])
-        at_contact = np.array([p[node] ** 2 for p in parts])
+        energy, _, at_contact = component_shares(ops, vec, node)
         family, m = wheelset_family(mode)
         rows.append(
             dict(
@@ -132,9 +128,9 @@ def wheelset_basis(
                 m=m,
                 family=family,
                 zeta=0.0 if mode is None else _damping(n, family),
-                energy=kinetic / (kinetic.sum() or 1.0),
-                contact=at_contact / (at_contact.sum() or 1.0),
-                shape=np.stack(parts, axis=1),
+                energy=energy,
+                contact=at_contact,
+                shape=ops.section_shape(vec),
                 psi=observe[n] @ vec,
                 mode=mode,
             )

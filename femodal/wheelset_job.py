@@ -12,24 +12,23 @@ Examples
 from __future__ import annotations
 
 import dataclasses
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import numpy as np
 import shapely
 from shapely.geometry import Polygon
-from threadpoolctl import threadpool_limits
 
 from .assemble import HarmonicOperators, assemble_operators
 from .basis import ModalBasis
 from .bearings import BearingSprings
 from .eigen import solve_harmonic
 from .errors import InputError
-from .harmonics import default_workers
+from .geometry import Section
+from .harmonics import default_workers, map_harmonics
 from .journals import reduce_journals
 from .limits import require_band
-from .mesh import MeshSpec, mesh_section
+from .mesh import MeshSpec, SectionMesh, mesh_section
 from .solve import SolveOptions
 from .wheel import build_wheel_section
 from .wheel_job import WheelJob
@@ -58,17 +57,22 @@ def _solve_all(
     workers: int,
     progress: Callable[[int], None] | None = None,
 ) -> dict:
-    """Harmonics 0..n_max of ``ops`` in threads (one BLAS thread each: the result does not
-    depend on ``workers``), by n."""
-    blocks = {}
-    with threadpool_limits(1), ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
-        for n, block in enumerate(
-            pool.map(lambda k: solve_harmonic(ops, k, f_max_hz), range(n_max + 1))
-        ):
-            blocks[n] = block
-            if progress is not None:
-                progress(n)
-    return blocks
+    """Harmonics 0..n_max of ``ops`` (:func:`femodal.harmonics.map_harmonics`), by n."""
+    solved = map_harmonics(
+        lambda k: solve_harmonic(ops, k, f_max_hz), n_max, workers=workers, progress=progress
+    )
+    return dict(enumerate(solved))
+
+
+class _Solved(NamedTuple):
+    """What the named modes came from: the section, its mesh and operators, the solved
+    harmonics and the modes."""
+
+    section: Section
+    mesh: SectionMesh
+    ops: HarmonicOperators
+    blocks: dict
+    modes: list
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -133,45 +137,8 @@ class WheelsetJob:
         build_wheelset_section(self.design)  # the geometry, before any meshing
         return self
 
-    def run(
-        self, progress: Callable[[int], None] | None = None, workers: int | None = None
-    ) -> list[WheelsetMode]:
-        """Mesh, solve every harmonic and name the modes (:meth:`solve` without the basis).
-
-        Parameters
-        ----------
-        progress : callable, optional
-            Called with each harmonic n as it is solved, in n order.
-        workers : int, optional
-            Harmonics solved at the same time (threads, one BLAS thread each: the result does
-            not depend on it); default: the cores available.
-
-        Returns
-        -------
-        list of WheelsetMode
-            Every elastic mode below ``f_max_hz``, in frequency order.
-        """
-        return dataclasses.replace(self, journals=False).solve(progress, workers).modes
-
-    def solve(
-        self, progress: Callable[[int], None] | None = None, workers: int | None = None
-    ) -> WheelsetResult:
-        """Mesh, solve every harmonic, name the modes and build the basis.
-
-        Parameters
-        ----------
-        progress : callable, optional
-            Called with each harmonic n as it is solved, in n order (the journals' harmonics
-            after, n_max + 1 more calls, when ``journals``).
-        workers : int, optional
-            Harmonics solved at the same time (threads, one BLAS thread each: the result does
-            not depend on it); default: the cores available.
-
-        Returns
-        -------
-        WheelsetResult
-            The named modes and the basis (frequencies in Hz, shapes in kg^-1/2).
-        """
+    def _named(self, progress, workers) -> _Solved:
+        """Mesh, solve every harmonic and name the modes."""
         self.check()
         section = build_wheelset_section(self.design)
         mesh = mesh_section(section, self.mesh)
@@ -201,6 +168,49 @@ class WheelsetJob:
             nearest = keep[np.argmin(np.linalg.norm(nodes[keep] - contact, axis=1))]
             lone[side] = (basis, nodes, nodes[nearest], keep)
         modes = identify_wheelset_modes(ops, blocks, lone)
+        return _Solved(section, mesh, ops, blocks, modes)
+
+    def run(
+        self, progress: Callable[[int], None] | None = None, workers: int | None = None
+    ) -> list[WheelsetMode]:
+        """Mesh, solve every harmonic and name the modes (:meth:`solve` without the basis).
+
+        Parameters
+        ----------
+        progress : callable, optional
+            Called with each harmonic n as it is solved, in n order.
+        workers : int, optional
+            Harmonics solved at the same time (threads, one BLAS thread each: the result does
+            not depend on it); default: the cores available.
+
+        Returns
+        -------
+        list of WheelsetMode
+            Every elastic mode below ``f_max_hz``, in frequency order.
+        """
+        return self._named(progress, workers).modes
+
+    def solve(
+        self, progress: Callable[[int], None] | None = None, workers: int | None = None
+    ) -> WheelsetResult:
+        """Mesh, solve every harmonic, name the modes and build the basis.
+
+        Parameters
+        ----------
+        progress : callable, optional
+            Called with each harmonic n as it is solved, in n order (the journals' harmonics
+            after, n_max + 1 more calls, when ``journals``).
+        workers : int, optional
+            Harmonics solved at the same time (threads, one BLAS thread each: the result does
+            not depend on it); default: the cores available.
+
+        Returns
+        -------
+        WheelsetResult
+            The named modes and the basis (frequencies in Hz, shapes in kg^-1/2).
+        """
+        workers = default_workers() if workers is None else int(workers)
+        section, mesh, ops, blocks, modes = self._named(progress, workers)
         journals = None
         if self.journals:
             half = self.design.axle.bearing_centres_m / 2  # the masters at the bearing centres

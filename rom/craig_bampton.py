@@ -31,6 +31,7 @@ from scipy.linalg import eigh
 from femodal.basis import ModalBasis
 from femodal.deprecation import warn_moved
 from femodal.errors import InputError
+from femodal.journals import MASTER_DOFS, master_patterns
 from femodal.revolve import member_list
 from femodal.wedge import TRIANGLE_POINTS, TRIANGLE_WEIGHTS, triangle6_shapes
 
@@ -49,7 +50,6 @@ __all__ = [
     "require_journal_interface",
 ]
 
-MASTER_DOFS = ("X", "Y", "Z", "RX", "RY", "RZ")
 
 # the 7-point rule is exact to degree 5, which P2 x P2 x r is
 _Q, _W = TRIANGLE_POINTS, TRIANGLE_WEIGHTS
@@ -89,21 +89,9 @@ def section_mass_matrix(basis: ModalBasis) -> sp.csr_matrix:
 
 def rigid_patterns(nodes: np.ndarray, z_master_m: float) -> dict[str, tuple[int, str, np.ndarray]]:
     """Per master DOF: (harmonic, member, stacked section amplitude (3 n_nodes,)) of its rigid
-    motion."""
-    r, dz = nodes[:, 0], nodes[:, 1] - z_master_m
-    one, zero = np.ones_like(r), np.zeros_like(r)
-
-    def stack(*u):
-        return np.concatenate(u)
-
-    return {
-        "X": (1, "S", stack(one, -one, zero)),
-        "Y": (1, "A", stack(one, -one, zero)),
-        "Z": (0, "S", stack(zero, zero, one)),
-        "RX": (1, "A", stack(-dz, dz, r)),
-        "RY": (1, "S", stack(dz, -dz, -r)),
-        "RZ": (0, "S", stack(zero, r, zero)),
-    }
+    motion (:func:`femodal.journals.master_patterns`, the same patterns as a wheelset's journal
+    masters)."""
+    return master_patterns(nodes, z_master_m)
 
 
 def _weight(n: int) -> float:

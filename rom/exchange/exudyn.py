@@ -36,6 +36,7 @@ import scipy.sparse as sp
 
 from femodal.basis import ModalBasis
 from femodal.errors import InputError
+from femodal.journals import MASTER_DOFS
 from femodal.revolve import (
     default_angles,
     member_displacements,
@@ -144,9 +145,15 @@ def _reduced_stiffness(basis, members, reduced_mass, stiffness) -> np.ndarray:
     return K
 
 
-# the left journal's master DOFs (X, Y, Z, RX, RY, RZ = 6..11 of the journal body) carried by the
-# members of the four constraint entries Z, RZ (n = 0) and X, RY (n = 1): (DOF, sign) per member
-_LEFT_MEMBERS = ((8, 1.0), (11, 1.0), (6, 1.0), (7, 1.0), (10, 1.0), (9, -1.0))
+# the four constraint entries of the left journal (the second master: its DOFs follow the first's
+# six) and the master DOF that each member of them carries, with its sign: Z and RZ (n = 0), X and
+# RY (n = 1, whose A members are Y and -RX)
+_LEFT_ENTRIES = ("Z", "RZ", "X", "RY")
+_LEFT_MEMBERS = (("Z", 1.0), ("RZ", 1.0), ("X", 1.0), ("Y", 1.0), ("RY", 1.0), ("RX", -1.0))
+
+
+def _left(dof: str) -> int:
+    return len(MASTER_DOFS) + MASTER_DOFS.index(dof)
 
 
 def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
@@ -171,13 +178,13 @@ def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
     if not kept:
         raise InputError(f"--f-max {f_max_hz}: no fixed-interface mode at or below it; raise it.")
     first = {e: int(np.flatnonzero(j.entry == e)[0]) for e in kept}
-    constraint = j.constraint_shapes[[8, 11, 6, 10]]
+    constraint = j.constraint_shapes[[_left(d) for d in _LEFT_ENTRIES]]
     shapes = np.concatenate([constraint, j.entry_shapes[kept]])
     n = np.concatenate([[0, 0, 1, 1], [j.n[first[e]] for e in kept]]).astype(np.int64)
     f = np.concatenate([np.zeros(4), [j.f_hz[first[e]] for e in kept]])
     count = len(f)
     zeta = np.interp(f, basis.f_hz, basis.damping_ratio)
-    labels = ("Z left", "RZ left", "X left", "RY left") + tuple(
+    labels = tuple(f"{d} left" for d in _LEFT_ENTRIES) + tuple(
         f"n={int(n[k])} fixed {k - 3}" for k in range(4, count)
     )
     entries = dataclasses.replace(
@@ -201,7 +208,8 @@ def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
         label_evidence=None,
         evidence_names=(),
     )
-    dofs, signs = np.array([d for d, _ in _LEFT_MEMBERS]), np.array([s for _, s in _LEFT_MEMBERS])
+    dofs = np.array([_left(d) for d, _ in _LEFT_MEMBERS])
+    signs = np.array([sign for _, sign in _LEFT_MEMBERS])
     stiffness = np.outer(signs, signs) * j.boundary_stiffness[np.ix_(dofs, dofs)]
     return entries, stiffness
 
