@@ -116,7 +116,7 @@ def main() -> None:
     args = baseline_arguments(__doc__)
     run = in_fresh_process
 
-    from femodal.revolve import default_angles
+    from femodal.basis.revolve import default_angles
 
     tmp = tempfile.TemporaryDirectory()
     example, dense = str(Path(tmp.name) / "basis.h5"), str(Path(tmp.name) / "dense" / "basis.h5")

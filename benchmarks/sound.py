@@ -35,7 +35,7 @@ def main() -> None:
     parser.add_argument("--n-theta", type=int, default=72)
     parser.add_argument("--no3d", action="store_true", help="skip the bempp cross-check")
     args = parser.parse_args()
-    from femodal.basis_files import load_basis
+    from femodal.basis.files import load_basis
     from femodal.sound import mode_radiation, wetted_surface
 
     rows = []

@@ -68,7 +68,7 @@ def run_command(words: list[str], cwd: Path, env: dict | None = None) -> dict:
 
 
 def fixed_journal_frequencies(basis_file: Path) -> np.ndarray:
-    from femodal.basis_files import load_basis
+    from femodal.basis.files import load_basis
 
     return np.sort(load_basis(basis_file).journals.f_hz)
 
@@ -78,7 +78,7 @@ def calculix_fixed_journals(size_m: float, f_max_hz: float, work: Path) -> dict:
     import gmsh
     import meshio
 
-    from femodal.wheelset import EXAMPLE_WHEELSET, build_wheelset_section
+    from femodal.wheelset.design import EXAMPLE_WHEELSET, build_wheelset_section
 
     t0 = time.perf_counter()
     section = build_wheelset_section(EXAMPLE_WHEELSET)

@@ -37,7 +37,7 @@ def main(body_file: str, basis_file: str, n_compare: int = 10) -> float:
     """Print EXUDYN's first ``n_compare`` flexible frequencies against femodal's; returns the
     largest
     relative difference."""
-    from femodal.basis_files import load_basis
+    from femodal.basis.files import load_basis
     from femodal.rom.craig_bampton import craig_bampton
 
     basis = load_basis(basis_file)

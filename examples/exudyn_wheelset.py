@@ -76,7 +76,7 @@ def femodal_frequencies(body_file: str, basis_file: str) -> np.ndarray:
     at each seat's centroid (master translation plus the rotation times the lever)."""
     from scipy.linalg import eigh
 
-    from femodal.basis_files import load_basis
+    from femodal.basis.files import load_basis
     from femodal.rom.craig_bampton import journal_body
 
     body = journal_body(load_basis(basis_file))

@@ -15,47 +15,49 @@ import importlib
 import sys
 import types
 
+from .deprecation import install_moved_modules
+
 # Each public name and the module it lives in. They load on first use (PEP 562), so that
 # ``import femodal`` and ``femodal --help`` stay light: ``femodal.mesh_section`` imports gmsh and
 # scikit-fem only when it is first touched.
 _WHERE = {
-    "ModalBasis": "basis",
-    "load_basis": "basis_files",
-    "save_basis": "basis_files",
-    "write_modes_json": "basis_files",
+    "ModalBasis": "basis.modal",
+    "load_basis": "basis.files",
+    "save_basis": "basis.files",
+    "write_modes_json": "basis.files",
     "ConvergenceError": "errors",
     "FemodalError": "errors",
     "FileFormatError": "errors",
     "InputError": "errors",
     "MeshError": "errors",
-    "BoundaryPart": "geometry",
-    "Region": "geometry",
-    "Section": "geometry",
-    "read_outline_csv": "geometry",
-    "section_area": "geometry",
-    "section_mass": "geometry",
-    "validate_outline": "geometry",
+    "BoundaryPart": "geometry.section",
+    "Region": "geometry.section",
+    "Section": "geometry.section",
+    "read_outline_csv": "geometry.section",
+    "section_area": "geometry.section",
+    "section_mass": "geometry.section",
+    "validate_outline": "geometry.section",
     "RUBBER": "materials",
     "STEEL": "materials",
     "Material": "materials",
-    "MeshSpec": "mesh",
-    "SectionMesh": "mesh",
-    "mesh_section": "mesh",
-    "read_msh": "mesh",
-    "contact_shapes": "mobility",
-    "doublet_frequencies": "mobility",
-    "mobility": "mobility",
-    "wave_shapes": "mobility",
-    "Profile": "profiles",
-    "read_profile": "profiles",
-    "read_prw": "profiles",
-    "tread_on_wheel": "profiles",
-    "SolveOptions": "solve",
-    "solve_modal_basis": "solve",
-    "solve_wheel": "solve",
-    "EXAMPLE_WHEEL": "wheel",
-    "WheelDesign": "wheel",
-    "build_wheel_section": "wheel",
+    "MeshSpec": "fe.mesh",
+    "SectionMesh": "fe.mesh",
+    "mesh_section": "fe.mesh",
+    "read_msh": "fe.mesh",
+    "contact_shapes": "basis.mobility",
+    "doublet_frequencies": "basis.mobility",
+    "mobility": "basis.mobility",
+    "wave_shapes": "basis.mobility",
+    "Profile": "geometry.profiles",
+    "read_profile": "geometry.profiles",
+    "read_prw": "geometry.profiles",
+    "tread_on_wheel": "geometry.profiles",
+    "SolveOptions": "basis.solve",
+    "solve_modal_basis": "basis.solve",
+    "solve_wheel": "basis.solve",
+    "EXAMPLE_WHEEL": "wheel.design",
+    "WheelDesign": "wheel.design",
+    "build_wheel_section": "wheel.design",
 }
 
 
@@ -72,19 +74,21 @@ def __dir__() -> list[str]:
 
 
 class _Package(types.ModuleType):
-    """``femodal.mobility`` is the function, also once the module of that name is imported (the
+    """``femodal.mobility`` is the function, also once the old module path of that name is imported
+    (the
     import system then sets the package attribute to the module; a data descriptor wins)."""
 
     @property
     def mobility(self):
-        return importlib.import_module(".mobility", __name__).mobility
+        return importlib.import_module(".basis.mobility", __name__).mobility
 
     @mobility.setter
     def mobility(self, module) -> None:
-        pass  # the submodule stays in sys.modules["femodal.mobility"]
+        pass  # the old path stays in sys.modules["femodal.mobility"]
 
 
 sys.modules[__name__].__class__ = _Package
+install_moved_modules()
 
 
 __all__ = [

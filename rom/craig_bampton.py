@@ -28,12 +28,12 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import eigh
 
-from femodal.basis import ModalBasis
-from femodal.deprecation import warn_moved
+from femodal.basis.modal import ModalBasis
+from femodal.basis.revolve import member_list
+from femodal.deprecation import moved_names
 from femodal.errors import InputError
-from femodal.journals import MASTER_DOFS, master_patterns
-from femodal.revolve import member_list
-from femodal.wedge import TRIANGLE_POINTS, TRIANGLE_WEIGHTS, triangle6_shapes
+from femodal.fe.wedge import TRIANGLE_POINTS, TRIANGLE_WEIGHTS, triangle6_shapes
+from femodal.wheelset.journals import MASTER_DOFS, master_patterns
 
 __all__ = [
     "MASTER_DOFS",
@@ -43,7 +43,6 @@ __all__ = [
     "section_mass_matrix",
     "rigid_patterns",
     "section_inertia",
-    "write_op4",
     "FreeInterfaceBody",
     "free_interface_body",
     "journal_body",
@@ -89,7 +88,8 @@ def section_mass_matrix(basis: ModalBasis) -> sp.csr_matrix:
 
 def rigid_patterns(nodes: np.ndarray, z_master_m: float) -> dict[str, tuple[int, str, np.ndarray]]:
     """Per master DOF: (harmonic, member, stacked section amplitude (3 n_nodes,)) of its rigid
-    motion (:func:`femodal.journals.master_patterns`, the same patterns as a wheelset's journal
+    motion (:func:`femodal.wheelset.journals.master_patterns`, the same patterns as a wheelset's
+    journal
     masters)."""
     return master_patterns(nodes, z_master_m)
 
@@ -297,7 +297,7 @@ def journal_body(basis: ModalBasis, *, f_max_hz: float | None = None) -> CraigBa
     Parameters
     ----------
     basis : ModalBasis
-        A wheelset basis with its journal interface (:mod:`femodal.journals`).
+        A wheelset basis with its journal interface (:mod:`femodal.wheelset.journals`).
     f_max_hz : float, optional
         Keep the fixed-interface modes up to this frequency, Hz; default all.
 
@@ -345,14 +345,6 @@ def journal_body(basis: ModalBasis, *, f_max_hz: float | None = None) -> CraigBa
         master_names=tuple(j.master_names),
         master_points_m=points,
     )
-
-
-def write_op4(body: CraigBamptonBody, path) -> None:
-    """Deprecated: use :func:`femodal.rom.exchange.op4.write_op4` (removed in femodal 0.3)."""
-    from .exchange.op4 import write_op4 as _write  # lazy: exchange imports this module
-
-    warn_moved("femodal.rom.craig_bampton.write_op4", "femodal.rom.exchange.op4.write_op4")
-    _write(body, path)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -429,3 +421,7 @@ def free_interface_body(body: CraigBamptonBody, n_free: int) -> FreeInterfaceBod
         master=T[:nb],
         free_hz=np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi),
     )
+
+
+# write_op4 moved to femodal.rom.exchange.op4 (which imports this module): served by name, warns
+__getattr__ = moved_names(__name__, ("write_op4",), "femodal.rom.exchange.op4")

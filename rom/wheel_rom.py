@@ -19,13 +19,13 @@ from typing import Sequence
 import numpy as np
 from scipy.linalg import block_diag
 
-from femodal.basis import ModalBasis
-from femodal.boundary import CHORD_SHARE, boundary_psi
-from femodal.contact import Side
+from femodal.basis.boundary import CHORD_SHARE, boundary_psi
+from femodal.basis.mobility import contact_frame, direction_indices, rotation_rate, wave_shapes
+from femodal.basis.modal import ModalBasis
 from femodal.errors import InputError
+from femodal.fe.contact_point import Side
 from femodal.frames import Direction
-from femodal.mobility import contact_frame, direction_indices, rotation_rate, wave_shapes
-from femodal.wheel import TREAD_SIMPLIFY_M
+from femodal.wheel.design import TREAD_SIMPLIFY_M
 
 from .contact.point import ContactOutput, output_names
 from .statespace import ContactFrame, ModalModel, ModeId
@@ -49,7 +49,7 @@ class ContactGeometry:
         Contact angle, degrees (docs/theory/mobility.md#contact-point).
     point_rz : tuple of 2 float or None
         With a point (r, z) of the section's boundary (m), the shapes there
-        (:func:`femodal.boundary.boundary_psi`), the offset then from that point.
+        (:func:`femodal.basis.boundary.boundary_psi`), the offset then from that point.
     """
 
     name: str = "tread"

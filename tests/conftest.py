@@ -100,7 +100,7 @@ def basis_file(example_basis, tmp_path_factory):
 def rail_file(tmp_path_factory):
     """A rail.h5 of the analytical track's point mobilities (no waveguide solve)."""
     from femodal.rail import RailResult, save_rail_result
-    from femodal.track import track_point_mobilities
+    from femodal.rail.track import track_point_mobilities
 
     f = np.geomspace(20.0, 6000.0, 300)
     T = track_point_mobilities(f)
@@ -128,7 +128,7 @@ def on_pads():
     """60E1 on the example's pads, 20 mm mesh."""
     from reference_helpers import RAIL_PAD
 
-    from femodal.mesh import MeshSpec
+    from femodal.fe.mesh import MeshSpec
     from femodal.rail import RailSpec, build_rail_model
 
     return build_rail_model(RailSpec(pad=RAIL_PAD), MeshSpec(size_m=0.02, tread_size_m=0.02))
@@ -137,7 +137,7 @@ def on_pads():
 @pytest.fixture(scope="session")
 def free_rail():
     """60E1 without support, nearly undamped, 20 mm mesh."""
-    from femodal.mesh import MeshSpec
+    from femodal.fe.mesh import MeshSpec
     from femodal.rail import RailSpec, build_rail_model
 
     return build_rail_model(
@@ -150,7 +150,7 @@ def coarse():
     """60E1 on pads on a coarse mesh (dense reference solutions stay affordable)."""
     from reference_helpers import RAIL_PAD
 
-    from femodal.mesh import MeshSpec
+    from femodal.fe.mesh import MeshSpec
     from femodal.rail import RailSpec, build_rail_model
 
     return build_rail_model(
@@ -181,7 +181,7 @@ def wheel(example_basis):
 @pytest.fixture(scope="session")
 def coarse_wheelset():
     """The example wheelset on a coarse mesh to 2.5 kHz, n <= 3, with its journal reduction."""
-    from femodal.wheelset_job import WheelsetJob
+    from femodal.wheelset.job import WheelsetJob
 
     job = WheelsetJob(mesh=fm.MeshSpec(size_m=0.03, tread_size_m=0.012), f_max_hz=2500.0, n_max=3)
     return job, job.solve()

@@ -5,7 +5,7 @@ PNGs."""
 import numpy as np
 import scipy.linalg as la
 
-from femodal.mesh import MeshSpec
+from femodal.fe.mesh import MeshSpec
 from femodal.rail import EXAMPLE_PAD, WaveSet, waves_from_pencil
 
 RAIL_PAD = EXAMPLE_PAD

@@ -4,8 +4,8 @@ command tests check that the job files in examples/ parse to these same objects)
 import numpy as np
 
 import femodal as fm
-from femodal.solve import SolveOptions
-from femodal.wheel_job import WheelJob
+from femodal.basis.solve import SolveOptions
+from femodal.wheel.job import WheelJob
 
 RUBBER = fm.Material(name="rubber", E=36e6, nu=0.475, rho=1200.0)
 

@@ -643,9 +643,9 @@ def test_plausibility_notes_unusual_wheels_and_refuses_radii_outside_the_railway
     import dataclasses
 
     from femodal.errors import InputError
-    from femodal.mesh import MeshSpec
-    from femodal.wheel import EXAMPLE_WHEEL, build_wheel_section
-    from femodal.wheel_job import example_job, plausibility, refuse_unusual
+    from femodal.fe.mesh import MeshSpec
+    from femodal.wheel.design import EXAMPLE_WHEEL, build_wheel_section
+    from femodal.wheel.job import example_job, plausibility, refuse_unusual
 
     assert plausibility(example_job()) == []
     big = dataclasses.replace(EXAMPLE_WHEEL, nominal_radius_m=4.6)
@@ -675,7 +675,7 @@ def test_internal_error_is_short_and_debug_shows_the_traceback(
     def broken(*args, **kwargs):
         raise ZeroDivisionError("deliberately")
 
-    monkeypatch.setattr("femodal.basis.ModalBasis.index", broken)
+    monkeypatch.setattr("femodal.basis.modal.ModalBasis.index", broken)
     assert main(["view", str(basis_file), "--out", str(tmp_path / "v"), "--rolling", "(2,0)"]) == 1
     err = capsys.readouterr().err
     assert err.strip().splitlines() == [

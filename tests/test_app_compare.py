@@ -9,8 +9,8 @@ from femodal.app.cli import main
 def test_hollow_wear_pairs_follow_the_smooth_shift(tmp_path):
     """1 mm of hollow wear moves the low modes by under 3 %; the pairs keep n, the MAC stays high,
     and femodal compare writes them (with --inherit-labels, B relabelled with A's labels)."""
-    from femodal.solve import SolveOptions
-    from femodal.wheel_job import WheelJob
+    from femodal.basis.solve import SolveOptions
+    from femodal.wheel.job import WheelJob
 
     folders = {}
     for name, depth in (("new", 0.0), ("worn", 0.001)):

@@ -6,7 +6,7 @@ import pytest
 
 import femodal as fm
 from femodal.app.cli import main
-from femodal.geometry import rectangle_section
+from femodal.geometry.section import rectangle_section
 from femodal.materials import STEEL
 from femodal.rom.craig_bampton import MASTER_DOFS, craig_bampton
 
@@ -31,8 +31,8 @@ def test_example_vtu_is_compact_and_uff_frfs_are_type_4(basis_file, tmp_path):
     import numpy as np
     import pyuff
 
-    from femodal.basis_files import load_basis
-    from femodal.revolve import default_angles
+    from femodal.basis.files import load_basis
+    from femodal.basis.revolve import default_angles
 
     basis = load_basis(basis_file)
     vtu = tmp_path / "wheel.vtu"

@@ -14,8 +14,8 @@ from pathlib import Path
 import jsonschema
 import pytest
 
-from femodal.app.jobs.job_schemas import JOBS, job_tables
 from femodal.app.jobs.schema import WILDCARD, json_schema, schema_text
+from femodal.app.jobs.schema_index import JOBS, job_tables
 from femodal.app.validate import check_job
 from femodal.errors import InputError
 

@@ -42,7 +42,7 @@ def test_rom_rail_from_a_rail_result(rail_file, tmp_path):
     """Femodal rom rail RAIL.h5 fits the SAFE point mobilities (x, y, z -> directions 1, 2, 3);
     rail.h5 reads back as written."""
     from femodal.rail import load_rail_result
-    from femodal.track import track_point_mobilities
+    from femodal.rail.track import track_point_mobilities
 
     back = load_rail_result(rail_file)
     np.testing.assert_allclose(

@@ -156,7 +156,7 @@ def test_mode_table_route_equals_the_basis_route_and_the_two_mode_model(basis_fi
     """Two modes of the example wheel written as a table by femodal itself: femodal squeal on the
     table, the same job on the basis, and the Python TwoModeModel give one critical friction
     (1e-9)."""
-    from femodal.basis_files import load_basis
+    from femodal.basis.files import load_basis
     from femodal.rom.squeal import TwoModeModel, modes_from_basis
 
     table = tmp_path / "modes.toml"
@@ -216,7 +216,7 @@ def test_mode_table_route_equals_the_basis_route_and_the_two_mode_model(basis_fi
 def test_a_table_mirrors_to_the_other_side(example_basis):
     """mirror_side turns the right wheel's table into the left's: the same as the basis's left
     shapes."""
-    from femodal.mobility import contact_shapes
+    from femodal.basis.mobility import contact_shapes
     from femodal.rom.tabulated import TABLE_DIRECTIONS, TabulatedMode, mirror_side
 
     i = example_basis.index("(4,0)")
@@ -330,7 +330,7 @@ def test_inner_wheel_of_a_left_hand_curve_maps_onto_the_right_wheel_frame(basis_
     (right wheel, alpha, l2 and gamma2 negated, shapes by mirror rules) it is the same physical
     problem: the same unstable roots."""
     from femodal.app.jobs.squeal import parse_squeal_job
-    from femodal.basis_files import load_basis
+    from femodal.basis.files import load_basis
 
     basis = load_basis(basis_file)
     angle, offset = (1.5, 0.002) if case.startswith("tread") else (70.0, 0.02)
@@ -403,7 +403,7 @@ def test_waveguide_rail_in_the_loop_keeps_cross_and_transfer_terms(
     rail_h5, result = waveguide_rail_file
     contacts = [("tread", 0.0, 0.0), ("off", -0.0185, 0.0)]
     job = load_squeal_job(_safe_job(tmp_path, basis_file, rail_h5, contacts))
-    from femodal.basis_files import load_basis
+    from femodal.basis.files import load_basis
 
     basis = load_basis(basis_file)
     _, _, rail, notes = job.coupled_models(basis)
@@ -470,7 +470,7 @@ def test_a_hollow_worn_wheels_contact_from_the_profiles_lies_on_its_meshed_tread
     hollowed the worn radius again: the contact lay 1.9 mm off the mesh and boundary_psi
     refused it). Within the 25 um the boundary search allows."""
     from femodal.app.jobs.wheel import parse_job
-    from femodal.boundary import locate_on_boundary
+    from femodal.basis.boundary import locate_on_boundary
     from femodal.rom import ProfileContactInput, SquealScenario
     from femodal.rom.wheel_rom import point_shapes
 

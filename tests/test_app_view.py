@@ -1,7 +1,7 @@
 """femodal view (femodal.app.view), headless."""
 
 from femodal.app.cli import main
-from femodal.basis_files import save_basis
+from femodal.basis.files import save_basis
 from femodal.viz.rerun_log import rrd_entities
 
 

@@ -106,7 +106,7 @@ def test_examples_on_disk_are_the_built_in_jobs():
     from femodal.app.jobs.wheel import EXAMPLE_CONFIG, load_job
     from femodal.rail import example_rail_job
     from femodal.rom import SquealScenario
-    from femodal.wheel_job import example_job
+    from femodal.wheel.job import example_job
 
     wheel, built_in = load_job(EXAMPLE_CONFIG), example_job()
     assert (wheel.design, wheel.mesh, wheel.solve, dict(wheel.damping)) == (

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from femodal.assemble import assemble_operators, harmonic_weight
-from femodal.geometry import section_mass
+from femodal.fe.assemble import assemble_operators, harmonic_weight
+from femodal.geometry.section import section_mass
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +75,7 @@ def test_the_array_element_matrices_are_the_weak_forms():
     from skfem import Basis, ElementTriP2, ElementVector
 
     import femodal as fm
-    from femodal.forms import harmonic_element_matrices, harmonic_stiffness_forms, mass_form
+    from femodal.fe.forms import harmonic_element_matrices, harmonic_stiffness_forms, mass_form
     from femodal.materials import STEEL, lame_parameters
 
     section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
@@ -95,7 +95,7 @@ def test_the_array_element_matrices_are_the_weak_forms():
 def test_the_null_space_map_spans_the_null_space_of_dependent_dense_rows():
     """G N = 0 to round-off and N has full column rank n - rank(G): four rows of rank three
     (one a sum of two others) on a part of the unknowns, and rows of zeros dropped."""
-    from femodal.assemble import null_space_map
+    from femodal.fe.assemble import null_space_map
 
     rng = np.random.default_rng(1)
     G = np.zeros((5, 60))

@@ -15,9 +15,9 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
 import femodal as fm
-from femodal.assemble import assemble_operators
-from femodal.eigen import solve_harmonic
-from femodal.geometry import BoundaryPart, Region, Section
+from femodal.fe.assemble import assemble_operators
+from femodal.fe.eigen import solve_harmonic
+from femodal.geometry.section import BoundaryPart, Region, Section
 
 STEEL = fm.STEEL
 R_M, L_M = 0.05, 1.0
@@ -233,7 +233,7 @@ def test_a_shaft_on_axle_box_springs_bounces_pitches_and_still_spins_freely():
     449 Hz): lateral bounce sqrt(2 k_r / m), pitch sqrt(2 k_r b^2 / I) with b the journal
     centres' half-distance, axial sqrt(2 k_a / m), tilt springs add 2 k_t to the pitch; the
     spin about the axis stays a rigid mode. Within 0.5 % (the shaft's own flexibility)."""
-    from femodal.bearings import BearingSprings
+    from femodal.fe.bearings import BearingSprings
 
     journal = 0.1
     parts = tuple(

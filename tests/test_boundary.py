@@ -1,4 +1,4 @@
-"""Mode shapes at any boundary point (femodal.boundary): nodal values at nodes, rigid fields
+"""Mode shapes at any boundary point (femodal.basis.boundary): nodal values at nodes, rigid fields
 exact between nodes, convergence under mesh refinement, and points off the boundary refused."""
 
 import dataclasses
@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.boundary import boundary_edges, boundary_psi, locate_on_boundary
+from femodal.basis.boundary import boundary_edges, boundary_psi, locate_on_boundary
 from femodal.errors import InputError
 
 
@@ -71,10 +71,10 @@ def test_contact_points_from_the_profiles_lie_on_the_meshed_boundary(example_bas
     """The example wheel is meshed from S1002 (tape circle at z = 0, r = 0.46 m); the contact
     search on the same file finds points on that mesh's boundary, tread and flange: within the
     tread's 20 um simplification plus the straight edges' chord error."""
-    from femodal.boundary import CHORD_SHARE
+    from femodal.basis.boundary import CHORD_SHARE
     from femodal.rom.wheelrail import contact_at, example_contact_job, placed_pair
     from femodal.rom.wheelrail.loads import fe_point
-    from femodal.wheel import TREAD_SIMPLIFY_M
+    from femodal.wheel.design import TREAD_SIMPLIFY_M
 
     pair = placed_pair(example_contact_job())
     for p in contact_at(pair, shift).closed("right"):

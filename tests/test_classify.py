@@ -6,11 +6,12 @@ import pytest
 from sample_wheels import resilient_wheel_job, tram_wheel_job
 
 import femodal as fm
-from femodal.assemble import assemble_operators
-from femodal.classify import LAYER_ENERGY_SHARE, count_nodal_circles, soft_regions
-from femodal.eigen import solve_harmonic
-from femodal.ladder import unique_labels
-from femodal.solve import DEFAULT_DAMPING, check_damping
+from femodal.basis.solve import DEFAULT_DAMPING, check_damping
+from femodal.fe.assemble import assemble_operators
+from femodal.fe.eigen import solve_harmonic
+from femodal.fe.measures import soft_regions
+from femodal.modes.classify import LAYER_ENERGY_SHARE, count_nodal_circles
+from femodal.modes.ladder import unique_labels
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -127,8 +128,8 @@ def test_example_wheel_labels_are_unique_below_6_khz_and_survive_mesh_refinement
 
 
 def test_a_missing_rung_is_filled_from_the_in_plane_repeat_only():
-    from femodal.classify import ModeClass
-    from femodal.ladder import fill_ladder
+    from femodal.modes.classify import ModeClass
+    from femodal.modes.ladder import fill_ladder
 
     def cls(family, m, axial):
         label = f"(2,{m})" if family == "axial" else f"(2,{family[0]})"
@@ -162,8 +163,8 @@ def test_a_missing_rung_is_filled_from_the_in_plane_repeat_only():
 def test_the_ladder_is_one_to_one_in_frequency_order():
     """Two axial modes counted with the same m (the hub node of a high-n (n,1) lies below the
     amplitude floor) become consecutive rungs; the count is kept as evidence."""
-    from femodal.classify import ModeClass
-    from femodal.ladder import fill_ladder
+    from femodal.modes.classify import ModeClass
+    from femodal.modes.ladder import fill_ladder
 
     def axial(m):
         return ModeClass(
@@ -182,8 +183,8 @@ def test_the_ladder_is_one_to_one_in_frequency_order():
 def test_continuity_in_n_settles_a_miscounted_ladder():
     """A gap in the counted rungs ((6,1) with no (6,0)) is closed by the MAC with the axial modes
     of n - 1; a clean count is left alone whatever the MAC says."""
-    from femodal.classify import ModeClass
-    from femodal.ladder import fill_ladder
+    from femodal.modes.classify import ModeClass
+    from femodal.modes.ladder import fill_ladder
 
     def axial(m):
         return ModeClass(
@@ -210,7 +211,7 @@ def test_continuity_in_n_settles_a_miscounted_ladder():
 
 
 def test_every_label_carries_its_margin_and_mixed_modes_are_marked(example_basis, tram):
-    from femodal.classify import EVIDENCE, LOW_CONFIDENCE
+    from femodal.modes.classify import EVIDENCE, LOW_CONFIDENCE
 
     b = example_basis
     assert np.all((b.label_confidence >= 0) & (b.label_confidence <= 1))
@@ -253,7 +254,7 @@ def test_thin_ring_gives_the_in_plane_and_out_of_plane_ring_families():
     plane with torsion w^2 = EI/(rho A R^4) n^2 (n^2-1)^2 / (n^2 + EI/GJ), labelled (n,0), with
     J = 0.1406 t^4 (Saint-Venant, square). Within 1 %: shear and rotary inertia enter as (n
     t/R)^2."""
-    from femodal.geometry import rectangle_section
+    from femodal.geometry.section import rectangle_section
 
     R, t = 0.5, 0.02
     section = rectangle_section(R - t / 2, R + t / 2, -t / 2, t / 2, STEEL)
@@ -279,7 +280,7 @@ def test_thick_disc_separates_in_plane_from_out_of_plane_modes():
     """A free disc with h/a = 0.2 symmetric about its mid-plane: membrane and bending motion
     decouple, so each mode is either nearly all in-plane or mostly axial (bending of a thick
     plate carries the rotation of its normals, about 10 % radial energy) and nothing in between."""
-    from femodal.geometry import rectangle_section
+    from femodal.geometry.section import rectangle_section
 
     section = rectangle_section(0.05, 0.5, -0.05, 0.05, STEEL)
     b = fm.solve_modal_basis(
@@ -299,13 +300,13 @@ def test_thick_disc_separates_in_plane_from_out_of_plane_modes():
 @pytest.mark.parametrize("wheel", ["example", "tram"])
 @pytest.mark.parametrize("wear", ["hollow 1 mm", "worn profile"])
 def test_labels_survive_hollow_wear_and_the_shipped_worn_profile(example_basis, tram, wheel, wear):
-    """Every mode below 6 kHz pairs (MAC, femodal.compare) with a mode of the worn wheel that
+    """Every mode below 6 kHz pairs (MAC, femodal.basis.compare) with a mode of the worn wheel that
     moved by less than 5 % and carries the same label (both solved to 10 kHz: a rung filled from
     above depends on the modes above)."""
     import dataclasses
 
-    from femodal.compare import pair_bases
-    from femodal.wheel import matched_reference_y_m, profile_path
+    from femodal.basis.compare import pair_bases
+    from femodal.wheel.design import matched_reference_y_m, profile_path
 
     base, basis = (
         (fm.EXAMPLE_WHEEL, example_basis) if wheel == "example" else (tram[0].design, tram[1])
@@ -329,7 +330,7 @@ def test_labels_survive_hollow_wear_and_the_shipped_worn_profile(example_basis, 
 
 
 def test_rim_fit_recovers_rigid_translations_and_rocking():
-    from femodal.classify import rim_motion
+    from femodal.fe.measures import rim_motion
 
     rng = np.random.default_rng(0)
     coords = np.column_stack([0.40 + 0.06 * rng.random(40), -0.06 + 0.12 * rng.random(40)])
@@ -407,8 +408,8 @@ def test_families_are_continuous_in_n(example_basis, tram):
     (1,c) are mixtures whose MAC with n = 2 is only about 0.75 for any labelling. The tram wheel's
     (n,1) and (n,r) lie within 3 % of each other for n = 4 to 9 and trade character (MAC 0.75 / 0.25
     between neighbouring n): such veering pairs are labelled from their own evidence."""
-    from femodal.classify import EVIDENCE
-    from femodal.ladder import _veering
+    from femodal.modes.classify import EVIDENCE
+    from femodal.modes.ladder import _veering
 
     column = EVIDENCE.index("continuity_mac")
     for b, enough in ((example_basis, 15), (tram[1], 7)):
@@ -473,7 +474,7 @@ def test_energy_by_wheel_part_is_evidence_of_every_label(example_basis):
     """Kinetic and strain energy of hub, web and rim: shares summing to 1; an (n,0) mode moves the
     rim (most kinetic energy there), the mixed (2,1)/(2,r) pair bends the web (most strain there),
     and the clamped hub hardly moves."""
-    from femodal.classify import EVIDENCE
+    from femodal.modes.classify import EVIDENCE
 
     b = example_basis
     col = {name: EVIDENCE.index(name) for name in EVIDENCE}

@@ -1,4 +1,5 @@
-"""Pairing modes of two bases (femodal.compare) and femodal compare: a permuted copy pairs as the
+"""Pairing modes of two bases (femodal.basis.compare) and femodal compare: a permuted copy pairs as
+the
 identity, a refined mesh pairs every mode with MAC > 0.95, hollow wear follows the smooth shift."""
 
 import dataclasses
@@ -7,7 +8,7 @@ import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.compare import inherit_labels, pair_bases
+from femodal.basis.compare import inherit_labels, pair_bases
 
 
 def test_a_permuted_copy_pairs_as_the_identity(example_basis):

@@ -4,8 +4,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import femodal as fm
-from femodal.assemble import assemble_operators
-from femodal.contact import (
+from femodal.fe.assemble import assemble_operators
+from femodal.fe.contact_point import (
     contact_transform,
     cylindrical_to_contact,
     observation_operator,

@@ -3,8 +3,8 @@ import pytest
 import scipy.linalg
 
 import femodal as fm
-from femodal.assemble import assemble_operators
-from femodal.eigen import solve_harmonic
+from femodal.fe.assemble import assemble_operators
+from femodal.fe.eigen import solve_harmonic
 
 
 @pytest.fixture(scope="module")

@@ -4,7 +4,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from femodal.errors import InputError
-from femodal.geometry import (
+from femodal.geometry.section import (
     Region,
     Section,
     read_outline_csv,
@@ -105,7 +105,7 @@ def test_pappus_mass_of_an_annulus():
 
 
 def test_outline_chain_runs_the_shorter_way_between_the_nearest_points():
-    from femodal.geometry import outline_chain
+    from femodal.geometry.section import outline_chain
 
     square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]])
     # from near (1, 0) to near (1, 1): one edge, not three

@@ -1,4 +1,4 @@
-"""The journals as a flexible body's interface (femodal.journals, femodal.rom.craig_bampton
+"""The journals as a flexible body's interface (femodal.wheelset.journals, femodal.rom.craig_bampton
 .journal_body): elastic constraint modes, the rigid-body invariants, the body with its masters
 fixed and free against independent solves, and the Nastran deck."""
 
@@ -9,10 +9,10 @@ import pytest
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
-from femodal.assemble import assemble_operators
-from femodal.mesh import mesh_section
+from femodal.fe.assemble import assemble_operators
+from femodal.fe.mesh import mesh_section
 from femodal.rom.craig_bampton import journal_body, section_inertia
-from femodal.wheelset import build_wheelset_section
+from femodal.wheelset.design import build_wheelset_section
 
 
 @pytest.fixture(scope="module")
@@ -181,7 +181,7 @@ def test_the_exudyn_body_on_axle_box_springs_matches_femodals(coarse_wheelset, t
     import runpy
     from pathlib import Path
 
-    from femodal.basis_files import save_basis
+    from femodal.basis.files import save_basis
     from femodal.rom.exchange.exudyn import write_exudyn_body
 
     save_basis(coarse_wheelset[1].basis, tmp_path / "basis.h5")
@@ -215,8 +215,8 @@ def test_the_op4_of_the_journal_body_reads_back_with_pyyeti(coarse_wheelset, bod
 @pytest.fixture(scope="module")
 def distributing():
     """The coarse example wheelset to 2.5 kHz, n <= 3, its seats distributing (RBE3)."""
-    from femodal.mesh import MeshSpec
-    from femodal.wheelset_job import WheelsetJob
+    from femodal.fe.mesh import MeshSpec
+    from femodal.wheelset.job import WheelsetJob
 
     job = WheelsetJob(
         mesh=MeshSpec(size_m=0.03, tread_size_m=0.012),
@@ -264,7 +264,7 @@ def test_the_distributing_masters_are_the_seats_mean_motion(distributing):
     """Each constraint mode moves its own master by one unit (its seat's weighted mean rigid
     motion) and the other master not at all; every fixed-interface mode leaves both means at
     rest (the constraints G u = 0 by elimination, to round-off)."""
-    from femodal.journals import JOURNALS, MASTER_DOFS, distributing_rows, master_patterns
+    from femodal.wheelset.journals import JOURNALS, MASTER_DOFS, distributing_rows, master_patterns
 
     job, basis = distributing
     section = build_wheelset_section(job.design)
@@ -298,7 +298,7 @@ def test_the_distributing_masters_are_the_seats_mean_motion(distributing):
 
 
 def test_distributing_seats_write_rbe3s_and_read_back(distributing, tmp_path):
-    from femodal.basis_files import load_basis, save_basis
+    from femodal.basis.files import load_basis, save_basis
     from femodal.rom.exchange.nastran import RBE2_ID, revolved_geometry, write_nastran_dmig
 
     if not hasattr(np, "in1d"):
@@ -349,7 +349,7 @@ def test_on_the_example_distributing_seats_hold_the_free_free_wheelset_to_half_a
     """The issue's criterion on the example wheelset (default mesh), fixed-interface modes to
     4.5 kHz: with the masters free, six zeros and then every frequency below 3 kHz within 0.5 %
     of the free-free wheelset's, from above (measured 0.28 % at worst, 0.02 % on average)."""
-    from femodal.wheelset_job import WheelsetJob
+    from femodal.wheelset.job import WheelsetJob
 
     basis = WheelsetJob(f_max_hz=4500.0, n_max=8, seat="distributing").solve().basis
     _check_free_free(

@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.solve import SolveOptions
-from femodal.wheel_job import WheelJob
+from femodal.basis.solve import SolveOptions
+from femodal.wheel.job import WheelJob
 
 RADII_M = (0.30, 0.34, 0.40, 0.46, 0.50)
 WEBS_M = (0.018, 0.028)

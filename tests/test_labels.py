@@ -1,10 +1,10 @@
-"""Mode labels (femodal.labels): one format and one parse, round trips for every family."""
+"""Mode labels (femodal.modes.labels): one format and one parse, round trips for every family."""
 
 import pytest
 
 from femodal.errors import InputError
 from femodal.frames import Direction
-from femodal.labels import ModeLabel, mode_label
+from femodal.modes.labels import ModeLabel, mode_label
 from femodal.rom.contact.point import ContactOutput, output_names
 
 

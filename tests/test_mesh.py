@@ -59,8 +59,8 @@ def test_bad_mesh_size_names_the_field(example_section):
 
 @pytest.mark.parametrize("scale", [1.0, 0.5, 0.25])
 def test_the_node_estimate_is_within_a_factor_of_three_of_gmsh(scale):
-    """The estimate that refuses runaway meshes before gmsh starts (femodal.mesh.MAX_NODES)."""
-    from femodal.mesh import estimated_nodes
+    """The estimate that refuses runaway meshes before gmsh starts (femodal.fe.mesh.MAX_NODES)."""
+    from femodal.fe.mesh import estimated_nodes
 
     section = fm.build_wheel_section(fm.EXAMPLE_WHEEL)
     spec = fm.MeshSpec().scaled(scale)

@@ -3,14 +3,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from femodal.assemble import assemble_operators
-from femodal.contact import observation_operator
-from femodal.mobility import (
+from femodal.basis.mobility import (
     direct_mobility,
     doublet_frequencies,
     mobility,
     rotation_rate,
 )
+from femodal.fe.assemble import assemble_operators
+from femodal.fe.contact_point import observation_operator
 
 F_CHECK = np.array([150.0, 700.0, 1300.0, 2400.0])  # between resonances of the example wheel
 

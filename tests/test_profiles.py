@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from femodal.errors import FileFormatError, InputError
-from femodal.profiles import read_profile, read_prw, tread_on_wheel
-from femodal.wheel import profile_path
+from femodal.geometry.profiles import read_profile, read_prw, tread_on_wheel
+from femodal.wheel.design import profile_path
 
 S1002 = profile_path("S1002")
 WORN = profile_path("worn_high_mileage")

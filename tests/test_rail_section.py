@@ -8,8 +8,8 @@ import pytest
 from reference_helpers import RAIL_PAD as PAD
 
 from femodal.errors import InputError
-from femodal.geometry import Region, Section, validate_section
-from femodal.mesh import MeshSpec, mesh_section
+from femodal.fe.mesh import MeshSpec, mesh_section
+from femodal.geometry.section import Region, Section, validate_section
 from femodal.rail import (
     RAIL_STEEL,
     PadSpec,
@@ -96,7 +96,7 @@ def test_shipped_60e1_outline_is_centred_on_its_symmetry_axis():
     about y = 0 lies within 0.05 mm of it (the published file is symmetric about y = +0.4 mm)."""
     from shapely.geometry import Point, Polygon
 
-    from femodal.geometry import read_outline_csv
+    from femodal.geometry.section import read_outline_csv
     from femodal.rail.section import _RAIL_DIR, SHIPPED_RAILS
 
     outline = read_outline_csv(_RAIL_DIR / SHIPPED_RAILS["60E1"], half_plane=False)

@@ -10,7 +10,7 @@ from reference_helpers import RAIL_PAD as PAD
 from reference_helpers import dense_waves
 from scipy.integrate import quad_vec
 
-from femodal.mesh import MeshSpec
+from femodal.fe.mesh import MeshSpec
 from femodal.rail import (
     POINT_FORCE_KAPPAS,
     RAIL_STEEL,
@@ -26,7 +26,7 @@ from femodal.rail import (
     section_cut_ons,
     unit_loads,
 )
-from femodal.track import Beam, lateral_torsional_wavenumbers, timoshenko_wavenumbers
+from femodal.rail.track import Beam, lateral_torsional_wavenumbers, timoshenko_wavenumbers
 
 
 def test_vertical_cut_on_is_rail_mass_on_pad_stiffness(on_pads):
@@ -281,7 +281,7 @@ def test_safe_and_timoshenko_agree_between_300_hz_and_1500_hz():
     pad (one layer) and on the two-layer track of docs/theory/track.md#beam-models (sleepers
     decouple above ~300 Hz)."""
     from femodal.rail import all_waves, patch_loads, reduce_waveguide
-    from femodal.track import (
+    from femodal.rail.track import (
         DING_VERTICAL_SUPPORT,
         Support,
         point_mobility,

@@ -3,8 +3,7 @@
 import numpy as np
 import pytest
 
-from femodal.errors import InputError
-from femodal.revolve import (
+from femodal.basis.revolve import (
     boundary_nodes,
     member_displacements,
     member_list,
@@ -15,6 +14,7 @@ from femodal.revolve import (
     ring_angles,
     ring_surface,
 )
+from femodal.errors import InputError
 
 
 def test_points_lie_on_their_circles(example_basis):
@@ -99,7 +99,7 @@ def test_ring_surface_is_closed_and_faces_out(example_basis):
     enclosed volume close to the curved ring's)."""
     import trimesh
 
-    from femodal.wedge import wedge_mass_matrix
+    from femodal.fe.wedge import wedge_mass_matrix
 
     b = example_basis
     points, cells = revolved_wedge18(b.nodes, b.triangles, 16)

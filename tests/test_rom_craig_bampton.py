@@ -9,8 +9,8 @@ import scipy.sparse as sp
 from scipy.sparse.linalg import eigsh
 
 import femodal as fm
-from femodal.assemble import assemble_operators
-from femodal.geometry import rectangle_section
+from femodal.fe.assemble import assemble_operators
+from femodal.geometry.section import rectangle_section
 from femodal.materials import Material
 from femodal.rom.craig_bampton import (
     craig_bampton,
@@ -235,8 +235,13 @@ def test_revolved_wedges_expand_the_modes_exactly_at_theta_zero_and_orthogonally
       circumferential interpolation error of the quadratic line, about 1e-4, falling like
       (2 pi / n_theta)^4; other pairs stay orthogonal by the ring's symmetry.
     """
-    from femodal.revolve import member_displacements, member_list, revolved_wedge18, ring_angles
-    from femodal.wedge import wedge_mass_matrix
+    from femodal.basis.revolve import (
+        member_displacements,
+        member_list,
+        revolved_wedge18,
+        ring_angles,
+    )
+    from femodal.fe.wedge import wedge_mass_matrix
 
     b = example_basis.take(np.flatnonzero(example_basis.f_hz < 4000.0))
     members = member_list(b)
@@ -323,7 +328,7 @@ def test_nastran_solid_model_reads_back_in_pynastran_with_the_wheels_mass(exampl
     properties against Pappus: mass within 0.5 %, inertia within 2 % (pyNastran integrates the
     wedges with straight circumferential edges: at 28 angles the chords lose about
     (2 pi / 28)^2 / 6 of r^2), centre of mass within 0.1 mm."""
-    from femodal.revolve import default_angles
+    from femodal.basis.revolve import default_angles
     from femodal.rom.exchange.nastran import (
         GEOMETRY_GRID,
         MASTER_GRID,

@@ -5,8 +5,8 @@ import re
 import numpy as np
 import pytest
 
+from femodal.basis.mobility import mobility
 from femodal.errors import FileFormatError, InputError
-from femodal.mobility import mobility
 from femodal.rom.exchange import (
     MeasuredModes,
     calibrate_basis,

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from femodal.errors import InputError
+from femodal.rail.track import track_point_mobilities
 from femodal.rom.rail_rom import (
     DING_TRACK_MODES,
     fit_rail_mobility,
@@ -14,7 +15,6 @@ from femodal.rom.rail_rom import (
 )
 from femodal.rom.squeal import fractional_mobility
 from femodal.rom.statespace import passivity_margin, state_space
-from femodal.track import track_point_mobilities
 
 F = np.geomspace(50.0, 5000.0, 400)
 

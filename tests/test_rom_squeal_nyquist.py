@@ -60,10 +60,10 @@ def test_responsible_mode_removal(wheel):
 def test_nyquist_with_analytical_rail_matches_its_fitted_rom(wheel):
     """The frequency-domain model takes the hysteretic analytical track directly; its fitted
     equivalent modal track (within 1 dB) gives the same unstable frequencies within 1 %."""
+    from femodal.rail.track import track_point_mobilities
     from femodal.rom.rail_rom import fit_rail_mobility
     from femodal.rom.squeal import AnalyticRail
     from femodal.rom.statespace import combine
-    from femodal.track import track_point_mobilities
 
     c = ding_contact(-0.3)
     directions = ("1", "2", "3", "6")

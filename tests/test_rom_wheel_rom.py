@@ -4,7 +4,7 @@ flexibility."""
 import numpy as np
 import pytest
 
-from femodal.mobility import doublet_frequencies, mobility
+from femodal.basis.mobility import doublet_frequencies, mobility
 from femodal.rom.statespace import state_space
 from femodal.rom.wheel_rom import ContactGeometry, wheel_rom
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from femodal.profiles import read_simpack
+from femodal.geometry.profiles import read_simpack
 from femodal.rom.contact.hertz import hertz_contact
 from femodal.rom.wheelrail import (
     TrackSetup,

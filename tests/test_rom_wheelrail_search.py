@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from femodal.errors import InputError
-from femodal.profiles import read_simpack
+from femodal.geometry.profiles import read_simpack
 from femodal.rom.wheelrail import (
     TrackSetup,
     contact_at,

@@ -1,12 +1,12 @@
-"""The whole basis (femodal.solve): the harmonics solved in parallel threads give the serial
+"""The whole basis (femodal.basis.solve): the harmonics solved in parallel threads give the serial
 result bit for bit, and the worker count is checked."""
 
 import numpy as np
 import pytest
 
 import femodal as fm
+from femodal.basis.solve import solve_harmonics
 from femodal.errors import InputError
-from femodal.solve import solve_harmonics
 
 
 @pytest.fixture(scope="module")
@@ -32,14 +32,13 @@ def test_progress_reports_each_harmonic_in_order(coarse):
 
 
 def test_workers_must_be_positive(coarse):
-    from femodal.harmonics import harmonic_context
+    from femodal.fe.harmonics import harmonic_context
 
     section, mesh = coarse
     ctx = harmonic_context(
         section,
         mesh,
         boundary="clamped",
-        family_rule="auto",
         rotation_method="fit",
         fit_radius_m=0.02,
     )

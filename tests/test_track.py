@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.signal import find_peaks
 
-from femodal.track import (
+from femodal.rail.track import (
     DING_VERTICAL_BEAM,
     DING_VERTICAL_SUPPORT,
     Beam,

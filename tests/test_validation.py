@@ -1,11 +1,12 @@
-"""The wheel solver (femodal.solve) against published numbers: the clamped annular plate (exact
+"""The wheel solver (femodal.basis.solve) against published numbers: the clamped annular plate
+(exact
 Bessel frequency equation, Blevins, Leissa), NAFEMS FV41, and convergence under mesh refinement."""
 
 import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.geometry import rectangle_section
+from femodal.geometry.section import rectangle_section
 from femodal.materials import Material
 
 PLATE = Material(name="plate", E=2.1e11, nu=0.3, rho=7850.0)

@@ -29,11 +29,11 @@ def test_a_render_without_a_display_prints_no_vtk_warning_and_has_a_colour_scale
     import numpy as np
     from matplotlib.image import imread
 
-    from femodal.basis_files import save_basis
+    from femodal.basis.files import save_basis
 
     save_basis(example_basis, tmp_path / "basis.h5")
     code = (
-        "from femodal.basis_files import load_basis\n"
+        "from femodal.basis.files import load_basis\n"
         "from femodal.viz.render import render_mode\n"
         f"render_mode(load_basis({str(tmp_path / 'basis.h5')!r}), '(3,0)', "
         f"{str(tmp_path / 'm.png')!r}, window_size=(640, 480))\n"

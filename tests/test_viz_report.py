@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from femodal.basis_files import save_basis, write_modes_json
+from femodal.basis.files import save_basis, write_modes_json
 from femodal.errors import InputError
 
 

@@ -3,7 +3,7 @@
 import shutil
 import subprocess
 
-from femodal.mesh import MeshSpec
+from femodal.fe.mesh import MeshSpec
 from femodal.rail import EXAMPLE_PAD, RailSpec, build_rail_model, propagating_waves
 from femodal.viz.atlas import atlas_layout
 from femodal.viz.rerun_log import (

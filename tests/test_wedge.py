@@ -1,10 +1,11 @@
-"""Quadratic wedges (femodal.wedge): shape functions and the 3D mass matrix on a revolved ring."""
+"""Quadratic wedges (femodal.fe.wedge): shape functions and the 3D mass matrix on a revolved
+ring."""
 
 import numpy as np
 import pytest
 
-from femodal.revolve import revolved_wedge15, revolved_wedge18
-from femodal.wedge import wedge15_shapes, wedge18_shapes, wedge_mass_matrix
+from femodal.basis.revolve import revolved_wedge15, revolved_wedge18
+from femodal.fe.wedge import wedge15_shapes, wedge18_shapes, wedge_mass_matrix
 
 NODES = {
     15: (

@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.assemble import assemble_operators
-from femodal.eigen import solve_harmonic
+from femodal.fe.assemble import assemble_operators
+from femodal.fe.eigen import solve_harmonic
 from femodal.rom.craig_bampton import section_inertia
-from femodal.wheel_job import WheelJob
-from femodal.wheelset import EXAMPLE_WHEELSET, BrakeDisc, build_wheelset_section
+from femodal.wheel.job import WheelJob
+from femodal.wheelset.design import EXAMPLE_WHEELSET, BrakeDisc, build_wheelset_section
 
 MESH = fm.MeshSpec(size_m=0.02, tread_size_m=0.008)
 
@@ -115,7 +115,7 @@ def test_on_its_axle_boxes_the_wheelset_keeps_only_its_spin_free():
     """Primary-suspension springs at both journals: the lateral and axial rigid modes become
     spring modes at sqrt(2 k / m) (7.7 and 15.6 Hz, the wheelset stiff against them), the spin
     about the axle stays at zero."""
-    from femodal.bearings import BearingSprings
+    from femodal.fe.bearings import BearingSprings
 
     section = build_wheelset_section(EXAMPLE_WHEELSET)
     mesh = fm.mesh_section(section, MESH)
@@ -271,7 +271,7 @@ def test_the_wheelsets_modes_converge_under_mesh_refinement(validation):
     the worst recorded. (By rank in each harmonic, not by label: near-equal wheel modes of the
     two wheels may swap their s/a names between meshes.) The press fits' re-entrant corners
     converge slowly, like a lone wheel's hub bore, so this is the mesh's honest error."""
-    from femodal.wheelset_job import WheelsetJob
+    from femodal.wheelset.job import WheelsetJob
 
     runs = {}
     for factor in (1.5, 1.0, 0.6):

@@ -1,4 +1,4 @@
-"""A wheelset as a basis (femodal.wheelset_basis): its rigid and elastic modes, their mass
+"""A wheelset as a basis (femodal.wheelset.basis): its rigid and elastic modes, their mass
 normalisation, the file, both wheels' contact points and the mobility between them, and a squeal
 scenario with contacts on both wheels."""
 
@@ -7,14 +7,14 @@ import dataclasses
 import numpy as np
 import pytest
 
-from femodal.basis_files import load_basis, save_basis
+from femodal.basis.files import load_basis, save_basis
 from femodal.errors import InputError
 from femodal.rom.contact.inputs import ContactInput
 from femodal.rom.craig_bampton import section_mass_matrix
 from femodal.rom.squeal.inputs import RailInput, WheelInput
 from femodal.rom.squeal.scenario import SquealScenario
 from femodal.rom.wheel_rom import ContactGeometry, wheel_rom
-from femodal.wheelset_basis import is_wheelset_basis, nominal_contact_point
+from femodal.wheelset.basis import is_wheelset_basis, nominal_contact_point
 
 
 @pytest.fixture(scope="module")

@@ -1,5 +1,5 @@
 """Names of wheelset modes: axle torsion and bending, and wheel modes with the wheel that carries
-them (femodal.wheelset_modes, through femodal.wheelset_job.WheelsetJob)."""
+them (femodal.wheelset.modes, through femodal.wheelset.job.WheelsetJob)."""
 
 import dataclasses
 
@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 import femodal as fm
-from femodal.solve import SolveOptions
-from femodal.wheel_job import WheelJob
-from femodal.wheelset import EXAMPLE_WHEELSET
-from femodal.wheelset_job import WheelsetJob
+from femodal.basis.solve import SolveOptions
+from femodal.wheel.job import WheelJob
+from femodal.wheelset.design import EXAMPLE_WHEELSET
+from femodal.wheelset.job import WheelsetJob
 
 JOB = WheelsetJob(f_max_hz=2000.0, n_max=4)
 

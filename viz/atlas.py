@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
 
 from .plots import _figure
 

@@ -1,12 +1,13 @@
 """The dimensioned drawing of a parametric wheel: its section with every
-:class:`~femodal.wheel.WheelDesign` parameter drawn as a dimension and named by its job key, so
+:class:`~femodal.wheel.design.WheelDesign` parameter drawn as a dimension and named by its job key,
+so
 that a drawing's numbers can be read into a ``[wheel]`` table."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from femodal.wheel import WheelDesign, build_wheel_section, rim_faces_z, web_midline
+from femodal.wheel.design import WheelDesign, build_wheel_section, rim_faces_z, web_midline
 
 from .plots import _figure
 

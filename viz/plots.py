@@ -10,8 +10,8 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from femodal.basis.mobility import mobility
 from femodal.files import atomic_write
-from femodal.mobility import mobility
 
 __all__ = [
     "save_figure",

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
 from femodal.files import atomic_write
 
 from .surface import revolved_surface, surface_displacement

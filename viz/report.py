@@ -19,7 +19,7 @@ from importlib.metadata import version
 from pathlib import Path
 from typing import Sequence
 
-from femodal.basis_files import load_basis
+from femodal.basis.files import load_basis
 from femodal.errors import InputError
 from femodal.files import atomic_write
 from femodal.rail import load_rail_result

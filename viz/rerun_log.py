@@ -22,7 +22,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
 from femodal.errors import InputError
 from femodal.files import atomic_write
 from femodal.limits import require_memory

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
+from femodal.basis.revolve import mode_displacement, revolved_points
 from femodal.errors import InputError
-from femodal.revolve import mode_displacement, revolved_points
 
 __all__ = ["outline_loops", "revolved_surface", "surface_displacement", "pappus_volume"]
 

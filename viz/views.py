@@ -8,7 +8,7 @@ from typing import Sequence
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
 from femodal.rail import RailWaves
 
 from .rerun_log import (

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 import femodal as fm
-from femodal.revolve import default_angles
+from femodal.basis.revolve import default_angles
 from femodal.rom import state_space, wheel_rom
 from femodal.rom.craig_bampton import craig_bampton
 from femodal.rom.exchange import save_state_space, write_uff

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from femodal.mesh import MeshSpec
+from femodal.fe.mesh import MeshSpec
 from femodal.rail import EXAMPLE_PAD, RailSolve, RailSpec, solve_rail
 from femodal.viz.plots import dispersion_figure, mobility_figure, save_figure
 

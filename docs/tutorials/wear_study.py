@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 import femodal as fm
-from femodal.compare import pair_bases
+from femodal.basis.compare import pair_bases
 from femodal.viz.plots import _figure, save_figure
 
 out = Path(os.environ.get("FEMODAL_DOCS_FIGURES", "figures"))

@@ -13,7 +13,7 @@ import numpy as np
 
 import femodal as fm
 from femodal.app.cli import main
-from femodal.geometry import outline_chain
+from femodal.geometry.section import outline_chain
 from femodal.rom import ContactGeometryJob, SquealScenario, WheelInput
 from femodal.rom.wheelrail import TrackSetup
 from femodal.viz.atlas import mode_atlas_figure

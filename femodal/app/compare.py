@@ -22,8 +22,8 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from ..basis_files import load_basis, save_basis
-from ..compare import inherit_labels, pair_bases
+from ..basis.compare import inherit_labels, pair_bases
+from ..basis.files import load_basis, save_basis
 from ..errors import InputError
 from .common import add_command, check_output, report_written, staged_output, stderr_console
 

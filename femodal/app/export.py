@@ -44,12 +44,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..basis_files import load_basis
+from ..basis.files import load_basis
+from ..basis.mobility import contact_shapes, mobility
+from ..basis.revolve import default_angles, min_angles
 from ..errors import InputError
 from ..frames import Direction
 from ..limits import require_memory
-from ..mobility import contact_shapes, mobility
-from ..revolve import default_angles, min_angles
 from ..rom.craig_bampton import (
     craig_bampton,
     journal_body,

@@ -21,19 +21,19 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
-from ..basis import ModalBasis
-from ..basis_files import load_basis
+from ..basis.files import load_basis
+from ..basis.mobility import contact_shapes, mobility
+from ..basis.modal import ModalBasis
 from ..errors import InputError
 from ..files import atomic_write
-from ..mobility import contact_shapes, mobility
 from ..rail import load_rail_result
+from ..rail.track import track_point_mobilities
 from ..rom.exchange import save_state_space
 from ..rom.exchange.measured import calibrate_with_file
 from ..rom.rail_rom import RailFit, fit_rail_mobility
 from ..rom.squeal.reduced import equivalent_wheel
 from ..rom.statespace import combine, state_space
 from ..rom.wheel_rom import ContactGeometry, WheelROM, wheel_rom
-from ..track import track_point_mobilities
 from .common import add_command, check_output, report_written, staged_output, stderr_console
 
 __all__ = [

@@ -32,7 +32,7 @@ from rich.console import Console
 from rich.table import Table
 
 from .. import __version__
-from ..basis_files import load_basis
+from ..basis.files import load_basis
 from ..errors import InputError
 from ..sound import (
     AIR,

@@ -48,8 +48,8 @@ def check_job(kind: str, data: dict, base: Path = Path("."), allow_unusual: bool
     """Parse and check the parsed TOML ``data`` of a ``kind`` job (paths relative to ``base``) as
     its command does; returns what it is, in a few words, or raises the command's InputError."""
     if kind == "wheel":
-        from ..mesh import check_mesh_size
-        from ..wheel_job import plausibility, refuse_unusual
+        from ..fe.mesh import check_mesh_size
+        from ..wheel.job import plausibility, refuse_unusual
         from .jobs.wheel import parse_job
 
         job = parse_job(data, base)
@@ -60,15 +60,15 @@ def check_job(kind: str, data: dict, base: Path = Path("."), allow_unusual: bool
             log.warning(note)
         return f"a wheel job to {job.solve.f_max_hz:g} Hz, n <= {job.solve.n_max}"
     if kind == "wheelset":
-        from ..mesh import check_mesh_size
-        from ..wheelset import build_wheelset_section
+        from ..fe.mesh import check_mesh_size
+        from ..wheelset.design import build_wheelset_section
         from .jobs.wheelset import parse_wheelset_job
 
         ws = parse_wheelset_job(data, base)
         check_mesh_size(build_wheelset_section(ws.design), ws.mesh)
         return f"a wheelset job to {ws.f_max_hz:g} Hz, n <= {ws.n_max}"
     if kind == "rail":
-        from ..mesh import check_mesh_size
+        from ..fe.mesh import check_mesh_size
         from ..rail.section import build_rail_section
         from .jobs.rail import parse_rail_job
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ..basis_files import load_basis
+from ..basis.files import load_basis
 from ..errors import InputError
 from .common import (
     add_command,

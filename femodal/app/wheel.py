@@ -22,10 +22,10 @@ from rich import box
 from rich.markup import escape
 from rich.table import Table
 
-from ..basis import ModalBasis
-from ..basis_files import save_basis, write_modes_json
+from ..basis.files import save_basis, write_modes_json
+from ..basis.modal import ModalBasis
 from ..errors import InputError
-from ..wheel_job import WheelJob, example_job, plausibility, refuse_unusual
+from ..wheel.job import WheelJob, example_job, plausibility, refuse_unusual
 from .common import (
     Stages,
     add_command,

@@ -51,9 +51,9 @@ from rich import box
 from rich.console import Console
 from rich.table import Table
 
-from ..basis_files import save_basis, write_modes_json
+from ..basis.files import save_basis, write_modes_json
 from ..rom.craig_bampton import section_inertia
-from ..wheelset_job import WheelsetJob
+from ..wheelset.job import WheelsetJob
 from .common import (
     add_command,
     add_job_arguments,

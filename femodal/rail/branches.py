@@ -8,7 +8,7 @@ from typing import Sequence
 import numpy as np
 import scipy.sparse as sp
 
-from ..tracking import assign, mac_matrix
+from ..modes.tracking import assign, mac_matrix
 from .operators import WaveguideOperators
 from .waves import WaveSet, decay_rate_db_per_m
 

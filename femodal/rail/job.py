@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from ..mesh import MeshSpec
+from ..fe.mesh import MeshSpec
 from .section import PadSpec, RailSpec
 from .solve import RAIL_MESH, RailResult, RailSolve, solve_rail
 

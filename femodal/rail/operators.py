@@ -26,9 +26,9 @@ import scipy.sparse as sp
 from skfem import Basis, ElementTriP2, ElementVector
 
 from ..errors import InputError
-from ..forms import plane_mass_form, waveguide_stiffness_forms
+from ..fe.forms import plane_mass_form, waveguide_stiffness_forms
+from ..fe.mesh import SectionMesh
 from ..materials import Material, lame_parameters
-from ..mesh import SectionMesh
 
 __all__ = ["WaveguideOperators", "assemble_waveguide"]
 

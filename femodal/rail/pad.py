@@ -13,8 +13,8 @@ import scipy.sparse.linalg as sla
 from skfem import Basis, ElementTriP2, MeshTri1
 
 from ..errors import InputError, require_number
+from ..fe.mesh import SectionMesh
 from ..materials import Material
-from ..mesh import SectionMesh
 
 __all__ = [
     "PadSpec",
@@ -168,7 +168,7 @@ def _layer_reaction(section_mesh: SectionMesh, material: Material, component: in
     ``component`` (1: lateral y, 2: vertical z), base fixed."""
     from skfem import ElementVector
 
-    from ..forms import waveguide_stiffness_forms
+    from ..fe.forms import waveguide_stiffness_forms
     from ..materials import lame_parameters
 
     mesh = section_mesh.mesh

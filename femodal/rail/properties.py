@@ -9,8 +9,8 @@ from dataclasses import dataclass
 import numpy as np
 from skfem import Basis, BilinearForm, ElementTriP2, LinearForm, MeshTri1, condense, solve
 
+from ..fe.mesh import SectionMesh
 from ..materials import Material
-from ..mesh import SectionMesh
 
 __all__ = ["SectionProperties", "section_properties", "warping_properties"]
 

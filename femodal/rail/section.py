@@ -18,7 +18,8 @@ from shapely.geometry.polygon import orient
 from skfem import FacetBasis, LinearForm
 
 from ..errors import InputError, require_number
-from ..geometry import (
+from ..fe.mesh import SectionMesh
+from ..geometry.section import (
     BoundaryPart,
     Region,
     Section,
@@ -28,7 +29,6 @@ from ..geometry import (
     validate_section,
 )
 from ..materials import Material
-from ..mesh import SectionMesh
 from .head import HEAD_60E1, RailHead, head_points
 from .pad import (
     PadSpec,

@@ -15,10 +15,10 @@ from scipy.spatial import cKDTree
 from threadpoolctl import threadpool_limits
 
 from ..errors import InputError
+from ..fe.harmonics import resolve_workers
+from ..fe.mesh import MeshSpec, SectionMesh, mesh_section
 from ..frames import axial_rotation
-from ..harmonics import resolve_workers
 from ..limits import MAX_FREQUENCIES, require_band
-from ..mesh import MeshSpec, SectionMesh, mesh_section
 from .branches import Branch, track_branches
 from .labels import label_shapes, nodal_shapes, physical_receptance
 from .operators import WaveguideOperators, assemble_waveguide

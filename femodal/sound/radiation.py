@@ -169,7 +169,7 @@ def mode_radiation(
     Parameters
     ----------
     basis
-        A wheel or wheelset :class:`~femodal.basis.ModalBasis`.
+        A wheel or wheelset :class:`~femodal.basis.modal.ModalBasis`.
     f_hz
         Frequencies, Hz (> 0).
     modes

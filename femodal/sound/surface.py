@@ -314,7 +314,7 @@ def wetted_surface(
     Parameters
     ----------
     basis
-        A :class:`~femodal.basis.ModalBasis` (its mesh and its node set ``hub_bore``).
+        A :class:`~femodal.basis.modal.ModalBasis` (its mesh and its node set ``hub_bore``).
     panel_m
         Longest panel, m (a sixth of the shortest wavelength keeps σ within about 1 %).
     axle

@@ -64,7 +64,8 @@ class ContactPoint:
         d mu_i / d N, shape (3,), 1/N.
     point_rz
         The contact's point (r, z) on the FE section's boundary when it was found from the profiles
-        (the wheel's shapes are then taken there, :func:`femodal.boundary.boundary_psi`); None: the
+        (the wheel's shapes are then taken there, :func:`femodal.basis.boundary.boundary_psi`);
+        None: the
         nominal contact point with ``offset_m``.
     wheel
         The wheel of a wheelset the contact is on (``right``, ``left``; empty: a lone wheel's).

@@ -6,7 +6,7 @@ Modules: :mod:`.statespace_files`, :mod:`.uff`, :mod:`.vtu`, :mod:`.measured`, :
 (Craig-Bampton DMIG and the revolved solid), :mod:`.op4`, :mod:`.exudyn`.
 """
 
-from femodal.tracking import mac
+from femodal.modes.tracking import mac
 
 from .measured import (
     MeasuredModes,

@@ -1,8 +1,9 @@
 """A wheel basis as an EXUDYN flexible body (floating frame of reference, reduced order).
 
 The basis's fixed-interface (clamped) modes are expanded onto the revolved 18-node wedge ring
-(:func:`femodal.revolve.revolved_wedge18`, its node numbering: section node j at angle row rho is
-node rho * n_nodes + j) with the 3D mass matrix assembled on that ring (:mod:`femodal.wedge`,
+(:func:`femodal.basis.revolve.revolved_wedge18`, its node numbering: section node j at angle row
+rho is
+node rho * n_nodes + j) with the 3D mass matrix assembled on that ring (:mod:`femodal.fe.wedge`,
 Lobatto rule in the angle, so that the expanded modes stay mass-orthogonal). The body carries
 its outer surface (linear triangles, for EXUDYN's drawing) and EXUDYN's floating-frame invariants:
 mass, centre of mass, inertia and the modal coupling terms.
@@ -34,10 +35,8 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse as sp
 
-from femodal.basis import ModalBasis
-from femodal.errors import InputError
-from femodal.journals import MASTER_DOFS
-from femodal.revolve import (
+from femodal.basis.modal import ModalBasis
+from femodal.basis.revolve import (
     default_angles,
     member_displacements,
     member_list,
@@ -46,7 +45,9 @@ from femodal.revolve import (
     ring_angles,
     ring_surface,
 )
-from femodal.wedge import wedge_mass_matrix
+from femodal.errors import InputError
+from femodal.fe.wedge import wedge_mass_matrix
+from femodal.wheelset.journals import MASTER_DOFS
 
 from ..craig_bampton import require_hub_interface, require_journal_interface
 
@@ -105,7 +106,7 @@ def _omega(basis: ModalBasis, members) -> np.ndarray:
 def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float | None = None):
     """EXUDYN's ``ObjectFFRFreducedOrderInterface`` of the basis's clamped modes built by EXUDYN's
     own FEM interface (module docstring); ``n_theta`` defaults to
-    :func:`femodal.revolve.default_angles`, ``f_max_hz`` (Hz) to every mode."""
+    :func:`femodal.basis.revolve.default_angles`, ``f_max_hz`` (Hz) to every mode."""
     import exudyn.FEM  # lazy: EXUDYN loads only when this runs (start-up time)
     from exudyn.FEM import (  # lazy: EXUDYN loads only when this runs (start-up time)
         FEMinterface,
@@ -162,7 +163,7 @@ def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
     modes and the fixed-interface modes up to ``f_max_hz`` (Hz; all by default).
 
     The constraint modes enter as four entries, Z and RZ of n = 0 and X and RY of n = 1, whose
-    A members are Y and -RX (:func:`femodal.journals.master_patterns`).
+    A members are Y and -RX (:func:`femodal.wheelset.journals.master_patterns`).
 
     Returns
     -------
@@ -275,7 +276,7 @@ def write_exudyn_body(
     path : str or Path
         The ``.npz`` file.
     n_theta : int, optional
-        Sectors of the ring (:func:`femodal.revolve.default_angles` by default).
+        Sectors of the ring (:func:`femodal.basis.revolve.default_angles` by default).
     f_max_hz : float, optional
         Highest fixed-interface mode kept, Hz (all by default).
     interface : {"hub", "journals"}

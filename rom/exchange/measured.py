@@ -11,9 +11,9 @@ from typing import Sequence
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
 from femodal.errors import FileFormatError, InputError
-from femodal.tracking import assign
+from femodal.modes.tracking import assign
 
 from .uff import fe_member_shapes, uff_points
 

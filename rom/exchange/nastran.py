@@ -23,7 +23,8 @@ damping). The master DOFs are GRID components 1-6 (X, Y, Z translations, rotatio
 Z along the axle).
 
 With ``geometry`` the deck also holds the revolved wheel as a solid model: GRID ``GEOMETRY_GRID``
-+ i for node i of :func:`femodal.revolve.revolved_wedge15` (its numbering: section node j at angle
++ i for node i of :func:`femodal.basis.revolve.revolved_wedge15` (its numbering: section node j at
+angle
 k is node k n_nodes + j, the wedges' circumferential midside nodes after them), CPENTA (15-node)
 elements, one MAT1 and PSOLID per material, the RBE2 ``RBE2_ID`` that ties every hub-bore node to
 GRID 1 (a wheelset: RBE2 ``RBE2_ID + k`` ties journal k's bearing seat to its master, an RBE3
@@ -41,9 +42,9 @@ from pathlib import Path
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
+from femodal.basis.revolve import revolved_wedge15
 from femodal.files import atomic_write
-from femodal.revolve import revolved_wedge15
 
 from ..craig_bampton import CraigBamptonBody
 
@@ -89,7 +90,7 @@ class RevolvedGeometry:
 
 def revolved_geometry(basis: ModalBasis, n_theta: int, interface: str = "hub") -> RevolvedGeometry:
     """The basis's section revolved at ``n_theta`` angles
-    (:func:`femodal.revolve.revolved_wedge15`); ``interface`` ``"hub"`` (the hub bore) or
+    (:func:`femodal.basis.revolve.revolved_wedge15`); ``interface`` ``"hub"`` (the hub bore) or
     ``"journals"`` (both bearing seats) is what the RBE2s tie to the masters."""
     points, cells, corners = revolved_wedge15(basis.nodes, basis.triangles, n_theta)
     materials, which = np.unique(basis.element_properties, axis=0, return_inverse=True)

@@ -13,10 +13,10 @@ from typing import Sequence
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
+from femodal.basis.revolve import boundary_nodes, member_list, mode_displacement, revolved_points
 from femodal.errors import InputError
 from femodal.files import atomic_write
-from femodal.revolve import boundary_nodes, member_list, mode_displacement, revolved_points
 
 __all__ = ["uff_points", "fe_member_shapes", "write_uff", "UFF_FRF"]
 

@@ -7,10 +7,10 @@ from pathlib import Path
 import meshio
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
+from femodal.basis.revolve import member_list, mode_displacement, revolved_points, revolved_wedges
 from femodal.errors import InputError
 from femodal.files import atomic_write
-from femodal.revolve import member_list, mode_displacement, revolved_points, revolved_wedges
 
 __all__ = ["write_vtu"]
 

@@ -15,7 +15,7 @@ from typing import Literal
 from femodal.errors import InputError
 from femodal.limits import require_band
 from femodal.rail.section import SHIPPED_RAILS
-from femodal.wheel import SHIPPED_PROFILES
+from femodal.wheel.design import SHIPPED_PROFILES
 
 from ..wheelrail.job import ContactGeometryJob
 from ..wheelrail.setup import (
@@ -151,7 +151,7 @@ class ProfileContactInput:
     normal_load_n : float
         Vertical wheel load, N.
     hollow_depth_m, hollow_half_width_m : float
-        Hollow wear of the tread (as in :class:`~femodal.wheel.WheelDesign`), m.
+        Hollow wear of the tread (as in :class:`~femodal.wheel.design.WheelDesign`), m.
     """
 
     from_profiles: bool = False

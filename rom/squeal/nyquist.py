@@ -25,7 +25,7 @@ from typing import Sequence
 import numpy as np
 
 from femodal.errors import InputError
-from femodal.tracking import assign
+from femodal.modes.tracking import assign
 
 from ..contact.point import ContactPoint
 from ..statespace import ModalModel, ModeId, first_order_matrix

@@ -20,7 +20,7 @@ from typing import Sequence
 
 import numpy as np
 
-from femodal.basis import ModalBasis
+from femodal.basis.modal import ModalBasis
 from femodal.sound.levels import third_octave_edges
 
 from ..contact.inputs import ContactInput, FrictionInput, linear_contact

@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy as np
 
 from ..contact.point import ContactPoint
 from .cea import CEAResult
 from .nyquist import NyquistResult
-
-if TYPE_CHECKING:  # the scenario module imports this one
-    from .scenario import SquealScenario
 
 __all__ = ["SquealResult", "TwoModeStudy"]
 
@@ -35,14 +32,14 @@ class SquealResult:
         Notes on the rail model's fit (dB rms).
     """
 
-    scenario: "SquealScenario"
+    scenario: Any  # a SquealScenario: that module builds this one, not the other way
     contacts: tuple[ContactPoint, ...]
     cea: CEAResult
     nyquist: NyquistResult
     rail_fit_notes: tuple[str, ...] = field(default=())
 
     @property
-    def job(self) -> "SquealScenario":
+    def job(self) -> Any:
         """The scenario (the name a job file's reader knows it by)."""
         return self.scenario
 

@@ -25,14 +25,14 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from femodal.basis import ModalBasis
-from femodal.basis_files import load_basis
+from femodal.basis.files import load_basis
+from femodal.basis.modal import ModalBasis
 from femodal.errors import InputError
 from femodal.rail.store import load_rail_result
+from femodal.rail.track import track_point_mobilities
 from femodal.sound.spec import SoundSpec
-from femodal.track import track_point_mobilities
-from femodal.wheel import WheelDesign, tread_curve
-from femodal.wheelset_basis import frame_side, is_wheelset_basis, nominal_contact_point
+from femodal.wheel.design import WheelDesign, tread_curve
+from femodal.wheelset.basis import frame_side, is_wheelset_basis, nominal_contact_point
 
 from ..contact.inputs import ContactInput, FrictionInput, constant_law, creep_law, linear_contact
 from ..contact.point import ContactPoint

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...basis import ModalBasis
+from ...basis.modal import ModalBasis
 from ...errors import InputError
 from ...sound import (
     AcousticSurface,
@@ -30,7 +30,7 @@ from ...sound import (
 from ...sound.levels import P_REF, W_REF
 from ...sound.radiation import PANELS_PER_WAVELENGTH
 from ...sound.surface import surface_at
-from ...wheelset_basis import is_wheelset_basis
+from ...wheelset.basis import is_wheelset_basis
 from .timedomain import LimitCycle, TimeHistory
 
 __all__ = [
@@ -252,7 +252,7 @@ def saturation_sound(
         The squealing mode.
     lateral_shape
         Its lateral displacement at the contact per unit modal coordinate, m kg^-1/2
-        (:func:`femodal.mobility.contact_shapes`, column 2).
+        (:func:`femodal.basis.mobility.contact_shapes`, column 2).
     contact_velocity_m_s
         Lateral contact velocity amplitude, m/s.
     spec

@@ -19,11 +19,11 @@ from typing import Literal, Sequence
 
 import numpy as np
 
-from femodal.basis import ModalBasis
-from femodal.contact import Side
+from femodal.basis.mobility import contact_shapes
+from femodal.basis.modal import ModalBasis
 from femodal.errors import InputError
+from femodal.fe.contact_point import Side
 from femodal.frames import rotate_in_plane
-from femodal.mobility import contact_shapes
 
 __all__ = ["WheelMode", "TwoModeModel", "CriticalFriction", "modes_from_basis", "hurwitz_quartic"]
 
@@ -79,7 +79,7 @@ def modes_from_basis(
 ) -> tuple[WheelMode, ...]:
     """Wheel modes picked by label from a femodal basis (S-family member at the nominal point,
     or at the point whose cylindrical shapes ``psi`` (n_modes, 6) are, e.g.
-    :func:`femodal.boundary.boundary_psi`)."""
+    :func:`femodal.basis.boundary.boundary_psi`)."""
     psi = contact_shapes(basis, side, psi=psi)
     out = []
     for label in labels:

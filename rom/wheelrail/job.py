@@ -22,9 +22,9 @@ from typing import Literal, Mapping
 import numpy as np
 
 from femodal.errors import InputError
-from femodal.profiles import read_profile
+from femodal.geometry.profiles import read_profile
 from femodal.rail.section import SHIPPED_HEADS, SHIPPED_RAILS, rail_outline
-from femodal.wheel import profile_path
+from femodal.wheel.design import profile_path
 
 from .conicity import AMPLITUDES_M, equivalent_conicity
 from .profiles import (

@@ -7,7 +7,8 @@ d_j = max(0, (d_Z - g_j) cos delta_j) along its normal and carries N_j = C_j d_j
 Hertz constant C_j (N = C d^(3/2)); d_Z solves sum_j N_j cos delta_j = Q, the vertical wheel load.
 
 The FE point: the wheel section's axial z points to the field side with the tape circle at
-z = 0 and r = r0 (``femodal.profiles.tread_on_wheel``), so a wheel contact at profile position
+z = 0 and r = r0 (``femodal.geometry.profiles.tread_on_wheel``), so a wheel contact at profile
+position
 (y_p, z_p) is (r, z) = (r0 + z_p, y_p). The contact angle given to the wheel's shapes is the one
 in wheel axes, alpha = -s delta_w (docs/theory/mobility.md#contact-point; roll and rail inclination
 enter the rail

@@ -19,7 +19,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from femodal.errors import InputError
-from femodal.profiles import Profile, read_ban_points, read_simpack
+from femodal.geometry.profiles import Profile, read_ban_points, read_simpack
 from femodal.rail.head import RailHead, head_points
 
 __all__ = [
@@ -132,7 +132,7 @@ def wheel_profile_from_tread(
     curve_rz: np.ndarray, nominal_radius_m: float, name: str = "tread"
 ) -> ContactProfile:
     """A wheel profile in the contact frame from the section's tread curve (r, z) (z to the field
-    side, tape circle at z = 0, ``femodal.wheel.tread_curve``): y_p = z, z_p = r - r0."""
+    side, tape circle at z = 0, ``femodal.wheel.design.tread_curve``): y_p = z, z_p = r - r0."""
     curve = np.asarray(curve_rz, dtype=float)
     order = np.argsort(curve[:, 1], kind="stable")
     return _resampled("wheel", curve[order, 1], curve[order, 0] - nominal_radius_m, name)

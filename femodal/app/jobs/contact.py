@@ -19,7 +19,7 @@ from ...rom.wheelrail.setup import (
     TrackSetup,
     check_setup,
 )
-from ...wheel import SHIPPED_PROFILES
+from ...wheel.design import SHIPPED_PROFILES
 from .tables import check_keys, load_job_file, shipped_or_path
 
 __all__ = ["parse_contact_job", "load_contact_job"]

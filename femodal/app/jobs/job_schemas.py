@@ -7,15 +7,15 @@ from __future__ import annotations
 
 import dataclasses
 
-from ...bearings import BearingSprings
-from ...journals import SEATS
+from ...basis.solve import SolveOptions
+from ...fe.bearings import BearingSprings
+from ...fe.mesh import MeshSpec
 from ...materials import Material
-from ...mesh import MeshSpec
 from ...rail.job import RAIL_MESH, PadSpec, RailSolve, RailSpec
-from ...solve import SolveOptions
-from ...wheel import WheelDesign
-from ...wheelset import AxleDesign, BrakeDisc, WheelsetDesign
-from ...wheelset_job import WheelsetJob
+from ...wheel.design import WheelDesign
+from ...wheelset.design import AxleDesign, BrakeDisc, WheelsetDesign
+from ...wheelset.job import WheelsetJob
+from ...wheelset.journals import SEATS
 from .schema import (
     NON_NEGATIVE,
     POSITIVE,
@@ -26,9 +26,7 @@ from .schema import (
     dataclass_keys,
 )
 
-__all__ = ["JOBS", "job_tables", "wheel_tables", "wheelset_tables"]
-
-JOBS = ("wheel", "wheelset", "rail", "contact", "squeal", "study")
+__all__ = ["wheel_tables", "wheelset_tables", "rail_tables"]
 
 FRACTION = Range(0.0, 1.0, high_open=True)
 POISSON = Range(-1.0, 0.5, low_open=True, high_open=True)
@@ -209,7 +207,7 @@ def wheelset_tables() -> tuple[Table, ...]:
     )
 
 
-def _rail_tables() -> tuple[Table, ...]:
+def rail_tables() -> tuple[Table, ...]:
     return (
         Table(
             "rail",
@@ -255,17 +253,3 @@ def _rail_tables() -> tuple[Table, ...]:
             ),
         ),
     )
-
-
-def job_tables(kind: str) -> tuple[Table, ...]:
-    """The tables of job ``kind`` (one of :data:`JOBS`)."""
-    from .schema_rom import contact_tables, squeal_tables, study_tables  # they import this module
-
-    return {
-        "wheel": wheel_tables,
-        "wheelset": wheelset_tables,
-        "rail": _rail_tables,
-        "contact": contact_tables,
-        "squeal": squeal_tables,
-        "study": study_tables,
-    }[kind]()

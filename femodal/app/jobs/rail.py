@@ -6,7 +6,7 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from ...mesh import MeshSpec
+from ...fe.mesh import MeshSpec
 from ...rail import (
     RAIL_MESH,
     RAIL_STEEL,

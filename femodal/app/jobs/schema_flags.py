@@ -13,15 +13,15 @@ __all__ = ["job_json_schema", "write_json_schemas", "add_schema_flags"]
 
 def job_json_schema(kind: str) -> dict:
     """The JSON Schema of job ``kind``."""
-    from .job_schemas import job_tables
     from .schema import json_schema
+    from .schema_index import job_tables
 
     return json_schema(f"femodal {kind} job", job_tables(kind))
 
 
 def write_json_schemas(folder) -> list:
     """Write ``<kind>.schema.json`` for every job into ``folder``; returns the paths."""
-    from .job_schemas import JOBS
+    from .schema_index import JOBS
 
     paths = []
     for kind in JOBS:
@@ -40,8 +40,8 @@ class _SchemaAction(argparse.Action):
 
     def __call__(self, parser, namespace, values, option_string=None):
         # the schemas import every job's dataclasses: only when asked, not on every start
-        from .job_schemas import job_tables
         from .schema import schema_text
+        from .schema_index import job_tables
 
         if self.as_json:
             text = json.dumps(job_json_schema(self.kind), indent=1) + "\n"

@@ -13,7 +13,7 @@ from ...rail.section import SHIPPED_RAILS
 from ...rom.contact.inputs import ContactInput, FrictionInput
 from ...rom.squeal.inputs import ProfileContactInput, RailInput, WheelInput
 from ...rom.squeal.scenario import SquealScenario
-from ...wheel import SHIPPED_PROFILES
+from ...wheel.design import SHIPPED_PROFILES
 from .modes_table import parse_modes_table, read_modes_csv
 from .sound import parse_sound_table
 from .tables import (

@@ -9,8 +9,10 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from ...basis.solve import SolveOptions, check_damping, check_solve_options
 from ...errors import InputError
-from ...geometry import (
+from ...fe.mesh import MeshSpec
+from ...geometry.section import (
     BoundaryPart,
     Region,
     Section,
@@ -21,10 +23,8 @@ from ...geometry import (
     validate_section,
 )
 from ...materials import STEEL, Material
-from ...mesh import MeshSpec
-from ...solve import SolveOptions, check_damping, check_solve_options
-from ...wheel import SHIPPED_PROFILES, WheelDesign, build_wheel_section
-from ...wheel_job import WheelJob
+from ...wheel.design import SHIPPED_PROFILES, WheelDesign, build_wheel_section
+from ...wheel.job import WheelJob
 from .tables import (
     build_from_table,
     check_keys,
@@ -39,7 +39,7 @@ __all__ = ["parse_job", "load_job", "wheel_design", "EXAMPLE_CONFIG"]
 
 EXAMPLE_CONFIG = Path(__file__).resolve().parents[3] / "examples" / "wheel_920_s1002.toml"
 """The example's TOML twin in a source checkout (not installed;
-:func:`femodal.wheel_job.example_job` is the
+:func:`femodal.wheel.job.example_job` is the
 built-in job)."""
 
 

@@ -1,5 +1,5 @@
 """The ``femodal wheelset`` job file: TOML tables to a checked
-:class:`~femodal.wheelset_job.WheelsetJob` (SI units; schema in ``femodal wheelset --help``)."""
+:class:`~femodal.wheelset.job.WheelsetJob` (SI units; schema in ``femodal wheelset --help``)."""
 
 from __future__ import annotations
 
@@ -7,10 +7,10 @@ import dataclasses
 from pathlib import Path
 from typing import Any, Mapping
 
-from ...bearings import BearingSprings
-from ...mesh import MeshSpec
-from ...wheelset import AxleDesign, BrakeDisc, WheelsetDesign
-from ...wheelset_job import WheelsetJob
+from ...fe.bearings import BearingSprings
+from ...fe.mesh import MeshSpec
+from ...wheelset.design import AxleDesign, BrakeDisc, WheelsetDesign
+from ...wheelset.job import WheelsetJob
 from .tables import (
     build_from_table,
     check_keys,
@@ -48,7 +48,8 @@ def parse_wheelset_job(data: Mapping[str, Any], base: Path = Path(".")) -> Wheel
         ``[mesh]``, ``[solve]`` (``f_max_hz``, ``n_max``), ``[bearings]`` (present: on axle
         boxes), ``[flexible_body]`` (``journals``, default true; ``seat``, "rigid" or
         "distributing") and ``[[discs]]`` (brake
-        discs, each a :class:`~femodal.wheelset.BrakeDisc` with an optional ``[discs.material]``).
+        discs, each a :class:`~femodal.wheelset.design.BrakeDisc` with an optional
+        ``[discs.material]``).
     base : Path
         Folder that relative profile paths are resolved against.
 

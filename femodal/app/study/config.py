@@ -41,9 +41,9 @@ import numpy as np
 from ...errors import InputError
 from ...rom.squeal.occurrence import Variation
 from ...rom.squeal.scenario import SquealScenario
-from ...wheel import WheelDesign, build_wheel_section, matched_reference_y_m, reprofiled
-from ...wheel_job import WheelJob
-from ...wheelset_job import WheelsetJob
+from ...wheel.design import WheelDesign, build_wheel_section, matched_reference_y_m, reprofiled
+from ...wheel.job import WheelJob
+from ...wheelset.job import WheelsetJob
 from ..jobs.squeal import parse_squeal_job
 from ..jobs.tables import build_from_table, check_keys, read_toml, typed_value
 from ..jobs.wheel import parse_job
@@ -70,8 +70,8 @@ class WheelState:
     scale: float = 1.0
 
     def job(self) -> WheelJob | WheelsetJob:
-        """The state's :class:`~femodal.wheel_job.WheelJob` (or
-        :class:`~femodal.wheelset_job.WheelsetJob`)."""
+        """The state's :class:`~femodal.wheel.job.WheelJob` (or
+        :class:`~femodal.wheelset.job.WheelsetJob`)."""
         return self.wheel
 
 

@@ -7,9 +7,9 @@ from typing import Sequence
 
 import numpy as np
 
-from ...basis import ModalBasis
-from ...compare import pair_bases
-from ...mobility import contact_shapes
+from ...basis.compare import pair_bases
+from ...basis.mobility import contact_shapes
+from ...basis.modal import ModalBasis
 from ...rom.squeal.twomode import TwoModeModel, modes_from_basis
 
 __all__ = ["sample_points", "track_modes", "coupling_pairs", "propensity_score"]
@@ -30,7 +30,7 @@ def track_modes(
     bases: Sequence[ModalBasis], points: Sequence[np.ndarray], min_mac: float = 0.5
 ) -> list[np.ndarray]:
     """Track id of every mode of every state: modes of the reference (state 0) keep their index;
-    each later state is paired with the previous one by :func:`femodal.compare.pair_bases` at
+    each later state is paired with the previous one by :func:`femodal.basis.compare.pair_bases` at
     corresponding points (``points[k]`` for state k: the same material points, scaled with a scaled
     section) (-1: no partner with MAC >= ``min_mac``)."""
     ids = [np.arange(bases[0].n_modes)]

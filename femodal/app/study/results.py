@@ -10,14 +10,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ...compare import inside_section
+from ...basis.compare import inside_section
+from ...basis.mobility import contact_shapes
 from ...errors import InputError
 from ...files import atomic_write
-from ...mobility import contact_shapes
 from ...rom.squeal.occurrence import band_counts, third_octave_bands
 from ...rom.squeal.sound import saturation_sound
 from ...rom.wheel_rom import point_shapes
-from ...wheelset_basis import frame_side
+from ...wheelset.basis import frame_side
 from .config import Study
 from .metrics import propensity_score, sample_points, track_modes
 from .runner import plan

@@ -20,15 +20,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from ...basis import ModalBasis
-from ...geometry import scale_section
-from ...mesh import mesh_section
-from ...mobility import contact_shapes
+from ...basis.mobility import contact_shapes
+from ...basis.modal import ModalBasis
+from ...basis.solve import solve_wheel
+from ...fe.mesh import mesh_section
+from ...geometry.section import scale_section
 from ...rom.squeal.occurrence import draw_variants, variant_unstable_hz
 from ...rom.wheel_rom import point_shapes
-from ...solve import solve_wheel
-from ...wheelset_basis import frame_side
-from ...wheelset_job import WheelsetJob
+from ...wheelset.basis import frame_side
+from ...wheelset.job import WheelsetJob
 from .config import Study, WheelState
 from .metrics import coupling_pairs
 from .store import Store, basis_key

@@ -19,11 +19,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ...basis import ModalBasis
-from ...basis_files import load_basis, save_basis
+from ...basis.files import load_basis, save_basis
+from ...basis.modal import ModalBasis
 from ...files import atomic_write
-from ...wheelset import build_wheelset_section
-from ...wheelset_job import WheelsetJob
+from ...wheelset.design import build_wheelset_section
+from ...wheelset.job import WheelsetJob
 
 __all__ = ["Store", "basis_key"]
 

@@ -1,0 +1,373 @@
+"""What the FE solve measures on each mode for the reading of it (SI units; docs/guide/labels.md):
+kinetic and strain energy by region and by wheel part (hub, web, rim), the kinetic share of each
+displacement component and the motion at the contact node, the rim's rigid-body motion and the
+axial displacement along the section's radial mid-line. :func:`measure_mode` gathers them as plain
+data (:class:`ModeMeasures`), so that :mod:`femodal.modes` labels the modes without the operators.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+import scipy.sparse as sp
+from shapely.geometry import LineString
+
+from ..geometry.section import Section, outline_polygon
+from .assemble import HarmonicOperators
+
+__all__ = [
+    "ModeMeasures",
+    "MeasureProbes",
+    "measure_mode",
+    "measure_probes",
+    "component_shares",
+    "SOFT_LAYER_RATIO",
+    "RIM_DEPTH_SHARE",
+    "WHEEL_PARTS",
+    "soft_regions",
+    "stiff_parts_mass",
+    "energy_shares",
+    "region_energy_shares",
+    "contact_region",
+    "wheel_parts",
+    "part_energy_shares",
+    "rim_nodes",
+    "rim_motion",
+    "radial_midline",
+]
+
+SOFT_LAYER_RATIO = 0.01
+
+
+RIM_DEPTH_SHARE = 0.15
+
+
+WHEEL_PARTS = ("hub", "web", "rim")
+
+
+def soft_regions(section: Section) -> tuple[str, ...]:
+    """Names of the regions whose Young's modulus is below ``SOFT_LAYER_RATIO`` of the stiffest."""
+    moduli = {region.name: section.materials[region.material].E for region in section.regions}
+    stiffest = max(moduli.values())
+    return tuple(name for name, E in moduli.items() if E < SOFT_LAYER_RATIO * stiffest)
+
+
+def stiff_parts_mass(ops: HarmonicOperators, soft: tuple[str, ...]) -> sp.csr_matrix:
+    """Mass matrix of the regions not named in ``soft``: the wheel body's families use it."""
+    return sum(
+        (M for name, (*_, M) in ops.regions.items() if name not in soft),
+        start=sp.csr_matrix(ops.M.shape),
+    ).tocsr()
+
+
+def energy_shares(operators, vector: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Kinetic and strain energy share of each (K0, K1, K2, M) in ``operators`` for one mode vector
+    of harmonic n (strain shares zero for a rigid-body mode)."""
+    kinetic = np.array([vector @ (M @ vector) for _, _, _, M in operators])
+    strain = np.array(
+        [
+            vector @ (K0 @ vector) + n * (vector @ (K1 @ vector)) + n * n * (vector @ (K2 @ vector))
+            for K0, K1, K2, _ in operators
+        ]
+    )
+    return (
+        kinetic / kinetic.sum(),
+        strain / strain.sum() if strain.sum() > 0 else np.zeros_like(strain),
+    )
+
+
+def component_shares(
+    ops: HarmonicOperators, vector: np.ndarray, node: int, mass=None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The kinetic-energy share of each component (U_r, U_theta, U_z) of a mode vector (with
+    ``mass``, default the section's), its amplitudes at mesh node ``node``, and their squared
+    shares (zeros where the node stands still)."""
+    Mv = (ops.M if mass is None else mass) @ vector
+    energy = np.array([vector[d] @ Mv[d] for d in ops.component_dofs])
+    at_node = np.array([vector[d[node]] for d in ops.component_dofs])
+    squared = at_node**2
+    contact = squared / squared.sum() if squared.sum() > 0 else np.zeros(3)
+    return energy / energy.sum(), at_node, contact
+
+
+def region_energy_shares(
+    ops: HarmonicOperators, vector: np.ndarray, n: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Kinetic and strain energy share of each region of ``ops.regions`` for one mode vector."""
+    return energy_shares(ops.regions.values(), vector, n)
+
+
+def contact_region(section: Section) -> str:
+    """Name of the region whose outline carries the contact point (the tyre of a resilient
+    wheel)."""
+    from shapely.geometry import Point
+
+    point = Point(section.contact_point)
+    return min(
+        section.regions, key=lambda region: outline_polygon(region.outline).distance(point)
+    ).name
+
+
+def wheel_parts(
+    nodes: np.ndarray, triangles: np.ndarray, contact_point: Sequence[float]
+) -> dict[str, np.ndarray]:
+    """Element indices of the hub, web and rim by the radius of each triangle's centroid: the rim
+    as in :func:`rim_nodes`, the hub within the same share of the bore-to-contact distance above
+    the bore, the web between."""
+    r = nodes[triangles[:, :3], 0].mean(axis=1)
+    hub_top, rim_foot = _part_radii(nodes, contact_point)
+    return {
+        "hub": np.flatnonzero(r <= hub_top),
+        "web": np.flatnonzero((r > hub_top) & (r < rim_foot)),
+        "rim": np.flatnonzero(r >= rim_foot),
+    }
+
+
+def _part_radii(nodes: np.ndarray, contact_point: Sequence[float]) -> tuple[float, float]:
+    """Top of the hub and foot of the rim: ``RIM_DEPTH_SHARE`` of the bore-to-contact distance
+    above the bore and below the contact radius."""
+    r_contact, r_bore = contact_point[0], nodes[:, 0].min()
+    band = RIM_DEPTH_SHARE * (r_contact - r_bore)
+    return r_bore + band, r_contact - band
+
+
+def part_energy_shares(parts: dict, vector: np.ndarray, n: int) -> tuple[float, ...]:
+    """Kinetic shares of hub, web, rim, then their strain shares (zeros for a part not present)."""
+    present = [k for k, name in enumerate(WHEEL_PARTS) if name in parts]
+    kinetic, strain = np.zeros(len(WHEEL_PARTS)), np.zeros(len(WHEEL_PARTS))
+    kinetic[present], strain[present] = energy_shares(
+        [parts[WHEEL_PARTS[k]] for k in present], vector, n
+    )
+    return (*kinetic, *strain)
+
+
+def rim_nodes(nodes: np.ndarray, contact_point: Sequence[float]) -> np.ndarray:
+    """Indices of the nodes (r, z) of the rim: within ``RIM_DEPTH_SHARE`` of the bore-to-contact
+    distance below the contact radius, and everything above it (the flange)."""
+    return np.flatnonzero(nodes[:, 0] >= _part_radii(nodes, contact_point)[1])
+
+
+def rim_motion(
+    vector: np.ndarray, dofs: Sequence[np.ndarray], coords: np.ndarray, weights: np.ndarray
+) -> tuple[float, ...]:
+    """Rigid-body fit of the rim's cross-section, mass-weighted: (explained share, radial,
+    circumferential, axial, rotation shares of the fit). Rotation is the rim's rocking in the
+    section plane (out of plane, as in the (n,m) modes); the circumferential share includes
+    the rim's twist in u_theta.
+
+    ``dofs`` are the rim nodes' (u_r, u_theta, u_z) indices into ``vector``, ``coords`` their
+    (r, z) and ``weights`` their lumped masses. The in-plane fit is u_r = a_r - phi dz,
+    u_z = a_z + phi dr; the circumferential one u_theta = a_theta + c_r dr + c_z dz, with dr, dz
+    from the rim's centre of mass.
+    """
+    u_r, u_t, u_z = (vector[d] for d in dofs)
+    w = weights / weights.sum()
+    dr, dz = (coords - w @ coords).T
+    one, zero = np.ones_like(dr), np.zeros_like(dr)
+    sw = np.sqrt(w)
+    in_plane = np.block(
+        [[one[:, None], zero[:, None], -dz[:, None]], [zero[:, None], one[:, None], dr[:, None]]]
+    )
+    a_r, a_z, phi = np.linalg.lstsq(
+        in_plane * np.tile(sw, 2)[:, None], np.concatenate([u_r, u_z]) * np.tile(sw, 2), rcond=None
+    )[0]
+    a_t, c_r, c_z = np.linalg.lstsq(
+        np.stack([one, dr, dz], axis=1) * sw[:, None], u_t * sw, rcond=None
+    )[0]
+    parts = np.array(
+        [a_r**2, a_t**2 + w @ (c_r * dr + c_z * dz) ** 2, a_z**2, phi**2 * (w @ (dr**2 + dz**2))]
+    )
+    total = w @ (u_r**2 + u_t**2 + u_z**2)
+    if total == 0:
+        return (0.0, 0.0, 0.0, 0.0, 0.0)
+    return (float(min(parts.sum() / total, 1.0)), *(float(x) for x in parts / parts.sum()))
+
+
+def radial_midline(section: Section, n_points: int = 160) -> np.ndarray:
+    """Points (r, z) in metres along the middle of the section from the bore to the flange tip.
+
+    At each radius the section's axial chord nearest to the previous midpoint is taken,
+    so the line follows the web of a wheel. Shape (n_points, 2).
+    """
+    poly = outline_polygon(section.regions[0].outline)
+    for region in section.regions[1:]:
+        poly = poly.union(outline_polygon(region.outline))
+    r_min, z_min, r_max, z_max = poly.bounds
+    radii = np.linspace(r_min, r_max, n_points + 2)[1:-1]
+    points, previous = [], None
+    for r in radii:
+        chord = poly.intersection(LineString([(r, z_min - 1), (r, z_max + 1)]))
+        pieces = getattr(chord, "geoms", [chord])
+        mids = [
+            0.5 * (g.bounds[1] + g.bounds[3]) for g in pieces if not g.is_empty and g.length > 0
+        ]
+        if not mids:
+            continue
+        z = mids[0] if previous is None else min(mids, key=lambda m: abs(m - previous))
+        points.append((r, z))
+        previous = z
+    return np.asarray(points)
+
+
+@dataclass(frozen=True, kw_only=True)
+class ModeMeasures:
+    """What the solve measured on one mode, for its classification (plain data, no operators).
+
+    Attributes
+    ----------
+    region_names : tuple of str
+        The section's regions, in the operators' order (empty: one region, not split).
+    region_kinetic, region_strain : tuple of float
+        Kinetic and strain energy share of each region (dimensionless; each sums to 1, strain
+        zeros for a rigid-body mode).
+    energy_share : tuple of float
+        Kinetic-energy share of (U_r, U_theta, U_z) of the stiff parts, dimensionless.
+    at_contact : tuple of float
+        The mode's (u_r, u_theta, u_z) at the contact node, kg^-1/2.
+    contact_share : tuple of float
+        Squared shares of ``at_contact``, dimensionless (zeros where the node stands still).
+    midline_uz : numpy.ndarray
+        Axial displacement along the radial mid-line from the bore to the flange tip, kg^-1/2.
+    peak : float
+        The mode's largest displacement component anywhere, kg^-1/2.
+    rim_fit : tuple of float or None
+        :func:`rim_motion` of the rim (explained share; radial, circumferential, axial and
+        rotation shares), dimensionless; None where the section has no rim probe.
+    part_shares : tuple of float
+        Kinetic shares of hub, web and rim, then their strain shares (NaN without parts).
+    torsional : bool
+        The mode came from the torsional subproblem (n = 0, U_theta alone).
+    """
+
+    region_names: tuple[str, ...]
+    region_kinetic: tuple[float, ...]
+    region_strain: tuple[float, ...]
+    energy_share: tuple[float, float, float]
+    at_contact: tuple[float, float, float]
+    contact_share: tuple[float, float, float]
+    midline_uz: np.ndarray
+    peak: float
+    rim_fit: tuple[float, ...] | None
+    part_shares: tuple[float, ...]
+    torsional: bool = False
+
+
+@dataclass(frozen=True)
+class MeasureProbes:
+    """The section's probes for :func:`measure_mode`, built once by :func:`measure_probes`.
+
+    Attributes
+    ----------
+    node : int
+        The contact point's mesh node.
+    midline : callable
+        Vector (n_dofs,) to the axial displacement along the radial mid-line, kg^-1/2.
+    rim : callable
+        Vector to its :func:`rim_motion` (dimensionless shares).
+    stiff_mass : scipy.sparse.csr_matrix or None
+        Mass of the stiff regions (kg), None where every region counts.
+    parts : dict
+        Hub, web and rim operators (:func:`wheel_parts`), SI.
+    """
+
+    node: int
+    midline: Callable[[np.ndarray], np.ndarray]
+    rim: Callable[[np.ndarray], tuple[float, ...]]
+    stiff_mass: sp.csr_matrix | None
+    parts: dict
+
+
+def measure_probes(
+    ops: HarmonicOperators,
+    section: Section,
+    nodes: np.ndarray,
+    triangles: np.ndarray,
+    node: int,
+    parts: dict,
+    soft: tuple[str, ...],
+) -> MeasureProbes:
+    """The probes of a section's modes.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators (SI).
+    section : Section
+        The section, m.
+    nodes : numpy.ndarray
+        Mesh nodes (n_nodes, 2), m.
+    triangles : numpy.ndarray
+        Six node indices per element.
+    node : int
+        The contact point's mesh node.
+    parts : dict
+        Hub, web and rim operators (SI), from :func:`wheel_parts` grouped by the assembly.
+    soft : tuple of str
+        Soft-layer regions (:func:`soft_regions`); their mass is left out of ``energy_share``.
+
+    Returns
+    -------
+    MeasureProbes
+        What :func:`measure_mode` reads with.
+    """
+    probes = ops.probe_basis.probes(radial_midline(section).T)
+    uz = ops.component_dofs[2]
+    rim = rim_nodes(nodes, section.contact_point)
+    dofs = [d[rim] for d in ops.component_dofs]
+    weights = ops.M.diagonal()[dofs[0]]
+    return MeasureProbes(
+        node=node,
+        midline=lambda vector: probes @ vector[uz],
+        rim=lambda vector: rim_motion(vector, dofs, nodes[rim], weights),
+        stiff_mass=stiff_parts_mass(ops, soft) if soft else None,
+        parts=parts,
+    )
+
+
+def measure_mode(
+    ops: HarmonicOperators,
+    probes: MeasureProbes,
+    vector: np.ndarray,
+    n: int,
+    torsional: bool = False,
+) -> ModeMeasures:
+    """Measure one mode of harmonic ``n`` for its classification.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators (SI).
+    probes : MeasureProbes
+        The section's probes (:func:`measure_probes`).
+    vector : numpy.ndarray
+        The mode's amplitude vector (n_dofs,), kg^-1/2.
+    n : int
+        The harmonic.
+    torsional : bool
+        The mode came from the torsional subproblem.
+
+    Returns
+    -------
+    ModeMeasures
+        Energies, contact motion, rim fit and mid-line profile (SI).
+    """
+    names = tuple(ops.regions)
+    kinetic, strain = region_energy_shares(ops, vector, n) if names else ((), ())
+    energy_share, at_contact, contact_share = component_shares(
+        ops, vector, probes.node, probes.stiff_mass
+    )
+    return ModeMeasures(
+        region_names=names,
+        region_kinetic=tuple(float(k) for k in kinetic),
+        region_strain=tuple(float(s) for s in strain),
+        energy_share=tuple(float(e) for e in energy_share),
+        at_contact=tuple(float(a) for a in at_contact),
+        contact_share=tuple(float(c) for c in contact_share),
+        midline_uz=probes.midline(vector),
+        peak=float(np.abs(vector).max()),
+        rim_fit=probes.rim(vector),
+        part_shares=part_energy_shares(probes.parts, vector, n) if probes.parts else (np.nan,) * 6,
+        torsional=torsional,
+    )

@@ -1,0 +1,48 @@
+"""What the mode classification reads off a mode's measurements: the nodal circles counted along
+the section's radial mid-line (SI units; docs/guide/labels.md). The measurements themselves
+(energies by region and part, the rim's rigid motion, the mid-line profile) are the FE solve's:
+:mod:`femodal.fe.measures`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..deprecation import moved_names
+
+__all__ = ["ZERO_SHARE", "count_nodal_circles"]
+
+ZERO_SHARE = 0.05
+"""Amplitudes below this share of the mode's largest displacement count as zero."""
+
+
+def count_nodal_circles(values: np.ndarray, reference: float | None = None) -> int:
+    """Sign changes of ``values`` along a line, ignoring entries below ZERO_SHARE of
+    ``reference`` (the mode's largest displacement; the line's own peak when None)."""
+    peak = np.abs(values).max() if reference is None else reference
+    if peak == 0:
+        return 0
+    signs = np.sign(values[np.abs(values) > ZERO_SHARE * peak])
+    return int(np.count_nonzero(signs[1:] != signs[:-1]))
+
+
+__getattr__ = moved_names(
+    __name__,
+    (
+        "component_shares",
+        "SOFT_LAYER_RATIO",
+        "RIM_DEPTH_SHARE",
+        "WHEEL_PARTS",
+        "soft_regions",
+        "stiff_parts_mass",
+        "energy_shares",
+        "region_energy_shares",
+        "contact_region",
+        "wheel_parts",
+        "part_energy_shares",
+        "rim_nodes",
+        "rim_motion",
+        "radial_midline",
+    ),
+    "femodal.fe.measures",
+)
