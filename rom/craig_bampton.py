@@ -43,9 +43,8 @@ __all__ = [
     "section_mass_matrix",
     "rigid_patterns",
     "section_inertia",
-    "FreeInterfaceBody",
-    "free_interface_body",
     "journal_body",
+    "rigid_map",
     "require_journal_interface",
 ]
 
@@ -279,9 +278,21 @@ def require_journal_interface(basis: ModalBasis) -> None:
         )
 
 
-def _rigid_map(points: np.ndarray) -> np.ndarray:
-    """(6 n_masters, 6): every master's DOFs for a rigid motion of the body about the first
-    master (translations pick up the rotation times the lever, here along Z only)."""
+def rigid_map(points: np.ndarray) -> np.ndarray:
+    """Every master's DOFs for a rigid motion of the body about the first master (translations
+    pick up the rotation times the lever, here along Z only).
+
+    Parameters
+    ----------
+    points : numpy.ndarray
+        The master points (n_masters, 3), m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (6 n_masters, 6): master (X, Y, Z, RX, RY, RZ) per body (X, Y, Z, RX, RY, RZ); m/m and
+        m/rad.
+    """
     R = []
     for p in points:
         dz = float(p[2] - points[0][2])
@@ -323,7 +334,7 @@ def journal_body(basis: ModalBasis, *, f_max_hz: float | None = None) -> CraigBa
     K[nb:, nb:] = np.diag(w**2)
     C[nb:, nb:] = np.diag(2 * np.asarray(zeta) * w)
     points = np.asarray(j.master_points_m, dtype=float)
-    R = _rigid_map(points)
+    R = rigid_map(points)
     mass, com, inertia = _rigid_invariants(R.T @ j.boundary_mass @ R, float(points[0][2]))
     counts: dict[int, int] = {}
     modes = []
@@ -347,81 +358,16 @@ def journal_body(basis: ModalBasis, *, f_max_hz: float | None = None) -> CraigBa
     )
 
 
-@dataclass(frozen=True, kw_only=True)
-class FreeInterfaceBody:
-    """The free-interface form of a body: coordinates (6 rigid-body motions of the body, the
-    kept free flexible modes, 6 residual attachment modes per master node), their mass, stiffness
-    and damping matrices, and ``master`` (6 n_masters, n): each master node's
-    (X, Y, Z, RX, RY, RZ) from the coordinates."""
-
-    mass_matrix: np.ndarray
-    stiffness_matrix: np.ndarray
-    damping_matrix: np.ndarray
-    master: np.ndarray
-    free_hz: np.ndarray
-
-    def receptance(self, f_hz) -> np.ndarray:
-        """Receptance between the master DOFs per frequency, m/N and rad/(N m), shape
-        (n_f, 6 n_masters, 6 n_masters)."""
-        w = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
-        return np.array(
-            [
-                self.master
-                @ np.linalg.solve(
-                    self.stiffness_matrix + 1j * x * self.damping_matrix - x**2 * self.mass_matrix,
-                    self.master.T,
-                )
-                for x in w
-            ]
-        )
-
-
-def free_interface_body(body: CraigBamptonBody, n_free: int) -> FreeInterfaceBody:
-    """Free modes plus residual attachment modes at the master nodes, from a Craig-Bampton body
-    (a wheel's hub, or a wheelset's two journals).
-
-    The free modes are the body's own eigenvectors with its masters free (the wheel free in
-    space with its rigid hub, the free-free wheelset); the residual attachment modes are the
-    inertia-relieved static responses to unit master loads less what the ``n_free`` kept modes
-    carry, so that the static flexibility between the masters stays exact. All of it lives in
-    the Craig-Bampton subspace: a change of coordinates, with the same physics, for codes that
-    want free-interface bodies.
-    """
-    K, M = body.stiffness_matrix, body.mass_matrix
-    nb = body.n_boundary
-    w2, V = eigh(K, M)
-    flexible = V[:, 6:]
-    if not 0 < n_free <= flexible.shape[1] - nb:
-        raise InputError(
-            f"n_free = {n_free} must be between 1 and {flexible.shape[1] - nb} (the body's "
-            f"flexible modes, less {nb} for the residual attachment modes)."
-        )
-    lam = w2[6:]
-    # the masters moving together, no deformation (the constraint modes of a rigid motion of
-    # the masters are that rigid motion): exact rigid-body motions
-    rigid = np.zeros((len(K), 6))
-    rigid[:nb] = _rigid_map(body.points)
-    kept, rest = flexible[:, :n_free], flexible[:, n_free:]
-    residual = rest @ (rest[:nb].T / lam[n_free:, None])  # G_res e_d for unit master loads d
-    T = np.hstack([rigid, kept, residual])
-    zeta = (
-        np.interp(
-            np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi), body.f_hz, body.damping_ratio
-        )
-        if body.n_modes
-        else []
-    )
-    C = T.T @ body.damping_matrix @ T
-    # modal damping on the free modes
-    C[6 : 6 + n_free, 6 : 6 + n_free] = np.diag(2 * np.asarray(zeta) * np.sqrt(lam[:n_free]))
-    return FreeInterfaceBody(
-        mass_matrix=T.T @ M @ T,
-        stiffness_matrix=T.T @ K @ T,
-        damping_matrix=C,
-        master=T[:nb],
-        free_hz=np.sqrt(np.clip(lam[:n_free], 0, None)) / (2 * np.pi),
-    )
-
-
 # write_op4 moved to femodal.rom.exchange.op4 (which imports this module): served by name, warns
-__getattr__ = moved_names(__name__, ("write_op4",), "femodal.rom.exchange.op4")
+_OP4 = moved_names(__name__, ("write_op4",), "femodal.rom.exchange.op4")
+# the free-interface form moved to femodal.rom.free_interface (which imports this module)
+_FREE = moved_names(
+    __name__, ("FreeInterfaceBody", "free_interface_body"), "femodal.rom.free_interface"
+)
+
+
+def __getattr__(name: str):
+    try:
+        return _OP4(name)
+    except AttributeError:
+        return _FREE(name)

@@ -311,19 +311,8 @@ def waveguide_rail_model(
         )
     else:
         fit_x, fit_yz = (_diagonal_fit(f_hz, Y, seeds_base) for Y in (Yx, Yyz))
-    e2 = 1.0 if side == "right" else -1.0
-    n_x, n_yz = len(fit_x.f_hz), len(fit_yz.f_hz)
-    n_spin = 0 if spin is None else spin.n_modes
-    shapes = np.zeros((4 * len(contacts), n_x + n_yz + n_spin))
-    for c_i, (contact, p) in enumerate(zip(contacts, index)):
-        local = int(np.flatnonzero(points == p)[0])
-        block = np.zeros((4, shapes.shape[1]))
-        block[0, :n_x] = fit_x.phi[:, local]
-        block[1, n_x : n_x + n_yz] = e2 * fit_yz.phi[:, 2 * local]
-        block[2, n_x : n_x + n_yz] = -fit_yz.phi[:, 2 * local + 1]
-        if spin is not None:
-            block[3, n_x + n_yz :] = spin.shapes[spin.outputs.index("6")]
-        shapes[4 * c_i : 4 * c_i + 4] = rail_rotation(contact.contact_angle_deg) @ block
+    shapes = _contact_shapes(contacts, index, points, side, fit_x, fit_yz, spin)
+    n_x = len(fit_x.f_hz)
     f_n = np.concatenate([fit_x.f_hz, fit_yz.f_hz])
     zeta = np.concatenate([fit_x.zeta, fit_yz.zeta])
     w = 2 * np.pi * f_n
@@ -343,6 +332,25 @@ def waveguide_rail_model(
         frames=tuple(ContactFrame.of(c) for c in contacts),
     )
     return model, (fit_x, fit_yz)
+
+
+def _contact_shapes(contacts, index, points, side: str, fit_x, fit_yz, spin) -> np.ndarray:
+    """The fitted modes' shapes at each contact's outputs (1, 2, 3, 6 in its frame): the x fit,
+    the (y, z) fit with e2 toward the field side and e3 into the rail, and the spin."""
+    e2 = 1.0 if side == "right" else -1.0
+    n_x, n_yz = len(fit_x.f_hz), len(fit_yz.f_hz)
+    n_spin = 0 if spin is None else spin.n_modes
+    shapes = np.zeros((4 * len(contacts), n_x + n_yz + n_spin))
+    for c_i, (contact, p) in enumerate(zip(contacts, index)):
+        local = int(np.flatnonzero(points == p)[0])
+        block = np.zeros((4, shapes.shape[1]))
+        block[0, :n_x] = fit_x.phi[:, local]
+        block[1, n_x : n_x + n_yz] = e2 * fit_yz.phi[:, 2 * local]
+        block[2, n_x : n_x + n_yz] = -fit_yz.phi[:, 2 * local + 1]
+        if spin is not None:
+            block[3, n_x + n_yz :] = spin.shapes[spin.outputs.index("6")]
+        shapes[4 * c_i : 4 * c_i + 4] = rail_rotation(contact.contact_angle_deg) @ block
+    return shapes
 
 
 def _diagonal_fit(f_hz, Y, seeds_base: int) -> RailMatrixFit:

@@ -320,7 +320,7 @@ def test_the_free_interface_journal_body_keeps_its_free_modes_and_flexibility(bo
     is the body's (1e-6 of its largest entry); without the residual modes it is far off."""
     from scipy.linalg import eigh
 
-    from femodal.rom.craig_bampton import free_interface_body
+    from femodal.rom.free_interface import free_interface_body
 
     fi = free_interface_body(body, 20)
     f = np.sqrt(np.clip(eigh(fi.stiffness_matrix, fi.mass_matrix, eigvals_only=True), 0, None))

@@ -229,3 +229,54 @@ def test_the_cycle_check_finds_a_loop():
     edges = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}, "e": set()}
     assert _cycles(edges) == [["a", "b", "c"]]
     assert _cycles({"a": {"b"}, "b": set()}) == []
+
+
+MAX_MODULE_LINES = 400
+MAX_FUNCTION_LINES = 60
+"""Function length: from its ``def`` line to its last, less its docstring."""
+
+
+def _function_lines(node: ast.FunctionDef | ast.AsyncFunctionDef) -> int:
+    total = node.end_lineno - node.lineno + 1
+    first = node.body[0] if node.body else None
+    if (
+        isinstance(first, ast.Expr)
+        and isinstance(first.value, ast.Constant)
+        and isinstance(first.value.value, str)
+    ):
+        total -= first.end_lineno - first.lineno + 1
+    return total
+
+
+def _oversized(paths) -> list[str]:
+    out = []
+    for path, module in paths:
+        text = path.read_text()
+        lines = text.count("\n")
+        if lines > MAX_MODULE_LINES:
+            out.append(f"{module}: {lines} lines (at most {MAX_MODULE_LINES})")
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                length = _function_lines(node)
+                if length > MAX_FUNCTION_LINES:
+                    out.append(
+                        f"{module}.{node.name}: {length} lines (at most {MAX_FUNCTION_LINES})"
+                    )
+    return out
+
+
+def test_modules_and_functions_stay_short():
+    """The library (femodal's core, rom and viz): no module over 400 lines, no function over 60
+    lines (signature and body, docstring excluded); the offenders are printed."""
+    library = [(p, m) for p, m in _modules() if not m.startswith("femodal.app")]
+    offenders = _oversized(library)
+    assert not offenders, "\n".join(offenders)
+
+
+def test_the_size_check_catches_a_long_function(tmp_path):
+    long = tmp_path / "long.py"
+    long.write_text('def f():\n    """Doc."""\n' + "    x = 1\n" * 61)
+    short = tmp_path / "short.py"
+    short.write_text('def f():\n    """Doc\n    on two lines."""\n' + "    x = 1\n" * 59)
+    assert _oversized([(long, "long")]) == ["long.f: 62 lines (at most 60)"]
+    assert _oversized([(short, "short")]) == []

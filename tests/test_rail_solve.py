@@ -16,8 +16,9 @@ def test_rail_job_enriches_where_the_check_fails(monkeypatch):
     """With a tolerance no reduced wave can meet, every frequency adds its full-model waves, and
     the job's dispersion is the full model's."""
     import femodal.rail.solve as rail_solve
+    import femodal.rail.sweep as rail_sweep
 
-    monkeypatch.setattr(rail_solve, "WAVE_RESIDUAL_TOLERANCE", 1e-12)
+    monkeypatch.setattr(rail_sweep, "WAVE_RESIDUAL_TOLERANCE", 1e-12)
     result = rail_solve.solve_rail(
         RailSpec(pad=PAD),
         COARSE,
@@ -106,12 +107,13 @@ def test_the_threaded_sweep_is_the_serial_one_bit_for_bit(monkeypatch):
     enriched part-way: the tolerance is put below the worst residual of a first solve, so some
     frequencies (not all) fail the check and the sweep goes on from each on the enriched model."""
     import femodal.rail.solve as rail_solve
+    import femodal.rail.sweep as rail_sweep
 
     spec = RailSpec(pad=PAD, response_y_m=(0.0, 0.0185))
     options = rail_solve.RailSolve(f_min_hz=100.0, f_max_hz=3000.0, n_frequencies=20)
     first = rail_solve.solve_rail(spec, COARSE, options, workers=1)
-    monkeypatch.setattr(rail_solve, "WAVE_RESIDUAL_TOLERANCE", 0.3 * first.max_wave_residual)
-    monkeypatch.setattr(rail_solve, "SWEEP_CHUNK", 3)  # several chunks in 20 frequencies
+    monkeypatch.setattr(rail_sweep, "WAVE_RESIDUAL_TOLERANCE", 0.3 * first.max_wave_residual)
+    monkeypatch.setattr(rail_sweep, "SWEEP_CHUNK", 3)  # several chunks in 20 frequencies
     seen = {w: [] for w in (1, 3)}
     serial, threaded = (
         rail_solve.solve_rail(spec, COARSE, options, progress=seen[w].append, workers=w)

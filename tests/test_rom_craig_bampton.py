@@ -397,7 +397,7 @@ def test_free_interface_body_keeps_the_free_modes_and_the_static_flexibility(bod
     attachment modes it would be off by far more."""
     from scipy.linalg import eigh
 
-    from femodal.rom.craig_bampton import free_interface_body
+    from femodal.rom.free_interface import free_interface_body
 
     fi = free_interface_body(body, 20)
     f = np.sqrt(np.clip(eigh(fi.stiffness_matrix, fi.mass_matrix, eigvals_only=True), 0, None)) / (

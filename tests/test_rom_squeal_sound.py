@@ -17,7 +17,7 @@ from femodal.sound import (
     mean_square_velocity,
     mode_radiation,
 )
-from femodal.sound.surface import surface_at
+from femodal.sound.resample import surface_at
 
 
 def history_of(basis, label, f_hz, amplitude, t_end=0.1, fs=40_000.0):

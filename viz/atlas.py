@@ -122,16 +122,7 @@ def mode_atlas_figure(
             fontsize=6,
         )
     triangles = np.concatenate(cells)
-    # the undeformed sections as their outlines (the edges of one triangle only): a reference
-    # shape in a few segments, not every mesh edge of every panel
-    edges = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
-    unique, count = np.unique(edges, axis=0, return_counts=True)
-    rim = unique[count == 1]
-    # all of them one line, its segments parted by NaN: one path to draw, not one per segment
-    gap = np.full((len(rim), 1), np.nan)
-    z_line = np.concatenate([np.hstack([z[rim], gap]).ravel() for z, _ in plain])
-    r_line = np.concatenate([np.hstack([r[rim], gap]).ravel() for _, r in plain])
-    ax.plot(z_line, r_line, color="0.75", linewidth=0.3, rasterized=True)
+    _draw_outlines(ax, tri, plain)
     mesh = Triangulation(
         np.concatenate([p[0] for p in moved]), np.concatenate([p[1] for p in moved]), triangles
     )
@@ -144,6 +135,26 @@ def mode_atlas_figure(
         shading="gouraud",
         rasterized=True,
     )
+    _frame(ax, cols, n_rows, cell_z, cell_r, r_extent, z_extent, scale, title)
+    return fig
+
+
+def _draw_outlines(ax, tri: np.ndarray, plain: list) -> None:
+    """The undeformed sections (m) as their outlines, all in one line parted by NaN."""
+    # the undeformed sections as their outlines (the edges of one triangle only): a reference
+    # shape in a few segments, not every mesh edge of every panel
+    edges = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
+    unique, count = np.unique(edges, axis=0, return_counts=True)
+    rim = unique[count == 1]
+    # all of them one line, its segments parted by NaN: one path to draw, not one per segment
+    gap = np.full((len(rim), 1), np.nan)
+    z_line = np.concatenate([np.hstack([z[rim], gap]).ravel() for z, _ in plain])
+    r_line = np.concatenate([np.hstack([r[rim], gap]).ravel() for _, r in plain])
+    ax.plot(z_line, r_line, color="0.75", linewidth=0.3, rasterized=True)
+
+
+def _frame(ax, cols, n_rows, cell_z, cell_r, r_extent, z_extent, scale, title) -> None:
+    """The column headers (n = ...), the limits (m) and the title."""
     label_room = cell_r - r_extent * (1.0 + 2 * scale)
     header = r_extent * (1.0 + scale) + label_room
     for c, n in enumerate(cols):
@@ -158,4 +169,3 @@ def mode_atlas_figure(
     ax.set_xlim(-0.05 * cell_z, len(cols) * cell_z)
     ax.set_ylim(-(n_rows - 1) * cell_r - scale * r_extent, header + 0.6 * label_room)
     ax.set_title(title, fontsize=9)
-    return fig

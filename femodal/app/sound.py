@@ -45,7 +45,7 @@ from ..sound import (
     solve_mode,
     sound_power_level_db,
 )
-from ..sound.surface import surface_at
+from ..sound.resample import surface_at
 from .common import (
     add_command,
     check_output,

@@ -107,62 +107,75 @@ def save_basis(basis: ModalBasis, path: str | Path) -> None:
 
     def write(tmp):
         with h5py.File(tmp, "w") as h:
-            h.attrs.update(
-                {
-                    "kind": BASIS_KIND,
-                    "schema_version": SCHEMA_VERSION,
-                    "boundary": basis.boundary,
-                    "f_max_hz": basis.f_max_hz,
-                    "n_max": basis.n_max,
-                    "rotation_method": basis.rotation_method,
-                    "nominal_radius_m": basis.nominal_radius_m,
-                    "normalisation": NORMALISATION,
-                }
-            )
-            g = h.create_group("modes")
-            for name in MODE_FIELDS:
-                value = getattr(basis, name)
-                data = (
-                    np.asarray(value, dtype=h5py.string_dtype())
-                    if name in ("family", "label")
-                    else np.asarray(value)
-                )
-                ds = g.create_dataset(name, data=data)
-                if name in _UNITS:
-                    ds.attrs["unit"] = _UNITS[name]
-            h.create_dataset("mesh/nodes", data=basis.nodes).attrs["unit"] = "m"
-            h.create_dataset("mesh/triangles", data=basis.triangles)
-            h.create_dataset("contact/point", data=basis.contact_point).attrs["unit"] = "m"
-            h.create_dataset("contact/node", data=basis.contact_node)
-            h.create_dataset("contact/psi", data=basis.contact_psi).attrs["unit"] = _UNITS["psi"]
-            if basis.label_confidence is not None:
-                g.create_dataset("label_confidence", data=basis.label_confidence)
-                g.create_dataset(
-                    "label_reason", data=np.asarray(basis.label_reason, dtype=h5py.string_dtype())
-                )
-            if basis.region_kinetic_share is not None and basis.region_strain_share is not None:
-                g.attrs["region_names"] = np.asarray(basis.region_names, dtype=h5py.string_dtype())
-                g.create_dataset("region_kinetic_share", data=basis.region_kinetic_share)
-                g.create_dataset("region_strain_share", data=basis.region_strain_share)
-            for name in ("element_properties", "interface_nodes"):
-                if getattr(basis, name) is not None:
-                    h.create_dataset(f"mesh/{name}", data=getattr(basis, name))
-            if basis.node_sets is not None:
-                ds = h.create_dataset("mesh/node_sets", data=basis.node_sets)
-                ds.attrs["names"] = np.asarray(basis.node_set_names, dtype=h5py.string_dtype())
-            if basis.label_evidence is not None:
-                ds = g.create_dataset("label_evidence", data=basis.label_evidence)
-                ds.attrs["evidence_names"] = np.asarray(
-                    basis.evidence_names, dtype=h5py.string_dtype()
-                )
-            if basis.journals is not None:
-                _write_journals(h.create_group("journals"), basis.journals)
-            if basis.residual_flexibility is not None:
-                h.create_dataset(
-                    "contact/residual_flexibility", data=basis.residual_flexibility
-                ).attrs["unit"] = "m/N"
+            _write_modes(h, basis)
+            _write_optional(h, h["modes"], basis)
 
     atomic_write(Path(path), write)
+
+
+def _write_modes(h, basis: ModalBasis) -> None:
+    """The file's attributes, every mode field, the mesh and the contact point."""
+    import h5py
+
+    h.attrs.update(
+        {
+            "kind": BASIS_KIND,
+            "schema_version": SCHEMA_VERSION,
+            "boundary": basis.boundary,
+            "f_max_hz": basis.f_max_hz,
+            "n_max": basis.n_max,
+            "rotation_method": basis.rotation_method,
+            "nominal_radius_m": basis.nominal_radius_m,
+            "normalisation": NORMALISATION,
+        }
+    )
+    g = h.create_group("modes")
+    for name in MODE_FIELDS:
+        value = getattr(basis, name)
+        data = (
+            np.asarray(value, dtype=h5py.string_dtype())
+            if name in ("family", "label")
+            else np.asarray(value)
+        )
+        ds = g.create_dataset(name, data=data)
+        if name in _UNITS:
+            ds.attrs["unit"] = _UNITS[name]
+    h.create_dataset("mesh/nodes", data=basis.nodes).attrs["unit"] = "m"
+    h.create_dataset("mesh/triangles", data=basis.triangles)
+    h.create_dataset("contact/point", data=basis.contact_point).attrs["unit"] = "m"
+    h.create_dataset("contact/node", data=basis.contact_node)
+    h.create_dataset("contact/psi", data=basis.contact_psi).attrs["unit"] = _UNITS["psi"]
+
+
+def _write_optional(h, g, basis: ModalBasis) -> None:
+    """What a basis may lack: the labels' confidence and evidence, energies by region, element
+    properties, node sets, journals and the residual flexibility."""
+    import h5py
+
+    if basis.label_confidence is not None:
+        g.create_dataset("label_confidence", data=basis.label_confidence)
+        g.create_dataset(
+            "label_reason", data=np.asarray(basis.label_reason, dtype=h5py.string_dtype())
+        )
+    if basis.region_kinetic_share is not None and basis.region_strain_share is not None:
+        g.attrs["region_names"] = np.asarray(basis.region_names, dtype=h5py.string_dtype())
+        g.create_dataset("region_kinetic_share", data=basis.region_kinetic_share)
+        g.create_dataset("region_strain_share", data=basis.region_strain_share)
+    for name in ("element_properties", "interface_nodes"):
+        if getattr(basis, name) is not None:
+            h.create_dataset(f"mesh/{name}", data=getattr(basis, name))
+    if basis.node_sets is not None:
+        ds = h.create_dataset("mesh/node_sets", data=basis.node_sets)
+        ds.attrs["names"] = np.asarray(basis.node_set_names, dtype=h5py.string_dtype())
+    if basis.label_evidence is not None:
+        ds = g.create_dataset("label_evidence", data=basis.label_evidence)
+        ds.attrs["evidence_names"] = np.asarray(basis.evidence_names, dtype=h5py.string_dtype())
+    if basis.journals is not None:
+        _write_journals(h.create_group("journals"), basis.journals)
+    if basis.residual_flexibility is not None:
+        h.create_dataset("contact/residual_flexibility", data=basis.residual_flexibility).attrs[
+            "unit"
+        ] = "m/N"
 
 
 _JOURNAL_ARRAYS = (

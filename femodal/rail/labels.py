@@ -71,25 +71,8 @@ def label_shapes(
     """
     yz = ops.basis.mesh.doflocs.T[rail_nodes]
     w = _lumped_mass(ops)[rail_nodes]
-    c = (w[:, None] * yz).sum(axis=0) / w.sum()
-    dy, dz = yz[:, 0] - c[0], yz[:, 1] - c[1]
+    A, dy, dz = _rigid_motions(yz, w)
     n = len(yz)
-    one, zero = np.ones(n), np.zeros(n)
-    # unknowns (t_x, t_y, t_z, th_x, th_y, th_z): u = t + th x (0, dy, dz)
-    A = np.block(
-        [
-            [one[:, None], zero[:, None], zero[:, None], zero[:, None], dz[:, None], -dy[:, None]],
-            [
-                zero[:, None],
-                one[:, None],
-                zero[:, None],
-                -dz[:, None],
-                zero[:, None],
-                zero[:, None],
-            ],
-            [zero[:, None], zero[:, None], one[:, None], dy[:, None], zero[:, None], zero[:, None]],
-        ]
-    )
     W = np.tile(w, 3)
     sqrt_w = np.sqrt(W)
     pinv = np.linalg.pinv(A * sqrt_w[:, None])
@@ -128,6 +111,31 @@ def label_shapes(
         else:
             labels.append("web bending")
     return labels
+
+
+def _rigid_motions(yz: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The rigid section motions (t_x, t_y, t_z, th_x, th_y, th_z) at the nodes (y, z): the map A
+    (3 n, 6) of u = t + th x (0, dy, dz), with dy, dz from the mass-weighted centre."""
+    c = (w[:, None] * yz).sum(axis=0) / w.sum()
+    dy, dz = yz[:, 0] - c[0], yz[:, 1] - c[1]
+    n = len(yz)
+    one, zero = np.ones(n), np.zeros(n)
+    # unknowns (t_x, t_y, t_z, th_x, th_y, th_z): u = t + th x (0, dy, dz)
+    A = np.block(
+        [
+            [one[:, None], zero[:, None], zero[:, None], zero[:, None], dz[:, None], -dy[:, None]],
+            [
+                zero[:, None],
+                one[:, None],
+                zero[:, None],
+                -dz[:, None],
+                zero[:, None],
+                zero[:, None],
+            ],
+            [zero[:, None], zero[:, None], one[:, None], dy[:, None], zero[:, None], zero[:, None]],
+        ]
+    )
+    return A, dy, dz
 
 
 def physical_receptance(

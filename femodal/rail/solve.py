@@ -6,13 +6,11 @@ the full model and enriched where the check fails (:data:`WAVE_RESIDUAL_TOLERANC
 
 from __future__ import annotations
 
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
 from scipy.spatial import cKDTree
-from threadpoolctl import threadpool_limits
 
 from ..errors import InputError
 from ..fe.harmonics import resolve_workers
@@ -20,9 +18,9 @@ from ..fe.mesh import MeshSpec, SectionMesh, mesh_section
 from ..frames import axial_rotation
 from ..limits import MAX_FREQUENCIES, require_band
 from .branches import Branch, track_branches
-from .labels import label_shapes, nodal_shapes, physical_receptance
+from .labels import label_shapes, nodal_shapes
 from .operators import WaveguideOperators, assemble_waveguide
-from .reduction import all_waves, enrich_waveguide, reduce_waveguide
+from .reduction import reduce_waveguide
 from .section import (
     RailSpec,
     SectionProperties,
@@ -32,14 +30,11 @@ from .section import (
     patch_loads,
     section_properties,
 )
+from .sweep import WAVE_RESIDUAL_TOLERANCE, sweep_waves
 from .waves import (
-    WaveSet,
     axial_patterns,
-    decay_rate_db_per_m,
     free_waves,
-    nearest_waves,
     section_cut_ons,
-    wave_residuals,
 )
 
 __all__ = [
@@ -185,12 +180,6 @@ def build_rail_model(spec: RailSpec, mesh: MeshSpec = RAIL_MESH) -> RailModel:
     )
 
 
-WAVE_RESIDUAL_TOLERANCE = 1e-2
-"""Largest backward error (:func:`~femodal.rail.waves.wave_residuals`) of a reduced-model wave in
-the
-full model before the full model's waves at that frequency join the reduced basis. Eigenvalue
-errors are of its square (complex-symmetric Rayleigh quotient): 1e-2 keeps kappa to about 1e-4."""
-
 SAMPLE_SPACING_HZ = 1500.0
 """At least one full-model wave sample per this much of the frequency range (four for 10 Hz-6
 kHz)."""
@@ -227,58 +216,6 @@ def sample_frequencies(solve: RailSolve) -> np.ndarray:
     n = max(2, int(np.ceil((solve.f_max_hz - solve.f_min_hz) / SAMPLE_SPACING_HZ)))
     edges = np.linspace(solve.f_min_hz, solve.f_max_hz, n + 1)
     return 0.5 * (edges[:-1] + edges[1:])
-
-
-SWEEP_CHUNK = 8
-"""Frequencies handed to the threads at a time: an enrichment re-solves at most this many."""
-
-
-def _sweep(ops, reduced, loads, axial_all, n_points, f, s: RailSolve, progress, workers: int):
-    """Every frequency on the reduced model, enriched where a tracked wave fails the full-model
-    check: the nearest waves, their wavenumbers, the transfer mobilities between the points.
-
-    The frequencies are solved ``workers`` at a time on threads, each on one BLAS thread, in
-    chunks of :data:`SWEEP_CHUNK` on the current reduced model. Where one fails the check the
-    basis is enriched there, and the sweep goes on from that frequency on the enriched model, so
-    the result is the serial sweep's, bit for bit."""
-    wavesets, enriched, max_residual = [], [], 0.0
-    kappa = np.full((len(f), s.n_waves), np.nan + 0j)
-    n = 3 * n_points
-    transfer = np.zeros((len(f), n, n), dtype=complex)
-
-    def solve_at(fr, red, projected):
-        everything = all_waves(red, fr, expand=False)
-        near = nearest_waves(everything, s.n_waves)
-        near = WaveSet(f_hz=near.f_hz, kappa=near.kappa, shapes=red.V @ near.shapes)
-        tracked = decay_rate_db_per_m(near.kappa) <= s.max_decay_db_per_m
-        worst = float(np.max(wave_residuals(ops, near)[tracked], initial=0.0))
-        # every point's loads at once, in the reduced coordinates (no shape expansion): the
-        # point mobilities and the transfer mobilities between the points
-        Y = 2j * np.pi * fr * physical_receptance(ops, everything, projected, axial=axial_all)
-        return near, worst, Y
-
-    i = 0
-    with threadpool_limits(1), ThreadPoolExecutor(max_workers=workers) as pool:
-        while i < len(f):
-            red, projected = reduced, reduced.V.T @ loads
-            chunk = range(i, min(i + max(SWEEP_CHUNK, workers), len(f)))
-            for j, (near, worst, Y) in zip(
-                chunk, pool.map(lambda j: solve_at(f[j], red, projected), chunk)
-            ):
-                i = j + 1
-                if worst > WAVE_RESIDUAL_TOLERANCE:
-                    reduced = enrich_waveguide(ops, reduced, f[j], s.n_waves + 4)
-                    enriched.append(float(f[j]))
-                    near, worst, Y = solve_at(f[j], reduced, reduced.V.T @ loads)
-                max_residual = max(max_residual, worst)
-                wavesets.append(near)
-                kappa[j, : len(near.kappa)] = near.kappa
-                transfer[j] = Y
-                if progress is not None:
-                    progress(j)
-                if reduced is not red:  # the rest of the chunk was solved on the old basis
-                    break
-    return wavesets, kappa, transfer, reduced, enriched, max_residual
 
 
 def solve_rail(
@@ -328,7 +265,18 @@ def solve_rail(
     loads = np.hstack(patches)
     reduced = reduce_waveguide(ops, loads, sample_frequencies(s), s.n_waves + 4)
     n_points = len(model.point_nodes)
-    sweep = _sweep(ops, reduced, loads, axial_all, n_points, f, s, progress, workers)
+    sweep = sweep_waves(
+        ops,
+        reduced,
+        loads,
+        axial_all,
+        n_points,
+        f,
+        n_waves=s.n_waves,
+        max_decay_db_per_m=s.max_decay_db_per_m,
+        progress=progress,
+        workers=workers,
+    )
     wavesets, kappa, transfer, reduced, enriched, max_residual = sweep
     labels_of = lambda shapes: label_shapes(ops, shapes, model.rail_nodes, model.outline)
     branches = track_branches(ops, wavesets, labels_of, s.max_decay_db_per_m)

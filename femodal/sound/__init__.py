@@ -49,6 +49,7 @@ from .radiation import (
     radiation_efficiency,
     solve_mode,
 )
+from .resample import resampled_surface, surface_at
 from .spec import SoundSpec
 from .surface import (
     NO_AXLE,
@@ -57,8 +58,6 @@ from .surface import (
     AxleBaffle,
     polyline_surface,
     refine_surface,
-    resampled_surface,
-    surface_at,
     wetted_surface,
 )
 from .tones import ToneSound, radiate_tone

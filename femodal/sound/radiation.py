@@ -21,7 +21,8 @@ import numpy as np
 from ..errors import InputError
 from .bem import SurfaceSolution, assemble_operators, far_field, harmonic_weight, solve_surface
 from .levels import sound_power_level_db
-from .surface import RIGID_AXLE, AcousticSurface, AxleBaffle, surface_at, wetted_surface
+from .resample import surface_at
+from .surface import RIGID_AXLE, AcousticSurface, AxleBaffle, wetted_surface
 
 __all__ = [
     "AIR",
@@ -184,7 +185,7 @@ def mode_radiation(
         Called with (frequencies done, frequencies) after each frequency.
     surface
         One wetted surface for every frequency (default: at each frequency its own,
-        :func:`~femodal.sound.surface.surface_at`: the FE boundary resampled to
+        :func:`~femodal.sound.resample.surface_at`: the FE boundary resampled to
         ``panels_per_wavelength`` panels per wavelength, no longer than the geometry's scale).
 
     Returns

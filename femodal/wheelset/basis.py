@@ -118,25 +118,7 @@ def wheelset_basis(
     named: list[WheelsetMode | None] = [None] * n_rigid + list(modes)
     node = contact_node(section, section_mesh)
     observe = {n: observation_operator(ops, node, n, "fit", fit_radius_m) for n in blocks}
-    rows = []
-    for (n, block, j), mode in zip(columns, named):
-        vec = block.vectors[:, j]
-        energy, _, at_contact = component_shares(ops, vec, node)
-        family, m = wheelset_family(mode)
-        rows.append(
-            dict(
-                f_hz=float(block.f_hz[j]),
-                n=n,
-                m=m,
-                family=family,
-                zeta=0.0 if mode is None else _damping(n, family),
-                energy=energy,
-                contact=at_contact,
-                shape=ops.section_shape(vec),
-                psi=observe[n] @ vec,
-                mode=mode,
-            )
-        )
+    rows = _mode_rows(ops, columns, named, node, observe)
     regions = tuple(ops.regions)
 
     def shares(row, key):
@@ -176,6 +158,31 @@ def wheelset_basis(
         **node_sets(ops, section_mesh),
         journals=journals,
     )
+
+
+def _mode_rows(ops: HarmonicOperators, columns, named, node: int, observe) -> list[dict]:
+    """Each mode's frequency (Hz), harmonic, family, damping, energy and contact shares, section
+    shape and contact shape, from its column of the solved harmonics."""
+    rows = []
+    for (n, block, j), mode in zip(columns, named):
+        vec = block.vectors[:, j]
+        energy, _, at_contact = component_shares(ops, vec, node)
+        family, m = wheelset_family(mode)
+        rows.append(
+            dict(
+                f_hz=float(block.f_hz[j]),
+                n=n,
+                m=m,
+                family=family,
+                zeta=0.0 if mode is None else _damping(n, family),
+                energy=energy,
+                contact=at_contact,
+                shape=ops.section_shape(vec),
+                psi=observe[n] @ vec,
+                mode=mode,
+            )
+        )
+    return rows
 
 
 def is_wheelset_basis(basis: ModalBasis) -> bool:

@@ -173,18 +173,7 @@ def reduce_journals(
     for k, dofs in enumerate(seats.values()):
         seat_z = nodes[_seat_nodes(ops, dofs), 1]
         zs.append(0.5 * float(seat_z.min() + seat_z.max()) if master_z_m is None else master_z_m[k])
-    if seat == "rigid":
-        held = dataclasses.replace(
-            ops,
-            fixed_dofs=np.union1d(ops.fixed_dofs, np.concatenate(list(seats.values()))),
-            boundary="clamped",
-            springs={},
-        )
-        means = None
-    else:  # both seats' mean motion held, the seats themselves free
-        per_seat = [distributing_rows(ops, section_mesh, p, z) for p, z in zip(JOURNALS, zs)]
-        means = {n: np.vstack([r[n] for r in per_seat]) for n in (0, 1)}
-        held = dataclasses.replace(ops, boundary="clamped", springs={}, linear_constraints=means)
+    held, means = _held_operators(ops, section_mesh, seat, seats, zs)
     if solve_all is None:
         blocks = {n: solve_harmonic(held, n, f_max_hz) for n in range(n_max + 1)}
     else:
@@ -203,26 +192,8 @@ def reduce_journals(
                 prescribed = _distributing_target(means[n], prescribed)
             columns.append((n, member, _constraint_mode(K[n], blocks[n], prescribed)))
     nb = len(columns)
-    Kbb, Mbb = np.zeros((nb, nb)), np.zeros((nb, nb))
-    for a, (na, ma, ua) in enumerate(columns):
-        for b, (nb_, mb, ub) in enumerate(columns):
-            if (na, ma) == (nb_, mb):
-                Kbb[a, b] = ua @ (K[na] @ ub)
-                Mbb[a, b] = ua @ (M[na] @ ub)
-    rows, shapes = [], []  # (f, n, member, coupling row, entry) of each fixed-interface member
-    for n in range(n_max + 1):
-        # only harmonics 0 and 1 couple to the masters
-        coupled = [(c, u) for c, (nc, _, u) in enumerate(columns) if nc == n]
-        for block in blocks[n]:
-            M_phi = (M[n] @ block.vectors).T if coupled else None
-            for j, f in enumerate(block.f_hz):
-                shapes.append(ops.section_shape(block.vectors[:, j]))
-                for member in ("S",) if n == 0 else ("S", "A"):
-                    row = np.zeros(nb)
-                    for c, u in coupled:
-                        if columns[c][1] == member:
-                            row[c] = M_phi[j] @ u
-                    rows.append((float(f), n, member, row, len(shapes) - 1))
+    Kbb, Mbb = _boundary_matrices(columns, K, M)
+    rows, shapes = _fixed_interface_rows(ops, blocks, M, columns, n_max)
     rows.sort(key=lambda x: (x[0], x[1], x[2] != "S"))  # S before A
     order = list(dict.fromkeys(x[4] for x in rows))  # the entries in frequency order
     return JournalReduction(
@@ -239,3 +210,55 @@ def reduce_journals(
         coupling=np.array([x[3] for x in rows]).reshape(len(rows), nb),
         seat=seat,
     )
+
+
+def _held_operators(ops: HarmonicOperators, section_mesh: SectionMesh, seat: str, seats, zs):
+    """The operators with the seats held (rigid: clamped; distributing: each seat's mean rigid
+    motion held by linear constraints, returned as ``means`` per harmonic 0 and 1)."""
+    if seat == "rigid":
+        held = dataclasses.replace(
+            ops,
+            fixed_dofs=np.union1d(ops.fixed_dofs, np.concatenate(list(seats.values()))),
+            boundary="clamped",
+            springs={},
+        )
+        means = None
+    else:  # both seats' mean motion held, the seats themselves free
+        per_seat = [distributing_rows(ops, section_mesh, p, z) for p, z in zip(JOURNALS, zs)]
+        means = {n: np.vstack([r[n] for r in per_seat]) for n in (0, 1)}
+        held = dataclasses.replace(ops, boundary="clamped", springs={}, linear_constraints=means)
+    return held, means
+
+
+def _boundary_matrices(columns, K, M) -> tuple[np.ndarray, np.ndarray]:
+    """The constraint modes' stiffness (N/m) and mass (kg) between master DOFs of one harmonic
+    and member."""
+    nb = len(columns)
+    Kbb, Mbb = np.zeros((nb, nb)), np.zeros((nb, nb))
+    for a, (na, ma, ua) in enumerate(columns):
+        for b, (nb_, mb, ub) in enumerate(columns):
+            if (na, ma) == (nb_, mb):
+                Kbb[a, b] = ua @ (K[na] @ ub)
+                Mbb[a, b] = ua @ (M[na] @ ub)
+    return Kbb, Mbb
+
+
+def _fixed_interface_rows(ops: HarmonicOperators, blocks, M, columns, n_max: int):
+    """(f, n, member, coupling row, entry) of each fixed-interface member, and the section shapes
+    (kg^-1/2) of the entries: only harmonics 0 and 1 couple to the masters."""
+    nb = len(columns)
+    rows, shapes = [], []  # (f, n, member, coupling row, entry) of each fixed-interface member
+    for n in range(n_max + 1):
+        # only harmonics 0 and 1 couple to the masters
+        coupled = [(c, u) for c, (nc, _, u) in enumerate(columns) if nc == n]
+        for block in blocks[n]:
+            M_phi = (M[n] @ block.vectors).T if coupled else None
+            for j, f in enumerate(block.f_hz):
+                shapes.append(ops.section_shape(block.vectors[:, j]))
+                for member in ("S",) if n == 0 else ("S", "A"):
+                    row = np.zeros(nb)
+                    for c, u in coupled:
+                        if columns[c][1] == member:
+                            row[c] = M_phi[j] @ u
+                    rows.append((float(f), n, member, row, len(shapes) - 1))
+    return rows, shapes

@@ -127,23 +127,30 @@ def write_uff(
             )
         )
     if frf is not None:
-        f, Y, names = frf
-        for a, ra in enumerate(names):
-            for b, rb in enumerate(names):
-                sets.append(
-                    pyuff.prepare_58(
-                        id1=f"femodal mobility {ra}/{rb}",
-                        **_IDS,
-                        **_FRF_FIELDS,
-                        rsp_dir=int(str(ra)[-1]),
-                        ref_dir=int(str(rb)[-1]),
-                        data=np.asarray(Y[:, a, b], dtype=complex),
-                        x=np.asarray(f, dtype=float),
-                    )
-                )
+        sets += _frf_sets(pyuff, *frf)
 
     def write(tmp):
         Path(tmp).unlink()  # pyuff appends to existing files
         pyuff.UFF(tmp).write_sets(sets, mode="add")
 
     atomic_write(Path(path), write)
+
+
+def _frf_sets(pyuff, f: np.ndarray, Y: np.ndarray, names: Sequence[str]) -> list[dict]:
+    """One 58 set per pair of directions: mobility ``Y`` (n_f, n, n) in m/(s N) at ``f`` (Hz)."""
+    sets = []
+    for a, ra in enumerate(names):
+        for b, rb in enumerate(names):
+            sets.append(
+                pyuff.prepare_58(
+                    id1=f"femodal mobility {ra}/{rb}",
+                    **_IDS,
+                    **_FRF_FIELDS,
+                    rsp_dir=int(str(ra)[-1]),
+                    ref_dir=int(str(rb)[-1]),
+                    data=np.asarray(Y[:, a, b], dtype=complex),
+                    x=np.asarray(f, dtype=float),
+                )
+            )
+
+    return sets

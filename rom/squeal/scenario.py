@@ -52,7 +52,7 @@ from .nyquist import nyquist, responsible_modes
 from .results import SquealResult, TwoModeStudy
 from .sources import on_two_rails, rail_at_contacts
 from .timedomain import LimitCycle, NonlinearContact, TimeHistory, limit_cycle, simulate
-from .twomode import TwoModeModel, modes_from_basis
+from .twomode import modes_from_basis, two_mode_study
 
 __all__ = [
     "WheelInput",
@@ -395,22 +395,6 @@ class SquealScenario:
             if self.wheel_modes
             else modes_from_basis(basis, labels, self.wheel.side)
         )
-        model = TwoModeModel(modes, c.k_hertz_n_per_m)
-        mu = np.linspace(-1.0, 1.0, n_mu)
-        offset = np.linspace(-0.01, 0.01, n_offset)
-        unstable = model.is_unstable(mu[:, None], c.contact_angle_deg, offset[None])
-        crit = {
-            sign: model.critical_friction(c.contact_angle_deg, c.offset_m[1], mu_sign=s)
-            for sign, s in (("positive", 1.0), ("negative", -1.0))
-        }
-        critical = {
-            k: (None if v is None else {"mu": v.mu, "f_hz": v.f_hz}) for k, v in crit.items()
-        }
-        return TwoModeStudy(
-            labels=tuple(labels),
-            contact_angle_deg=c.contact_angle_deg,
-            mu=mu,
-            offset_m=offset,
-            unstable=unstable,
-            critical=critical,
+        return two_mode_study(
+            modes, c.k_hertz_n_per_m, c.contact_angle_deg, c.offset_m[1], n_mu, n_offset
         )

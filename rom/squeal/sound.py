@@ -29,7 +29,7 @@ from ...sound import (
 )
 from ...sound.levels import P_REF, W_REF
 from ...sound.radiation import PANELS_PER_WAVELENGTH
-from ...sound.surface import surface_at
+from ...sound.resample import surface_at
 from ...wheelset.basis import is_wheelset_basis
 from .timedomain import LimitCycle, TimeHistory
 
@@ -144,7 +144,7 @@ def microphone_points(
 
 def _radiate(basis: ModalBasis, modes, velocity, f_hz: float, points, spec: SoundSpec):
     """The tone of ``modes`` moving with modal ``velocity`` at ``f_hz``, on the surface of that
-    frequency (:func:`femodal.sound.surface.surface_at`)."""
+    frequency (:func:`femodal.sound.resample.surface_at`)."""
     medium = spec.medium
     surface = surface_at(basis, f_hz, spec.axle, PANELS_PER_WAVELENGTH, medium.speed_m_s)
     return radiate_tone(

@@ -25,7 +25,16 @@ from femodal.errors import InputError
 from femodal.fe.contact_point import Side
 from femodal.frames import rotate_in_plane
 
-__all__ = ["WheelMode", "TwoModeModel", "CriticalFriction", "modes_from_basis", "hurwitz_quartic"]
+from .results import TwoModeStudy
+
+__all__ = [
+    "WheelMode",
+    "TwoModeModel",
+    "CriticalFriction",
+    "modes_from_basis",
+    "hurwitz_quartic",
+    "two_mode_study",
+]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -303,3 +312,53 @@ class TwoModeModel:
                     lo = mid
         _, f = self.growth_rate(hi, contact_angle_deg, lateral_offset_m, friction_slope)
         return CriticalFriction(mu=float(abs(hi)), f_hz=float(f), sign=sign)
+
+
+def two_mode_study(
+    labels: Sequence[str],
+    modes: Sequence[WheelMode],
+    k_hertz_n_per_m: float,
+    contact_angle_deg: float,
+    offset_m: float,
+    n_mu: int = 401,
+    n_offset: int = 201,
+) -> TwoModeStudy:
+    """The two-mode model's critical friction and its stability map over friction and offset.
+
+    Parameters
+    ----------
+    labels : sequence of two str
+        The modes' labels as asked for, e.g. ``("(6,0)", "(3,2)")``.
+    modes : sequence of two WheelMode
+        The two wheel modes at the contact.
+    k_hertz_n_per_m : float
+        The contact stiffness, N/m.
+    contact_angle_deg : float
+        The contact angle, degrees.
+    offset_m : float
+        The contact's lateral offset from the nominal point, m (for the critical friction).
+    n_mu, n_offset : int
+        Grid sizes of the map over friction (-1 to 1) and lateral offset (+-10 mm).
+
+    Returns
+    -------
+    TwoModeStudy
+        Critical friction (dimensionless) and frequency (Hz) for both signs of mu, and the map.
+    """
+    model = TwoModeModel(modes, k_hertz_n_per_m)
+    mu = np.linspace(-1.0, 1.0, n_mu)
+    offset = np.linspace(-0.01, 0.01, n_offset)
+    unstable = model.is_unstable(mu[:, None], contact_angle_deg, offset[None])
+    crit = {
+        sign: model.critical_friction(contact_angle_deg, offset_m, mu_sign=s)
+        for sign, s in (("positive", 1.0), ("negative", -1.0))
+    }
+    critical = {k: (None if v is None else {"mu": v.mu, "f_hz": v.f_hz}) for k, v in crit.items()}
+    return TwoModeStudy(
+        labels=tuple(labels),
+        contact_angle_deg=contact_angle_deg,
+        mu=mu,
+        offset_m=offset,
+        unstable=unstable,
+        critical=critical,
+    )
