@@ -9,6 +9,8 @@
   ``python3 docs/hooks.py --record`` writes it after a full run).
 - ``guide/reliability.md``: the ``<!-- bad-input-cases -->`` marker becomes the table of bad
   inputs the tests feed every command (``tests/test_app_common.py``, ``CASES``).
+- ``architecture.md``: the layers (from the import-linter contract in ``pyproject.toml``), the
+  pipeline's stages and the folder tree, one line per folder and module (from their docstrings).
 """
 
 from __future__ import annotations
@@ -151,8 +153,8 @@ def validation_records() -> tuple[list[dict], str]:
 
 def job_schemas() -> str:
     """Every job file's tables and keys, as Markdown (for the file-schema page)."""
-    from femodal.app.jobs.job_schemas import JOBS, job_tables
     from femodal.app.jobs.schema import schema_markdown
+    from femodal.app.jobs.schema_index import JOBS, job_tables
 
     parts = []
     for kind in JOBS:
@@ -167,7 +169,112 @@ def job_schemas() -> str:
     return "\n".join(parts)
 
 
+FOLDERS = {"femodal": ROOT / "femodal", "femodal.rom": ROOT / "rom", "femodal.viz": ROOT / "viz"}
+"""Where each package's code lives (femodal/rom and femodal/viz are links to rom/ and viz/)."""
+
+STAGES = (
+    ("geometry: sections, outlines, profiles", ("femodal.geometry", "femodal.wheel")),
+    ("mesh and FE operators", ("femodal.fe",)),
+    ("the solve and the modal basis", ("femodal.basis", "femodal.wheelset")),
+    ("the reading of modes: families, labels", ("femodal.modes",)),
+    ("rail and track", ("femodal.rail",)),
+    ("ROMs", ("femodal.rom",)),
+    ("contact", ("femodal.rom.contact", "femodal.rom.wheelrail")),
+    ("squeal", ("femodal.rom.squeal",)),
+    ("sound", ("femodal.sound", "femodal.rom.squeal")),
+    ("view and export", ("femodal.viz", "femodal.rom.exchange")),
+    ("commands, jobs and studies", ("femodal.app", "femodal.app.jobs", "femodal.app.study")),
+)
+"""The pipeline's stages and the folders that hold them."""
+
+
+def _first_sentence(path: Path) -> str:
+    """The first sentence of a module's docstring (to the first full stop outside brackets)."""
+    import ast
+
+    doc = ast.get_docstring(ast.parse(path.read_text())) or ""
+    text = " ".join(doc.split("\n\n")[0].split())
+    depth = 0
+    for i, c in enumerate(text):
+        depth += {"(": 1, "[": 1, ")": -1, "]": -1}.get(c, 0)
+        if c == "." and depth <= 0 and (i + 1 == len(text) or text[i + 1] == " "):
+            return text[:i]
+    return text.rstrip(".")
+
+
+def _package_path(package: str) -> Path:
+    parts = package.split(".")
+    for name, folder in sorted(FOLDERS.items(), key=lambda kv: -len(kv[0])):
+        if package == name or package.startswith(name + "."):
+            return (
+                folder.joinpath(*package[len(name) + 1 :].split(".")) if package != name else folder
+            )
+    raise KeyError(parts)
+
+
+def _packages() -> list[str]:
+    """Every package (folder with an ``__init__``) of femodal, rom and viz, in tree order."""
+    found = []
+    for name, folder in FOLDERS.items():
+        for init in sorted(folder.rglob("__init__.py")):
+            rel = init.parent.relative_to(folder)
+            if name == "femodal" and rel.parts and rel.parts[0] in ("rom", "viz", "meshes"):
+                continue
+            found.append(".".join([name, *rel.parts]))
+    return sorted(found)
+
+
+def architecture_tree() -> str:
+    """One line per folder (its package docstring's first sentence), then its modules."""
+    lines = []
+    for package in _packages():
+        folder = _package_path(package)
+        lines.append(
+            f"- **`{package}`** (`{folder.relative_to(ROOT)}/`): {_first_sentence(folder / '__init__.py')}."
+        )
+        for module in sorted(folder.glob("*.py")):
+            if module.name == "__init__.py" or module.name.startswith("_"):
+                continue
+            first = _first_sentence(module)
+            if first.startswith("Deprecated alias"):
+                continue
+            lines.append(f"    - `{module.stem}`: {first}.")
+    return "\n".join(lines)
+
+
+def architecture_layers() -> str:
+    """The layers of the core contract in pyproject.toml, top first, as a text diagram."""
+    import tomllib
+
+    contracts = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["importlinter"]
+    core = next(c for c in contracts["contracts"] if c.get("containers") == ["femodal"])
+    rows = []
+    for layer in core["layers"]:
+        names = re.split(r"\s*[|:]\s*", layer)
+        sep = " | " if "|" in layer else ", "
+        rows.append("  " + sep.join(f"femodal.{n}" for n in names))
+    return "```text\n" + "\n      ^\n".join(rows) + "\n```"
+
+
+def pipeline_table() -> str:
+    """Where each stage of the pipeline lives (:data:`STAGES`), checked against the tree."""
+    known = set(_packages()) | {"femodal.app", "femodal.app.jobs", "femodal.app.study"}
+    rows = ["| stage | folders |", "|---|---|"]
+    for stage, packages in STAGES:
+        missing = [p for p in packages if p not in known]
+        if missing:
+            raise RuntimeError(f"docs/hooks.py STAGES names {missing}, which are not packages.")
+        rows.append(f"| {stage} | {', '.join(f'`{p}`' for p in packages)} |")
+    return "\n".join(rows)
+
+
 def on_page_markdown(markdown, page, config, files):
+    if page.file.src_uri == "architecture.md":
+        return (
+            markdown.replace("<!-- architecture-layers -->", architecture_layers())
+            .replace("<!-- architecture-stages -->", pipeline_table())
+            .replace("<!-- architecture-tree -->", architecture_tree())
+        )
     if page.file.src_uri == "reference/files.md":
         return markdown.replace("<!-- job-schemas -->", job_schemas())
     if page.file.src_uri == "guide/reliability.md":

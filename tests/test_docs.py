@@ -160,3 +160,25 @@ def test_the_api_pages_cover_every_public_module_once():
     listed = [m for page in pages for m in re.findall(r"^::: (\S+)$", page.read_text(), re.M)]
     assert sorted(listed) == sorted(set(listed)), "a module is on two pages"
     assert sorted(listed) == sorted(_public_modules())
+
+
+def test_the_architecture_page_is_made_from_the_tree():
+    """One line per folder (its package docstring) and per module, the floors from the contract,
+    the stages checked against the packages: the page cannot drift from the code."""
+    sys.path.insert(0, str(DOCS))
+    import hooks
+
+    tree = hooks.architecture_tree()
+    for package in ("femodal.fe", "femodal.modes", "femodal.basis", "femodal.rom.squeal"):
+        assert f"**`{package}`**" in tree
+    assert "    - `reading`: The reading of a solved wheel" in tree
+    layers = hooks.architecture_layers()
+    assert (
+        layers.index("femodal.wheelset")
+        < layers.index("femodal.modes")
+        < layers.index("femodal.fe")
+    )
+    page = (DOCS / "architecture.md").read_text()
+    for marker in ("layers", "stages", "tree"):
+        assert f"<!-- architecture-{marker} -->" in page
+    assert "femodal.rom.contact" in hooks.pipeline_table()
