@@ -229,9 +229,8 @@ def architecture_tree() -> str:
     lines = []
     for package in _packages():
         folder = _package_path(package)
-        lines.append(
-            f"- **`{package}`** (`{folder.relative_to(ROOT)}/`): {_first_sentence(folder / '__init__.py')}."
-        )
+        summary = _first_sentence(folder / "__init__.py")
+        lines.append(f"- **`{package}`** (`{folder.relative_to(ROOT)}/`): {summary}.")
         for module in sorted(folder.glob("*.py")):
             if module.name == "__init__.py" or module.name.startswith("_"):
                 continue
