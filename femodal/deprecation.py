@@ -17,7 +17,7 @@ REMOVED_IN = "0.3"
 
 
 def warn_moved(old: str, new: str, stacklevel: int = 3) -> None:
-    """Warn that ``old`` (a dotted name) is now ``new``.
+    """Warn that ``old`` (a dotted name) is now ``new`` (no units).
 
     Parameters
     ----------
@@ -49,7 +49,7 @@ def moved_names(module: str, names: Iterable[str], target: str) -> Callable[[str
     Returns
     -------
     callable
-        The ``__getattr__(name)`` to assign in the old module.
+        The ``__getattr__(name)`` to assign in the old module (no units).
     """
     moved = frozenset(names)
 
@@ -122,6 +122,6 @@ class _MovedModuleFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
 
 
 def install_moved_modules() -> None:
-    """Make the old module paths of :data:`MOVED_MODULES` importable (once per process)."""
+    """Make the old module paths of :data:`MOVED_MODULES` importable (once; no units)."""
     if not any(isinstance(f, _MovedModuleFinder) for f in sys.meta_path):
         sys.meta_path.append(_MovedModuleFinder(MOVED_MODULES))

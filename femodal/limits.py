@@ -36,7 +36,13 @@ _CGROUP_LIMITS = ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.lim
 
 def machine_memory_bytes() -> int:
     """The memory this process may use, bytes: the physical memory, or a smaller container
-    (cgroup) limit."""
+    (cgroup) limit.
+
+    Returns
+    -------
+    int
+        The bound, bytes (no SI prefix; dimensionless count).
+    """
     total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
     for path in _CGROUP_LIMITS:
         try:
@@ -54,7 +60,7 @@ def require_memory(n_bytes: float, field: str, fix: str) -> None:
     Parameters
     ----------
     n_bytes : float
-        The estimated peak allocation, bytes.
+        The estimated peak allocation, bytes (dimensionless count).
     field : str
         The option or job field that sets the size, e.g. ``"--n-theta 10000000"``.
     fix : str

@@ -45,6 +45,20 @@ def validate_material(
     """Check a material's values and units; return it unchanged or raise :class:`InputError`.
 
     ``massless_allowed`` admits rho = 0 (a massless resilient pad of a rail model).
+
+    Parameters
+    ----------
+    material : Material
+        The material (Pa, kg/m^3).
+    where : str
+        The job table, for the message.
+    massless_allowed : bool
+        Admit rho = 0.
+
+    Returns
+    -------
+    Material
+        ``material`` itself (Pa, kg/m^3).
     """
     m = material
     if not (m.E > 0):
@@ -71,6 +85,17 @@ def validate_material(
 
 
 def lame_parameters(material: Material) -> tuple[float, float]:
-    """Lamé's first parameter lambda and shear modulus G, both in Pa."""
+    """Lamé's first parameter lambda and shear modulus G, both in Pa.
+
+    Parameters
+    ----------
+    material : Material
+        The material (E in Pa, nu).
+
+    Returns
+    -------
+    tuple of 2 float
+        lambda and G, Pa.
+    """
     E, nu = material.E, material.nu
     return E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))

@@ -74,7 +74,18 @@ def _section_quadrature(basis: ModalBasis) -> tuple[np.ndarray, np.ndarray, np.n
 
 def section_mass_matrix(basis: ModalBasis) -> sp.csr_matrix:
     """Mass matrix per radian of the section, integral of rho N_i N_j r dA, for the stacked
-    components (U_r of every node, then U_theta, then U_z), shape (3 n_nodes, 3 n_nodes), kg."""
+    components (U_r of every node, then U_theta, then U_z), shape (3 n_nodes, 3 n_nodes), kg.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis, with its mesh (m) and element densities (kg/m^3).
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix
+        (3 n_nodes, 3 n_nodes), kg per radian.
+    """
     jac, r_q, _, rho = _section_quadrature(basis)
     tri, n_nodes = basis.triangles, len(basis.nodes)
     N, _ = triangle6_shapes(_Q[:, 0], _Q[:, 1])  # (6, n_q)
@@ -89,7 +100,20 @@ def rigid_patterns(nodes: np.ndarray, z_master_m: float) -> dict[str, tuple[int,
     """Per master DOF: (harmonic, member, stacked section amplitude (3 n_nodes,)) of its rigid
     motion (:func:`femodal.wheelset.journals.master_patterns`, the same patterns as a wheelset's
     journal
-    masters)."""
+    masters).
+
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Section nodes (n_nodes, 2), (r, z) in m.
+    z_master_m : float
+        The master point's z, m.
+
+    Returns
+    -------
+    dict of str to tuple
+        Master DOF -> (harmonic, member, amplitudes in m per m or per rad).
+    """
     return master_patterns(nodes, z_master_m)
 
 
@@ -99,7 +123,18 @@ def _weight(n: int) -> float:
 
 def section_inertia(basis: ModalBasis) -> dict:
     """Mass (kg), centre of mass (3,) and inertia tensor about it (3, 3) of the revolved body by
-    Pappus: exact integrals of rho r^a z^b over the section's (straight-sided) triangles."""
+    Pappus: exact integrals of rho r^a z^b over the section's (straight-sided) triangles.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis, with its mesh (m) and densities (kg/m^3).
+
+    Returns
+    -------
+    dict
+        ``mass_kg``, ``centre_of_mass_m`` (3,) and ``inertia_kg_m2`` (3, 3).
+    """
     jac, r, z, rho = _section_quadrature(basis)
 
     def integral(f):  # 2 pi * sum over triangles of rho * f dA (degree <= 5 exact)
@@ -204,7 +239,13 @@ def _rigid_invariants(rigid_mass: np.ndarray, zm: float) -> tuple[float, np.ndar
 
 def require_hub_interface(basis: ModalBasis) -> None:
     """An InputError unless the basis is clamped at a hub bore, the interface of its flexible
-    bodies."""
+    bodies.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (SI).
+    """
     if (
         basis.boundary != "clamped"
         or basis.interface_nodes is None
@@ -222,7 +263,23 @@ def craig_bampton(
 ) -> CraigBamptonBody:
     """The Craig-Bampton body of a clamped basis (hub bore = the interface), modes up to
     ``f_max_hz``
-    (default all). ``z_master_m`` defaults to the middle of the hub bore."""
+    (default all). ``z_master_m`` defaults to the middle of the hub bore.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        A basis clamped at its hub bore (Hz, kg^-1/2).
+    f_max_hz : float, optional
+        Fixed-interface modes up to this frequency, Hz.
+    z_master_m : float, optional
+        The master point's z, m.
+
+    Returns
+    -------
+    CraigBamptonBody
+        Mass (kg), stiffness (N/m) and damping (N s/m) matrices on the master's six DOFs and the
+        modal coordinates.
+    """
     require_hub_interface(basis)
     nodes = basis.nodes
     zm = (
@@ -270,7 +327,13 @@ def craig_bampton(
 
 
 def require_journal_interface(basis: ModalBasis) -> None:
-    """An InputError unless the basis carries a wheelset's journal interface."""
+    """An InputError unless the basis carries a wheelset's journal interface.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (SI).
+    """
     if basis.journals is None:
         raise InputError(
             "--interface journals needs a wheelset basis with its journals (femodal wheelset "

@@ -18,10 +18,21 @@ __all__ = ["FreeInterfaceBody", "free_interface_body"]
 
 @dataclass(frozen=True, kw_only=True)
 class FreeInterfaceBody:
-    """The free-interface form of a body: coordinates (6 rigid-body motions of the body, the
-    kept free flexible modes, 6 residual attachment modes per master node), their mass, stiffness
-    and damping matrices, and ``master`` (6 n_masters, n): each master node's
-    (X, Y, Z, RX, RY, RZ) from the coordinates."""
+    """The free-interface form of a body.
+
+    Its coordinates are the body's 6 rigid-body motions, the kept free flexible modes and 6
+    residual attachment modes per master node.
+
+    Attributes
+    ----------
+    mass_matrix, stiffness_matrix, damping_matrix : numpy.ndarray
+        (n, n): kg, N/m and N s/m (and their rotational kin).
+    master : numpy.ndarray
+        (6 n_masters, n): each master node's (X, Y, Z, RX, RY, RZ) from the coordinates, m and
+        rad per coordinate.
+    free_hz : numpy.ndarray
+        The kept free modes' frequencies, Hz.
+    """
 
     mass_matrix: np.ndarray
     stiffness_matrix: np.ndarray
@@ -55,6 +66,18 @@ def free_interface_body(body: CraigBamptonBody, n_free: int) -> FreeInterfaceBod
     carry, so that the static flexibility between the masters stays exact. All of it lives in
     the Craig-Bampton subspace: a change of coordinates, with the same physics, for codes that
     want free-interface bodies.
+
+    Parameters
+    ----------
+    body : CraigBamptonBody
+        The Craig-Bampton body (kg, N/m).
+    n_free : int
+        Free flexible modes kept.
+
+    Returns
+    -------
+    FreeInterfaceBody
+        The same body in free-interface coordinates (kg, N/m, N s/m).
     """
     K, M = body.stiffness_matrix, body.mass_matrix
     nb = body.n_boundary

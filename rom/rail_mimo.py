@@ -42,14 +42,48 @@ __all__ = [
 
 
 def matrix_mobility(f_hz, f_n, zeta, phi) -> np.ndarray:
-    """Mobility matrix of the modal sum, shape (n_f, n, n); ``phi`` (K, n) in kg^-1/2."""
+    """Mobility matrix of the modal sum, shape (n_f, n, n); ``phi`` (K, n) in kg^-1/2.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    f_n : numpy.ndarray
+        Natural frequencies (K,), Hz.
+    zeta : numpy.ndarray
+        Damping ratios (K,), dimensionless.
+    phi : numpy.ndarray
+        Shapes (K, n), kg^-1/2.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f, n, n) mobility, m/(s N).
+    """
     return np.einsum("fk,ki,kj->fij", modal_factors(f_hz, f_n, zeta), phi, phi)
 
 
 @dataclass(frozen=True)
 class RailMatrixFit:
-    """Fitted modes (frequencies Hz, damping ratios, shapes (K, n)), the fitted entries (i, j) with
-    their rms error in dB over ``band_hz``, and the passivity margin of the model."""
+    """A rail's mobility matrix fitted by a modal sum.
+
+    Attributes
+    ----------
+    f_hz : numpy.ndarray
+        The fitted modes' frequencies, Hz.
+    zeta : numpy.ndarray
+        Their damping ratios, dimensionless.
+    phi : numpy.ndarray
+        Their shapes (K, n), kg^-1/2.
+    entries : tuple of tuple of int
+        The fitted entries (i, j).
+    rms_error_db : numpy.ndarray
+        Each entry's rms error over ``band_hz``, dB.
+    band_hz : tuple of 2 float
+        The fitted band, Hz.
+    passivity : float
+        The model's passivity margin (dimensionless; >= 0 is passive).
+    """
 
     f_hz: np.ndarray
     zeta: np.ndarray
@@ -66,7 +100,20 @@ class RailMatrixFit:
 
 def symmetric_masks(n_points_off_centre: int, n_symmetric: int, n_antisymmetric: int) -> np.ndarray:
     """Free shape components for the (y, z) block of the head centre followed by off-centre points:
-    symmetric modes have no lateral motion at the centre, antisymmetric ones no vertical motion."""
+    symmetric modes have no lateral motion at the centre, antisymmetric ones no vertical motion.
+
+    Parameters
+    ----------
+    n_points_off_centre : int
+        Points besides the head centre.
+    n_symmetric, n_antisymmetric : int
+        Modes of each symmetry.
+
+    Returns
+    -------
+    numpy.ndarray
+        (K, 2 (1 + n_points_off_centre)) bool masks (no units).
+    """
     n = 2 * (1 + n_points_off_centre)
     sym = np.ones(n, bool)
     sym[0] = False
@@ -166,7 +213,32 @@ def fit_rail_matrix(
 ) -> RailMatrixFit:
     """Fit the modal sum (module docstring) to the mobility matrix ``Y`` (n_f, n, n) sampled at
     ``f_hz``; ``seeds_hz`` are the starting frequencies (each may move by a factor three), ``masks``
-    (K, n) the free shape components (default all), ``n_fit`` log-spaced frequencies are fitted."""
+    (K, n) the free shape components (default all), ``n_fit`` log-spaced frequencies are fitted.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies of ``Y``, Hz.
+    Y : numpy.ndarray
+        The mobility matrix (n_f, n, n), m/(s N).
+    seeds_hz : array_like
+        Starting natural frequencies, Hz.
+    masks : numpy.ndarray, optional
+        Free shape components (K, n).
+    band_hz : tuple of 2 float
+        The fitted band, Hz.
+    n_fit : int
+        Fitted frequencies.
+    zeta0 : float
+        Starting damping ratio, dimensionless.
+    max_nfev : int
+        Most function evaluations of the least-squares fit.
+
+    Returns
+    -------
+    RailMatrixFit
+        The modes (Hz, kg^-1/2) and the errors (dB).
+    """
     f_all, Y_all = np.asarray(f_hz, dtype=float), np.asarray(Y, dtype=complex)
     if Y_all.ndim != 3 or Y_all.shape[1] != Y_all.shape[2] or len(f_all) != len(Y_all):
         raise InputError("fit_rail_matrix needs Y of shape (n_f, n, n) matching f_hz.")
@@ -234,7 +306,22 @@ def _initial_shapes(f, Y, seeds, zeta0, masks, upper, scale) -> np.ndarray:
 
 
 def default_seeds(f_hz, Y_diagonal: np.ndarray, n_base: int = 8) -> np.ndarray:
-    """Starting frequencies: log-spaced over the band plus the peaks of a diagonal entry."""
+    """Starting frequencies: log-spaced over the band plus the peaks of a diagonal entry.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    Y_diagonal : numpy.ndarray
+        A diagonal entry of the mobility, m/(s N).
+    n_base : int
+        Log-spaced seeds.
+
+    Returns
+    -------
+    numpy.ndarray
+        Seeds, Hz.
+    """
     return np.sort(
         np.concatenate([np.geomspace(100.0, 4000.0, n_base), peak_frequencies(f_hz, Y_diagonal, 4)])
     )
@@ -244,7 +331,22 @@ def rail_points_for(
     points_y_m: np.ndarray, lateral_m: np.ndarray, tolerance_m: float = 5e-4
 ) -> tuple[np.ndarray, float]:
     """Indices of the stored crown points at the contacts' lateral positions on the rail head and
-    the mirror sign (+1, or -1 when every position is on the negative side of a symmetric rail)."""
+    the mirror sign (+1, or -1 when every position is on the negative side of a symmetric rail).
+
+    Parameters
+    ----------
+    points_y_m : numpy.ndarray
+        The stored crown points' lateral positions, m.
+    lateral_m : numpy.ndarray
+        The contacts' lateral positions, m.
+    tolerance_m : float
+        Largest distance of a match, m.
+
+    Returns
+    -------
+    tuple of (numpy.ndarray, float)
+        The point indices and the mirror sign (dimensionless).
+    """
     lateral = np.asarray(lateral_m, dtype=float)
     if np.any(lateral > tolerance_m) and np.any(lateral < -tolerance_m):
         raise InputError(
@@ -288,7 +390,34 @@ def waveguide_rail_model(
     The rail's section y points to the field side: e2 of the right wheel's contact frame is +y and
     the left's -y; e3 (into the rail) is -z. ``cross_terms=False`` keeps the point mobilities of
     each direction only (no lateral-vertical and no transfer terms), for comparison. Returns (model,
-    fits)."""
+    fits).
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    transfer : numpy.ndarray
+        Mobility matrix (n_f, 3 P, 3 P), m/(s N).
+    points_y_m : numpy.ndarray
+        The points' (y, z), m.
+    contacts : sequence of ContactPoint
+        The contacts.
+    side : {"right", "left"}
+        The wheel.
+    spin : ModalModel, optional
+        The spin model (rad/(s N m)).
+    seeds_base : int
+        Log-spaced seeds per fit.
+    cross_terms : bool
+        Keep the lateral-vertical and transfer terms.
+    cut_on_hz : array_like
+        The section's cut-on frequencies, Hz.
+
+    Returns
+    -------
+    tuple of (ModalModel, tuple of RailMatrixFit)
+        The rail model (1/s^2, 1/s, kg^-1/2) and the two fits.
+    """
     lateral = np.array([(1.0 if side == "right" else -1.0) * c.offset_m[1] for c in contacts])
     index, mirror = rail_points_for(np.asarray(points_y_m)[:, 0], lateral)
     points = np.unique(index)

@@ -37,8 +37,19 @@ __all__ = [
 
 @dataclass(frozen=True)
 class RailModes:
-    """Modal parameters of one direction: frequencies (Hz), shapes phi, damping ratios zeta; the
-    last ``n_extra`` entries are the extra high-frequency modes."""
+    """Modal parameters of one direction of a rail ROM.
+
+    Attributes
+    ----------
+    f_hz : tuple of float
+        Natural frequencies, Hz.
+    phi : tuple of float
+        Shapes, kg^-1/2.
+    zeta : tuple of float
+        Damping ratios, dimensionless.
+    n_extra : int
+        The last entries that are the extra high-frequency modes.
+    """
 
     f_hz: tuple[float, ...]
     phi: tuple[float, ...]
@@ -67,19 +78,66 @@ DING_TRACK_MODES: Mapping[str, RailModes] = {
 
 def modal_factors(f_hz, f_n, zeta) -> np.ndarray:
     """Mobility of each mass-normalised mode per unit shape product, i w / (w_k^2 - w^2 + 2 i zeta_k
-    w_k w) (s/kg), shape (n_f, n_modes)."""
+    w_k w) (s/kg), shape (n_f, n_modes).
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    f_n : array_like
+        Natural frequencies, Hz.
+    zeta : array_like
+        Damping ratios, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f, n_modes), s/kg.
+    """
     w = 2 * np.pi * np.asarray(f_hz, dtype=float)[:, None]
     wn = 2 * np.pi * np.asarray(f_n, dtype=float)[None]
     return 1j * w / (wn**2 - w**2 + 2j * np.asarray(zeta)[None] * w * wn)
 
 
 def modal_mobility(f_hz, f_n, phi, zeta) -> np.ndarray:
-    """Point mobility of a modal sum (s/kg), shape (n_f,)."""
+    """Point mobility of a modal sum (s/kg), shape (n_f,).
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    f_n : array_like
+        Natural frequencies, Hz.
+    phi : array_like
+        Shapes, kg^-1/2.
+    zeta : array_like
+        Damping ratios, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f,) mobility, s/kg.
+    """
     return modal_factors(f_hz, f_n, zeta) @ np.asarray(phi, dtype=float) ** 2
 
 
 def peak_frequencies(f_hz, Y, max_peaks: int = 4) -> np.ndarray:
-    """Frequencies (Hz) of the most prominent peaks of |Y|, ascending."""
+    """Frequencies (Hz) of the most prominent peaks of |Y|, ascending.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    Y : numpy.ndarray
+        Mobility, s/kg.
+    max_peaks : int
+        Peaks kept.
+
+    Returns
+    -------
+    numpy.ndarray
+        Peak frequencies, Hz.
+    """
     logY = np.log(np.abs(np.asarray(Y)))
     from scipy.signal import find_peaks  # lazy: scipy.signal costs 0.5 s of start-up
 
@@ -92,8 +150,27 @@ def peak_frequencies(f_hz, Y, max_peaks: int = 4) -> np.ndarray:
 
 @dataclass(frozen=True)
 class RailFit:
-    """A fitted direction: modes, the target band (Hz), rms and max error in dB of |Y| over the
-    band, rms phase error (degrees), the peaks used as seeds, and the passivity/stability checks."""
+    """A fitted direction of a rail ROM.
+
+    Attributes
+    ----------
+    direction : str
+        The direction (``"1"``, ``"2"``, ``"3"``, ``"6"``).
+    modes : RailModes
+        The fitted modes (Hz, kg^-1/2).
+    band_hz : tuple of 2 float
+        The target band, Hz.
+    rms_error_db, max_error_db : float
+        rms and largest error of |Y| over the band, dB.
+    rms_phase_error_deg : float
+        rms phase error, degrees.
+    seeds_hz : tuple of float
+        The peaks used as seeds, Hz.
+    passive, stable : bool
+        The passivity and stability checks.
+    notes : tuple of str
+        Notes on the fit.
+    """
 
     direction: str
     modes: RailModes
@@ -150,6 +227,36 @@ def fit_rail_mobility(
     of its seed; ``extra`` adds the over-damped mode at ``extra_hz``. While the rms error is
     above ``target_db`` and fewer than ``max_modes`` modes are used, a mode is added at the
     frequency of the largest error and the fit repeated (``target_db=None``: no additions).
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    Y : numpy.ndarray
+        Point mobility, s/kg.
+    direction : str
+        The direction.
+    seeds_hz : sequence of float, optional
+        Starting frequencies, Hz.
+    extra_hz : float
+        Frequency of the extra mode, Hz.
+    extra : bool
+        Add it.
+    free_frequencies : bool
+        Let the natural frequencies move.
+    max_peaks : int
+        Peaks used as seeds.
+    band_hz : tuple of 2 float, optional
+        The fitted band, Hz.
+    target_db : float or None
+        The rms error to reach, dB.
+    max_modes : int
+        The most modes.
+
+    Returns
+    -------
+    RailFit
+        The fit and its errors (dB).
     """
     fit = _fit(f_hz, Y, direction, seeds_hz, extra_hz, extra, free_frequencies, max_peaks, band_hz)
     while target_db is not None and fit.rms_error_db > target_db and len(fit.seeds_hz) < max_modes:
@@ -274,7 +381,18 @@ def _quality(f, Y, modes: RailModes, direction, extra_hz, seeds, notes) -> RailF
 
 def track_rom(modes: Mapping[str, RailModes] = DING_TRACK_MODES) -> ModalModel:
     """Block-diagonal rail ROM with outputs ``("1", "2", "3", "6")`` (those given) from
-    per-direction modes."""
+    per-direction modes.
+
+    Parameters
+    ----------
+    modes : mapping of str to RailModes
+        Per direction (Hz, kg^-1/2); Ding's fitted track by default.
+
+    Returns
+    -------
+    ModalModel
+        The rail ROM (1/s^2, 1/s, kg^-1/2).
+    """
     order = [d for d in ("1", "2", "3", "6") if d in modes]
     if not order:
         raise InputError(
@@ -285,7 +403,22 @@ def track_rom(modes: Mapping[str, RailModes] = DING_TRACK_MODES) -> ModalModel:
 
 def fractional_parameters(f_hz, Y, f0_hz: float) -> tuple[float, float]:
     """(Y0, alpha) of the fractional mobility Y0 (i w / w0)^alpha matched to ``Y`` at ``f0_hz``:
-    Y0 = |Y(f0)| and alpha = 2 arg Y(f0) / pi (docs/theory/squeal.md#reduced)."""
+    Y0 = |Y(f0)| and alpha = 2 arg Y(f0) / pi (docs/theory/squeal.md#reduced).
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    Y : numpy.ndarray
+        Mobility, s/kg.
+    f0_hz : float
+        The matching frequency, Hz.
+
+    Returns
+    -------
+    tuple of 2 float
+        Y0 (s/kg) and alpha (dimensionless).
+    """
     f = np.asarray(f_hz, dtype=float)
     Yc = np.asarray(Y, dtype=complex)
     y0 = np.interp(f0_hz, f, Yc.real) + 1j * np.interp(f0_hz, f, Yc.imag)

@@ -10,11 +10,19 @@ __all__ = ["ModeId", "ContactFrame"]
 
 @dataclass(frozen=True)
 class ModeId:
-    """Who a modal coordinate is: a label for people, and for basis modes the basis index and
-    which member of an n >= 1 pair (``"I"`` or ``"II"``; ``""`` for n = 0 and other single modes).
+    """Who a modal coordinate is: a label for people, and for basis modes its index and member.
 
     Coordinates of one mode share :attr:`mode` (the pair without its member), which is how
     participations are summed and modes removed as a whole.
+
+    Attributes
+    ----------
+    label : str
+        The label, e.g. ``(3,0)``.
+    basis_index : int or None
+        The basis's mode index.
+    member : str
+        ``'I'`` or ``'II'`` of an n >= 1 pair; empty for single modes (no units).
     """
 
     label: str
@@ -36,8 +44,19 @@ class ModeId:
 
 @dataclass(frozen=True)
 class ContactFrame:
-    """The frame a model's contact outputs ``name.d`` are expressed in: the contact's offset from
-    the nominal point (m), its contact angle (deg) and, for a wheel, its boundary point (r, z)."""
+    """The frame a model's contact outputs ``name.d`` are expressed in.
+
+    Attributes
+    ----------
+    name : str
+        The contact.
+    offset_m : tuple of 3 float
+        Offset from the nominal point, m.
+    contact_angle_deg : float
+        The contact angle, degrees.
+    point_rz : tuple of 2 float or None
+        A wheel's boundary point (r, z), m.
+    """
 
     name: str
     offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)

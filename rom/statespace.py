@@ -36,7 +36,20 @@ __all__ = [
 
 def first_order_matrix(damping: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
     """State matrix A of ``q'' + damping q' + stiffness q = 0`` for the state x = [q'; q]
-    (the one first-order form of every solver), shape (2n, 2n)."""
+    (the one first-order form of every solver), shape (2n, 2n).
+
+    Parameters
+    ----------
+    damping : numpy.ndarray
+        Modal damping (n, n), 1/s.
+    stiffness : numpy.ndarray
+        Modal stiffness (n, n), 1/s^2 (mass-normalised).
+
+    Returns
+    -------
+    numpy.ndarray
+        A (2n, 2n), 1/s.
+    """
     n = stiffness.shape[0]
     return np.block([[-damping, -stiffness], [np.eye(n), np.zeros((n, n))]])
 

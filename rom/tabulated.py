@@ -35,8 +35,24 @@ _MIRRORED = {1: -1.0, 2: -1.0, 3: 1.0, 4: -1.0, 5: -1.0, 6: 1.0}
 
 @dataclass(frozen=True, kw_only=True)
 class TabulatedMode:
-    """One tabulated wheel mode: ``shapes[contact][d]`` for d in :data:`TABLE_DIRECTIONS`
-    (missing directions are zero), for the modal mass ``modal_mass_kg``."""
+    """One tabulated wheel mode.
+
+    Attributes
+    ----------
+    label : str
+        Its label, e.g. ``"(3,0)"``.
+    f_hz : float
+        Frequency, Hz.
+    damping : float
+        Viscous damping ratio, dimensionless.
+    modal_mass_kg : float
+        The modal mass the shapes are scaled for, kg.
+    shapes : mapping
+        ``shapes[contact][d]`` for d in :data:`TABLE_DIRECTIONS` (missing directions are zero), m
+        (rad for rotations) per unit modal coordinate.
+    side : str
+        The wheel the table was measured on.
+    """
 
     label: str
     f_hz: float
@@ -74,7 +90,18 @@ class TabulatedMode:
 
 
 def mirror_side(modes: Sequence[TabulatedMode]) -> tuple[TabulatedMode, ...]:
-    """The table of the other wheel side: components 1, 2, 4 (and 5) change sign, 3 and 6 do not."""
+    """The table of the other wheel side: components 1, 2, 4 (and 5) change sign, 3 and 6 do not.
+
+    Parameters
+    ----------
+    modes : sequence of TabulatedMode
+        The table (m, Hz).
+
+    Returns
+    -------
+    tuple of TabulatedMode
+        The mirrored table (m, Hz).
+    """
     other = {"right": "left", "left": "right"}
     return tuple(
         replace(
@@ -101,7 +128,22 @@ def tabulated_model(
     modes: Sequence[TabulatedMode], contact_names: Sequence[str], side: str = "right"
 ) -> ModalModel:
     """A standing modal model of the table at the contacts ``contact_names`` (outputs ``name.d``,
-    d = 1 ... 6), mass-normalised by the modal masses, nominal frame."""
+    d = 1 ... 6), mass-normalised by the modal masses, nominal frame.
+
+    Parameters
+    ----------
+    modes : sequence of TabulatedMode
+        The table (Hz, m, kg).
+    contact_names : sequence of str
+        The contacts to output.
+    side : str
+        The wheel.
+
+    Returns
+    -------
+    ModalModel
+        Stiffness (1/s^2), damping (1/s) and shapes (kg^-1/2) at the outputs.
+    """
     if not modes:
         raise InputError("the mode table is empty; give at least one mode.")
     modes = _on_side(modes, side)
@@ -131,7 +173,24 @@ def tabulated_model(
 def tabulated_two_mode(
     modes: Sequence[TabulatedMode], labels: Sequence[str], contact: str, side: str = "right"
 ) -> tuple[WheelMode, ...]:
-    """The two-mode model's wheel modes for ``labels`` from the table at ``contact``."""
+    """The two-mode model's wheel modes for ``labels`` from the table at ``contact``.
+
+    Parameters
+    ----------
+    modes : sequence of TabulatedMode
+        The table (Hz, m, kg).
+    labels : sequence of two str
+        The modes.
+    contact : str
+        The contact.
+    side : str
+        The wheel.
+
+    Returns
+    -------
+    tuple of WheelMode
+        The two modes (Hz, kg, m).
+    """
     by_label = {m.label: m for m in _on_side(modes, side)}
     missing = [label for label in labels if label not in by_label]
     if missing:

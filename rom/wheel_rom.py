@@ -116,7 +116,20 @@ def _member_shapes(
 
 def point_shapes(basis: ModalBasis, contact) -> np.ndarray | None:
     """Cylindrical shapes at the contact's own boundary point, or None (the basis's contact
-    node)."""
+    node).
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (kg^-1/2).
+    contact : ContactPoint
+        The contact, with its point (r, z) in m where given.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        (n_modes, 6), kg^-1/2 (rotations kg^-1/2 m^-1).
+    """
     point = getattr(contact, "point_rz", None)
     # the wheel's tread is simplified to TREAD_SIMPLIFY_M before meshing, and meshed with straight
     # edges
@@ -131,7 +144,22 @@ def point_shapes(basis: ModalBasis, contact) -> np.ndarray | None:
 
 def residual_offset(basis: ModalBasis, contact, side: Side) -> tuple[float, float, float]:
     """Offset (l1, l2, l3) of the contact from the basis's contact node, nominal contact frame, m:
-    the residual flexibility (known at that node) is carried rigidly to a boundary point."""
+    the residual flexibility (known at that node) is carried rigidly to a boundary point.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m).
+    contact : ContactPoint
+        The contact.
+    side : {"right", "left"}
+        The wheel.
+
+    Returns
+    -------
+    tuple of 3 float
+        (l1, l2, l3), m.
+    """
     l1, l2, l3 = contact.offset_m
     point = getattr(contact, "point_rz", None)
     if point is None:

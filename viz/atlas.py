@@ -23,7 +23,20 @@ def _row_key(basis: ModalBasis, i: int) -> tuple:
 
 def atlas_layout(basis: ModalBasis, f_max_hz: float | None = None) -> dict[tuple[int, int], int]:
     """Panel position (row, column) of each mode shown: column n, row by family and m (a repeated
-    label gets its own row below the first); rigid modes are left out."""
+    label gets its own row below the first); rigid modes are left out.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Hz, kg^-1/2).
+    f_max_hz : float, optional
+        Modes below this frequency, Hz.
+
+    Returns
+    -------
+    dict
+        (row, column) -> mode index (no units).
+    """
     f_max = basis.f_max_hz if f_max_hz is None else f_max_hz
     shown = [
         i for i in range(basis.n_modes) if basis.f_hz[i] <= f_max and basis.family[i] != "rigid"
@@ -55,7 +68,22 @@ def deformed_section(
     basis: ModalBasis, i: int, scale: float = 0.08
 ) -> tuple[np.ndarray, np.ndarray]:
     """(z, r) of every node of the section deformed by mode ``i``'s in-plane amplitudes, the largest
-    displacement ``scale`` times the section's size (m)."""
+    displacement ``scale`` times the section's size (m).
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Hz, kg^-1/2).
+    i : int
+        The mode.
+    scale : float
+        Largest displacement as a share of the size, dimensionless.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (z, r), m.
+    """
     U = basis.shapes[i]
     d = scale * float(np.ptp(basis.nodes, axis=0).max()) / (np.abs(U).max() or 1.0)
     return basis.nodes[:, 1] + d * U[:, 2], basis.nodes[:, 0] + d * U[:, 0]

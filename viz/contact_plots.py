@@ -14,7 +14,22 @@ __all__ = ["delta_r_figure", "contact_angle_figure", "conicity_figure", "contact
 
 
 def delta_r_figure(y_m, delta_r_m, title: str = "rolling-radius difference"):
-    """Delta r = r_R - r_L against the lateral shift, mm."""
+    """Delta r = r_R - r_L against the lateral shift, mm.
+
+    Parameters
+    ----------
+    y_m : array_like
+        Lateral shifts, m.
+    delta_r_m : array_like
+        r_R - r_L, m.
+    title : str
+        The title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (mm on its axes).
+    """
     fig, ax = _figure()
     ax.plot(1e3 * np.asarray(y_m), 1e3 * np.asarray(delta_r_m), lw=1.2, label="Delta r")
     _finish([ax], [("lateral shift y [mm]", "r_R - r_L [mm]")], title)
@@ -22,7 +37,22 @@ def delta_r_figure(y_m, delta_r_m, title: str = "rolling-radius difference"):
 
 
 def contact_angle_figure(y_m, angles_deg: Mapping[str, np.ndarray], title: str = "contact angle"):
-    """Contact angle of each side's main contact (towards the field side) against the shift."""
+    """Contact angle of each side's main contact (towards the field side) against the shift.
+
+    Parameters
+    ----------
+    y_m : array_like
+        Lateral shifts, m.
+    angles_deg : mapping of str to numpy.ndarray
+        Side -> contact angle, degrees.
+    title : str
+        The title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
     fig, ax = _figure()
     for side, a in angles_deg.items():
         ax.plot(1e3 * np.asarray(y_m), a, lw=1.2, label=side)
@@ -65,7 +95,26 @@ def contact_map_figure(
     title: str = "",
 ):
     """Both profiles (contact frame, z down) with the contact points of every shift on them,
-    coloured by the shift: where the wheel meets the rail as the wheelset moves."""
+    coloured by the shift: where the wheel meets the rail as the wheelset moves.
+
+    Parameters
+    ----------
+    wheel_yz, rail_yz : numpy.ndarray
+        The profiles (n, 2), m.
+    y_m : array_like
+        Lateral shifts, m.
+    y_wheel_m, y_rail_m : array_like
+        Contact positions on each profile, m.
+    side : str
+        The wheel.
+    title : str
+        The title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (mm).
+    """
     fig, (top, bottom) = _figure(2, 1, size=(7.0, 6.0))
     for ax, yz, pts, name in (
         (top, wheel_yz, y_wheel_m, "wheel"),

@@ -165,7 +165,24 @@ def dispersion_figure(branches, title: str = "rail dispersion"):
 
 
 def rom_fit_figure(f_hz, target: np.ndarray, fitted: np.ndarray, direction: str, rms_db: float):
-    """Target mobility against the fitted equivalent modal model of one direction."""
+    """Target mobility against the fitted equivalent modal model of one direction.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    target, fitted : numpy.ndarray
+        Mobilities, m/(s N).
+    direction : str
+        The direction.
+    rms_db : float
+        The fit's rms error, dB.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+    """
     fig = mobility_figure(
         f_hz,
         {"target": target, f"fit ({rms_db:.2f} dB rms)": fitted},

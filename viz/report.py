@@ -52,7 +52,22 @@ def report_figures(
     run_dir: Path, renders: Sequence[str] = ("(2,0)", "(3,0)", "(4,0)"), out_dir: Path | None = None
 ) -> list[Path]:
     """Make the figures of a run folder into ``out_dir/figures`` (default ``run_dir``); returns the
-    PNG paths."""
+    PNG paths.
+
+    Parameters
+    ----------
+    run_dir : Path
+        A run folder.
+    renders : sequence of str
+        Modes rendered in 3D.
+    out_dir : Path, optional
+        Where the figures go.
+
+    Returns
+    -------
+    list of Path
+        The PNG files (axes in SI units).
+    """
     figs = Path(out_dir or run_dir) / "figures"
     out = []
     if (run_dir / "basis.h5").exists():

@@ -45,7 +45,22 @@ __all__ = [
 
 
 def mode_entity(label: str, f_hz: float, root: str = "wheel/modes") -> str:
-    """Entity path of a mode, e.g. ``wheel/modes/(4,0) 1976 Hz`` (escaped for rerun)."""
+    """Entity path of a mode, e.g. ``wheel/modes/(4,0) 1976 Hz`` (escaped for rerun).
+
+    Parameters
+    ----------
+    label : str
+        The label.
+    f_hz : float
+        Frequency, Hz.
+    root : str
+        The parent path.
+
+    Returns
+    -------
+    str
+        The path.
+    """
     import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     return f"{root}/{rr.escape_entity_path_part(f'{label} {f_hz:.0f} Hz')}"
@@ -53,13 +68,41 @@ def mode_entity(label: str, f_hz: float, root: str = "wheel/modes") -> str:
 
 def mode_frames(X: np.ndarray, U: np.ndarray, n_frames: int, scale: float) -> np.ndarray:
     """Vertex positions over one period: X + scale cos(2 pi k / n_frames) U, shape (n_frames, n,
-    3)."""
+    3).
+
+    Parameters
+    ----------
+    X : numpy.ndarray
+        Vertices (n, 3), m.
+    U : numpy.ndarray
+        Displacements (n, 3), m.
+    n_frames : int
+        Frames per period.
+    scale : float
+        Scale of U, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_frames, n, 3), m.
+    """
     phase = np.cos(2 * np.pi * np.arange(n_frames) / n_frames)
     return X[None] + scale * phase[:, None, None] * U[None]
 
 
 def colours(magnitude: np.ndarray) -> np.ndarray:
-    """RGBA uint8 colours of a displacement magnitude (viridis, 0 to its maximum)."""
+    """RGBA uint8 colours of a displacement magnitude (viridis, 0 to its maximum).
+
+    Parameters
+    ----------
+    magnitude : numpy.ndarray
+        Displacement magnitudes, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 4) RGBA uint8 (no units).
+    """
     from matplotlib import colormaps  # lazy: matplotlib loads only when this runs (start-up time)
 
     m = np.asarray(magnitude, dtype=float)
@@ -104,7 +147,7 @@ def check_recording_size(basis: ModalBasis, n_frames: int, field: str, n_theta: 
     Parameters
     ----------
     basis : ModalBasis
-        The basis whose modes are animated.
+        The basis whose modes are animated (m).
     n_frames : int
         Frames per period.
     field : str
@@ -134,6 +177,30 @@ def log_wheel_modes(
 
     ``amplitude`` is the largest displacement drawn, as a fraction of the wheel radius; the
     animations start at frame ``start``. Returns the mode entity paths and the next free frame.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Hz, kg^-1/2).
+    rec : rerun.RecordingStream
+        The recording.
+    modes : sequence of int, optional
+        The modes logged.
+    n_frames : int
+        Frames per period.
+    n_theta : int
+        Angles of the surface.
+    max_loop_points : int
+        Points per outline loop.
+    amplitude : float
+        Largest displacement as a share of the wheel radius, dimensionless.
+    start : int
+        First frame.
+
+    Returns
+    -------
+    tuple of (list of str, int)
+        The entity paths and the next free frame.
     """
     import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
@@ -187,7 +254,24 @@ def log_mode_atlas(
 ) -> list[str]:
     """Log the mode atlas as static 2D line strips: per mode the undeformed outline (grey) and the
     outline deformed by its in-plane amplitudes (U_z across, U_r up; ``scale`` is the largest
-    displacement as a share of the section's size), placed at its atlas panel. Returns the paths."""
+    displacement as a share of the section's size), placed at its atlas panel. Returns the paths.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Hz, kg^-1/2).
+    rec : rerun.RecordingStream
+        The recording.
+    f_max_hz : float, optional
+        Modes below this frequency, Hz.
+    scale : float
+        Largest displacement as a share of the size, dimensionless.
+
+    Returns
+    -------
+    list of str
+        The entity paths.
+    """
     import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     loops = outline_loops(basis.triangles)
@@ -232,7 +316,32 @@ def log_travelling_waves(
 ) -> tuple[list[str], int]:
     """The rolling wheel's doublets as travelling waves S cos(phi) +- A sin(phi)
     (docs/theory/mobility.md#rolling),
-    from frame ``start``; returns the entity paths and the next free frame."""
+    from frame ``start``; returns the entity paths and the next free frame.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Hz, kg^-1/2).
+    rec : rerun.RecordingStream
+        The recording.
+    labels : sequence of str
+        The doublets.
+    n_frames : int
+        Frames per period.
+    n_theta : int
+        Angles.
+    max_loop_points : int
+        Points per loop.
+    amplitude : float
+        Largest displacement as a share of the radius, dimensionless.
+    start : int
+        First frame.
+
+    Returns
+    -------
+    tuple of (list of str, int)
+        The entity paths and the next free frame.
+    """
     import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     surface, loops = revolved_surface(basis, n_theta, max_loop_points)
@@ -273,7 +382,28 @@ def log_rail_waves(
     amplitude: float = 0.15,
 ) -> list[str]:
     """Each wave of ``waves`` (:func:`femodal.rail.propagating_waves`) on a rail segment of a few
-    wavelengths: the section outline nodes displaced by Re(U e^{i(phase - kappa x)})."""
+    wavelengths: the section outline nodes displaced by Re(U e^{i(phase - kappa x)}).
+
+    Parameters
+    ----------
+    waves : RailWaves
+        The waves (rad/m, m).
+    rec : rerun.RecordingStream
+        The recording.
+    n_wavelengths : float
+        Segment length in wavelengths.
+    n_frames : int
+        Frames per period.
+    n_x : int
+        Sections along the segment.
+    amplitude : float
+        Largest displacement as a share of the section, dimensionless.
+
+    Returns
+    -------
+    list of str
+        The entity paths.
+    """
     import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
     yz, U, f_hz = waves.outline_yz, waves.shapes, waves.f_hz
@@ -316,6 +446,17 @@ def write_rrd(
     from), so that the same input gives the same recording, and different inputs opened side by
     side in one viewer stay apart; no start-time property is written. Only rerun's row ids,
     which carry a timestamp, differ between two runs.
+
+    Parameters
+    ----------
+    path : str or Path
+        The .rrd file.
+    log : callable
+        ``log(rec)`` logs the content (m, s).
+    application_id : str
+        rerun's application id.
+    content : bytes
+        What the recording is made from (its id).
     """
     import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
 
@@ -336,7 +477,20 @@ def write_rrd(
 def rrd_entities(path: str | Path, static: bool = False) -> dict[str, int]:
     """Animation frames per entity path of an ``.rrd`` file: temporal rows (static rows with
     ``static=True``) that carry vertex positions or line strips (read back with rerun's own
-    reader)."""
+    reader).
+
+    Parameters
+    ----------
+    path : str or Path
+        An .rrd file.
+    static : bool
+        Count static rows.
+
+    Returns
+    -------
+    dict of str to int
+        Entity path -> rows (no units).
+    """
     from rerun.chunk import RrdReader  # lazy: rerun loads only when this runs (start-up time)
 
     rows: dict[str, int] = {}

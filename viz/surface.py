@@ -16,7 +16,18 @@ _EDGE_MID = {(0, 1): 3, (1, 2): 4, (0, 2): 5}
 
 def outline_loops(triangles: np.ndarray) -> list[np.ndarray]:
     """Closed boundary loops of a P2 triangulation as node indices (vertices and mid-side nodes),
-    each counter-clockwise in (r, z) is not guaranteed: see :func:`revolved_surface`."""
+    each counter-clockwise in (r, z) is not guaranteed: see :func:`revolved_surface`.
+
+    Parameters
+    ----------
+    triangles : numpy.ndarray
+        P2 triangles (n, 6).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Node indices per loop (no units).
+    """
     edges = {}
     for t in triangles:
         for (i, j), m in _EDGE_MID.items():
@@ -59,6 +70,20 @@ def revolved_surface(basis: ModalBasis, n_theta: int = 64, max_loop_points: int 
     Returns ``(trimesh.Trimesh, loops)``: vertices are ordered loop-major, angle-major within a
     loop (``angle * len(loop) + point``), so displacements from :func:`surface_displacement` line
     up.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Hz, kg^-1/2).
+    n_theta : int
+        Angles.
+    max_loop_points : int, optional
+        Points per loop.
+
+    Returns
+    -------
+    tuple
+        (trimesh.Trimesh in m, loops).
     """
     import trimesh  # lazy: trimesh loads only when this runs (start-up time)
 
@@ -92,13 +117,43 @@ def surface_displacement(
     basis: ModalBasis, mode: int, loops: list[np.ndarray], n_theta: int, member: str = "S"
 ) -> np.ndarray:
     """Mode-shape displacement at the vertices of :func:`revolved_surface`, shape (n_vertices,
-    3)."""
+    3).
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Hz, kg^-1/2).
+    mode : int
+        The mode.
+    loops : list of numpy.ndarray
+        The loops.
+    n_theta : int
+        Angles.
+    member : str
+        ``S`` or ``A``.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_vertices, 3), kg^-1/2.
+    """
     theta = 2 * np.pi * np.arange(n_theta) / n_theta
     return np.vstack([mode_displacement(basis, mode, theta, member, loop) for loop in loops])
 
 
 def pappus_volume(basis: ModalBasis) -> float:
-    """2 pi r_centroid A of the section from its boundary polygon (mid-side nodes included), m^3."""
+    """2 pi r_centroid A of the section from its boundary polygon (mid-side nodes included), m^3.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m).
+
+    Returns
+    -------
+    float
+        Volume, m^3.
+    """
     total = 0.0
     for loop in outline_loops(basis.triangles):
         r, z = basis.nodes[loop, 0], basis.nodes[loop, 1]

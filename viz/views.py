@@ -87,5 +87,11 @@ def view_rail(waves: RailWaves, out_dir: str | Path) -> Path:
 
 
 def spawn_viewer(path: str | Path) -> None:
-    """Open a recording in the rerun viewer, when the user has one (never in tests)."""
+    """Open a recording in the rerun viewer, when the user has one (never in tests).
+
+    Parameters
+    ----------
+    path : str or Path
+        An .rrd file (SI units in its data).
+    """
     subprocess.Popen(["rerun", str(path)])

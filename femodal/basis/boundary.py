@@ -42,7 +42,18 @@ _EDGES = ((0, 1, 3), (1, 2, 4), (0, 2, 5))
 
 def boundary_edges(triangles: np.ndarray) -> np.ndarray:
     """Boundary edges (a, b, midside) of a P2 triangle mesh (edges used by one triangle), shape (n,
-    3)."""
+    3).
+
+    Parameters
+    ----------
+    triangles : numpy.ndarray
+        Node indices of the P2 triangles (n_elements, 6).
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 3) node indices (no units): each boundary edge's ends a, b and its midside node.
+    """
     edges = np.vstack([triangles[:, list(e)] for e in _EDGES])
     key = np.sort(edges[:, :2], axis=1)
     _, first, count = np.unique(key, axis=0, return_index=True, return_counts=True)
@@ -65,8 +76,17 @@ def _turning(edges: np.ndarray, nodes: np.ndarray, k: int) -> float:
 
 @dataclass(frozen=True)
 class BoundaryPoint:
-    """Where a point lies on the meshed boundary: the edge (a, b, midside node indices), the edge
-    parameter t (0 at a, 1 at b) and the distance of the point from the edge (m)."""
+    """Where a point lies on the meshed boundary.
+
+    Attributes
+    ----------
+    edge : tuple of 3 int
+        The edge's node indices: ends a, b and the midside node.
+    t : float
+        The edge parameter, 0 at a and 1 at b (dimensionless).
+    distance_m : float
+        The distance of the point from the edge, m.
+    """
 
     edge: tuple[int, int, int]
     t: float
@@ -79,7 +99,25 @@ def locate_on_boundary(
     """The boundary edge nearest to ``point_rz`` = (r, z) in metres; an InputError when it is
     farther than ``tolerance_m`` and than ``chord_share`` times the edge's length times its turning
     angle to the neighbouring edges (a point of the curved profile the mesh was made from:
-    :data:`CHORD_SHARE`)."""
+    :data:`CHORD_SHARE`).
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis, with its mesh (m).
+    point_rz : sequence of 2 float
+        The point (r, z), m.
+    tolerance_m : float
+        Distance within which any point is on the boundary, m.
+    chord_share : float
+        Share of an edge's length times its turning angle within which a point of the curved
+        profile is accepted (dimensionless).
+
+    Returns
+    -------
+    BoundaryPoint
+        The nearest edge, the parameter on it and the distance (m).
+    """
     p = np.asarray(point_rz, dtype=float)
     edges = boundary_edges(basis.triangles)
     a, b = basis.nodes[edges[:, 0]], basis.nodes[edges[:, 1]]
@@ -110,7 +148,24 @@ def boundary_psi(
 ) -> np.ndarray:
     """Cylindrical 6-DOF shapes (u_r, u_theta, u_z, beta_r, beta_theta, beta_z) of every mode at a
     boundary point (projected on its edge), shape (n_modes, 6), as ``basis.contact_psi`` is at the
-    contact node; tolerances as in :func:`locate_on_boundary`."""
+    contact node; tolerances as in :func:`locate_on_boundary`.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (shapes in kg^-1/2).
+    point_rz : sequence of 2 float
+        The point (r, z), m.
+    fit_radius_m : float
+        Radius of the rotation fit round the point, m.
+    tolerance_m, chord_share : float
+        As in :func:`locate_on_boundary` (m, dimensionless).
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_modes, 6): translations in kg^-1/2, rotations in kg^-1/2 m^-1.
+    """
     if basis.rotation_method != "fit":
         raise InputError(
             f"the basis's contact rotations use '{basis.rotation_method}'; boundary points use the "

@@ -32,8 +32,21 @@ __all__ = [
 
 @dataclass(frozen=True)
 class ModePairing:
-    """Mode ``index_a`` of basis A paired with ``index_b`` of B: labels, MAC at the common points
-    and the frequency change ``df_percent`` = 100 (f_B / f_A - 1)."""
+    """Mode ``index_a`` of basis A paired with ``index_b`` of basis B.
+
+    Attributes
+    ----------
+    index_a, index_b : int
+        The modes' indices in A and B.
+    label_a, label_b : str
+        Their labels.
+    n : int
+        Their harmonic.
+    f_a_hz, f_b_hz : float
+        Their frequencies, Hz.
+    mac : float
+        MAC of their shapes at the common points, dimensionless.
+    """
 
     index_a: int
     index_b: int
@@ -72,14 +85,39 @@ def _locate(basis: ModalBasis, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
 
 
 def inside_section(basis: ModalBasis, points: np.ndarray) -> np.ndarray:
-    """Which of ``points`` ((r, z) in m, shape (n_points, 2)) lie in the basis's section (on
-    its corner triangles), shape (n_points,) of bool."""
+    """Which points lie in the basis's section (on its corner triangles).
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis, with its mesh (m).
+    points : numpy.ndarray
+        Points (n_points, 2), (r, z) in m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_points,) bool (no units).
+    """
     return _locate(basis, np.asarray(points, dtype=float))[0] >= 0
 
 
 def interpolate_shapes(basis: ModalBasis, points: np.ndarray) -> np.ndarray:
     """Shapes of every mode at ``points`` ((r, z) in m, shape (n_points, 2)), linear on the corner
-    triangles, shape (n_modes, n_points, 3); NaN at points outside the section."""
+    triangles, shape (n_modes, n_points, 3); NaN at points outside the section.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (shapes in kg^-1/2).
+    points : numpy.ndarray
+        Points (n_points, 2), (r, z) in m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_modes, n_points, 3), kg^-1/2; NaN outside the section.
+    """
     element, weights = _locate(basis, np.asarray(points, dtype=float))
     out = np.full((basis.n_modes, len(points), 3), np.nan)
     inside = element >= 0
@@ -92,7 +130,22 @@ def common_points(
     a: ModalBasis, b: ModalBasis, below_radius_m: float | None = None, max_points: int = 300
 ) -> np.ndarray:
     """Vertex nodes of A inside B's section (below ``below_radius_m`` when given), at most
-    ``max_points``."""
+    ``max_points``.
+
+    Parameters
+    ----------
+    a, b : ModalBasis
+        The two bases, m.
+    below_radius_m : float, optional
+        Only points below this radius, m.
+    max_points : int
+        The most points kept.
+
+    Returns
+    -------
+    numpy.ndarray
+        Points (n, 2), (r, z) in m.
+    """
     pts = a.nodes[np.unique(a.triangles[:, :3])]
     if below_radius_m is not None:
         pts = pts[pts[:, 0] < below_radius_m]
@@ -117,7 +170,24 @@ def pair_bases(
 ) -> list[ModePairing]:
     """Pairs of the modes of A and B (module docstring). ``points`` are A's material points
     (default :func:`common_points`); ``points_b`` the same material points in B (a scaled section),
-    default the same coordinates."""
+    default the same coordinates.
+
+    Parameters
+    ----------
+    a, b : ModalBasis
+        The two bases (Hz, kg^-1/2).
+    points : numpy.ndarray, optional
+        A's material points (n, 2), m.
+    points_b : numpy.ndarray, optional
+        The same material points in B, m.
+    min_mac : float
+        Pairs below this MAC are dropped (dimensionless).
+
+    Returns
+    -------
+    list of ModePairing
+        One-to-one pairs of the same harmonic, by MAC.
+    """
     pa = common_points(a, b) if points is None else np.asarray(points, dtype=float)
     pb = pa if points_b is None else np.asarray(points_b, dtype=float)
     sa, sb = _flat(interpolate_shapes(a, pa)), _flat(interpolate_shapes(b, pb))
@@ -147,7 +217,20 @@ def pair_bases(
 
 def inherit_labels(b: ModalBasis, pairs: list[ModePairing]) -> ModalBasis:
     """Basis B with A's labels on its paired modes; unpaired modes keep their own, with a ``#k``
-    suffix where a label would repeat."""
+    suffix where a label would repeat.
+
+    Parameters
+    ----------
+    b : ModalBasis
+        Basis B (SI).
+    pairs : list of ModePairing
+        Its pairs with A (:func:`pair_bases`).
+
+    Returns
+    -------
+    ModalBasis
+        B with the new labels; everything else unchanged (SI).
+    """
     label = list(b.label)
     for p in pairs:
         label[p.index_b] = ModeLabel.parse(p.label_a).base()

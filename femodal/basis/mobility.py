@@ -42,7 +42,22 @@ DIRECTIONS = (1, 2, 3, 6)
 
 def contact_frame(side: Side, offset_m, contact_angle_deg: float) -> np.ndarray:
     """6 x 6 map from cylindrical (u_r, u_theta, u_z, beta_r, beta_theta, beta_z) to contact indices
-    1..6 at a point offset by ``offset_m`` (metres) and rotated by ``contact_angle_deg``."""
+    1..6 at a point offset by ``offset_m`` (metres) and rotated by ``contact_angle_deg``.
+
+    Parameters
+    ----------
+    side : {"right", "left"}
+        The wheel.
+    offset_m : sequence of 3 float
+        Offset of the point in the nominal contact frame, m.
+    contact_angle_deg : float
+        Rotation of the contact frame, degrees.
+
+    Returns
+    -------
+    numpy.ndarray
+        (6, 6): m per m and m per rad (translations), rad per rad (rotations).
+    """
     return contact_transform(offset_m, contact_angle_deg) @ cylindrical_to_contact(side)
 
 
@@ -108,7 +123,22 @@ def wave_shapes(
 
 def rotation_rate(speed_m_s: float, radius_m: float, side: Side = "right") -> float:
     """Rate Omega (rad/s) at which the contact point travels round the wheel: +V/r0 right, -V/r0
-    left."""
+    left.
+
+    Parameters
+    ----------
+    speed_m_s : float
+        Rolling speed V, m/s.
+    radius_m : float
+        Rolling radius r0, m.
+    side : {"right", "left"}
+        The wheel.
+
+    Returns
+    -------
+    float
+        Omega, rad/s.
+    """
     if radius_m <= 0:
         raise InputError(f"radius_m = {radius_m} must be positive (metres).")
     return (1.0 if side == "right" else -1.0) * speed_m_s / radius_m
@@ -141,7 +171,18 @@ def doublet_frequencies(
 
 
 def direction_indices(directions: Sequence[int]) -> np.ndarray:
-    """Zero-based positions of contact directions 1..6 (checked)."""
+    """Zero-based positions of contact directions 1..6 (checked).
+
+    Parameters
+    ----------
+    directions : sequence of int
+        Contact directions, each in 1..6.
+
+    Returns
+    -------
+    numpy.ndarray
+        Their zero-based positions (no units); an InputError for a direction outside 1..6.
+    """
     bad = [d for d in directions if d not in (1, 2, 3, 4, 5, 6)]
     if bad:
         raise InputError(
@@ -235,6 +276,28 @@ def direct_mobility(
     Sums (K_n (1 + i eta) - w^2 M_n)^-1 over n = 0..n_max, observed and loaded through
     ``observation(n)`` (the (6, n_dofs) operator of :func:`observation_operator`), same-type
     pairs only (type I loads excite the S family, type II the A family). Shape as :func:`mobility`.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators (N/m, kg).
+    observation : callable
+        ``observation(n)`` -> the (6, n_dofs) operator at the contact point.
+    f_hz : array_like
+        Frequencies, Hz.
+    n_max : int
+        Highest harmonic summed.
+    directions : sequence of int
+        Contact directions 1..6.
+    side : {"right", "left"}
+        The wheel.
+    loss_factor : float
+        Structural loss factor eta, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_freq, n_dir, n_dir) mobility, m/(s N) (rad/(s N m) for rotations).
     """
     idx = direction_indices(directions)
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))

@@ -320,7 +320,20 @@ class ModalBasis:
 
 
 def json_value(name: str, value: float) -> float | int | None:
-    """A JSON-safe evidence value: counts as int, NaN (not measured) as null."""
+    """A JSON-safe evidence value: counts as int, NaN (not measured) as null.
+
+    Parameters
+    ----------
+    name : str
+        The evidence column's name (:data:`~femodal.modes.classify.EVIDENCE`).
+    value : float
+        Its value (a count or a dimensionless share).
+
+    Returns
+    -------
+    float, int or None
+        The value for modes.json.
+    """
     if not np.isfinite(value):
         return None
     return int(value) if name.endswith("_counted") else float(value)

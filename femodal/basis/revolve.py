@@ -30,18 +30,53 @@ __all__ = [
 
 
 def min_angles(n_max: int) -> int:
-    """Fewest angles of a revolved ring that resolve harmonics up to ``n_max``: 2 n_max + 1."""
+    """Fewest angles of a revolved ring that resolve harmonics up to ``n_max``: 2 n_max + 1.
+
+    Parameters
+    ----------
+    n_max : int
+        Highest harmonic.
+
+    Returns
+    -------
+    int
+        Angles round the ring (no units).
+    """
     return 2 * int(n_max) + 1
 
 
 def default_angles(n_max: int) -> int:
     """Default angles of a revolved 3D ring: 2 n_max + 4, a little above :func:`min_angles`
-    (28 for n_max = 12), at least 16."""
+    (28 for n_max = 12), at least 16.
+
+    Parameters
+    ----------
+    n_max : int
+        Highest harmonic.
+
+    Returns
+    -------
+    int
+        Angles round the ring (no units).
+    """
     return max(16, 2 * int(n_max) + 4)
 
 
 def revolved_points(nodes: np.ndarray, theta: np.ndarray) -> np.ndarray:
-    """Points (len(theta) * len(nodes), 3) in metres: every section node (r, z) at every angle."""
+    """Points (len(theta) * len(nodes), 3) in metres: every section node (r, z) at every angle.
+
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Section nodes (n_nodes, 2), (r, z) in m.
+    theta : numpy.ndarray
+        Angles, rad.
+
+    Returns
+    -------
+    numpy.ndarray
+        (x, y, z) in m, angle by angle (node ``k * n_nodes + j`` is node j at theta[k]).
+    """
     r, z = nodes[:, 0][None], nodes[:, 1][None]
     t = np.asarray(theta, dtype=float)[:, None]
     return np.stack(
@@ -54,7 +89,24 @@ def member_displacements(
 ) -> np.ndarray:
     """Cartesian displacements (n_nodes, 3, len(members)) of the ``members`` ((mode, ``"S"`` or
     ``"A"``) pairs) at the section ``nodes`` (indices, default all) turned to the angle ``theta``
-    (rad); kg^-1/2 (mass-normalised). One angle row of the expanded shapes, to stream them."""
+    (rad); kg^-1/2 (mass-normalised). One angle row of the expanded shapes, to stream them.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (kg^-1/2).
+    members : list of tuple
+        (mode index, ``"S"`` or ``"A"``) pairs.
+    theta : float
+        The angle, rad.
+    nodes : numpy.ndarray, optional
+        Section node indices.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_nodes, 3, len(members)), kg^-1/2.
+    """
     for i, m in members:
         if m not in ("S", "A"):
             raise InputError(f"member '{m}' must be 'S' or 'A'.")
@@ -86,7 +138,26 @@ def mode_displacement(
     """Cartesian displacement (len(theta) * n_nodes, 3) of one member (``"S"`` or ``"A"``) of
     mode ``mode`` at the section ``nodes`` (indices, default all) revolved to angles ``theta``
     (rad);
-    kg^-1/2 (mass-normalised), positions in metres."""
+    kg^-1/2 (mass-normalised), positions in metres.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (kg^-1/2).
+    mode : int
+        The mode's index.
+    theta : numpy.ndarray
+        Angles, rad.
+    member : {"S", "A"}
+        Which member of an n >= 1 pair.
+    nodes : numpy.ndarray, optional
+        Section node indices.
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(theta) * n_nodes, 3), kg^-1/2.
+    """
     return np.vstack(
         [
             member_displacements(basis, [(mode, member)], t, nodes)[:, :, 0]
@@ -97,7 +168,20 @@ def mode_displacement(
 
 def member_list(basis: ModalBasis, f_max_hz: float | None = None) -> list[tuple[int, str]]:
     """(mode index, member) of every 3D mode (up to ``f_max_hz``, Hz, when given): one for n = 0,
-    two for n >= 1."""
+    two for n >= 1.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (Hz).
+    f_max_hz : float, optional
+        Only modes below this frequency, Hz.
+
+    Returns
+    -------
+    list of tuple of (int, str)
+        (mode index, ``"S"`` or ``"A"``) in the basis's order.
+    """
     return [
         (i, m)
         for i in range(basis.n_modes)
@@ -108,7 +192,20 @@ def member_list(basis: ModalBasis, f_max_hz: float | None = None) -> list[tuple[
 
 def boundary_nodes(triangles: np.ndarray, max_points: int | None = None) -> np.ndarray:
     """Vertex nodes on the section's outline (edges used by one triangle), at most ``max_points``
-    picked evenly in node order."""
+    picked evenly in node order.
+
+    Parameters
+    ----------
+    triangles : numpy.ndarray
+        Node indices of the triangles (n_elements, 3 or 6).
+    max_points : int, optional
+        The most nodes kept.
+
+    Returns
+    -------
+    numpy.ndarray
+        Node indices (no units).
+    """
     corners = triangles[:, :3]
     edges = np.sort(
         np.concatenate([corners[:, [0, 1]], corners[:, [1, 2]], corners[:, [2, 0]]]), axis=1
@@ -122,7 +219,22 @@ def boundary_nodes(triangles: np.ndarray, max_points: int | None = None) -> np.n
 
 def revolved_wedges(triangles: np.ndarray, n_nodes: int, n_theta: int) -> np.ndarray:
     """Wedge cells (6 nodes) joining the linear corner triangles of consecutive angles of a closed
-    ring of ``n_theta`` copies of the section's ``n_nodes`` nodes (VTK wedge order)."""
+    ring of ``n_theta`` copies of the section's ``n_nodes`` nodes (VTK wedge order).
+
+    Parameters
+    ----------
+    triangles : numpy.ndarray
+        Node indices (n_elements, 3 or 6); the corners are used.
+    n_nodes : int
+        Nodes of the section.
+    n_theta : int
+        Angles round the ring.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_elements * n_theta, 6) node indices of the revolved points (no units).
+    """
     corners = triangles[:, :3]
     k = np.arange(n_theta)[:, None, None]
     lower = corners[None] + k * n_nodes
@@ -150,8 +262,7 @@ def _closed(n_theta: int) -> None:
 def revolved_wedge15(
     nodes: np.ndarray, triangles: np.ndarray, n_theta: int
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The section revolved into a closed ring of 15-node wedges (quadratic, Nastran CPENTA15
-    order).
+    """The section revolved into a closed ring of 15-node wedges (Nastran CPENTA15 order).
 
     Node numbering: node ``k * n_nodes + j`` is section node j at angle theta_k = 2 pi k / n_theta;
     after those, node ``n_theta * n_nodes + k * n_corners + c`` is corner (vertex) node
@@ -161,7 +272,19 @@ def revolved_wedge15(
     3 circumferential midsides (1-4, 2-5, 3-6), 3 top edge midsides; each triangle is ordered so
     that the wedge's volume is positive.
 
-    Returns (points (n_points, 3) in metres, cells (n_triangles * n_theta, 15), corners).
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Section nodes (n_nodes, 2), (r, z) in m.
+    triangles : numpy.ndarray
+        P2 triangles (n_elements, 6).
+    n_theta : int
+        Sectors round the ring.
+
+    Returns
+    -------
+    tuple of 3 numpy.ndarray
+        Points (n_points, 3) in m, cells (n_elements * n_theta, 15), and the corner nodes.
     """
     _closed(n_theta)
     tri = _oriented(nodes, triangles)
@@ -183,22 +306,45 @@ def revolved_wedge15(
 
 def ring_angles(n_theta: int) -> np.ndarray:
     """The 2 n_theta angle rows of :func:`revolved_wedge18`: theta_rho = pi rho / n_theta (even rho:
-    the wedges' faces, odd rho: their middles), rad."""
+    the wedges' faces, odd rho: their middles), rad.
+
+    Parameters
+    ----------
+    n_theta : int
+        Sectors round the ring.
+
+    Returns
+    -------
+    numpy.ndarray
+        (2 n_theta,) angles, rad.
+    """
     return np.pi * np.arange(2 * int(n_theta)) / int(n_theta)
 
 
 def revolved_wedge18(
     nodes: np.ndarray, triangles: np.ndarray, n_theta: int
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The section revolved into a closed ring of ``n_theta`` sectors of 18-node wedges (the tensor
-    product of the P2 triangle and a quadratic line, :func:`femodal.fe.wedge.wedge18_shapes` order).
+    """The section revolved into a closed ring of ``n_theta`` sectors of 18-node wedges.
 
-    Node numbering, row by row: node ``rho * n_nodes + j`` is section node j at the angle
-    theta_rho = pi rho / n_theta, rho = 0 ... 2 n_theta - 1 (:func:`ring_angles`). Wedge (triangle
-    e, sector k) has its bottom face on row 2k, its middle on row 2k + 1 and its top on row
-    2k + 2 (row 0 for the last sector).
+    The wedge is the tensor product of the P2 triangle and a quadratic line
+    (:func:`femodal.fe.wedge.wedge18_shapes` order). Node numbering, row by row: node
+    ``rho * n_nodes + j`` is section node j at the angle theta_rho = pi rho / n_theta,
+    rho = 0 ... 2 n_theta - 1 (:func:`ring_angles`). Wedge (triangle e, sector k) has its bottom
+    face on row 2k, its middle on row 2k + 1 and its top on row 2k + 2 (row 0 for the last sector).
 
-    Returns (points (2 n_theta n_nodes, 3) in metres, cells (n_triangles * n_theta, 18)).
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Section nodes (n_nodes, 2), (r, z) in m.
+    triangles : numpy.ndarray
+        P2 triangles (n_elements, 6).
+    n_theta : int
+        Sectors round the ring.
+
+    Returns
+    -------
+    tuple of 2 numpy.ndarray
+        Points (2 n_theta n_nodes, 3) in m and cells (n_elements * n_theta, 18).
     """
     _closed(n_theta)
     tri = _oriented(nodes, triangles)
@@ -212,7 +358,22 @@ def revolved_wedge18(
 
 def ring_surface(nodes: np.ndarray, triangles: np.ndarray, n_theta: int) -> np.ndarray:
     """Outer surface of :func:`revolved_wedge18`'s ring as linear triangles (n, 3) of its node
-    numbers, four per section boundary edge and angle row, normals pointing out of the solid."""
+    numbers, four per section boundary edge and angle row, normals pointing out of the solid.
+
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Section nodes (n_nodes, 2), (r, z) in m.
+    triangles : numpy.ndarray
+        P2 triangles (n_elements, 6).
+    n_theta : int
+        Sectors round the ring.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 3) node numbers of the ring's points (no units).
+    """
     tri = _oriented(nodes, triangles)
     # vertex, vertex, midside
     edges = np.concatenate([tri[:, [0, 1, 3]], tri[:, [1, 2, 4]], tri[:, [2, 0, 5]]])

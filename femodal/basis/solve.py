@@ -70,7 +70,20 @@ LOW_HARMONIC_DAMPING = 1e-3
 
 
 def default_damping(n: int, family: str) -> float:
-    """Default viscous damping ratio of a mode of harmonic ``n`` and ``family``."""
+    """Default viscous damping ratio of a mode of harmonic ``n`` and ``family``.
+
+    Parameters
+    ----------
+    n : int
+        The harmonic.
+    family : str
+        The mode's family (:data:`FAMILIES`).
+
+    Returns
+    -------
+    float
+        The viscous damping ratio, dimensionless.
+    """
     if family in ("rigid", "layer"):  # the rubber's own loss, whatever n
         return DEFAULT_DAMPING[family]
     return LOW_HARMONIC_DAMPING if n <= 1 else DEFAULT_DAMPING[family]
@@ -108,7 +121,20 @@ class SolveOptions:
 
 
 def check_solve_options(o: SolveOptions, where: str = "solve") -> SolveOptions:
-    """``o`` if every field is valid, else an InputError naming ``[where] field`` and the fix."""
+    """``o`` if every field is valid, else an InputError naming ``[where] field`` and the fix.
+
+    Parameters
+    ----------
+    o : SolveOptions
+        The options (Hz, m).
+    where : str
+        The job table they come from, for the message.
+
+    Returns
+    -------
+    SolveOptions
+        ``o`` itself (SI units unchanged).
+    """
     if isinstance(o.n_max, bool) or not isinstance(o.n_max, int):
         raise InputError(
             f"[{where}] n_max = {o.n_max!r} must be a whole number (the highest nodal-diameter "
@@ -145,7 +171,20 @@ def check_solve_options(o: SolveOptions, where: str = "solve") -> SolveOptions:
 
 def check_damping(damping: Mapping[str, float], where: str = "damping") -> dict[str, float]:
     """Damping overrides checked: keys are families (:data:`FAMILIES`) or mode labels such as
-    ``"(2,0)"``, ``"(3,r)"``, ``"(4,c)"``; values viscous ratios in [0, 1)."""
+    ``"(2,0)"``, ``"(3,r)"``, ``"(4,c)"``; values viscous ratios in [0, 1).
+
+    Parameters
+    ----------
+    damping : mapping of str to float
+        Family or label -> viscous damping ratio (dimensionless).
+    where : str
+        The job table they come from, for the message.
+
+    Returns
+    -------
+    dict of str to float
+        The overrides, checked (dimensionless).
+    """
     out = {}
     for key, value in damping.items():
         if key not in FAMILIES and not ModeLabel.is_label(key):

@@ -40,6 +40,16 @@ def harmonic_weight(n: int) -> float:
     This is the one place where the 2D-to-3D normalisation lives: matrices scaled by
     it give 3D energies, so U^T M U = 1 means a 3D modal mass of 1 kg for each member
     of an n >= 1 pair (docs/theory/harmonic-fe.md#formulation).
+
+    Parameters
+    ----------
+    n : int
+        The harmonic (nodal diameters).
+
+    Returns
+    -------
+    float
+        The weight, rad.
     """
     if n < 0:
         raise InputError(f"harmonic n = {n} must be >= 0.")
@@ -235,6 +245,12 @@ def assemble_operators(
         Boundary part that is clamped.
     bearings
         Boundary part (a journal) -> the springs of its axle box (:mod:`femodal.fe.bearings`).
+
+    Returns
+    -------
+    HarmonicOperators
+        K0, K1, K2 (N/m per radian) and M (kg per radian) of the whole section and of each region,
+        with the fixed DOFs and the bearing springs.
     """
     mesh = section_mesh.mesh
     element = ElementVector(ElementTriP2(), 3)
@@ -282,8 +298,24 @@ def assemble_operators(
 def group_operators(
     section_mesh: SectionMesh, materials: Mapping[str, Material], groups: Mapping[str, np.ndarray]
 ) -> dict[str, tuple[sp.csr_matrix, ...]]:
-    """(K0, K1, K2, M) of each group of elements (name -> element indices), each element with its
-    region's material; same DOF numbering as :func:`assemble_operators`."""
+    """(K0, K1, K2, M) of each group of elements, each element with its region's material.
+
+    Parameters
+    ----------
+    section_mesh : SectionMesh
+        The meshed section, m.
+    materials : mapping of str to Material
+        Material key -> material (Pa, kg/m^3).
+    groups : mapping of str to numpy.ndarray
+        Group name -> element indices (e.g. the hub, web and rim of
+        :func:`~femodal.fe.measures.wheel_parts`).
+
+    Returns
+    -------
+    dict of str to tuple of scipy.sparse.csr_matrix
+        Each group's (K0, K1, K2, M) per radian (N/m and kg), in the DOF numbering of
+        :func:`assemble_operators`.
+    """
     mesh = section_mesh.mesh
     element = ElementVector(ElementTriP2(), 3)
     out = {}

@@ -53,8 +53,21 @@ class BearingSprings:
 
 
 def surface_mean(section_mesh, part: str) -> tuple[np.ndarray, float, float]:
-    """The averaging vector over the scalar P2 dofs (the nodes) of a boundary part (sum 1), its
-    length (m) and mean radius (m)."""
+    """The averaging vector over the scalar P2 dofs (the nodes) of a boundary part.
+
+    Parameters
+    ----------
+    section_mesh : SectionMesh
+        The meshed section, m.
+    part : str
+        The boundary part (a bearing seat).
+
+    Returns
+    -------
+    tuple of (numpy.ndarray, float, float)
+        The weights (n_nodes,), summing to 1, whose product with a nodal field is its mean over the
+        part's surface of revolution; the part's length (m) and its mean radius (m).
+    """
     facets = section_mesh.boundaries.get(part)
     if facets is None or not len(facets):
         raise InputError(

@@ -42,10 +42,23 @@ MIN_FIT_NODES = 12
 def fit_rows(
     nodes: np.ndarray, point: np.ndarray, radius_m: float
 ) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray]]:
-    """The nodes of the rigid-section fit round ``point`` (r, z), and the least-squares rows
-    (pseudo-
-    inverses) giving (t_r, t_z, beta_theta) from (U_r, U_z) and (t_theta, beta_r, beta_z) from
-    U_theta."""
+    """The nodes of the rigid-section fit round a point and its least-squares rows.
+
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Mesh nodes (n_nodes, 2), (r, z) in m.
+    point : numpy.ndarray
+        The point (r, z), m.
+    radius_m : float
+        Fit radius, m (at least ``MIN_FIT_NODES`` nearest nodes are taken).
+
+    Returns
+    -------
+    tuple
+        The fitted nodes' indices, and the pseudo-inverse rows that give (t_r, t_z, beta_theta)
+        from (U_r, U_z) and (t_theta, beta_r, beta_z) from U_theta at those nodes (m/m and rad/m).
+    """
     offsets = nodes - np.asarray(point, dtype=float)
     distance = np.hypot(offsets[:, 0], offsets[:, 1])
     near = np.nonzero(distance <= radius_m)[0]
@@ -95,8 +108,27 @@ def observation_operator(
 
     Translations are the nodal amplitudes; rotations come from a rigid-section
     least-squares fit over the nodes within ``fit_radius_m`` (metres) of the node, at
-    least the ``MIN_FIT_NODES`` nearest
-    (``"fit"``) or from the curl of the field at the node (``"curl"``).
+    least the ``MIN_FIT_NODES`` nearest (``"fit"``), or from the curl of the field at the node
+    (``"curl"``).
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators.
+    node : int
+        The mesh node (the contact point).
+    n : int
+        The harmonic: the curl's circumferential derivatives carry n.
+    method : {"fit", "curl"}
+        How rotations are found.
+    fit_radius_m : float
+        Radius of the rotation fit, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        O (6, n_dofs) in cylindrical order (u_r, u_theta, u_z, beta_r, beta_theta, beta_z):
+        translations in m and rotations in rad per m of the vector's amplitude.
     """
     nodes = ops.basis.mesh.doflocs.T
     ur, ut, uz = ops.component_dofs
@@ -122,6 +154,16 @@ def cylindrical_to_contact(side: Side = "right") -> np.ndarray:
     Right wheel: u1 = u_t, u2 = u_z, u3 = u_r, b4 = b_t, b5 = b_z, b6 = b_r; the left wheel
     flips the signs of u1, u2, b4, b5 (docs/theory/conventions.md#directions, e_z towards the field
     side).
+
+    Parameters
+    ----------
+    side : {"right", "left"}
+        The wheel.
+
+    Returns
+    -------
+    numpy.ndarray
+        The signed permutation (6, 6), dimensionless.
     """
     if side not in ("right", "left"):
         raise InputError(f"side = '{side}' is not known; use 'right' or 'left'.")
@@ -138,10 +180,16 @@ def contact_transform(offset_m=(0.0, 0.0, 0.0), contact_angle_deg: float = 0.0) 
 
     Parameters
     ----------
-    offset_m
+    offset_m : sequence of 3 float
         (l1, l2, l3) in metres, components in the nominal contact frame.
-    contact_angle_deg
+    contact_angle_deg : float
         Rotation of the contact frame about e_1, degrees (from e_2 towards e_3).
+
+    Returns
+    -------
+    numpy.ndarray
+        T_tot (6, 6): translations at the offset point (m per m and m per rad of the nominal
+        point's motion) and rotations, in the rotated frame.
     """
     l1, l2, l3 = (float(v) for v in offset_m)
     L = np.array([[0.0, l3, -l2], [-l3, 0.0, l1], [l2, -l1, 0.0]])

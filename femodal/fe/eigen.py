@@ -86,10 +86,17 @@ def _more_modes(k: int, highest: float, wanted: float) -> int:
 
 
 class SymmetricFactor:
-    """A factorisation A = L D L^T of a symmetric positive-definite sparse matrix (qdldl, with
-    an AMD ordering): about half SuperLU's factor time and a third of its solve time on a wheel
-    section, and its solves release the GIL, so that harmonics solved on threads run side by
-    side. A matrix it cannot factor without pivoting falls back to SuperLU."""
+    """A factorisation A = L D L^T of a symmetric positive-definite sparse matrix.
+
+    qdldl with an AMD ordering: about half SuperLU's factor time and a third of its solve time on a
+    wheel section, and its solves release the GIL, so that harmonics solved on threads run side by
+    side. A matrix it cannot factor without pivoting falls back to SuperLU.
+
+    Parameters
+    ----------
+    A : scipy.sparse matrix
+        The matrix (a shifted stiffness, N/m); calling the factor solves A x = b.
+    """
 
     def __init__(self, A: sp.spmatrix):
         A = sp.csc_matrix(A)

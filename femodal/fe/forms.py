@@ -26,14 +26,40 @@ __all__ = [
 
 
 def strain_b0(u, r):
-    """The n-independent part B0 u of the strain amplitude."""
+    """The n-independent part B0 u of the strain amplitude.
+
+    Parameters
+    ----------
+    u : skfem DiscreteField
+        The vector field (u_r, u_theta, u_z) at the quadrature points, m.
+    r : numpy.ndarray
+        The radius at the quadrature points, m.
+
+    Returns
+    -------
+    list
+        The six strain components (e_rr, e_tt, e_zz, g_rt, g_tz, g_rz), dimensionless.
+    """
     (ur_r, ur_z), (ut_r, ut_z), (uz_r, uz_z) = u.grad
     ur, ut, uz = u
     return (ur_r, ur / r, uz_z, ur_z + uz_r, ut_r - ut / r, ut_z)
 
 
 def strain_b1(u, r):
-    """The part B1 u of the strain amplitude that multiplies n (zeros as 0.0)."""
+    """The part B1 u of the strain amplitude that multiplies n (zeros as 0.0).
+
+    Parameters
+    ----------
+    u : skfem DiscreteField
+        The vector field (u_r, u_theta, u_z) at the quadrature points, m.
+    r : numpy.ndarray
+        The radius at the quadrature points, m.
+
+    Returns
+    -------
+    list
+        The six strain components per unit n, dimensionless.
+    """
     ur, ut, uz = u
     return (0.0, ut / r, 0.0, 0.0, -ur / r, -uz / r)
 
@@ -48,7 +74,18 @@ def _energy(a, b, lam, mu):
 def harmonic_stiffness_forms(
     lam: float, mu: float
 ) -> tuple[BilinearForm, BilinearForm, BilinearForm]:
-    """Forms of K0, K1 and K2 (per radian) for Lamé parameters ``lam``, ``mu`` in Pa."""
+    """Forms of K0, K1 and K2 (per radian) for Lamé parameters ``lam``, ``mu`` in Pa.
+
+    Parameters
+    ----------
+    lam, mu : float
+        Lamé parameters, Pa.
+
+    Returns
+    -------
+    tuple of 3 skfem BilinearForm
+        K0, K1 and K2, with K(n) = K0 + n K1 + n^2 K2 (N/m per radian).
+    """
 
     @BilinearForm
     def k0(u, v, w):
@@ -72,7 +109,18 @@ def harmonic_stiffness_forms(
 
 
 def mass_form(rho: float) -> BilinearForm:
-    """Form of the mass matrix (per radian) for density ``rho`` in kg/m^3."""
+    """Form of the mass matrix (per radian) for density ``rho`` in kg/m^3.
+
+    Parameters
+    ----------
+    rho : float
+        Density, kg/m^3.
+
+    Returns
+    -------
+    skfem BilinearForm
+        rho u . v r, kg per radian.
+    """
 
     @BilinearForm
     def mass(u, v, w):
@@ -85,15 +133,35 @@ def waveguide_strain_b0(u):
     """The kappa-independent part of the waveguide strain (e_xx, e_yy, e_zz, g_yz, g_xy, g_xz).
 
     Unknowns (U~_x, U_y, U_z) with U~_x = i U_x (docs/theory/rail-waveguide.md#formulation, real
-    symmetric form),
-    on the (y, z) section; waves exp(i(w t - kappa x)).
+    symmetric form), on the (y, z) section; waves exp(i(w t - kappa x)).
+
+    Parameters
+    ----------
+    u : skfem DiscreteField
+        The vector field at the quadrature points, m.
+
+    Returns
+    -------
+    list
+        The six strain components, dimensionless.
     """
     (ux_y, ux_z), (uy_y, uy_z), (uz_y, uz_z) = u.grad
     return (0.0, uy_y, uz_z, uy_z + uz_y, ux_y, ux_z)
 
 
 def waveguide_strain_b1(u):
-    """The part of the waveguide strain that multiplies kappa."""
+    """The part of the waveguide strain that multiplies kappa.
+
+    Parameters
+    ----------
+    u : skfem DiscreteField
+        The vector field at the quadrature points, m.
+
+    Returns
+    -------
+    list
+        The six strain components per unit kappa, m.
+    """
     ux, uy, uz = u
     return (-ux, 0.0, 0.0, 0.0, uy, uz)
 
@@ -101,9 +169,19 @@ def waveguide_strain_b1(u):
 def waveguide_stiffness_forms(
     lam: float, mu: float
 ) -> tuple[BilinearForm, BilinearForm, BilinearForm]:
-    """Forms of K0, K1 and K2 per unit length of a prismatic waveguide; Lamé parameters in Pa.
+    """Forms of K0, K1 and K2 per unit length of a prismatic waveguide.
 
     A loss factor eta scales the assembled matrices by (1 + i eta) (:mod:`femodal.rail`).
+
+    Parameters
+    ----------
+    lam, mu : float
+        Lamé parameters, Pa.
+
+    Returns
+    -------
+    tuple of 3 skfem BilinearForm
+        K0, K1 and K2 with K(kappa) = K0 + kappa K1 + kappa^2 K2 (N/m per m of rail).
     """
 
     @BilinearForm
@@ -124,7 +202,18 @@ def waveguide_stiffness_forms(
 
 
 def plane_mass_form(rho: float) -> BilinearForm:
-    """Mass per unit length of a prismatic section, density in kg/m^3."""
+    """Mass per unit length of a prismatic section.
+
+    Parameters
+    ----------
+    rho : float
+        Density, kg/m^3.
+
+    Returns
+    -------
+    skfem BilinearForm
+        rho u . v, kg per m of rail.
+    """
 
     @BilinearForm
     def mass(u, v, w):

@@ -59,9 +59,23 @@ log = logging.getLogger(__name__)
 
 
 class Mode(NamedTuple):
-    """One mode of one harmonic: frequency (Hz), harmonic, class (None until the modes are read),
-    contact shape psi (6,), the section shape (n_nodes, 3), kg^-1/2, and the measurements its
-    reading takes."""
+    """One mode of one harmonic.
+
+    Attributes
+    ----------
+    f_hz : float
+        Frequency, Hz.
+    n : int
+        The harmonic.
+    cls : ModeClass or None
+        Its class, None until the modes are read (:func:`femodal.modes.reading.read_modes`).
+    psi : numpy.ndarray
+        Contact shape (6,), kg^-1/2 (rotations kg^-1/2 m^-1).
+    shape : numpy.ndarray
+        The section shape (n_nodes, 3), kg^-1/2.
+    measures : ModeMeasures or None
+        What its reading takes (:class:`~femodal.fe.measures.ModeMeasures`).
+    """
 
     f_hz: float
     n: int
@@ -72,8 +86,25 @@ class Mode(NamedTuple):
 
 
 class HarmonicContext(NamedTuple):
-    """What every harmonic's solve reads: the operators, the contact node, the measurement probes
-    and the region names the reading needs (built once by :func:`harmonic_context`)."""
+    """What every harmonic's solve reads, built once by :func:`harmonic_context`.
+
+    Attributes
+    ----------
+    ops : HarmonicOperators
+        The section's operators (SI).
+    node : int
+        The contact point's mesh node.
+    probes : MeasureProbes
+        The measurement probes (:func:`~femodal.fe.measures.measure_probes`).
+    soft : tuple of str
+        The soft-layer regions.
+    centre : tuple of str
+        The stiff regions that do not carry the contact point (resilient wheels only).
+    rotation_method : {"fit", "curl"}
+        How rotations at the contact point are found.
+    fit_radius_m : float
+        Radius of the rotation fit, m.
+    """
 
     ops: HarmonicOperators
     node: int
@@ -85,8 +116,18 @@ class HarmonicContext(NamedTuple):
 
 
 class HarmonicModes(NamedTuple):
-    """Harmonic n's modes in frequency order and its residual flexibility at the contact (6, 6),
-    m/N (zero for a free wheel)."""
+    """Harmonic n's modes in frequency order and its residual flexibility at the contact.
+
+    Attributes
+    ----------
+    n : int
+        The harmonic.
+    modes : list of Mode
+        Its modes, in frequency order (Hz).
+    residual : numpy.ndarray
+        The static flexibility (6, 6) at the contact its modes leave out, m/N (zero for a free
+        wheel).
+    """
 
     n: int
     modes: list
@@ -181,14 +222,33 @@ def solve_one_harmonic(ctx: HarmonicContext, n: int, f_max_hz: float) -> Harmoni
 
 
 def type_mask() -> np.ndarray:
-    """Boolean (6, 6) mask of same-type pairs in cylindrical order (u_r, u_t, u_z, b_r, b_t,
-    b_z)."""
+    """Boolean (6, 6) mask of same-type pairs in cylindrical order.
+
+    Returns
+    -------
+    numpy.ndarray
+        True where both of (u_r, u_t, u_z, b_r, b_t, b_z) are type I (cos n theta) or both type II
+        (sin n theta); dimensionless.
+    """
     cyl_type_i = cylindrical_to_contact("right").T @ TYPE_I.astype(float) > 0.5
     return np.equal.outer(cyl_type_i, cyl_type_i)
 
 
 def contact_node(section: Section, section_mesh: SectionMesh) -> int:
-    """The mesh node at the section's contact point; an InputError when there is none."""
+    """The mesh node at the section's contact point.
+
+    Parameters
+    ----------
+    section : Section
+        The section, with its contact point (r, z) in m.
+    section_mesh : SectionMesh
+        Its mesh.
+
+    Returns
+    -------
+    int
+        The node within 1e-6 m of the contact point; an InputError when there is none.
+    """
     if section.contact_point is None:
         raise InputError(
             "section has no contact_point; give [section] contact_point = [r, z] in metres."
@@ -215,13 +275,31 @@ def _residual(
 
 
 def p2_triangles(ops: HarmonicOperators) -> np.ndarray:
-    """Six node indices per element (3 vertices, 3 edge midpoints) in scikit-fem order."""
+    """Six node indices per element in scikit-fem order.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_elements, 6) int: 3 vertices, then the midpoints of edges 0-1, 1-2, 2-0 (no units).
+    """
     return (ops.basis.element_dofs[0::3] // 3).T.copy()
 
 
 def default_workers() -> int:
-    """The cores this process may use, or 1 inside a dask worker (the study runs one task per
-    thread; more would oversubscribe the cores)."""
+    """The cores this process may use, or 1 inside a dask worker.
+
+    A study runs one task per thread; more threads per task would oversubscribe the cores.
+
+    Returns
+    -------
+    int
+        Threads, a count (no units).
+    """
     distributed = sys.modules.get("distributed")  # a dask worker has it loaded; importing costs 1 s
     if distributed is not None:
         try:
@@ -235,8 +313,18 @@ def default_workers() -> int:
 
 
 def resolve_workers(workers: int | None) -> int:
-    """``workers`` as a count of threads: :func:`default_workers` for None, else at least 1
-    (an InputError otherwise)."""
+    """``workers`` as a count of threads.
+
+    Parameters
+    ----------
+    workers : int or None
+        Threads asked for; None for :func:`default_workers`.
+
+    Returns
+    -------
+    int
+        At least 1 (no units); an InputError otherwise.
+    """
     workers = default_workers() if workers is None else int(workers)
     if workers < 1:
         raise InputError(f"workers = {workers} must be at least 1.")
@@ -322,7 +410,20 @@ def map_harmonics(
 
 
 def element_properties(section: Section, section_mesh: SectionMesh) -> np.ndarray:
-    """(E, nu, rho) of every triangle, shape (n_elements, 3), Pa, -, kg/m^3."""
+    """(E, nu, rho) of every triangle.
+
+    Parameters
+    ----------
+    section : Section
+        The section, with its materials.
+    section_mesh : SectionMesh
+        Its mesh.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_elements, 3): Young's modulus (Pa), Poisson's ratio (dimensionless), density (kg/m^3).
+    """
     props = np.zeros((section_mesh.mesh.t.shape[1], 3))
     for region, elements in section_mesh.regions.items():
         m = section.materials[section_mesh.region_materials[region]]
@@ -333,8 +434,22 @@ def element_properties(section: Section, section_mesh: SectionMesh) -> np.ndarra
 def boundary_nodes(
     ops: HarmonicOperators, section_mesh: SectionMesh, part: str = "hub_bore"
 ) -> np.ndarray:
-    """Indices of the nodes (vertices and edge midpoints) on a boundary part (the hub bore by
-    default); empty without one."""
+    """Indices of the nodes (vertices and edge midpoints) on a boundary part.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators.
+    section_mesh : SectionMesh
+        Its mesh.
+    part : str
+        The boundary part (the hub bore by default).
+
+    Returns
+    -------
+    numpy.ndarray
+        Node indices (no units); empty where the mesh has no such part.
+    """
     if part not in section_mesh.boundaries:
         return np.zeros(0, dtype=np.int64)
     dofs = np.unique(ops.basis.get_dofs(section_mesh.boundaries[part]).flatten())
@@ -342,7 +457,21 @@ def boundary_nodes(
 
 
 def node_sets(ops: HarmonicOperators, section_mesh: SectionMesh) -> dict:
-    """``node_set_names`` (the boundary parts, sorted) and ``node_sets`` (n_parts, n_nodes) bool."""
+    """The nodes on each boundary part, for the basis file.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators.
+    section_mesh : SectionMesh
+        Its mesh.
+
+    Returns
+    -------
+    dict
+        ``node_set_names`` (the boundary parts, sorted) and ``node_sets`` (n_parts, n_nodes) bool
+        (no units).
+    """
     names = tuple(sorted(section_mesh.boundaries))
     sets = np.zeros((len(names), len(section_mesh.nodes)), dtype=bool)
     for k, part in enumerate(names):

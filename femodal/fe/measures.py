@@ -48,14 +48,38 @@ WHEEL_PARTS = ("hub", "web", "rim")
 
 
 def soft_regions(section: Section) -> tuple[str, ...]:
-    """Names of the regions whose Young's modulus is below ``SOFT_LAYER_RATIO`` of the stiffest."""
+    """Names of the regions whose Young's modulus is below ``SOFT_LAYER_RATIO`` of the stiffest.
+
+    Parameters
+    ----------
+    section : Section
+        The section, with its materials (Pa).
+
+    Returns
+    -------
+    tuple of str
+        The soft layers (rubber of a resilient wheel); empty for a one-material section.
+    """
     moduli = {region.name: section.materials[region.material].E for region in section.regions}
     stiffest = max(moduli.values())
     return tuple(name for name, E in moduli.items() if E < SOFT_LAYER_RATIO * stiffest)
 
 
 def stiff_parts_mass(ops: HarmonicOperators, soft: tuple[str, ...]) -> sp.csr_matrix:
-    """Mass matrix of the regions not named in ``soft``: the wheel body's families use it."""
+    """Mass matrix of the regions not named in ``soft``: the wheel body's families use it.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators.
+    soft : tuple of str
+        The soft-layer regions.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix
+        The stiff parts' mass, kg per radian.
+    """
     return sum(
         (M for name, (*_, M) in ops.regions.items() if name not in soft),
         start=sp.csr_matrix(ops.M.shape),
@@ -63,8 +87,23 @@ def stiff_parts_mass(ops: HarmonicOperators, soft: tuple[str, ...]) -> sp.csr_ma
 
 
 def energy_shares(operators, vector: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Kinetic and strain energy share of each (K0, K1, K2, M) in ``operators`` for one mode vector
-    of harmonic n (strain shares zero for a rigid-body mode)."""
+    """Kinetic and strain energy share of each operator group for one mode vector.
+
+    Parameters
+    ----------
+    operators : iterable of tuple
+        (K0, K1, K2, M) of each group (N/m, kg).
+    vector : numpy.ndarray
+        The mode's amplitude vector, kg^-1/2.
+    n : int
+        The harmonic.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Kinetic and strain shares of each group, dimensionless, each summing to 1 (strain shares
+        zero for a rigid-body mode).
+    """
     kinetic = np.array([vector @ (M @ vector) for _, _, _, M in operators])
     strain = np.array(
         [
@@ -81,9 +120,26 @@ def energy_shares(operators, vector: np.ndarray, n: int) -> tuple[np.ndarray, np
 def component_shares(
     ops: HarmonicOperators, vector: np.ndarray, node: int, mass=None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The kinetic-energy share of each component (U_r, U_theta, U_z) of a mode vector (with
-    ``mass``, default the section's), its amplitudes at mesh node ``node``, and their squared
-    shares (zeros where the node stands still)."""
+    """Energy and contact shares of the displacement components of a mode vector.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators.
+    vector : numpy.ndarray
+        The mode's amplitude vector, kg^-1/2.
+    node : int
+        The contact node.
+    mass : scipy.sparse matrix, optional
+        The mass the kinetic energy is weighed with (kg), default the section's.
+
+    Returns
+    -------
+    tuple of 3 numpy.ndarray
+        The kinetic-energy share of (U_r, U_theta, U_z) (dimensionless, sum 1), their amplitudes at
+        ``node`` (kg^-1/2), and the squared shares of those (dimensionless; zeros where the node
+        stands still).
+    """
     Mv = (ops.M if mass is None else mass) @ vector
     energy = np.array([vector[d] @ Mv[d] for d in ops.component_dofs])
     at_node = np.array([vector[d[node]] for d in ops.component_dofs])
@@ -95,13 +151,38 @@ def component_shares(
 def region_energy_shares(
     ops: HarmonicOperators, vector: np.ndarray, n: int
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Kinetic and strain energy share of each region of ``ops.regions`` for one mode vector."""
+    """Kinetic and strain energy share of each region of ``ops.regions`` for one mode vector.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The section's operators, with each region's.
+    vector : numpy.ndarray
+        The mode's amplitude vector, kg^-1/2.
+    n : int
+        The harmonic.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Kinetic and strain shares per region, dimensionless (:func:`energy_shares`).
+    """
     return energy_shares(ops.regions.values(), vector, n)
 
 
 def contact_region(section: Section) -> str:
-    """Name of the region whose outline carries the contact point (the tyre of a resilient
-    wheel)."""
+    """Name of the region whose outline carries the contact point.
+
+    Parameters
+    ----------
+    section : Section
+        The section, with its contact point (r, z) in m.
+
+    Returns
+    -------
+    str
+        The region nearest the contact point (the tyre of a resilient wheel).
+    """
     from shapely.geometry import Point
 
     point = Point(section.contact_point)
@@ -113,9 +194,25 @@ def contact_region(section: Section) -> str:
 def wheel_parts(
     nodes: np.ndarray, triangles: np.ndarray, contact_point: Sequence[float]
 ) -> dict[str, np.ndarray]:
-    """Element indices of the hub, web and rim by the radius of each triangle's centroid: the rim
-    as in :func:`rim_nodes`, the hub within the same share of the bore-to-contact distance above
-    the bore, the web between."""
+    """Element indices of the hub, web and rim by the radius of each triangle's centroid.
+
+    The rim as in :func:`rim_nodes`, the hub within the same share of the bore-to-contact distance
+    above the bore, the web between.
+
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Mesh nodes (n_nodes, 2), (r, z) in m.
+    triangles : numpy.ndarray
+        Node indices per element (n_elements, 6).
+    contact_point : sequence of float
+        The contact point (r, z), m.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``hub``, ``web`` and ``rim`` element indices (no units).
+    """
     r = nodes[triangles[:, :3], 0].mean(axis=1)
     hub_top, rim_foot = _part_radii(nodes, contact_point)
     return {
@@ -134,7 +231,23 @@ def _part_radii(nodes: np.ndarray, contact_point: Sequence[float]) -> tuple[floa
 
 
 def part_energy_shares(parts: dict, vector: np.ndarray, n: int) -> tuple[float, ...]:
-    """Kinetic shares of hub, web, rim, then their strain shares (zeros for a part not present)."""
+    """Kinetic shares of hub, web, rim, then their strain shares.
+
+    Parameters
+    ----------
+    parts : dict
+        Part name -> (K0, K1, K2, M) (N/m, kg), from :func:`wheel_parts` grouped by
+        :func:`~femodal.fe.assemble.group_operators`.
+    vector : numpy.ndarray
+        The mode's amplitude vector, kg^-1/2.
+    n : int
+        The harmonic.
+
+    Returns
+    -------
+    tuple of 6 float
+        Dimensionless shares (zeros for a part not present).
+    """
     present = [k for k, name in enumerate(WHEEL_PARTS) if name in parts]
     kinetic, strain = np.zeros(len(WHEEL_PARTS)), np.zeros(len(WHEEL_PARTS))
     kinetic[present], strain[present] = energy_shares(
@@ -144,23 +257,52 @@ def part_energy_shares(parts: dict, vector: np.ndarray, n: int) -> tuple[float, 
 
 
 def rim_nodes(nodes: np.ndarray, contact_point: Sequence[float]) -> np.ndarray:
-    """Indices of the nodes (r, z) of the rim: within ``RIM_DEPTH_SHARE`` of the bore-to-contact
-    distance below the contact radius, and everything above it (the flange)."""
+    """Indices of the nodes of the rim.
+
+    The rim is within ``RIM_DEPTH_SHARE`` of the bore-to-contact distance below the contact radius,
+    and everything above it (the flange).
+
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Mesh nodes (n_nodes, 2), (r, z) in m.
+    contact_point : sequence of float
+        The contact point (r, z), m.
+
+    Returns
+    -------
+    numpy.ndarray
+        Node indices (no units).
+    """
     return np.flatnonzero(nodes[:, 0] >= _part_radii(nodes, contact_point)[1])
 
 
 def rim_motion(
     vector: np.ndarray, dofs: Sequence[np.ndarray], coords: np.ndarray, weights: np.ndarray
 ) -> tuple[float, ...]:
-    """Rigid-body fit of the rim's cross-section, mass-weighted: (explained share, radial,
-    circumferential, axial, rotation shares of the fit). Rotation is the rim's rocking in the
-    section plane (out of plane, as in the (n,m) modes); the circumferential share includes
-    the rim's twist in u_theta.
+    """Rigid-body fit of the rim's cross-section, mass-weighted.
 
-    ``dofs`` are the rim nodes' (u_r, u_theta, u_z) indices into ``vector``, ``coords`` their
-    (r, z) and ``weights`` their lumped masses. The in-plane fit is u_r = a_r - phi dz,
-    u_z = a_z + phi dr; the circumferential one u_theta = a_theta + c_r dr + c_z dz, with dr, dz
-    from the rim's centre of mass.
+    Rotation is the rim's rocking in the section plane (out of plane, as in the (n,m) modes); the
+    circumferential share includes the rim's twist in u_theta. The in-plane fit is
+    u_r = a_r - phi dz, u_z = a_z + phi dr; the circumferential one
+    u_theta = a_theta + c_r dr + c_z dz, with dr, dz from the rim's centre of mass.
+
+    Parameters
+    ----------
+    vector : numpy.ndarray
+        The mode's amplitude vector, kg^-1/2.
+    dofs : sequence of 3 numpy.ndarray
+        The rim nodes' (u_r, u_theta, u_z) indices into ``vector``.
+    coords : numpy.ndarray
+        Their (r, z), m.
+    weights : numpy.ndarray
+        Their lumped masses, kg.
+
+    Returns
+    -------
+    tuple of 5 float
+        The share of the rim's motion the fit explains, then the fit's radial, circumferential,
+        axial and rotation shares; dimensionless.
     """
     u_r, u_t, u_z = (vector[d] for d in dofs)
     w = weights / weights.sum()
@@ -186,10 +328,22 @@ def rim_motion(
 
 
 def radial_midline(section: Section, n_points: int = 160) -> np.ndarray:
-    """Points (r, z) in metres along the middle of the section from the bore to the flange tip.
+    """Points along the middle of the section from the bore to the flange tip.
 
-    At each radius the section's axial chord nearest to the previous midpoint is taken,
-    so the line follows the web of a wheel. Shape (n_points, 2).
+    At each radius the section's axial chord nearest to the previous midpoint is taken, so the line
+    follows the web of a wheel.
+
+    Parameters
+    ----------
+    section : Section
+        The section, m.
+    n_points : int
+        Radii sampled.
+
+    Returns
+    -------
+    numpy.ndarray
+        (at most n_points, 2): (r, z) in m.
     """
     poly = outline_polygon(section.regions[0].outline)
     for region in section.regions[1:]:

@@ -63,7 +63,18 @@ def _points(xi, eta, zeta):
 
 
 def wedge15_shapes(xi, eta, zeta) -> tuple[np.ndarray, np.ndarray]:
-    """Shape functions (15, n) and their derivatives d/d(xi, eta, zeta) (3, 15, n) at the points."""
+    """The 15-node wedge's shape functions and their derivatives at the points.
+
+    Parameters
+    ----------
+    xi, eta, zeta : numpy.ndarray
+        Reference coordinates (n,): the triangle's (xi, eta), zeta in [-1, 1] (dimensionless).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        N (15, n) and dN/d(xi, eta, zeta) (3, 15, n), dimensionless, in Nastran CPENTA15 order.
+    """
     xi, eta, zeta, L = _points(xi, eta, zeta)
     N, dN = [], []
     for s in (-1.0, 1.0):  # corners: bottom, then top
@@ -94,8 +105,19 @@ def wedge15_shapes(xi, eta, zeta) -> tuple[np.ndarray, np.ndarray]:
 
 
 def triangle6_shapes(xi, eta) -> tuple[np.ndarray, np.ndarray]:
-    """The 6-node triangle's shape functions (6, n), vertices then the midsides of 0-1, 1-2, 2-0
-    (scikit-fem's P2 order), and their derivatives d/d(xi, eta) (2, 6, n) at the points."""
+    """The 6-node triangle's shape functions and their derivatives at the points.
+
+    Parameters
+    ----------
+    xi, eta : numpy.ndarray
+        Reference coordinates (n,), dimensionless.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        N (6, n), vertices then the midsides of 0-1, 1-2, 2-0 (scikit-fem's P2 order), and
+        dN/d(xi, eta) (2, 6, n); dimensionless.
+    """
     xi, eta, _, L = _points(xi, eta, 0.0)
     N = [L[i] * (2 * L[i] - 1) for i in range(3)] + [4 * L[a] * L[b] for a, b in _EDGES]
     dN = [[_DL[i, c] * (4 * L[i] - 1) for c in range(2)] for i in range(3)]
@@ -104,7 +126,19 @@ def triangle6_shapes(xi, eta) -> tuple[np.ndarray, np.ndarray]:
 
 
 def wedge18_shapes(xi, eta, zeta) -> tuple[np.ndarray, np.ndarray]:
-    """Shape functions (18, n) and their derivatives d/d(xi, eta, zeta) (3, 18, n) at the points."""
+    """The 18-node wedge's shape functions and their derivatives at the points.
+
+    Parameters
+    ----------
+    xi, eta, zeta : numpy.ndarray
+        Reference coordinates (n,), dimensionless.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        N (18, n) and dN/d(xi, eta, zeta) (3, 18, n), dimensionless: the 6-node triangle times
+        the 3-node line.
+    """
     xi, eta, zeta, _ = _points(xi, eta, zeta)
     T, dT = triangle6_shapes(xi, eta)
     line = [
@@ -124,10 +158,29 @@ def wedge_mass_matrix(
     rule: str = "lobatto",
     chunk: int = 4096,
 ) -> tuple[sp.csr_matrix, np.ndarray]:
-    """Scalar mass matrix rho int N_i N_j dV of 15- or 18-node wedges (``cells.shape[1]``),
-    (n_points, n_points) in kg, and each cell's volume (m^3) at the quadrature: the 7-point triangle
-    rule times the 3-point ``rule`` in zeta (module docstring). Assembled ``chunk`` cells at a time;
-    exact zeros (Lobatto's uncoupled rows) are dropped."""
+    """Scalar mass matrix rho int N_i N_j dV of 15- or 18-node wedges.
+
+    The 7-point triangle rule times the 3-point ``rule`` in zeta (module docstring), assembled
+    ``chunk`` cells at a time; exact zeros (Lobatto's uncoupled rows) are dropped.
+
+    Parameters
+    ----------
+    points : numpy.ndarray
+        Node coordinates (n_points, 3), m.
+    cells : numpy.ndarray
+        Node indices (n_cells, 15 or 18).
+    density : numpy.ndarray
+        Each cell's density, kg/m^3.
+    rule : {"lobatto", "gauss"}
+        The rule in zeta.
+    chunk : int
+        Cells per batch.
+
+    Returns
+    -------
+    tuple of (scipy.sparse.csr_matrix, numpy.ndarray)
+        The mass matrix (n_points, n_points) in kg, and each cell's volume in m^3.
+    """
     shapes = {15: wedge15_shapes, 18: wedge18_shapes}[cells.shape[1]]
     line, line_w = LINE_RULES[rule]
     xi = np.repeat(TRIANGLE_POINTS[:, 0], 3)

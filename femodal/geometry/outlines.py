@@ -29,7 +29,18 @@ segment lengths of its first (a polygon listed by its corners); a wider gap is a
 
 
 def outline_polygon(outline: np.ndarray) -> Polygon:
-    """A shapely polygon of an (n, 2) outline in (r, z)."""
+    """A shapely polygon of an (n, 2) outline in (r, z).
+
+    Parameters
+    ----------
+    outline : numpy.ndarray
+        Points (n, 2), (r, z) in m, in order round the outline (not closed).
+
+    Returns
+    -------
+    shapely.geometry.Polygon
+        The polygon, in m.
+    """
     return Polygon(np.asarray(outline, dtype=float))
 
 
@@ -174,6 +185,20 @@ def simplify_outline(
 
     ``keep`` (shape (k, 2)) are points of the original outline that must remain vertices
     (e.g. where a pad meets the foot); each is put back into the simplified edge nearest to it.
+
+    Parameters
+    ----------
+    outline : numpy.ndarray
+        Points (n, 2), m.
+    tolerance_m : float
+        Largest distance of a dropped point from the simplified outline, m.
+    keep : numpy.ndarray, optional
+        Points (k, 2) of ``outline`` that must remain vertices, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        The simplified outline (n', 2), m.
     """
     simplified = np.asarray(Polygon(outline).simplify(tolerance_m).exterior.coords)[:-1]
     for point in np.atleast_2d(keep) if keep is not None else []:

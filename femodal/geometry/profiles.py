@@ -70,6 +70,16 @@ def read_simpack(path: str | Path) -> Profile:
     per radian), 4 the ``bound.y`` window (ignored when min > max, as in the Manchester benchmark
     files), 5 ``mirror.y``/``mirror.z``, 6 ``inversion``, 7 ``units.len.f`` (file length per metre:
     1000 for millimetres). Missing flags mean 0 (the short header variant).
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``.prw`` or ``.prr`` file.
+
+    Returns
+    -------
+    Profile
+        Lateral y and height z, m, in the file's order after its processing steps.
     """
     path = Path(path)
     try:
@@ -145,7 +155,18 @@ def read_prw(path: str | Path) -> Profile:
 
 def read_ban_points(path: str | Path) -> np.ndarray:
     """The (X, Y) rows of a MiniProf text profile (``.ban``), metres, in file order: the leading
-    two numbers of every data line (``key=value`` header lines and free text after them ignored)."""
+    two numbers of every data line (``key=value`` header lines and free text after them ignored).
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``.ban`` file.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 2) points (X, Y), m.
+    """
     path = Path(path)
     try:
         lines = path.read_text(errors="replace").splitlines()
@@ -169,7 +190,18 @@ def read_ban(path: str | Path) -> Profile:
     """Read a MiniProf text profile (``.ban``): ``key=value`` header lines, then points
     ``X,Y[,A]`` in millimetres (``ColumnDef`` names the columns). The height is signed so that
     the largest excursion from the median height (the flange of a wheel) is positive, the
-    convention of :func:`tread_on_wheel`."""
+    convention of :func:`tread_on_wheel`.
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``.ban`` file.
+
+    Returns
+    -------
+    Profile
+        Lateral y and signed height z, m.
+    """
     points = read_ban_points(path)
     z = points[:, 1]
     dev = z - np.median(z)

@@ -122,7 +122,18 @@ class Section:
 
 
 def validate_section(section: Section) -> Section:
-    """Check a section as a whole; return it unchanged or raise :class:`InputError`."""
+    """Check a section as a whole; return it unchanged or raise :class:`InputError`.
+
+    Parameters
+    ----------
+    section : Section
+        The section (m): regions, parts, materials and the contact point.
+
+    Returns
+    -------
+    Section
+        ``section`` itself, valid (SI units unchanged).
+    """
     if not section.regions:
         raise InputError("section: needs at least one region.")
     names = [r.name for r in section.regions]
@@ -260,7 +271,22 @@ def section_mass(section: Section) -> float:
 
 
 def segment_part_names(section: Section, a: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
-    """Part name of each boundary segment a[i]-b[i] (shape (n, 2) each, metres)."""
+    """Part name of each boundary segment a[i]-b[i] (shape (n, 2) each, metres).
+
+    Parameters
+    ----------
+    section : Section
+        The section with its named boundary parts, m.
+    a, b : numpy.ndarray
+        The segments' ends (n, 2), m.
+    tol : float
+        Distance within which a segment lies on a part, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        The part name of each segment (``faces`` where none), str.
+    """
     mids = 0.5 * (a + b)
     names = np.full(len(mids), DEFAULT_PART, dtype=object)
     best = np.full(len(mids), np.inf)
@@ -285,6 +311,20 @@ def rectangle_section(
 
     The inner edge r = ``r_inner_m`` is the part ``hub_bore`` (clamped by default), the
     outer edge is ``tread`` and the contact point is its middle.
+
+    Parameters
+    ----------
+    r_inner_m, r_outer_m : float
+        Inner and outer radius, m.
+    z_min_m, z_max_m : float
+        Axial extent, m.
+    material : Material
+        Its material (Pa, kg/m^3).
+
+    Returns
+    -------
+    Section
+        One region, with parts ``hub_bore``, ``tread`` and ``faces``; lengths in m.
     """
     outline = np.array(
         [[r_inner_m, z_min_m], [r_outer_m, z_min_m], [r_outer_m, z_max_m], [r_inner_m, z_max_m]]
@@ -308,7 +348,20 @@ def rectangle_section(
 
 def scale_section(section: Section, factor: float) -> Section:
     """The section with every coordinate multiplied by ``factor`` (geometric similarity: the
-    natural frequencies of a scaled solid scale by 1 / factor)."""
+    natural frequencies of a scaled solid scale by 1 / factor).
+
+    Parameters
+    ----------
+    section : Section
+        The section, m.
+    factor : float
+        The scale, dimensionless.
+
+    Returns
+    -------
+    Section
+        The scaled section, m (materials unchanged).
+    """
     if not factor > 0:
         raise InputError(f"scale factor {factor} must be positive.")
     regions = tuple(replace(r, outline=np.asarray(r.outline) * factor) for r in section.regions)

@@ -275,7 +275,20 @@ def _radial_share(energy_share, rim_fit, at_contact) -> float:
 
 
 def family_rule_for(section: Section, rule: str = "auto") -> FamilyRule:
-    """Resolve ``"auto"``: the contact rule for multi-material (resilient) sections, else energy."""
+    """Resolve ``"auto"``: the contact rule for multi-material (resilient) sections, else energy.
+
+    Parameters
+    ----------
+    section : Section
+        The section, with its materials.
+    rule : {"auto", "energy", "contact"}
+        The rule asked for.
+
+    Returns
+    -------
+    {"energy", "contact"}
+        The rule to use (no units); an InputError for an unknown rule.
+    """
     if rule == "auto":
         return "contact" if len(set(section.materials)) > 1 else "energy"
     if rule not in ("energy", "contact"):

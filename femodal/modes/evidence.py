@@ -18,7 +18,20 @@ ZERO_SHARE = 0.05
 
 def count_nodal_circles(values: np.ndarray, reference: float | None = None) -> int:
     """Sign changes of ``values`` along a line, ignoring entries below ZERO_SHARE of
-    ``reference`` (the mode's largest displacement; the line's own peak when None)."""
+    ``reference`` (the mode's largest displacement; the line's own peak when None).
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        A displacement along a line (the axial displacement along the radial mid-line), kg^-1/2.
+    reference : float, optional
+        The amplitude that counts as the mode's size, kg^-1/2.
+
+    Returns
+    -------
+    int
+        The sign changes, a count (dimensionless).
+    """
     peak = np.abs(values).max() if reference is None else reference
     if peak == 0:
         return 0

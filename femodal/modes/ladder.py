@@ -58,6 +58,24 @@ def fill_ladder(
     2. Missing rungs are filled from in-plane repeats.
     3. In frequency order each axial mode's rung is its rung so far, or one above the rung below
        it where that repeats or falls back (a gap nothing could close stays).
+
+    Parameters
+    ----------
+    n : int
+        The harmonic.
+    f_hz : sequence of float
+        Its modes' frequencies, Hz.
+    classes : sequence of ModeClass
+        Their classes on their own.
+    continuity : numpy.ndarray, optional
+        MAC (dimensionless) of these modes with the axial modes of n - 1.
+    previous_rungs : sequence of int
+        The rungs of those modes of n - 1.
+
+    Returns
+    -------
+    list of ModeClass
+        The classes with the ladder settled (reason ``ladder`` or ``repeat`` where it changed).
     """
     out = list(classes)
     if continuity is not None and len(previous_rungs):
@@ -129,6 +147,22 @@ def follow_families_down(
     label of n stays unique, so a swap of two mixed modes goes through and a lone change does not,
     and not within a near-degenerate veering pair (:func:`_veering`).
     Last, each axial mode's MAC with the same rung at n - 1 is recorded as evidence.
+
+    Parameters
+    ----------
+    classes : sequence of ModeClass
+        Every mode's class, the ladders settled.
+    n_of : numpy.ndarray
+        Each mode's harmonic.
+    f_hz : numpy.ndarray
+        Each mode's frequency, Hz.
+    mac_with_next : callable
+        ``mac_with_next(rows_n, rows_n1)`` -> the MAC matrix (dimensionless) of two lists of rows.
+
+    Returns
+    -------
+    list of ModeClass
+        The classes, continuous in n where the MAC says so.
     """
     out = list(classes)
     harmonics = sorted(set(int(n) for n in n_of))
@@ -227,7 +261,18 @@ def _fill_missing_rungs(n: int, f_hz: Sequence[float], out: list[ModeClass]) -> 
 
 
 def unique_labels(labels: list[str]) -> list[str]:
-    """Make repeated labels unique by appending ``#2``, ``#3``, ... in order of appearance."""
+    """Make repeated labels unique by appending ``#2``, ``#3``, ... in order of appearance.
+
+    Parameters
+    ----------
+    labels : list of str
+        Labels in frequency order.
+
+    Returns
+    -------
+    list of str
+        The same labels, repeats suffixed (no units).
+    """
     seen: Counter[str] = Counter()
     out = []
     for label in labels:

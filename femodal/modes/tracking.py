@@ -19,6 +19,18 @@ def mac_matrix(A: np.ndarray, B: np.ndarray, weight=None) -> np.ndarray:
 
     ``weight`` is an (n, n) matrix (dense or sparse), e.g. a mass matrix; None is the identity.
     Rows where either set has a non-finite entry are left out (shapes sampled off a mesh).
+
+    Parameters
+    ----------
+    A, B : numpy.ndarray
+        Shapes as columns (n, n_a) and (n, n_b), any unit (the MAC is dimensionless).
+    weight : numpy.ndarray or scipy.sparse matrix, optional
+        The weight (n, n), e.g. a mass matrix in kg.
+
+    Returns
+    -------
+    numpy.ndarray
+        MAC (n_a, n_b), dimensionless, in [0, 1].
     """
     A, B = np.asarray(A), np.asarray(B)
     if A.ndim == 1:
@@ -38,13 +50,37 @@ def mac_matrix(A: np.ndarray, B: np.ndarray, weight=None) -> np.ndarray:
 
 
 def mac(a: np.ndarray, b: np.ndarray) -> float:
-    """MAC of two shapes (flattened)."""
+    """MAC of two shapes (flattened).
+
+    Parameters
+    ----------
+    a, b : numpy.ndarray
+        The two shapes, same size, any unit.
+
+    Returns
+    -------
+    float
+        The MAC, dimensionless, in [0, 1].
+    """
     return float(mac_matrix(np.ravel(a), np.ravel(b))[0, 0])
 
 
 def assign(score: np.ndarray, min_score: float = -np.inf) -> list[tuple[int, int]]:
     """Pairs (row, column) of the one-to-one assignment maximising the summed ``score``
-    (shape (n_rows, n_cols)); pairs scoring below ``min_score`` are dropped. Sorted by row."""
+    (shape (n_rows, n_cols)); pairs scoring below ``min_score`` are dropped. Sorted by row.
+
+    Parameters
+    ----------
+    score : numpy.ndarray
+        Scores (n_rows, n_cols), e.g. a MAC matrix (dimensionless).
+    min_score : float
+        Pairs scoring below this are dropped.
+
+    Returns
+    -------
+    list of tuple of int
+        (row, column) pairs, sorted by row (no units).
+    """
     score = np.asarray(score, dtype=float)
     if score.size == 0:
         return []

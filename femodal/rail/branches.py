@@ -53,6 +53,24 @@ def track_branches(
     2:
     just above its cut-on, not where it is still an evanescent near field, nor far above, where
     wave types mix), or where it decays least if it never does.
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The full model's operators (SI).
+    wavesets : sequence of WaveSet
+        The waves at each frequency of the sweep (kappa in rad/m).
+    labels_of : callable
+        ``labels_of(shapes)`` -> a label per shape column.
+    max_decay_db_per_m : float
+        Waves decaying faster are not followed, dB/m.
+    min_mac : float
+        Least MAC that continues a branch (dimensionless).
+
+    Returns
+    -------
+    list of Branch
+        The branches, each with its frequencies (Hz), wavenumbers (rad/m) and label.
     """
     M = ops.M + 1e-12 * sp.identity(ops.n_dofs)
     open_branches: list[dict] = []

@@ -27,7 +27,20 @@ RIGID_SHARE = 0.7
 
 def nodal_shapes(ops: WaveguideOperators, shapes: np.ndarray) -> np.ndarray:
     """Shapes on the free DOFs -> array (n_nodes, 3, n_shapes) of (U_x, U_y, U_z), fixed DOFs
-    zero."""
+    zero.
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The operators (their free DOFs).
+    shapes : numpy.ndarray
+        Shapes (n_free, n_shapes), residue-normalised (m/N^1/2).
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_nodes, 3, n_shapes), same unit as ``shapes``.
+    """
     full = ops.to_full(shapes.astype(complex))
     out = np.stack([full[d] for d in ops.component_dofs], axis=1)
     out[:, 0] *= -1j  # U_x = -i U~_x
@@ -68,6 +81,23 @@ def label_shapes(
     """A wave-type label for each section shape (columns of ``shapes``, free-DOF vectors).
 
     ``rail_nodes`` are the mesh nodes of the rail (not the pad); ``outline`` its (y, z) outline.
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The operators.
+    shapes : numpy.ndarray
+        Shapes (n_free, n_shapes), any scale.
+    rail_nodes : numpy.ndarray
+        The rail's mesh nodes.
+    outline : numpy.ndarray
+        The rail's outline (n, 2), (y, z) in m.
+
+    Returns
+    -------
+    list of str
+        One label per shape: vertical or lateral bending, torsion, longitudinal, foot flapping, web
+        bending, vertical shear-rotation or higher order (no units).
     """
     yz = ops.basis.mesh.doflocs.T[rail_nodes]
     w = _lumped_mass(ops)[rail_nodes]
@@ -147,6 +177,24 @@ def physical_receptance(
     Undoes U~_x = i U_x and F~_x = i F_x (docs/theory/rail-waveguide.md#formulation). ``axial`` as
     in
     :func:`~femodal.rail.waves.point_receptance` (for reduced waves and projected loads).
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The operators.
+    waves : WaveSet
+        The positive-going waves (kappa in rad/m).
+    loads : numpy.ndarray
+        Load patterns (n_dofs, 3 P), N.
+    x_m : float
+        Distance from the loads, m.
+    axial : numpy.ndarray, optional
+        Which load columns are axial.
+
+    Returns
+    -------
+    numpy.ndarray
+        (3 P, 3 P) receptance, m/N.
     """
     tilde = point_receptance(ops, waves, loads, x_m, axial)
     # U = s U~ ; F~ = conj(s) F, so alpha = s alpha~ conj(s)

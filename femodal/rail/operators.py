@@ -114,6 +114,11 @@ def assemble_waveguide(
         Material key -> hysteretic loss factor eta (modulus E (1 + i eta)).
     fixed_part
         Boundary part whose displacements are fixed (the pad base); None for a free rail.
+
+    Returns
+    -------
+    WaveguideOperators
+        K0, K1, K2 (N/m per m, complex with the losses) and M (kg per m) on the free DOFs.
     """
     mesh = section_mesh.mesh
     element = ElementVector(ElementTriP2(), 3)

@@ -65,7 +65,18 @@ class PadSpec:
 
 
 def pad_stiffness_per_length(pad: PadSpec) -> float:
-    """Support stiffness per unit length (N/m^2) from either form of :class:`PadSpec`."""
+    """Support stiffness per unit length (N/m^2) from either form of :class:`PadSpec`.
+
+    Parameters
+    ----------
+    pad : PadSpec
+        The pad: a stiffness per length (N/m^2), or a stiffness per pad (N/m) and a spacing (m).
+
+    Returns
+    -------
+    float
+        k', N/m^2.
+    """
     if pad.stiffness_n_per_m2 is not None:
         if pad.stiffness_per_pad_n_per_m is not None:
             raise InputError(
@@ -87,7 +98,20 @@ def pad_stiffness_per_length(pad: PadSpec) -> float:
 
 def check_pad(pad: PadSpec, where: str = "pad") -> PadSpec:
     """``pad`` if its values are plausible, else an InputError naming ``[where] field`` and the
-    fix."""
+    fix.
+
+    Parameters
+    ----------
+    pad : PadSpec
+        The pad (N/m^2 or N/m, m).
+    where : str
+        The job table, for the message.
+
+    Returns
+    -------
+    PadSpec
+        ``pad`` itself (SI units unchanged).
+    """
     for key, value in dataclasses.asdict(pad).items():
         if value is not None:
             require_number(value, f"[{where}] {key}")
@@ -117,7 +141,18 @@ def check_pad(pad: PadSpec, where: str = "pad") -> PadSpec:
 
 
 def lateral_pad_stiffness_per_length(pad: PadSpec) -> float | None:
-    """The optional lateral stiffness per length (N/m^2) of :class:`PadSpec`, or None."""
+    """The optional lateral stiffness per length (N/m^2) of :class:`PadSpec`, or None.
+
+    Parameters
+    ----------
+    pad : PadSpec
+        The pad (N/m^2 or N/m, m).
+
+    Returns
+    -------
+    float or None
+        The lateral k', N/m^2; None where the pad gives none.
+    """
     if pad.lateral_stiffness_n_per_m2 is not None:
         return float(pad.lateral_stiffness_n_per_m2)
     if pad.lateral_stiffness_per_pad_n_per_m is not None:
@@ -136,6 +171,20 @@ def calibrate_pad(section_mesh: SectionMesh, pad: PadSpec, trial: Material) -> M
     (docs/theory/rail-waveguide.md#formulation: calibrate E_p so that k' = k_pad / d). The
     lateral-to-vertical ratio depends on
     Poisson's ratio only, which is then found first (root of the FE ratio in nu).
+
+    Parameters
+    ----------
+    section_mesh : SectionMesh
+        The meshed rail and pad, m.
+    pad : PadSpec
+        The stiffness to match (N/m^2).
+    trial : Material
+        The pad's trial material (Pa, kg/m^3); its density is kept.
+
+    Returns
+    -------
+    Material
+        The calibrated pad material (E in Pa, nu, rho in kg/m^3).
     """
     from scipy.optimize import brentq
 

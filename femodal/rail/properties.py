@@ -55,7 +55,22 @@ class SectionProperties:
 def section_properties(
     section_mesh: SectionMesh, material: Material, region: str = "rail"
 ) -> SectionProperties:
-    """Area, centroid, second moments and torsion constant of one region of a meshed section."""
+    """Area, centroid, second moments and torsion constant of one region of a meshed section.
+
+    Parameters
+    ----------
+    section_mesh : SectionMesh
+        The meshed section, m.
+    material : Material
+        The region's material (Pa, kg/m^3).
+    region : str
+        The region (the rail).
+
+    Returns
+    -------
+    SectionProperties
+        Area (m^2), centroid (m), second moments and torsion constant (m^4).
+    """
     mesh = section_mesh.mesh
     elements = section_mesh.regions[region]
     basis = Basis(mesh, ElementTriP2(), elements=elements, intorder=4)
@@ -93,6 +108,18 @@ def warping_properties(
     centre is the pole whose w_P is orthogonal to y and z (a 2 x 2 system; no symmetry assumed).
     Gamma = int (w_S - mean)^2; J = I_p - int (z dw/dy - y dw/dz), an independent check of the
     Prandtl value of :func:`section_properties`.
+
+    Parameters
+    ----------
+    section_mesh : SectionMesh
+        The meshed section, m.
+    region : str
+        The region (the rail).
+
+    Returns
+    -------
+    tuple
+        Shear centre (y, z) in m, Gamma in m^6 and J in m^4.
     """
     mesh = section_mesh.mesh
     elements = section_mesh.regions[region]

@@ -151,6 +151,30 @@ def reduce_waveguide(
     between them; the static responses carry the near field of the loads, so that the point
     receptance from all reduced waves agrees with the full model (tests/test_rail.py states how
     well).
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The full model's operators (SI).
+    loads : numpy.ndarray or sequence of int
+        Load matrix (n_dofs, k), N, or free-DOF indices.
+    sample_hz : sequence of float
+        Frequencies of the wave samples, Hz.
+    n_waves : int
+        Waves per sample.
+    n_modes : int
+        Section modes at kappa = 0.
+    kappas : sequence of float
+        Wavenumbers of the static responses, rad/m.
+    rtol : float
+        Relative tolerance of the basis's orthogonalisation (dimensionless).
+    wave_rtol : float
+        The same for the wave shapes (dimensionless).
+
+    Returns
+    -------
+    ReducedWaveguide
+        The reduced operators and their basis V (n_dofs, n_red).
     """
     waves = [free_waves(ops, f, n_waves) for f in sample_hz]
     K0r, K1r, K2r = ops.K0.real, ops.K1.real, ops.K2.real
@@ -185,7 +209,26 @@ def enrich_waveguide(
     rtol: float = 1e-6,
 ) -> ReducedWaveguide:
     """``red`` with the shapes of the ``n_waves`` full-model waves at ``f_hz`` (Hz) added (what they
-    add to its basis, to ``rtol``)."""
+    add to its basis, to ``rtol``).
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The full model's operators (SI).
+    red : ReducedWaveguide
+        The reduced model.
+    f_hz : float
+        Frequency of the added waves, Hz.
+    n_waves : int
+        Waves added.
+    rtol : float
+        Relative tolerance of what counts as new (dimensionless).
+
+    Returns
+    -------
+    ReducedWaveguide
+        The enriched model.
+    """
     a, shapes = red.n_axial, _wave_columns([free_waves(ops, f_hz, n_waves)])
     return _reduced(
         ops,
@@ -196,7 +239,22 @@ def enrich_waveguide(
 
 def all_waves(red: ReducedWaveguide, f_hz: float, expand: bool = True) -> WaveSet:
     """Every positive-going wave of the reduced model at ``f_hz`` (Hz), shapes on the full free DOFs
-    (``expand=False``: in the reduced coordinates, for loads projected with ``red.V.T``)."""
+    (``expand=False``: in the reduced coordinates, for loads projected with ``red.V.T``).
+
+    Parameters
+    ----------
+    red : ReducedWaveguide
+        The reduced model.
+    f_hz : float
+        Frequency, Hz.
+    expand : bool
+        Shapes on the full free DOFs (True) or in the reduced coordinates.
+
+    Returns
+    -------
+    WaveSet
+        Wavenumbers (rad/m) and residue-normalised shapes.
+    """
     G0, GM = red.pencil_blocks
     # numpy's eig, not scipy's: the same LAPACK driver (zgeev), but it lets go of the GIL, so
     # that frequencies solved on threads run side by side

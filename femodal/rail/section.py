@@ -107,7 +107,20 @@ class RailSpec:
 
 def check_rail_spec(spec: RailSpec, where: str = "rail") -> RailSpec:
     """``spec`` (and its pad) if plausible, else an InputError naming ``[where] field`` and the
-    fix."""
+    fix.
+
+    Parameters
+    ----------
+    spec : RailSpec
+        The rail and its pad (SI).
+    where : str
+        The job table, for the message.
+
+    Returns
+    -------
+    RailSpec
+        ``spec`` itself (SI units unchanged).
+    """
     if not 0 <= require_number(spec.loss_factor, f"[{where}] loss_factor") < 1:
         raise InputError(
             f"[{where}] loss_factor = {spec.loss_factor!r} must be >= 0 (a hysteretic loss factor, "
@@ -132,7 +145,20 @@ def check_rail_spec(spec: RailSpec, where: str = "rail") -> RailSpec:
 
 
 def crown_points(outline: np.ndarray, y_positions) -> np.ndarray:
-    """Points of the top of the head at the lateral positions ``y_positions`` (m)."""
+    """Points of the top of the head at the lateral positions ``y_positions`` (m).
+
+    Parameters
+    ----------
+    outline : numpy.ndarray
+        The rail's outline (n, 2), (y, z) in m.
+    y_positions : array_like
+        Lateral positions, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(y_positions), 2), (y, z) in m.
+    """
     z_top = outline[:, 1].max()
     crown = outline[outline[:, 1] > z_top - 0.01]
     crown = crown[np.argsort(crown[:, 0])]
@@ -153,7 +179,18 @@ symmetric: it is rebuilt from its right half and meshed mirror-symmetrically."""
 
 
 def mirror_deviation(outline: np.ndarray) -> float:
-    """Largest distance (m) of the outline's mirror image about y = 0 from the outline."""
+    """Largest distance (m) of the outline's mirror image about y = 0 from the outline.
+
+    Parameters
+    ----------
+    outline : numpy.ndarray
+        The outline (n, 2), (y, z) in m.
+
+    Returns
+    -------
+    float
+        The deviation, m.
+    """
     ring = Polygon(outline).exterior
     return float(np.max(distance(ring, points(outline * np.array([-1.0, 1.0])))))
 
@@ -163,7 +200,20 @@ def rail_outline(name: str, crown_y_m=(0.0,)) -> np.ndarray:
     on the crown at the lateral positions ``crown_y_m`` (m) so that the mesh has nodes there.
 
     An outline symmetric about y = 0 (within :data:`MIRROR_TOLERANCE_M`) comes back exactly
-    symmetric, rebuilt from its right half, with crown vertices at +-y."""
+    symmetric, rebuilt from its right half, with crown vertices at +-y.
+
+    Parameters
+    ----------
+    name : str
+        A shipped rail (``"60E1"``) or a CSV file of (y, z) in m.
+    crown_y_m : sequence of float
+        Lateral positions of crown vertices, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 2), (y, z) in m.
+    """
     path = _RAIL_DIR / SHIPPED_RAILS[name] if name in SHIPPED_RAILS else Path(name)
     if not path.exists():
         raise InputError(
@@ -255,6 +305,18 @@ def build_rail_section(spec: RailSpec, pad_material: Material | None = None) -> 
 
     Boundary parts: ``pad_base`` (fixed), ``foot`` (underside of a free rail), ``head`` (top).
     The contact point is the top of the head at the first response position.
+
+    Parameters
+    ----------
+    spec : RailSpec
+        The rail and pad (SI).
+    pad_material : Material, optional
+        The pad's material (Pa, kg/m^3), once calibrated.
+
+    Returns
+    -------
+    Section
+        The (y, z) section in m, with its regions, parts and contact point.
     """
     outline = rail_outline(spec.outline, spec.response_y_m)
     y0, y1, z_foot = _foot_flat(outline)
@@ -292,7 +354,24 @@ def build_rail_section(spec: RailSpec, pad_material: Material | None = None) -> 
 
 def patch_loads(ops, section_mesh: SectionMesh, y_m: float, half_width_m: float) -> "np.ndarray":
     """Load matrix (n_free_dofs, 3): unit forces in x, y, z spread uniformly over the crown patch
-    |y - y_m| <= half_width_m (metres) of the boundary part ``head`` (consistent nodal loads)."""
+    |y - y_m| <= half_width_m (metres) of the boundary part ``head`` (consistent nodal loads).
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The operators (their free DOFs).
+    section_mesh : SectionMesh
+        The mesh, m.
+    y_m : float
+        Centre of the patch, m.
+    half_width_m : float
+        Half-width of the patch, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_free_dofs, 3) consistent nodal loads of unit total force, N.
+    """
     facets = section_mesh.boundaries["head"]
     basis = FacetBasis(section_mesh.mesh, ops.basis.elem, facets=facets, intorder=12)
     columns = []

@@ -84,7 +84,29 @@ class RailSolve:
 
 @dataclass(frozen=True, kw_only=True)
 class RailModel:
-    """A meshed rail with its (calibrated) materials and waveguide operators."""
+    """A meshed rail with its (calibrated) materials and waveguide operators.
+
+    Attributes
+    ----------
+    spec : RailSpec
+        The rail and pad (SI).
+    section_mesh : SectionMesh
+        The mesh, m.
+    operators : WaveguideOperators
+        K0, K1, K2 (N/m per m) and M (kg/m).
+    properties : SectionProperties
+        The rail's section properties (m^2, m^4).
+    pad_modulus_pa : float or None
+        The calibrated pad modulus, Pa (None without a pad).
+    points_m : numpy.ndarray
+        The response points (P, 2), (y, z) in m.
+    point_nodes : numpy.ndarray
+        Their mesh nodes.
+    rail_nodes : numpy.ndarray
+        The rail's nodes (not the pad's).
+    outline : numpy.ndarray
+        The rail's outline (n, 2), m.
+    """
 
     spec: RailSpec
     section_mesh: SectionMesh
@@ -148,7 +170,20 @@ class RailResult:
 
 
 def build_rail_model(spec: RailSpec, mesh: MeshSpec = RAIL_MESH) -> RailModel:
-    """Mesh the rail (and pad), calibrate the pad modulus and assemble the waveguide operators."""
+    """Mesh the rail (and pad), calibrate the pad modulus and assemble the waveguide operators.
+
+    Parameters
+    ----------
+    spec : RailSpec
+        The rail and pad (SI).
+    mesh : MeshSpec
+        Element sizes, m.
+
+    Returns
+    -------
+    RailModel
+        The model, ready to sweep.
+    """
     section = build_rail_section(spec)
     section_mesh = mesh_section(section, mesh)
     materials = dict(section.materials)
@@ -186,7 +221,20 @@ kHz)."""
 
 
 def check_rail_solve(s: RailSolve, where: str = "solve") -> RailSolve:
-    """``s`` if valid, else an InputError naming ``[where] field`` and the fix."""
+    """``s`` if valid, else an InputError naming ``[where] field`` and the fix.
+
+    Parameters
+    ----------
+    s : RailSolve
+        The sweep's options (Hz, dB/m, degrees).
+    where : str
+        The job table, for the message.
+
+    Returns
+    -------
+    RailSolve
+        ``s`` itself (SI units unchanged).
+    """
     if not (0 < s.f_min_hz < s.f_max_hz):
         raise InputError(
             f"[{where}] need 0 < f_min_hz < f_max_hz, got {s.f_min_hz} and {s.f_max_hz} Hz."
@@ -212,7 +260,18 @@ def check_rail_solve(s: RailSolve, where: str = "solve") -> RailSolve:
 
 def sample_frequencies(solve: RailSolve) -> np.ndarray:
     """Frequencies (Hz) whose full-model waves build the reduced basis: the centres of equal
-    bands."""
+    bands.
+
+    Parameters
+    ----------
+    solve : RailSolve
+        The sweep's options (Hz).
+
+    Returns
+    -------
+    numpy.ndarray
+        The sample frequencies, Hz.
+    """
     n = max(2, int(np.ceil((solve.f_max_hz - solve.f_min_hz) / SAMPLE_SPACING_HZ)))
     edges = np.linspace(solve.f_min_hz, solve.f_max_hz, n + 1)
     return 0.5 * (edges[:-1] + edges[1:])
@@ -331,7 +390,22 @@ class RailWaves:
 
 
 def propagating_waves(model: RailModel, f_hz: float, n_waves: int = 8) -> RailWaves:
-    """The waves of ``model`` at ``f_hz`` (Hz) that propagate (|Im kappa| < |Re kappa| / 10)."""
+    """The waves of ``model`` at ``f_hz`` (Hz) that propagate (|Im kappa| < |Re kappa| / 10).
+
+    Parameters
+    ----------
+    model : RailModel
+        The rail.
+    f_hz : float
+        Frequency, Hz.
+    n_waves : int
+        Least-decaying waves looked at.
+
+    Returns
+    -------
+    RailWaves
+        Wavenumbers (rad/m), labels and shapes of the propagating waves.
+    """
     if not f_hz > 0:
         raise InputError(f"frequency {f_hz!r} Hz must be positive.")
     ops = model.operators

@@ -51,7 +51,33 @@ _ARRAYS = (
 
 @dataclass(frozen=True, kw_only=True)
 class RailData:
-    """What rail.h5 holds (shapes and units as in the module docstring)."""
+    """What rail.h5 holds (shapes as in the module docstring).
+
+    Attributes
+    ----------
+    f_hz : numpy.ndarray
+        Frequencies, Hz.
+    kappa : numpy.ndarray
+        Wavenumbers (n_f, n_waves), rad/m.
+    cut_on_hz : numpy.ndarray
+        Cut-on frequencies, Hz.
+    cut_on_labels : tuple of str
+        Their wave types.
+    points_m : numpy.ndarray
+        Response points (P, 2), m.
+    mobility : numpy.ndarray
+        Point mobilities in rail axes, m/(s N).
+    mobility_contact : numpy.ndarray
+        Point mobilities in the contact frame, m/(s N).
+    contact_angle_deg : float
+        The contact angle, degrees.
+    branches : tuple of Branch
+        The dispersion branches.
+    schema_version : int
+        The file's schema version.
+    transfer : numpy.ndarray or None
+        Transfer mobilities between the points (n_f, 3 P, 3 P), m/(s N).
+    """
 
     f_hz: np.ndarray
     kappa: np.ndarray
@@ -168,7 +194,18 @@ def save_rail_result(result: RailResult, out_dir: str | Path) -> tuple[Path, ...
 
 def load_rail_result(path: str | Path) -> RailData:
     """Read a rail.h5 written by :func:`save_rail_result`; a file of another kind or version is a
-    :class:`~femodal.errors.FileFormatError` naming what it is."""
+    :class:`~femodal.errors.FileFormatError` naming what it is.
+
+    Parameters
+    ----------
+    path : str or Path
+        The rail.h5 file.
+
+    Returns
+    -------
+    RailData
+        Its contents (SI).
+    """
     with open_hdf5(path, "rail file") as h:
         kind = h.attrs.get("kind", RAIL_KIND if "mobility_m_per_s_n" in h else "")
         kind = kind.decode() if isinstance(kind, bytes) else str(kind)

@@ -41,9 +41,31 @@ __all__ = [
 
 @dataclass(frozen=True, kw_only=True)
 class Beam:
-    """Rail as a beam: E (Pa), nu, rho (kg/m^3), area (m^2), second moment I (m^4) of the bending
-    plane, shear coefficient, loss factor eta (E and G times 1 + i eta); torsion constant J and
-    polar moment I_p (m^4) for the torsion model."""
+    """Rail as a beam.
+
+    E and G are multiplied by (1 + i eta) for the losses.
+
+    Attributes
+    ----------
+    E : float
+        Young's modulus, Pa.
+    nu : float
+        Poisson's ratio, dimensionless.
+    rho : float
+        Density, kg/m^3.
+    area_m2 : float
+        Cross-section area, m^2.
+    I_m4 : float
+        Second moment of the bending plane, m^4.
+    shear_coefficient : float
+        Timoshenko's shear coefficient, dimensionless.
+    loss_factor : float
+        Loss factor eta, dimensionless.
+    torsion_constant_m4 : float
+        Torsion constant J, m^4.
+    polar_m4 : float
+        Polar moment I_p, m^4.
+    """
 
     E: float = 2.1e11
     nu: float = 0.3
@@ -58,8 +80,21 @@ class Beam:
 
 @dataclass(frozen=True, kw_only=True)
 class Support:
-    """Continuous support per unit length: pad (N/m^2) and, for two layers, sleeper mass (kg/m)
-    on ballast (N/m^2), each with its loss factor. ``sleeper_mass_kg_per_m = 0`` is one layer."""
+    """Continuous support per unit length: a pad and, for two layers, sleepers on ballast.
+
+    Attributes
+    ----------
+    pad_n_per_m2 : float
+        Pad stiffness per length, N/m^2.
+    pad_loss_factor : float
+        Its loss factor, dimensionless.
+    sleeper_mass_kg_per_m : float
+        Sleeper mass per length, kg/m; 0 is one layer.
+    ballast_n_per_m2 : float
+        Ballast stiffness per length, N/m^2.
+    ballast_loss_factor : float
+        Its loss factor, dimensionless.
+    """
 
     pad_n_per_m2: float
     pad_loss_factor: float = 0.25
@@ -96,7 +131,20 @@ DING_LATERAL_SUPPORT = Support(
 
 
 def foundation_stiffness(support: Support, omega) -> np.ndarray:
-    """Complex foundation stiffness per length k_f(w), N/m^2 (Grassie et al. for two layers)."""
+    """Complex foundation stiffness per length k_f(w), N/m^2 (Grassie et al. for two layers).
+
+    Parameters
+    ----------
+    support : Support
+        The support (N/m^2, kg/m).
+    omega : array_like
+        Angular frequency, rad/s.
+
+    Returns
+    -------
+    numpy.ndarray
+        k_f, N/m^2 (complex).
+    """
     omega = np.asarray(omega, dtype=float)
     sp = support.pad_n_per_m2 * (1 + 1j * support.pad_loss_factor)
     if support.sleeper_mass_kg_per_m == 0.0:
@@ -127,7 +175,22 @@ def timoshenko_wavenumbers(
     beam: Beam, support: Support | None, f_hz
 ) -> tuple[np.ndarray, np.ndarray]:
     """The two positive-going wavenumbers k1 (propagating branch first), k2 in rad/m; shape
-    (n_f,)."""
+    (n_f,).
+
+    Parameters
+    ----------
+    beam : Beam
+        The rail (SI).
+    support : Support or None
+        The support; None for a free beam.
+    f_hz : array_like
+        Frequencies, Hz.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        k1 and k2, rad/m (complex).
+    """
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
     E, kGA, rA, rI = _parts(beam)
     EI = E * beam.I_m4
@@ -155,7 +218,22 @@ def timoshenko_receptance(
     beam: Beam, support: Support | None, f_hz
 ) -> tuple[np.ndarray, np.ndarray]:
     """Point force receptance (m/N) and moment receptance (rad/(N m)) at the load, shape (n_f,)
-    each."""
+    each.
+
+    Parameters
+    ----------
+    beam : Beam
+        The rail (SI).
+    support : Support or None
+        The support.
+    f_hz : array_like
+        Frequencies, Hz.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Force receptance (m/N) and moment receptance (rad/(N m)).
+    """
     kGA, EI, k1, k2, d1, d2 = _waves(beam, support, f_hz)
     force = 1j / (2 * kGA * EI * (k1**2 - k2**2)) * (d1 / k1 - d2 / k2)
     b1, b2 = 1j * k1 * kGA / d1, 1j * k2 * kGA / d2
@@ -167,7 +245,24 @@ def timoshenko_transfer_receptance(
     beam: Beam, support: Support | None, f_hz, x_m: float
 ) -> np.ndarray:
     """Deflection at distance x_m (m) per point force at 0, m/N
-    (docs/theory/track.md#beam-models)."""
+    (docs/theory/track.md#beam-models).
+
+    Parameters
+    ----------
+    beam : Beam
+        The rail (SI).
+    support : Support or None
+        The support.
+    f_hz : array_like
+        Frequencies, Hz.
+    x_m : float
+        Distance from the force, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f,) receptance, m/N.
+    """
     kGA, EI, k1, k2, d1, d2 = _waves(beam, support, f_hz)
     A1 = -1j * d1 / (2 * kGA * k1 * (d1 - d2))
     A2 = 1j * d2 / (2 * kGA * k2 * (d1 - d2))
@@ -183,7 +278,26 @@ def rod_receptance(
     loss_factor: float = 0.02,
 ) -> np.ndarray:
     """Point receptance of a rod on a support: EA (N) and rho A (kg/m) for longitudinal motion,
-    or GJ (N m^2) and rho I_p (kg m) for torsion (then rad/(N m)); shape (n_f,)."""
+    or GJ (N m^2) and rho I_p (kg m) for torsion (then rad/(N m)); shape (n_f,).
+
+    Parameters
+    ----------
+    stiffness_n : float
+        EA (N) or GJ (N m^2).
+    mass_per_length : float
+        rho A (kg/m) or rho I_p (kg m).
+    support : Support or None
+        The support.
+    f_hz : array_like
+        Frequencies, Hz.
+    loss_factor : float
+        Loss factor, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f,) receptance, m/N (or rad/(N m)).
+    """
     omega = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
     kf = foundation_stiffness(support, omega) if support is not None else 0.0
     S = stiffness_n * (1 + 1j * loss_factor)
@@ -192,19 +306,60 @@ def rod_receptance(
 
 
 def point_mobility(receptance: np.ndarray, f_hz) -> np.ndarray:
-    """Mobility i w alpha of a receptance (same shape)."""
+    """Mobility i w alpha of a receptance (same shape).
+
+    Parameters
+    ----------
+    receptance : numpy.ndarray
+        Receptance, m/N (or rad/(N m)).
+    f_hz : array_like
+        Frequencies, Hz.
+
+    Returns
+    -------
+    numpy.ndarray
+        Mobility, m/(s N) (or rad/(s N m)).
+    """
     return 2j * np.pi * np.asarray(f_hz, dtype=float) * receptance
 
 
 def timoshenko_decay_rate_db_per_m(beam: Beam, support: Support | None, f_hz) -> np.ndarray:
     """Decay rate of the beam's propagating wave, dB/m
-    (:func:`femodal.rail.waves.decay_rate_db_per_m` of k1)."""
+    (:func:`femodal.rail.waves.decay_rate_db_per_m` of k1).
+
+    Parameters
+    ----------
+    beam : Beam
+        The rail (SI).
+    support : Support or None
+        The support.
+    f_hz : array_like
+        Frequencies, Hz.
+
+    Returns
+    -------
+    numpy.ndarray
+        Decay rate, dB/m.
+    """
     k1, _ = timoshenko_wavenumbers(beam, support, f_hz)
     return decay_rate_db_per_m(k1)
 
 
 def pinned_pinned_hz(beam: Beam, spacing_m: float) -> float:
-    """Lower root of the free Timoshenko dispersion at k = pi / spacing (losses left out), Hz."""
+    """Lower root of the free Timoshenko dispersion at k = pi / spacing (losses left out), Hz.
+
+    Parameters
+    ----------
+    beam : Beam
+        The rail (SI).
+    spacing_m : float
+        Sleeper spacing, m.
+
+    Returns
+    -------
+    float
+        The pinned-pinned frequency, Hz.
+    """
     if not spacing_m > 0:
         raise InputError(f"spacing_m = {spacing_m!r} must be a positive length in metres.")
     G = beam.E / (2 * (1 + beam.nu))
@@ -228,6 +383,22 @@ def multiple_wheel_mobility(
     Y_oo (n x n) the rail mobilities between the other wheels (diagonal: point mobility), D the
     wheel plus contact mobilities. Arrays over frequency, shapes (n_f,), (n, n_f), (n, n, n_f), (n,
     n_f).
+
+    Parameters
+    ----------
+    Y_point : numpy.ndarray
+        Rail point mobility at wheel 0 (n_f,), m/(s N).
+    Y_transfer : sequence of numpy.ndarray
+        Transfer mobilities from wheel 0 to each other wheel (n, n_f), m/(s N).
+    Y_between : numpy.ndarray
+        Rail mobilities between the other wheels (n, n, n_f), m/(s N).
+    Y_wheel_plus_contact : sequence of numpy.ndarray
+        Each other wheel's mobility plus its contact's (n, n_f), m/(s N).
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f,) mobility, m/(s N).
     """
     y = np.asarray(Y_transfer, dtype=complex)
     Yoo = np.asarray(Y_between, dtype=complex)
@@ -247,7 +418,20 @@ def track_point_mobilities(
     """The four point mobilities the squeal models need, keyed by direction ``"1", "2", "3", "6"``:
     longitudinal (rod on the lateral/longitudinal support), lateral (Timoshenko force mobility),
     vertical (Timoshenko), spin (moment mobility of lateral bending: rotation about the vertical
-    axis, rad/(s N m)). Units s/kg except spin."""
+    axis, rad/(s N m)). Units s/kg except spin.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    vertical, lateral : tuple of (Beam, Support)
+        The vertical and lateral beam models (SI; Ding's defaults).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Direction -> mobility, s/kg (spin rad/(s N m)).
+    """
     beam_v, sup_v = vertical
     beam_l, sup_l = lateral
     force_l, moment_l = timoshenko_receptance(beam_l, sup_l, f_hz)
@@ -289,6 +473,32 @@ def lateral_torsional_wavenumbers(
     det(K - w^2 M) = 0 (psi in quadrature with v). Rails are mono-symmetric: a bare lateral beam
     misses this coupling. Returns the two real positive roots per frequency, ascending
     (torsion-like first at low frequency); NaN where fewer propagate.
+
+    Parameters
+    ----------
+    E, nu, rho : float
+        Pa, dimensionless, kg/m^3.
+    area_m2 : float
+        Area, m^2.
+    I_lateral_m4 : float
+        Second moment for lateral bending, m^4.
+    torsion_constant_m4 : float
+        J, m^4.
+    warping_constant_m6 : float
+        Gamma, m^6.
+    polar_centroid_m4 : float
+        Polar moment about the centroid, m^4.
+    shear_centre_offset_m : float
+        Vertical offset of the shear centre from the centroid, m.
+    f_hz : array_like
+        Frequencies, Hz.
+    shear_coefficient : float
+        Timoshenko's shear coefficient, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f, 2) wavenumbers, rad/m.
     """
     G = E / (2 * (1 + nu))
     kGA, EI, GJ, EG = (

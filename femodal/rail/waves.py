@@ -62,6 +62,22 @@ def waves_from_pencil(
     that U^T (K1 + 2 kappa K2) U = 1 (the residue
     normalisation). ``axial`` marks the rows of ``W`` that are axial. Returns kappa (k,) and shapes
     (n, k).
+
+    Parameters
+    ----------
+    lam : numpy.ndarray
+        Eigenvalues lambda = kappa^2, rad^2/m^2.
+    W : numpy.ndarray
+        Eigenvectors (n, k).
+    axial : numpy.ndarray
+        Which rows of W are axial.
+    K1, K2, M : scipy.sparse matrix
+        The operators (N/m per m, kg/m).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        kappa (k,) in rad/m and residue-normalised shapes (n, k).
     """
     kappa = np.sqrt(lam.astype(complex))
     kappa = np.where(kappa.imag > 0, -kappa, kappa)
@@ -83,7 +99,20 @@ def _least_decaying_first(kappa: np.ndarray) -> np.ndarray:
 
 
 def nearest_waves(waves: "WaveSet", n_waves: int) -> "WaveSet":
-    """The ``n_waves`` least-decaying waves of a set (smallest |Im kappa|), in that order."""
+    """The ``n_waves`` least-decaying waves of a set (smallest |Im kappa|), in that order.
+
+    Parameters
+    ----------
+    waves : WaveSet
+        A set of waves (kappa in rad/m).
+    n_waves : int
+        Waves kept.
+
+    Returns
+    -------
+    WaveSet
+        The least-decaying ones.
+    """
     order = _least_decaying_first(waves.kappa)[:n_waves]
     return WaveSet(f_hz=waves.f_hz, kappa=waves.kappa[order], shapes=waves.shapes[:, order])
 
@@ -91,7 +120,22 @@ def nearest_waves(waves: "WaveSet", n_waves: int) -> "WaveSet":
 def free_waves(ops: WaveguideOperators, f_hz: float, n_waves: int = 24) -> WaveSet:
     """The ``n_waves`` least-decaying of the ``n_waves + 4`` positive-going waves of smallest
     |kappa|
-    at ``f_hz`` (Hz), from the full model."""
+    at ``f_hz`` (Hz), from the full model.
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The full model (SI).
+    f_hz : float
+        Frequency, Hz.
+    n_waves : int
+        Waves returned.
+
+    Returns
+    -------
+    WaveSet
+        Wavenumbers (rad/m) and residue-normalised shapes.
+    """
     A, B = ops.pencil(2 * np.pi * f_hz)
     lu = sla.splu(A)
     n = ops.n_dofs
@@ -111,7 +155,20 @@ def free_waves(ops: WaveguideOperators, f_hz: float, n_waves: int = 24) -> WaveS
 def wave_residuals(ops: WaveguideOperators, waves: "WaveSet") -> np.ndarray:
     """Backward error of each wave in the full model, |K(kappa) U| / (|A0 U| + |kappa K1 U| +
     |kappa^2 K2 U|)
-    with A0 = K0 - w^2 M (2-norms), shape (n_waves,). Shapes on the free DOFs."""
+    with A0 = K0 - w^2 M (2-norms), shape (n_waves,). Shapes on the free DOFs.
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The full model (SI).
+    waves : WaveSet
+        The waves (kappa in rad/m).
+
+    Returns
+    -------
+    numpy.ndarray
+        Backward errors, dimensionless.
+    """
     U, k = waves.shapes, waves.kappa
     A0U = ops.K0 @ U - (2 * np.pi * waves.f_hz) ** 2 * (ops.M @ U)
     K1U, K2U = k * (ops.K1 @ U), k**2 * (ops.K2 @ U)
@@ -120,19 +177,56 @@ def wave_residuals(ops: WaveguideOperators, waves: "WaveSet") -> np.ndarray:
 
 
 def decay_rate_db_per_m(kappa) -> np.ndarray:
-    """Decay rate 20 log10(e) |Im kappa| in dB/m (docs/theory/track.md#beam-models)."""
+    """Decay rate 20 log10(e) |Im kappa| in dB/m (docs/theory/track.md#beam-models).
+
+    Parameters
+    ----------
+    kappa : array_like
+        Wavenumbers, rad/m (complex).
+
+    Returns
+    -------
+    numpy.ndarray
+        Decay rates, dB/m.
+    """
     return 20 * np.log10(np.e) * np.abs(np.imag(kappa))
 
 
 def unit_loads(ops: WaveguideOperators, dofs: Sequence[int]) -> np.ndarray:
-    """Load matrix (n_dofs, len(dofs)) of unit forces at free-DOF indices ``dofs``."""
+    """Load matrix (n_dofs, len(dofs)) of unit forces at free-DOF indices ``dofs``.
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The operators.
+    dofs : sequence of int
+        Free-DOF indices.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_dofs, len(dofs)), N.
+    """
     L = np.zeros((ops.n_dofs, len(dofs)))
     L[np.asarray(dofs), np.arange(len(dofs))] = 1.0
     return L
 
 
 def axial_patterns(ops: WaveguideOperators, loads: np.ndarray) -> np.ndarray:
-    """True for each load column that acts on axial DOFs only."""
+    """True for each load column that acts on axial DOFs only.
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The operators.
+    loads : numpy.ndarray
+        Load matrix (n_dofs, k), N.
+
+    Returns
+    -------
+    numpy.ndarray
+        (k,) bool (no units).
+    """
     return np.array([np.all(ops.axial_mask[np.nonzero(col)[0]]) for col in np.asarray(loads).T])
 
 
@@ -152,6 +246,24 @@ def point_receptance(
     patterns; at x = 0 the mean of both sides is returned (axial-transverse cross terms jump there).
     ``axial`` (one bool per load column) says which patterns are axial; it is found from the loads'
     DOFs when not given (give it for loads projected on a reduced basis with reduced wave shapes).
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The operators.
+    waves : WaveSet
+        The positive-going waves (rad/m).
+    loads : numpy.ndarray or sequence of int
+        Load matrix (n_dofs, k), N, or free-DOF indices.
+    x_m : float
+        Distance along the rail, m.
+    axial : numpy.ndarray, optional
+        Which load columns are axial.
+
+    Returns
+    -------
+    numpy.ndarray
+        (k, k) receptance, m/N.
     """
     L = np.asarray(loads)
     if L.ndim == 1:
@@ -175,6 +287,18 @@ def section_cut_ons(ops: WaveguideOperators, f_max_hz: float) -> tuple[np.ndarra
     f_max_hz.
 
     Losses are left out (real part of K0). Returns frequencies (n,) and section shapes (n_dofs, n).
+
+    Parameters
+    ----------
+    ops : WaveguideOperators
+        The operators (SI).
+    f_max_hz : float
+        Highest cut-on looked for, Hz.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Frequencies (n,) in Hz and section shapes (n_dofs, n).
     """
     K0 = ops.K0.real.tocsc()
     M = ops.M.tocsc()

@@ -94,12 +94,38 @@ class SurfaceSolution:
 
 
 def normal_flux(f_hz: float, density_kg_m3: float, velocity: np.ndarray) -> np.ndarray:
-    """∂p/∂n = -iωρ v (Euler's equation, e^{iωt}) of normal velocities ``velocity``, Pa/m."""
+    """∂p/∂n = -iωρ v (Euler's equation, e^{iωt}) of normal velocities ``velocity``, Pa/m.
+
+    Parameters
+    ----------
+    f_hz : float
+        Frequency, Hz.
+    density_kg_m3 : float
+        Density of the fluid, kg/m^3.
+    velocity : numpy.ndarray
+        Normal velocity amplitudes, m/s.
+
+    Returns
+    -------
+    numpy.ndarray
+        dp/dn, Pa/m (complex).
+    """
     return -1j * 2.0 * np.pi * f_hz * density_kg_m3 * np.asarray(velocity)
 
 
 def harmonic_weight(n: int) -> float:
-    """∫_0^{2π} cos² nφ dφ: 2π for n = 0, π otherwise (the 2D → 3D weight of a harmonic)."""
+    """∫_0^{2π} cos² nφ dφ: 2π for n = 0, π otherwise (the 2D → 3D weight of a harmonic).
+
+    Parameters
+    ----------
+    n : int
+        The harmonic.
+
+    Returns
+    -------
+    float
+        The weight, rad.
+    """
     return 2.0 * np.pi if n == 0 else np.pi
 
 

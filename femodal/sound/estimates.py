@@ -23,13 +23,39 @@ KA_DISC = (27.0 * np.pi**2 / 8.0) ** 0.25
 
 
 def cylinder_efficiency(n: int, ka: np.ndarray) -> np.ndarray:
-    """σ of an infinite cylinder's surface vibrating radially as cos nθ, at ka (-)."""
+    """σ of an infinite cylinder's surface vibrating radially as cos nθ, at ka (-).
+
+    Parameters
+    ----------
+    n : int
+        Circumferential order.
+    ka : numpy.ndarray
+        Helmholtz number, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        sigma, dimensionless.
+    """
     ka = np.asarray(ka, float)
     return 2.0 / (np.pi * ka * np.abs(h2vp(n, ka)) ** 2)
 
 
 def axial_mode_estimate(n: int, ka: np.ndarray) -> np.ndarray:
-    """σ of a disc moving axially with ``n`` nodal diameters, at ka (-)."""
+    """σ of a disc moving axially with ``n`` nodal diameters, at ka (-).
+
+    Parameters
+    ----------
+    n : int
+        Nodal diameters.
+    ka : numpy.ndarray
+        Helmholtz number of the disc, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        sigma, dimensionless.
+    """
     ka = np.asarray(ka, float)
     return 1.0 / (1.0 + ((KA_DISC + n) / ka) ** (2 * n + 4))
 

@@ -30,19 +30,52 @@ W_REF = 1e-12  # W
 
 
 def level_db(ratio: np.ndarray) -> np.ndarray:
-    """10 log10 of a power ratio; -inf where it is zero."""
+    """10 log10 of a power ratio; -inf where it is zero.
+
+    Parameters
+    ----------
+    ratio : numpy.ndarray
+        Power ratios, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        Levels, dB.
+    """
     ratio = np.asarray(ratio, float)
     with np.errstate(divide="ignore"):
         return 10.0 * np.log10(ratio)
 
 
 def sound_power_level_db(power_w: np.ndarray) -> np.ndarray:
-    """Lw = 10 log10(W / 1e-12 W), dB."""
+    """Lw = 10 log10(W / 1e-12 W), dB.
+
+    Parameters
+    ----------
+    power_w : numpy.ndarray
+        Sound powers, W.
+
+    Returns
+    -------
+    numpy.ndarray
+        Lw, dB re 1 pW.
+    """
     return level_db(np.asarray(power_w, float) / W_REF)
 
 
 def pressure_level_db(amplitude_pa: np.ndarray) -> np.ndarray:
-    """Lp = 20 log10(|p| / (√2 · 2e-5 Pa)) of a harmonic amplitude |p|, dB."""
+    """Lp = 20 log10(|p| / (√2 · 2e-5 Pa)) of a harmonic amplitude |p|, dB.
+
+    Parameters
+    ----------
+    amplitude_pa : numpy.ndarray
+        Pressure amplitudes |p|, Pa.
+
+    Returns
+    -------
+    numpy.ndarray
+        Lp, dB re 20 uPa (rms).
+    """
     return level_db(np.abs(amplitude_pa) ** 2 / (2.0 * P_REF**2))
 
 

@@ -84,10 +84,10 @@ def check_microphones(microphones, inside) -> None:
 
     Parameters
     ----------
-    microphones
-        Pairs (microphone, (r, z)).
-    inside
-        Callable: True where a point (r, z) lies in the body (or its axle baffle).
+    microphones : iterable of tuple
+        Pairs (microphone, (r, z) in m).
+    inside : callable
+        True where a point (r, z), m, lies in the body (or its axle baffle).
     """
     for mic, (r, z) in microphones:
         values = (mic.distance_m, mic.height_m, mic.along_m)

@@ -70,14 +70,42 @@ AIR = Medium()
 
 
 def radiated_power(surface: AcousticSurface, solution: SurfaceSolution) -> np.ndarray:
-    """Time-averaged radiated power W = ½ ∫ Re(p v*) dS, W (per case of the solution)."""
+    """Time-averaged radiated power W = ½ ∫ Re(p v*) dS, W (per case of the solution).
+
+    Parameters
+    ----------
+    surface : AcousticSurface
+        The surface (m), with its normal velocities.
+    solution : SurfaceSolution
+        Its solved surface pressures, Pa.
+
+    Returns
+    -------
+    numpy.ndarray
+        Power per case, W.
+    """
     weight = harmonic_weight(solution.n)
     integrand = solution.pressure * np.conj(solution.velocity) * surface.ring_area
     return 0.5 * weight * np.real(integrand.sum(axis=-1))
 
 
 def mean_square_velocity(surface: AcousticSurface, n: int, velocity: np.ndarray) -> np.ndarray:
-    """Space- and time-averaged ⟨v²⟩ over the whole surface, (m/s)^2 (per case)."""
+    """Space- and time-averaged ⟨v²⟩ over the whole surface, (m/s)^2 (per case).
+
+    Parameters
+    ----------
+    surface : AcousticSurface
+        The surface, m.
+    n : int
+        The harmonic (its circumferential mean of cos^2).
+    velocity : numpy.ndarray
+        Normal velocity amplitudes per panel (and case), m/s.
+
+    Returns
+    -------
+    numpy.ndarray
+        <v^2>, (m/s)^2.
+    """
     weight = harmonic_weight(n)
     total = (np.abs(velocity) ** 2 * surface.ring_area).sum(axis=-1)
     return weight * total / (2.0 * surface.area_m2)
@@ -87,7 +115,22 @@ def radiation_efficiency(
     surface: AcousticSurface, solution: SurfaceSolution, medium: Medium = AIR
 ) -> np.ndarray:
     """σ = W / (ρ c S ⟨v²⟩) of a solved case (or cases), dimensionless; NaN for a surface that
-    does not move normal to itself (a torsional mode radiates nothing)."""
+    does not move normal to itself (a torsional mode radiates nothing).
+
+    Parameters
+    ----------
+    surface : AcousticSurface
+        The surface, m.
+    solution : SurfaceSolution
+        Its solved pressures, Pa.
+    medium : Medium
+        The fluid (kg/m^3, m/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        sigma per case, dimensionless.
+    """
     w = radiated_power(surface, solution)
     v2 = mean_square_velocity(surface, solution.n, solution.velocity)
     scale = medium.impedance * surface.area_m2 * v2
@@ -146,7 +189,18 @@ class ModeRadiation:
 
 
 def check_frequencies(f_hz: Sequence[float]) -> np.ndarray:
-    """Frequencies as a sorted array, or an InputError naming the bad one."""
+    """Frequencies as a sorted array, or an InputError naming the bad one.
+
+    Parameters
+    ----------
+    f_hz : sequence of float
+        Frequencies, Hz; each finite and positive.
+
+    Returns
+    -------
+    numpy.ndarray
+        Sorted, Hz.
+    """
     f = np.atleast_1d(np.asarray(f_hz, float))
     if f.size == 0 or not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError(

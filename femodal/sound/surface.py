@@ -221,7 +221,18 @@ def polyline_surface(
 
 
 def quadratic_weights(t: np.ndarray) -> np.ndarray:
-    """Quadratic edge shape functions (corner, midside, corner) at t in [0, 1], shape (..., 3)."""
+    """Quadratic edge shape functions (corner, midside, corner) at t in [0, 1], shape (..., 3).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Edge parameters, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., 3) weights, dimensionless.
+    """
     t = np.asarray(t, float)[..., None]
     return np.concatenate([2 * (t - 0.5) * (t - 1), 4 * t * (1 - t), 2 * t * (t - 0.5)], -1)
 
@@ -231,15 +242,15 @@ def refine_surface(surface: AcousticSurface, pieces: int | np.ndarray) -> Acoust
 
     Parameters
     ----------
-    surface
-        The surface.
-    pieces
+    surface : AcousticSurface
+        The surface, m.
+    pieces : int or numpy.ndarray
         Panels each panel becomes.
 
     Returns
     -------
     AcousticSurface
-        The refined surface; displacements interpolate linearly along the old panels.
+        The refined surface (m); displacements interpolate linearly along the old panels.
     """
     pieces = np.broadcast_to(np.asarray(pieces, int), (surface.n_panels,))
     if np.all(pieces == 1):

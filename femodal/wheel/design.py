@@ -131,7 +131,18 @@ def matched_reference_y_m(path: str | Path, base: WheelDesign | None = None) -> 
 
 
 def profile_path(profile: str) -> Path:
-    """Path of a shipped profile name, or the given path."""
+    """Path of a shipped profile name, or the given path.
+
+    Parameters
+    ----------
+    profile : str
+        A shipped profile's name (:data:`SHIPPED_PROFILES`) or a file's path.
+
+    Returns
+    -------
+    Path
+        The profile file (its coordinates in the file's own units, read as m by the readers).
+    """
     if profile in SHIPPED_PROFILES:
         return _PROFILE_DIR / SHIPPED_PROFILES[profile]
     path = Path(profile)
@@ -180,7 +191,22 @@ def _check_design(d: WheelDesign) -> None:
 
 def hollow_worn(curve: np.ndarray, depth_m: float, half_width_m: float) -> np.ndarray:
     """Tread curve (r, z) with hollow wear: r minus depth cos^2(pi z / (2 w)) for |z| < w,
-    metres."""
+    metres.
+
+    Parameters
+    ----------
+    curve : numpy.ndarray
+        The tread curve (n, 2), (r, z) in m.
+    depth_m : float
+        Hollow depth at z = 0, m.
+    half_width_m : float
+        Half-width w of the hollow, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        The worn curve (n, 2), m.
+    """
     z = curve[:, 1]
     fine_z = np.union1d(z, np.linspace(-half_width_m, half_width_m, 41))
     fine_z = fine_z[(fine_z >= z.min()) & (fine_z <= z.max())]
@@ -193,7 +219,20 @@ def hollow_worn(curve: np.ndarray, depth_m: float, half_width_m: float) -> np.nd
 
 def reprofiled(design: WheelDesign, radius_loss_m: float) -> WheelDesign:
     """The wheel after re-profiling (turning) that removes ``radius_loss_m`` (m) of radius: the
-    same profile at a smaller rolling radius, the rim thinner by as much, the body unchanged."""
+    same profile at a smaller rolling radius, the rim thinner by as much, the body unchanged.
+
+    Parameters
+    ----------
+    design : WheelDesign
+        The wheel, m.
+    radius_loss_m : float
+        Radius removed, m.
+
+    Returns
+    -------
+    WheelDesign
+        The turned wheel, m.
+    """
     if not 0.0 <= radius_loss_m < design.rim_depth_m - 0.01:
         raise InputError(
             f"radius_loss_m = {radius_loss_m} must be >= 0 and leave at least 10 mm of rim "
@@ -217,7 +256,18 @@ def _insert_point(chain: np.ndarray, point: np.ndarray) -> np.ndarray:
 def tread_curve(d: WheelDesign) -> np.ndarray:
     """The design's whole tread and flange curve (r, z), m, ordered by z (flange first), hollow wear
     applied: the curve the section is meshed from (before its 20 um simplification) and the one
-    the contact search uses, so that contacts lie on the meshed boundary."""
+    the contact search uses, so that contacts lie on the meshed boundary.
+
+    Parameters
+    ----------
+    d : WheelDesign
+        The wheel, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 2), (r, z) in m.
+    """
     curve = tread_on_wheel(
         read_profile(profile_path(d.profile)), d.nominal_radius_m, d.profile_reference_y_m
     )
@@ -255,7 +305,18 @@ radius (a re-profiled, thin rim would otherwise let the web through the tread)."
 
 def rim_faces_z(d: WheelDesign) -> tuple[float, float]:
     """Axial positions of the rim's flange-back face and field-side face, m (z = 0 at the tape
-    circle); the rim centre plane lies halfway."""
+    circle); the rim centre plane lies halfway.
+
+    Parameters
+    ----------
+    d : WheelDesign
+        The wheel, m.
+
+    Returns
+    -------
+    tuple of 2 float
+        z of the flange-back face and of the field-side face, m.
+    """
     z_back = float(tread_curve(d)[0, 1])
     return z_back, z_back + d.rim_width_m
 
@@ -264,7 +325,22 @@ def web_midline(d: WheelDesign, s: np.ndarray, z_rim_centre: float | None = None
     """Points (r, z) of the web's mid-line at parameters ``s`` (0 at the hub, 1 inside the rim),
     m: a parabola from ``web_offset_m`` off the rim centre plane at the hub to the plane in the
     rim, bulging by ``web_curvature_m`` halfway. ``z_rim_centre`` (m), where the caller has it,
-    saves reading the profile again (:func:`rim_faces_z`)."""
+    saves reading the profile again (:func:`rim_faces_z`).
+
+    Parameters
+    ----------
+    d : WheelDesign
+        The wheel, m.
+    s : numpy.ndarray
+        Parameters along the web, 0 at the hub and 1 inside the rim (dimensionless).
+    z_rim_centre : float, optional
+        The rim centre plane's z, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(s), 2), (r, z) in m.
+    """
     s = np.asarray(s, dtype=float)
     if z_rim_centre is None:
         z_rim_centre = 0.5 * sum(rim_faces_z(d))

@@ -122,12 +122,12 @@ def refuse_unusual(job: WheelJob) -> None:
     Parameters
     ----------
     job : WheelJob
-        The job.
+        The job (its section in m).
 
     Raises
     ------
     InputError
-        When the rolling radius is outside :data:`PLAUSIBLE_RADIUS_M`; the message names the
+        When the rolling radius (m) is outside :data:`PLAUSIBLE_RADIUS_M`; the message names the
         override (``--allow-unusual`` on the command line).
     """
     note = _radius_note(job)

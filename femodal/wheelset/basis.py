@@ -52,7 +52,18 @@ dampers and the bearings' losses: an order of magnitude, not a measurement)."""
 
 
 def wheelset_family(mode: WheelsetMode | None) -> tuple[str, int]:
-    """Family and nodal circles (-1 where not axial) of a wheelset mode; None: a rigid one."""
+    """Family and nodal circles (-1 where not axial) of a wheelset mode; None: a rigid one.
+
+    Parameters
+    ----------
+    mode : WheelsetMode or None
+        The named mode; None for a rigid-body one.
+
+    Returns
+    -------
+    tuple of (str, int)
+        The family and the nodal circles (a count, no units).
+    """
     if mode is None:
         return "rigid", -1
     if mode.carrier == "axle":
@@ -186,20 +197,57 @@ def _mode_rows(ops: HarmonicOperators, columns, named, node: int, observe) -> li
 
 
 def is_wheelset_basis(basis: ModalBasis) -> bool:
-    """Whether ``basis`` is a wheelset's (it has both wheels' treads)."""
+    """Whether ``basis`` is a wheelset's (it has both wheels' treads).
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        A basis (SI).
+
+    Returns
+    -------
+    bool
+        True for a wheelset's basis.
+    """
     return {"tread_right", "tread_left"} <= set(basis.node_set_names)
 
 
 def frame_side(basis: ModalBasis, side: str) -> str:
     """The side whose contact frame the basis's coordinates take: ``"right"`` for a wheelset's
-    (both wheels seen as a right wheel sees itself, module docstring), else the wheel's ``side``."""
+    (both wheels seen as a right wheel sees itself, module docstring), else the wheel's ``side``.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        A wheel's or a wheelset's basis (SI).
+    side : {"right", "left"}
+        The wheel in question.
+
+    Returns
+    -------
+    str
+        ``"right"`` or ``"left"``.
+    """
     return "right" if is_wheelset_basis(basis) else side
 
 
 def nominal_contact_point(basis: ModalBasis, wheel: str) -> tuple[float, float]:
     """The nominal contact point (r, z) of a wheelset's ``wheel``, m: the basis's own for the
     right wheel; for the left one the node of its tread nearest the right one's mirror image
-    (the same point of a mirrored wheel, or of a worn one near it)."""
+    (the same point of a mirrored wheel, or of a worn one near it).
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        A wheelset's basis (m).
+    wheel : {"right", "left"}
+        The wheel.
+
+    Returns
+    -------
+    tuple of 2 float
+        (r, z), m.
+    """
     if wheel == "right":
         return tuple(float(v) for v in basis.contact_point)
     tread = basis.node_set("tread_left")

@@ -193,7 +193,18 @@ def _placed_wheel(design: WheelsetDesign, side: str) -> Section:
 
 def check_axle(a: AxleDesign) -> AxleDesign:
     """``a`` if every length is positive (the fillet radius may be 0) and the dust-guard seat is
-    a step up from the journal; else an InputError naming ``axle.<field>``."""
+    a step up from the journal; else an InputError naming ``axle.<field>``.
+
+    Parameters
+    ----------
+    a : AxleDesign
+        The axle, m.
+
+    Returns
+    -------
+    AxleDesign
+        ``a`` itself (m).
+    """
     for f in fields(a):
         if f.name == "material":
             continue
@@ -212,7 +223,18 @@ def check_axle(a: AxleDesign) -> AxleDesign:
 
 def axle_outline(design: WheelsetDesign) -> np.ndarray:
     """The axle's (r, z) outline: journals, dust-guard seats, wheel seats under each hub, the
-    body, filleted steps; from the axis r = 0 (m)."""
+    body, filleted steps; from the axis r = 0 (m).
+
+    Parameters
+    ----------
+    design : WheelsetDesign
+        The wheelset, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 2), (r, z) in m, round the axle's half-section.
+    """
     a = check_axle(design.axle)
     half = a.bearing_centres_m / 2 + a.journal_length_m / 2
     inner_journal = a.bearing_centres_m / 2 - a.journal_length_m / 2
@@ -281,7 +303,20 @@ def _journal_part(axle: np.ndarray, a: AxleDesign, side: str) -> BoundaryPart:
 
 
 def disc_outline(disc: BrakeDisc, axle: AxleDesign) -> np.ndarray:
-    """A brake disc's (r, z) outline: hub on the axle body, web, friction ring (m)."""
+    """A brake disc's (r, z) outline: hub on the axle body, web, friction ring (m).
+
+    Parameters
+    ----------
+    disc : BrakeDisc
+        The disc, m.
+    axle : AxleDesign
+        The axle it sits on, m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 2), (r, z) in m.
+    """
     r0, z = axle.body_radius_m, disc.z_m
     pieces = [
         box(r0, z - disc.hub_length_m / 2, disc.hub_outer_radius_m, z + disc.hub_length_m / 2),
@@ -304,7 +339,13 @@ def disc_outline(disc: BrakeDisc, axle: AxleDesign) -> np.ndarray:
 
 def check_discs(design: WheelsetDesign) -> None:
     """An InputError naming the disc and the field unless every disc sits on the axle body,
-    between the wheels' seats, apart from the others and shaped hub < web < ring."""
+    between the wheels' seats, apart from the others and shaped hub < web < ring.
+
+    Parameters
+    ----------
+    design : WheelsetDesign
+        The wheelset with its discs, m.
+    """
     a = design.axle
     seats = []
     for side in ("right", "left"):

@@ -82,10 +82,11 @@ class WheelsetResult:
     Attributes
     ----------
     modes : list of WheelsetMode
-        Every elastic mode below the limit, named, in frequency order.
+        Every elastic mode below the limit, named, in frequency order (Hz).
     basis : ModalBasis
-        The same modes with the rigid-body ones, as a basis (:mod:`femodal.wheelset.basis`), with
-        the journals' Craig-Bampton ingredients when the job asked for them.
+        The same modes with the rigid-body ones, as a basis (:mod:`femodal.wheelset.basis`;
+        shapes in kg^-1/2), with the journals' Craig-Bampton ingredients when the job asked for
+        them.
     """
 
     modes: list[WheelsetMode]

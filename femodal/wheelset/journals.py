@@ -49,7 +49,21 @@ MASTER_DOFS = ("X", "Y", "Z", "RX", "RY", "RZ")
 
 def master_patterns(nodes: np.ndarray, z_master_m: float) -> dict[str, tuple[int, str, np.ndarray]]:
     """Per master DOF: (harmonic, member, stacked amplitudes (U_r, U_theta, U_z) of every node,
-    shape (3 n_nodes,)) of the unit rigid motion about the master point (0, 0, z_master_m)."""
+    shape (3 n_nodes,)) of the unit rigid motion about the master point (0, 0, z_master_m).
+
+    Parameters
+    ----------
+    nodes : numpy.ndarray
+        Section nodes (n_nodes, 2), (r, z) in m.
+    z_master_m : float
+        The master point's z, m.
+
+    Returns
+    -------
+    dict of str to tuple
+        Master DOF name (X, Y, Z, RX, RY, RZ) -> (harmonic, member, amplitudes in m per m or per
+        rad).
+    """
     r, dz = nodes[:, 0], nodes[:, 1] - z_master_m
     one, zero = np.ones_like(r), np.zeros_like(r)
     return {
@@ -63,7 +77,22 @@ def master_patterns(nodes: np.ndarray, z_master_m: float) -> dict[str, tuple[int
 
 
 def seat_dofs(ops: HarmonicOperators, section_mesh: SectionMesh, part: str) -> np.ndarray:
-    """Degrees of freedom (all three components) of the nodes on boundary part ``part``."""
+    """Degrees of freedom (all three components) of the nodes on boundary part ``part``.
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The wheelset's operators.
+    section_mesh : SectionMesh
+        Its mesh.
+    part : str
+        The boundary part (a bearing seat).
+
+    Returns
+    -------
+    numpy.ndarray
+        DOF indices (no units).
+    """
     if part not in section_mesh.boundaries:
         raise InputError(
             f"the section has no boundary part '{part}'; a journal interface needs the wheelset's "
@@ -95,7 +124,24 @@ def distributing_rows(
     """The distributing (RBE3) coupling of a seat: per harmonic 0 and 1, the rows G, shape
     (2, n_dofs), with G u the master's (Z, RZ) for n = 0 and (X, RY) for n = 1 (S member; the A
     member's Y and -RX take the same rows): the rigid motion of least weighted squares to the
-    seat's displacements, weighted by the seat's surface (so a uniform pressure's share)."""
+    seat's displacements, weighted by the seat's surface (so a uniform pressure's share).
+
+    Parameters
+    ----------
+    ops : HarmonicOperators
+        The wheelset's operators.
+    section_mesh : SectionMesh
+        Its mesh, m.
+    part : str
+        The seat (boundary part).
+    z_master_m : float
+        The master point's z, m.
+
+    Returns
+    -------
+    dict of int to numpy.ndarray
+        Harmonic (0, 1) -> G (2, n_dofs): m per m and rad per m.
+    """
     c, _, _ = surface_mean(section_mesh, part)
     w = np.zeros(ops.basis.N)
     for d in ops.component_dofs:

@@ -119,7 +119,20 @@ def mode_columns(
 ) -> list[tuple[int, HarmonicModes, int]]:
     """(n, block, column) of every mode of the solved harmonics in frequency order (ties in n
     order), the rigid-body modes (0 Hz) first with ``rigid``, else left out: the order of
-    :func:`identify_wheelset_modes`."""
+    :func:`identify_wheelset_modes`.
+
+    Parameters
+    ----------
+    blocks : mapping of int to list of HarmonicModes
+        The solved harmonics by n (frequencies in Hz).
+    rigid : bool
+        Keep the rigid-body modes (first).
+
+    Returns
+    -------
+    list of tuple
+        (n, block, column) per mode (no units).
+    """
     found = [
         (float(block.f_hz[j]), n, block, j)
         for n in sorted(blocks)

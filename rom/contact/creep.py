@@ -288,7 +288,26 @@ def polach_law(
 
     directed against the creepage; the patch scales with Hertz (a, b ~ N^(1/3)). With
     k_A = k_S = 1 the initial slope is G a b C_jj; at large creepage |F| -> mu N. Derivatives
-    by :func:`rom.contacts.linearise_law`."""
+    by :func:`rom.contacts.linearise_law`.
+
+    Parameters
+    ----------
+    contact : CreepContact
+        The contact patch (semi-axes in m, G in Pa, Kalker's coefficients) and friction mu0.
+    speed_m_s : float
+        Rolling speed V0, m/s.
+    A : float
+        Ratio of the limit friction at infinite slip to mu0, dimensionless.
+    B_s_per_m : float
+        Exponential decrease of friction with slip velocity, s/m.
+    k_A, k_S : float
+        Reduction factors of the stiffness in the adhesion and slip areas, dimensionless.
+
+    Returns
+    -------
+    callable
+        ``law(gamma, N)`` -> friction coefficients (mu1, mu2, mu6), dimensionless.
+    """
 
     def law(gamma, normal_load_n):
         g1, g2 = float(gamma[0]), float(gamma[1])
@@ -316,7 +335,22 @@ def sliding_law(mu0: float, lambda_f: float = 0.0, kappa: float = 0.005):
     """Pure sliding friction as a creep law, needing no contact patch: the friction opposes the
     sliding direction of the (longitudinal, lateral) creepage with magnitude mu0 tau(|gamma|),
     tau Huang's falling factor (lambda_f = 0: constant mu0), and carries no spin moment:
-    ``law(gamma (3,), N) -> (mu1, mu2, mu6)``. At gamma = 0 the direction is undefined: zero."""
+    ``law(gamma (3,), N) -> (mu1, mu2, mu6)``. At gamma = 0 the direction is undefined: zero.
+
+    Parameters
+    ----------
+    mu0 : float
+        Static friction coefficient, dimensionless.
+    lambda_f : float
+        Huang's falling-friction parameter, dimensionless (0: constant friction).
+    kappa : float
+        Creepage scale of the falling factor, dimensionless.
+
+    Returns
+    -------
+    callable
+        ``law(gamma, N)`` -> (mu1, mu2, mu6), dimensionless.
+    """
     if not 0 <= mu0 <= 1:
         raise InputError(f"mu0 = {mu0!r} must be a friction coefficient in [0, 1].")
 

@@ -22,7 +22,15 @@ __all__ = ["fastsim", "fastsim_law", "FastsimForces"]
 
 @dataclass(frozen=True)
 class FastsimForces:
-    """Creep forces on the rail F1, F2 (N) and spin moment M6 (N m)."""
+    """Creep forces on the rail and the spin moment, from FASTSIM.
+
+    Attributes
+    ----------
+    F1, F2 : float
+        Longitudinal and lateral creep forces, N.
+    M6 : float
+        Spin moment, N m.
+    """
 
     F1: float
     F2: float

@@ -117,7 +117,18 @@ class ContactInput:
 
 
 def check_friction(f: FrictionInput) -> FrictionInput:
-    """``f`` if valid, else an InputError naming ``[friction] field`` and the fix."""
+    """``f`` if valid, else an InputError naming ``[friction] field`` and the fix.
+
+    Parameters
+    ----------
+    f : FrictionInput
+        The friction inputs (dimensionless coefficients, m/s).
+
+    Returns
+    -------
+    FrictionInput
+        ``f`` itself (SI units unchanged).
+    """
     if f.law not in LAWS:
         raise InputError(f"[friction] law = {f.law!r} must be one of {', '.join(LAWS)}.")
     if not 0 <= f.mu0 <= 1:
@@ -135,7 +146,18 @@ def check_friction(f: FrictionInput) -> FrictionInput:
 
 
 def check_contact(c: ContactInput) -> ContactInput:
-    """``c`` if valid, else an InputError naming the contact, the field and the fix."""
+    """``c`` if valid, else an InputError naming the contact, the field and the fix.
+
+    Parameters
+    ----------
+    c : ContactInput
+        The contact's inputs (m, degrees, N, N/m).
+
+    Returns
+    -------
+    ContactInput
+        ``c`` itself (SI units unchanged).
+    """
     if not abs(c.contact_angle_deg) < 90:
         raise InputError(
             f"contact '{c.name}': contact_angle_deg = {c.contact_angle_deg!r} must be within +-90 "
@@ -175,7 +197,22 @@ def check_contact(c: ContactInput) -> ContactInput:
 
 def creep_law(c: ContactInput, friction: FrictionInput, speed_m_s: float):
     """The nonlinear creep law ``law(gamma (3,), N) -> mu (3,)`` of a contact, or None for
-    constant friction."""
+    constant friction.
+
+    Parameters
+    ----------
+    c : ContactInput
+        The contact (m, N).
+    friction : FrictionInput
+        The friction inputs and the chosen law.
+    speed_m_s : float
+        Rolling speed, m/s.
+
+    Returns
+    -------
+    callable or None
+        ``law(gamma, N)`` -> (mu1, mu2, mu6), dimensionless.
+    """
     if friction.law == "constant":
         return None
     if friction.law == "sliding":  # needs no patch: semi-axes unused
@@ -207,7 +244,20 @@ def creep_law(c: ContactInput, friction: FrictionInput, speed_m_s: float):
 
 
 def constant_law(c: ContactInput, friction: FrictionInput):
-    """Saturated constant friction as a law: mu_2 = -sign(gamma2) mu0 whatever the creepage."""
+    """Saturated constant friction as a law: mu_2 = -sign(gamma2) mu0 whatever the creepage.
+
+    Parameters
+    ----------
+    c : ContactInput
+        The contact.
+    friction : FrictionInput
+        The friction inputs (mu0, dimensionless).
+
+    Returns
+    -------
+    callable
+        ``law(gamma, N)`` -> (mu1, mu2, mu6), dimensionless.
+    """
     mu = np.array([0.0, -np.sign(c.creepage[1]) * friction.mu0, 0.0])
     return lambda gamma, normal_load_n: mu
 

@@ -319,6 +319,16 @@ def tangential_matrices(contact: ContactPoint) -> tuple[np.ndarray, np.ndarray]:
 
     ``F = Kc du + Cc du'`` with ``du = u_wheel - u_rail``: ``Kc[:, 3] = k_H (r1, r2, 1, r6)``,
     ``Cc[i, j] = -N0 / V0 d mu_i / d gamma_j`` on the tangential rows and columns.
+
+    Parameters
+    ----------
+    contact : ContactPoint
+        The linearised contact (N/m, N, m/s).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Kc (4, 4) in N/m (N/rad) and Cc (4, 4) in N s/m.
     """
     Kc = np.zeros((4, 4))
     r = contact.r

@@ -69,7 +69,18 @@ _ROUND = 1e-13
 def skew_matrix(v: np.ndarray) -> np.ndarray:
     """EXUDYN's ``ComputeSkewMatrix``, vectorised: for a vector of n points (3 n,) the (3 n, 3)
     stack
-    of their cross-product matrices; for a matrix (3 n, m) the (3 n, 3 m) one, column by column."""
+    of their cross-product matrices; for a matrix (3 n, m) the (3 n, 3 m) one, column by column.
+
+    Parameters
+    ----------
+    v : numpy.ndarray
+        (3 n,) stacked vectors, or (3 n, m), m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (3 n, 3) or (3 n, 3 m) cross-product matrices, m.
+    """
     v = np.asarray(v, dtype=float)
     single = v.ndim == 1
     V = v.reshape(-1, 3, 1) if single else v.reshape(-1, 3, v.shape[1])  # (n, 3, m)
@@ -106,7 +117,22 @@ def _omega(basis: ModalBasis, members) -> np.ndarray:
 def exudyn_body(basis: ModalBasis, n_theta: int | None = None, f_max_hz: float | None = None):
     """EXUDYN's ``ObjectFFRFreducedOrderInterface`` of the basis's clamped modes built by EXUDYN's
     own FEM interface (module docstring); ``n_theta`` defaults to
-    :func:`femodal.basis.revolve.default_angles`, ``f_max_hz`` (Hz) to every mode."""
+    :func:`femodal.basis.revolve.default_angles`, ``f_max_hz`` (Hz) to every mode.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        A hub-clamped basis (Hz, kg^-1/2).
+    n_theta : int, optional
+        Angles of the revolved ring.
+    f_max_hz : float, optional
+        Modes up to this frequency, Hz.
+
+    Returns
+    -------
+    exudyn.FEM.ObjectFFRFreducedOrderInterface
+        The body's reduced mass (kg) and stiffness (N/m) and its mode shapes.
+    """
     import exudyn.FEM  # lazy: EXUDYN loads only when this runs (start-up time)
     from exudyn.FEM import (  # lazy: EXUDYN loads only when this runs (start-up time)
         FEMinterface,
@@ -170,6 +196,13 @@ def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
     tuple of (ModalBasis, ndarray)
         The entries as a basis (constraint entries first, at 0 Hz) and the constraint members'
         stiffness block (6, 6), N/m, N/rad, N m/rad, from the reduction's K_bb.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        A wheelset's basis with its journal reduction (Hz, kg^-1/2).
+    f_max_hz : float, optional
+        Fixed-interface modes up to this frequency, Hz.
     """
     require_journal_interface(basis)
     j = basis.journals
@@ -217,7 +250,20 @@ def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
 
 def system_frequencies(mbs, held: tuple[int, ...] = ()) -> np.ndarray:
     """Natural frequencies (Hz, ascending) of an assembled EXUDYN system by EXUDYN's own
-    eigenvalue analysis (``ComputeODE2Eigenvalues``, dense), the coordinates ``held`` fixed."""
+    eigenvalue analysis (``ComputeODE2Eigenvalues``, dense), the coordinates ``held`` fixed.
+
+    Parameters
+    ----------
+    mbs : exudyn.MainSystem
+        The assembled system (SI).
+    held : tuple of int
+        ODE2 coordinates held fixed.
+
+    Returns
+    -------
+    numpy.ndarray
+        Frequencies, Hz.
+    """
     import exudyn as exu  # lazy: EXUDYN loads only when this runs (start-up time)
 
     values, _ = mbs.ComputeODE2Eigenvalues(

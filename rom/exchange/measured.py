@@ -30,8 +30,21 @@ __all__ = [
 
 @dataclass(frozen=True)
 class MeasuredModes:
-    """Experimental modes: frequencies (Hz), viscous damping ratios, optional labels and shapes
-    (n_modes, n_points, 3) at UFF node numbers ``node_nums``."""
+    """Experimental modes.
+
+    Attributes
+    ----------
+    f_hz : numpy.ndarray
+        Frequencies, Hz.
+    damping_ratio : numpy.ndarray
+        Viscous damping ratios, dimensionless.
+    labels : tuple of str
+        Optional labels, e.g. ``"(2,0)"``.
+    shapes : numpy.ndarray or None
+        Shapes (n_modes, n_points, 3), m per unit modal coordinate (any scale).
+    node_nums : numpy.ndarray or None
+        The UFF node numbers of the points.
+    """
 
     f_hz: np.ndarray
     damping_ratio: np.ndarray
@@ -41,7 +54,18 @@ class MeasuredModes:
 
 
 def read_uff_modes(path: str | Path) -> MeasuredModes:
-    """Normal modes (dataset 55, analysis type 2) from a universal file."""
+    """Normal modes (dataset 55, analysis type 2) from a universal file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The universal file.
+
+    Returns
+    -------
+    MeasuredModes
+        Frequencies (Hz), damping ratios and shapes.
+    """
     import pyuff  # lazy: pyuff (and its pandas) only when a universal file is read
 
     sets = [
@@ -71,7 +95,18 @@ def read_uff_modes(path: str | Path) -> MeasuredModes:
 
 def read_modes_csv(path: str | Path) -> MeasuredModes:
     """Measured modes from a CSV with columns ``f_hz``, ``damping_ratio`` and optionally ``label``
-    (e.g. ``(2,0)``); damping may instead be given in percent as ``damping_percent``."""
+    (e.g. ``(2,0)``); damping may instead be given in percent as ``damping_percent``.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+
+    Returns
+    -------
+    MeasuredModes
+        Frequencies (Hz), damping ratios (dimensionless) and labels.
+    """
     with open(path, newline="") as fh:
         reader = csv.DictReader(fh)
         rows = list(reader)
@@ -130,8 +165,19 @@ def _cell(row: dict, column: str, path, k: int) -> float:
 
 @dataclass(frozen=True)
 class ModePair:
-    """An FE mode (basis index) paired with a measured mode, with the MAC (1 without shapes) and
-    the relative frequency difference (measured / FE - 1)."""
+    """An FE mode paired with a measured mode.
+
+    Attributes
+    ----------
+    fe_mode : int
+        The basis's mode index.
+    measured : int
+        The measured mode's index.
+    mac : float
+        Their MAC (1 without shapes), dimensionless.
+    df : float
+        Relative frequency difference, measured / FE - 1, dimensionless.
+    """
 
     fe_mode: int
     measured: int
@@ -159,7 +205,28 @@ def pair_modes(
     """Pair measured modes with FE modes: by MAC on the common UFF points (subspace MAC for
     pairs) and frequency when shapes are given, by label or else frequency when not; a
     one-to-one assignment maximising MAC minus |df|. Pairs below ``min_mac`` or beyond
-    ``max_df`` are dropped."""
+    ``max_df`` are dropped.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The FE basis (Hz, kg^-1/2).
+    measured : MeasuredModes
+        The measured modes.
+    n_theta : int
+        Angles of the UFF grid.
+    max_section_points : int
+        Section points of the UFF grid.
+    min_mac : float
+        Least MAC kept, dimensionless.
+    max_df : float
+        Largest relative frequency difference kept, dimensionless.
+
+    Returns
+    -------
+    list of ModePair
+        The pairs.
+    """
     fe_f = basis.f_hz
     n_fe, n_ex = basis.n_modes, len(measured.f_hz)
     df = measured.f_hz[None, :] / fe_f[:, None] - 1.0
@@ -195,7 +262,22 @@ def calibrate_basis(
     basis: ModalBasis, measured: MeasuredModes, pairs: Sequence[ModePair]
 ) -> ModalBasis:
     """The basis with measured frequencies and damping on the paired modes and FE shapes
-    everywhere (the practice of calibrated squeal studies), re-sorted by frequency."""
+    everywhere (the practice of calibrated squeal studies), re-sorted by frequency.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The FE basis (Hz).
+    measured : MeasuredModes
+        The measured modes (Hz, dimensionless damping).
+    pairs : sequence of ModePair
+        Their pairs.
+
+    Returns
+    -------
+    ModalBasis
+        The calibrated basis (Hz, kg^-1/2).
+    """
     f = basis.f_hz.astype(float).copy()
     z = basis.damping_ratio.astype(float).copy()
     for p in pairs:
@@ -208,7 +290,22 @@ def calibrate_with_file(
     basis: ModalBasis, path: str | Path, where: str = "--ema"
 ) -> tuple[ModalBasis, list[dict]]:
     """The calibrated basis and one dict per pair (fe_mode, label, measured, mac, df); an
-    InputError naming ``where`` if the file cannot be read or no measured mode pairs."""
+    InputError naming ``where`` if the file cannot be read or no measured mode pairs.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The FE basis (Hz).
+    path : str or Path
+        A UFF or CSV file of measured modes.
+    where : str
+        The option or key that named the file, for the message.
+
+    Returns
+    -------
+    tuple of (ModalBasis, list of dict)
+        The calibrated basis and the pairs (MAC and df dimensionless).
+    """
     path = Path(path)
     if not path.is_file():
         raise InputError(

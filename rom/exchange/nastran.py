@@ -67,10 +67,26 @@ RBE2_ID = 9_000_001
 
 @dataclass(frozen=True)
 class RevolvedGeometry:
-    """The revolved solid: points (n, 3) m, CPENTA15 cells (n_cells, 15) as point indices, each
-    cell's material row, the materials (E Pa, nu, rho kg/m^3), the point indices of each rigid
-    interface (the hub bore, or each journal's bearing seat, in master order) and of each
-    boundary part of the section (``ModalBasis.node_set_names``)."""
+    """The revolved solid of a basis, for the Nastran deck.
+
+    Attributes
+    ----------
+    points : numpy.ndarray
+        (n, 3), m.
+    cells : numpy.ndarray
+        CPENTA15 cells (n_cells, 15) as point indices.
+    cell_material : numpy.ndarray
+        Each cell's material row.
+    materials : numpy.ndarray
+        (n_materials, 3): E (Pa), nu, rho (kg/m^3).
+    interfaces : tuple of numpy.ndarray
+        Point indices of each rigid interface (the hub bore, or each journal's seat), in master
+        order.
+    node_sets : dict of str to numpy.ndarray
+        Point indices of each boundary part of the section.
+    seat : str
+        ``"rigid"`` (RBE2) or ``"distributing"`` (RBE3) interfaces.
+    """
 
     points: np.ndarray
     cells: np.ndarray
@@ -91,7 +107,22 @@ class RevolvedGeometry:
 def revolved_geometry(basis: ModalBasis, n_theta: int, interface: str = "hub") -> RevolvedGeometry:
     """The basis's section revolved at ``n_theta`` angles
     (:func:`femodal.basis.revolve.revolved_wedge15`); ``interface`` ``"hub"`` (the hub bore) or
-    ``"journals"`` (both bearing seats) is what the RBE2s tie to the masters."""
+    ``"journals"`` (both bearing seats) is what the RBE2s tie to the masters.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, Pa, kg/m^3).
+    n_theta : int
+        Sectors round the ring.
+    interface : {"hub", "journals"}
+        The interface the masters tie to.
+
+    Returns
+    -------
+    RevolvedGeometry
+        The solid (m).
+    """
     points, cells, corners = revolved_wedge15(basis.nodes, basis.triangles, n_theta)
     materials, which = np.unique(basis.element_properties, axis=0, return_inverse=True)
     n_nodes = len(basis.nodes)
@@ -123,7 +154,18 @@ def revolved_geometry(basis: ModalBasis, n_theta: int, interface: str = "hub") -
 
 
 def dof_index(body: CraigBamptonBody) -> list[tuple[int, int]]:
-    """(grid or SPOINT id, component) of every coordinate of ``body`` (component 0 for SPOINTs)."""
+    """(grid or SPOINT id, component) of every coordinate of ``body`` (component 0 for SPOINTs).
+
+    Parameters
+    ----------
+    body : CraigBamptonBody
+        The body.
+
+    Returns
+    -------
+    list of tuple of (int, int)
+        (id, component) per coordinate (no units).
+    """
     return [(MASTER_GRID + k, c) for k in range(body.n_boundary // 6) for c in range(1, 7)] + [
         (FIRST_SPOINT + k, 0) for k in range(body.n_modes)
     ]
@@ -137,7 +179,21 @@ def write_nastran_dmig(
     include: bool = False,
 ) -> None:
     """Write ``body`` (and the solid ``geometry``) as a SOL 103 deck, or as bulk data only with
-    ``include`` (module docstring), atomically."""
+    ``include`` (module docstring), atomically.
+
+    Parameters
+    ----------
+    body : CraigBamptonBody
+        The reduced body (kg, N/m, N s/m).
+    path : str or Path
+        The .bdf file.
+    title : str
+        The deck's title.
+    geometry : RevolvedGeometry, optional
+        The solid (m), written beside the DMIG.
+    include : bool
+        Bulk data only, for an INCLUDE.
+    """
     import pandas as pd  # lazy: pandas loads only when this runs (start-up time)
     from pyyeti.nastran import bulk  # lazy: pyyeti loads only when this runs (start-up time)
 

@@ -25,7 +25,15 @@ def _suffix(path: Path, allowed: Sequence[str]) -> str:
 
 def save_state_space(ss: StateSpace, path: str | Path) -> None:
     """Write A, B, C, D and the signal names to ``.npz`` or MATLAB ``.mat`` (scipy.io),
-    atomically."""
+    atomically.
+
+    Parameters
+    ----------
+    ss : StateSpace
+        The model (SI: A in 1/s, outputs in m/s or m, inputs in N).
+    path : str or Path
+        A ``.npz`` or ``.mat`` file.
+    """
     path = Path(path)
     kind = _suffix(path, (".npz", ".mat"))
     data = {
@@ -51,7 +59,18 @@ def save_state_space(ss: StateSpace, path: str | Path) -> None:
 
 
 def load_state_space(path: str | Path) -> StateSpace:
-    """Read a file written by :func:`save_state_space`."""
+    """Read a file written by :func:`save_state_space`.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.npz`` or ``.mat`` file.
+
+    Returns
+    -------
+    StateSpace
+        The model (SI).
+    """
     path = Path(path)
     kind = _suffix(path, (".npz", ".mat"))
     if kind == ".npz":

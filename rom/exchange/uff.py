@@ -25,7 +25,22 @@ def uff_points(
     basis: ModalBasis, n_theta: int = 16, max_section_points: int = 40
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(section node indices, angles in rad, 3D points in metres) of the exported measurement
-    grid."""
+    grid.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m).
+    n_theta : int
+        Angles round the wheel.
+    max_section_points : int
+        Section points on its outline.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Node indices, angles (rad) and points (n, 3) in m.
+    """
     if n_theta < 1:
         raise InputError(f"n_theta = {n_theta} must be at least 1.")
     nodes = boundary_nodes(basis.triangles, max_section_points)
@@ -37,7 +52,22 @@ def fe_member_shapes(
     basis: ModalBasis, nodes: np.ndarray, theta: np.ndarray
 ) -> tuple[list[tuple[int, str]], np.ndarray]:
     """Every 3D mode member's displacement at the grid (section node indices ``nodes``, angles
-    ``theta`` in rad), shape (n_members, n_points, 3), kg^-1/2."""
+    ``theta`` in rad), shape (n_members, n_points, 3), kg^-1/2.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (kg^-1/2).
+    nodes : numpy.ndarray
+        Section node indices.
+    theta : numpy.ndarray
+        Angles, rad.
+
+    Returns
+    -------
+    tuple
+        The (mode, member) list and the shapes (n_members, n_points, 3), kg^-1/2.
+    """
     members = member_list(basis)
     return members, np.stack([mode_displacement(basis, i, theta, m, nodes) for i, m in members])
 
@@ -92,6 +122,19 @@ def write_uff(
 
     ``frf`` = (f_hz (n_f,), Y (n_f, n, n) mobility in m/(s N), names of the n directions); the
     FRFs are written at node 1 with direction codes 1..6 of the names' last character.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (Hz, kg^-1/2).
+    path : str or Path
+        The universal file.
+    n_theta : int
+        Angles of the grid.
+    max_section_points : int
+        Section points of the grid.
+    frf : tuple, optional
+        (f_hz, Y, names): Hz, m/(s N), direction names.
     """
     import pyuff  # lazy: pyuff (and its pandas) only when a universal file is written
 

@@ -23,6 +23,15 @@ def write_vtu(basis: ModalBasis, path: str | Path, n_theta: int = 28) -> None:
     written (the midside nodes would be unused points); coordinates (m) and shapes are single
     precision and the appended binary data is zlib-compressed (shapes hardly compress: 4 bytes per
     value is the floor). Point k * n_corner + j is corner node j at angle 2 pi k / n_theta.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (m, kg^-1/2).
+    path : str or Path
+        The .vtu file.
+    n_theta : int
+        Angles round the ring.
     """
     if n_theta < 3:
         raise InputError(f"n_theta = {n_theta} must be at least 3 for a closed ring.")

@@ -36,13 +36,27 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Instability:
-    """One unstable root: frequency (Hz), growth rate sigma (1/s), equivalent damping ratio
-    -sigma/|s|, wheel-mode participation {ModeId: share}, the rail's share, and the mechanism.
+    """One unstable root of the coupled system.
 
-    - ``"falling friction"``: the root is stable once the friction slopes are set to zero;
-    - ``"mode coupling"``: otherwise, when the wheel alone on a rigid rail (constant friction) is
-      unstable at that frequency (always so without a rail): wheel modes couple among themselves;
-    - ``"wheel-rail coupling"``: otherwise: the instability needs the rail's dynamics.
+    Its mechanism: ``"falling friction"`` when the root is stable once the friction slopes are set
+    to zero; else ``"mode coupling"`` when the wheel alone on a rigid rail (constant friction) is
+    unstable at that frequency (always so without a rail): wheel modes couple among themselves;
+    else ``"wheel-rail coupling"``: the instability needs the rail's dynamics.
+
+    Attributes
+    ----------
+    f_hz : float
+        Frequency, Hz.
+    growth_rate : float
+        Growth rate sigma, 1/s.
+    damping_ratio : float
+        Equivalent damping ratio -sigma/|s|, dimensionless.
+    wheel_participation : dict
+        ModeId -> share of the root (dimensionless).
+    rail_share : float
+        The rail's share, dimensionless.
+    mechanism : str
+        As above.
     """
 
     f_hz: float
@@ -55,7 +69,17 @@ class Instability:
 
 @dataclass(frozen=True)
 class CEAResult:
-    """Eigenvalues (1/s) of the coupled system and its unstable roots."""
+    """Eigenvalues of the coupled system and its unstable roots.
+
+    Attributes
+    ----------
+    eigenvalues : numpy.ndarray
+        Every root s, 1/s (complex).
+    unstable : list of Instability
+        The unstable roots.
+    contacts : tuple of ContactPoint
+        The contacts they were found with.
+    """
 
     eigenvalues: np.ndarray
     unstable: list[Instability]
@@ -86,7 +110,22 @@ class CEAResult:
 
 def body_shapes(model: ModalModel | None, contact: ContactPoint, n: int) -> np.ndarray:
     """Shapes (4, n) of a body at a contact in directions (1, 2, 3, 6); zeros for a rigid (None)
-    body."""
+    body.
+
+    Parameters
+    ----------
+    model : ModalModel or None
+        The body (kg^-1/2 shapes); None for a rigid one.
+    contact : ContactPoint
+        The contact.
+    n : int
+        The body's coordinates.
+
+    Returns
+    -------
+    numpy.ndarray
+        (4, n), kg^-1/2 (rad kg^-1/2 for spin).
+    """
     if model is None:
         return np.zeros((4, n))
     return shapes_at(model, output_names(contact.name, DIRECTIONS))
@@ -126,7 +165,22 @@ def uncoupled_system(wheel: ModalModel, rail: ModalModel | None, contacts: Seque
 
 
 def coupled_matrices(wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]):
-    """(K, C) of the coupled second-order system in q = [q_wheel; q_rail]."""
+    """(K, C) of the coupled second-order system in q = [q_wheel; q_rail].
+
+    Parameters
+    ----------
+    wheel : ModalModel
+        The wheel's modal model (1/s^2, 1/s, kg^-1/2).
+    rail : ModalModel or None
+        The rail's; None for a rigid rail.
+    contacts : sequence of ContactPoint
+        The linearised contacts (N/m, N, m/s).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Stiffness (1/s^2) and damping (1/s) of the coupled system.
+    """
     K, C, projections = uncoupled_system(wheel, rail, contacts)
     for contact, P in zip(contacts, projections):
         Kc, Cc = tangential_matrices(contact)
@@ -138,7 +192,22 @@ def coupled_matrices(wheel: ModalModel, rail: ModalModel | None, contacts: Seque
 def coupled_state_matrix(
     wheel: ModalModel, rail: ModalModel | None, contacts: Sequence[ContactPoint]
 ) -> np.ndarray:
-    """State matrix A for x = [q'; q]."""
+    """State matrix A for x = [q'; q].
+
+    Parameters
+    ----------
+    wheel : ModalModel
+        The wheel's modal model (1/s^2, 1/s, kg^-1/2).
+    rail : ModalModel or None
+        The rail's; None for a rigid rail.
+    contacts : sequence of ContactPoint
+        The linearised contacts (N/m, N, m/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        A (2n, 2n), 1/s.
+    """
     K, C = coupled_matrices(wheel, rail, contacts)
     return first_order_matrix(C, K)
 
@@ -173,7 +242,26 @@ def complex_eigenvalues(
     docs/theory/squeal.md#cea) and mechanism (re-solved without friction slopes, as
     docs/theory/squeal.md#cea advises).
     Models without contact frames are rotated to the contacts
-    (:func:`~.sources.in_contact_frames`)."""
+    (:func:`~.sources.in_contact_frames`).
+
+    Parameters
+    ----------
+    wheel : ModalModel
+        The wheel's modal model (1/s^2, 1/s, kg^-1/2).
+    rail : ModalModel or None
+        The rail's; None for a rigid rail.
+    contacts : sequence of ContactPoint
+        The linearised contacts (N/m, N, m/s).
+    tolerance : float
+        Relative growth rate below which a root counts as stable, dimensionless.
+    f_max_hz : float, optional
+        Highest frequency reported, Hz.
+
+    Returns
+    -------
+    CEAResult
+        Roots (1/s) and the unstable ones.
+    """
     wheel, rail = _framed(wheel, rail, contacts)
     A = coupled_state_matrix(wheel, rail, contacts)
     s, V = np.linalg.eig(A)
@@ -219,7 +307,26 @@ def max_growth_rates(
     progress: Callable[[int], None] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Largest growth rate (1/s) and its frequency (Hz) for each set of contacts (a parameter
-    sweep), from eigenvalues only; shape (n_sets,) each. ``progress(i)`` after each set."""
+    sweep), from eigenvalues only; shape (n_sets,) each. ``progress(i)`` after each set.
+
+    Parameters
+    ----------
+    wheel : ModalModel
+        The wheel's modal model (1/s^2, 1/s, kg^-1/2).
+    rail : ModalModel or None
+        The rail's; None for a rigid rail.
+    contact_sets : sequence of sequence of ContactPoint
+        One set per sweep point.
+    f_max_hz : float, optional
+        Highest frequency looked at, Hz.
+    progress : callable, optional
+        Called with each set's index.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Growth rates (1/s) and frequencies (Hz).
+    """
     growth = np.empty(len(contact_sets))
     freq = np.empty(len(contact_sets))
     for i, contacts in enumerate(contact_sets):

@@ -65,7 +65,26 @@ def critical_friction_scan(
 ) -> CriticalFriction | None:
     """Lowest |mu| <= ``mu_max`` at which ``is_unstable(mu)`` holds (grid, then bisection to
     machine precision), with ``frequency(mu)`` (Hz) of the unstable root; both signs unless
-    ``mu_sign`` is given; None when stable."""
+    ``mu_sign`` is given; None when stable.
+
+    Parameters
+    ----------
+    is_unstable : callable
+        ``is_unstable(mu)`` -> bool.
+    frequency : callable
+        ``frequency(mu)`` -> the unstable root's frequency, Hz.
+    mu_max : float
+        The largest |mu| looked at, dimensionless.
+    mu_sign : float, optional
+        Only this sign of mu.
+    n_grid : int
+        Grid points.
+
+    Returns
+    -------
+    CriticalFriction or None
+        mu (dimensionless) and f (Hz).
+    """
     if mu_sign is None:
         found = [
             c
@@ -100,8 +119,19 @@ def _require_positive(model, keys: tuple[str, ...]) -> None:
 
 @dataclass(frozen=True, kw_only=True)
 class HoffmannModel:
-    """Hoffmann's two-degree-of-freedom friction model (module docstring): mass (kg), springs (N/m),
-    angles (degrees, from the belt plane), dampers c1 (tangential) and c2 (normal) in N s/m."""
+    """Hoffmann's two-degree-of-freedom friction model (module docstring).
+
+    Attributes
+    ----------
+    mass_kg : float
+        Mass, kg.
+    k1_n_per_m, k2_n_per_m, k3_n_per_m : float
+        Springs, N/m.
+    alpha1_deg, alpha2_deg : float
+        Angles of springs 1 and 2 from the belt plane, degrees.
+    c1_n_s_per_m, c2_n_s_per_m : float
+        Tangential and normal dampers, N s/m.
+    """
 
     mass_kg: float = 1.0
     k1_n_per_m: float = 1.0
@@ -180,7 +210,20 @@ class HoffmannModel:
 def stribeck(
     mu_static: float, mu_dynamic: float, v_stribeck_m_s: float
 ) -> Callable[[np.ndarray], np.ndarray]:
-    """The falling law mu(v) = mu_d + (mu_s - mu_d) exp(-|v| / v_s) (v_s = 0: Coulomb mu_d)."""
+    """The falling law mu(v) = mu_d + (mu_s - mu_d) exp(-|v| / v_s) (v_s = 0: Coulomb mu_d).
+
+    Parameters
+    ----------
+    mu_static, mu_dynamic : float
+        Friction coefficients, dimensionless.
+    v_stribeck_m_s : float
+        Stribeck velocity, m/s.
+
+    Returns
+    -------
+    callable
+        mu(v) for sliding velocities v in m/s (dimensionless).
+    """
     if not 0 <= mu_dynamic <= mu_static:
         raise InputError(f"need 0 <= mu_dynamic ({mu_dynamic}) <= mu_static ({mu_static}).")
     if v_stribeck_m_s == 0:
@@ -190,7 +233,19 @@ def stribeck(
 
 @dataclass(frozen=True)
 class StickSlipHistory:
-    """Time (s), displacement (m) and velocity (m/s) sampled uniformly, and the stick intervals."""
+    """A sampled stick-slip history.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Time, s.
+    x : numpy.ndarray
+        Displacement, m.
+    v : numpy.ndarray
+        Velocity, m/s.
+    stick_intervals : tuple
+        (start, end) of each stick, s.
+    """
 
     t: np.ndarray
     x: np.ndarray
@@ -215,8 +270,25 @@ class StickSlipHistory:
 
 @dataclass(frozen=True, kw_only=True)
 class MassOnBelt:
-    """A mass on a belt moving at ``belt_speed_m_s`` (module docstring): mass (kg), spring (N/m),
-    damper (N s/m), normal load (N) and the friction law mu(v_r) with its static value."""
+    """A mass on a belt moving at ``belt_speed_m_s`` (module docstring).
+
+    Attributes
+    ----------
+    mass_kg : float
+        Mass, kg.
+    stiffness_n_per_m : float
+        Spring, N/m.
+    damping_n_s_per_m : float
+        Damper, N s/m.
+    normal_load_n : float
+        Normal load, N.
+    belt_speed_m_s : float
+        Belt speed, m/s.
+    mu_static, mu_dynamic : float
+        Friction coefficients, dimensionless.
+    v_stribeck_m_s : float
+        Stribeck velocity, m/s.
+    """
 
     mass_kg: float = 1.0
     stiffness_n_per_m: float = 1e4
@@ -357,7 +429,18 @@ class MassOnBelt:
 
 def stick_slip_closed_form(model: MassOnBelt) -> dict:
     """The undamped Coulomb (mu_s, mu_d) limit cycle: stick duration (s), slip duration (s),
-    period (s) and peak-to-peak displacement (m) (module docstring)."""
+    period (s) and peak-to-peak displacement (m) (module docstring).
+
+    Parameters
+    ----------
+    model : MassOnBelt
+        The model (SI).
+
+    Returns
+    -------
+    dict
+        ``stick_s``, ``slip_s``, ``period_s`` and ``peak_to_peak_m``.
+    """
     if model.damping_n_s_per_m != 0 or model.v_stribeck_m_s != 0:
         raise InputError(
             "the closed form is for the undamped model with constant kinetic friction (v_stribeck "
@@ -379,14 +462,46 @@ def stick_slip_closed_form(model: MassOnBelt) -> dict:
 
 def hoffmann_map(model: HoffmannModel, mu, field: str, values: Sequence[float]) -> np.ndarray:
     """Growth rate (1/s) of ``model`` with ``field`` (e.g. ``"c2_n_s_per_m"``) set to each of
-    ``values``, over ``mu``: shape (len(values), len(mu)); positive is unstable."""
+    ``values``, over ``mu``: shape (len(values), len(mu)); positive is unstable.
+
+    Parameters
+    ----------
+    model : HoffmannModel
+        The model (SI).
+    mu : array_like
+        Friction coefficients, dimensionless.
+    field : str
+        The field varied.
+    values : sequence of float
+        Its values (the field's unit).
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(values), len(mu)) growth rates, 1/s.
+    """
     return np.array([replace(model, **{field: float(v)}).growth_rate(mu) for v in values])
 
 
 def mass_on_belt_map(
     model: MassOnBelt, belt_speeds_m_s: Sequence[float], dampings_n_s_per_m: Sequence[float]
 ) -> np.ndarray:
-    """Growth rate (1/s) of steady sliding over damping (rows) x belt speed (columns)."""
+    """Growth rate (1/s) of steady sliding over damping (rows) x belt speed (columns).
+
+    Parameters
+    ----------
+    model : MassOnBelt
+        The model (SI).
+    belt_speeds_m_s : sequence of float
+        Belt speeds, m/s.
+    dampings_n_s_per_m : sequence of float
+        Dampers, N s/m.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_dampings, n_speeds) growth rates, 1/s.
+    """
     return np.array(
         [
             [

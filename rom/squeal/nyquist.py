@@ -55,7 +55,26 @@ def frequency_grid(
 ) -> np.ndarray:
     """Log-spaced grid refined around lightly damped poles: n_pole points within about
     +-75 half-bandwidths of each pole (docs/theory/mobility.md#standing asks for <= 1/10 of the
-    bandwidth)."""
+    bandwidth).
+
+    Parameters
+    ----------
+    f_min_hz, f_max_hz : float
+        The band, Hz.
+    poles_hz : array_like
+        Pole frequencies, Hz.
+    damping_ratios : array_like
+        Their damping ratios, dimensionless.
+    n_base : int
+        Log-spaced points.
+    n_pole : int
+        Points round each pole.
+
+    Returns
+    -------
+    numpy.ndarray
+        Sorted frequencies, Hz.
+    """
     if not 0 < f_min_hz < f_max_hz:
         raise InputError(
             f"frequency range {f_min_hz}..{f_max_hz} Hz must be positive and increasing."
@@ -73,7 +92,18 @@ def frequency_grid(
 
 def encirclements(det_values: np.ndarray) -> int:
     """Clockwise encirclements of 0 by det(I - Q(i w)) for w from -inf to inf, from samples over
-    w > 0 (conjugate symmetry doubles the half-line phase change): the number of unstable roots."""
+    w > 0 (conjugate symmetry doubles the half-line phase change): the number of unstable roots.
+
+    Parameters
+    ----------
+    det_values : numpy.ndarray
+        det(I - Q) over w > 0, dimensionless.
+
+    Returns
+    -------
+    int
+        Clockwise encirclements (a count, dimensionless).
+    """
     phase = np.unwrap(np.angle(np.asarray(det_values)))
     return int(np.round(-(phase[-1] - phase[0]) / np.pi))
 
@@ -86,7 +116,22 @@ def _contact_indices(n_contacts: int) -> tuple[np.ndarray, np.ndarray]:
 def open_loop(Y: np.ndarray, contacts: Sequence[ContactPoint], f_hz) -> np.ndarray:
     """Q(i w) = H1 G + H2 from the wheel-plus-rail mobility ``Y`` (n_f, 4C, 4C) between the contact
     DOFs in solver order (contact-major, directions 1, 2, 3, 6); the contact springs are added
-    here. Returns shape (n_f, 3C, 3C)."""
+    here. Returns shape (n_f, 3C, 3C).
+
+    Parameters
+    ----------
+    Y : numpy.ndarray
+        Wheel-plus-rail mobility (n_f, 4C, 4C), m/(s N).
+    contacts : sequence of ContactPoint
+        The linearised contacts (N/m, N, m/s).
+    f_hz : array_like
+        Frequencies, Hz.
+
+    Returns
+    -------
+    numpy.ndarray
+        Q (n_f, 3C, 3C), dimensionless.
+    """
     C = len(contacts)
     t, n = _contact_indices(C)
     w = 2 * np.pi * np.atleast_1d(np.asarray(f_hz, dtype=float))
@@ -108,7 +153,18 @@ def open_loop(Y: np.ndarray, contacts: Sequence[ContactPoint], f_hz) -> np.ndarr
 
 def eigenloci(Q: np.ndarray) -> np.ndarray:
     """Eigenvalues of Q over frequency, each column one locus followed by eigenvector continuity
-    (branches are not sorted by value, so they do not jump where they pass each other)."""
+    (branches are not sorted by value, so they do not jump where they pass each other).
+
+    Parameters
+    ----------
+    Q : numpy.ndarray
+        The open loop (n_f, m, m), dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f, m) eigenvalues, dimensionless.
+    """
     vals, vecs = np.linalg.eig(Q)
     vecs = vecs / np.linalg.norm(vecs, axis=1, keepdims=True)
     # |MAC| of each step's eigenvectors with the previous step's, all steps at once
@@ -129,9 +185,21 @@ def eigenloci(Q: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Crossing:
-    """A real-axis crossing of an eigenlocus: frequency (Hz), loop gain Re q, locus index, and
-    whether Im q goes from negative to positive (``upward``); ``responsible`` holds the wheel
-    modes whose removal removes it (filled by :func:`responsible_modes`)."""
+    """A real-axis crossing of an eigenlocus.
+
+    Attributes
+    ----------
+    f_hz : float
+        Frequency, Hz.
+    loop_gain : float
+        Re q at the crossing, dimensionless.
+    locus : int
+        The locus index.
+    upward : bool
+        Im q goes from negative to positive.
+    responsible : tuple of ModeId
+        The wheel modes whose removal removes it (:func:`responsible_modes`).
+    """
 
     f_hz: float
     loop_gain: float
@@ -148,7 +216,22 @@ class Crossing:
 def crossings(loci: np.ndarray, f_hz: np.ndarray, floor: float = 1e-9) -> list[Crossing]:
     """All sign changes of Im q_k, linearly interpolated in frequency; loci smaller than ``floor``
     on both samples (the null eigenvalues of a rank-deficient loop, e.g. constant friction) are
-    rounding noise and skipped."""
+    rounding noise and skipped.
+
+    Parameters
+    ----------
+    loci : numpy.ndarray
+        Eigenloci (n_f, m), dimensionless.
+    f_hz : numpy.ndarray
+        Frequencies, Hz.
+    floor : float
+        Loci below this are noise, dimensionless.
+
+    Returns
+    -------
+    list of Crossing
+        Every crossing (Hz).
+    """
     out = []
     for k in range(loci.shape[1]):
         q = loci[:, k]
@@ -170,8 +253,21 @@ def crossings(loci: np.ndarray, f_hz: np.ndarray, floor: float = 1e-9) -> list[C
 
 @dataclass(frozen=True)
 class NyquistResult:
-    """Result of :func:`nyquist`: the frequency grid (Hz), eigenloci (n_f, 3C), every crossing,
-    and the unstable-root count from det(I - Q) over the band."""
+    """Result of :func:`nyquist`.
+
+    Attributes
+    ----------
+    f_hz : numpy.ndarray
+        The frequency grid, Hz.
+    loci : numpy.ndarray
+        Eigenloci (n_f, 3C), dimensionless.
+    crossings : list of Crossing
+        Every crossing.
+    n_unstable_roots : int
+        The unstable-root count from det(I - Q) over the band.
+    contacts : tuple of ContactPoint
+        The contacts.
+    """
 
     f_hz: np.ndarray
     loci: np.ndarray
@@ -206,7 +302,18 @@ class NyquistResult:
 
 def modal_frequencies_hz(model: ModalModel) -> tuple[np.ndarray, np.ndarray]:
     """Approximate natural frequency (Hz) and damping ratio of each coordinate from the
-    diagonals."""
+    diagonals.
+
+    Parameters
+    ----------
+    model : ModalModel
+        A model (1/s^2, 1/s).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Frequencies (Hz) and damping ratios (dimensionless).
+    """
     k = np.clip(np.diag(model.stiffness), 0.0, None)
     wn = np.sqrt(k)
     return wn / (2 * np.pi), np.diag(model.damping) / (2 * np.maximum(wn, 1e-12))
@@ -234,6 +341,24 @@ def nyquist(
 
     The grid is refined round the wheel's poles (rolling doublets included) when the wheel is
     a ModalModel.
+
+    Parameters
+    ----------
+    wheel : ModalModel or mobility source
+        The wheel (m/(s N)).
+    rail : mobility source or None
+        The rail; None for a rigid rail.
+    contacts : sequence of ContactPoint
+        The linearised contacts (N/m, N, m/s).
+    f_min_hz, f_max_hz : float
+        The band, Hz.
+    n_base : int
+        Log-spaced points of the grid.
+
+    Returns
+    -------
+    NyquistResult
+        Loci, crossings (Hz) and the unstable-root count.
     """
     contacts = tuple(contacts)
     if isinstance(wheel, ModalModel):
@@ -263,7 +388,26 @@ def responsible_modes(
 ) -> NyquistResult:
     """For each unstable crossing, the wheel modes whose removal removes it (the test of the
     literature): candidates are modes within +-``window`` (relative) of the crossing frequency;
-    a mode is responsible when no unstable crossing stays within +-``tolerance`` of it."""
+    a mode is responsible when no unstable crossing stays within +-``tolerance`` of it.
+
+    Parameters
+    ----------
+    result : NyquistResult
+        A Nyquist result.
+    wheel : ModalModel
+        The wheel's modal model (1/s^2, 1/s, kg^-1/2).
+    rail : mobility source or None
+        The rail.
+    window : float
+        Relative frequency window of candidate modes, dimensionless.
+    tolerance : float
+        Relative distance within which a crossing stays, dimensionless.
+
+    Returns
+    -------
+    NyquistResult
+        The result with ``responsible`` filled in.
+    """
     contacts = result.contacts
     fw, _ = modal_frequencies_hz(wheel)
     groups = wheel.mode_groups()

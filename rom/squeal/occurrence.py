@@ -71,7 +71,17 @@ class Variation:
 
 @dataclass(frozen=True)
 class Variant:
-    """One drawn set of contact conditions: speed (m/s), contacts and friction."""
+    """One drawn set of contact conditions.
+
+    Attributes
+    ----------
+    speed_m_s : float
+        Speed, m/s.
+    contacts : tuple of ContactInput
+        The contacts (m, degrees, N).
+    friction : FrictionInput
+        The friction (dimensionless coefficients).
+    """
 
     speed_m_s: float
     contacts: tuple[ContactInput, ...]
@@ -89,7 +99,18 @@ class Variant:
 def third_octave_bands(f_min_hz: float = 500.0, f_max_hz: float = 5000.0) -> np.ndarray:
     """⅓-octave bands (IEC 61260-1, base 10: centres 1000 10^(k/10) Hz, edges f_c 10^(±1/20))
     from the one nearest ``f_min_hz`` to the one nearest ``f_max_hz``, shape (n, 3): (lower,
-    centre, upper) (:func:`femodal.sound.levels.third_octave_edges`)."""
+    centre, upper) (:func:`femodal.sound.levels.third_octave_edges`).
+
+    Parameters
+    ----------
+    f_min_hz, f_max_hz : float
+        The range, Hz.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, 3) lower, centre and upper frequencies, Hz.
+    """
     return third_octave_edges(f_min_hz, f_max_hz)
 
 
@@ -102,7 +123,28 @@ def draw_variants(
     variation: Variation = Variation(),
 ) -> list[Variant]:
     """``n`` variants from ``np.random.default_rng(seed)`` (independent uniform draws; the same
-    seed gives the same variants in any order of evaluation)."""
+    seed gives the same variants in any order of evaluation).
+
+    Parameters
+    ----------
+    speed_m_s : float
+        Nominal speed, m/s.
+    contacts : sequence of ContactInput
+        Nominal contacts (SI).
+    friction : FrictionInput
+        Nominal friction.
+    n : int
+        Variants.
+    seed : int
+        Seed of the generator.
+    variation : Variation
+        The ranges drawn from (relative shares, m, degrees).
+
+    Returns
+    -------
+    list of Variant
+        The variants (SI).
+    """
     rng = np.random.default_rng(seed)
     rel = variation.relative
 
@@ -166,7 +208,28 @@ def variant_unstable_hz(
 ) -> list[float]:
     """Unstable frequencies (Hz) of one variant: Nyquist crossings with loop gain above one.
     ``rail`` is a one-point rail model (e.g. :func:`rom.rail_rom.track_rom`), None for a rigid
-    rail."""
+    rail.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The wheel's basis (Hz, kg^-1/2).
+    variant : Variant
+        The conditions.
+    rail : ModalModel or None
+        A one-point rail model; None for a rigid rail.
+    side : str
+        The wheel.
+    f_min_hz, f_max_hz : float
+        The band, Hz.
+    n_base : int
+        Log-spaced grid points.
+
+    Returns
+    -------
+    list of float
+        Unstable frequencies, Hz.
+    """
     contacts = tuple(
         linear_contact(c, variant.friction, variant.speed_m_s) for c in variant.contacts
     )
@@ -184,7 +247,20 @@ def variant_unstable_hz(
 
 
 def band_counts(unstable_hz: Sequence[Sequence[float]], bands: np.ndarray) -> np.ndarray:
-    """Variants with at least one unstable frequency in each band (counted once per band)."""
+    """Variants with at least one unstable frequency in each band (counted once per band).
+
+    Parameters
+    ----------
+    unstable_hz : sequence of sequence of float
+        Each variant's unstable frequencies, Hz.
+    bands : numpy.ndarray
+        (n, 3) band edges and centres, Hz.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n,) counts (dimensionless).
+    """
     counts = np.zeros(len(bands), dtype=int)
     for freqs in unstable_hz:
         f = np.asarray(freqs)
@@ -195,6 +271,19 @@ def band_counts(unstable_hz: Sequence[Sequence[float]], bands: np.ndarray) -> np
 def occurrence(
     unstable_hz: Sequence[Sequence[float]], bands: np.ndarray | None = None
 ) -> np.ndarray:
-    """P_b = 100 N_unstable,b / N_total per band, percent."""
+    """P_b = 100 N_unstable,b / N_total per band, percent.
+
+    Parameters
+    ----------
+    unstable_hz : sequence of sequence of float
+        Each variant's unstable frequencies, Hz.
+    bands : numpy.ndarray, optional
+        (n, 3) bands, Hz; default 500 Hz to 5 kHz.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n,) P_b, percent (dimensionless).
+    """
     bands = third_octave_bands() if bands is None else bands
     return 100.0 * band_counts(unstable_hz, bands) / max(len(unstable_hz), 1)

@@ -39,7 +39,26 @@ def critical_slope(
     f_hz: float, damping_ratio: float, phi_t: float, normal_load_n: float, speed_m_s: float
 ) -> float:
     """Friction slope mu'_crit = 2 zeta w V0 / (N0 phi_t^2) above which one mass-normalised mode
-    (tangential shape phi_t, kg^-1/2) is unstable (docs/theory/squeal.md#falling-friction)."""
+    (tangential shape phi_t, kg^-1/2) is unstable (docs/theory/squeal.md#falling-friction).
+
+    Parameters
+    ----------
+    f_hz : float
+        Frequency, Hz.
+    damping_ratio : float
+        zeta, dimensionless.
+    phi_t : float
+        Tangential shape, kg^-1/2.
+    normal_load_n : float
+        N0, N.
+    speed_m_s : float
+        V0, m/s.
+
+    Returns
+    -------
+    float
+        mu'_crit, dimensionless.
+    """
     return 2 * damping_ratio * 2 * np.pi * f_hz * speed_m_s / (normal_load_n * phi_t**2)
 
 
@@ -47,14 +66,44 @@ def min_damping_ratio(
     friction_slope: float, f_hz: float, mass_kg: float, normal_load_n: float, speed_m_s: float
 ) -> float:
     """Damping ratio zeta_min = N0 mu' / (2 m w V0) that stabilises a mass ``mass_kg`` (kg) at
-    ``f_hz``."""
+    ``f_hz``.
+
+    Parameters
+    ----------
+    friction_slope : float
+        mu', dimensionless.
+    f_hz : float
+        Frequency, Hz.
+    mass_kg : float
+        Mass, kg.
+    normal_load_n : float
+        N0, N.
+    speed_m_s : float
+        V0, m/s.
+
+    Returns
+    -------
+    float
+        zeta_min, dimensionless.
+    """
     return normal_load_n * friction_slope / (2 * mass_kg * 2 * np.pi * f_hz * speed_m_s)
 
 
 @dataclass(frozen=True)
 class EquivalentWheel:
-    """Equivalent single-DOF wheel: mass (kg), stiffness (N/m), damping (N s/m) and the angle theta
-    (rad) of its direction from the lateral axis e2 towards the normal e3."""
+    """Equivalent single-DOF wheel.
+
+    Attributes
+    ----------
+    mass_kg : float
+        Mass, kg.
+    stiffness_n_per_m : float
+        Stiffness, N/m.
+    damping_n_s_per_m : float
+        Damping, N s/m.
+    theta_rad : float
+        Its direction from e2 towards e3, rad.
+    """
 
     mass_kg: float
     stiffness_n_per_m: float
@@ -67,7 +116,24 @@ def equivalent_wheel(
 ) -> EquivalentWheel:
     """M_w = m_w / (phi_a^2 + phi_r^2), K_w = (2 pi f)^2 M_w, C_w = 2 zeta sqrt(K_w M_w),
     theta = atan2(phi_r, phi_a); ``axial``/``radial`` are the contact-plane components (m) for
-    the modal mass ``modal_mass`` (kg)."""
+    the modal mass ``modal_mass`` (kg).
+
+    Parameters
+    ----------
+    f_hz : float
+        Frequency, Hz.
+    modal_mass : float
+        Modal mass, kg.
+    axial, radial : float
+        Contact-plane shape components, m.
+    damping : float
+        zeta, dimensionless.
+
+    Returns
+    -------
+    EquivalentWheel
+        kg, N/m, N s/m, rad.
+    """
     norm2 = axial**2 + radial**2
     if not norm2 > 0:
         raise InputError(
@@ -85,7 +151,17 @@ def equivalent_wheel(
 
 @dataclass(frozen=True)
 class RailElement:
-    """Rail normal DOF as mass (kg), spring (N/m) and damper (N s/m); zeros where absent."""
+    """Rail normal DOF as mass, spring and damper (zeros where absent).
+
+    Attributes
+    ----------
+    mass_kg : float
+        Mass, kg.
+    stiffness_n_per_m : float
+        Spring, N/m.
+    damping_n_s_per_m : float
+        Damper, N s/m.
+    """
 
     mass_kg: float = 0.0
     stiffness_n_per_m: float = 0.0
@@ -95,7 +171,22 @@ class RailElement:
 def rail_element(
     kind: Literal["mass", "spring", "damper"], mobility_abs: float, f_hz: float
 ) -> RailElement:
-    """The rail idealisation matched to |Y_r| (s/kg) at ``f_hz`` (docs/theory/squeal.md#reduced)."""
+    """The rail idealisation matched to |Y_r| (s/kg) at ``f_hz`` (docs/theory/squeal.md#reduced).
+
+    Parameters
+    ----------
+    kind : {"mass", "spring", "damper"}
+        The idealisation.
+    mobility_abs : float
+        |Y_r|, s/kg.
+    f_hz : float
+        Frequency, Hz.
+
+    Returns
+    -------
+    RailElement
+        kg, N/m or N s/m.
+    """
     w = 2 * np.pi * f_hz
     if kind == "mass":
         return RailElement(mass_kg=1.0 / (w * mobility_abs))
@@ -129,6 +220,22 @@ def reduced_eigenvalues(
     """Roots (1/s) of the reduced model's characteristic polynomial, one array per mu.
 
     The degree is 4 (rail mass), 3 (damper) or 2 (spring), as the leading terms vanish.
+
+    Parameters
+    ----------
+    wheel : EquivalentWheel
+        The wheel (SI).
+    rail : RailElement
+        The rail (SI).
+    k_hertz : float
+        Contact stiffness, N/m.
+    mu : array_like
+        Friction coefficients, dimensionless.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Roots per mu, 1/s.
     """
     coeffs = np.stack(
         np.broadcast_arrays(*_reduced_coefficients(wheel, rail, k_hertz, np.atleast_1d(mu))),
@@ -140,7 +247,24 @@ def reduced_eigenvalues(
 def reduced_is_unstable(
     wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu
 ) -> np.ndarray:
-    """True where a root has a positive real part (relative tolerance 1e-9)."""
+    """True where a root has a positive real part (relative tolerance 1e-9).
+
+    Parameters
+    ----------
+    wheel : EquivalentWheel
+        The wheel (SI).
+    rail : RailElement
+        The rail (SI).
+    k_hertz : float
+        Contact stiffness, N/m.
+    mu : array_like
+        Friction coefficients, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool per mu (dimensionless).
+    """
     return np.array(
         [
             bool(np.any(r.real > 1e-9 * np.abs(r)))
@@ -159,7 +283,28 @@ def reduced_critical_friction(
 ):
     """Lowest |mu| <= ``mu_max`` at which the reduced wheel-rail model is unstable, with the
     frequency (Hz) of its unstable root and the sign of mu; both signs unless ``mu_sign``; None
-    when stable (the two-mode model's API, :meth:`TwoModeModel.critical_friction`)."""
+    when stable (the two-mode model's API, :meth:`TwoModeModel.critical_friction`).
+
+    Parameters
+    ----------
+    wheel : EquivalentWheel
+        The wheel (SI).
+    rail : RailElement
+        The rail (SI).
+    k_hertz : float
+        Contact stiffness, N/m.
+    mu_max : float
+        Largest |mu|, dimensionless.
+    mu_sign : float, optional
+        Only this sign.
+    n_grid : int
+        Grid points.
+
+    Returns
+    -------
+    CriticalFriction or None
+        mu (dimensionless), f (Hz) and sign.
+    """
 
     def unstable(mu):
         return (
@@ -178,14 +323,44 @@ def reduced_critical_friction(
 def reduced_stability_map(
     wheel: EquivalentWheel, rail: RailElement, k_hertz: float, mu
 ) -> np.ndarray:
-    """Boolean map over friction coefficients ``mu`` (any shape; True: unstable)."""
+    """Boolean map over friction coefficients ``mu`` (any shape; True: unstable).
+
+    Parameters
+    ----------
+    wheel : EquivalentWheel
+        The wheel (SI).
+    rail : RailElement
+        The rail (SI).
+    k_hertz : float
+        Contact stiffness, N/m.
+    mu : array_like
+        Friction coefficients, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool, the shape of mu (dimensionless).
+    """
     mu = np.asarray(mu, dtype=float)
     return reduced_is_unstable(wheel, rail, k_hertz, mu.ravel()).reshape(mu.shape)
 
 
 def equivalent_wheel_model(wheel: EquivalentWheel, name: str = "tread") -> ModalModel:
     """The equivalent wheel as a one-mode :class:`ModalModel` with outputs ``name.2``, ``name.3``,
-    for the coupled solvers (CEA, Nyquist, time domain)."""
+    for the coupled solvers (CEA, Nyquist, time domain).
+
+    Parameters
+    ----------
+    wheel : EquivalentWheel
+        The wheel (SI).
+    name : str
+        The contact's name.
+
+    Returns
+    -------
+    ModalModel
+        One mode (1/s^2, 1/s, kg^-1/2).
+    """
     M, K, C = wheel.mass_kg, wheel.stiffness_n_per_m, wheel.damping_n_s_per_m
     shape = np.array([[np.cos(wheel.theta_rad)], [np.sin(wheel.theta_rad)]]) / np.sqrt(M)
     return ModalModel(
@@ -198,7 +373,24 @@ def equivalent_wheel_model(wheel: EquivalentWheel, name: str = "tread") -> Modal
 
 
 def fractional_mobility(f_hz, Y0: float, f0_hz: float, alpha) -> np.ndarray:
-    """Y_r = Y0 (i w / w0)^alpha (s/kg), with (i)^alpha = exp(i pi alpha / 2); broadcasts."""
+    """Y_r = Y0 (i w / w0)^alpha (s/kg), with (i)^alpha = exp(i pi alpha / 2); broadcasts.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies, Hz.
+    Y0 : float
+        |Y| at f0, s/kg.
+    f0_hz : float
+        Reference frequency, Hz.
+    alpha : array_like
+        Exponent, dimensionless.
+
+    Returns
+    -------
+    numpy.ndarray
+        Y_r, s/kg.
+    """
     f = np.asarray(f_hz, dtype=float)
     return (
         Y0
@@ -218,7 +410,30 @@ def fractional_stability_map(
 ) -> np.ndarray:
     """Unstable-root count Z(alpha, mu) of the reduced model on the fractional rail, by the Nyquist
     criterion on Q = -mu Y32 / Y33 (docs/theory/squeal.md#frequency-domain with Y^r_32 = 0), shape
-    (n_alpha, n_mu)."""
+    (n_alpha, n_mu).
+
+    Parameters
+    ----------
+    wheel : EquivalentWheel
+        The wheel (SI).
+    k_hertz : float
+        Contact stiffness, N/m.
+    Y0 : float
+        |Y| at f0, s/kg.
+    f0_hz : float
+        Reference frequency, Hz.
+    alpha : array_like
+        Exponents, dimensionless.
+    mu : array_like
+        Friction coefficients, dimensionless.
+    f_range_hz : tuple of 2 float
+        The Nyquist band, Hz.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_alpha, n_mu) counts (dimensionless).
+    """
     f_n = np.sqrt(wheel.stiffness_n_per_m / wheel.mass_kg) / (2 * np.pi)
     zeta = wheel.damping_n_s_per_m / (2 * np.sqrt(wheel.stiffness_n_per_m * wheel.mass_kg))
     f = frequency_grid(*f_range_hz, poles_hz=[f_n], damping_ratios=[max(zeta, 1e-5)])

@@ -35,7 +35,18 @@ DIRECTIONS = (1, 2, 3, 6)
 
 
 def contact_outputs(contacts: Sequence[ContactPoint]) -> tuple[str, ...]:
-    """All contacts' outputs in solver order: contact-major, directions (1, 2, 3, 6)."""
+    """All contacts' outputs in solver order: contact-major, directions (1, 2, 3, 6).
+
+    Parameters
+    ----------
+    contacts : sequence of ContactPoint
+        The linearised contacts (N/m, N, m/s).
+
+    Returns
+    -------
+    tuple of str
+        Output names (no units).
+    """
     names = [c.name for c in contacts]
     if len(set(names)) != len(names):
         raise InputError(f"contact names {names} must be distinct.")
@@ -47,6 +58,16 @@ def rail_rotation(contact_angle_deg: float) -> np.ndarray:
 
     The rail ROM has no roll (4) or pitch (5) DOFs, so spin stays spin and a lateral offset
     on the rail head does not couple roll into the normal direction.
+
+    Parameters
+    ----------
+    contact_angle_deg : float
+        Contact angle, degrees.
+
+    Returns
+    -------
+    numpy.ndarray
+        (4, 4), dimensionless.
     """
     R = np.eye(4)
     R[:3, :3] = axial_rotation(contact_angle_deg)
@@ -55,7 +76,20 @@ def rail_rotation(contact_angle_deg: float) -> np.ndarray:
 
 def rail_at_contacts(rail: ModalModel, contacts: Sequence[ContactPoint]) -> ModalModel:
     """A one-point rail model with outputs ``("1", "2", "3", "6")`` (any subset) seen at every
-    contact, rotated to each contact angle; all contacts share the rail's modes."""
+    contact, rotated to each contact angle; all contacts share the rail's modes.
+
+    Parameters
+    ----------
+    rail : ModalModel
+        A one-point rail model (1/s^2, 1/s, kg^-1/2).
+    contacts : sequence of ContactPoint
+        The linearised contacts (N/m, N, m/s).
+
+    Returns
+    -------
+    ModalModel
+        The rail at every contact.
+    """
     rows = []
     for c in contacts:
         full = np.zeros((4, rail.n_modes))
@@ -75,7 +109,18 @@ def rail_at_contacts(rail: ModalModel, contacts: Sequence[ContactPoint]) -> Moda
 
 def on_two_rails(rails: Sequence[ModalModel]) -> ModalModel:
     """The rails under each wheel of a wheelset (:func:`rail_at_contacts` of each wheel's
-    contacts) as one model: their modes apart, so there is no mobility between the rails."""
+    contacts) as one model: their modes apart, so there is no mobility between the rails.
+
+    Parameters
+    ----------
+    rails : sequence of ModalModel
+        Each wheel's rail at its contacts (SI).
+
+    Returns
+    -------
+    ModalModel
+        One model of both rails.
+    """
     joined = combine(rails)
     return dataclasses.replace(joined, frames=tuple(f for r in rails for f in r.frames))
 
@@ -136,6 +181,20 @@ def in_contact_frames(
     ignored otherwise). A model without frames (a user's, in the nominal frame) has its outputs
     ``name.1, name.2, name.3`` rotated by each contact angle (and ``name.6`` with ``name.5``); an
     offset or boundary point needs the shapes there, which such a model does not hold: an error.
+
+    Parameters
+    ----------
+    model : ModalModel
+        The body (SI).
+    contacts : sequence of ContactPoint
+        The linearised contacts (N/m, N, m/s).
+    body : str
+        The body's name, for the message.
+
+    Returns
+    -------
+    ModalModel
+        Its outputs in the contact frames.
     """
     if model.frames is not None:
         _check_frames(model, contacts, body)
@@ -164,9 +223,17 @@ def in_contact_frames(
 
 @dataclass(frozen=True)
 class AnalyticRail:
-    """Rail point mobilities per direction (callables f_hz -> complex array, s/kg; rad/(s N m) for
-    spin) placed at the contacts, rotated to each contact angle; between contacts the point
-    mobility is used (the contacts lie on one rail head)."""
+    """Rail point mobilities per direction placed at the contacts, rotated to each contact angle.
+
+    Between contacts the point mobility is used (the contacts lie on one rail head).
+
+    Attributes
+    ----------
+    point : mapping of int to callable
+        Direction -> ``f_hz -> mobility`` (s/kg; rad/(s N m) for spin).
+    contacts : sequence of ContactPoint
+        The contacts.
+    """
 
     point: Mapping[int, Callable[[np.ndarray], np.ndarray]]
     contacts: Sequence[ContactPoint]
@@ -192,7 +259,22 @@ class AnalyticRail:
 
 
 def mobility_at(source, f_hz, names: Sequence[str]) -> np.ndarray:
-    """Mobility of ``source`` between ``names``, zero rows/columns for names it lacks."""
+    """Mobility of ``source`` between ``names``, zero rows/columns for names it lacks.
+
+    Parameters
+    ----------
+    source : ModalModel or AnalyticRail
+        A mobility source.
+    f_hz : array_like
+        Frequencies, Hz.
+    names : sequence of str
+        Output names.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_f, n, n), m/(s N).
+    """
     have = [i for i, n in enumerate(names) if n in source.outputs]
     f = np.atleast_1d(np.asarray(f_hz, dtype=float))
     Y = np.zeros((len(f), len(names), len(names)), dtype=complex)
@@ -203,7 +285,20 @@ def mobility_at(source, f_hz, names: Sequence[str]) -> np.ndarray:
 
 def shapes_at(model: ModalModel, names: Sequence[str]) -> np.ndarray:
     """Output shapes of ``model`` at ``names``, zero rows for names it lacks, shape (len(names),
-    n)."""
+    n).
+
+    Parameters
+    ----------
+    model : ModalModel
+        The model (kg^-1/2).
+    names : sequence of str
+        Output names.
+
+    Returns
+    -------
+    numpy.ndarray
+        (len(names), n), kg^-1/2.
+    """
     out = np.zeros((len(names), model.n_modes))
     for i, n in enumerate(names):
         if n in model.outputs:

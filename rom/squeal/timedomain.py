@@ -42,9 +42,19 @@ SAMPLE_RATE_HZ = 20e3
 
 @dataclass(frozen=True)
 class NonlinearContact:
-    """A contact point for the time domain: its geometry, k_H, N0 and V0 (``contact``), a creep law
-    ``law(gamma (3,), N) -> mu (3,)``, the steady creepages ``gamma0`` (gamma1, gamma2, gamma6) and
-    whether the normal spring is Hertzian (else linear)."""
+    """A contact point for the time domain.
+
+    Attributes
+    ----------
+    contact : ContactPoint
+        Its geometry, k_H (N/m), N0 (N) and V0 (m/s).
+    law : callable
+        ``law(gamma (3,), N) -> mu (3,)``, dimensionless.
+    gamma0 : tuple of 3 float
+        Steady creepages (gamma1, gamma2 dimensionless; gamma6 in 1/m).
+    hertz : bool
+        The normal spring is Hertzian (else linear).
+    """
 
     contact: ContactPoint
     law: Callable[[np.ndarray, float], np.ndarray]
@@ -54,11 +64,27 @@ class NonlinearContact:
 
 @dataclass(frozen=True)
 class TimeHistory:
-    """Samples at times ``t`` (s): relative velocity wheel minus rail at each contact (n_t, 4C) in
-    directions (1, 2, 3, 6), relative displacement (n_t, 4C), normal loads (n_t, C) in N, the
-    wheel's contact velocities (n_t, 4C), and the wheel's modal velocities (n_t, n_wheel_modes),
-    m/s kg^1/2, with who each coordinate is (``wheel_modes``, :class:`~femodal.rom.signals.ModeId`;
-    None and () for histories made without them)."""
+    """Samples of a time integration.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Times, s.
+    relative_velocity : numpy.ndarray
+        Wheel minus rail at each contact (n_t, 4C), directions (1, 2, 3, 6), m/s.
+    relative_displacement : numpy.ndarray
+        The same for displacements, m.
+    normal_load : numpy.ndarray
+        Normal loads (n_t, C), N.
+    wheel_velocity : numpy.ndarray
+        The wheel's contact velocities (n_t, 4C), m/s.
+    wheel_displacement : numpy.ndarray
+        Its contact displacements, m.
+    wheel_modal_velocity : numpy.ndarray or None
+        Modal velocities (n_t, n_modes), m/s kg^1/2.
+    wheel_modes : tuple
+        Who each modal coordinate is (ModeId).
+    """
 
     t: np.ndarray
     relative_velocity: np.ndarray
@@ -72,9 +98,21 @@ class TimeHistory:
 
 @dataclass(frozen=True)
 class LimitCycle:
-    """Dominant frequency (Hz), wheel contact velocity amplitudes (m/s) lateral and normal, phase of
-    the normal relative to the lateral displacement (degrees), the envelope growth ratio (last
-    window RMS over the first), and the fraction of time in loss of contact."""
+    """The limit cycle at one contact.
+
+    Attributes
+    ----------
+    f_hz : float
+        Dominant frequency, Hz.
+    lateral_amplitude, normal_amplitude : float
+        Wheel contact velocity amplitudes, m/s.
+    phase_deg : float
+        Phase of the normal relative to the lateral displacement, degrees.
+    growth_ratio : float
+        Envelope growth: last window's rms over the first's, dimensionless.
+    contact_loss_fraction : float
+        Fraction of time in loss of contact, dimensionless.
+    """
 
     f_hz: float
     lateral_amplitude: float
@@ -107,7 +145,24 @@ def history_bytes(
 ) -> float:
     """The memory a time integration holds, bytes: the solver's states (velocities and
     displacements of ``n_modes`` coupled modes) at every sample, and the history's copy with
-    the contact forces."""
+    the contact forces.
+
+    Parameters
+    ----------
+    n_modes : int
+        Coupled modes.
+    n_contacts : int
+        Contacts.
+    t_end_s : float
+        Simulated time, s.
+    sample_rate_hz : float
+        Sample rate, Hz.
+
+    Returns
+    -------
+    float
+        Bytes (a count, dimensionless).
+    """
     return t_end_s * sample_rate_hz * (2 * n_modes + 8 * n_contacts) * 8 * 2
 
 
@@ -130,6 +185,32 @@ def simulate(
     ``progress(t)`` is called with the simulated time (s) each time it advances by 1 % of
     ``t_end_s``. The integration runs on one BLAS thread: its matrices are small, and threads
     only contend.
+
+    Parameters
+    ----------
+    wheel : ModalModel
+        The wheel's modal model (1/s^2, 1/s, kg^-1/2).
+    rail : ModalModel or None
+        The rail's; None for a rigid rail.
+    contacts : sequence of NonlinearContact
+        The contacts.
+    t_end_s : float
+        Simulated time, s.
+    initial_velocity : float
+        Initial modal velocity, m/s kg^1/2.
+    sample_rate_hz : float
+        Sample rate, Hz.
+    method : str
+        scipy's integrator.
+    rtol, atol : float
+        Its tolerances (dimensionless, state units).
+    progress : callable, optional
+        Called with the simulated time, s.
+
+    Returns
+    -------
+    TimeHistory
+        The samples (s, m/s, m, N).
     """
     if not t_end_s > 0:
         raise InputError(f"t_end_s = {t_end_s} must be positive (s).")
@@ -223,7 +304,22 @@ def limit_cycle(
     history: TimeHistory, window_s: float | None = None, contact: int = 0
 ) -> LimitCycle:
     """Dominant frequency, amplitudes and lateral/normal phase over the last ``window_s`` seconds
-    (default: the last half) at ``contact``; growth ratio against the first window."""
+    (default: the last half) at ``contact``; growth ratio against the first window.
+
+    Parameters
+    ----------
+    history : TimeHistory
+        A history (s, m/s).
+    window_s : float, optional
+        The window, s.
+    contact : int
+        The contact.
+
+    Returns
+    -------
+    LimitCycle
+        Hz, m/s, degrees.
+    """
     t = history.t
     dt = t[1] - t[0]
     n = int(round((window_s if window_s is not None else 0.5 * (t[-1] - t[0])) / dt))

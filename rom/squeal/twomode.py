@@ -41,10 +41,22 @@ __all__ = [
 class WheelMode:
     """One wheel mode at the nominal contact point.
 
-    ``lateral``, ``vertical`` (m) and ``roll`` (rad) are the mode-shape components (directions 2,
-    3 and 4 of docs/theory/conventions.md#directions) for the modal mass ``modal_mass`` (kg);
-    ``damping`` is the
-    viscous damping ratio; ``side`` the wheel the components are for (:meth:`on_side` converts).
+    Attributes
+    ----------
+    f_hz : float
+        Frequency, Hz.
+    modal_mass : float
+        Modal mass, kg.
+    lateral, vertical : float
+        Shape components in directions 2 and 3 (docs/theory/conventions.md#directions), m.
+    roll : float
+        Component in direction 4, rad.
+    damping : float
+        Viscous damping ratio, dimensionless.
+    label : str
+        Its label.
+    side : str
+        The wheel the components are for (:meth:`on_side` converts).
     """
 
     f_hz: float
@@ -88,7 +100,24 @@ def modes_from_basis(
 ) -> tuple[WheelMode, ...]:
     """Wheel modes picked by label from a femodal basis (S-family member at the nominal point,
     or at the point whose cylindrical shapes ``psi`` (n_modes, 6) are, e.g.
-    :func:`femodal.basis.boundary.boundary_psi`)."""
+    :func:`femodal.basis.boundary.boundary_psi`).
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        The basis (Hz, kg^-1/2).
+    labels : sequence of str
+        The modes' labels.
+    side : str
+        The wheel.
+    psi : numpy.ndarray, optional
+        Cylindrical shapes (n_modes, 6) at another point, kg^-1/2.
+
+    Returns
+    -------
+    tuple of WheelMode
+        The modes (Hz, kg, m).
+    """
     psi = contact_shapes(basis, side, psi=psi)
     out = []
     for label in labels:
@@ -110,8 +139,17 @@ def modes_from_basis(
 
 @dataclass(frozen=True)
 class CriticalFriction:
-    """Lowest |mu| at which the system is unstable, the frequency (Hz) of the unstable root and
-    the sign of mu (+1 or -1: the direction of the friction force) that destabilises."""
+    """The lowest |mu| at which the system is unstable.
+
+    Attributes
+    ----------
+    mu : float
+        The friction coefficient, dimensionless.
+    f_hz : float
+        The unstable root's frequency, Hz.
+    sign : float
+        The sign of mu (+1 or -1: the direction of the friction force) that destabilises.
+    """
 
     mu: float
     f_hz: float
@@ -120,7 +158,18 @@ class CriticalFriction:
 
 def hurwitz_quartic(a3, a2, a1, a0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Hurwitz determinants (H1, H2, H3, H4) of s^4 + a3 s^3 + a2 s^2 + a1 s + a0; stable iff all >
-    0."""
+    0.
+
+    Parameters
+    ----------
+    a3, a2, a1, a0 : array_like
+        Coefficients, 1/s^k for s^(4-k).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        H1 to H4 (their products' units); stable iff all > 0.
+    """
     H2 = a3 * a2 - a1
     H3 = a1 * H2 - a3**2 * a0
     return np.asarray(a3), np.asarray(H2), np.asarray(H3), np.asarray(a0)
@@ -128,9 +177,18 @@ def hurwitz_quartic(a3, a2, a1, a0) -> tuple[np.ndarray, np.ndarray, np.ndarray,
 
 @dataclass(frozen=True)
 class TwoModeModel:
-    """Wheel modes on a rigid rail with a Hertz spring ``k_hertz`` (N/m).
+    """Wheel modes on a rigid rail with a Hertz spring.
 
-    ``normal_load_n`` (N) and ``speed_m_s`` (m/s) are needed only for a non-zero friction slope.
+    Parameters
+    ----------
+    modes : sequence of WheelMode
+        The two modes (Hz, kg, m).
+    k_hertz : float
+        Contact stiffness, N/m.
+    normal_load_n : float, optional
+        Normal load, N (needed only for a friction slope).
+    speed_m_s : float, optional
+        Rolling speed, m/s (likewise).
     """
 
     modes: Sequence[WheelMode]

@@ -44,7 +44,22 @@ def _centre(y, d, amplitude):
 
 
 def harmonic_conicity(y_m, delta_r_m, amplitude_m: float) -> float:
-    """lambda_e at ``amplitude_m`` by harmonic linearisation (NaN where no centre exists)."""
+    """lambda_e at ``amplitude_m`` by harmonic linearisation (NaN where no centre exists).
+
+    Parameters
+    ----------
+    y_m : array_like
+        Lateral shifts, m.
+    delta_r_m : array_like
+        Rolling-radius differences, m.
+    amplitude_m : float
+        The amplitude, m.
+
+    Returns
+    -------
+    float
+        lambda_e, dimensionless.
+    """
     y, d = _table(y_m, delta_r_m)
     ym = _centre(y, d, amplitude_m)
     if ym is None:
@@ -57,7 +72,22 @@ def harmonic_conicity(y_m, delta_r_m, amplitude_m: float) -> float:
 
 def regression_conicity(y_m, delta_r_m, amplitude_m: float) -> float:
     """lambda_e at ``amplitude_m``: half the least-squares slope of Delta r over
-    [y_m - A, y_m + A] (y_m from the harmonic centre), on the table's own uniform grid."""
+    [y_m - A, y_m + A] (y_m from the harmonic centre), on the table's own uniform grid.
+
+    Parameters
+    ----------
+    y_m : array_like
+        Lateral shifts, m.
+    delta_r_m : array_like
+        Rolling-radius differences, m.
+    amplitude_m : float
+        The amplitude, m.
+
+    Returns
+    -------
+    float
+        lambda_e, dimensionless.
+    """
     y, d = _table(y_m, delta_r_m)
     ym = _centre(y, d, amplitude_m)
     if ym is None:
@@ -68,7 +98,22 @@ def regression_conicity(y_m, delta_r_m, amplitude_m: float) -> float:
 
 
 def equivalent_conicity(y_m, delta_r_m, amplitudes_m=AMPLITUDES_M) -> list[dict]:
-    """Rows ``{amplitude_m, lambda_eq, method}`` for both methods at every amplitude."""
+    """Rows ``{amplitude_m, lambda_eq, method}`` for both methods at every amplitude.
+
+    Parameters
+    ----------
+    y_m : array_like
+        Lateral shifts, m.
+    delta_r_m : array_like
+        Rolling-radius differences, m.
+    amplitudes_m : sequence of float
+        Amplitudes, m.
+
+    Returns
+    -------
+    list of dict
+        Amplitude (m), lambda_eq (dimensionless) and method per row.
+    """
     rows = []
     for a in amplitudes_m:
         rows.append(

@@ -258,12 +258,12 @@ def run_contact_geometry(job: ContactGeometryJob) -> ContactGeometryResult:
     Parameters
     ----------
     job : ContactGeometryJob
-        The job.
+        The job (m, N).
 
     Returns
     -------
     ContactGeometryResult
-        Contact table, conicity, flange onsets, Hertz at the centre.
+        Contact table (m, rad), conicity (dimensionless), flange onsets (m), Hertz at the centre.
     """
     job.check()
     pair = placed_pair(job)

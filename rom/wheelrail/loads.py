@@ -39,7 +39,24 @@ def share_load(
     reference_load_n: float = 62e3,
 ) -> list[float]:
     """Normal loads N_j (N) of a side's closed contact points carrying the vertical load
-    ``wheel_load_n``."""
+    ``wheel_load_n``.
+
+    Parameters
+    ----------
+    pair : PlacedPair
+        Both sides' profiles placed on the track (m).
+    points : list of ContactPointGeometry
+        A side's closed contact points.
+    wheel_load_n : float
+        The vertical wheel load, N.
+    reference_load_n : float
+        The load of the nominal stiffness, N.
+
+    Returns
+    -------
+    list of float
+        Normal loads, N.
+    """
     if not wheel_load_n > 0:
         raise InputError(
             f"normal_load_n = {wheel_load_n!r} must be a positive vertical wheel load in N."
@@ -65,7 +82,18 @@ def share_load(
 
 def fe_point(p: ContactPointGeometry) -> tuple[float, float]:
     """The point (r, z) of the wheel section's boundary where contact ``p`` lies, m: the rolling
-    radius r0 + z_p there, and z = y_p (towards the field side from the tape circle)."""
+    radius r0 + z_p there, and z = y_p (towards the field side from the tape circle).
+
+    Parameters
+    ----------
+    p : ContactPointGeometry
+        A contact point (m, rad).
+
+    Returns
+    -------
+    tuple of 2 float
+        (r, z), m.
+    """
     return (float(p.rolling_radius_m), float(p.y_wheel_m))
 
 
@@ -78,7 +106,26 @@ def scenario_contacts(
 ) -> tuple[ContactInput, ...]:
     """The side's closed contact points as squeal contact inputs: named ``tread``/``flange``
     (``flange2``... if more), the wheel-axes contact angle, the load share, Hertz semi-axes and
-    stiffness at that load, the FE boundary point; creepage and offset from ``template``."""
+    stiffness at that load, the FE boundary point; creepage and offset from ``template``.
+
+    Parameters
+    ----------
+    pair : PlacedPair
+        Both sides' profiles placed on the track (m).
+    contact : WheelsetContact
+        The wheelset's contact at one shift.
+    side : str
+        The wheel.
+    wheel_load_n : float
+        The vertical wheel load, N.
+    template : ContactInput
+        Creepage and offset to copy (dimensionless, m).
+
+    Returns
+    -------
+    tuple of ContactInput
+        The contacts (m, degrees, N, N/m).
+    """
     points = contact.closed(side)
     loads = share_load(pair, points, wheel_load_n)
     out, names = [], {}

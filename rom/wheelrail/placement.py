@@ -25,8 +25,27 @@ GRID_M = 1e-4
 
 @dataclass(frozen=True)
 class PlacedSide:
-    """One side's wheel and rail placed on the track, with the rail's envelope on a fixed grid
-    (lateral offsets b_w, b_r and the rolling radius r0 in m)."""
+    """One side's wheel and rail placed on the track.
+
+    Attributes
+    ----------
+    wheel, rail : ContactProfile
+        The profiles in the contact frame, m.
+    b_w, b_r : float
+        Lateral offsets of the tape circle and of the rail profile's origin, m.
+    r0 : float
+        Rolling radius, m.
+    grid : numpy.ndarray
+        The fixed lateral grid, m.
+    rail_z : numpy.ndarray
+        The rail's envelope on the grid, m.
+    rail_pts : numpy.ndarray
+        The rail points carried along (y_p, z_p, s), m.
+    wheel_runs : tuple
+        Index runs of the wheel curve monotonic in u.
+    steepest_y : float
+        Lateral position of the wheel's steepest point, m.
+    """
 
     wheel: ContactProfile
     rail: ContactProfile
@@ -42,8 +61,15 @@ class PlacedSide:
 
 @dataclass(frozen=True)
 class PlacedPair:
-    """Both sides' profiles placed on the track: wheel and rail (inclined, zeroed at the top) and
-    the lateral offsets b_w (tape circle) and b_r (rail profile origin) along u, metres."""
+    """Both sides' profiles placed on the track.
+
+    Attributes
+    ----------
+    setup : TrackSetup
+        Gauge, flange-back distance and the other track defaults (m, N).
+    sides : dict
+        ``right`` and ``left`` -> PlacedSide (m).
+    """
 
     setup: TrackSetup
     sides: dict = field(repr=False)
@@ -63,7 +89,20 @@ class PlacedPair:
 
 def gauge_point(rail: ContactProfile, depth_m: float) -> float:
     """Lateral position y_p of the gauge point: the gauge-side (y_p below the top) point nearest the
-    track centre within ``depth_m`` of the top."""
+    track centre within ``depth_m`` of the top.
+
+    Parameters
+    ----------
+    rail : ContactProfile
+        The rail head, m.
+    depth_m : float
+        Depth below the top, m.
+
+    Returns
+    -------
+    float
+        y_p, m.
+    """
     top = rail.y_m[np.argmin(rail.z_m)]
     band = (rail.z_m >= 0) & (rail.z_m <= depth_m) & (rail.y_m < top)
     if not np.any(band):
@@ -83,7 +122,20 @@ def place(
     setup: TrackSetup, wheels: dict[str, ContactProfile], rails: dict[str, ContactProfile]
 ) -> PlacedPair:
     """Incline the rails (by what their files do not already hold), zero them at the top and put
-    their gauge points at u = G/2; put the tape circles at u = B/2 + tape offset."""
+    their gauge points at u = G/2; put the tape circles at u = B/2 + tape offset.
+
+    Parameters
+    ----------
+    setup : TrackSetup
+        The track (m).
+    wheels, rails : dict of str to ContactProfile
+        Each side's profiles, m.
+
+    Returns
+    -------
+    PlacedPair
+        The placed profiles (m).
+    """
     check_setup(setup)
     sides = {}
     for side in ("right", "left"):
@@ -138,7 +190,28 @@ def envelope(
     """Upper (min z, rail seen from above) or lower (max z, wheel seen from below) envelope of a
     curve on ``grid``; the columns of ``extra`` (n, k) (profile y_p, z_p, s) are carried along
     from the run that wins at each grid point (None: the envelope only). ``runs``: index runs of
-    the curve monotonic in u, when known."""
+    the curve monotonic in u, when known.
+
+    Parameters
+    ----------
+    u : numpy.ndarray
+        The curve's lateral positions, m.
+    z : numpy.ndarray
+        Its heights, m.
+    extra : numpy.ndarray or None
+        Columns carried along.
+    grid : numpy.ndarray
+        The grid, m.
+    upper : bool
+        Upper (min z) or lower (max z) envelope.
+    runs : sequence, optional
+        Monotonic index runs.
+
+    Returns
+    -------
+    numpy.ndarray or tuple
+        The envelope on the grid (m), with the carried columns.
+    """
     best = np.full(len(grid), np.inf if upper else -np.inf)
     carried = None if extra is None else np.full((len(grid), extra.shape[1]), np.nan)
     for run in runs if runs is not None else _monotonic_runs(u):

@@ -112,7 +112,20 @@ def wheel_contact_profile(profile: Profile, reference_y_m: float = 0.0) -> Conta
     """A wheel profile in the contact frame: origin at the tape circle ``reference_y_m`` (in the
     file's frame, m), y_p towards the field side (the flange, the highest point of the file's z, at
     negative y_p), z_p down (larger z_p: larger radius), ordered from the flange to the field
-    side."""
+    side.
+
+    Parameters
+    ----------
+    profile : Profile
+        The wheel profile (m).
+    reference_y_m : float
+        The tape circle in the file's frame, m.
+
+    Returns
+    -------
+    ContactProfile
+        In the contact frame, m.
+    """
     y, z = np.asarray(profile.y_m, dtype=float), np.asarray(profile.z_m, dtype=float)
     if not y.min() <= reference_y_m <= y.max():
         raise InputError(
@@ -132,7 +145,22 @@ def wheel_profile_from_tread(
     curve_rz: np.ndarray, nominal_radius_m: float, name: str = "tread"
 ) -> ContactProfile:
     """A wheel profile in the contact frame from the section's tread curve (r, z) (z to the field
-    side, tape circle at z = 0, ``femodal.wheel.design.tread_curve``): y_p = z, z_p = r - r0."""
+    side, tape circle at z = 0, ``femodal.wheel.design.tread_curve``): y_p = z, z_p = r - r0.
+
+    Parameters
+    ----------
+    curve_rz : numpy.ndarray
+        The tread curve (n, 2), m.
+    nominal_radius_m : float
+        r0, m.
+    name : str
+        The profile's name.
+
+    Returns
+    -------
+    ContactProfile
+        In the contact frame, m.
+    """
     curve = np.asarray(curve_rz, dtype=float)
     order = np.argsort(curve[:, 1], kind="stable")
     return _resampled("wheel", curve[order, 1], curve[order, 0] - nominal_radius_m, name)
@@ -140,7 +168,20 @@ def wheel_profile_from_tread(
 
 def incline(profile: ContactProfile, angle_rad: float) -> ContactProfile:
     """The rail head turned towards the track centre by ``angle_rad`` (1:40 is atan(1/40)),
-    re-zeroed at its new top: y' = y cos b + z sin b, z' = -y sin b + z cos b."""
+    re-zeroed at its new top: y' = y cos b + z sin b, z' = -y sin b + z cos b.
+
+    Parameters
+    ----------
+    profile : ContactProfile
+        The rail head, m.
+    angle_rad : float
+        The inclination, rad.
+
+    Returns
+    -------
+    ContactProfile
+        The inclined head, m.
+    """
     c, s = np.cos(angle_rad), np.sin(angle_rad)
     y, z = profile.y_m * c + profile.z_m * s, -profile.y_m * s + profile.z_m * c
     return _resampled("rail", y, z - z.min(), profile.name, profile.inclination_rad + angle_rad)
@@ -168,6 +209,22 @@ def rail_contact_profile(
     ``"no"`` or
     ``"auto"``: the comment names it canted or inclined) says whether the points already hold the
     track's inclination ``inclination_rad``, so that a canted file is not inclined twice.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.prr`` or ``.ban`` file.
+    gauge_side : str
+        The file's side of the gauge face.
+    canted : str
+        Whether the points hold the inclination.
+    inclination_rad : float
+        The track's rail inclination, rad.
+
+    Returns
+    -------
+    ContactProfile
+        In the contact frame, m.
     """
     path = Path(path)
     suffix = path.suffix.lower()
@@ -199,7 +256,18 @@ def rail_contact_profile(
 
 def read_rail_ban(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     """MiniProf rail points in file order, metres, with z downwards (the file's Y is up): (X,
-    -Y)."""
+    -Y).
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``.ban`` file.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (X, -Y), m.
+    """
     raw = read_ban_points(path)
     return raw[:, 0], -raw[:, 1]
 
@@ -209,7 +277,22 @@ def rail_head_from_outline(
 ) -> ContactProfile:
     """The running surface of a rail outline (y lateral, z up, as in ``meshes/rails``): the upper
     boundary within ``depth_m`` of the top, in the contact frame (z_p = top - z, gauge at -y_p by
-    symmetry), upright. The SAFE rail and the contact then use the same rail."""
+    symmetry), upright. The SAFE rail and the contact then use the same rail.
+
+    Parameters
+    ----------
+    outline : numpy.ndarray
+        The rail outline (n, 2), (y, z) in m.
+    name : str
+        Its name.
+    depth_m : float
+        Depth of the running surface kept, m.
+
+    Returns
+    -------
+    ContactProfile
+        In the contact frame, m.
+    """
     pts = np.asarray(outline, dtype=float)
     top = pts[:, 1].max()
     keep = pts[:, 1] > top - depth_m
@@ -227,7 +310,22 @@ def design_rail_head(
 ) -> ContactProfile:
     """A design head (:mod:`femodal.rail.head`) as a contact profile, upright, sampled every
     ``spacing_m`` (m) down to ``depth_m`` (m) below the top: the exact arcs, not the SAFE
-    outline's polyline."""
+    outline's polyline.
+
+    Parameters
+    ----------
+    head : RailHead
+        A design head (m).
+    depth_m : float
+        Depth kept, m.
+    spacing_m : float
+        Sample spacing, m.
+
+    Returns
+    -------
+    ContactProfile
+        In the contact frame, m.
+    """
     points = head_points(head, depth_m, spacing_m)
     return _rail(points[:, 0], points[:, 1], head.name, 0.0)
 
@@ -235,7 +333,22 @@ def design_rail_head(
 def curvature(profile: ContactProfile, s_m: float, filter_m: float) -> float:
     """Curvature of the profile at arc length ``s_m``: the change of tangent angle over an arc
     length ``filter_m`` centred there, 1/m, positive where the curve turns counter-clockwise in
-    (y_p, z_p). Exact for a circular arc; over ``filter_m`` it averages sampling noise."""
+    (y_p, z_p). Exact for a circular arc; over ``filter_m`` it averages sampling noise.
+
+    Parameters
+    ----------
+    profile : ContactProfile
+        The profile, m.
+    s_m : float
+        Arc length, m.
+    filter_m : float
+        Arc length averaged over, m.
+
+    Returns
+    -------
+    float
+        Curvature, 1/m.
+    """
     s0, s1 = max(s_m - filter_m / 2, profile.s_m[0]), min(s_m + filter_m / 2, profile.s_m[-1])
     dy, dz = profile.tangent
     angle = np.unwrap(np.arctan2(dz, dy))

@@ -204,8 +204,21 @@ class ContactPointGeometry:
 
 @dataclass(frozen=True, kw_only=True)
 class WheelsetContact:
-    """The wheelset's pose and every side's contact points (closed ones first, then the nearest
-    other candidate with its gap in ``gap_next_m``)."""
+    """The wheelset's pose and every side's contact points.
+
+    Attributes
+    ----------
+    y_m : float
+        Lateral shift, m.
+    z_m : float
+        Vertical position, m.
+    roll_rad : float
+        Roll, rad.
+    points : tuple of ContactPointGeometry
+        Closed points first, then the nearest other candidate.
+    gap_next_m : dict
+        Side -> gap of that candidate, m.
+    """
 
     y_m: float
     z_m: float
@@ -291,7 +304,30 @@ def contact_at(
     ``roll_guess_rad`` (a neighbouring shift's roll) narrows the first bracket to +-1 mrad round it.
     ``yaw_rad`` (+: nose to the right) puts the contacts on the wheels' contact loci (the rail is
     prismatic along X; its plan curvature, about x_c^2 / 2R, is left out). ``shift_field`` is the
-    job field that set the shift, named in the error beyond flange climb."""
+    job field that set the shift, named in the error beyond flange climb.
+
+    Parameters
+    ----------
+    pair : PlacedPair
+        Both sides' profiles placed on the track (m).
+    y_ws : float
+        Lateral shift, m (+ right).
+    roll : bool
+        With the rigid axle's roll.
+    roll_bracket_rad : float
+        First roll bracket, rad.
+    roll_guess_rad : float, optional
+        A neighbouring shift's roll, rad.
+    yaw_rad : float
+        Yaw, rad.
+    shift_field : str
+        The job field that set the shift, for the message.
+
+    Returns
+    -------
+    WheelsetContact
+        The pose (m, rad) and the contact points.
+    """
     if not abs(yaw_rad) < 0.05:
         raise InputError(
             f"yaw = {yaw_rad!r} rad: the contact locus is for small yaw, below 0.05 rad."

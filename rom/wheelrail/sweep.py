@@ -30,7 +30,15 @@ contact semi-axis, enough to average measured profiles' sampling noise)."""
 
 @dataclass(frozen=True)
 class ContactTable:
-    """The contact of every lateral shift, in order (``y_m`` increasing)."""
+    """The contact of every lateral shift, in order.
+
+    Attributes
+    ----------
+    y_m : numpy.ndarray
+        Lateral shifts, increasing, m.
+    contacts : tuple of WheelsetContact
+        The contact at each.
+    """
 
     y_m: np.ndarray
     contacts: tuple[WheelsetContact, ...]
@@ -79,7 +87,24 @@ class ContactTable:
 def contact_table(
     pair: PlacedPair, y_m, *, roll: bool = True, yaw_rad: float = 0.0
 ) -> ContactTable:
-    """The contact at every lateral shift ``y_m`` (m, increasing), at yaw ``yaw_rad``."""
+    """The contact at every lateral shift ``y_m`` (m, increasing), at yaw ``yaw_rad``.
+
+    Parameters
+    ----------
+    pair : PlacedPair
+        Both sides' profiles placed on the track (m).
+    y_m : array_like
+        Lateral shifts, m.
+    roll : bool
+        With the axle's roll.
+    yaw_rad : float
+        Yaw, rad.
+
+    Returns
+    -------
+    ContactTable
+        The contacts (m, rad).
+    """
     y = np.asarray(y_m, dtype=float)
     if np.any(np.diff(y) <= 0):
         raise InputError("lateral shifts must increase.")
@@ -102,7 +127,18 @@ def contact_table(
 def linear_parameters(table: ContactTable) -> dict:
     """Slopes at the running position (y = 0) for linear wheelset models: Delta r / 2y, the
     contact-angle difference d(tan delta_R - tan delta_L)/dy (1/m) and the roll parameter d phi/dy
-    (rad/m), from the two shifts nearest 0 on either side."""
+    (rad/m), from the two shifts nearest 0 on either side.
+
+    Parameters
+    ----------
+    table : ContactTable
+        A contact table (m, rad).
+
+    Returns
+    -------
+    dict
+        The slopes (dimensionless, 1/m, rad/m).
+    """
     y = table.y_m
     i, j = int(np.argmin(np.where(y < 0, -y, np.inf))), int(np.argmin(np.where(y > 0, y, np.inf)))
     if not (y[i] < 0 < y[j]):
@@ -121,7 +157,20 @@ def linear_parameters(table: ContactTable) -> dict:
 
 def flange_onset(table: ContactTable, side: str) -> float:
     """The smallest shift towards ``side`` (right: y > 0, left: y < 0) at which that wheel has a
-    flange contact (point 1), m; NaN if none in the table."""
+    flange contact (point 1), m; NaN if none in the table.
+
+    Parameters
+    ----------
+    table : ContactTable
+        A contact table (m).
+    side : str
+        The wheel.
+
+    Returns
+    -------
+    float
+        The shift, m.
+    """
     sign = 1.0 if side == "right" else -1.0
     hits = [
         sign * c.y_m
@@ -135,7 +184,22 @@ def point_curvatures(
     pair: PlacedPair, p: ContactPointGeometry, filter_m: float = CURVATURE_FILTER_M
 ) -> dict:
     """Principal curvatures at a contact point, 1/m, convex positive: wheel rolling cos(delta_w)/r_c
-    (Meusnier), wheel lateral and rail lateral from the profiles (averaged over ``filter_m``)."""
+    (Meusnier), wheel lateral and rail lateral from the profiles (averaged over ``filter_m``).
+
+    Parameters
+    ----------
+    pair : PlacedPair
+        Both sides' profiles placed on the track (m).
+    p : ContactPointGeometry
+        A contact point (m, rad).
+    filter_m : float
+        Arc length averaged over, m.
+
+    Returns
+    -------
+    dict
+        The curvatures, 1/m.
+    """
     wheel, rail = pair.wheel(p.side), pair.rail(p.side)
     # both profiles run with y_p increasing and z_p down, so curvature() is z''/(1 + z'^2)^(3/2):
     # convex-positive is +that for the rail (a crown) and -that for the wheel (a hollow is negative)
@@ -156,7 +220,28 @@ def point_hertz(
     nu: float = 0.3,
     filter_m: float = CURVATURE_FILTER_M,
 ) -> HertzContact:
-    """Hertz contact at a point from its curvatures (conformal contact, B <= 0, is an error)."""
+    """Hertz contact at a point from its curvatures (conformal contact, B <= 0, is an error).
+
+    Parameters
+    ----------
+    pair : PlacedPair
+        Both sides' profiles placed on the track (m).
+    p : ContactPointGeometry
+        A contact point (m, rad).
+    normal_load_n : float
+        Normal load, N.
+    E : float
+        Young's modulus, Pa.
+    nu : float
+        Poisson's ratio, dimensionless.
+    filter_m : float
+        Arc length of the curvatures, m.
+
+    Returns
+    -------
+    HertzContact
+        Semi-axes (m) and stiffness (N/m).
+    """
     k = point_curvatures(pair, p, filter_m)
     if k["wheel_lateral"] + k["rail_lateral"] <= 0:
         raise InputError(
