@@ -20,7 +20,8 @@ from scipy.optimize import least_squares
 
 from femodal.errors import InputError
 
-from .statespace import ModalModel, combine, modal_model, passivity_margin, state_space
+from .rail_modal import RailModes, modal_factors, modal_mobility, peak_frequencies
+from .statespace import ModalModel, combine, passivity_margin, state_space
 
 __all__ = [
     "RailModes",
@@ -35,33 +36,6 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
-class RailModes:
-    """Modal parameters of one direction of a rail ROM.
-
-    Attributes
-    ----------
-    f_hz : tuple of float
-        Natural frequencies, Hz.
-    phi : tuple of float
-        Shapes, kg^-1/2.
-    zeta : tuple of float
-        Damping ratios, dimensionless.
-    n_extra : int
-        The last entries that are the extra high-frequency modes.
-    """
-
-    f_hz: tuple[float, ...]
-    phi: tuple[float, ...]
-    zeta: tuple[float, ...]
-    n_extra: int = 1
-
-    def model(self, direction: str) -> ModalModel:
-        """A :class:`ModalModel` with one output named ``direction``."""
-        labels = [f"rail {direction}: {f:.0f} Hz" for f in self.f_hz]
-        return modal_model(self.f_hz, self.zeta, np.array([self.phi]), (direction,), labels)
-
-
 DING_TRACK_MODES: Mapping[str, RailModes] = {
     "3": RailModes((80.0, 300.0, 20e3), (0.03, 0.14, 4.48), (0.26, 0.39, 18.47)),
     "2": RailModes(
@@ -74,78 +48,6 @@ DING_TRACK_MODES: Mapping[str, RailModes] = {
 }
 """Ding (2018) Tables 4-3 to 4-6: UIC60, concrete sleepers, soft pad
 (docs/theory/track.md#equivalent-track)."""
-
-
-def modal_factors(f_hz, f_n, zeta) -> np.ndarray:
-    """Mobility of each mass-normalised mode per unit shape product, i w / (w_k^2 - w^2 + 2 i zeta_k
-    w_k w) (s/kg), shape (n_f, n_modes).
-
-    Parameters
-    ----------
-    f_hz : array_like
-        Frequencies, Hz.
-    f_n : array_like
-        Natural frequencies, Hz.
-    zeta : array_like
-        Damping ratios, dimensionless.
-
-    Returns
-    -------
-    numpy.ndarray
-        (n_f, n_modes), s/kg.
-    """
-    w = 2 * np.pi * np.asarray(f_hz, dtype=float)[:, None]
-    wn = 2 * np.pi * np.asarray(f_n, dtype=float)[None]
-    return 1j * w / (wn**2 - w**2 + 2j * np.asarray(zeta)[None] * w * wn)
-
-
-def modal_mobility(f_hz, f_n, phi, zeta) -> np.ndarray:
-    """Point mobility of a modal sum (s/kg), shape (n_f,).
-
-    Parameters
-    ----------
-    f_hz : array_like
-        Frequencies, Hz.
-    f_n : array_like
-        Natural frequencies, Hz.
-    phi : array_like
-        Shapes, kg^-1/2.
-    zeta : array_like
-        Damping ratios, dimensionless.
-
-    Returns
-    -------
-    numpy.ndarray
-        (n_f,) mobility, s/kg.
-    """
-    return modal_factors(f_hz, f_n, zeta) @ np.asarray(phi, dtype=float) ** 2
-
-
-def peak_frequencies(f_hz, Y, max_peaks: int = 4) -> np.ndarray:
-    """Frequencies (Hz) of the most prominent peaks of |Y|, ascending.
-
-    Parameters
-    ----------
-    f_hz : array_like
-        Frequencies, Hz.
-    Y : numpy.ndarray
-        Mobility, s/kg.
-    max_peaks : int
-        Peaks kept.
-
-    Returns
-    -------
-    numpy.ndarray
-        Peak frequencies, Hz.
-    """
-    logY = np.log(np.abs(np.asarray(Y)))
-    from scipy.signal import find_peaks  # lazy: scipy.signal costs 0.5 s of start-up
-
-    idx, props = find_peaks(logY, prominence=0.02)
-    if len(idx) == 0:
-        return np.array([])
-    best = idx[np.argsort(props["prominences"])[::-1][:max_peaks]]
-    return np.sort(np.asarray(f_hz)[best])
 
 
 @dataclass(frozen=True)

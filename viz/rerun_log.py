@@ -15,20 +15,17 @@ through every mode, one at a time, in the same view.
 
 from __future__ import annotations
 
-import hashlib
-import uuid
-from pathlib import Path
-from typing import Callable, Sequence
+from typing import Sequence
 
 import numpy as np
 
 from femodal.basis.modal import ModalBasis
 from femodal.errors import InputError
-from femodal.files import atomic_write
 from femodal.limits import require_memory
-from femodal.rail import RailWaves
 
 from .atlas import atlas_layout, deformed_section
+from .rerun_rail import log_rail_waves
+from .rrd import rrd_entities, write_rrd
 from .surface import outline_loops, revolved_surface, surface_displacement
 
 __all__ = [
@@ -370,138 +367,3 @@ def log_travelling_waves(
             )
             paths.append(path)
     return paths, start
-
-
-def log_rail_waves(
-    waves: RailWaves,
-    rec,
-    *,
-    n_wavelengths: float = 3.0,
-    n_frames: int = 12,
-    n_x: int = 60,
-    amplitude: float = 0.15,
-) -> list[str]:
-    """Each wave of ``waves`` (:func:`femodal.rail.propagating_waves`) on a rail segment of a few
-    wavelengths: the section outline nodes displaced by Re(U e^{i(phase - kappa x)}).
-
-    Parameters
-    ----------
-    waves : RailWaves
-        The waves (rad/m, m).
-    rec : rerun.RecordingStream
-        The recording.
-    n_wavelengths : float
-        Segment length in wavelengths.
-    n_frames : int
-        Frames per period.
-    n_x : int
-        Sections along the segment.
-    amplitude : float
-        Largest displacement as a share of the section, dimensionless.
-
-    Returns
-    -------
-    list of str
-        The entity paths.
-    """
-    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
-
-    yz, U, f_hz = waves.outline_yz, waves.shapes, waves.f_hz
-    height = float(np.ptp(yz[:, 1]))
-    paths, start = [], 0
-    for j, (k, label) in enumerate(zip(waves.kappa, waves.labels)):
-        length = n_wavelengths * 2 * np.pi / abs(k.real)
-        x = np.linspace(0.0, length, n_x)
-        scale = amplitude * height / np.abs(U[:, :, j]).max()
-        path = f"rail/waves/{rr.escape_entity_path_part(f'{label} {f_hz:.0f} Hz')}"
-        for frame in range(n_frames):
-            wave = np.exp(1j * (2 * np.pi * frame / n_frames - k * x))  # (n_x,)
-            u = np.real(U[None, :, :, j] * wave[:, None, None]) * scale  # (n_x, n_outline, 3)
-            strips = [
-                np.column_stack(
-                    [
-                        np.full(len(yz), xi) + u[i, :, 0],
-                        yz[:, 0] + u[i, :, 1],
-                        yz[:, 1] + u[i, :, 2],
-                    ]
-                )
-                for i, xi in enumerate(x[::6])
-            ]
-            rec.set_time("frame", sequence=start + frame)
-            rec.log(path, rr.LineStrips3D([np.vstack([s, s[:1]]) for s in strips]))
-        start += n_frames
-        rec.set_time("frame", sequence=start)
-        rec.log(path, rr.Clear(recursive=False))
-        rec.reset_time()
-        paths.append(path)
-    return paths
-
-
-def write_rrd(
-    path: str | Path, log: Callable, application_id: str = "femodal", content: bytes = b""
-) -> None:
-    """Record ``log(rec)`` into ``path`` atomically (a failed recording leaves no file).
-
-    The recording id is a UUID of ``application_id`` and ``content`` (what the recording is made
-    from), so that the same input gives the same recording, and different inputs opened side by
-    side in one viewer stay apart; no start-time property is written. Only rerun's row ids,
-    which carry a timestamp, differ between two runs.
-
-    Parameters
-    ----------
-    path : str or Path
-        The .rrd file.
-    log : callable
-        ``log(rec)`` logs the content (m, s).
-    application_id : str
-        rerun's application id.
-    content : bytes
-        What the recording is made from (its id).
-    """
-    import rerun as rr  # lazy: rerun loads only when this runs (start-up time)
-
-    recording_id = uuid.uuid5(
-        uuid.NAMESPACE_URL, f"femodal:{application_id}:" + hashlib.sha256(content).hexdigest()
-    )
-
-    def write(tmp):
-        rec = rr.RecordingStream(application_id, recording_id=recording_id, send_properties=False)
-        rec.save(tmp)
-        log(rec)
-        rec.flush()
-        rec.disconnect()
-
-    atomic_write(Path(path), write)
-
-
-def rrd_entities(path: str | Path, static: bool = False) -> dict[str, int]:
-    """Animation frames per entity path of an ``.rrd`` file: temporal rows (static rows with
-    ``static=True``) that carry vertex positions or line strips (read back with rerun's own
-    reader).
-
-    Parameters
-    ----------
-    path : str or Path
-        An .rrd file.
-    static : bool
-        Count static rows.
-
-    Returns
-    -------
-    dict of str to int
-        Entity path -> rows (no units).
-    """
-    from rerun.chunk import RrdReader  # lazy: rerun loads only when this runs (start-up time)
-
-    rows: dict[str, int] = {}
-    for chunk in RrdReader(str(path)).stream():
-        if chunk.is_static != static:
-            continue
-        batch = chunk.to_record_batch()
-        cols = [
-            c for c in batch.schema.names if c.endswith("vertex_positions") or c.endswith("strips")
-        ]
-        n = sum(batch.num_rows - batch.column(c).null_count for c in cols)
-        if n:
-            rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + n
-    return rows

@@ -10,14 +10,10 @@ afterwards from the measurements, in one pass over every harmonic (:mod:`femodal
 from __future__ import annotations
 
 import logging
-import os
-import sys
-from concurrent.futures import ThreadPoolExecutor
-from typing import Callable, NamedTuple, Sequence, TypeVar
+from typing import Callable, NamedTuple, Sequence
 
 import numpy as np
 from scipy.spatial import cKDTree
-from threadpoolctl import threadpool_limits
 
 from ..errors import InputError
 from ..geometry.section import Section
@@ -34,8 +30,8 @@ from .measures import (
     wheel_parts,
 )
 from .mesh import SectionMesh
-
-T = TypeVar("T")
+from .nodes import boundary_nodes, element_properties, node_sets, p2_triangles
+from .workers import default_workers, map_harmonics, resolve_workers
 
 __all__ = [
     "solve_harmonics",
@@ -274,63 +270,6 @@ def _residual(
     return (static - modal) * type_mask()
 
 
-def p2_triangles(ops: HarmonicOperators) -> np.ndarray:
-    """Six node indices per element in scikit-fem order.
-
-    Parameters
-    ----------
-    ops : HarmonicOperators
-        The section's operators.
-
-    Returns
-    -------
-    numpy.ndarray
-        (n_elements, 6) int: 3 vertices, then the midpoints of edges 0-1, 1-2, 2-0 (no units).
-    """
-    return (ops.basis.element_dofs[0::3] // 3).T.copy()
-
-
-def default_workers() -> int:
-    """The cores this process may use, or 1 inside a dask worker.
-
-    A study runs one task per thread; more threads per task would oversubscribe the cores.
-
-    Returns
-    -------
-    int
-        Threads, a count (no units).
-    """
-    distributed = sys.modules.get("distributed")  # a dask worker has it loaded; importing costs 1 s
-    if distributed is not None:
-        try:
-            distributed.get_worker()
-            return 1
-        except ValueError:  # loaded, but not running inside a worker
-            pass
-    if hasattr(os, "sched_getaffinity"):
-        return max(1, len(os.sched_getaffinity(0)))
-    return max(1, os.cpu_count() or 1)
-
-
-def resolve_workers(workers: int | None) -> int:
-    """``workers`` as a count of threads.
-
-    Parameters
-    ----------
-    workers : int or None
-        Threads asked for; None for :func:`default_workers`.
-
-    Returns
-    -------
-    int
-        At least 1 (no units); an InputError otherwise.
-    """
-    workers = default_workers() if workers is None else int(workers)
-    if workers < 1:
-        raise InputError(f"workers = {workers} must be at least 1.")
-    return workers
-
-
 def solve_harmonics(
     ctx,
     n_max: int,
@@ -371,109 +310,3 @@ def solve_harmonics(
         return harmonic
 
     return map_harmonics(solved, n_max, workers=workers, progress=progress)
-
-
-def map_harmonics(
-    solve: Callable[[int], T],
-    n_max: int,
-    *,
-    workers: int | None = None,
-    progress: Callable[[int], None] | None = None,
-) -> list[T]:
-    """``solve(n)`` for n = 0..n_max, ``workers`` at a time in threads, each on one BLAS thread
-    (so that the result does not depend on ``workers``), in n order.
-
-    Parameters
-    ----------
-    solve : callable
-        One harmonic's solve.
-    n_max : int
-        Highest harmonic.
-    workers : int, optional
-        Threads; default :func:`default_workers`.
-    progress : callable, optional
-        Called with each harmonic as it completes, in n order.
-
-    Returns
-    -------
-    list
-        ``solve(n)`` at index n.
-    """
-    workers = resolve_workers(workers)
-    done = []
-    with threadpool_limits(1), ThreadPoolExecutor(max_workers=min(workers, n_max + 1)) as pool:
-        for n, result in enumerate(pool.map(solve, range(n_max + 1))):
-            done.append(result)
-            if progress is not None:
-                progress(n)
-    return done
-
-
-def element_properties(section: Section, section_mesh: SectionMesh) -> np.ndarray:
-    """(E, nu, rho) of every triangle.
-
-    Parameters
-    ----------
-    section : Section
-        The section, with its materials.
-    section_mesh : SectionMesh
-        Its mesh.
-
-    Returns
-    -------
-    numpy.ndarray
-        (n_elements, 3): Young's modulus (Pa), Poisson's ratio (dimensionless), density (kg/m^3).
-    """
-    props = np.zeros((section_mesh.mesh.t.shape[1], 3))
-    for region, elements in section_mesh.regions.items():
-        m = section.materials[section_mesh.region_materials[region]]
-        props[elements] = (m.E, m.nu, m.rho)
-    return props
-
-
-def boundary_nodes(
-    ops: HarmonicOperators, section_mesh: SectionMesh, part: str = "hub_bore"
-) -> np.ndarray:
-    """Indices of the nodes (vertices and edge midpoints) on a boundary part.
-
-    Parameters
-    ----------
-    ops : HarmonicOperators
-        The section's operators.
-    section_mesh : SectionMesh
-        Its mesh.
-    part : str
-        The boundary part (the hub bore by default).
-
-    Returns
-    -------
-    numpy.ndarray
-        Node indices (no units); empty where the mesh has no such part.
-    """
-    if part not in section_mesh.boundaries:
-        return np.zeros(0, dtype=np.int64)
-    dofs = np.unique(ops.basis.get_dofs(section_mesh.boundaries[part]).flatten())
-    return np.flatnonzero(np.isin(ops.component_dofs[0], dofs)).astype(np.int64)
-
-
-def node_sets(ops: HarmonicOperators, section_mesh: SectionMesh) -> dict:
-    """The nodes on each boundary part, for the basis file.
-
-    Parameters
-    ----------
-    ops : HarmonicOperators
-        The section's operators.
-    section_mesh : SectionMesh
-        Its mesh.
-
-    Returns
-    -------
-    dict
-        ``node_set_names`` (the boundary parts, sorted) and ``node_sets`` (n_parts, n_nodes) bool
-        (no units).
-    """
-    names = tuple(sorted(section_mesh.boundaries))
-    sets = np.zeros((len(names), len(section_mesh.nodes)), dtype=bool)
-    for k, part in enumerate(names):
-        sets[k, boundary_nodes(ops, section_mesh, part)] = True
-    return {"node_set_names": names, "node_sets": sets}

@@ -9,13 +9,19 @@ Support values are per unit length of rail (per-support values divided by the sp
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Sequence
-
 import numpy as np
-from numpy.polynomial import Polynomial as P
 
 from ..errors import InputError
+from .beam import (
+    DING_LATERAL_BEAM,
+    DING_LATERAL_SUPPORT,
+    DING_VERTICAL_BEAM,
+    DING_VERTICAL_SUPPORT,
+    Beam,
+    Support,
+    foundation_stiffness,
+)
+from .track_coupling import lateral_torsional_wavenumbers, multiple_wheel_mobility
 from .waves import decay_rate_db_per_m
 
 __all__ = [
@@ -37,121 +43,6 @@ __all__ = [
     "track_point_mobilities",
     "lateral_torsional_wavenumbers",
 ]
-
-
-@dataclass(frozen=True, kw_only=True)
-class Beam:
-    """Rail as a beam.
-
-    E and G are multiplied by (1 + i eta) for the losses.
-
-    Attributes
-    ----------
-    E : float
-        Young's modulus, Pa.
-    nu : float
-        Poisson's ratio, dimensionless.
-    rho : float
-        Density, kg/m^3.
-    area_m2 : float
-        Cross-section area, m^2.
-    I_m4 : float
-        Second moment of the bending plane, m^4.
-    shear_coefficient : float
-        Timoshenko's shear coefficient, dimensionless.
-    loss_factor : float
-        Loss factor eta, dimensionless.
-    torsion_constant_m4 : float
-        Torsion constant J, m^4.
-    polar_m4 : float
-        Polar moment I_p, m^4.
-    """
-
-    E: float = 2.1e11
-    nu: float = 0.3
-    rho: float = 7860.0
-    area_m2: float = 7.6e-3
-    I_m4: float = 3.05e-5
-    shear_coefficient: float = 0.4
-    loss_factor: float = 0.02
-    torsion_constant_m4: float = 2.2e-6
-    polar_m4: float = 3.55e-5
-
-
-@dataclass(frozen=True, kw_only=True)
-class Support:
-    """Continuous support per unit length: a pad and, for two layers, sleepers on ballast.
-
-    Attributes
-    ----------
-    pad_n_per_m2 : float
-        Pad stiffness per length, N/m^2.
-    pad_loss_factor : float
-        Its loss factor, dimensionless.
-    sleeper_mass_kg_per_m : float
-        Sleeper mass per length, kg/m; 0 is one layer.
-    ballast_n_per_m2 : float
-        Ballast stiffness per length, N/m^2.
-    ballast_loss_factor : float
-        Its loss factor, dimensionless.
-    """
-
-    pad_n_per_m2: float
-    pad_loss_factor: float = 0.25
-    sleeper_mass_kg_per_m: float = 0.0
-    ballast_n_per_m2: float = 0.0
-    ballast_loss_factor: float = 1.0
-
-
-DING_VERTICAL_BEAM = Beam()
-"""UIC60 vertical data of Ding (2018) Table 4-1 (docs/theory/track.md#equivalent-track)."""
-DING_VERTICAL_SUPPORT = Support(
-    pad_n_per_m2=100e6 / 0.6,
-    pad_loss_factor=0.25,
-    sleeper_mass_kg_per_m=162.0 / 0.6,
-    ballast_n_per_m2=80e6 / 0.6,
-    ballast_loss_factor=1.0,
-)
-"""Pad 100 MN/m, half sleeper 162 kg, ballast 80 MN/m per support at 0.6 m spacing."""
-
-DING_LATERAL_BEAM = Beam(I_m4=5.123e-6, shear_coefficient=0.7)
-"""UIC60 lateral bending (I_zz of EN 13674-1). The vertical shear coefficient 0.4 is not valid
-laterally (docs/theory/track.md#beam-models): 0.7 is the head-plus-foot share of the area, which
-carries
-the lateral shear."""
-DING_LATERAL_SUPPORT = Support(
-    pad_n_per_m2=13e6 / 0.6,
-    pad_loss_factor=0.25,
-    sleeper_mass_kg_per_m=162.0 / 0.6,
-    ballast_n_per_m2=60e6 / 0.6,
-    ballast_loss_factor=1.0,
-)
-"""Pad lateral (also longitudinal) 13 MN/m, ballast 60 MN/m per support at 0.6 m
-(docs/theory/track.md#equivalent-track)."""
-
-
-def foundation_stiffness(support: Support, omega) -> np.ndarray:
-    """Complex foundation stiffness per length k_f(w), N/m^2 (Grassie et al. for two layers).
-
-    Parameters
-    ----------
-    support : Support
-        The support (N/m^2, kg/m).
-    omega : array_like
-        Angular frequency, rad/s.
-
-    Returns
-    -------
-    numpy.ndarray
-        k_f, N/m^2 (complex).
-    """
-    omega = np.asarray(omega, dtype=float)
-    sp = support.pad_n_per_m2 * (1 + 1j * support.pad_loss_factor)
-    if support.sleeper_mass_kg_per_m == 0.0:
-        return sp * np.ones_like(omega, dtype=complex)
-    sb = support.ballast_n_per_m2 * (1 + 1j * support.ballast_loss_factor)
-    lower = sb - support.sleeper_mass_kg_per_m * omega**2
-    return sp * lower / (sp + lower)
 
 
 def _pick(k: np.ndarray) -> np.ndarray:
@@ -374,42 +265,6 @@ def pinned_pinned_hz(beam: Beam, spacing_m: float) -> float:
     return float(np.sqrt(np.min(roots.real)) / (2 * np.pi))
 
 
-def multiple_wheel_mobility(
-    Y_point, Y_transfer: Sequence, Y_between, Y_wheel_plus_contact: Sequence
-) -> np.ndarray:
-    """Rail mobility at wheel 0 with other wheels on the rail (Wu & Thompson 2001, exact form).
-
-    Y^r_w = Y_F - y^T (D + Y_oo)^-1 y with y_n the transfer mobilities from wheel 0 to wheel n,
-    Y_oo (n x n) the rail mobilities between the other wheels (diagonal: point mobility), D the
-    wheel plus contact mobilities. Arrays over frequency, shapes (n_f,), (n, n_f), (n, n, n_f), (n,
-    n_f).
-
-    Parameters
-    ----------
-    Y_point : numpy.ndarray
-        Rail point mobility at wheel 0 (n_f,), m/(s N).
-    Y_transfer : sequence of numpy.ndarray
-        Transfer mobilities from wheel 0 to each other wheel (n, n_f), m/(s N).
-    Y_between : numpy.ndarray
-        Rail mobilities between the other wheels (n, n, n_f), m/(s N).
-    Y_wheel_plus_contact : sequence of numpy.ndarray
-        Each other wheel's mobility plus its contact's (n, n_f), m/(s N).
-
-    Returns
-    -------
-    numpy.ndarray
-        (n_f,) mobility, m/(s N).
-    """
-    y = np.asarray(Y_transfer, dtype=complex)
-    Yoo = np.asarray(Y_between, dtype=complex)
-    D = np.asarray(Y_wheel_plus_contact, dtype=complex)
-    out = np.array(Y_point, dtype=complex)
-    for i in range(out.shape[0]):
-        A = Yoo[:, :, i] + np.diag(D[:, i])
-        out[i] -= y[:, i] @ np.linalg.solve(A, y[:, i])
-    return out
-
-
 def track_point_mobilities(
     f_hz,
     vertical: tuple[Beam, Support] = (DING_VERTICAL_BEAM, DING_VERTICAL_SUPPORT),
@@ -444,80 +299,3 @@ def track_point_mobilities(
         "3": point_mobility(timoshenko_receptance(beam_v, sup_v, f_hz)[0], f_hz),
         "6": point_mobility(moment_l, f_hz),
     }
-
-
-def lateral_torsional_wavenumbers(
-    *,
-    E: float,
-    nu: float,
-    rho: float,
-    area_m2: float,
-    I_lateral_m4: float,
-    torsion_constant_m4: float,
-    warping_constant_m6: float,
-    polar_centroid_m4: float,
-    shear_centre_offset_m: float,
-    f_hz,
-    shear_coefficient: float = 0.6,
-) -> np.ndarray:
-    """Free propagating wavenumbers (rad/m) of coupled lateral bending and torsion, shape (n_f, 2).
-
-    A Timoshenko beam in lateral bending (deflection v of the shear centre, section rotation psi)
-    and Vlasov torsion (twist theta about the shear centre, warping constant Gamma) of a section
-    whose shear centre lies ``shear_centre_offset_m`` from the centroid (vertical, signed): the
-    centroid moves by v + e theta, which couples the two through the inertia,
-
-        K = [[kGA k^2, -kGA k, 0], [-kGA k, EI k^2 + kGA, 0], [0, 0, E Gamma k^4 + GJ k^2]],
-        M = [[rho A, 0, rho A e], [0, rho I, 0], [rho A e, 0, rho (I_C + A e^2)]],
-
-    det(K - w^2 M) = 0 (psi in quadrature with v). Rails are mono-symmetric: a bare lateral beam
-    misses this coupling. Returns the two real positive roots per frequency, ascending
-    (torsion-like first at low frequency); NaN where fewer propagate.
-
-    Parameters
-    ----------
-    E, nu, rho : float
-        Pa, dimensionless, kg/m^3.
-    area_m2 : float
-        Area, m^2.
-    I_lateral_m4 : float
-        Second moment for lateral bending, m^4.
-    torsion_constant_m4 : float
-        J, m^4.
-    warping_constant_m6 : float
-        Gamma, m^6.
-    polar_centroid_m4 : float
-        Polar moment about the centroid, m^4.
-    shear_centre_offset_m : float
-        Vertical offset of the shear centre from the centroid, m.
-    f_hz : array_like
-        Frequencies, Hz.
-    shear_coefficient : float
-        Timoshenko's shear coefficient, dimensionless.
-
-    Returns
-    -------
-    numpy.ndarray
-        (n_f, 2) wavenumbers, rad/m.
-    """
-    G = E / (2 * (1 + nu))
-    kGA, EI, GJ, EG = (
-        shear_coefficient * G * area_m2,
-        E * I_lateral_m4,
-        G * torsion_constant_m4,
-        E * warping_constant_m6,
-    )
-    e = shear_centre_offset_m
-    Is = polar_centroid_m4 + area_m2 * e**2
-    k = P([0.0, 1.0])
-    out = []
-    for f in np.atleast_1d(np.asarray(f_hz, dtype=float)):
-        w2 = (2 * np.pi * f) ** 2
-        a11, a12, a13 = kGA * k**2 - w2 * rho * area_m2, -kGA * k, P([-w2 * rho * area_m2 * e])
-        a22 = EI * k**2 + kGA - w2 * rho * I_lateral_m4
-        a33 = EG * k**4 + GJ * k**2 - w2 * rho * Is
-        det = a11 * (a22 * a33) - a12 * (a12 * a33) + a13 * (-a22 * a13)
-        roots = det.roots()
-        real = np.sort(roots[(np.abs(roots.imag) < 1e-8 * np.abs(roots)) & (roots.real > 0)].real)
-        out.append(np.pad(real[:2], (0, max(0, 2 - len(real))), constant_values=np.nan))
-    return np.array(out)

@@ -1,17 +1,17 @@
 """The wheel (SI units): the parametric wheel design and its section (tread from a
 profile, worn or reprofiled), and the wheel job that solves its basis.
 
-Modules: :mod:`.design`, :mod:`.job`.
+Modules: :mod:`.parameters`, :mod:`.design`, :mod:`.job`.
 """
 
 from .._lazy import lazy_exports
 
 _WHERE = {
+    "WheelDesign": "parameters",
+    "EXAMPLE_WHEEL": "parameters",
     "hollow_worn": "design",
     "reprofiled": "design",
     "tread_curve": "design",
-    "WheelDesign": "design",
-    "EXAMPLE_WHEEL": "design",
     "build_wheel_section": "design",
     "profile_path": "design",
     "SHIPPED_PROFILES": "design",

@@ -2,20 +2,20 @@
 brake discs, the journals' Craig-Bampton reduction, the wheelset's mode names (torsion,
 bending, wheel modes) and the wheelset job.
 
-Modules: :mod:`.design`, :mod:`.journals`, :mod:`.modes`, :mod:`.basis`, :mod:`.job`.
+Modules: :mod:`.parts`, :mod:`.design`, :mod:`.journals`, :mod:`.modes`, :mod:`.basis`, :mod:`.job`.
 """
 
 from .._lazy import lazy_exports
 
 _WHERE = {
+    "BACK_TO_BACK_M": "parts",
+    "AxleDesign": "parts",
+    "GREY_CAST_IRON": "parts",
+    "BrakeDisc": "parts",
+    "WheelsetDesign": "parts",
+    "EXAMPLE_WHEELSET": "parts",
     "check_discs": "design",
     "disc_outline": "design",
-    "AxleDesign": "design",
-    "BrakeDisc": "design",
-    "GREY_CAST_IRON": "design",
-    "WheelsetDesign": "design",
-    "EXAMPLE_WHEELSET": "design",
-    "BACK_TO_BACK_M": "design",
     "build_wheelset_section": "design",
     "axle_outline": "design",
     "wheel_placement": "design",

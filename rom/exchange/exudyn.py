@@ -50,6 +50,7 @@ from femodal.fe.wedge import wedge_mass_matrix
 from femodal.wheelset.journals import MASTER_DOFS
 
 from ..craig_bampton import require_hub_interface, require_journal_interface
+from .exudyn_check import system_frequencies
 
 __all__ = [
     "exudyn_body",
@@ -246,34 +247,6 @@ def journal_modes(basis: ModalBasis, f_max_hz: float | None = None):
     signs = np.array([sign for _, sign in _LEFT_MEMBERS])
     stiffness = np.outer(signs, signs) * j.boundary_stiffness[np.ix_(dofs, dofs)]
     return entries, stiffness
-
-
-def system_frequencies(mbs, held: tuple[int, ...] = ()) -> np.ndarray:
-    """Natural frequencies (Hz, ascending) of an assembled EXUDYN system by EXUDYN's own
-    eigenvalue analysis (``ComputeODE2Eigenvalues``, dense), the coordinates ``held`` fixed.
-
-    Parameters
-    ----------
-    mbs : exudyn.MainSystem
-        The assembled system (SI).
-    held : tuple of int
-        ODE2 coordinates held fixed.
-
-    Returns
-    -------
-    numpy.ndarray
-        Frequencies, Hz.
-    """
-    import exudyn as exu  # lazy: EXUDYN loads only when this runs (start-up time)
-
-    values, _ = mbs.ComputeODE2Eigenvalues(
-        exu.SimulationSettings(),
-        useSparseSolver=False,
-        numberOfEigenvalues=0,
-        convert2Frequencies=True,
-        **({"constrainedCoordinates": list(held)} if held else {}),
-    )
-    return np.sort(np.abs(values))
 
 
 def _field_coefficients(n_modes: int) -> np.ndarray:

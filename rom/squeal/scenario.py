@@ -395,6 +395,5 @@ class SquealScenario:
             if self.wheel_modes
             else modes_from_basis(basis, labels, self.wheel.side)
         )
-        return two_mode_study(
-            modes, c.k_hertz_n_per_m, c.contact_angle_deg, c.offset_m[1], n_mu, n_offset
-        )
+        angle, offset = c.contact_angle_deg, c.offset_m[1]
+        return two_mode_study(labels, modes, c.k_hertz_n_per_m, angle, offset, n_mu, n_offset)
