@@ -74,7 +74,8 @@ class ReducedWaveguide:
 NEAR_FIELD_KAPPAS = (0.0, 30.0, 100.0, 300.0, 1e3, 1e4, 1e5)
 """Wavenumbers (rad/m) of the static load responses in the reduced basis, for loads spread over a
 contact patch (the rail job's): up to 1e5 rad/m, so that the near field (decaying over an element
-or two) is represented. Point receptances within 0.1 % of the full model (tests/test_rail_reduction.py)."""
+or two) is represented. Point receptances within 0.1 % of the full model
+(tests/test_rail_reduction.py)."""
 
 POINT_FORCE_KAPPAS = (0.0,) + tuple(np.geomspace(1.0, 1e5, 12))
 """The denser set a nodal point force needs (its near field is sharper): 0.5 % up to 5 kHz."""
@@ -149,8 +150,8 @@ def reduce_waveguide(
 
     A sample every 1.5 kHz or so keeps the reduced dispersion within about 1e-6 of the full model's
     between them; the static responses carry the near field of the loads, so that the point
-    receptance from all reduced waves agrees with the full model (tests/test_rail_reduction.py states how
-    well).
+    receptance from all reduced waves agrees with the full model
+    (tests/test_rail_reduction.py states how well).
 
     Parameters
     ----------
