@@ -3,10 +3,12 @@
 The wheel pipeline: :func:`build_wheel_section` (or an outline) -> :func:`mesh_section`
 -> :func:`solve_modal_basis` -> :class:`ModalBasis` -> :func:`mobility`.
 
-Layers (enforced by import-linter, ``pyproject.toml``): this core package (geometry, mesh, FE
-operators, basis, mobility, rail and track) <- :mod:`femodal.rom` (ROMs, contact mechanics,
-squeal) <- :mod:`femodal.viz` (pictures from results) <- :mod:`femodal.app` (CLI, jobs, studies),
-the only layer that imports all the others.
+The core is one folder per concept, floors bottom up (import-linter, ``pyproject.toml``):
+:mod:`femodal.geometry` (sections, outlines, profiles) <- :mod:`femodal.fe` (the harmonic finite
+elements) <- :mod:`femodal.modes` (the reading of modes) <- :mod:`femodal.basis`,
+:mod:`femodal.rail` and :mod:`femodal.sound` <- :mod:`femodal.wheel` <- :mod:`femodal.wheelset`;
+then :mod:`femodal.rom` (ROMs, contact mechanics, squeal) <- :mod:`femodal.viz` (pictures from
+results) <- :mod:`femodal.app` (CLI, jobs, studies), the only layer that imports all the others.
 """
 
 __version__ = "0.1.0"
