@@ -111,3 +111,16 @@ def test_the_coarse_outline_of_the_cross_check_is_the_same_wheel(example_basis):
     assert coarse == pytest.approx(
         mode_radiation(example_basis, [f], [i], NO_AXLE).sigma[0, 0], rel=0.03
     )
+
+
+def test_each_mode_is_solved_at_its_own_frequency(example_basis, picked, radiation):
+    """σ of a mode at its own frequency is a BEM solve there, not read off the sweep: the σ(f)
+    curves oscillate between the sweep's points (by 13 % for (1,1) on the default sweep)."""
+    k = 2  # (1,1)
+    j = picked[k]
+    f_own = float(example_basis.f_hz[j])
+    direct = mode_radiation(example_basis, [f_own], [j])
+    assert radiation.sigma_mode[k] == direct.sigma[0, 0]
+    assert radiation.sigma_mode.shape == (len(picked),)
+    interpolated = radiation.sigma_at(radiation.f_mode_hz)[k]
+    assert abs(interpolated / radiation.sigma_mode[k] - 1) > 1e-3  # the sweep is no stand-in

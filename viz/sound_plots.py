@@ -36,14 +36,14 @@ def radiation_figure(radiation, family: Sequence[str], title: str = "radiation e
     fig, ax = _figure(size=(8.0, 5.0))
     colours = ax._get_lines  # noqa: SLF001 (matplotlib's own cycle, one colour per n)
     palette = {}
-    for row, label, n, f0, fam in zip(
-        radiation.sigma, radiation.label, radiation.n, radiation.f_mode_hz, family
-    ):
+    own = (
+        radiation.sigma_mode
+        if radiation.sigma_mode is not None
+        else radiation.sigma_at(radiation.f_mode_hz)
+    )
+    for row, n, f0, s0, fam in zip(radiation.sigma, radiation.n, radiation.f_mode_hz, own, family):
         colour = palette.setdefault(int(n), colours.get_next_color())
         ax.loglog(radiation.f_hz, row, FAMILY_STYLE.get(fam, "-."), color=colour, lw=0.9)
-        s0 = float(
-            radiation.sigma_at(np.full(len(radiation.n), f0))[list(radiation.label).index(label)]
-        )
         ax.plot([f0], [s0], "o", color=colour, ms=3)
     for n, colour in sorted(palette.items()):
         ax.plot([], [], "-", color=colour, label=f"n = {n}")

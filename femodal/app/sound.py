@@ -6,9 +6,9 @@ each mode, σ at its own frequency from the engineering estimates (axial modes a
 modes as a cylinder). The hub bore is taken as filled by a rigid axle (--axle rigid, from the
 track centre to the axle end) or left open (--axle none).
 
-Writes DIR/radiation.csv (mode, label, n, f_hz, sigma, lw_per_velocity_db, one row per mode and
-frequency), DIR/radiation_modes.csv (each mode at its own frequency, with the estimate),
-DIR/radiation.json, and DIR/figures/radiation.png|svg (σ curves) and directivity.png|svg;
+Writes DIR/radiation.csv (mode, label, n, f_hz, sigma, lw_per_velocity_db, note, one row per mode
+and frequency), DIR/radiation_modes.csv (each mode solved at its own frequency, with the
+estimate; a torsional mode's sigma is empty, the note says why), DIR/radiation.json, and DIR/figures/radiation.png|svg (σ curves) and directivity.png|svg;
 with --pressure LABEL, DIR/figures/pressure_LABEL.png, the mode's surface pressure Re(p) cos nθ
 at its own frequency for a unit modal velocity.
 
@@ -128,6 +128,35 @@ def _pressure_picture(basis, label, surface_at_f, folder: Path) -> Path:
     )
 
 
+SILENT = "silent: no normal motion (torsional)"
+"""The note of a mode that moves no air (sigma is undefined: no normal surface velocity)."""
+
+
+def _sigma_cells(sigma: float, lw_db: float, estimate: float | None = None) -> tuple:
+    """CSV cells of sigma (and the estimate), the level and the note: empty cells and the
+    reason where the mode has no normal motion, never "nan"."""
+    est = () if estimate is None else ("" if not np.isfinite(estimate) else f"{estimate:.6g}",)
+    if not np.isfinite(sigma):
+        return ("", *est, "", SILENT)
+    return (f"{sigma:.6g}", *est, f"{lw_db:.3f}", "")
+
+
+def _mode_json(r) -> dict:
+    """One mode of radiation.json: sigma solved at its own frequency, null where it is silent."""
+    finite = bool(np.isfinite(r[5]))
+    return {
+        "mode": int(r[0]),
+        "label": r[1],
+        "n": r[2],
+        "family": r[3],
+        "f_hz": float(r[4]),
+        "sigma_bem": float(r[5]) if finite else None,
+        "sigma_estimate": float(r[6]) if np.isfinite(r[6]) else None,
+        "lw_per_velocity_db": float(r[7]) if finite else None,
+        "note": "" if finite else SILENT,
+    }
+
+
 def _write_csv(path: Path, header, rows) -> None:
     with open(path, "w", newline="") as fh:
         writer = csv.writer(fh)
@@ -136,7 +165,7 @@ def _write_csv(path: Path, header, rows) -> None:
 
 
 def _mode_rows(basis, radiation, index):
-    sigma0 = radiation.sigma_at(radiation.f_mode_hz)
+    sigma0 = radiation.sigma_mode  # solved at each mode's own frequency
     power = radiation.medium.impedance * radiation.area_m2 * sigma0
     lw0 = sound_power_level_db(np.maximum(power, 1e-300))
     rows = []
@@ -186,7 +215,7 @@ def run(args: argparse.Namespace) -> int:
     f = np.geomspace(args.f_min, args.f_max, args.count)
     console = stderr_console()
     with progress_bar(console) as progress:
-        bar = progress.add_task("BEM frequencies", total=len(f))
+        bar = progress.add_task("BEM frequencies", total=len(f) + len(index))
         radiation = mode_radiation(
             basis,
             f,
@@ -205,15 +234,14 @@ def run(args: argparse.Namespace) -> int:
         lw = radiation.lw_per_velocity_db
         _write_csv(
             tmp / "radiation.csv",
-            ("mode", "label", "n", "f_hz", "sigma", "lw_per_velocity_db"),
+            ("mode", "label", "n", "f_hz", "sigma", "lw_per_velocity_db", "note"),
             [
                 (
                     j,
                     radiation.label[i],
                     int(radiation.n[i]),
                     f"{fk:.6g}",
-                    f"{radiation.sigma[i, k]:.6g}",
-                    f"{lw[i, k]:.3f}",
+                    *_sigma_cells(radiation.sigma[i, k], lw[i, k]),
                 )
                 for i, j in enumerate(index)
                 for k, fk in enumerate(radiation.f_hz)
@@ -230,8 +258,9 @@ def run(args: argparse.Namespace) -> int:
                 "sigma_bem",
                 "sigma_estimate",
                 "lw_per_velocity_db",
+                "note",
             ),
-            [(*r[:4], f"{r[4]:.6g}", f"{r[5]:.6g}", f"{r[6]:.6g}", f"{r[7]:.3f}") for r in rows],
+            [(*r[:4], f"{r[4]:.6g}", *_sigma_cells(r[5], r[7], estimate=r[6])) for r in rows],
         )
         meta = {
             "femodal": __version__,
@@ -245,6 +274,7 @@ def run(args: argparse.Namespace) -> int:
             "panels": radiation.n_panels,
             "f_hz": [float(v) for v in radiation.f_hz],
             "convention": "e^{i omega t}; sigma = W / (rho c S <v^2>), S the wetted area",
+            "modes": [_mode_json(r) for r in rows],
         }
         (tmp / "radiation.json").write_text(json.dumps(meta, indent=2))
         families = [basis.family[j] for j in index]

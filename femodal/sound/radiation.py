@@ -158,6 +158,10 @@ class ModeRadiation:
         What filled the hub bore.
     n_panels
         Panels of the BEM at the highest frequency.
+    sigma_mode
+        Radiation efficiency of each mode at its own frequency, shape (M,): solved there (one
+        BEM frequency per mode), not read off the sweep, whose curves oscillate between its
+        points; NaN for a mode with no normal motion (a torsional mode radiates nothing).
     """
 
     label: tuple[str, ...]
@@ -169,6 +173,7 @@ class ModeRadiation:
     medium: Medium
     axle: AxleBaffle
     n_panels: int
+    sigma_mode: np.ndarray | None = None
 
     @property
     def power_per_velocity(self) -> np.ndarray:
@@ -181,7 +186,19 @@ class ModeRadiation:
         return sound_power_level_db(np.maximum(self.power_per_velocity, 1e-300))
 
     def sigma_at(self, f_hz: np.ndarray) -> np.ndarray:
-        """σ of each mode at its own frequency (one per mode), interpolated in log σ, log f."""
+        """σ of each mode at one frequency each, interpolated in log σ, log f between the sweep's
+        points (for a curve's look; a mode's own value is :attr:`sigma_mode`, solved).
+
+        Parameters
+        ----------
+        f_hz : numpy.ndarray
+            One frequency per mode, Hz.
+
+        Returns
+        -------
+        numpy.ndarray
+            (M,) radiation efficiencies, dimensionless.
+        """
         f_hz = np.broadcast_to(np.asarray(f_hz, float), self.n.shape)
         lf = np.log(self.f_hz)
         ls = np.log(np.maximum(self.sigma, 1e-300))
@@ -236,7 +253,8 @@ def mode_radiation(
     panels_per_wavelength
         Panels per acoustic wavelength at the highest frequency.
     progress
-        Called with (frequencies done, frequencies) after each frequency.
+        Called with (frequencies done, frequencies) after each frequency: the sweep's, then one
+        per mode at the mode's own frequency.
     surface
         One wetted surface for every frequency (default: at each frequency its own,
         :func:`~femodal.sound.resample.surface_at`: the FE boundary resampled to
@@ -251,28 +269,33 @@ def mode_radiation(
     index = np.flatnonzero(basis.f_hz > 1.0) if modes is None else np.asarray(list(modes), int)
     if index.size == 0:
         raise InputError("sound modes: the basis has no elastic mode to radiate.")
-    n = basis.n[index]
-    harmonics = np.unique(n)
     sigma = np.empty((len(index), len(f)))
     for j, fj in enumerate(f):
-        here = (
-            surface
-            if surface is not None
-            else surface_at(basis, fj, axle, panels_per_wavelength, medium.speed_m_s)
+        here = _sigma_at(
+            basis, index, fj, sigma[:, j], axle, medium, panels_per_wavelength, surface
         )
-        u = here.normal_displacement(basis.shapes[index])
-        ops = assemble_operators(here, medium.wavenumber(fj), harmonics)
-        for h in harmonics:
-            rows = np.flatnonzero(n == h)
-            v = 2j * np.pi * fj * u[rows]
-            solution = solve_surface(here, ops, int(h), v, fj, medium.density_kg_m3)
-            sigma[rows, j] = radiation_efficiency(here, solution, medium)
         if progress is not None:
-            progress(j + 1, len(f))
+            progress(j + 1, len(f) + len(index))
+    # each mode at its own frequency: the curves oscillate between the sweep's points
+    own = np.empty(len(index))
+    for i in range(len(index)):
+        f_own = float(basis.f_hz[index[i]])
+        _sigma_at(
+            basis,
+            index[i : i + 1],
+            f_own,
+            own[i : i + 1],
+            axle,
+            medium,
+            panels_per_wavelength,
+            surface,
+        )
+        if progress is not None:
+            progress(len(f) + i + 1, len(f) + len(index))
     area = (surface if surface is not None else wetted_surface(basis, 0.05, axle)).area_m2
     return ModeRadiation(
         label=tuple(basis.label[i] for i in index),
-        n=n,
+        n=basis.n[index],
         f_mode_hz=basis.f_hz[index],
         f_hz=f,
         sigma=sigma,
@@ -280,7 +303,26 @@ def mode_radiation(
         medium=medium,
         axle=axle,
         n_panels=here.n_panels,
+        sigma_mode=own,
     )
+
+
+def _sigma_at(basis, index, f_hz, out, axle, medium, panels_per_wavelength, surface):
+    """σ of the modes ``index`` at ``f_hz`` into ``out``; returns the surface solved on."""
+    here = (
+        surface
+        if surface is not None
+        else surface_at(basis, f_hz, axle, panels_per_wavelength, medium.speed_m_s)
+    )
+    n = basis.n[index]
+    u = here.normal_displacement(basis.shapes[index])
+    ops = assemble_operators(here, medium.wavenumber(f_hz), np.unique(n))
+    for h in np.unique(n):
+        rows = np.flatnonzero(n == h)
+        v = 2j * np.pi * f_hz * u[rows]
+        solution = solve_surface(here, ops, int(h), v, f_hz, medium.density_kg_m3)
+        out[rows] = radiation_efficiency(here, solution, medium)
+    return here
 
 
 def solve_mode(
