@@ -662,9 +662,11 @@ def test_plausibility_notes_unusual_wheels_and_refuses_radii_outside_the_railway
 def test_warning_is_one_line_and_the_job_runs(tmp_path, capsys):
     config = tmp_path / "w.toml"
     config.write_text(_edit(WHEEL, "size_m = 0.02", "size_m = 0.05"))
-    assert main(["wheel", str(config), "--out", str(tmp_path / "out"), "--quiet"]) == 0
+    assert main(["wheel", str(config), "--out", str(tmp_path / "out")]) == 0
     warnings = [line for line in capsys.readouterr().err.splitlines() if "WARNING" in line]
     assert len(warnings) == 1 and "[mesh] size_m" in warnings[0]
+    assert main(["-q", "wheel", str(config), "--out", str(tmp_path / "out")]) == 0
+    assert capsys.readouterr().err == ""  # -q: errors only
 
 
 def test_internal_error_is_short_and_debug_shows_the_traceback(
@@ -786,27 +788,35 @@ def test_verbose_shows_femodal_lines_only(tmp_path, capsys):
 
 
 def test_console_is_quiet_without_a_terminal(tmp_path):
-    """Progress bars only on a terminal: a pipe gets the result lines and nothing else."""
+    """Progress bars only on a terminal: a pipe gets the result lines and nothing else; with -q
+    nothing at all (errors only)."""
     config = tmp_path / "w.toml"
     config.write_text(WHEEL)
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "femodal.app",
-            "wheel",
-            str(config),
-            "--out",
-            str(tmp_path / "o"),
-            "--quiet",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        env={**os.environ, "TERM": "dumb"},
-    )
+
+    def run(*flags):
+        return subprocess.run(
+            [sys.executable, "-m", "femodal.app", *flags, "wheel", str(config)]
+            + ["--out", str(tmp_path / "o")],
+            capture_output=True,
+            text=True,
+            timeout=300,
+            env={**os.environ, "TERM": "dumb"},
+        )
+
+    done = run()
     assert done.returncode == 0, done.stderr
     assert "solving harmonics" not in done.stderr and done.stderr.strip().startswith("wrote")
+    assert "(2,0)" in done.stdout
+    quiet = run("-q")
+    assert quiet.returncode == 0, quiet.stderr
+    assert quiet.stdout == "" and quiet.stderr == ""
+    assert (tmp_path / "o" / "basis.h5").is_file()
+
+
+def test_quiet_still_prints_an_error(tmp_path, capsys):
+    assert main(["-q", "wheel", str(tmp_path / "missing.toml"), "--out", str(tmp_path / "o")]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.startswith("femodal wheel: error:")
 
 
 FOUND_BY_COMPUTING = {

@@ -16,7 +16,7 @@ import traceback
 
 from .. import __version__
 from ..errors import FemodalError
-from .common import HelpFormatter, add_global_flags
+from .common import HelpFormatter, add_global_flags, set_quiet
 from .interrupts import Interrupted, handled, unwinding
 
 __all__ = ["main", "build_parser", "EXIT_INPUT", "EXIT_PARTIAL", "EXIT_INTERNAL"]
@@ -88,14 +88,14 @@ def _command_in(argv: list[str]) -> str | None:
     return None
 
 
-def _configure_logging(command: str, verbose: bool) -> None:
-    """Femodal's own log lines on stderr (warnings always, INFO with -v); other libraries' stay
+def _configure_logging(command: str, verbose: bool, quiet: bool = False) -> None:
+    """Femodal's own log lines on stderr (warnings unless -q, INFO with -v); other libraries' stay
     at their defaults, dask's INFO lines only with -v."""
     handler = logging.StreamHandler(sys.stderr)
     handler.setFormatter(logging.Formatter(f"femodal {command}: %(levelname)s: %(message)s"))
     log = logging.getLogger("femodal")
     log.handlers[:] = [handler]
-    log.setLevel(logging.INFO if verbose else logging.WARNING)
+    log.setLevel(logging.INFO if verbose else logging.ERROR if quiet else logging.WARNING)
     log.propagate = False
     for name in ("distributed", "dask"):
         logging.getLogger(name).setLevel(logging.INFO if verbose else logging.WARNING)
@@ -118,7 +118,8 @@ def _run(command: str, argv: list[str]) -> int:
     try:
         args = build_parser([command] if command in COMMANDS else ()).parse_args(argv)
         debug = args.debug
-        _configure_logging(args.command, args.verbose)
+        _configure_logging(args.command, args.verbose, args.quiet)
+        set_quiet(args.quiet)
         return _module(args.command).run(args)
     except FemodalError as exc:
         print(f"femodal {command}: error: {exc}", file=sys.stderr)

@@ -174,7 +174,7 @@ def add_global_flags(parser: argparse.ArgumentParser, default=None) -> None:
         "-q",
         "--quiet",
         action="store_true",
-        help="print no result table (progress and the files written still show)",
+        help="print errors only (no tables, progress, warnings or 'wrote' lines)",
         **kwargs,
     )
 
@@ -337,9 +337,24 @@ def print_table(table, wide: bool = False) -> None:
     Console(width=WIDE_COLUMNS if wide else None).print(table)
 
 
+_QUIET = [False]
+"""Whether the command runs with -q: set once by the CLI before the command runs."""
+
+
+def set_quiet(quiet: bool) -> None:
+    """``-q``: the commands print errors only (no tables, progress, notes or 'wrote' lines)."""
+    _QUIET[0] = bool(quiet)
+
+
 def stderr_console() -> Console:
-    """The console for progress and 'wrote ...' lines (stderr; results go to stdout)."""
-    return Console(stderr=True)
+    """The console for progress and 'wrote ...' lines (stderr; results go to stdout); silent
+    under ``-q``."""
+    return Console(stderr=True, quiet=_QUIET[0])
+
+
+def stdout_console() -> Console:
+    """The console for a command's results (tables, summaries) on stdout; silent under ``-q``."""
+    return Console(quiet=_QUIET[0])
 
 
 def report_written(console: Console, paths) -> None:

@@ -19,13 +19,19 @@ import csv
 import io
 from pathlib import Path
 
-from rich.console import Console
 from rich.table import Table
 
 from ..basis.compare import inherit_labels, pair_bases
 from ..basis.files import load_basis, save_basis
 from ..errors import InputError
-from .common import add_command, check_output, report_written, staged_output, stderr_console
+from .common import (
+    add_command,
+    check_output,
+    report_written,
+    staged_output,
+    stderr_console,
+    stdout_console,
+)
 
 __all__ = ["add_parser", "run"]
 
@@ -101,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
                 f"{p.df_percent:+.2f}",
                 f"{p.mac:.3f}",
             )
-        Console().print(table)
+        stdout_console().print(table)
     written = [args.out / "pairs.csv"] + ([args.out / "basis.h5"] if args.inherit_labels else [])
     report_written(console, written)
     return 0

@@ -37,7 +37,6 @@ import json
 from pathlib import Path
 
 import numpy as np
-from rich.console import Console
 from rich.table import Table
 
 from ..rom.wheelrail.job import ContactGeometryResult, example_contact_job
@@ -49,6 +48,7 @@ from .common import (
     report_written,
     staged_output,
     stderr_console,
+    stdout_console,
 )
 from .jobs.contact import load_contact_job
 from .jobs.schema_flags import add_schema_flags
@@ -148,10 +148,10 @@ def run(args: argparse.Namespace) -> int:
             f"{centre.main('right').rolling_radius_m:.5f}",
             f"{centre.main('left').rolling_radius_m:.5f}",
         )
-        Console().print(table)
+        stdout_console().print(table)
         lam = result.lambda_eq_3mm
         if lam:
-            Console().print(
+            stdout_console().print(
                 f"equivalent conicity at 3 mm: {lam.get('harmonic', float('nan')):.3f} (harmonic), "
                 f"{lam.get('regression', float('nan')):.3f} (regression)"
             )

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 
-from rich.console import Console
 from rich.table import Table
 
 from ..errors import InputError
@@ -46,6 +45,7 @@ from .common import (
     report_written,
     staged_output,
     stderr_console,
+    stdout_console,
 )
 from .jobs.rail import load_rail_job
 from .jobs.schema_flags import add_schema_flags
@@ -109,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
         table.add_column("wave")
         for f, label in zip(result.cut_on_hz, result.cut_on_labels):
             table.add_row(f"{f:.1f}", label)
-        Console().print(table)
+        stdout_console().print(table)
         enriched = (
             f", basis enriched at {len(result.enriched_hz)} frequencies"
             if result.enriched_hz

@@ -34,7 +34,14 @@ from ..rom.rail_rom import RailFit, fit_rail_mobility
 from ..rom.squeal.reduced import equivalent_wheel
 from ..rom.statespace import combine, state_space
 from ..rom.wheel_rom import ContactGeometry, WheelROM, wheel_rom
-from .common import add_command, check_output, report_written, staged_output, stderr_console
+from .common import (
+    add_command,
+    check_output,
+    report_written,
+    staged_output,
+    stderr_console,
+    stdout_console,
+)
 
 __all__ = [
     "wheel_rom_report",
@@ -298,6 +305,6 @@ def run(args: argparse.Namespace) -> int:
     """Run ``femodal rom wheel`` or ``femodal rom rail``."""
     _check_band(args)
     check_output(args.out)
-    paths = (_wheel if args.rom_kind == "wheel" else _rail)(args, Console())
+    paths = (_wheel if args.rom_kind == "wheel" else _rail)(args, stdout_console())
     report_written(stderr_console(), paths)
     return 0

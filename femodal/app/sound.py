@@ -8,7 +8,8 @@ track centre to the axle end) or left open (--axle none).
 
 Writes DIR/radiation.csv (mode, label, n, f_hz, sigma, lw_per_velocity_db, note, one row per mode
 and frequency), DIR/radiation_modes.csv (each mode solved at its own frequency, with the
-estimate; a torsional mode's sigma is empty, the note says why), DIR/radiation.json, and DIR/figures/radiation.png|svg (σ curves) and directivity.png|svg;
+estimate; a torsional mode's sigma is empty, the note says why), DIR/radiation.json, and
+DIR/figures/radiation.png|svg (σ curves) and directivity.png|svg;
 with --pressure LABEL, DIR/figures/pressure_LABEL.png, the mode's surface pressure Re(p) cos nθ
 at its own frequency for a unit modal velocity.
 
@@ -28,7 +29,6 @@ import json
 from pathlib import Path
 
 import numpy as np
-from rich.console import Console
 from rich.table import Table
 
 from .. import __version__
@@ -55,6 +55,7 @@ from .common import (
     report_written,
     staged_output,
     stderr_console,
+    stdout_console,
 )
 
 __all__ = ["add_parser", "run"]
@@ -295,7 +296,7 @@ def run(args: argparse.Namespace) -> int:
                 table.add_row(r[1], f"{r[4]:.1f}", "silent", estimate, "")
                 continue
             table.add_row(r[1], f"{r[4]:.1f}", f"{r[5]:.3g}", estimate, f"{r[7]:.1f}")
-        Console().print(table)
+        stdout_console().print(table)
     written = [args.out / n for n in ("radiation.csv", "radiation_modes.csv", "radiation.json")]
     report_written(console, written + [args.out / figures / Path(f).name for f in files])
     return 0

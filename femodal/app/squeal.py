@@ -51,7 +51,6 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any, Mapping
 
-from rich.console import Console
 from rich.table import Table
 
 from ..errors import InputError
@@ -69,6 +68,7 @@ from .common import (
     report_written,
     staged_output,
     stderr_console,
+    stdout_console,
 )
 from .jobs.schema_flags import add_schema_flags
 from .jobs.squeal import load_squeal_job
@@ -312,14 +312,14 @@ def run(args: argparse.Namespace) -> int:
         write_squeal_result(result, tmp / "squeal.json", extra)
     if not args.quiet:
         if result.cea.unstable:
-            Console().print(_table(result))
+            stdout_console().print(_table(result))
         else:
-            Console().print(
+            stdout_console().print(
                 f"{name}: stable (no unstable root between {job.wheel.f_min_hz} and "
                 f"{job.wheel.f_max_hz} Hz)"
             )
     for line in lines:
-        Console().print(line)
+        stdout_console().print(line)
     written = [args.out / "squeal.json"] + [args.out / figures / Path(f).name for f in files]
     if job.sound is not None:
         written[1:1] = [args.out / "sound.csv", args.out / "spectrum.csv"]

@@ -48,7 +48,6 @@ from dataclasses import asdict
 from pathlib import Path
 
 from rich import box
-from rich.console import Console
 from rich.table import Table
 
 from ..basis.files import save_basis, write_modes_json
@@ -66,6 +65,7 @@ from .common import (
     report_written,
     staged_output,
     stderr_console,
+    stdout_console,
 )
 from .jobs.schema_flags import add_schema_flags
 from .jobs.tables import job_files
@@ -182,7 +182,7 @@ def run(args: argparse.Namespace) -> int:
             )
         print_table(table, wide=args.wide)
         mass = mass_summary(result.basis)
-        Console().print(
+        stdout_console().print(
             f"mass {mass['mass_kg']:.1f} kg; inertia {mass['inertia_kg_m2'][2][2]:.2f} kg m^2 "
             f"about the axle, {mass['inertia_kg_m2'][0][0]:.1f} kg m^2 about a diameter"
         )

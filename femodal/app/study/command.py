@@ -27,7 +27,6 @@ import socket
 from pathlib import Path
 from urllib.parse import urlsplit
 
-from rich.console import Console
 from rich.table import Table
 
 from ...errors import InputError
@@ -39,6 +38,7 @@ from ..common import (
     report_written,
     staged_output,
     stderr_console,
+    stdout_console,
 )
 from ..jobs.schema_flags import add_schema_flags
 from .config import load_study
@@ -146,7 +146,7 @@ def run(args: argparse.Namespace) -> int:
             f"{level['spl_dba_2_5m']:.0f}" if level else "-",
         )
     if not args.quiet:
-        Console().print(table)
+        stdout_console().print(table)
     report_written(
         console,
         [args.out / n for n in ("ranking.csv", "modes.csv", "occurrence.csv", "report.html")],
