@@ -67,3 +67,22 @@ def test_map_svg_stays_small(tmp_path):
     )
     _, svg = save_figure(fig, tmp_path / "map")
     assert svg.stat().st_size < 1e6
+
+
+def test_the_same_figure_writes_the_same_svg(tmp_path):
+    """No date and no random clip-path or glyph ids: two writes of one figure are identical."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    def svg(name):
+        fig, ax = plt.subplots()
+        ax.plot([0, 1], [0, 1])
+        ax.set_title("σ(f)")
+        (path,) = save_figure(fig, tmp_path / name, formats=("svg",))
+        return path.read_text()
+
+    first, second = svg("a"), svg("b")
+    assert first == second
+    assert "<dc:date>" not in first and "clip" in first

@@ -46,6 +46,11 @@ def _finish(axes, labels, title: str, legend_size: int = 8):
     axes[0].set_title(title)
 
 
+SVG_SALT = "femodal"
+"""The salt of matplotlib's SVG element ids (clip paths, glyphs): fixed, so that two runs write
+the same SVG (random by default)."""
+
+
 def save_figure(
     fig, stem: str | Path, formats: Sequence[str] = ("png", "svg"), dpi: int = 150
 ) -> list[Path]:
@@ -74,9 +79,13 @@ def save_figure(
         path = Path(f"{stem}.{fmt}")
         # zlib level 3, not 6: a third of the encode time of a large atlas for a few per cent
         extra = {"pil_kwargs": {"compress_level": 3}} if fmt == "png" else {}
-        atomic_write(
-            path, lambda tmp, fmt=fmt, extra=extra: fig.savefig(tmp, format=fmt, dpi=dpi, **extra)
-        )
+        if fmt == "svg":  # the same input gives the same file: no date, fixed clip-path ids
+            extra = {"metadata": {"Date": None}}
+        with plt.rc_context({"svg.hashsalt": SVG_SALT}):
+            atomic_write(
+                path,
+                lambda tmp, fmt=fmt, extra=extra: fig.savefig(tmp, format=fmt, dpi=dpi, **extra),
+            )
         paths.append(path)
     plt.close(fig)
     return paths
