@@ -355,6 +355,30 @@ CASES = [
         "[bearings] radial_n_per_m",
     ),
     (
+        "wheelset bearings not a table",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "bearings = 5\n",
+        "[bearings] must be a table",
+    ),
+    (
+        "wheelset table as an array of tables",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[[wheelset]]\nback_to_back_m = 1.36\n",
+        "[wheelset] must be a table",
+    ),
+    (
+        "wheelset axle as a list",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "axle = [1, 2]\n",
+        "[axle] must be a table",
+    ),
+    (
+        "wheelset bearings beyond rigid",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[bearings]\nradial_n_per_m = 1e300\naxial_n_per_m = 1e300\n",
+        "[bearings] radial_n_per_m",
+    ),
+    (
         "wheelset wheels overlapping",
         ["wheelset", "{cfg}", "--out", "{out}"],
         "[wheelset]\nback_to_back_m = -1.0\n",

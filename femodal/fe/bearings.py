@@ -19,7 +19,12 @@ from skfem import FacetBasis, LinearForm
 
 from ..errors import InputError
 
-__all__ = ["BearingSprings", "bearing_stiffness", "surface_mean"]
+__all__ = ["BearingSprings", "bearing_stiffness", "surface_mean", "MAX_STIFFNESS"]
+
+MAX_STIFFNESS = 1e12
+"""The stiffest axle box accepted, N/m (N m/rad for tilt): some fifty times a journal's own
+steel stiffness, E times its length; beyond it the springs swamp the operators (the shifted
+stiffness is numerically singular) and add nothing that a stiffer spring could show."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -48,6 +53,12 @@ class BearingSprings:
             if not (np.isfinite(value) and value >= 0):
                 raise InputError(
                     f"[{where}] {name} = {value!r} must be a stiffness >= 0 (per axle box)."
+                )
+            if value > MAX_STIFFNESS:
+                raise InputError(
+                    f"[{where}] {name} = {value:g} is stiffer than {MAX_STIFFNESS:g} (per axle "
+                    "box, SI): give at most that; it already holds the journal as rigidly as "
+                    "its own steel."
                 )
         return self
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import dataclasses
 
 from ...basis.solve import SolveOptions
-from ...fe.bearings import BearingSprings
+from ...fe.bearings import MAX_STIFFNESS, BearingSprings
 from ...fe.mesh import MeshSpec
 from ...materials import Material
 from ...rail.job import RAIL_MESH, PadSpec, RailSolve, RailSpec
@@ -180,7 +180,9 @@ def wheelset_tables() -> tuple[Table, ...]:
             "Axle-box springs (without this table: free-free).",
             dataclass_keys(
                 BearingSprings,
-                ranges={f.name: NON_NEGATIVE for f in dataclasses.fields(BearingSprings)},
+                ranges={
+                    f.name: Range(0.0, MAX_STIFFNESS) for f in dataclasses.fields(BearingSprings)
+                },
             ),
         ),
         Table(

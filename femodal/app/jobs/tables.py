@@ -34,7 +34,17 @@ def _fields(cls) -> dict[str, dataclasses.Field]:
 
 def check_keys(table: Mapping[str, Any], allowed, where: str) -> None:
     """Refuse keys of ``table`` not in ``allowed``, naming the table ``where`` and the allowed
-    keys."""
+    keys; refuse a ``table`` that is no table (a number, a list, an array of tables)."""
+    if not isinstance(table, Mapping):
+        shape = (
+            "an array of tables"
+            if isinstance(table, list) and table and all(isinstance(x, Mapping) for x in table)
+            else repr(table)
+        )
+        raise InputError(
+            f"[{where}] must be a table, not {shape}: write a [{where}] header and its keys "
+            f"below it (allowed keys: {sorted(allowed)})."
+        )
     unknown = sorted(set(table) - set(allowed))
     if unknown:
         raise InputError(f"[{where}]: unknown key(s) {unknown}; allowed keys: {sorted(allowed)}.")
