@@ -926,3 +926,48 @@ def test_a_signal_while_the_staging_folder_is_made_leaves_no_folder(tmp_path, mo
         with common.staged_output(tmp_path / "run"):
             pytest.fail("the block must not run")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_no_output_replaces_an_input_whatever_its_name(tmp_path):
+    """The last guard of every command: staged files are not moved over a file the command
+    reads; then nothing is moved and the staging folder goes."""
+    from femodal.app.common import set_inputs, staged_output
+    from femodal.errors import InputError
+
+    out = tmp_path / "out"
+    out.mkdir()
+    job = out / "anything.csv"
+    job.write_text("the input")
+    set_inputs([job])
+    try:
+        with pytest.raises(InputError, match="is an input of this command"):
+            with staged_output(out) as tmp:
+                (tmp / "other.csv").write_text("new")
+                (tmp / "anything.csv").write_text("an output of that name")
+    finally:
+        set_inputs([])
+    assert job.read_text() == "the input"
+    assert sorted(p.name for p in out.iterdir()) == ["anything.csv"]
+    assert not list(tmp_path.glob(".out.*"))
+
+
+def test_export_over_its_own_basis_is_refused(basis_file, tmp_path, capsys):
+    target = tmp_path / "b.uff"
+    target.write_bytes(Path(basis_file).read_bytes())
+    before = target.read_bytes()
+    assert main(["export", str(target), "--to", "uff", "--out", str(target)]) == 2
+    assert "is an input of this command" in capsys.readouterr().err
+    assert target.read_bytes() == before
+
+
+def test_a_study_whose_job_is_named_as_its_output_is_refused(tmp_path, capsys):
+    folder = tmp_path / "inp"
+    folder.mkdir()
+    job = folder / "study.json"
+    job.write_text(STUDY_BASE)
+    assert main(["study", str(job), "--out", str(folder)]) == 2
+    err = capsys.readouterr().err
+    assert "study.json is an input" in err and err.count("\n") == 1
+    assert job.read_text() == STUDY_BASE and sorted(p.name for p in folder.iterdir()) == [
+        "study.json"
+    ]

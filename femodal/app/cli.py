@@ -13,10 +13,11 @@ import importlib
 import logging
 import sys
 import traceback
+from pathlib import Path
 
 from .. import __version__
 from ..errors import FemodalError
-from .common import HelpFormatter, add_global_flags, set_quiet
+from .common import HelpFormatter, add_global_flags, set_inputs, set_quiet
 from .interrupts import Interrupted, handled, unwinding
 
 __all__ = ["main", "build_parser", "EXIT_INPUT", "EXIT_PARTIAL", "EXIT_INTERNAL"]
@@ -101,6 +102,26 @@ def _configure_logging(command: str, verbose: bool, quiet: bool = False) -> None
         logging.getLogger(name).setLevel(logging.INFO if verbose else logging.WARNING)
 
 
+def _inputs(args: argparse.Namespace) -> list[Path]:
+    """Every file the command reads: each existing file named on its command line (but --out)
+    and, for a job file, every file the job names."""
+    from .jobs.tables import job_files  # lazy: the job parsers load with the command
+
+    found = []
+    for name, value in vars(args).items():
+        values = value if isinstance(value, list) else [value]
+        for v in values:
+            if name not in ("out", "dir") and isinstance(v, (str, Path)) and Path(v).is_file():
+                found.append(Path(v))
+    config = getattr(args, "config", None)
+    if isinstance(config, Path) and config.is_file():
+        try:
+            found += job_files(config)
+        except FemodalError:
+            pass  # the command's own parse names the error
+    return found
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the exit code (see the module docstring).
 
@@ -120,6 +141,7 @@ def _run(command: str, argv: list[str]) -> int:
         debug = args.debug
         _configure_logging(args.command, args.verbose, args.quiet)
         set_quiet(args.quiet)
+        set_inputs(_inputs(args))
         return _module(args.command).run(args)
     except FemodalError as exc:
         print(f"femodal {command}: error: {exc}", file=sys.stderr)

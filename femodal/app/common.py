@@ -250,7 +250,8 @@ def refuse_overwriting_inputs(
     out : Path
         The output folder.
     writes : sequence of str
-        The names the command writes into it.
+        The names the command writes into it (a name ending in ``/``: a folder it writes
+        anything into).
     inputs : sequence of Path
         The files the command reads.
     option : str
@@ -258,20 +259,61 @@ def refuse_overwriting_inputs(
     """
     read = {Path(p).resolve() for p in inputs}
     for name in writes:
-        if (Path(out) / name).resolve() in read:
+        target = (Path(out) / name).resolve()
+        folder = name.endswith("/")  # a folder the command writes anything into
+        if target in read or (folder and any(p.is_relative_to(target) for p in read)):
             raise InputError(
                 f"{option} {out}: its {name} is an input of this job and would be replaced by "
                 "the output of that name; choose another output folder or move the input."
             )
 
 
+_INPUTS: set[Path] = set()
+"""The files this command reads (set by the CLI before it runs): no output may replace one."""
+
+
+def set_inputs(paths) -> None:
+    """Name the files the command reads (its job file, the files the job names, every file on
+    its command line): :func:`staged_output` refuses to move an output over any of them.
+
+    Parameters
+    ----------
+    paths : iterable of path-like
+        The input files (no units).
+    """
+    _INPUTS.clear()
+    _INPUTS.update(Path(p).resolve() for p in paths)
+
+
+def refuse_replacing_an_input(dest: Path, option: str = "--out") -> None:
+    """An InputError when writing ``dest`` would replace one of the command's inputs.
+
+    Parameters
+    ----------
+    dest : Path
+        A file about to be written (no units).
+    option : str
+        The option that chose the output, for the message.
+    """
+    if Path(dest).resolve() in _INPUTS:
+        raise InputError(
+            f"{option}: the output {dest} is an input of this command and would be replaced; "
+            "choose another output folder or move the input."
+        )
+
+
 def _commit(tmp: Path, path: Path, is_file: bool) -> None:
-    """Move the staged files into place (held against interruption by the caller)."""
+    """Move the staged files into place (held against interruption by the caller), after
+    checking that none of them replaces an input (then nothing is moved)."""
     if is_file:
+        refuse_replacing_an_input(path)
         os.replace(tmp / path.name, path)
         return
+    staged = sorted(p for p in tmp.rglob("*") if p.is_file())
+    for src in staged:
+        refuse_replacing_an_input(path / src.relative_to(tmp))
     path.mkdir(parents=True, exist_ok=True)
-    for src in sorted(p for p in tmp.rglob("*") if p.is_file()):
+    for src in staged:
         dest = path / src.relative_to(tmp)
         dest.parent.mkdir(parents=True, exist_ok=True)
         os.replace(src, dest)

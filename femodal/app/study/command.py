@@ -35,12 +35,14 @@ from ..common import (
     check_output,
     positive_int,
     progress_bar,
+    refuse_overwriting_inputs,
     report_written,
     staged_output,
     stderr_console,
     stdout_console,
 )
 from ..jobs.schema_flags import add_schema_flags
+from ..jobs.tables import job_files
 from .config import load_study
 from .results import collect, write_results
 from .runner import run_study
@@ -104,12 +106,28 @@ def check_scheduler(address: str, timeout_s: float = 5.0) -> None:
         ) from None
 
 
+STUDY_WRITES = (
+    "manifest.json",
+    "tasks/",
+    "cache/",
+    "study.json",
+    "ranking.csv",
+    "modes.csv",
+    "occurrence.csv",
+    "report.html",
+    "figures/",
+)
+"""What a study writes into its --out folder (a name ending in / : a folder of files)."""
+
+
 def run(args: argparse.Namespace) -> int:
     from ...viz.report import write_report  # lazy: plotting loads only when a command draws
 
     positive_int("--workers", args.workers)
     study = load_study(args.config)
     check_output(args.out)
+    # the store writes into --out as the tasks finish, before the results are staged
+    refuse_overwriting_inputs(args.out, STUDY_WRITES, [args.config, *job_files(args.config)])
     if args.scheduler is not None:
         check_scheduler(args.scheduler)
     console = stderr_console()
