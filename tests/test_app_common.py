@@ -177,6 +177,36 @@ CASES = [
         "n_variants",
     ),
     (
+        "study sweep of no values",
+        ["study", "{cfg}", "--out", "{out}"],
+        STUDY.replace("values = [0.02, 0.025, -0.03, 0.03]", "values = []"),
+        "[sweep[0]] values",
+    ),
+    (
+        "study sweep of a million states",
+        ["study", "{cfg}", "--out", "{out}"],
+        STUDY.replace("values = [0.02, 0.025, -0.03, 0.03]", "range = [0.02, 0.03]\nn = 1000000"),
+        "[sweep[0]] n",
+    ),
+    (
+        "sound f-max far above the band",
+        ["sound", "{basis}", "--f-max", "1e9", "--out", "{out}"],
+        None,
+        "--f-max",
+    ),
+    (
+        "sound a million panels per wavelength",
+        ["sound", "{basis}", "--panels-per-wavelength", "1e6", "--out", "{out}"],
+        None,
+        "--panels-per-wavelength",
+    ),
+    (
+        "sound a million frequencies",
+        ["sound", "{basis}", "--count", "1000000", "--out", "{out}"],
+        None,
+        "--count",
+    ),
+    (
         "study no variants per task",
         ["study", "{cfg}", "--out", "{out}"],
         STUDY.replace("n_variants = 0", "n_variants = 2\nvariants_per_task = 0"),

@@ -34,6 +34,7 @@ from rich.table import Table
 from .. import __version__
 from ..basis.files import load_basis
 from ..errors import InputError
+from ..limits import require_band
 from ..sound import (
     AIR,
     NO_AXLE,
@@ -45,7 +46,7 @@ from ..sound import (
     solve_mode,
     sound_power_level_db,
 )
-from ..sound.resample import surface_at
+from ..sound.resample import MAX_PANELS, estimated_panels, surface_at
 from .common import (
     add_command,
     check_output,
@@ -89,6 +90,10 @@ def add_parser(subparsers) -> None:
     )
 
 
+MAX_SWEEP = 2_000
+"""The most frequencies of one sweep (each is a BEM solve of every mode)."""
+
+
 def _check(args) -> None:
     positive("--f-min", args.f_min)
     positive("--f-max", args.f_max)
@@ -99,6 +104,24 @@ def _check(args) -> None:
         raise InputError(f"--f-max {args.f_max} must be above --f-min {args.f_min} (Hz).")
     if not args.basis.is_file():
         raise InputError(f"basis {args.basis}: no such file; give a basis.h5 of femodal wheel.")
+    require_band(args.f_max, "--f-max")
+    if args.count > MAX_SWEEP:
+        raise InputError(
+            f"--count {args.count}: at most {MAX_SWEEP} frequencies (each is a BEM solve of every "
+            "mode); give fewer."
+        )
+
+
+def _check_work(args, basis) -> None:
+    """Refuse a surface too fine to solve (the panels grow with --f-max and
+    --panels-per-wavelength), before any BEM."""
+    panels = estimated_panels(basis, args.f_max, args.panels_per_wavelength, AIR.speed_m_s)
+    if panels > MAX_PANELS:
+        raise InputError(
+            f"--f-max {args.f_max:g} with --panels-per-wavelength {args.panels_per_wavelength:g} "
+            f"would need about {panels:.3g} panels, more than {MAX_PANELS:,}; lower either "
+            "(8 panels per wavelength resolve sigma within about 1 %)."
+        )
 
 
 def _directivity(basis, radiation, index, surface_at_f, theta):
@@ -201,6 +224,7 @@ def run(args: argparse.Namespace) -> int:
     _check(args)
     check_output(args.out)
     basis = load_basis(args.basis)
+    _check_work(args, basis)
     below = args.modes_below if args.modes_below is not None else args.f_max
     index = np.flatnonzero((basis.f_hz > 1.0) & (basis.f_hz <= below))
     if index.size == 0:

@@ -8,7 +8,19 @@ import shapely
 
 from .surface import RIGID_AXLE, AcousticSurface, AxleBaffle, wetted_surface
 
-__all__ = ["resampled_surface", "surface_at", "GEOMETRY_PANEL_M", "RIGID_PANEL_M", "CORNER_DEG"]
+__all__ = [
+    "resampled_surface",
+    "surface_at",
+    "estimated_panels",
+    "MAX_PANELS",
+    "GEOMETRY_PANEL_M",
+    "RIGID_PANEL_M",
+    "CORNER_DEG",
+]
+
+MAX_PANELS = 20_000
+"""The most panels of one BEM surface: its dense matrices then take about 6 GiB each, and a
+frequency minutes; the example wheel has about 300 at 5 kHz."""
 
 
 GEOMETRY_PANEL_M = 0.01
@@ -135,3 +147,34 @@ def surface_at(
     """
     panel = speed_m_s / f_hz / panels_per_wavelength
     return resampled_surface(wetted_surface(basis, min(panel, RIGID_PANEL_M), axle), panel)
+
+
+def estimated_panels(
+    basis, f_hz: float, panels_per_wavelength: float = 8.0, speed_m_s: float = 343.2
+) -> float:
+    """The panels of :func:`surface_at` at ``f_hz``, estimated before any surface is made.
+
+    Parameters
+    ----------
+    basis : ModalBasis
+        A wheel or wheelset basis (its mesh, m).
+    f_hz : float
+        Frequency, Hz.
+    panels_per_wavelength : float
+        Panels per wavelength in air.
+    speed_m_s : float
+        Speed of sound, m/s.
+
+    Returns
+    -------
+    float
+        About the panel count of the moving surface (a count, dimensionless).
+    """
+    tri = np.asarray(basis.triangles)[:, :3]
+    edges = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
+    unique, count = np.unique(edges, axis=0, return_counts=True)
+    outline = unique[count == 1]  # the edges of one triangle only: the section's boundary
+    nodes = np.asarray(basis.nodes)
+    length = float(np.linalg.norm(nodes[outline[:, 1]] - nodes[outline[:, 0]], axis=1).sum())
+    panel = min(speed_m_s / f_hz / panels_per_wavelength, GEOMETRY_PANEL_M)
+    return length / panel

@@ -55,6 +55,9 @@ __all__ = ["WheelState", "Study", "parse_study", "load_study", "KINDS"]
 KINDS = ("screening", "wear", "occurrence")
 MAX_VARIANTS = 100_000
 """Most squeal variants per state (each is a Nyquist analysis)."""
+MAX_STATES = 2_000
+"""The most wheel states of one study: each solves a basis (a second or more), so more runs for
+hours; split a larger sweep into several studies."""
 
 
 @dataclass(frozen=True)
@@ -98,15 +101,34 @@ def _values(sweep: Mapping[str, Any], rng: np.random.Generator, where: str) -> l
             f"[{where}]: missing 'parameter' (a [wheel] key such as 'web_thickness_m', or 'scale')."
         )
     if "values" in sweep:
-        return list(sweep["values"])
+        values = sweep["values"]
+        if not isinstance(values, list) or not values:
+            raise InputError(
+                f"[{where}] values = {values!r} must be a non-empty list of the parameter's "
+                "values; give at least one, or 'range' = [lo, hi] with 'n'."
+            )
+        _require_count(len(values), f"[{where}] values")
+        return list(values)
     if "range" not in sweep or len(sweep["range"]) != 2:
         raise InputError(
             f"[{where}]: give 'values' = [...] or 'range' = [lo, hi] with 'n' or 'samples'."
         )
     lo, hi = (float(v) for v in sweep["range"])
     if "samples" in sweep:
-        return list(rng.uniform(lo, hi, int(sweep["samples"])))
-    return list(np.linspace(lo, hi, int(sweep.get("n", 5))))
+        return list(rng.uniform(lo, hi, _require_count(sweep["samples"], f"[{where}] samples")))
+    return list(np.linspace(lo, hi, _require_count(sweep.get("n", 5), f"[{where}] n")))
+
+
+def _require_count(value, field: str) -> int:
+    """A count of states between 1 and :data:`MAX_STATES`, or an InputError naming ``field``."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value != int(value):
+        raise InputError(f"{field} = {value!r} must be a whole number of states.")
+    if not 1 <= value <= MAX_STATES:
+        raise InputError(
+            f"{field} = {value!r} must be between 1 and {MAX_STATES:,} states (each solves a "
+            "basis); split a larger sweep into several studies."
+        )
+    return int(value)
 
 
 def _override(obj, path: list[str], value, where: str):
@@ -262,7 +284,10 @@ def _states(
             raise InputError("[[sweep]]: a screening study needs at least one sweep.")
         values = [_values(s, rng, f"sweep[{i}]") for i, s in enumerate(sweeps)]
         names = [s["parameter"] for s in sweeps]
-        combos = zip(*values) if any("samples" in s for s in sweeps) else itertools.product(*values)
+        joint = any("samples" in s for s in sweeps)
+        count = min(map(len, values)) if joint else int(np.prod([len(v) for v in values]))
+        _require_count(count, "[[sweep]] (the grid of all sweeps)")
+        combos = zip(*values) if joint else itertools.product(*values)
         for k, combo in enumerate(combos):
             params = dict(zip(names, combo))
             label = ", ".join(
