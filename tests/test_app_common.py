@@ -1001,3 +1001,72 @@ def test_a_study_whose_job_is_named_as_its_output_is_refused(tmp_path, capsys):
     assert job.read_text() == STUDY_BASE and sorted(p.name for p in folder.iterdir()) == [
         "study.json"
     ]
+
+
+def _damaged_basis(basis_file: Path, folder: Path, damage: str) -> Path:
+    """A copy of the basis damaged in one dataset."""
+    import shutil
+
+    import h5py
+
+    folder.mkdir()
+    path = Path(shutil.copy(basis_file, folder / "basis.h5"))
+    with h5py.File(path, "r+") as h:
+        if damage == "triangles":
+            tri = h["mesh/triangles"][()]
+            tri.flat[0] = 10**7
+            h["mesh/triangles"][...] = tri
+        elif damage == "f_hz":
+            f = h["modes/f_hz"][()][:12]
+            del h["modes/f_hz"]
+            h["modes/f_hz"] = f
+        elif damage == "negative":
+            h["modes/f_hz"][...] = -np.abs(h["modes/f_hz"][()]) - 10.0
+    return path
+
+
+@pytest.mark.parametrize(
+    "damage, dataset",
+    [("triangles", "mesh/triangles"), ("f_hz", "modes/n"), ("negative", "modes/f_hz")],
+)
+@pytest.mark.parametrize("command", ["sound", "export"])
+def test_a_damaged_basis_is_bad_input_naming_file_and_dataset(
+    basis_file, tmp_path, capsys, damage, dataset, command
+):
+    path = _damaged_basis(basis_file, tmp_path / "damaged", damage)
+    out = tmp_path / "out"
+    argv = {
+        "sound": ["sound", str(path), "--out", str(out)],
+        "export": ["export", str(path), "--to", "uff", "--out", str(out / "w.uff")],
+    }[command]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and str(path) in err and dataset in err, err
+    assert not out.exists()
+
+
+def test_journals_with_nan_are_a_damaged_file():
+    from types import SimpleNamespace
+
+    from femodal.basis.file_checks import check_basis_datasets
+    from femodal.errors import FileFormatError
+
+    k, n_nodes = 2, 4
+    modes = {
+        "f_hz": np.array([0.0, 100.0]),
+        **{name: [0] * k for name in ("n", "m", "family", "label", "multiplicity")},
+        "modal_mass_kg": np.ones(k),
+        "damping_ratio": np.zeros(k),
+        "energy_share": np.zeros((k, 3)),
+        "contact_share": np.zeros((k, 3)),
+        "shapes": np.zeros((k, n_nodes, 3)),
+    }
+    args = (modes, np.zeros((n_nodes, 2)), np.zeros((1, 6), int), 0, np.zeros((k, 6)))
+    check_basis_datasets("b.h5", *args)  # a sound file passes
+    stiffness = np.array([[1.0, np.nan]])
+    names = ("boundary_mass", "f_hz", "coupling", "entry_shapes")
+    modes["journals"] = SimpleNamespace(
+        boundary_stiffness=stiffness, **{n: np.ones(1) for n in names}
+    )
+    with pytest.raises(FileFormatError, match="journals/boundary_stiffness"):
+        check_basis_datasets("b.h5", *args)

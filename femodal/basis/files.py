@@ -69,6 +69,7 @@ import numpy as np
 
 from ..errors import FileFormatError
 from ..files import atomic_write, hdf5_strings, open_hdf5, schema_version
+from .file_checks import check_basis_datasets
 from .modal import MODE_FIELDS, JournalReduction, ModalBasis
 
 __all__ = ["save_basis", "load_basis", "write_modes_json", "SCHEMA_VERSION"]
@@ -291,12 +292,14 @@ def _read_basis(path: str | Path) -> ModalBasis:
                     f"basis file '{path}': {name} holds NaN or inf values; the file is damaged: "
                     "write it again with femodal wheel."
                 )
+        triangles, node = h["mesh/triangles"][()], int(h["contact/node"][()])
+        check_basis_datasets(path, modes, nodes, triangles, node, h["contact/psi"][()])
         return ModalBasis(
             **modes,
             nodes=nodes,
-            triangles=h["mesh/triangles"][()],
+            triangles=triangles,
             contact_point=h["contact/point"][()],
-            contact_node=int(h["contact/node"][()]),
+            contact_node=node,
             contact_psi=h["contact/psi"][()],
             residual_flexibility=residual,
             boundary=str(h.attrs["boundary"]),
