@@ -409,6 +409,48 @@ CASES = [
         "[bearings] radial_n_per_m",
     ),
     (
+        "wheelset bearing centres in millimetres",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[axle]\nbearing_centres_m = 50\n",
+        "axle.bearing_centres_m",
+    ),
+    (
+        "wheelset wheel radius in decimetres",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[wheels]\nnominal_radius_m = 5\n",
+        "nominal_radius_m",
+    ),
+    (
+        "wheelset fillet larger than the steps",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[axle]\nfillet_radius_m = 0.5\n",
+        "axle.fillet_radius_m",
+    ),
+    (
+        "wheelset disc ring of no width",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[[discs]]\nring_width_m = 0\n",
+        "ring_width_m",
+    ),
+    (
+        "wheelset disc hub longer than the body",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[[discs]]\nhub_length_m = 2.0\n",
+        "hub_length_m",
+    ),
+    (
+        "wheelset right hub of 1.5 m",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[right_wheel]\nhub_length_m = 1.5\n",
+        "[right_wheel]) hub_length_m",
+    ),
+    (
+        "wheelset disc ring beyond the rims",
+        ["wheelset", "{cfg}", "--out", "{out}"],
+        "[[discs]]\nring_outer_radius_m = 0.6\n",
+        "ring_outer_radius_m",
+    ),
+    (
         "wheelset wheels overlapping",
         ["wheelset", "{cfg}", "--out", "{out}"],
         "[wheelset]\nback_to_back_m = -1.0\n",

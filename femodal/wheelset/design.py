@@ -36,7 +36,12 @@ from .parts import (
 )
 
 __all__ = [
+    "check_axle",
+    "check_wheels",
     "check_discs",
+    "AXLE_RANGES_M",
+    "WHEEL_RADIUS_M",
+    "HUB_LENGTH_M",
     "disc_outline",
     "AxleDesign",
     "BrakeDisc",
@@ -100,6 +105,50 @@ def _placed_wheel(design: WheelsetDesign, side: str) -> Section:
     )
 
 
+AXLE_RANGES_M = {
+    "bearing_centres_m": (1.0, 3.0),
+    "journal_radius_m": (0.03, 0.15),
+    "journal_length_m": (0.05, 0.5),
+    "dust_guard_radius_m": (0.04, 0.2),
+    "dust_guard_length_m": (0.005, 0.3),
+    "body_radius_m": (0.04, 0.2),
+    "fillet_radius_m": (0.0, 0.1),
+}
+"""The lengths of a standard-gauge axle, m (EN 13103 designs lie well within them): outside,
+a slip of units is likelier than a design."""
+
+WHEEL_RADIUS_M = (0.15, 0.7)
+"""Rolling radii of the wheels of a wheelset, m (railway and tram wheels)."""
+
+HUB_LENGTH_M = (0.05, 0.4)
+"""Hub lengths of the wheels of a wheelset, m."""
+
+
+def check_wheels(design: WheelsetDesign) -> None:
+    """An InputError naming the wheel and its key unless both wheels are plausible on the axle:
+    a railway radius and hub length.
+
+    Parameters
+    ----------
+    design : WheelsetDesign
+        The wheelset (m).
+    """
+    for side, wheel in (("right", design.right), ("left", design.left)):
+        where = f"the {side} wheel's ([wheels] or [{side}_wheel])"
+        lo, hi = WHEEL_RADIUS_M
+        if not lo <= wheel.nominal_radius_m <= hi:
+            raise InputError(
+                f"{where} nominal_radius_m = {wheel.nominal_radius_m:g} m is outside "
+                f"{lo:g}-{hi:g} m (railway and tram wheels); check the units (metres)."
+            )
+        lo, hi = HUB_LENGTH_M
+        if not lo <= wheel.hub_length_m <= hi:
+            raise InputError(
+                f"{where} hub_length_m = {wheel.hub_length_m:g} m is outside {lo:g}-{hi:g} m "
+                "(the hubs of railway wheels); check the units (metres)."
+            )
+
+
 def check_axle(a: AxleDesign) -> AxleDesign:
     """``a`` if every length is positive (the fillet radius may be 0) and the dust-guard seat is
     a step up from the journal; else an InputError naming ``axle.<field>``.
@@ -122,6 +171,12 @@ def check_axle(a: AxleDesign) -> AxleDesign:
         if not (ok and math.isfinite(value)):
             need = ">= 0" if f.name == "fillet_radius_m" else "a positive length"
             raise InputError(f"axle.{f.name} = {value!r} must be {need} in metres.")
+        lo, hi = AXLE_RANGES_M[f.name]
+        if not lo <= value <= hi:
+            raise InputError(
+                f"axle.{f.name} = {value:g} m is outside {lo:g}-{hi:g} m (standard-gauge "
+                "axles); check the units (metres)."
+            )
     if not a.journal_radius_m < a.dust_guard_radius_m:
         raise InputError(
             f"axle.dust_guard_radius_m = {a.dust_guard_radius_m} must exceed axle.journal_radius_m "
@@ -264,6 +319,18 @@ def check_discs(design: WheelsetDesign) -> None:
     spans = []
     for k, d in enumerate(design.discs):
         where = f"[[discs]] {k}"
+        _check_disc_lengths(d, where)
+        if d.hub_length_m > 2 * reach:
+            raise InputError(
+                f"{where}: hub_length_m = {d.hub_length_m:g} is longer than the axle body between "
+                f"the wheel seats ({2 * reach:.3f} m); give a shorter hub."
+            )
+        rim = min(w.nominal_radius_m - w.rim_depth_m for w in (design.right, design.left))
+        if not d.ring_outer_radius_m < rim:
+            raise InputError(
+                f"{where}: ring_outer_radius_m = {d.ring_outer_radius_m:g} reaches beyond the "
+                f"wheels' rims (below {rim:.3f} m) and would strike the rail; give a smaller ring."
+            )
         if (
             not a.body_radius_m
             < d.hub_outer_radius_m
@@ -292,6 +359,16 @@ def check_discs(design: WheelsetDesign) -> None:
             raise InputError(f"[[discs]] {j} and {k} overlap; space their z_m further apart.")
 
 
+def _check_disc_lengths(d: BrakeDisc, where: str) -> None:
+    """Every length of a disc positive and finite, named by its key."""
+    for f in fields(d):
+        value = getattr(d, f.name)
+        if f.name in ("material", "z_m") or not isinstance(value, float | int):
+            continue
+        if not (math.isfinite(value) and value > 0):
+            raise InputError(f"{where}: {f.name} = {value!r} must be a positive length in metres.")
+
+
 def build_wheelset_section(design: WheelsetDesign = EXAMPLE_WHEELSET) -> Section:
     """The validated section of a wheelset: regions ``axle``, ``wheel_right``, ``wheel_left`` and
     ``disc_1``, ``disc_2``, ... (the brake discs, in the order given).
@@ -308,6 +385,8 @@ def build_wheelset_section(design: WheelsetDesign = EXAMPLE_WHEELSET) -> Section
         ``_left`` ones) and ``journal_right``, ``journal_left`` (the bearing seats); the contact
         point is the right wheel's.
     """
+    check_axle(design.axle)
+    check_wheels(design)
     wheels = [_placed_wheel(design, side) for side in ("right", "left")]
     a = design.axle
     axle = axle_outline(design)

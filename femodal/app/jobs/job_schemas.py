@@ -13,7 +13,14 @@ from ...fe.mesh import MeshSpec
 from ...materials import Material
 from ...rail.job import RAIL_MESH, PadSpec, RailSolve, RailSpec
 from ...wheel.design import WheelDesign
-from ...wheelset.design import AxleDesign, BrakeDisc, WheelsetDesign
+from ...wheelset.design import (
+    AXLE_RANGES_M,
+    HUB_LENGTH_M,
+    WHEEL_RADIUS_M,
+    AxleDesign,
+    BrakeDisc,
+    WheelsetDesign,
+)
 from ...wheelset.job import WheelsetJob
 from ...wheelset.journals import SEATS
 from .schema import (
@@ -137,11 +144,13 @@ def wheel_tables(prefix: str = "") -> tuple[Table, ...]:
 def wheelset_tables() -> tuple[Table, ...]:
     """The tables of the wheelset job (``femodal wheelset``)."""
     job, design = WheelsetJob(), WheelsetDesign()
-    # a wheelset's wheels are not held to the railway radius range of femodal wheel
-    wheel_ranges = {**WHEEL_RANGES, "nominal_radius_m": POSITIVE}
+    wheel_ranges = {
+        **WHEEL_RANGES,
+        "nominal_radius_m": Range(*WHEEL_RADIUS_M),
+        "hub_length_m": Range(*HUB_LENGTH_M),
+    }
     wheel = dataclass_keys(WheelDesign, skip=("material",), ranges=wheel_ranges)
-    axle_ranges = {f.name: POSITIVE for f in dataclasses.fields(AxleDesign) if f.name != "material"}
-    axle_ranges["fillet_radius_m"] = NON_NEGATIVE
+    axle_ranges = {name: Range(*bounds) for name, bounds in AXLE_RANGES_M.items()}
     return (
         Table(
             "wheelset",
