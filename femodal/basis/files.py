@@ -222,6 +222,30 @@ def _read_journals(g) -> JournalReduction:
     )
 
 
+def _read_optional(h, modes: dict) -> None:
+    """Into ``modes``: what a basis file may lack (labels' confidence and evidence, energies by
+    region, element properties, node sets, journals)."""
+    if "label_confidence" in h["modes"]:
+        modes["label_confidence"] = h["modes/label_confidence"][()]
+        modes["label_reason"] = hdf5_strings(h["modes/label_reason"][()])
+    if "region_kinetic_share" in h["modes"]:
+        modes["region_names"] = hdf5_strings(h["modes"].attrs["region_names"])
+        modes["region_kinetic_share"] = h["modes/region_kinetic_share"][()]
+        modes["region_strain_share"] = h["modes/region_strain_share"][()]
+    if "label_evidence" in h["modes"]:
+        ds = h["modes/label_evidence"]
+        modes["evidence_names"] = hdf5_strings(ds.attrs["evidence_names"])
+        modes["label_evidence"] = ds[()]
+    for name in ("element_properties", "interface_nodes"):
+        if f"mesh/{name}" in h:
+            modes[name] = h[f"mesh/{name}"][()]
+    if "mesh/node_sets" in h:
+        modes["node_sets"] = h["mesh/node_sets"][()]
+        modes["node_set_names"] = hdf5_strings(h["mesh/node_sets"].attrs["names"])
+    if "journals" in h:
+        modes["journals"] = _read_journals(h["journals"])
+
+
 def load_basis(path: str | Path) -> ModalBasis:
     """Read a basis written by :func:`save_basis`.
 
@@ -266,25 +290,7 @@ def _read_basis(path: str | Path) -> ModalBasis:
         residual = (
             h["contact/residual_flexibility"][()] if "contact/residual_flexibility" in h else None
         )
-        if "label_confidence" in h["modes"]:
-            modes["label_confidence"] = h["modes/label_confidence"][()]
-            modes["label_reason"] = hdf5_strings(h["modes/label_reason"][()])
-        if "region_kinetic_share" in h["modes"]:
-            modes["region_names"] = hdf5_strings(h["modes"].attrs["region_names"])
-            modes["region_kinetic_share"] = h["modes/region_kinetic_share"][()]
-            modes["region_strain_share"] = h["modes/region_strain_share"][()]
-        if "label_evidence" in h["modes"]:
-            ds = h["modes/label_evidence"]
-            modes["evidence_names"] = hdf5_strings(ds.attrs["evidence_names"])
-            modes["label_evidence"] = ds[()]
-        for name in ("element_properties", "interface_nodes"):
-            if f"mesh/{name}" in h:
-                modes[name] = h[f"mesh/{name}"][()]
-        if "mesh/node_sets" in h:
-            modes["node_sets"] = h["mesh/node_sets"][()]
-            modes["node_set_names"] = hdf5_strings(h["mesh/node_sets"].attrs["names"])
-        if "journals" in h:
-            modes["journals"] = _read_journals(h["journals"])
+        _read_optional(h, modes)
         nodes = h["mesh/nodes"][()]
         for name, data in (("f_hz", modes["f_hz"]), ("shapes", modes["shapes"]), ("nodes", nodes)):
             if not np.all(np.isfinite(data)):

@@ -2,7 +2,8 @@
 brake discs, the journals' Craig-Bampton reduction, the wheelset's mode names (torsion,
 bending, wheel modes) and the wheelset job.
 
-Modules: :mod:`.parts`, :mod:`.design`, :mod:`.journals`, :mod:`.modes`, :mod:`.basis`, :mod:`.job`.
+Modules: :mod:`.parts`, :mod:`.checks`, :mod:`.design`, :mod:`.journals`, :mod:`.modes`,
+:mod:`.basis`, :mod:`.job`.
 """
 
 from .._lazy import lazy_exports
@@ -14,6 +15,11 @@ _WHERE = {
     "BrakeDisc": "parts",
     "WheelsetDesign": "parts",
     "EXAMPLE_WHEELSET": "parts",
+    "AXLE_RANGES_M": "checks",
+    "WHEEL_RADIUS_M": "checks",
+    "HUB_LENGTH_M": "checks",
+    "check_wheels": "checks",
+    "check_axle": "checks",
     "check_discs": "design",
     "disc_outline": "design",
     "build_wheelset_section": "design",
