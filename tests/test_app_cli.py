@@ -92,3 +92,37 @@ def test_python_m_femodal_lists_each_command_once_and_loads_no_numerical_library
     listed = [line.split()[0] for line in lines if line.startswith("    ") and line.split()]
     assert sorted(listed) == sorted(set(listed)) and "wheel" in listed
     assert max(len(line) for line in lines[:-1]) <= 80
+
+
+def test_every_help_keeps_its_lists_one_item_a_line(monkeypatch):
+    """An indented item of a command's description ("  basis.h5   what it holds", a job table)
+    starts a line of its --help at its own indent, also when the item follows a paragraph
+    without a blank line; the paragraph above does not swallow it."""
+    import re
+
+    from femodal.app.cli import COMMANDS, _module
+
+    monkeypatch.setenv("COLUMNS", "80")
+    helps = dict(_helps())
+    missing = {}
+    for name in COMMANDS:
+        doc = _module(name).__doc__ or ""
+        items = [
+            m.group(1)
+            for m in re.finditer(r"^  (\S[^\n]*?)(?:  |$)", doc, re.M)
+            if not m.group(1).startswith(("femodal", "python", "-"))
+        ]
+        text = helps[f"femodal {name}"]
+        lost = [item for item in items if not re.search(r"^  " + re.escape(item), text, re.M)]
+        if lost:
+            missing[name] = lost
+    assert not missing, missing
+
+
+def test_an_item_after_a_paragraph_is_its_own_line():
+    from femodal.app.common import wrap_description
+
+    text = "Writes into DIR:\n  basis.h5   the basis\n  modes.json   " + "its table " * 10
+    lines = wrap_description(text, 40).splitlines()
+    assert lines[0] == "Writes into DIR:" and lines[1].startswith("  basis.h5")
+    assert lines[2].startswith("  modes.json") and lines[3].startswith(" " * 15)

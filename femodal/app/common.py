@@ -77,7 +77,9 @@ def _blocks(text: str) -> list[tuple[int, list[str]]]:
             and last[1][-1].strip()
             and set(last[1][-1].strip()) != {"-"}
             and not alone
-            and (indent > last[0] or indent == last[0] == 0)
+            # a paragraph's lines stand at column 0; an item's continuation lines deeper than
+            # its first: an indented line after a paragraph is an item of its own (a list)
+            and (indent > last[0] > 0 or indent == last[0] == 0)
         )
         if joins:
             last[1].append(line)
@@ -103,11 +105,26 @@ def wrap_description(text: str, width: int = HELP_WIDTH) -> str:
             out += lines
             continue
         words = " ".join(line.strip() for line in lines)
+        alone = not _GAP.search(lines[0], indent) and len(lines[0]) <= width
+        if len(lines) > 1 and indent > 0 and alone:
+            # an item whose name stands alone on its first line: the name, then its text
+            hang = len(lines[1]) - len(lines[1].lstrip())
+            rest = " ".join(line.strip() for line in lines[1:])
+            out += [lines[0]] + textwrap.wrap(
+                rest,
+                width,
+                initial_indent=" " * hang,
+                subsequent_indent=" " * hang,
+                break_on_hyphens=False,
+                break_long_words=False,
+            )
+            continue
         if len(lines) > 1:
             hang = len(lines[1]) - len(lines[1].lstrip())
         else:
             gap = _GAP.search(lines[0], indent)
             hang = gap.end() - 1 if gap and gap.end() - 1 < width // 2 else indent + 4
+            hang = 0 if indent == 0 and not (gap and gap.end() - 1 < width // 2) else hang
         first = " " * indent
         if words.startswith(("femodal ", "python")):
             wrapped = textwrap.wrap(

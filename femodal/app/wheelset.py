@@ -26,7 +26,8 @@ Job file (TOML, SI units; every table optional):
   [solve]       f_max_hz (3000), n_max (8)
   [bearings]    radial_n_per_m, axial_n_per_m, tilting_nm_per_rad (per axle box; without
                 this table the wheelset is free-free)
-  [flexible_body] journals (true): also reduce the free wheelset to its two journals
+  [flexible_body]
+                journals (true): also reduce the free wheelset to its two journals
   [[discs]]     one table per axle-mounted brake disc: z_m (its mid-plane, + towards the right
                 wheel), hub_outer_radius_m, hub_length_m, web_thickness_m, ring_inner_radius_m,
                 ring_outer_radius_m, ring_width_m, and [discs.material] (E, nu, rho; default
