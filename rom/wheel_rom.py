@@ -131,15 +131,17 @@ def point_shapes(basis: ModalBasis, contact) -> np.ndarray | None:
         (n_modes, 6), kg^-1/2 (rotations kg^-1/2 m^-1).
     """
     point = getattr(contact, "point_rz", None)
+    if point is None:
+        return None
     # the wheel's tread is simplified to TREAD_SIMPLIFY_M before meshing, and meshed with straight
     # edges
-    return (
-        None
-        if point is None
-        else boundary_psi(
+    try:
+        return boundary_psi(
             basis, point, tolerance_m=1.25 * TREAD_SIMPLIFY_M, chord_share=CHORD_SHARE
         )
-    )
+    except InputError as exc:
+        name = getattr(contact, "name", "")
+        raise InputError(f"[[contacts]] {name} point_rz: {exc}") from None
 
 
 def residual_offset(basis: ModalBasis, contact, side: Side) -> tuple[float, float, float]:

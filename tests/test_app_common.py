@@ -177,6 +177,27 @@ CASES = [
         "n_variants",
     ),
     (
+        "squeal sound microphone at NaN",
+        ["squeal", "{cfg}", "--out", "{out}", "--time-domain", "0.01"],
+        SQUEAL + "[sound]\n[[sound.microphones]]\nname = 'x'\ndistance_m = nan\nheight_m = 1.2\n",
+        "[sound.microphones[0]] distance_m",
+    ),
+    (
+        "squeal contact point off the section",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        SQUEAL
+        + "[[contacts]]\nname = 'far'\npoint_rz = [0.9, 0.0]\ncontact_angle_deg = 0.0\n"
+        + "normal_load_n = 60000.0\nsemi_axes_m = [0.006, 0.004]\n"
+        + "k_hertz_n_per_m = 1.1e9\ncreepage = [0.0, -0.02, 0.0]\n",
+        "[[contacts]] far point_rz",
+    ),
+    (
+        "squeal basis is a rail result",
+        ["squeal", "{cfg}", "--out", "{out}"],
+        '[wheel]\nbasis = "{rail}"\n',
+        "a rail result",
+    ),
+    (
         "study sweep of no values",
         ["study", "{cfg}", "--out", "{out}"],
         STUDY.replace("values = [0.02, 0.025, -0.03, 0.03]", "values = []"),
@@ -697,9 +718,8 @@ def test_bad_input_exits_2_with_one_line_and_leaves_earlier_output(
     before = _snapshot(out)
     cfg = tmp_path / "job.toml"
     if config is not None:
-        cfg.write_bytes(
-            config.replace("{basis}", str(basis_file)).encode("utf-8", "surrogateescape")
-        )
+        text = config.replace("{basis}", str(basis_file)).replace("{rail}", str(rail_file))
+        cfg.write_bytes(text.encode("utf-8", "surrogateescape"))
     nan_basis = _nan_basis(basis_file, tmp_path / "nan") if "{nan_basis}" in argv else None
     args = [
         a.format(cfg=cfg, out=out, basis=basis_file, rail=rail_file, nan_basis=nan_basis)
@@ -938,9 +958,13 @@ JOB_CASES = [
 @pytest.mark.parametrize(
     "argv, config, word", [c[1:] for c in JOB_CASES], ids=[c[0] for c in JOB_CASES]
 )
-def test_validate_refuses_each_bad_job_as_its_command_does(argv, config, word, tmp_path, capsys):
+def test_validate_refuses_each_bad_job_as_its_command_does(
+    argv, config, word, tmp_path, basis_file, rail_file, capsys
+):
+    """Validate opens the files the job names (the basis, the rail) as the run does."""
     cfg = tmp_path / "job.toml"
-    cfg.write_bytes(config.encode("utf-8", "surrogateescape"))
+    text = config.replace("{basis}", str(basis_file)).replace("{rail}", str(rail_file))
+    cfg.write_bytes(text.encode("utf-8", "surrogateescape"))
     code = main(["validate", argv[0], str(cfg)])
     err = capsys.readouterr().err.strip()
     assert code == 2 and len(err.splitlines()) == 1 and word in err, err
@@ -1112,3 +1136,20 @@ def test_journals_with_nan_are_a_damaged_file():
     )
     with pytest.raises(FileFormatError, match="journals/boundary_stiffness"):
         check_basis_datasets("b.h5", *args)
+
+
+def test_validate_checks_a_squeal_job_against_the_basis_it_will_take(
+    coarse_wheelset, rail_file, tmp_path, capsys
+):
+    """validate --basis: the run's checks against the basis of --basis, a wheelset's here: a
+    waveguide rail is one rail's, and validate says so as the run does."""
+    from femodal.basis.files import save_basis
+
+    basis = tmp_path / "ws.h5"
+    save_basis(coarse_wheelset[1].basis, basis)
+    job = tmp_path / "job.toml"
+    job.write_text(f'[rail]\nmodel = "safe"\nfile = "{rail_file}"\n')
+    assert main(["validate", "squeal", str(job), "--basis", str(basis)]) == 2
+    assert "[rail] model = 'safe'" in capsys.readouterr().err
+    assert main(["validate", "wheel", str(job), "--basis", str(basis)]) == 2
+    assert "--basis" in capsys.readouterr().err
