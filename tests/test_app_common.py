@@ -1141,7 +1141,7 @@ def test_journals_with_nan_are_a_damaged_file():
 def test_validate_checks_a_squeal_job_against_the_basis_it_will_take(
     coarse_wheelset, rail_file, tmp_path, capsys
 ):
-    """validate --basis: the run's checks against the basis of --basis, a wheelset's here: a
+    """Validate --basis: the run's checks against the basis of --basis, a wheelset's here: a
     waveguide rail is one rail's, and validate says so as the run does."""
     from femodal.basis.files import save_basis
 

@@ -393,7 +393,7 @@ def add_wide_flag(parser: argparse.ArgumentParser, columns: str) -> None:
 def print_table(table, wide: bool = False) -> None:
     """Print a result table on stdout: within the terminal (80 columns in a pipe), or up to
     :data:`WIDE_COLUMNS` with ``wide``."""
-    Console(width=WIDE_COLUMNS if wide else None).print(table)
+    Console(width=WIDE_COLUMNS if wide else None, quiet=_QUIET[0]).print(table)
 
 
 _QUIET = [False]

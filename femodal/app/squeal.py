@@ -61,9 +61,11 @@ from ..rom.squeal.timedomain import history_bytes
 from .common import (
     add_command,
     add_job_arguments,
+    add_wide_flag,
     check_output,
     job_from_args,
     positive,
+    print_table,
     progress_bar,
     report_written,
     staged_output,
@@ -95,6 +97,7 @@ def add_parser(subparsers) -> None:
         p, "run Ding's reference case (docs/theory/squeal.md#frequency-domain)", "out/squeal"
     )
     add_schema_flags(p, "squeal")
+    add_wide_flag(p, "the Nyquist frequency, the mechanisms in full and every participating mode")
     p.add_argument("--basis", type=Path, help="wheel basis.h5 (overrides [wheel] basis)")
     p.add_argument(
         "--time-domain",
@@ -115,34 +118,42 @@ def add_parser(subparsers) -> None:
     )
 
 
-def _table(result) -> Table:
+MECHANISM = {
+    "falling friction": "falling",
+    "mode coupling": "coupling",
+    "wheel-rail coupling": "wheel-rail",
+}
+"""The mechanisms as the 80-column table names them (--wide: in full)."""
+
+
+def _table(result, wide: bool = False) -> Table:
+    """One line per unstable root within 80 columns: frequency, growth, mechanism, the leading
+    wheel mode, the Nyquist loop gain and the responsible modes; ``wide`` adds the Nyquist
+    frequency and every participating mode."""
     table = Table(title="unstable frequencies")
-    for col in (
-        "f [Hz]",
-        "growth [1/s]",
-        "mechanism",
-        "wheel modes (CEA)",
-        "Nyquist f [Hz]",
-        "loop gain",
-        "responsible",
-    ):
-        table.add_column(col)
+    columns = ["f [Hz]", "growth [1/s]", "mechanism", "wheel modes (CEA)" if wide else "mode (CEA)"]
+    columns += ["Nyquist f [Hz]"] if wide else []
+    columns += ["loop gain" if wide else "gain", "responsible"]
+    for col in columns:
+        table.add_column(col, no_wrap=not wide)
     crossings = result.nyquist.unstable
     for u in sorted(result.cea.unstable, key=lambda u: u.f_hz):
         near = min(crossings, key=lambda c: abs(c.f_hz - u.f_hz), default=None)
         match = near is not None and abs(near.f_hz / u.f_hz - 1) < 0.02
-        modes = ", ".join(
-            f"{k.label} {100 * v:.0f}%" for k, v in list(u.wheel_participation.items())[:3]
-        )
-        table.add_row(
+        shares = list(u.wheel_participation.items())[: 3 if wide else 1]
+        modes = ", ".join(f"{k.label} {100 * v:.0f}%" for k, v in shares)
+        responsible = [m.label for m in near.responsible] if match else []
+        if not wide and len(responsible) > 2:
+            responsible = responsible[:2] + [f"+{len(responsible) - 2}"]
+        row = [
             f"{u.f_hz:.1f}",
             f"{u.growth_rate:.3g}",
-            u.mechanism,
+            u.mechanism if wide else MECHANISM.get(u.mechanism, u.mechanism),
             modes,
-            f"{near.f_hz:.1f}" if match else "-",
-            f"{near.loop_gain:.2f}" if match else "-",
-            ", ".join(m.label for m in near.responsible) if match else "-",
-        )
+        ]
+        row += [f"{near.f_hz:.1f}" if match else "-"] if wide else []
+        row += [f"{near.loop_gain:.2f}" if match else "-", ", ".join(responsible) or "-"]
+        table.add_row(*row)
     return table
 
 
@@ -312,7 +323,7 @@ def run(args: argparse.Namespace) -> int:
         write_squeal_result(result, tmp / "squeal.json", extra)
     if not args.quiet:
         if result.cea.unstable:
-            stdout_console().print(_table(result))
+            print_table(_table(result, wide=args.wide), wide=args.wide)
         else:
             stdout_console().print(
                 f"{name}: stable (no unstable root between {job.wheel.f_min_hz} and "

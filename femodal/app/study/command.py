@@ -32,14 +32,15 @@ from rich.table import Table
 from ...errors import InputError
 from ..common import (
     add_command,
+    add_wide_flag,
     check_output,
     positive_int,
+    print_table,
     progress_bar,
     refuse_overwriting_inputs,
     report_written,
     staged_output,
     stderr_console,
-    stdout_console,
 )
 from ..jobs.schema_flags import add_schema_flags
 from ..jobs.tables import job_files
@@ -63,6 +64,7 @@ def add_parser(subparsers) -> None:
         help="study file (TOML, SI units); its tables: femodal study --help-schema",
     )
     add_schema_flags(p, "study")
+    add_wide_flag(p, "the headers in full and each design's parameters")
     p.add_argument(
         "--out", type=Path, default=Path("out/study"), help="results folder [default: %(default)s]"
     )
@@ -120,6 +122,30 @@ STUDY_WRITES = (
 """What a study writes into its --out folder (a name ending in / : a folder of files)."""
 
 
+def _ranking_table(study, results, wide: bool = False) -> Table:
+    """The ranking, one line per wheel within 80 columns (short headers, a design by its number;
+    ``wide``: the headers in full and each design's parameters)."""
+    title = f"{study.name}: ranking (propensity score, higher squeals more)"
+    table = Table(title=title)
+    long = ("rank", "wheel", "score", "squealing bands / variant", "coupling-prone pairs")
+    short = ("rank", "wheel", "score", "bands/var", "pairs")
+    for col in (long if wide else short) + ("squeal (est.)", "dB(A) at 2.5 m" if wide else "dB(A)"):
+        table.add_column(col, no_wrap=not wide)
+    for r, k in enumerate(results.ranking):
+        level = results.levels[k]
+        name = results.names[k] if wide else results.names[k].split(":")[0]
+        table.add_row(
+            str(r + 1),
+            name,
+            f"{results.scores[k]:.3f}",
+            f"{results.occurrence[k].sum() / 100:.3f}",
+            str(len(results.pairs[k])),
+            f"{level['mode']} {level['f_hz']:.0f} Hz" if level else "-",
+            f"{level['spl_dba_2_5m']:.0f}" if level else "-",
+        )
+    return table
+
+
 def run(args: argparse.Namespace) -> int:
     from ...viz.report import write_report  # lazy: plotting loads only when a command draws
 
@@ -148,23 +174,8 @@ def run(args: argparse.Namespace) -> int:
     with staged_output(args.out) as tmp:
         write_results(study, results, tmp)
         write_report(tmp, title=f"femodal study: {study.name}")
-    table = Table(title=f"{study.name}: ranking (propensity score, higher squeals more)")
-    columns = ("rank", "wheel", "score", "squealing bands / variant", "coupling-prone pairs")
-    for col in columns + ("squeal (est.)", "dB(A) at 2.5 m"):
-        table.add_column(col)
-    for r, k in enumerate(results.ranking):
-        level = results.levels[k]
-        table.add_row(
-            str(r + 1),
-            results.names[k],
-            f"{results.scores[k]:.3f}",
-            f"{results.occurrence[k].sum() / 100:.3f}",
-            str(len(results.pairs[k])),
-            f"{level['mode']} {level['f_hz']:.0f} Hz" if level else "-",
-            f"{level['spl_dba_2_5m']:.0f}" if level else "-",
-        )
     if not args.quiet:
-        stdout_console().print(table)
+        print_table(_ranking_table(study, results, args.wide), wide=args.wide)
     report_written(
         console,
         [args.out / n for n in ("ranking.csv", "modes.csv", "occurrence.csv", "report.html")],
