@@ -2,6 +2,7 @@
 
 import os
 import signal
+import subprocess
 import sys
 import time
 
@@ -68,3 +69,18 @@ def test_the_previous_handlers_come_back():
     with handled():
         pass
     assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+
+
+def test_the_cli_loads_nothing_heavy_before_its_signal_handlers():
+    """``femodal`` installs its SIGINT/SIGTERM handlers first thing in main(); what loads before
+    (the cli module itself) is the standard library and the handlers: no rich, no command
+    module, no numerical library. A Ctrl-C at start-up then ends in one line, not in an import's
+    traceback (a study interrupted at 0.3 s printed rich.progress's)."""
+    code = (
+        "import sys, femodal.app.cli\n"
+        "heavy = [m for m in ('rich', 'numpy', 'femodal.app.common', 'femodal.app.study')"
+        " if m in sys.modules]\n"
+        "print(heavy)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"

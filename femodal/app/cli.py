@@ -17,7 +17,9 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import FemodalError
-from .common import HelpFormatter, add_global_flags, set_inputs, set_quiet
+
+# only what the signal handlers need loads before they are installed (main): rich and the
+# command modules come after, so that an early Ctrl-C or SIGTERM still ends in one line
 from .interrupts import Interrupted, handled, unwinding
 
 __all__ = ["main", "build_parser", "EXIT_INPUT", "EXIT_PARTIAL", "EXIT_INTERNAL"]
@@ -64,6 +66,8 @@ def build_parser(commands=None) -> argparse.ArgumentParser:
     argparse.ArgumentParser
         The parser.
     """
+    from .common import HelpFormatter, add_global_flags  # lazy: after the signal handlers
+
     parser = OneLineParser(prog="femodal", description=__doc__, formatter_class=HelpFormatter)
     parser.add_argument("--version", action="version", version=f"femodal {__version__}")
     add_global_flags(parser)
@@ -140,6 +144,8 @@ def _run(command: str, argv: list[str]) -> int:
         args = build_parser([command] if command in COMMANDS else ()).parse_args(argv)
         debug = args.debug
         _configure_logging(args.command, args.verbose, args.quiet)
+        from .common import set_inputs, set_quiet  # lazy: after the signal handlers
+
         set_quiet(args.quiet)
         set_inputs(_inputs(args))
         return _module(args.command).run(args)
