@@ -3,6 +3,8 @@
 import csv
 import json
 
+import pytest
+
 from femodal.app.cli import main
 from femodal.app.wheelset import OUTPUT_FILES
 
@@ -65,3 +67,34 @@ def test_wheelset_command_names_the_modes_and_writes_json_and_csv(tmp_path, caps
         err = capsys.readouterr().err
         assert message in err and len(err.strip().splitlines()) == 1
         assert not (out / extra[-1]).exists()
+
+
+def _to_6_khz(text: str) -> str:
+    """A job with its [solve] table set to 6 kHz and n <= 10 (the band of the label rule)."""
+    import re
+
+    text = re.sub(r"\[solve\][^\[]*", "", text)
+    return text + "\n[solve]\nf_max_hz = 6000.0\nn_max = 10\n"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "example", [None, "wheelset_worn.toml", "wheelset_disc_braked.toml"], ids=str
+)
+def test_no_wheelset_label_repeats_below_6_khz(example, tmp_path):
+    """Each lone-wheel mode names at most one wheelset mode per harmonic, carrier and symmetry;
+    a wheel mode coupled with the axle is named by both (B5+(1,1)a), never a repeat (#2)."""
+    import re
+    from pathlib import Path
+
+    examples = Path(__file__).resolve().parents[1] / "examples"
+    text = "" if example is None else (examples / example).read_text()
+    job = tmp_path / "job.toml"  # the examples name no file: they run from anywhere
+    job.write_text(_to_6_khz(text))
+    assert main(["-q", "wheelset", str(job), "--out", str(tmp_path / "out")]) == 0
+    rows = list(csv.DictReader(open(tmp_path / "out" / "wheelset_modes.csv")))
+    labels = [r["label"] for r in rows]
+    assert len(labels) == len(set(labels)), sorted(labels)
+    assert not [label for label in labels if re.search(r"#\d+$", label)]
+    coupled = [r for r in rows if r["coupled_with"]]
+    assert all(r["label"].startswith(r["coupled_with"] + "+") for r in coupled)

@@ -82,7 +82,7 @@ OUTPUT_FILES = (
     "mass.json",
     "figures/mode_atlas.png",
 )
-COLUMNS = ("label", "n", "f_hz", "carrier", "symmetry", "wheel_label", "mac")
+COLUMNS = ("label", "n", "f_hz", "carrier", "symmetry", "wheel_label", "mac", "coupled_with")
 
 
 def add_parser(subparsers) -> None:

@@ -25,6 +25,7 @@ from ..basis.modal import ModalBasis
 from ..fe.assemble import HarmonicOperators
 from ..fe.eigen import HarmonicModes
 from ..fe.measures import region_energy_shares
+from ..modes.tracking import assign
 
 __all__ = [
     "WheelsetMode",
@@ -32,6 +33,7 @@ __all__ = [
     "mode_columns",
     "LOCAL_SHARE",
     "AXLE_STRAIN_SHARE",
+    "PAIR_MAC",
 ]
 
 LOCAL_SHARE = 0.9
@@ -39,6 +41,9 @@ LOCAL_SHARE = 0.9
 wheel's (``R``/``L``)."""
 AXLE_STRAIN_SHARE = 0.5
 """A mode with at least this share of its strain energy in the axle is an axle mode."""
+PAIR_MAC = 0.5
+"""The least MAC with which a wheelset mode takes a lone-wheel mode's label in the one-to-one
+assignment; a wheel mode left without one couples with the axle (``B5+(1,1)a``)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -66,6 +71,10 @@ class WheelsetMode:
         That pairing's MAC (wheel modes), else NaN.
     kinetic_share, strain_share : mapping of str to float
         Energy shares of the regions ``axle``, ``wheel_right``, ``wheel_left``.
+    coupled_with : str
+        For a wheel mode that a lone-wheel label names a second time (a wheel mode coupled with
+        the axle's bending or torsion), the axle mode nearest it in frequency; its label is then
+        ``AXLE+WHEEL``, e.g. ``B4+(1,1)s``. Empty otherwise.
     """
 
     label: str
@@ -77,6 +86,7 @@ class WheelsetMode:
     mac: float
     kinetic_share: Mapping[str, float]
     strain_share: Mapping[str, float]
+    coupled_with: str = ""
 
 
 def _shares(
@@ -100,18 +110,23 @@ def _at_points(ops: HarmonicOperators, P, vector: np.ndarray, mirror: bool):
     return U * np.array([1.0, 1.0, -1.0 if mirror else 1.0])
 
 
+def _macs(shape: np.ndarray, lone: ModalBasis, n: int, keep: np.ndarray) -> dict[str, float]:
+    """MAC of ``shape`` (at the nodes ``keep``) with each lone-wheel mode of harmonic ``n``."""
+    a = shape.ravel()
+    out = {}
+    for k in np.flatnonzero(np.asarray(lone.n) == n):
+        b = lone.shapes[k][keep].ravel()
+        out[lone.label[k]] = float((a @ b) ** 2 / ((a @ a) * (b @ b)))
+    return out
+
+
 def _best_pair(shape: np.ndarray, lone: ModalBasis, n: int, keep: np.ndarray) -> tuple[str, float]:
     """The lone wheel's mode of harmonic ``n`` most like ``shape`` (at the nodes ``keep``)."""
-    candidates = np.flatnonzero(np.asarray(lone.n) == n)
-    if not len(candidates):
+    macs = _macs(shape, lone, n, keep)
+    if not macs:
         return "", float("nan")
-    a = shape.ravel()
-    macs = []
-    for k in candidates:
-        b = lone.shapes[k][keep].ravel()
-        macs.append(float((a @ b) ** 2 / ((a @ a) * (b @ b))))
-    best = int(np.argmax(macs))
-    return lone.label[candidates[best]], macs[best]
+    best = max(macs, key=macs.get)
+    return best, macs[best]
 
 
 def mode_columns(
@@ -176,19 +191,26 @@ def identify_wheelset_modes(
         )
         for side, (_, nodes, point, keep) in lone.items()
     }
+    macs = []
     for n, block, j in mode_columns(blocks):
-        rows.append(
-            _identify(
-                ops, n, block.subfamily, float(block.f_hz[j]), block.vectors[:, j], lone, probes
-            )
-        )
+        vector = block.vectors[:, j]
+        mode = _identify(ops, n, block.subfamily, float(block.f_hz[j]), vector, lone, probes)
+        rows.append(mode)
+        side = mode.carrier if mode.carrier in ("right", "left") else "right"
+        shape = _at_points(ops, probes[side][0], vector, mirror=side == "left")
+        macs.append(_macs(shape, lone[side][0], n, lone[side][3]) if mode.wheel_label else {})
     out = []
     for m in rows:
         if m.carrier == "axle" and m.n <= 1:
             counts[m.label] = counts.get(m.label, 0) + 1
             m = replace(m, label=f"{m.label}{counts[m.label]}")
+        elif m.carrier.startswith("disc"):  # a disc's modes of one n in frequency order
+            counts[m.label] = counts.get(m.label, 0) + 1
+            if counts[m.label] > 1:
+                m = replace(m, label=f"{m.label[:-1]}:{counts[m.label]})")
         out.append(m)
-    # a wheel label that two modes share (a wheel mode mixed with the axle's) gets #2, ...
+    out = _unique_wheel_labels(out, macs)
+    # what still repeats (a lone label beside the axle mode it couples with twice) gets #2, ...
     seen: dict[str, int] = {}
     for i, m in enumerate(out):
         seen[m.label] = seen.get(m.label, 0) + 1
@@ -255,3 +277,35 @@ def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
         mac=mac,
         **common,
     )
+
+
+def _unique_wheel_labels(modes: list[WheelsetMode], macs: list[dict]) -> list[WheelsetMode]:
+    """Each lone-wheel mode names at most one wheelset mode per harmonic, carrier and symmetry
+    (a one-to-one assignment by MAC, at least :data:`PAIR_MAC`); a wheel mode left over couples
+    with the axle: it is named by both, ``B4+(1,1)s``, after the axle mode of its harmonic
+    nearest in frequency (the next one where that pair is named already), and by the lone mode
+    it is most like."""
+    out = list(modes)
+    groups: dict[tuple, list[int]] = {}
+    for i, m in enumerate(modes):
+        if m.wheel_label:
+            groups.setdefault((m.n, m.carrier, m.symmetry), []).append(i)
+    axle = [m for m in modes if m.carrier == "axle"]
+    for members in groups.values():
+        labels = sorted({label for i in members for label in macs[i]})
+        score = np.array([[macs[i].get(label, 0.0) for label in labels] for i in members])
+        assigned = dict(assign(score, min_score=PAIR_MAC))
+        for row, i in enumerate(members):
+            m = modes[i]
+            suffix = m.label[len(m.wheel_label) :]
+            if row in assigned:
+                label = labels[assigned[row]]
+                out[i] = replace(m, label=f"{label}{suffix}", wheel_label=label, mac=macs[i][label])
+                continue
+            # the axle mode of its harmonic nearest in frequency whose pair is not yet named
+            near = sorted((a for a in axle if a.n == m.n), key=lambda a: abs(a.f_hz - m.f_hz))
+            taken = {o.label for o in out}
+            free = [a.label for a in near if f"{a.label}+{m.label}" not in taken]
+            if free:
+                out[i] = replace(m, label=f"{free[0]}+{m.label}", coupled_with=free[0])
+    return out
