@@ -33,15 +33,16 @@ def warn_moved(old: str, new: str, stacklevel: int = 3) -> None:
     )
 
 
-def moved_names(module: str, names: Iterable[str], target: str) -> Callable[[str], object]:
+def moved_names(module: str, names: Iterable[str] | None, target: str) -> Callable[[str], object]:
     """A module ``__getattr__`` that serves ``names`` from module ``target``, with a warning.
 
     Parameters
     ----------
     module : str
         The old module (``__name__`` of the caller).
-    names : iterable of str
-        The names that moved.
+    names : iterable of str or None
+        The names that moved; None: every name of the target's ``__all__`` (a module that
+        moved whole).
     target : str
         The dotted name of the module that holds them now (imported on first use, so that the
         two modules may import each other).
@@ -51,10 +52,11 @@ def moved_names(module: str, names: Iterable[str], target: str) -> Callable[[str
     callable
         The ``__getattr__(name)`` to assign in the old module (no units).
     """
-    moved = frozenset(names)
+    moved = None if names is None else frozenset(names)
 
     def __getattr__(name: str):
-        if name not in moved:
+        served = moved if moved is not None else importlib.import_module(target).__all__
+        if name not in served:
             raise AttributeError(f"module {module!r} has no attribute {name!r}")
         warn_moved(f"{module}.{name}", f"{target}.{name}")
         return getattr(importlib.import_module(target), name)

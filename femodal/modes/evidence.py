@@ -39,23 +39,5 @@ def count_nodal_circles(values: np.ndarray, reference: float | None = None) -> i
     return int(np.count_nonzero(signs[1:] != signs[:-1]))
 
 
-__getattr__ = moved_names(
-    __name__,
-    (
-        "component_shares",
-        "SOFT_LAYER_RATIO",
-        "RIM_DEPTH_SHARE",
-        "WHEEL_PARTS",
-        "soft_regions",
-        "stiff_parts_mass",
-        "energy_shares",
-        "region_energy_shares",
-        "contact_region",
-        "wheel_parts",
-        "part_energy_shares",
-        "rim_nodes",
-        "rim_motion",
-        "radial_midline",
-    ),
-    "femodal.fe.measures",
-)
+# the measurements moved to the FE solve's side in 0.2: their old names are served from there
+__getattr__ = moved_names(__name__, None, "femodal.fe.measures")
