@@ -315,9 +315,10 @@ def _sigma_at(basis, index, f_hz, out, axle, medium, panels_per_wavelength, surf
         else surface_at(basis, f_hz, axle, panels_per_wavelength, medium.speed_m_s)
     )
     n = basis.n[index]
+    harmonics = np.unique(n)
     u = here.normal_displacement(basis.shapes[index])
-    ops = assemble_operators(here, medium.wavenumber(f_hz), np.unique(n))
-    for h in np.unique(n):
+    ops = assemble_operators(here, medium.wavenumber(f_hz), harmonics)
+    for h in harmonics:
         rows = np.flatnonzero(n == h)
         v = 2j * np.pi * f_hz * u[rows]
         solution = solve_surface(here, ops, int(h), v, f_hz, medium.density_kg_m3)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from .surface import RIGID_AXLE, AcousticSurface, AxleBaffle, wetted_surface
+from .surface import RIGID_AXLE, AcousticSurface, AxleBaffle, _boundary_edges, wetted_surface
 
 __all__ = [
     "resampled_surface",
@@ -170,11 +170,8 @@ def estimated_panels(
     float
         About the panel count of the moving surface (a count, dimensionless).
     """
-    tri = np.asarray(basis.triangles)[:, :3]
-    edges = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
-    unique, count = np.unique(edges, axis=0, return_counts=True)
-    outline = unique[count == 1]  # the edges of one triangle only: the section's boundary
+    outline, _ = _boundary_edges(np.asarray(basis.triangles))  # (corner, mid, corner) rows
     nodes = np.asarray(basis.nodes)
-    length = float(np.linalg.norm(nodes[outline[:, 1]] - nodes[outline[:, 0]], axis=1).sum())
+    length = float(np.linalg.norm(nodes[outline[:, 2]] - nodes[outline[:, 0]], axis=1).sum())
     panel = min(speed_m_s / f_hz / panels_per_wavelength, GEOMETRY_PANEL_M)
     return length / panel

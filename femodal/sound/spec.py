@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from ..errors import InputError
@@ -51,6 +52,13 @@ class SoundSpec:
             raise InputError(f"[sound] harmonics = {self.harmonics!r}: give an integer 1..10.")
         if not self.microphones:
             raise InputError("[sound] microphones: give at least one [[sound.microphones]].")
+        for k, mic in enumerate(self.microphones):
+            for key in ("distance_m", "height_m", "along_m"):
+                if not math.isfinite(getattr(mic, key)):
+                    raise InputError(
+                        f"[sound.microphones[{k}]] {key} = {getattr(mic, key)!r} must be a finite "
+                        "distance in metres."
+                    )
         for value, name in (
             (self.medium.density_kg_m3, "density_kg_m3"),
             (self.medium.speed_m_s, "speed_m_s"),

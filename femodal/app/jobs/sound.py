@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any, Mapping
 
 from ...errors import InputError
@@ -71,13 +70,6 @@ def parse_sound_table(table: Mapping[str, Any]) -> SoundSpec:
         )
         or default.microphones
     )
-    for k, mic in enumerate(microphones):
-        for key in ("distance_m", "height_m", "along_m"):
-            if not math.isfinite(getattr(mic, key)):
-                raise InputError(
-                    f"[sound.microphones[{k}]] {key} = {getattr(mic, key)!r} must be a finite "
-                    "distance in metres."
-                )
     values = {
         key: typed_value(table[key], getattr(default, key), f"[sound] {key}")
         for key in ("f_min_hz", "f_max_hz", "harmonics", "wheel_lateral_m")
