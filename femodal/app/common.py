@@ -123,8 +123,10 @@ def wrap_description(text: str, width: int = HELP_WIDTH) -> str:
             hang = len(lines[1]) - len(lines[1].lstrip())
         else:
             gap = _GAP.search(lines[0], indent)
-            hang = gap.end() - 1 if gap and gap.end() - 1 < width // 2 else indent + 4
-            hang = 0 if indent == 0 and not (gap and gap.end() - 1 < width // 2) else hang
+            if gap and gap.end() - 1 < width // 2:
+                hang = gap.end() - 1  # an item's text after its name
+            else:
+                hang = indent + 4 if indent else 0  # a paragraph wraps flush left
         first = " " * indent
         if words.startswith(("femodal ", "python")):
             wrapped = textwrap.wrap(
@@ -256,8 +258,12 @@ def check_output(path: Path, *, is_file: bool = False, option: str = "--out") ->
     return path
 
 
+_INPUTS: set[Path] = set()
+"""The files this command reads (set by the CLI before it runs): no output may replace one."""
+
+
 def refuse_overwriting_inputs(
-    out: Path, writes: Sequence[str], inputs: Sequence[Path], option: str = "--out"
+    out: Path, writes: Sequence[str], inputs: Sequence[Path] | None = None, option: str = "--out"
 ) -> None:
     """Refuse an output folder where a file the command ``writes`` is one of its ``inputs``
     (an output must never replace an input).
@@ -269,12 +275,12 @@ def refuse_overwriting_inputs(
     writes : sequence of str
         The names the command writes into it (a name ending in ``/``: a folder it writes
         anything into).
-    inputs : sequence of Path
-        The files the command reads.
+    inputs : sequence of Path, optional
+        The files the command reads; default those the CLI named (:func:`set_inputs`).
     option : str
         The option named in the message.
     """
-    read = {Path(p).resolve() for p in inputs}
+    read = _INPUTS if inputs is None else {Path(p).resolve() for p in inputs}
     for name in writes:
         target = (Path(out) / name).resolve()
         folder = name.endswith("/")  # a folder the command writes anything into
@@ -283,10 +289,6 @@ def refuse_overwriting_inputs(
                 f"{option} {out}: its {name} is an input of this job and would be replaced by "
                 "the output of that name; choose another output folder or move the input."
             )
-
-
-_INPUTS: set[Path] = set()
-"""The files this command reads (set by the CLI before it runs): no output may replace one."""
 
 
 def set_inputs(paths) -> None:

@@ -49,7 +49,6 @@ from .common import (
 )
 from .jobs.rail import load_rail_job
 from .jobs.schema_flags import add_schema_flags
-from .jobs.tables import job_files
 
 __all__ = ["add_parser", "run"]
 
@@ -87,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
             f"{job.solve.f_max_hz:g} Hz."
         )
     check_output(args.out)
-    refuse_overwriting_inputs(args.out, (*RAIL_FILES, "rail.rrd"), job_files(args.config))
+    refuse_overwriting_inputs(args.out, (*RAIL_FILES, "rail.rrd"))
     console = stderr_console()
     with staged_output(args.out) as tmp:
         with progress_bar(console) as progress:

@@ -56,6 +56,7 @@ from rich.table import Table
 from ..errors import InputError
 from ..files import atomic_write
 from ..limits import require_memory
+from ..rom.squeal.preflight import check_scenario_files
 from ..rom.squeal.scenario import SquealResult, SquealScenario
 from ..rom.squeal.timedomain import history_bytes
 from .common import (
@@ -289,10 +290,9 @@ def run(args: argparse.Namespace) -> int:
             "[sound] radiates the limit cycle: add --time-domain T (e.g. 0.3 s) or drop [sound]."
         )
     basis, calibration = _wheel(args, job)
-    if job.sound is not None and basis is not None:
-        from ..rom.squeal.sound import microphone_points
-
-        microphone_points(basis, job.sound)
+    # the checks femodal validate makes too: the basis, the contacts' points, the rail file, the
+    # microphones, before anything is computed
+    check_scenario_files(job, basis)
     if args.time_domain:
         # at least the wheel's modes are integrated (the rail's add to them)
         modes = len(basis.f_hz) if basis is not None else 1

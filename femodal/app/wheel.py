@@ -42,7 +42,6 @@ from .common import (
     stderr_console,
 )
 from .jobs.schema_flags import add_schema_flags
-from .jobs.tables import job_files
 from .jobs.wheel import load_job
 
 __all__ = ["run_wheel", "mode_table", "low_confidence_note", "OUTPUT_FILES", "add_parser", "run"]
@@ -166,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
     positive_int("--workers", args.workers)
     job, name = job_from_args(args, example_job, load_job)
     check_output(args.out)
-    refuse_overwriting_inputs(args.out, (*OUTPUT_FILES, "wheel.rrd"), job_files(args.config))
+    refuse_overwriting_inputs(args.out, (*OUTPUT_FILES, "wheel.rrd"))
     if not args.allow_unusual:
         refuse_unusual(job)
     for note in plausibility(job):

@@ -69,7 +69,6 @@ from .common import (
     stdout_console,
 )
 from .jobs.schema_flags import add_schema_flags
-from .jobs.tables import job_files
 from .jobs.wheelset import load_wheelset_job
 
 __all__ = ["add_parser", "run", "OUTPUT_FILES", "mass_summary"]
@@ -135,7 +134,7 @@ def _write(result, folder: Path, title: str) -> None:
 def run(args: argparse.Namespace) -> int:
     job, name = job_from_args(args, WheelsetJob, load_wheelset_job)
     check_output(args.out)
-    refuse_overwriting_inputs(args.out, OUTPUT_FILES, job_files(args.config))
+    refuse_overwriting_inputs(args.out, OUTPUT_FILES)
     console = stderr_console()
     with staged_output(args.out) as tmp:
         with progress_bar(console) as progress:

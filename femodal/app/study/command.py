@@ -43,7 +43,6 @@ from ..common import (
     stderr_console,
 )
 from ..jobs.schema_flags import add_schema_flags
-from ..jobs.tables import job_files
 from .config import load_study
 from .results import collect, write_results
 from .runner import run_study
@@ -153,7 +152,7 @@ def run(args: argparse.Namespace) -> int:
     study = load_study(args.config)
     check_output(args.out)
     # the store writes into --out as the tasks finish, before the results are staged
-    refuse_overwriting_inputs(args.out, STUDY_WRITES, [args.config, *job_files(args.config)])
+    refuse_overwriting_inputs(args.out, STUDY_WRITES)
     if args.scheduler is not None:
         check_scheduler(args.scheduler)
     console = stderr_console()
