@@ -120,13 +120,16 @@ def _macs(shape: np.ndarray, lone: ModalBasis, n: int, keep: np.ndarray) -> dict
     return out
 
 
-def _best_pair(shape: np.ndarray, lone: ModalBasis, n: int, keep: np.ndarray) -> tuple[str, float]:
-    """The lone wheel's mode of harmonic ``n`` most like ``shape`` (at the nodes ``keep``)."""
+def _best_pair(
+    shape: np.ndarray, lone: ModalBasis, n: int, keep: np.ndarray
+) -> tuple[str, float, dict[str, float]]:
+    """The lone wheel's mode of harmonic ``n`` most like ``shape`` (at the nodes ``keep``), its
+    MAC, and the MAC with every lone mode of ``n`` (for the one-to-one assignment)."""
     macs = _macs(shape, lone, n, keep)
     if not macs:
-        return "", float("nan")
+        return "", float("nan"), macs
     best = max(macs, key=macs.get)
-    return best, macs[best]
+    return best, macs[best], macs
 
 
 def mode_columns(
@@ -194,11 +197,11 @@ def identify_wheelset_modes(
     macs = []
     for n, block, j in mode_columns(blocks):
         vector = block.vectors[:, j]
-        mode = _identify(ops, n, block.subfamily, float(block.f_hz[j]), vector, lone, probes)
+        mode, mode_macs = _identify(
+            ops, n, block.subfamily, float(block.f_hz[j]), vector, lone, probes
+        )
         rows.append(mode)
-        side = mode.carrier if mode.carrier in ("right", "left") else "right"
-        shape = _at_points(ops, probes[side][0], vector, mirror=side == "left")
-        macs.append(_macs(shape, lone[side][0], n, lone[side][3]) if mode.wheel_label else {})
+        macs.append(mode_macs)
     out = []
     for m in rows:
         if m.carrier == "axle" and m.n <= 1:
@@ -219,7 +222,8 @@ def identify_wheelset_modes(
     return out
 
 
-def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
+def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> tuple[WheelsetMode, dict]:
+    """The mode's name and, for a wheel mode, its MAC with each lone mode of its n."""
     kinetic, strain, body = _shares(ops, n, vector, f_hz)
     common = dict(n=n, f_hz=f_hz, kinetic_share=kinetic, strain_share=strain)
     if body < 0.5:  # the wheelset moves as a rigid body on its axle boxes
@@ -230,7 +234,7 @@ def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
             wheel_label="",
             mac=float("nan"),
             **common,
-        )
+        ), {}
     in_discs = sum(v for name, v in strain.items() if name.startswith("disc_"))
     if in_discs >= AXLE_STRAIN_SHARE:  # a brake disc's own mode: on one disc, or on several
         moving = {k: v for k, v in kinetic.items() if k.startswith("disc_")}
@@ -243,19 +247,19 @@ def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
             wheel_label="",
             mac=float("nan"),
             **common,
-        )
+        ), {}
     if strain.get("axle", 0.0) >= AXLE_STRAIN_SHARE:
         family = {0: "T" if subfamily == "torsional" else "A", 1: "B"}.get(n, f"({n},axle)")
         return WheelsetMode(
             label=family, carrier="axle", symmetry="", wheel_label="", mac=float("nan"), **common
-        )
+        ), {}
     shapes = {
         side: _at_points(ops, probes[side][0], vector, mirror=side == "left") for side in lone
     }
     right = kinetic["wheel_right"] / (kinetic["wheel_right"] + kinetic["wheel_left"])
     if right > LOCAL_SHARE or right < 1 - LOCAL_SHARE:
         side = "right" if right > 0.5 else "left"
-        label, mac = _best_pair(shapes[side], lone[side][0], n, lone[side][3])
+        label, mac, macs = _best_pair(shapes[side], lone[side][0], n, lone[side][3])
         return WheelsetMode(
             label=f"{label}{side[0].upper()}",
             carrier=side,
@@ -263,8 +267,8 @@ def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
             wheel_label=label,
             mac=mac,
             **common,
-        )
-    label, mac = _best_pair(shapes["right"], lone["right"][0], n, lone["right"][3])
+        ), macs
+    label, mac, macs = _best_pair(shapes["right"], lone["right"][0], n, lone["right"][3])
     # mirror images: at its contact point, read in its own (mirrored) frame, the left wheel moves
     # as the right one does at its own
     at = {side: _at_points(ops, probes[side][1], vector, mirror=side == "left")[0] for side in lone}
@@ -276,7 +280,7 @@ def _identify(ops, n, subfamily, f_hz, vector, lone, probes) -> WheelsetMode:
         wheel_label=label,
         mac=mac,
         **common,
-    )
+    ), macs
 
 
 def _unique_wheel_labels(modes: list[WheelsetMode], macs: list[dict]) -> list[WheelsetMode]:
