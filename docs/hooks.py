@@ -203,13 +203,12 @@ def _first_sentence(path: Path) -> str:
 
 
 def _package_path(package: str) -> Path:
-    parts = package.split(".")
     for name, folder in sorted(FOLDERS.items(), key=lambda kv: -len(kv[0])):
         if package == name or package.startswith(name + "."):
             return (
                 folder.joinpath(*package[len(name) + 1 :].split(".")) if package != name else folder
             )
-    raise KeyError(parts)
+    raise KeyError(package)
 
 
 def _packages() -> list[str]:

@@ -17,6 +17,7 @@ import importlib
 import sys
 import types
 
+from ._lazy import lazy_exports
 from .deprecation import install_moved_modules
 
 # Each public name and the module it lives in. They load on first use (PEP 562), so that
@@ -63,16 +64,7 @@ _WHERE = {
 }
 
 
-def __getattr__(name: str):
-    if name in _WHERE:
-        value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
-        globals()[name] = value  # later lookups skip this function
-        return value
-    raise AttributeError(f"module 'femodal' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_WHERE))
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE)
 
 
 class _Package(types.ModuleType):

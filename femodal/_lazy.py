@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import importlib
+import sys
 from typing import Callable, Mapping
 
 
@@ -36,6 +37,8 @@ def lazy_exports(
             value = getattr(importlib.import_module(f"{package}.{module}"), name)
         except AttributeError:
             raise AttributeError(f"module {package!r} has no attribute {name!r}") from None
+        if name in where:  # later lookups skip this function
+            setattr(sys.modules[package], name, value)
         return value
 
     def __dir__() -> list[str]:
